@@ -1,0 +1,93 @@
+#' Open, select and close RGL devices
+#'
+#' An RGL device is a window with its own 3D scene. Several devices can be
+#' open at once; one of them is current, and shape, environment and export
+#' functions act on it. Device ids are positive integers that are never
+#' reused within an R session.
+#'
+#' `rgl.open()` opens a new device and makes it current. `rgl.close()` closes
+#' the current device; the most recently opened remaining device becomes
+#' current. `rgl.cur()` returns the id of the current device, 0 when none is
+#' open. `rgl.set()` makes another open device current. `rgl.quit()` closes all
+#' devices and releases every window, OpenGL context and X connection
+#' (including a private Xvfb, see below).
+#'
+#' @section Headless use:
+#' Where `DISPLAY` names a reachable X server with GLX, devices are shown
+#' there in a window (unless `offscreen = TRUE`). Without one -- `DISPLAY`
+#' unset, an unreachable or broken display, no GLX -- rglvtk starts a private
+#' `Xvfb` (from the Debian package `xvfb`) on a free display number and
+#' renders offscreen on it, so [rgl.snapshot()] works on a headless server.
+#' The private server stops with `rgl.quit()`, when the package is unloaded and
+#' when R exits. `options(rglvtk.display = "private")` uses the private server
+#' even where a display exists (reproducible pictures); `options(rglvtk.xvfb =
+#' path)` names the `Xvfb` program.
+#'
+#' @param width,height Window size in pixels (1 to 8192).
+#' @param offscreen `NA` (the default) shows a window where a display exists
+#'   and renders offscreen otherwise; `TRUE` never shows a window; `FALSE`
+#'   requires a display and is an error without one.
+#' @param id Id of an open device.
+#' @return `rgl.open()`: the new device's id, invisibly. `rgl.close()`: the id
+#'   of the device that is current afterwards (0 if none), invisibly.
+#'   `rgl.cur()`: the current device's id, or 0. `rgl.set()`: the previously
+#'   current id, invisibly. `rgl.quit()`: `NULL`, invisibly.
+#' @seealso [rgl.snapshot()]
+#' @examples
+#' a <- rgl.open(width = 200, height = 150, offscreen = TRUE)
+#' b <- rgl.open(width = 200, height = 150, offscreen = TRUE)
+#' rgl.cur()         # b
+#' rgl.set(a)
+#' rgl.cur()         # a
+#' rgl.close()       # closes a; b is current again
+#' rgl.quit()
+#' rgl.cur()         # 0
+#' @name rgl.open
+NULL
+
+#' @rdname rgl.open
+#' @export
+rgl.open <- function(width = 512, height = 512, offscreen = NA) {
+  width <- check_count(width, "width", max = 8192)
+  height <- check_count(height, "height", max = 8192)
+  offscreen <- check_flag(offscreen, "offscreen", na_ok = TRUE)
+  info <- ensure_display(offscreen)
+  hidden <- isTRUE(offscreen) || info$private
+  invisible(vtk_call(rglvtk_device_open, width, height, hidden))
+}
+
+#' @rdname rgl.open
+#' @export
+rgl.close <- function() {
+  id <- rglvtk_device_cur()
+  if (id == 0L) stop("no device is open", call. = FALSE)
+  vtk_call(rglvtk_device_close, id)
+  invisible(rglvtk_device_cur())
+}
+
+#' @rdname rgl.open
+#' @export
+rgl.cur <- function() {
+  vtk_call(rglvtk_device_cur)
+}
+
+#' @rdname rgl.open
+#' @export
+rgl.set <- function(id) {
+  id <- check_count(id, "id")
+  open <- rglvtk_device_ids()
+  if (!id %in% open) {
+    stop(sprintf("'id' %d is not an open device (open: %s)", id,
+                 if (length(open)) paste(open, collapse = ", ") else "none"), call. = FALSE)
+  }
+  previous <- rglvtk_device_cur()
+  vtk_call(rglvtk_device_set, id)
+  invisible(previous)
+}
+
+#' @rdname rgl.open
+#' @export
+rgl.quit <- function() {
+  vtk_call(rglvtk_quit)
+  invisible(NULL)
+}

@@ -1,0 +1,18 @@
+#' @useDynLib rglvtk, .registration = TRUE
+#' @importFrom Rcpp evalCpp
+NULL
+
+# Session state that must be released when R exits.
+.rglvtk <- new.env(parent = emptyenv())
+
+.onLoad <- function(libname, pkgname) {
+  rglvtk_init()
+  # Closing devices at exit releases their GL contexts and stops a private
+  # Xvfb; if R dies instead, the Xvfb gets SIGTERM from the kernel.
+  reg.finalizer(.rglvtk, function(e) try(rglvtk_shutdown(), silent = TRUE), onexit = TRUE)
+}
+
+.onUnload <- function(libpath) {
+  try(rglvtk_shutdown(), silent = TRUE)
+  library.dynam.unload("rglvtk", libpath)
+}

@@ -1,0 +1,56 @@
+#include "device/Device.h"
+
+#include <stdexcept>
+
+#include "device/Png.h"
+
+namespace rglvtk {
+namespace device {
+
+Device::Device(int id, std::shared_ptr<XDisplay> display, int width, int height, bool offscreen)
+    : id_(id),
+      display_(std::move(display)),
+      window_(display_->handle(), width, height, offscreen, "RGL device " + std::to_string(id)) {
+  window_.addRenderer(renderer_);
+  if (!offscreen) display_->requestCloseMessages(window_.xWindow());
+  changed();
+}
+
+Device::~Device() = default;
+
+void Device::requireAlive() const {
+  if (!display_->alive()) {
+    throw std::runtime_error("device " + std::to_string(id_) +
+                             " lost its X display '" + display_->name() +
+                             "'; close it with rgl.close() and open a new one");
+  }
+}
+
+void Device::changed() {
+  requireAlive();
+  renderer_.sync(scene_);
+  if (!window_.offscreen()) window_.render();
+}
+
+void Device::redraw() {
+  if (window_.offscreen() || !alive()) return;
+  renderer_.sync(scene_);
+  window_.render();
+}
+
+void Device::resized(int width, int height) {
+  window_.noteResized(width, height);
+  redraw();
+}
+
+void Device::snapshot(const std::string& path, int compression) {
+  requireAlive();
+  renderer_.sync(scene_);
+  window_.render();
+  int width = 0, height = 0;
+  const std::vector<unsigned char> rgb = window_.readPixels(width, height);
+  writePng(path, rgb, width, height, compression);
+}
+
+}  // namespace device
+}  // namespace rglvtk

@@ -1,0 +1,51 @@
+#pragma once
+#include <memory>
+#include <string>
+
+#include "device/XDisplay.h"
+#include "model/Scene.h"
+#include "vtk/RenderWindow.h"
+#include "vtk/SceneRenderer.h"
+
+namespace rglvtk {
+namespace device {
+
+// One RGL device (thesis 5.6.2): a scene, the renderer that mirrors it and
+// the window it is drawn in.
+class Device {
+ public:
+  Device(int id, std::shared_ptr<XDisplay> display, int width, int height, bool offscreen);
+  ~Device();
+  Device(const Device&) = delete;
+  Device& operator=(const Device&) = delete;
+
+  int id() const { return id_; }
+  model::Scene& scene() { return scene_; }
+  const model::Scene& scene() const { return scene_; }
+  bool offscreen() const { return window_.offscreen(); }
+  unsigned long xWindow() const { return window_.xWindow(); }
+  // Whether the X server this device's window lives on is still there.
+  bool alive() const { return display_->alive(); }
+  // Throws when the device's X server has gone away.
+  void requireAlive() const;
+
+  // Call after every change of the scene: a shown window redraws now, an
+  // offscreen one when it is next read.
+  void changed();
+  // Redraw a shown window (expose, resize).
+  void redraw();
+  // The window manager gave the shown window a new size.
+  void resized(int width, int height);
+  // Render now and write the frame to `path` as PNG.
+  void snapshot(const std::string& path, int compression);
+
+ private:
+  int id_;
+  std::shared_ptr<XDisplay> display_;  // first member: outlives the window
+  model::Scene scene_;
+  vtk::SceneRenderer renderer_;  // declared before window_: outlives it
+  vtk::RenderWindow window_;
+};
+
+}  // namespace device
+}  // namespace rglvtk

@@ -1,0 +1,135 @@
+#include "device/Png.h"
+
+#include <png.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csetjmp>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
+namespace rglvtk {
+namespace device {
+namespace {
+
+struct PngFailure {
+  char message[256];
+};
+
+void onPngError(png_structp png, png_const_charp message) {
+  auto* failure = static_cast<PngFailure*>(png_get_error_ptr(png));
+  std::snprintf(failure->message, sizeof(failure->message), "%s", message);
+  png_longjmp(png, 1);
+}
+
+void onPngWarning(png_structp, png_const_charp) {}
+
+// Plain C data only between setjmp and longjmp: nothing with a destructor may
+// be created in this frame after setjmp. Returns false with failure filled.
+bool encode(std::FILE* file, png_bytep* rows, int width, int height, int compression,
+            PngFailure* failure) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, failure, onPngError,
+                                            onPngWarning);
+  if (png == nullptr) {
+    std::snprintf(failure->message, sizeof(failure->message), "out of memory");
+    return false;
+  }
+  png_infop info = png_create_info_struct(png);
+  if (info == nullptr) {
+    png_destroy_write_struct(&png, nullptr);
+    std::snprintf(failure->message, sizeof(failure->message), "out of memory");
+    return false;
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_init_io(png, file);
+  png_set_compression_level(png, compression);
+  // Rendered images gain little from the adaptive filters; "sub" alone keeps
+  // most of the size benefit at a fraction of the time.
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
+               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  png_write_image(png, rows);
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
+std::string directoryOf(const std::string& path) {
+  const std::size_t slash = path.rfind('/');
+  if (slash == std::string::npos) return ".";
+  if (slash == 0) return "/";
+  return path.substr(0, slash);
+}
+
+std::string baseOf(const std::string& path) {
+  const std::size_t slash = path.rfind('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+}  // namespace
+
+void writePng(const std::string& path, const std::vector<unsigned char>& rgbBottomUp, int width,
+              int height, int compression) {
+  if (width <= 0 || height <= 0) throw std::invalid_argument("the image has no pixels");
+  const std::size_t stride = static_cast<std::size_t>(width) * 3u;
+  if (rgbBottomUp.size() < stride * static_cast<std::size_t>(height)) {
+    throw std::invalid_argument("the pixel buffer is smaller than the image");
+  }
+  struct stat target {};
+  if (stat(path.c_str(), &target) == 0 && S_ISDIR(target.st_mode)) {
+    throw std::runtime_error("cannot write the snapshot to '" + path + "': it is a directory");
+  }
+
+  std::string temporary = directoryOf(path) + "/." + baseOf(path) + ".XXXXXX";
+  const int fd = mkstemp(&temporary[0]);
+  if (fd < 0) {
+    throw std::runtime_error("cannot write the snapshot to '" + path + "': " + strerror(errno));
+  }
+  // mkstemp creates 0600; give the file the permissions a plain fopen would.
+  const mode_t mask = umask(0);
+  umask(mask);
+  fchmod(fd, 0666 & ~mask);
+
+  std::FILE* file = fdopen(fd, "wb");
+  if (file == nullptr) {
+    const int err = errno;
+    close(fd);
+    unlink(temporary.c_str());
+    throw std::runtime_error("cannot write the snapshot to '" + path + "': " + strerror(err));
+  }
+
+  // PNG rows run top to bottom: point at the GL rows in reverse, no copy.
+  std::vector<png_bytep> rows(static_cast<std::size_t>(height));
+  for (int y = 0; y < height; ++y) {
+    rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(
+        rgbBottomUp.data() + stride * static_cast<std::size_t>(height - 1 - y));
+  }
+  PngFailure failure{};
+  const bool encoded = encode(file, rows.data(), width, height, compression, &failure);
+  // A full disk shows up here or at fclose; no fsync, which would cost every
+  // frame of an animation a disk round trip.
+  const bool flushed = std::fflush(file) == 0;
+  const int flushErrno = errno;
+  const bool closed = std::fclose(file) == 0;
+  if (!encoded || !flushed || !closed) {
+    unlink(temporary.c_str());
+    const std::string reason = !encoded ? std::string(failure.message)
+                                        : std::string(strerror(flushErrno));
+    throw std::runtime_error("writing the snapshot to '" + path + "' failed: " + reason);
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    const int err = errno;
+    unlink(temporary.c_str());
+    throw std::runtime_error("cannot write the snapshot to '" + path + "': " + strerror(err));
+  }
+}
+
+}  // namespace device
+}  // namespace rglvtk

@@ -1,0 +1,50 @@
+#pragma once
+#include <memory>
+#include <string>
+
+namespace rglvtk {
+namespace device {
+
+// The one X connection of the session, handed to every VTK window.
+//
+// VTK's X render window calls abort() when the display is unset, unreachable
+// or lacks GLX (even its SupportsOpenGL() probe does), and Xlib's default
+// handlers call exit() on protocol and I/O errors. So the connection is
+// opened and checked here, before VTK sees it, with handlers that report
+// instead of exiting. One connection for all windows: Xvfb refuses a few
+// percent of new connections, and one per window multiplied those failures.
+class XDisplay {
+ public:
+  // Opens `name`, retrying refused connections, and checks GLX. Throws
+  // std::runtime_error saying why the display cannot be used.
+  static std::unique_ptr<XDisplay> open(const std::string& name);
+  ~XDisplay();
+  XDisplay(const XDisplay&) = delete;
+  XDisplay& operator=(const XDisplay&) = delete;
+
+  void* handle() const { return display_; }
+  int fd() const;
+  const std::string& name() const { return name_; }
+  // False once the server has gone away: nothing may use the handle then.
+  bool alive() const;
+
+  // Ask the window manager to send a message instead of killing the client
+  // when the user closes `window`.
+  void requestCloseMessages(unsigned long window);
+  // Send `window` the message a window manager sends when the user closes it.
+  void sendCloseMessage(unsigned long window);
+  // Whether an X ClientMessage event's first datum is WM_DELETE_WINDOW.
+  bool isCloseMessage(long datum) const;
+
+ private:
+  XDisplay(void* display, std::string name);
+  void* display_;
+  std::string name_;
+  unsigned long wmDeleteWindow_ = 0;
+};
+
+// Install the error handlers once per process (idempotent).
+void installXErrorHandlers();
+
+}  // namespace device
+}  // namespace rglvtk

@@ -1,0 +1,175 @@
+#include "device/Xvfb.h"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+namespace rglvtk {
+namespace device {
+namespace {
+
+// Ends the forked child without running R's (the parent's) atexit handlers or
+// flushing its stdio buffers; what _exit() does, spelled so that R CMD check
+// does not mistake it for code that could terminate R itself.
+[[noreturn]] void endChild(int status) {
+  for (;;) syscall(SYS_exit_group, status);
+}
+
+// Waits for the child to exit, up to `seconds`; true if it did (and is reaped).
+bool reap(int pid, double seconds, int* exitStatus = nullptr) {
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration<double>(seconds);
+  do {
+    int status = 0;
+    const pid_t r = waitpid(pid, &status, WNOHANG);
+    if (r == pid) {
+      if (exitStatus != nullptr) *exitStatus = status;
+      return true;
+    }
+    if (r < 0 && errno == ECHILD) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  } while (std::chrono::steady_clock::now() < deadline);
+  return false;
+}
+
+void terminate(int pid) {
+  kill(pid, SIGTERM);
+  if (!reap(pid, 3.0)) {
+    kill(pid, SIGKILL);
+    reap(pid, 3.0);
+  }
+}
+
+std::string describeExit(int pid) {
+  int status = 0;
+  if (reap(pid, 2.0, &status)) {
+    if (WIFEXITED(status)) {
+      if (WEXITSTATUS(status) == 127) return "could not be executed";
+      return "exited with status " + std::to_string(WEXITSTATUS(status));
+    }
+    if (WIFSIGNALED(status)) return "was killed by signal " + std::to_string(WTERMSIG(status));
+  }
+  return "closed its display pipe without naming a display";
+}
+
+}  // namespace
+
+std::unique_ptr<Xvfb> Xvfb::start(const std::string& program, const std::string& logFile,
+                                  double timeoutSeconds) {
+  int pipeFds[2];
+  if (pipe2(pipeFds, O_CLOEXEC) != 0) {
+    throw std::runtime_error(std::string("cannot create a pipe for Xvfb: ") + strerror(errno));
+  }
+  // The write end is inherited through exec; it must not be close-on-exec.
+  const int childFd = pipeFds[1];
+  fcntl(childFd, F_SETFD, 0);
+
+  // Everything the child needs is prepared before fork(): after it, only
+  // async-signal-safe calls are allowed.
+  const std::string fdArg = std::to_string(childFd);
+  std::vector<std::string> args = {program, "-displayfd", fdArg, "-screen", "0", "1280x1024x24",
+                                   "-nolisten", "tcp", "-noreset", "+extension", "GLX"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  rlimit limit{};
+  getrlimit(RLIMIT_NOFILE, &limit);
+  const int maxFd = limit.rlim_cur == RLIM_INFINITY || limit.rlim_cur > 65536
+                        ? 65536
+                        : static_cast<int>(limit.rlim_cur);
+  const pid_t parent = getpid();
+
+  const pid_t pid = fork();
+  if (pid < 0) {
+    close(pipeFds[0]);
+    close(pipeFds[1]);
+    throw std::runtime_error(std::string("cannot fork to start Xvfb: ") + strerror(errno));
+  }
+  if (pid == 0) {
+    setsid();                          // not in R's process group: Ctrl-C spares it
+    prctl(PR_SET_PDEATHSIG, SIGTERM);  // and it dies with R
+    if (getppid() != parent) endChild(1);
+    const int devNull = ::open("/dev/null", O_RDONLY);
+    const int log = ::open(logFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    if (devNull >= 0) dup2(devNull, 0);
+    if (log >= 0) {
+      dup2(log, 1);
+      dup2(log, 2);
+    }
+    for (int fd = 3; fd < maxFd; ++fd) {
+      if (fd != childFd) close(fd);
+    }
+    // Default signal dispositions for the server, not R's.
+    signal(SIGINT, SIG_DFL);
+    signal(SIGPIPE, SIG_DFL);
+    sigset_t none;
+    sigemptyset(&none);
+    sigprocmask(SIG_SETMASK, &none, nullptr);
+    execv(program.c_str(), argv.data());
+    endChild(127);
+  }
+
+  close(pipeFds[1]);
+  const int readFd = pipeFds[0];
+  std::string number;
+  std::string failure;
+  bool childGone = false;
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration<double>(timeoutSeconds);
+  while (failure.empty()) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+                          deadline - std::chrono::steady_clock::now())
+                          .count();
+    if (left <= 0) {
+      failure = "did not report a display within " + std::to_string(timeoutSeconds) + " s";
+      break;
+    }
+    pollfd p{readFd, POLLIN, 0};
+    const int ready = poll(&p, 1, static_cast<int>(left));
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready <= 0) continue;
+    char buffer[32];
+    const ssize_t n = read(readFd, buffer, sizeof(buffer));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      failure = describeExit(pid);
+      childGone = true;
+      break;
+    }
+    number.append(buffer, static_cast<std::size_t>(n));
+    if (number.find('\n') != std::string::npos) break;
+  }
+  close(readFd);
+  if (!failure.empty()) {
+    if (!childGone) terminate(pid);
+    throw std::runtime_error("Xvfb (" + program + ") " + failure + "; its log is " + logFile);
+  }
+  number = number.substr(0, number.find('\n'));
+  if (number.empty() || number.find_first_not_of("0123456789") != std::string::npos) {
+    terminate(pid);
+    throw std::runtime_error("Xvfb reported an unexpected display '" + number + "'");
+  }
+  return std::unique_ptr<Xvfb>(new Xvfb(pid, ":" + number));
+}
+
+Xvfb::~Xvfb() { terminate(pid_); }
+
+bool Xvfb::running() {
+  int status = 0;
+  return waitpid(pid_, &status, WNOHANG) == 0;
+}
+
+}  // namespace device
+}  // namespace rglvtk

@@ -1,0 +1,10 @@
+// The one translation unit that registers VTK's object-factory overrides.
+// Without CMake nothing else does: vtkRenderWindow::New() would then return the
+// abstract base class, which renders nothing and crashes on later calls.
+// Keep these in exactly one file.
+#include <vtkAutoInit.h>
+
+VTK_MODULE_INIT(vtkRenderingOpenGL2);
+VTK_MODULE_INIT(vtkRenderingFreeType);
+VTK_MODULE_INIT(vtkInteractionStyle);
+VTK_MODULE_INIT(vtkRenderingUI);

@@ -1,0 +1,100 @@
+#include "vtk/RenderWindow.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <vtkNew.h>
+#include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkXOpenGLRenderWindow.h>
+
+#include "vtk/SceneRenderer.h"
+
+namespace rglvtk {
+namespace vtk {
+
+struct RenderWindow::Impl {
+  vtkSmartPointer<vtkXOpenGLRenderWindow> window;
+  bool offscreen = false;
+};
+
+RenderWindow::RenderWindow(void* xDisplay, int width, int height, bool offscreen,
+                           const std::string& title)
+    : impl_(std::make_unique<Impl>()) {
+  if (xDisplay == nullptr) throw std::runtime_error("no X display connection");
+  vtkSmartPointer<vtkRenderWindow> generic = vtkSmartPointer<vtkRenderWindow>::New();
+  impl_->window = vtkXOpenGLRenderWindow::SafeDownCast(generic);
+  if (!impl_->window) {
+    // The object factory was not initialised (see vtk/ModuleInit.cpp).
+    throw std::runtime_error(std::string("VTK created a ") + generic->GetClassName() +
+                             " instead of an OpenGL X render window");
+  }
+  vtkXOpenGLRenderWindow* w = impl_->window;
+  w->SetDisplayId(xDisplay);
+  // Under Mesa's llvmpipe, multisampling makes depth peeling drop translucent
+  // geometry and FXAA render black; anti-aliasing is done by other means.
+  w->SetMultiSamples(0);
+  w->SetOffScreenRendering(offscreen ? 1 : 0);
+  w->SetSize(width, height);
+  w->SetWindowName(title.c_str());
+  impl_->offscreen = offscreen;
+  w->Initialize();
+}
+
+RenderWindow::~RenderWindow() {
+  if (impl_ && impl_->window) {
+    impl_->window->GetRenderers()->RemoveAllItems();
+    // Releases the GL context and the X window; the display stays open because
+    // VTK did not open it.
+    impl_->window->Finalize();
+  }
+}
+
+void RenderWindow::addRenderer(SceneRenderer& renderer) {
+  impl_->window->AddRenderer(renderer.renderer());
+}
+
+void RenderWindow::render() { impl_->window->Render(); }
+
+std::vector<unsigned char> RenderWindow::readPixels(int& width, int& height) {
+  const int* size = impl_->window->GetSize();
+  width = size[0];
+  height = size[1];
+  if (width <= 0 || height <= 0) throw std::runtime_error("the window has no pixels");
+  const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3u;
+  std::vector<unsigned char> rgb(n);
+  // VTK reads straight into our buffer (save = 1: VTK must not free it).
+  vtkNew<vtkUnsignedCharArray> data;
+  data->SetNumberOfComponents(3);
+  data->SetArray(rgb.data(), static_cast<vtkIdType>(n), 1);
+  // Read from the back buffer VTK just rendered into (front = 0): the front
+  // buffer of a mapped window may be covered by other windows.
+  if (impl_->window->GetPixelData(0, 0, width - 1, height - 1, 0, data, 0) == VTK_ERROR) {
+    throw std::runtime_error("reading the rendered pixels back failed");
+  }
+  if (data->GetPointer(0) != rgb.data()) {
+    // VTK reallocated after all; copy what it read.
+    if (static_cast<std::size_t>(data->GetNumberOfValues()) < n) {
+      throw std::runtime_error("the pixel read-back returned too few values");
+    }
+    std::copy(data->GetPointer(0), data->GetPointer(0) + n, rgb.begin());
+  }
+  return rgb;
+}
+
+void RenderWindow::setSize(int width, int height) { impl_->window->SetSize(width, height); }
+
+void RenderWindow::noteResized(int width, int height) {
+  if (width > 0 && height > 0) impl_->window->SetSizeNoXResize(width, height);
+}
+
+bool RenderWindow::offscreen() const { return impl_->offscreen; }
+
+unsigned long RenderWindow::xWindow() const {
+  return static_cast<unsigned long>(impl_->window->GetWindowId());
+}
+
+}  // namespace vtk
+}  // namespace rglvtk

@@ -1,0 +1,41 @@
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace rglvtk {
+namespace vtk {
+
+class SceneRenderer;
+
+// One VTK OpenGL window on an X display the caller already opened and checked
+// (see device/XDisplay): VTK's own display handling calls abort() when the
+// display is missing or lacks GLX, so VTK never opens a connection itself.
+class RenderWindow {
+ public:
+  RenderWindow(void* xDisplay, int width, int height, bool offscreen,
+               const std::string& title);
+  ~RenderWindow();
+  RenderWindow(const RenderWindow&) = delete;
+  RenderWindow& operator=(const RenderWindow&) = delete;
+
+  void addRenderer(SceneRenderer& renderer);
+  void render();
+
+  // The rendered frame as tightly packed RGB rows, bottom row first.
+  std::vector<unsigned char> readPixels(int& width, int& height);
+
+  void setSize(int width, int height);
+  // The X server already resized the window; only tell VTK.
+  void noteResized(int width, int height);
+  bool offscreen() const;
+  // X window id, 0 for none; used to route X events to their device.
+  unsigned long xWindow() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vtk
+}  // namespace rglvtk

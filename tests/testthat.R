@@ -1,0 +1,4 @@
+library(testthat)
+library(rglvtk)
+
+test_check("rglvtk")

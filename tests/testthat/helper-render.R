@@ -1,0 +1,87 @@
+# Rendering helpers: render offscreen, read the PNG back, assert on pixels.
+
+# Reproducible pictures: always the private Xvfb, whatever DISPLAY says.
+options(rglvtk.display = "private")
+
+close_all <- function() {
+  while (rgl.cur() != 0) rgl.close()
+}
+
+# Opens a fresh offscreen device that is closed when the calling test ends.
+local_device <- function(width = 64, height = 64, env = parent.frame()) {
+  id <- rgl.open(width = width, height = height, offscreen = TRUE)
+  withr::defer(if (id %in% rglvtk:::rglvtk_device_ids()) {
+    rgl.set(id)
+    rgl.close()
+  }, envir = env)
+  id
+}
+
+# Snapshot of the current device as an array [row, column, channel] in 0..255.
+# On failure of the calling test the PNG is kept and its path reported.
+snapshot_pixels <- function(name = "snapshot", env = parent.frame()) {
+  dir <- file.path(tempdir(), "rglvtk-test-pngs")
+  dir.create(dir, showWarnings = FALSE)
+  file <- tempfile(paste0(name, "-"), tmpdir = dir, fileext = ".png")
+  rgl.snapshot(file)
+  img <- png::readPNG(file) * 255
+  attr(img, "file") <- file
+  img
+}
+
+# Share of pixels whose colour is within `tol` (0..255 per channel) of `rgb`.
+share_of_colour <- function(img, rgb, tol = 2) {
+  d <- abs(img[, , 1] - rgb[1]) <= tol & abs(img[, , 2] - rgb[2]) <= tol &
+    abs(img[, , 3] - rgb[3]) <= tol
+  mean(d)
+}
+
+expect_all_pixels <- function(img, rgb, tol = 2) {
+  share <- share_of_colour(img, rgb, tol)
+  expect(share == 1, sprintf("only %.1f%% of the pixels are (%s); picture kept at %s",
+                             100 * share, paste(rgb, collapse = ", "), attr(img, "file")))
+  invisible(img)
+}
+
+# Runs R code in a fresh Rscript process; returns exit status and output.
+# `env` is a character vector of NAME=value settings ("DISPLAY=" unsets it).
+run_r <- function(code, env = character(), timeout = 120) {
+  script <- tempfile(fileext = ".R")
+  writeLines(c("library(rglvtk)", code), script)
+  out <- tempfile(fileext = ".txt")
+  status <- suppressWarnings(system2(file.path(R.home("bin"), "Rscript"),
+                                     c("--vanilla", shQuote(script)),
+                                     stdout = out, stderr = out, env = env,
+                                     timeout = timeout))
+  list(status = status, output = paste(readLines(out, warn = FALSE), collapse = "\n"))
+}
+
+process_exists <- function(pid) {
+  file.exists(sprintf("/proc/%d", pid)) &&
+    !any(grepl("^State:\\s+Z", readLines(sprintf("/proc/%d/status", pid), warn = FALSE)))
+}
+
+wait_until <- function(condition, seconds = 5) {
+  deadline <- Sys.time() + seconds
+  while (!condition() && Sys.time() < deadline) Sys.sleep(0.05)
+  condition()
+}
+
+# A stand-in for the user's own X server: an Xvfb started by the test.
+# Returns list(display, pid); stopped when the calling test ends.
+local_user_display <- function(env = parent.frame()) {
+  xvfb <- Sys.which("Xvfb")
+  if (!nzchar(xvfb)) testthat::fail("Xvfb is not installed")
+  for (n in sample(200:900, 20)) {
+    if (file.exists(sprintf("/tmp/.X11-unix/X%d", n)) ||
+        file.exists(sprintf("/tmp/.X%d-lock", n))) next
+    pid <- as.integer(system(sprintf("%s :%d -nolisten tcp -screen 0 640x480x24 >/dev/null 2>&1 & echo $!",
+                                     xvfb, n), intern = TRUE))
+    if (wait_until(function() file.exists(sprintf("/tmp/.X11-unix/X%d", n)), 10)) {
+      withr::defer(tools::pskill(pid), envir = env)
+      return(list(display = sprintf(":%d", n), pid = pid))
+    }
+    tools::pskill(pid)
+  }
+  testthat::fail("could not start a test X server")
+}

@@ -1,0 +1,117 @@
+test_that("with DISPLAY unset a subprocess still writes a correct PNG", {
+  f <- tempfile(fileext = ".png")
+  res <- run_r(c(
+    "rgl.open(80, 50)",
+    sprintf("rgl.snapshot('%s')", f),
+    "info <- rglvtk:::rglvtk_display_info()",
+    "cat('private', info$private, 'pid', info$pid, '\\n')"
+  ), env = "DISPLAY=")
+  expect_identical(res$status, 0L, info = res$output)
+  expect_match(res$output, "private TRUE")
+  img <- png::readPNG(f) * 255
+  expect_identical(dim(img), c(50L, 80L, 3L))
+  expect_all_pixels(img, c(0, 0, 0), tol = 0)
+  # The private Xvfb does not outlive the R process that started it.
+  pid <- as.integer(sub(".*pid (\\d+).*", "\\1", res$output))
+  expect_true(wait_until(function() !process_exists(pid), 10))
+})
+
+test_that("DISPLAY naming a display that does not exist falls back to a private Xvfb", {
+  f <- tempfile(fileext = ".png")
+  res <- run_r(c(
+    "rgl.open(30, 20)",
+    sprintf("rgl.snapshot('%s')", f),
+    "cat('private', rglvtk:::rglvtk_display_info()$private, '\\n')"
+  ), env = "DISPLAY=:9753")
+  expect_identical(res$status, 0L, info = res$output)
+  expect_match(res$output, "cannot connect to the X display ':9753'")
+  expect_match(res$output, "private TRUE")
+  expect_identical(dim(png::readPNG(f)), c(20L, 30L, 3L))
+})
+
+test_that("an unreachable TCP display is refused quickly, not waited on for minutes", {
+  t0 <- Sys.time()
+  res <- run_r(c(
+    "rgl.open(30, 20)",
+    "cat('private', rglvtk:::rglvtk_display_info()$private, '\\n')"
+  ), env = "DISPLAY=127.0.0.1:5999")  # nothing listens on port 11999
+  expect_identical(res$status, 0L, info = res$output)
+  expect_match(res$output, "does not answer on port 11999")
+  expect_match(res$output, "private TRUE")
+  expect_lt(as.numeric(difftime(Sys.time(), t0, units = "secs")), 60)
+})
+
+test_that("on-screen windows without any display are a clear error, R survives", {
+  res <- run_r(c(
+    "r <- tryCatch(rgl.open(30, 20, offscreen = FALSE), error = conditionMessage)",
+    "cat('result:', r, '\\n')",
+    "cat('cur', rgl.cur(), '\\n')"
+  ), env = "DISPLAY=")
+  expect_identical(res$status, 0L, info = res$output)
+  expect_match(res$output, "no X display for an on-screen window: DISPLAY is not set")
+  expect_match(res$output, "cur 0")
+})
+
+test_that("without Xvfb and without a display the error says how to install it", {
+  res <- run_r(c(
+    "options(rglvtk.xvfb = '/nonexistent/Xvfb')",
+    "r <- tryCatch(rgl.open(30, 20), error = conditionMessage)",
+    "cat('result:', r, '\\n')",
+    "cat('cur', rgl.cur(), '\\n')"
+  ), env = "DISPLAY=")
+  expect_identical(res$status, 0L, info = res$output)
+  expect_match(res$output, "Xvfb is not installed")
+  expect_match(res$output, "apt-get install xvfb")
+  expect_match(res$output, "cur 0")
+})
+
+test_that("an Xvfb that fails to start is an error, not a dead R", {
+  res <- run_r(c(
+    "options(rglvtk.xvfb = '/bin/false')",
+    "r <- tryCatch(rgl.open(30, 20), error = conditionMessage)",
+    "cat('result:', r, '\\n')"
+  ), env = "DISPLAY=")
+  expect_identical(res$status, 0L, info = res$output)
+  expect_match(res$output, "result: Xvfb \\(/bin/false\\) exited with status 1")
+  res <- run_r(c(
+    "f <- tempfile(); writeLines('not a program', f); Sys.chmod(f, '0644')",
+    "options(rglvtk.xvfb = f)",  # exists, but cannot be executed
+    "r <- tryCatch(rgl.open(30, 20), error = conditionMessage)",
+    "cat('result:', r, '\\n')"
+  ), env = "DISPLAY=")
+  expect_identical(res$status, 0L, info = res$output)
+  expect_match(res$output, "result: Xvfb \\(.*\\) could not be executed")
+})
+
+test_that("a lost X server makes devices report an error and a new device recovers", {
+  res <- run_r(c(
+    "rgl.open(30, 20)",
+    "tools::pskill(rglvtk:::rglvtk_display_info()$pid)",
+    "Sys.sleep(0.5)",
+    "f <- tempfile(fileext = '.png')",
+    "r <- tryCatch(rgl.snapshot(f), error = conditionMessage)",
+    "cat('result:', r, '\\n')",
+    "rgl.close()",
+    "rgl.open(40, 30); rgl.snapshot(f)",
+    "cat('dim', dim(png::readPNG(f)), '\\n')"
+  ), env = "DISPLAY=")
+  expect_identical(res$status, 0L, info = res$output)
+  expect_match(res$output, "result: device 1 lost its X display")
+  expect_match(res$output, "dim 30 40 3")
+})
+
+test_that("an on-screen window on a real display renders there", {
+  user <- local_user_display()
+  f <- tempfile(fileext = ".png")
+  res <- run_r(c(
+    "rgl.open(64, 48)",
+    sprintf("rgl.snapshot('%s')", f),
+    "cat('private', rglvtk:::rglvtk_display_info()$private,",
+    "    'offscreen', rglvtk:::rglvtk_device_info()$offscreen, '\\n')"
+  ), env = paste0("DISPLAY=", user$display))
+  expect_identical(res$status, 0L, info = res$output)
+  expect_match(res$output, "private FALSE offscreen FALSE")
+  img <- png::readPNG(f) * 255
+  expect_identical(dim(img), c(48L, 64L, 3L))
+  expect_all_pixels(img, c(0, 0, 0), tol = 0)
+})

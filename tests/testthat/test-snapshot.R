@@ -1,0 +1,97 @@
+test_that("a snapshot is a PNG of the window's size showing the black background", {
+  close_all()
+  local_device(width = 97, height = 61)
+  img <- snapshot_pixels("background")
+  expect_identical(dim(img), c(61L, 97L, 3L))
+  expect_all_pixels(img, c(0, 0, 0), tol = 0)
+})
+
+test_that("each device snapshots at its own size", {
+  close_all()
+  a <- local_device(40, 30)
+  b <- local_device(25, 70)
+  expect_identical(dim(snapshot_pixels()), c(70L, 25L, 3L))
+  rgl.set(a)
+  expect_identical(dim(snapshot_pixels()), c(30L, 40L, 3L))
+})
+
+test_that("rgl.snapshot returns the file name invisibly and overwrites a file", {
+  close_all()
+  local_device(20, 20)
+  f <- tempfile(fileext = ".png")
+  writeLines("not a png", f)
+  expect_invisible(out <- rgl.snapshot(f))
+  expect_identical(out, f)
+  expect_identical(dim(png::readPNG(f)), c(20L, 20L, 3L))
+})
+
+test_that("format is matched case-insensitively and unknown formats are refused", {
+  close_all()
+  local_device(20, 20)
+  f <- tempfile(fileext = ".png")
+  expect_silent(rgl.snapshot(f, format = "PNG"))
+  g <- tempfile(fileext = ".jpg")
+  expect_error(rgl.snapshot(g, format = "jpeg"), "'format' must be one of \"png\"")
+  expect_false(file.exists(g))
+})
+
+test_that("snapshot without a device is an error", {
+  close_all()
+  f <- tempfile(fileext = ".png")
+  expect_error(rgl.snapshot(f), "no device is open")
+  expect_false(file.exists(f))
+})
+
+test_that("bad file names are clear errors and leave no file behind", {
+  close_all()
+  local_device(20, 20)
+  expect_error(rgl.snapshot(NA_character_), "'filename' must be a single non-empty")
+  expect_error(rgl.snapshot(""), "'filename'")
+  expect_error(rgl.snapshot(c("a.png", "b.png")), "'filename'")
+  expect_error(rgl.snapshot(42), "'filename'")
+  missing_dir <- file.path(tempfile(), "sub", "x.png")
+  expect_error(rgl.snapshot(missing_dir), "cannot write the snapshot.*No such file")
+  expect_false(file.exists(missing_dir))
+  expect_error(rgl.snapshot(tempdir()), "is a directory")
+})
+
+test_that("an unwritable location gives an error and no partial file", {
+  close_all()
+  local_device(20, 20)
+  # /proc is never writable, not even for root.
+  expect_error(rgl.snapshot("/proc/rglvtk-test.png"), "cannot write the snapshot")
+  expect_false(file.exists("/proc/rglvtk-test.png"))
+})
+
+test_that("a disk that fills up mid-write gives an error and no partial file", {
+  # A file-size limit makes writes past 64 KiB fail (EFBIG) like a full disk.
+  dir <- tempfile()
+  dir.create(dir)
+  script <- tempfile(fileext = ".R")
+  writeLines(c(
+    "library(rglvtk); options(rglvtk.display = 'private', rglvtk.png.compression = 0)",
+    "rgl.open(400, 400, offscreen = TRUE)",
+    sprintf("dir <- '%s'", dir),
+    "r <- tryCatch(rgl.snapshot(file.path(dir, 'x.png')), error = conditionMessage)",
+    "cat('result:', r, '\n')",
+    "cat('files:', length(list.files(dir, all.files = TRUE, no.. = TRUE)), '\n')"
+  ), script)
+  out <- system(sprintf("sh -c \"trap '' XFSZ; ulimit -f 64; '%s' --vanilla '%s'\" 2>&1",
+                        file.path(R.home("bin"), "Rscript"), script), intern = TRUE)
+  out <- paste(out, collapse = "\n")
+  expect_match(out, "result: writing the snapshot to .* failed")
+  expect_match(out, "files: 0")
+})
+
+test_that("the compression level option changes the size, not the picture", {
+  close_all()
+  local_device(64, 64)
+  f0 <- tempfile(fileext = ".png")
+  f9 <- tempfile(fileext = ".png")
+  withr::with_options(list(rglvtk.png.compression = 0), rgl.snapshot(f0))
+  withr::with_options(list(rglvtk.png.compression = 9), rgl.snapshot(f9))
+  expect_gt(file.size(f0), file.size(f9))
+  expect_identical(png::readPNG(f0), png::readPNG(f9))
+  expect_error(withr::with_options(list(rglvtk.png.compression = 12),
+                                   rgl.snapshot(f0)), "rglvtk.png.compression")
+})

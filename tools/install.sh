@@ -1,0 +1,26 @@
+#!/bin/sh
+# Installs everything rglvtk needs from Debian's packages, installs the
+# package from this checkout and renders the demo picture (demo.png).
+# Run as root or with sudo available; packages already present are skipped.
+set -eu
+cd "$(dirname "$0")/.."
+
+PACKAGES="r-base-dev r-cran-rcpp r-cran-testthat r-cran-png r-cran-withr
+libvtk9-dev libpng-dev libx11-dev libgl-dev libgl1-mesa-dri libglx-mesa0
+xvfb xauth fonts-dejavu-core"
+
+missing=""
+for p in $PACKAGES; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" ||
+    missing="$missing $p"
+done
+if [ -n "$missing" ]; then
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO=sudo
+  echo "install.sh: installing$missing"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends $missing
+fi
+
+R CMD INSTALL --preclean .
+Rscript inst/examples/demo.R demo.png

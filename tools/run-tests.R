@@ -1,0 +1,22 @@
+# Runs rglvtk's test suite against the package built from this checkout.
+# Usage (from the checkout's top directory): Rscript tools/run-tests.R
+# Ends with the line "N passed, N failed" and exits non-zero on failure.
+status <- system2(file.path(R.home("bin"), "R"), c("CMD", "INSTALL", "--preclean", "."),
+                  stdout = FALSE, stderr = FALSE)
+if (status != 0) {
+  system2(file.path(R.home("bin"), "R"), c("CMD", "INSTALL", "."))
+  cat("the package did not build\n0 passed, 1 failed\n")
+  quit(status = 1)
+}
+
+library(testthat)
+results <- testthat::test_dir("tests/testthat", package = "rglvtk", load_package = "installed",
+                              reporter = testthat::ProgressReporter$new(show_praise = FALSE),
+                              stop_on_failure = FALSE)
+df <- as.data.frame(results)
+passed <- sum(df$passed)
+failed <- sum(df$failed) + sum(df$error)
+skipped <- sum(df$skipped)
+cat(sprintf("\n%d passed, %d failed%s\n", passed, failed,
+            if (skipped > 0) sprintf(", %d skipped", skipped) else ""))
+quit(status = if (failed > 0) 1 else 0)
