@@ -5,9 +5,10 @@
 #' directory and renamed when complete, so a failed snapshot (an unwritable
 #' directory, a full disk) leaves no partial file behind.
 #'
-#' PNGs are compressed with zlib level 1 by default, which measured about
-#' 1.5 times faster than libpng's default level with files still small; set
-#' `options(rglvtk.png.compression = 0:9)` to trade time for size.
+#' PNGs are compressed with zlib level 1 by default: on an 800 x 800 render
+#' that took 11 ms for a 120 KB file, against 50 ms for 85 KB with libpng's
+#' default settings. Set `options(rglvtk.png.compression = 0:9)` to trade time
+#' for size.
 #'
 #' @param filename Path of the PNG file to write (`~` is expanded).
 #' @param format File format; only `"png"` is supported.

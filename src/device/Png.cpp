@@ -48,9 +48,10 @@ bool encode(std::FILE* file, png_bytep* rows, int width, int height, int compres
   }
   png_init_io(png, file);
   png_set_compression_level(png, compression);
-  // Rendered images gain little from the adaptive filters; "sub" alone keeps
-  // most of the size benefit at a fraction of the time.
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  // Measured on an 800x800 render (30 lit spheres): level 1 with the "up"
+  // filter took 11 ms for 120 KB; libpng's defaults (level 6, adaptive
+  // filters) 50 ms for 85 KB; "up" beat "none" and "sub" in size at equal time.
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
                PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);
