@@ -69,14 +69,15 @@ wait_until <- function(condition, seconds = 5) {
 
 # A stand-in for the user's own X server: an Xvfb started by the test.
 # Returns list(display, pid); stopped when the calling test ends.
-local_user_display <- function(env = parent.frame()) {
+local_user_display <- function(args = "", env = parent.frame()) {
   xvfb <- Sys.which("Xvfb")
   if (!nzchar(xvfb)) testthat::fail("Xvfb is not installed")
   for (n in sample(200:900, 20)) {
     if (file.exists(sprintf("/tmp/.X11-unix/X%d", n)) ||
         file.exists(sprintf("/tmp/.X%d-lock", n))) next
-    pid <- as.integer(system(sprintf("%s :%d -nolisten tcp -screen 0 640x480x24 >/dev/null 2>&1 & echo $!",
-                                     xvfb, n), intern = TRUE))
+    pid <- as.integer(system(sprintf(
+      "%s :%d -nolisten tcp -screen 0 640x480x24 %s >/dev/null 2>&1 & echo $!",
+      xvfb, n, args), intern = TRUE))
     if (wait_until(function() file.exists(sprintf("/tmp/.X11-unix/X%d", n)), 10)) {
       withr::defer(tools::pskill(pid), envir = env)
       return(list(display = sprintf(":%d", n), pid = pid))

@@ -115,3 +115,17 @@ test_that("an on-screen window on a real display renders there", {
   expect_identical(dim(img), c(48L, 64L, 3L))
   expect_all_pixels(img, c(0, 0, 0), tol = 0)
 })
+
+test_that("a display without GLX is detected before VTK could abort on it", {
+  user <- local_user_display(args = "-extension GLX")
+  f <- tempfile(fileext = ".png")
+  res <- run_r(c(
+    "rgl.open(30, 20)",
+    sprintf("rgl.snapshot('%s')", f),
+    "cat('private', rglvtk:::rglvtk_display_info()$private, '\\n')"
+  ), env = paste0("DISPLAY=", user$display))
+  expect_identical(res$status, 0L, info = res$output)
+  expect_match(res$output, "has no GLX extension")
+  expect_match(res$output, "private TRUE")
+  expect_identical(dim(png::readPNG(f)), c(20L, 30L, 3L))
+})
