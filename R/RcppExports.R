@@ -57,6 +57,26 @@ rglvtk_snapshot <- function(filename, compression) {
     invisible(.Call(`_rglvtk_rglvtk_snapshot`, filename, compression))
 }
 
+rglvtk_shape_add <- function(kind, x, y, z, rgb, alpha, material) {
+    .Call(`_rglvtk_rglvtk_shape_add`, kind, x, y, z, rgb, alpha, material)
+}
+
+rglvtk_light_add <- function(theta, phi, viewpointRelative, ambient, diffuse, specular) {
+    .Call(`_rglvtk_rglvtk_light_add`, theta, phi, viewpointRelative, ambient, diffuse, specular)
+}
+
+rglvtk_pop <- function(type) {
+    .Call(`_rglvtk_rglvtk_pop`, type)
+}
+
+rglvtk_clear <- function(type) {
+    .Call(`_rglvtk_rglvtk_clear`, type)
+}
+
+rglvtk_scene <- function() {
+    .Call(`_rglvtk_rglvtk_scene`)
+}
+
 rglvtk_process_events <- function() {
     invisible(.Call(`_rglvtk_rglvtk_process_events`))
 }

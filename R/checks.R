@@ -40,3 +40,86 @@ check_choice <- function(x, name, choices) {
   }
   choices[hit]
 }
+
+check_number <- function(x, name, min = -Inf, max = Inf) {
+  if (!is.numeric(x) || length(x) != 1L || is.na(x) || !is.finite(x)) {
+    stop_arg(name, "must be a single finite number")
+  }
+  if (x < min || x > max) {
+    stop_arg(name, sprintf("must be between %s and %s, not %s", format(min), format(max),
+                           format(x)))
+  }
+  as.double(x)
+}
+
+# Colours through grDevices::col2rgb: anything R accepts. Returns a 3 x n
+# matrix of components in [0, 1]. Alpha written into a colour is ignored:
+# transparency comes from the separate alpha argument.
+check_colors <- function(x, name, single = FALSE) {
+  if (is.null(x) || length(x) == 0L) stop_arg(name, "must contain at least one colour")
+  if (single && length(x) != 1L) stop_arg(name, "must be a single colour")
+  if (!is.character(x) && !is.numeric(x)) {
+    stop_arg(name, "must be colour names, \"#RRGGBB\" strings or palette numbers")
+  }
+  if (anyNA(x)) stop_arg(name, "must not contain NA")
+  rgb <- tryCatch(grDevices::col2rgb(x, alpha = FALSE), error = function(e) {
+    bad <- x[vapply(x, function(one) {
+      inherits(try(grDevices::col2rgb(one), silent = TRUE), "try-error")
+    }, logical(1))]
+    stop_arg(name, sprintf("contains an unknown colour: %s",
+                           paste0('"', utils::head(bad, 3), '"', collapse = ", ")))
+  })
+  storage.mode(rgb) <- "double"
+  rgb / 255
+}
+
+check_alpha <- function(x, name = "alpha") {
+  if (!is.numeric(x) || length(x) == 0L) stop_arg(name, "must be numbers in [0, 1]")
+  if (anyNA(x) || any(x < 0 | x > 1)) stop_arg(name, "must be in [0, 1], without NA")
+  as.double(x)
+}
+
+check_face_style <- function(x, name) {
+  long <- c("filled", "lines", "points", "culled")
+  short <- c("fill", "line", "point", "cull")
+  if (!is.character(x) || length(x) != 1L || is.na(x) || !nzchar(x)) {
+    stop_arg(name, 'must be one of "fill", "line", "point" or "cull"')
+  }
+  hit <- pmatch(x, long)
+  if (is.na(hit)) {
+    stop_arg(name, sprintf('must be one of "fill", "line", "point" or "cull", not "%s"', x))
+  }
+  short[hit]
+}
+
+# x, y, z as xyz.coords() understands them (a matrix, list or data frame in
+# x works), checked to be numeric, of one length that R can index.
+check_xyz <- function(x, y, z) {
+  for (arg in list(list(x, "x"), list(y, "y"), list(z, "z"))) {
+    v <- arg[[1]]
+    if (is.null(v) || is.list(v) || is.matrix(v)) next
+    if (!is.numeric(v) && !(is.logical(v) && all(is.na(v)))) {
+      stop_arg(arg[[2]], sprintf("must be numeric, not %s", class(v)[1]))
+    }
+  }
+  xyz <- tryCatch(grDevices::xyz.coords(x, y, z),
+                  error = function(e) stop(conditionMessage(e), call. = FALSE))
+  for (k in c("x", "y", "z")) {
+    if (!is.numeric(xyz[[k]]) && !all(is.na(xyz[[k]]))) stop_arg(k, "must be numeric")
+    xyz[[k]] <- as.double(xyz[[k]])
+  }
+  if (length(xyz$x) > .Machine$integer.max) {
+    stop("more than 2^31 - 1 vertices are not supported", call. = FALSE)
+  }
+  xyz[c("x", "y", "z")]
+}
+
+clamp_with_warning <- function(x, name, min, max) {
+  if (x < min || x > max) {
+    clamped <- min(max(x, min), max)
+    warning(sprintf("'%s' = %s is outside [%s, %s]; using %s", name, format(x), format(min),
+                    format(max), format(clamped)), call. = FALSE)
+    return(clamped)
+  }
+  x
+}

@@ -139,6 +139,66 @@ BEGIN_RCPP
     return R_NilValue;
 END_RCPP
 }
+// rglvtk_shape_add
+int rglvtk_shape_add(std::string kind, Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material);
+RcppExport SEXP _rglvtk_rglvtk_shape_add(SEXP kindSEXP, SEXP xSEXP, SEXP ySEXP, SEXP zSEXP, SEXP rgbSEXP, SEXP alphaSEXP, SEXP materialSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< std::string >::type kind(kindSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type x(xSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type y(ySEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type z(zSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericMatrix >::type rgb(rgbSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type alpha(alphaSEXP);
+    Rcpp::traits::input_parameter< Rcpp::List >::type material(materialSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_shape_add(kind, x, y, z, rgb, alpha, material));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_light_add
+int rglvtk_light_add(double theta, double phi, bool viewpointRelative, Rcpp::NumericVector ambient, Rcpp::NumericVector diffuse, Rcpp::NumericVector specular);
+RcppExport SEXP _rglvtk_rglvtk_light_add(SEXP thetaSEXP, SEXP phiSEXP, SEXP viewpointRelativeSEXP, SEXP ambientSEXP, SEXP diffuseSEXP, SEXP specularSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< double >::type theta(thetaSEXP);
+    Rcpp::traits::input_parameter< double >::type phi(phiSEXP);
+    Rcpp::traits::input_parameter< bool >::type viewpointRelative(viewpointRelativeSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type ambient(ambientSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type diffuse(diffuseSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type specular(specularSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_light_add(theta, phi, viewpointRelative, ambient, diffuse, specular));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_pop
+bool rglvtk_pop(std::string type);
+RcppExport SEXP _rglvtk_rglvtk_pop(SEXP typeSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< std::string >::type type(typeSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_pop(type));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_clear
+bool rglvtk_clear(std::string type);
+RcppExport SEXP _rglvtk_rglvtk_clear(SEXP typeSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< std::string >::type type(typeSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_clear(type));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_scene
+Rcpp::List rglvtk_scene();
+RcppExport SEXP _rglvtk_rglvtk_scene() {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    rcpp_result_gen = Rcpp::wrap(rglvtk_scene());
+    return rcpp_result_gen;
+END_RCPP
+}
 // rglvtk_process_events
 void rglvtk_process_events();
 RcppExport SEXP _rglvtk_rglvtk_process_events() {
@@ -182,6 +242,11 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_device_info", (DL_FUNC) &_rglvtk_rglvtk_device_info, 0},
     {"_rglvtk_rglvtk_quit", (DL_FUNC) &_rglvtk_rglvtk_quit, 0},
     {"_rglvtk_rglvtk_snapshot", (DL_FUNC) &_rglvtk_rglvtk_snapshot, 2},
+    {"_rglvtk_rglvtk_shape_add", (DL_FUNC) &_rglvtk_rglvtk_shape_add, 7},
+    {"_rglvtk_rglvtk_light_add", (DL_FUNC) &_rglvtk_rglvtk_light_add, 6},
+    {"_rglvtk_rglvtk_pop", (DL_FUNC) &_rglvtk_rglvtk_pop, 1},
+    {"_rglvtk_rglvtk_clear", (DL_FUNC) &_rglvtk_rglvtk_clear, 1},
+    {"_rglvtk_rglvtk_scene", (DL_FUNC) &_rglvtk_rglvtk_scene, 0},
     {"_rglvtk_rglvtk_process_events", (DL_FUNC) &_rglvtk_rglvtk_process_events, 0},
     {"_rglvtk_rglvtk_test_vtk_message", (DL_FUNC) &_rglvtk_rglvtk_test_vtk_message, 2},
     {"_rglvtk_rglvtk_test_send_close", (DL_FUNC) &_rglvtk_rglvtk_test_send_close, 1},

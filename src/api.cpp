@@ -8,6 +8,8 @@
 #include <string>
 
 #include "device/DeviceManager.h"
+#include "model/Scene.h"
+#include "model/Shape.h"
 #include "device/EventLoop.h"
 #include "device/XDisplay.h"
 #include "vtk/Messages.h"
@@ -17,7 +19,84 @@ using rglvtk::device::EventLoop;
 
 namespace {
 
+using rglvtk::model::Color;
+using rglvtk::model::FaceStyle;
+using rglvtk::model::StackType;
+
 DeviceManager& manager() { return DeviceManager::instance(); }
+
+// Pushes with `push`, then shows the change; if showing fails the object is
+// popped again, so a failed call leaves the scene as it was.
+template <typename Push>
+int pushAndShow(rglvtk::device::Device& device, StackType type, Push push) {
+  const int id = push(device.scene());
+  try {
+    device.changed();
+  } catch (...) {
+    device.scene().pop(type);
+    throw;
+  }
+  EventLoop::processPending();
+  return id;
+}
+
+Color toColor(const Rcpp::NumericVector& rgb) {
+  if (rgb.size() < 3) throw std::invalid_argument("a colour needs 3 components");
+  return Color{rgb[0], rgb[1], rgb[2], 1.0};
+}
+
+FaceStyle toFaceStyle(const std::string& s) {
+  if (s == "fill") return FaceStyle::Fill;
+  if (s == "line") return FaceStyle::Line;
+  if (s == "point") return FaceStyle::Point;
+  if (s == "cull") return FaceStyle::Cull;
+  throw std::invalid_argument("unknown face style '" + s + "'");
+}
+
+rglvtk::model::Material toMaterial(const Rcpp::List& m) {
+  rglvtk::model::Material out;
+  out.lit = Rcpp::as<bool>(m["lit"]);
+  out.ambient = toColor(m["ambient"]);
+  out.specular = toColor(m["specular"]);
+  out.emission = toColor(m["emission"]);
+  out.shininess = Rcpp::as<double>(m["shininess"]);
+  out.smooth = Rcpp::as<bool>(m["smooth"]);
+  out.texture = Rcpp::as<std::string>(m["texture"]);
+  out.front = toFaceStyle(Rcpp::as<std::string>(m["front"]));
+  out.back = toFaceStyle(Rcpp::as<std::string>(m["back"]));
+  out.size = Rcpp::as<double>(m["size"]);
+  out.fog = Rcpp::as<bool>(m["fog"]);
+  return out;
+}
+
+rglvtk::model::ColorSpec toColorSpec(const Rcpp::NumericMatrix& rgb,
+                                     const Rcpp::NumericVector& alpha) {
+  rglvtk::model::ColorSpec spec;
+  spec.colors.reserve(static_cast<std::size_t>(rgb.ncol()));
+  for (int j = 0; j < rgb.ncol(); ++j) {
+    spec.colors.push_back(Color{rgb(0, j), rgb(1, j), rgb(2, j), 1.0});
+  }
+  spec.alphas.assign(alpha.begin(), alpha.end());
+  return spec;
+}
+
+StackType toStackType(const std::string& type) {
+  if (type == "shapes") return StackType::Shapes;
+  if (type == "lights") return StackType::Lights;
+  if (type == "bbox") return StackType::BBox;
+  throw std::invalid_argument("unknown type '" + type + "'");
+}
+
+rglvtk::model::ShapeKind toShapeKind(const std::string& kind) {
+  using rglvtk::model::ShapeKind;
+  if (kind == "points") return ShapeKind::Points;
+  if (kind == "lines") return ShapeKind::Lines;
+  if (kind == "triangles") return ShapeKind::Triangles;
+  if (kind == "quads") return ShapeKind::Quads;
+  throw std::invalid_argument("unknown shape kind '" + kind + "'");
+}
+
+Rcpp::NumericVector colorToR(const Color& c) { return Rcpp::NumericVector::create(c.r, c.g, c.b); }
 
 }  // namespace
 
@@ -101,6 +180,122 @@ void rglvtk_snapshot(std::string filename, int compression) {
   }
   manager().currentDevice().snapshot(filename, compression);
   EventLoop::processPending();
+}
+
+// [[Rcpp::export(rng = false)]]
+int rglvtk_shape_add(std::string kind, Rcpp::NumericVector x, Rcpp::NumericVector y,
+                     Rcpp::NumericVector z, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha,
+                     Rcpp::List material) {
+  if (x.size() != y.size() || x.size() != z.size()) {
+    throw std::invalid_argument("'x', 'y' and 'z' must have the same length");
+  }
+  rglvtk::device::Device& device = manager().currentDevice();
+  auto shape = std::make_shared<const rglvtk::model::Shape>(rglvtk::model::Shape::fromCoordinates(
+      toShapeKind(kind), x.begin(), y.begin(), z.begin(), static_cast<std::size_t>(x.size()),
+      toColorSpec(rgb, alpha), toMaterial(material)));
+  return pushAndShow(device, StackType::Shapes,
+                     [&](rglvtk::model::Scene& scene) { return scene.pushShape(shape); });
+}
+
+// [[Rcpp::export(rng = false)]]
+int rglvtk_light_add(double theta, double phi, bool viewpointRelative, Rcpp::NumericVector ambient,
+                     Rcpp::NumericVector diffuse, Rcpp::NumericVector specular) {
+  rglvtk::device::Device& device = manager().currentDevice();
+  rglvtk::model::Light light;
+  light.theta = theta;
+  light.phi = phi;
+  light.viewpointRelative = viewpointRelative;
+  light.ambient = toColor(ambient);
+  light.diffuse = toColor(diffuse);
+  light.specular = toColor(specular);
+  return pushAndShow(device, StackType::Lights,
+                     [&](rglvtk::model::Scene& scene) { return scene.pushLight(light); });
+}
+
+// Returns whether there was something to remove.
+// [[Rcpp::export(rng = false)]]
+bool rglvtk_pop(std::string type) {
+  rglvtk::device::Device& device = manager().currentDevice();
+  const bool removed = device.scene().pop(toStackType(type));
+  if (removed) device.changed();
+  EventLoop::processPending();
+  return removed;
+}
+
+// [[Rcpp::export(rng = false)]]
+bool rglvtk_clear(std::string type) {
+  rglvtk::device::Device& device = manager().currentDevice();
+  const bool removed = device.scene().clear(toStackType(type));
+  if (removed) device.changed();
+  EventLoop::processPending();
+  return removed;
+}
+
+// [[Rcpp::export(rng = false)]]
+Rcpp::List rglvtk_scene() {
+  rglvtk::device::Device& device = manager().currentDevice();
+  const rglvtk::model::Scene& scene = device.scene();
+  int width = 0, height = 0;
+  device.size(width, height);
+
+  const auto& shapes = scene.shapes();
+  const R_xlen_t ns = static_cast<R_xlen_t>(shapes.size());
+  Rcpp::IntegerVector shapeId(ns);
+  Rcpp::CharacterVector shapeKind(ns);
+  Rcpp::NumericVector vertices(ns), primitives(ns), dropped(ns);
+  Rcpp::LogicalVector translucent(ns), lit(ns);
+  for (R_xlen_t i = 0; i < ns; ++i) {
+    const auto& e = shapes[static_cast<std::size_t>(i)];
+    shapeId[i] = e.id;
+    shapeKind[i] = rglvtk::model::shapeKindName(e.object->kind());
+    vertices[i] = static_cast<double>(e.object->vertexCount());
+    primitives[i] = static_cast<double>(e.object->primitiveCount());
+    dropped[i] = static_cast<double>(e.object->droppedPrimitives());
+    translucent[i] = e.object->translucent();
+    lit[i] = e.object->material().lit;
+  }
+
+  const auto& lights = scene.lights();
+  const R_xlen_t nl = static_cast<R_xlen_t>(lights.size());
+  Rcpp::IntegerVector lightId(nl);
+  Rcpp::NumericVector lightTheta(nl), lightPhi(nl);
+  Rcpp::LogicalVector lightRelative(nl);
+  for (R_xlen_t i = 0; i < nl; ++i) {
+    const auto& e = lights[static_cast<std::size_t>(i)];
+    lightId[i] = e.id;
+    lightTheta[i] = e.object->theta;
+    lightPhi[i] = e.object->phi;
+    lightRelative[i] = e.object->viewpointRelative;
+  }
+
+  const rglvtk::model::Viewpoint& vp = scene.viewpoint();
+  const rglvtk::model::Bounds& b = scene.dataBounds();
+  SEXP bounds = R_NilValue;
+  Rcpp::NumericVector boundsVector;
+  if (!b.empty) {
+    boundsVector = Rcpp::NumericVector::create(b.lo[0], b.hi[0], b.lo[1], b.hi[1], b.lo[2], b.hi[2]);
+    bounds = boundsVector;
+  }
+  return Rcpp::List::create(
+      Rcpp::Named("device") = Rcpp::List::create(
+          Rcpp::Named("id") = device.id(), Rcpp::Named("width") = width,
+          Rcpp::Named("height") = height, Rcpp::Named("offscreen") = device.offscreen(),
+          Rcpp::Named("actors") = static_cast<double>(device.actorCount())),
+      Rcpp::Named("viewpoint") = Rcpp::List::create(
+          Rcpp::Named("theta") = vp.theta, Rcpp::Named("phi") = vp.phi,
+          Rcpp::Named("fov") = vp.fov, Rcpp::Named("zoom") = vp.zoom,
+          Rcpp::Named("interactive") = vp.interactive),
+      Rcpp::Named("background") =
+          Rcpp::List::create(Rcpp::Named("color") = colorToR(scene.background().color)),
+      Rcpp::Named("shapes") = Rcpp::List::create(
+          Rcpp::Named("id") = shapeId, Rcpp::Named("kind") = shapeKind,
+          Rcpp::Named("vertices") = vertices, Rcpp::Named("primitives") = primitives,
+          Rcpp::Named("dropped") = dropped, Rcpp::Named("translucent") = translucent,
+          Rcpp::Named("lit") = lit),
+      Rcpp::Named("lights") = Rcpp::List::create(
+          Rcpp::Named("id") = lightId, Rcpp::Named("theta") = lightTheta,
+          Rcpp::Named("phi") = lightPhi, Rcpp::Named("viewpoint.rel") = lightRelative),
+      Rcpp::Named("bounds") = bounds);
 }
 
 // [[Rcpp::export(rng = false)]]

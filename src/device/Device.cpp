@@ -26,15 +26,21 @@ void Device::requireAlive() const {
   }
 }
 
+void Device::sync() {
+  int width = 0, height = 0;
+  window_.size(width, height);
+  renderer_.sync(scene_, width, height);
+}
+
 void Device::changed() {
   requireAlive();
-  renderer_.sync(scene_);
+  sync();
   if (!window_.offscreen()) window_.render();
 }
 
 void Device::redraw() {
   if (window_.offscreen() || !alive()) return;
-  renderer_.sync(scene_);
+  sync();
   window_.render();
 }
 
@@ -45,7 +51,7 @@ void Device::resized(int width, int height) {
 
 void Device::snapshot(const std::string& path, int compression) {
   requireAlive();
-  renderer_.sync(scene_);
+  sync();
   window_.render();
   int width = 0, height = 0;
   const std::vector<unsigned char> rgb = window_.readPixels(width, height);

@@ -29,6 +29,9 @@ class Device {
   // Throws when the device's X server has gone away.
   void requireAlive() const;
 
+  void size(int& width, int& height) const { window_.size(width, height); }
+  std::size_t actorCount() const { return renderer_.actorCount(); }
+
   // Call after every change of the scene: a shown window redraws now, an
   // offscreen one when it is next read.
   void changed();
@@ -40,6 +43,8 @@ class Device {
   void snapshot(const std::string& path, int compression);
 
  private:
+  void sync();
+
   int id_;
   std::shared_ptr<XDisplay> display_;  // first member: outlives the window
   model::Scene scene_;

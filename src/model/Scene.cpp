@@ -1,11 +1,89 @@
 #include "model/Scene.h"
 
+#include <stdexcept>
+#include <string>
+
 namespace rglvtk {
 namespace model {
+
+Scene::Scene() { pushLight(Light{}); }
 
 void Scene::setBackground(const Background& bg) {
   background_ = bg;
   ++revision_;
+}
+
+void Scene::setViewpoint(const Viewpoint& vp) {
+  viewpoint_ = vp;
+  ++revision_;
+}
+
+int Scene::pushShape(std::shared_ptr<const Shape> shape) {
+  if (!shape) throw std::invalid_argument("no shape to push");
+  const int id = nextId_++;
+  dataBounds_.add(shape->bounds());
+  shapes_.push_back({id, std::move(shape)});
+  ++revision_;
+  return id;
+}
+
+int Scene::pushLight(const Light& light) {
+  if (lights_.size() >= kMaxLights) {
+    throw std::length_error("a scene holds at most " + std::to_string(kMaxLights) +
+                            " lights; remove one with rgl.pop(\"lights\") first");
+  }
+  const int id = nextId_++;
+  lights_.push_back({id, std::make_shared<const Light>(light)});
+  ++revision_;
+  return id;
+}
+
+bool Scene::pop(StackType type) {
+  switch (type) {
+    case StackType::Shapes:
+      if (shapes_.empty()) return false;
+      shapes_.pop_back();
+      recomputeBounds();
+      break;
+    case StackType::Lights:
+      if (lights_.empty()) return false;
+      lights_.pop_back();
+      break;
+    case StackType::BBox:
+      return false;  // the bounding-box decoration is not part of this scene model yet
+  }
+  ++revision_;
+  return true;
+}
+
+bool Scene::clear(StackType type) {
+  switch (type) {
+    case StackType::Shapes:
+      if (shapes_.empty()) return false;
+      shapes_.clear();
+      recomputeBounds();
+      break;
+    case StackType::Lights:
+      if (lights_.empty()) return false;
+      lights_.clear();
+      break;
+    case StackType::BBox:
+      return false;
+  }
+  ++revision_;
+  return true;
+}
+
+bool Scene::hasTranslucentShapes() const {
+  for (const auto& e : shapes_) {
+    if (e.object->translucent()) return true;
+  }
+  return false;
+}
+
+void Scene::recomputeBounds() {
+  dataBounds_ = Bounds{};
+  for (const auto& e : shapes_) dataBounds_.add(e.object->bounds());
 }
 
 }  // namespace model

@@ -1,24 +1,72 @@
 #pragma once
+#include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <vector>
 
 #include "model/Background.h"
+#include "model/Light.h"
+#include "model/Shape.h"
+#include "model/Viewpoint.h"
+#include "model/geom.h"
 
 namespace rglvtk {
 namespace model {
 
-// The scene database of one device (thesis 4.3.2): single-object slots and
-// stacks. Pure C++: no VTK, no R. The renderer keeps itself in step with it by
-// comparing revision numbers, so a change costs work only where it happened.
+// What rgl.pop() and rgl.clear() act on (thesis 4.4.2).
+enum class StackType { Shapes, Lights, BBox };
+
+// An object on a stack, with the id rgl.ids() reports.
+template <typename T>
+struct Entry {
+  int id;
+  std::shared_ptr<const T> object;
+};
+
+// The scene database of one device (thesis 4.3.2, SPEC 3): single-object
+// slots for viewpoint and background, stacks of shapes and lights. Pure C++:
+// no VTK, no R. Ids count up from 1 per scene and are never reused.
 class Scene {
  public:
+  static constexpr std::size_t kMaxLights = 8;
+
+  // A new device's scene: default viewpoint, black background, one default light.
+  Scene();
+
   const Background& background() const { return background_; }
   void setBackground(const Background& bg);
+  const Viewpoint& viewpoint() const { return viewpoint_; }
+  void setViewpoint(const Viewpoint& vp);
+
+  // Returns the new object's id.
+  int pushShape(std::shared_ptr<const Shape> shape);
+  // Throws std::length_error, changing nothing, when 8 lights are on the stack.
+  int pushLight(const Light& light);
+
+  // Removes the top object; false (and nothing changed) when the stack is empty.
+  bool pop(StackType type);
+  // Empties the stack; false when it was empty already.
+  bool clear(StackType type);
+
+  const std::vector<Entry<Shape>>& shapes() const { return shapes_; }
+  const std::vector<Entry<Light>>& lights() const { return lights_; }
+
+  // Bounds of all shapes: grown on push, recomputed on pop and clear.
+  const Bounds& dataBounds() const { return dataBounds_; }
+  bool hasTranslucentShapes() const;
 
   // Bumped on every change; the VTK layer syncs when it differs from its own.
   std::uint64_t revision() const { return revision_; }
 
  private:
+  void recomputeBounds();
+
+  Viewpoint viewpoint_;
   Background background_;
+  std::vector<Entry<Shape>> shapes_;
+  std::vector<Entry<Light>> lights_;
+  Bounds dataBounds_;
+  int nextId_ = 1;
   std::uint64_t revision_ = 1;
 };
 

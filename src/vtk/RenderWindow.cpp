@@ -86,6 +86,12 @@ std::vector<unsigned char> RenderWindow::readPixels(int& width, int& height) {
 
 void RenderWindow::setSize(int width, int height) { impl_->window->SetSize(width, height); }
 
+void RenderWindow::size(int& width, int& height) const {
+  const int* s = impl_->window->GetSize();
+  width = s[0];
+  height = s[1];
+}
+
 void RenderWindow::noteResized(int width, int height) {
   if (width > 0 && height > 0) impl_->window->SetSizeNoXResize(width, height);
 }

@@ -26,6 +26,7 @@ class RenderWindow {
   std::vector<unsigned char> readPixels(int& width, int& height);
 
   void setSize(int width, int height);
+  void size(int& width, int& height) const;
   // The X server already resized the window; only tell VTK.
   void noteResized(int width, int height);
   bool offscreen() const;

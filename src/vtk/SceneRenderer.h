@@ -9,8 +9,9 @@ class vtkRenderer;
 namespace rglvtk {
 namespace vtk {
 
-// Keeps one vtkRenderer in step with one model::Scene. Only this layer knows
-// VTK; the device hands it the scene after every change.
+// Keeps one vtkRenderer in step with one model::Scene: adds and removes
+// exactly the actors of shapes that came or went, rebuilds the (at most 8)
+// lights when they changed, and frames the camera (SPEC 4) for the window.
 class SceneRenderer {
  public:
   SceneRenderer();
@@ -19,9 +20,11 @@ class SceneRenderer {
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
   // Bring the VTK objects up to date; cheap when nothing changed.
-  void sync(const model::Scene& scene);
+  void sync(const model::Scene& scene, int width, int height);
 
   vtkRenderer* renderer() const;
+  // Number of VTK actors drawing shapes (two for faces whose sides differ).
+  std::size_t actorCount() const;
 
  private:
   struct Impl;

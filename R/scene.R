@@ -1,0 +1,116 @@
+#' Remove objects from the scene
+#'
+#' `rgl.pop()` removes the most recently added object of a kind (the thesis's
+#' undo); `rgl.clear()` removes all of them. Both act on the current device;
+#' without one they are an error. The view re-frames to the remaining shapes.
+#'
+#' @param type Which objects: `"shapes"`, `"lights"` or `"bbox"` (the
+#'   bounding-box decoration), by partial match (`"shape"` works). A vector
+#'   acts on each.
+#' @return `NULL`, invisibly. Popping an empty stack warns "stack is empty".
+#' @seealso [rgl.ids()], [rgl.scene()]
+#' @examples
+#' rgl.open(width = 128, height = 128, offscreen = TRUE)
+#' rgl.points(1:3, 1:3, 1:3)
+#' rgl.triangles(c(0, 1, 0), c(0, 0, 1), c(0, 0, 0))
+#' rgl.pop()                 # removes the triangles
+#' nrow(rgl.ids())           # 1
+#' rgl.clear(c("shapes", "lights"))
+#' rgl.close()
+#' @export
+rgl.pop <- function(type = "shapes") {
+  types <- check_scene_types(type)
+  require_device()
+  for (t in types) {
+    if (!vtk_call(rglvtk_pop, t)) {
+      warning(if (t == "bbox") "there is no bbox to remove" else
+        sprintf("stack is empty: no %s to remove", t), call. = FALSE)
+    }
+  }
+  invisible(NULL)
+}
+
+#' @rdname rgl.pop
+#' @export
+rgl.clear <- function(type = "shapes") {
+  types <- check_scene_types(type)
+  require_device()
+  for (t in types) vtk_call(rglvtk_clear, t)
+  invisible(NULL)
+}
+
+#' Ids of the objects in the scene
+#'
+#' @inheritParams rgl.pop
+#' @return A data frame with columns `id` and `type` (the kind of object:
+#'   `"points"`, `"lines"`, `"triangles"`, `"quads"`, ... or `"light"`), one
+#'   row per object, oldest first.
+#' @examples
+#' rgl.open(width = 64, height = 64, offscreen = TRUE)
+#' rgl.points(0, 0, 0)
+#' rgl.ids()
+#' rgl.ids("lights")
+#' rgl.close()
+#' @export
+rgl.ids <- function(type = "shapes") {
+  types <- check_scene_types(type)
+  require_device()
+  s <- vtk_call(rglvtk_scene)
+  parts <- lapply(types, function(t) switch(t,
+    shapes = data.frame(id = s$shapes$id, type = s$shapes$kind, stringsAsFactors = FALSE),
+    lights = data.frame(id = s$lights$id, type = rep("light", length(s$lights$id)),
+                        stringsAsFactors = FALSE),
+    bbox = data.frame(id = integer(), type = character(), stringsAsFactors = FALSE)))
+  out <- do.call(rbind, parts)
+  rownames(out) <- NULL
+  out
+}
+
+#' Describe the current device's scene
+#'
+#' A plain list that says what the current device holds: the basis of
+#' tests and a quick way to inspect a scene.
+#'
+#' @return A list with
+#'   * `device`: `id`, `width`, `height`, `offscreen` and `actors` (VTK actors
+#'     drawing shapes; faces with differing front and back sides take two);
+#'   * `viewpoint`: `theta`, `phi`, `fov`, `zoom`, `interactive`;
+#'   * `background`: `color` (RGB in \[0, 1\]);
+#'   * `shapes`: a data frame with `id`, `kind`, `vertices` and `primitives`
+#'     drawn, `dropped` (primitives with non-finite coordinates), `translucent`
+#'     and `lit`;
+#'   * `lights`: a data frame with `id`, `theta`, `phi`, `viewpoint.rel`;
+#'   * `bounds`: the data bounding box `c(xmin, xmax, ymin, ymax, zmin, zmax)`,
+#'     or `NULL` for a scene without shapes.
+#' @examples
+#' rgl.open(width = 64, height = 64, offscreen = TRUE)
+#' rgl.points(c(0, 1, NA), c(0, 2, 1), c(0, 3, 1))
+#' s <- rgl.scene()
+#' s$shapes
+#' s$bounds
+#' rgl.close()
+#' @export
+rgl.scene <- function() {
+  require_device()
+  s <- vtk_call(rglvtk_scene)
+  s$shapes <- as.data.frame(s$shapes, stringsAsFactors = FALSE)
+  s$lights <- as.data.frame(s$lights, stringsAsFactors = FALSE, check.names = FALSE)
+  s
+}
+
+check_scene_types <- function(type) {
+  choices <- c("shapes", "lights", "bbox")
+  if (!is.character(type) || length(type) == 0L || anyNA(type)) {
+    stop_arg("type", 'must name "shapes", "lights" or "bbox"')
+  }
+  hit <- pmatch(type, choices, duplicates.ok = TRUE)
+  if (anyNA(hit)) {
+    stop_arg("type", sprintf('must be "shapes", "lights" or "bbox", not "%s"',
+                             type[is.na(hit)][1]))
+  }
+  unique(choices[hit])
+}
+
+require_device <- function() {
+  if (rglvtk_device_cur() == 0L) stop("no device is open", call. = FALSE)
+}

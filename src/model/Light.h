@@ -1,0 +1,19 @@
+#pragma once
+#include "model/Color.h"
+
+namespace rglvtk {
+namespace model {
+
+// A directional light (SPEC 5): its direction is that of an orbit position
+// (theta, phi); viewpointRelative lights move with the camera.
+struct Light {
+  double theta = 0.0;
+  double phi = 0.0;
+  bool viewpointRelative = false;
+  Color ambient{1, 1, 1, 1};
+  Color diffuse{1, 1, 1, 1};
+  Color specular{1, 1, 1, 1};
+};
+
+}  // namespace model
+}  // namespace rglvtk

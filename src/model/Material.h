@@ -1,0 +1,31 @@
+#pragma once
+#include <string>
+
+#include "model/Color.h"
+
+namespace rglvtk {
+namespace model {
+
+// How one side of a face is drawn (thesis table 4.6).
+enum class FaceStyle { Fill, Line, Point, Cull };
+
+// Appearance of a shape (SPEC 8). Colours and alpha per vertex live in the
+// shape; this holds what is one value per shape.
+struct Material {
+  bool lit = true;
+  Color ambient{0, 0, 0, 1};
+  Color specular{1, 1, 1, 1};
+  Color emission{0, 0, 0, 1};
+  double shininess = 50.0;  // 0..128, OpenGL's specular exponent
+  bool smooth = true;
+  std::string texture;      // empty: none
+  FaceStyle front = FaceStyle::Fill;
+  FaceStyle back = FaceStyle::Fill;
+  double size = 1.0;        // point size and line width, pixels
+  bool fog = true;
+};
+
+const char* faceStyleName(FaceStyle style);
+
+}  // namespace model
+}  // namespace rglvtk

@@ -1,0 +1,48 @@
+#pragma once
+#include <array>
+#include <cmath>
+#include <cstddef>
+
+// Small geometry helpers of the model: bounds, vectors, rotations, normals.
+
+namespace rglvtk {
+namespace model {
+
+using Vec3 = std::array<double, 3>;
+
+inline Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+inline Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+inline Vec3 scale(const Vec3& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
+inline double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+
+// Axis-aligned bounds; empty until a point is added.
+struct Bounds {
+  Vec3 lo{0, 0, 0};
+  Vec3 hi{0, 0, 0};
+  bool empty = true;
+
+  void add(const double* p);
+  void add(const Bounds& other);
+  Vec3 center() const;
+  // Half the diagonal: the radius of the bounding sphere.
+  double radius() const;
+};
+
+// (0, 0, 1) rotated by -phi about x, then by theta about y (degrees): the
+// direction from the centre towards the viewer (SPEC 4) or a light (SPEC 5).
+Vec3 orbitDirection(double thetaDeg, double phiDeg);
+// The matching "up" vector: (0, 1, 0) under the same rotation. Never
+// parallel to orbitDirection, so the poles phi = +-90 are well defined.
+Vec3 orbitUp(double thetaDeg, double phiDeg);
+
+// Unit normal of the planar polygon p[0..n-1] (xyz interleaved), counter-
+// clockwise = front, by Newell's method (robust for non-planar quads).
+// Degenerate polygons get (0, 0, 1) rather than NaN.
+Vec3 polygonNormal(const double* xyz, std::size_t n);
+
+}  // namespace model
+}  // namespace rglvtk

@@ -1,0 +1,50 @@
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "model/Color.h"
+#include "model/Shape.h"
+#include "model/geom.h"
+
+class vtkRenderer;
+
+namespace rglvtk {
+namespace vtk {
+
+// The VTK actors that draw one model::Shape. VTK reads the shape's vertex and
+// colour arrays in place, so the shape is kept alive as long as its actors.
+//
+// A VTK actor has one polygon representation, but RGL lets the front and
+// back of faces differ (fill / line / point / cull): differing sides become
+// two actors over the same data, each culling the other side.
+class ShapeActors {
+ public:
+  explicit ShapeActors(std::shared_ptr<const model::Shape> shape);
+  ~ShapeActors();
+  ShapeActors(const ShapeActors&) = delete;
+  ShapeActors& operator=(const ShapeActors&) = delete;
+
+  void addTo(vtkRenderer* renderer);
+  void removeFrom(vtkRenderer* renderer);
+
+  // The light-dependent part of a lit material: sum of the lights' ambient
+  // colours (OpenGL: ambient = material ambient * sum of light ambients,
+  // plus emission; VTK has neither term, so it is added here).
+  void setLightAmbient(const model::Color& lightAmbientSum);
+
+  std::size_t actorCount() const;
+
+  // Whether updateForView() has work to do (outlines or points of one side).
+  bool needsViewUpdates() const;
+  // Before each render: the camera's eye point, the direction towards it
+  // (orthographic) and the projection, to keep only the faces turned the
+  // way each one-sided outline or point actor draws.
+  void updateForView(const model::Vec3& eye, const model::Vec3& towardsEye, bool orthographic);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vtk
+}  // namespace rglvtk
