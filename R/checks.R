@@ -58,10 +58,10 @@ check_number <- function(x, name, min = -Inf, max = Inf) {
 check_colors <- function(x, name, single = FALSE) {
   if (is.null(x) || length(x) == 0L) stop_arg(name, "must contain at least one colour")
   if (single && length(x) != 1L) stop_arg(name, "must be a single colour")
+  if (anyNA(x)) stop_arg(name, "must not contain NA")
   if (!is.character(x) && !is.numeric(x)) {
     stop_arg(name, "must be colour names, \"#RRGGBB\" strings or palette numbers")
   }
-  if (anyNA(x)) stop_arg(name, "must not contain NA")
   rgb <- tryCatch(grDevices::col2rgb(x, alpha = FALSE), error = function(e) {
     bad <- x[vapply(x, function(one) {
       inherits(try(grDevices::col2rgb(one), silent = TRUE), "try-error")
@@ -70,6 +70,7 @@ check_colors <- function(x, name, single = FALSE) {
                            paste0('"', utils::head(bad, 3), '"', collapse = ", ")))
   })
   storage.mode(rgb) <- "double"
+  dimnames(rgb) <- NULL
   rgb / 255
 }
 

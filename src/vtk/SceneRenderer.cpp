@@ -124,6 +124,17 @@ bool SceneRenderer::Impl::syncLights(const model::Scene& scene) {
     lightAmbient.g += l.ambient.g;
     lightAmbient.b += l.ambient.b;
   }
+  if (scene.lights().empty()) {
+    // Without lights VTK stops lighting and shows lit shapes in their full
+    // colour; OpenGL (and RGL) shows them black. A black light keeps VTK
+    // lighting them.
+    vtkNew<vtkLight> black;
+    black->SetPositional(false);
+    black->SetDiffuseColor(0, 0, 0);
+    black->SetSpecularColor(0, 0, 0);
+    black->SetAmbientColor(0, 0, 0);
+    renderer->AddLight(black);
+  }
   return true;
 }
 

@@ -86,3 +86,25 @@ local_user_display <- function(args = "", env = parent.frame()) {
   }
   testthat::fail("could not start a test X server")
 }
+
+# Pixels of `img` within `tol` of `rgb`, as a logical matrix [row, column].
+colour_mask <- function(img, rgb, tol = 2) {
+  abs(img[, , 1] - rgb[1]) <= tol & abs(img[, , 2] - rgb[2]) <= tol &
+    abs(img[, , 3] - rgb[3]) <= tol
+}
+
+# Number of pixels that are not the background colour.
+count_not <- function(img, rgb = c(0, 0, 0), tol = 2) sum(!colour_mask(img, rgb, tol))
+
+# Centre (column, row) of the pixels of one colour; NA when there are none.
+centre_of <- function(img, rgb, tol = 2) {
+  m <- colour_mask(img, rgb, tol)
+  if (!any(m)) return(c(x = NA_real_, y = NA_real_))
+  idx <- which(m, arr.ind = TRUE)
+  c(x = mean(idx[, "col"]), y = mean(idx[, "row"]))
+}
+
+# A triangle in the z = 0 plane, counter-clockwise seen from +z (the front).
+tri_x <- c(-1, 1, 0)
+tri_y <- c(-1, -1, 1)
+tri_z <- c(0, 0, 0)
