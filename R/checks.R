@@ -96,6 +96,7 @@ check_face_style <- function(x, name) {
 # x, y, z as xyz.coords() understands them (a matrix, list or data frame in
 # x works), checked to be numeric, of one length that R can index.
 check_xyz <- function(x, y, z) {
+  if (missing(x) || is.null(x)) stop_arg("x", "must hold coordinates, not NULL")
   for (arg in list(list(x, "x"), list(y, "y"), list(z, "z"))) {
     v <- arg[[1]]
     if (is.null(v) || is.list(v) || is.matrix(v)) next
