@@ -25,8 +25,8 @@ rglvtk_display_info <- function() {
     .Call(`_rglvtk_rglvtk_display_info`)
 }
 
-rglvtk_device_open <- function(width, height, offscreen) {
-    .Call(`_rglvtk_rglvtk_device_open`, width, height, offscreen)
+rglvtk_device_open <- function(width, height, offscreen, interactor) {
+    .Call(`_rglvtk_rglvtk_device_open`, width, height, offscreen, interactor)
 }
 
 rglvtk_device_close <- function(id) {
@@ -63,6 +63,10 @@ rglvtk_shape_add <- function(kind, x, y, z, rgb, alpha, material) {
 
 rglvtk_light_add <- function(theta, phi, viewpointRelative, ambient, diffuse, specular) {
     .Call(`_rglvtk_rglvtk_light_add`, theta, phi, viewpointRelative, ambient, diffuse, specular)
+}
+
+rglvtk_viewpoint_set <- function(theta, phi, fov, zoom, interactive) {
+    .Call(`_rglvtk_rglvtk_viewpoint_set`, theta, phi, fov, zoom, interactive)
 }
 
 rglvtk_pop <- function(type) {

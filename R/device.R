@@ -27,6 +27,13 @@
 #' @param offscreen `NA` (the default) shows a window where a display exists
 #'   and renders offscreen otherwise; `TRUE` never shows a window; `FALSE`
 #'   requires a display and is an error without one.
+#' @param interactor Mouse navigation of a shown window: `"rgl"` (the
+#'   default, the thesis's: left drag turns the viewpoint -- horizontally
+#'   `theta`, vertically `phi` --, middle drag changes the field of view,
+#'   right drag and the wheel zoom; it edits the viewpoint, so [rgl.scene()]
+#'   reports it), or one of VTK's camera styles `"trackball"`, `"joystick"`,
+#'   `"terrain"` (these move the camera directly, and the next change of the
+#'   scene frames it from the viewpoint again). Offscreen devices have none.
 #' @param id Id of an open device.
 #' @return `rgl.open()`: the new device's id, invisibly. `rgl.close()`: the id
 #'   of the device that is current afterwards (0 if none), invisibly.
@@ -47,13 +54,14 @@ NULL
 
 #' @rdname rgl.open
 #' @export
-rgl.open <- function(width = 512, height = 512, offscreen = NA) {
+rgl.open <- function(width = 512, height = 512, offscreen = NA, interactor = "rgl") {
   width <- check_count(width, "width", max = 8192)
   height <- check_count(height, "height", max = 8192)
   offscreen <- check_flag(offscreen, "offscreen", na_ok = TRUE)
+  interactor <- check_choice(interactor, "interactor", c("rgl", "trackball", "joystick", "terrain"))
   info <- ensure_display(offscreen)
   hidden <- isTRUE(offscreen) || info$private
-  invisible(vtk_call(rglvtk_device_open, width, height, hidden))
+  invisible(vtk_call(rglvtk_device_open, width, height, hidden, interactor))
 }
 
 #' @rdname rgl.open

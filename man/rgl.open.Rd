@@ -8,7 +8,7 @@
 \alias{rgl.quit}
 \title{Open, select and close RGL devices}
 \usage{
-rgl.open(width = 512, height = 512, offscreen = NA)
+rgl.open(width = 512, height = 512, offscreen = NA, interactor = "rgl")
 
 rgl.close()
 
@@ -24,6 +24,14 @@ rgl.quit()
 \item{offscreen}{`NA` (the default) shows a window where a display exists
 and renders offscreen otherwise; `TRUE` never shows a window; `FALSE`
 requires a display and is an error without one.}
+
+\item{interactor}{Mouse navigation of a shown window: `"rgl"` (the
+default, the thesis's: left drag turns the viewpoint -- horizontally
+`theta`, vertically `phi` --, middle drag changes the field of view,
+right drag and the wheel zoom; it edits the viewpoint, so [rgl.scene()]
+reports it), or one of VTK's camera styles `"trackball"`, `"joystick"`,
+`"terrain"` (these move the camera directly, and the next change of the
+scene frames it from the viewpoint again). Offscreen devices have none.}
 
 \item{id}{Id of an open device.}
 }

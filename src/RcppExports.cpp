@@ -65,14 +65,15 @@ BEGIN_RCPP
 END_RCPP
 }
 // rglvtk_device_open
-int rglvtk_device_open(int width, int height, bool offscreen);
-RcppExport SEXP _rglvtk_rglvtk_device_open(SEXP widthSEXP, SEXP heightSEXP, SEXP offscreenSEXP) {
+int rglvtk_device_open(int width, int height, bool offscreen, std::string interactor);
+RcppExport SEXP _rglvtk_rglvtk_device_open(SEXP widthSEXP, SEXP heightSEXP, SEXP offscreenSEXP, SEXP interactorSEXP) {
 BEGIN_RCPP
     Rcpp::RObject rcpp_result_gen;
     Rcpp::traits::input_parameter< int >::type width(widthSEXP);
     Rcpp::traits::input_parameter< int >::type height(heightSEXP);
     Rcpp::traits::input_parameter< bool >::type offscreen(offscreenSEXP);
-    rcpp_result_gen = Rcpp::wrap(rglvtk_device_open(width, height, offscreen));
+    Rcpp::traits::input_parameter< std::string >::type interactor(interactorSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_device_open(width, height, offscreen, interactor));
     return rcpp_result_gen;
 END_RCPP
 }
@@ -170,6 +171,20 @@ BEGIN_RCPP
     return rcpp_result_gen;
 END_RCPP
 }
+// rglvtk_viewpoint_set
+int rglvtk_viewpoint_set(double theta, double phi, double fov, double zoom, bool interactive);
+RcppExport SEXP _rglvtk_rglvtk_viewpoint_set(SEXP thetaSEXP, SEXP phiSEXP, SEXP fovSEXP, SEXP zoomSEXP, SEXP interactiveSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< double >::type theta(thetaSEXP);
+    Rcpp::traits::input_parameter< double >::type phi(phiSEXP);
+    Rcpp::traits::input_parameter< double >::type fov(fovSEXP);
+    Rcpp::traits::input_parameter< double >::type zoom(zoomSEXP);
+    Rcpp::traits::input_parameter< bool >::type interactive(interactiveSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_viewpoint_set(theta, phi, fov, zoom, interactive));
+    return rcpp_result_gen;
+END_RCPP
+}
 // rglvtk_pop
 bool rglvtk_pop(std::string type);
 RcppExport SEXP _rglvtk_rglvtk_pop(SEXP typeSEXP) {
@@ -234,7 +249,7 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_display_connect", (DL_FUNC) &_rglvtk_rglvtk_display_connect, 1},
     {"_rglvtk_rglvtk_display_start_private", (DL_FUNC) &_rglvtk_rglvtk_display_start_private, 2},
     {"_rglvtk_rglvtk_display_info", (DL_FUNC) &_rglvtk_rglvtk_display_info, 0},
-    {"_rglvtk_rglvtk_device_open", (DL_FUNC) &_rglvtk_rglvtk_device_open, 3},
+    {"_rglvtk_rglvtk_device_open", (DL_FUNC) &_rglvtk_rglvtk_device_open, 4},
     {"_rglvtk_rglvtk_device_close", (DL_FUNC) &_rglvtk_rglvtk_device_close, 1},
     {"_rglvtk_rglvtk_device_cur", (DL_FUNC) &_rglvtk_rglvtk_device_cur, 0},
     {"_rglvtk_rglvtk_device_set", (DL_FUNC) &_rglvtk_rglvtk_device_set, 1},
@@ -244,6 +259,7 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_snapshot", (DL_FUNC) &_rglvtk_rglvtk_snapshot, 2},
     {"_rglvtk_rglvtk_shape_add", (DL_FUNC) &_rglvtk_rglvtk_shape_add, 7},
     {"_rglvtk_rglvtk_light_add", (DL_FUNC) &_rglvtk_rglvtk_light_add, 6},
+    {"_rglvtk_rglvtk_viewpoint_set", (DL_FUNC) &_rglvtk_rglvtk_viewpoint_set, 5},
     {"_rglvtk_rglvtk_pop", (DL_FUNC) &_rglvtk_rglvtk_pop, 1},
     {"_rglvtk_rglvtk_clear", (DL_FUNC) &_rglvtk_rglvtk_clear, 1},
     {"_rglvtk_rglvtk_scene", (DL_FUNC) &_rglvtk_rglvtk_scene, 0},

@@ -136,8 +136,8 @@ Rcpp::List rglvtk_display_info() {
 }
 
 // [[Rcpp::export(rng = false)]]
-int rglvtk_device_open(int width, int height, bool offscreen) {
-  const int id = manager().open(width, height, offscreen);
+int rglvtk_device_open(int width, int height, bool offscreen, std::string interactor) {
+  const int id = manager().open(width, height, offscreen, interactor);
   EventLoop::processPending();
   return id;
 }
@@ -167,7 +167,8 @@ Rcpp::IntegerVector rglvtk_device_ids() {
 // [[Rcpp::export(rng = false)]]
 Rcpp::List rglvtk_device_info() {
   rglvtk::device::Device& d = manager().currentDevice();
-  return Rcpp::List::create(Rcpp::Named("id") = d.id(), Rcpp::Named("offscreen") = d.offscreen());
+  return Rcpp::List::create(Rcpp::Named("id") = d.id(), Rcpp::Named("offscreen") = d.offscreen(),
+                            Rcpp::Named("window") = static_cast<double>(d.xWindow()));
 }
 
 // [[Rcpp::export(rng = false)]]
@@ -210,6 +211,27 @@ int rglvtk_light_add(double theta, double phi, bool viewpointRelative, Rcpp::Num
   light.specular = toColor(specular);
   return pushAndShow(device, StackType::Lights,
                      [&](rglvtk::model::Scene& scene) { return scene.pushLight(light); });
+}
+
+// [[Rcpp::export(rng = false)]]
+int rglvtk_viewpoint_set(double theta, double phi, double fov, double zoom, bool interactive) {
+  rglvtk::device::Device& device = manager().currentDevice();
+  rglvtk::model::Viewpoint vp;
+  vp.theta = theta;
+  vp.phi = phi;
+  vp.fov = fov;
+  vp.zoom = zoom;
+  vp.interactive = interactive;
+  const rglvtk::model::Viewpoint previous = device.scene().viewpoint();
+  const int id = device.scene().setViewpoint(vp);
+  try {
+    device.changed();
+  } catch (...) {
+    device.scene().setViewpoint(previous);
+    throw;
+  }
+  EventLoop::processPending();
+  return id;
 }
 
 // Returns whether there was something to remove.
@@ -269,6 +291,9 @@ Rcpp::List rglvtk_scene() {
   }
 
   const rglvtk::model::Viewpoint& vp = scene.viewpoint();
+  const rglvtk::model::CameraFrame cam =
+      rglvtk::model::frameCamera(vp, scene.dataBounds(), width, height);
+  auto vec = [](const rglvtk::model::Vec3& v) { return Rcpp::NumericVector::create(v[0], v[1], v[2]); };
   const rglvtk::model::Bounds& b = scene.dataBounds();
   SEXP bounds = R_NilValue;
   Rcpp::NumericVector boundsVector;
@@ -282,9 +307,15 @@ Rcpp::List rglvtk_scene() {
           Rcpp::Named("height") = height, Rcpp::Named("offscreen") = device.offscreen(),
           Rcpp::Named("actors") = static_cast<double>(device.actorCount())),
       Rcpp::Named("viewpoint") = Rcpp::List::create(
-          Rcpp::Named("theta") = vp.theta, Rcpp::Named("phi") = vp.phi,
+          Rcpp::Named("id") = scene.viewpointId(), Rcpp::Named("theta") = vp.theta, Rcpp::Named("phi") = vp.phi,
           Rcpp::Named("fov") = vp.fov, Rcpp::Named("zoom") = vp.zoom,
           Rcpp::Named("interactive") = vp.interactive),
+      Rcpp::Named("camera") = Rcpp::List::create(
+          Rcpp::Named("position") = vec(cam.position),
+          Rcpp::Named("focal") = vec(cam.focalPoint), Rcpp::Named("up") = vec(cam.viewUp),
+          Rcpp::Named("near") = cam.nearPlane, Rcpp::Named("far") = cam.farPlane,
+          Rcpp::Named("orthographic") = cam.orthographic,
+          Rcpp::Named("angle") = cam.viewAngle, Rcpp::Named("scale") = cam.parallelScale),
       Rcpp::Named("background") =
           Rcpp::List::create(Rcpp::Named("color") = colorToR(scene.background().color)),
       Rcpp::Named("shapes") = Rcpp::List::create(

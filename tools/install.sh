@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 
 PACKAGES="r-base-dev r-cran-rcpp r-cran-testthat r-cran-png r-cran-withr
 libvtk9-dev libpng-dev libx11-dev libgl-dev libgl1-mesa-dri libglx-mesa0
-xvfb xauth fonts-dejavu-core"
+xvfb xauth xdotool fonts-dejavu-core"
 
 missing=""
 for p in $PACKAGES; do

@@ -7,12 +7,21 @@
 namespace rglvtk {
 namespace device {
 
-Device::Device(int id, std::shared_ptr<XDisplay> display, int width, int height, bool offscreen)
+Device::Device(int id, std::shared_ptr<XDisplay> display, int width, int height, bool offscreen,
+               const std::string& interactor)
     : id_(id),
       display_(std::move(display)),
       window_(display_->handle(), width, height, offscreen, "RGL device " + std::to_string(id)) {
   window_.addRenderer(renderer_);
-  if (!offscreen) display_->requestCloseMessages(window_.xWindow());
+  if (!offscreen) {
+    interactor_ = std::make_unique<vtk::WindowInteractor>(
+        window_, interactor, [this] { return scene_.viewpoint(); },
+        [this](const model::Viewpoint& vp) {
+          scene_.updateViewpoint(vp);
+          changed();
+        });
+    display_->requestCloseMessages(window_.xWindow());
+  }
   changed();
 }
 
@@ -42,6 +51,11 @@ void Device::redraw() {
   if (window_.offscreen() || !alive()) return;
   sync();
   window_.render();
+}
+
+void Device::dispatchInput(void* xEvent) {
+  if (!interactor_ || !alive() || !scene_.viewpoint().interactive) return;
+  interactor_->dispatch(xEvent);
 }
 
 void Device::resized(int width, int height) {

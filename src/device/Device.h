@@ -6,6 +6,7 @@
 #include "model/Scene.h"
 #include "vtk/RenderWindow.h"
 #include "vtk/SceneRenderer.h"
+#include "vtk/WindowInteractor.h"
 
 namespace rglvtk {
 namespace device {
@@ -14,7 +15,10 @@ namespace device {
 // the window it is drawn in.
 class Device {
  public:
-  Device(int id, std::shared_ptr<XDisplay> display, int width, int height, bool offscreen);
+  // `interactor` names the mouse navigation of a shown window (see
+  // vtk::WindowInteractor); offscreen devices have none.
+  Device(int id, std::shared_ptr<XDisplay> display, int width, int height, bool offscreen,
+         const std::string& interactor);
   ~Device();
   Device(const Device&) = delete;
   Device& operator=(const Device&) = delete;
@@ -37,6 +41,9 @@ class Device {
   void changed();
   // Redraw a shown window (expose, resize).
   void redraw();
+  // Mouse and keyboard input of the shown window (an XEvent*), for the
+  // interactor; ignored while the viewpoint is not interactive.
+  void dispatchInput(void* xEvent);
   // The window manager gave the shown window a new size.
   void resized(int width, int height);
   // Render now and write the frame to `path` as PNG.
@@ -50,6 +57,7 @@ class Device {
   model::Scene scene_;
   vtk::SceneRenderer renderer_;  // declared before window_: outlives it
   vtk::RenderWindow window_;
+  std::unique_ptr<vtk::WindowInteractor> interactor_;  // after window_: goes first
 };
 
 }  // namespace device

@@ -43,14 +43,14 @@ bool DeviceManager::connected() const { return display_ && display_->alive(); }
 
 std::string DeviceManager::displayName() const { return display_ ? display_->name() : ""; }
 
-int DeviceManager::open(int width, int height, bool offscreen) {
+int DeviceManager::open(int width, int height, bool offscreen, const std::string& interactor) {
   if (!display_) throw std::runtime_error("no X display is connected");
   if (!display_->alive()) {
     throw std::runtime_error("the connection to the X display '" + display_->name() +
                              "' was lost");
   }
   const int id = nextId_;
-  auto device = std::make_unique<Device>(id, display_, width, height, offscreen);
+  auto device = std::make_unique<Device>(id, display_, width, height, offscreen, interactor);
   ++nextId_;
   devices_[id] = std::move(device);
   current_ = id;

@@ -33,7 +33,7 @@ class DeviceManager {
   XDisplay* display() { return display_.get(); }
 
   // --- devices -------------------------------------------------------------
-  int open(int width, int height, bool offscreen);
+  int open(int width, int height, bool offscreen, const std::string& interactor);
   void close(int id);
   int current() const { return current_; }
   void setCurrent(int id);

@@ -38,6 +38,17 @@ void dispatch(DeviceManager& manager, XDisplay& display, const XEvent& event) {
         if (Device* d = manager.findByWindow(event.xclient.window)) manager.close(d->id());
       }
       break;
+    case ButtonPress:
+    case ButtonRelease:
+    case MotionNotify:
+    case KeyPress:
+    case KeyRelease:
+    case EnterNotify:
+    case LeaveNotify:
+      if (Device* d = manager.findByWindow(event.xany.window)) {
+        d->dispatchInput(const_cast<XEvent*>(&event));
+      }
+      break;
     default:
       break;
   }

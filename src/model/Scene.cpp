@@ -6,14 +6,24 @@
 namespace rglvtk {
 namespace model {
 
-Scene::Scene() { pushLight(Light{}); }
+Scene::Scene() {
+  setViewpoint(Viewpoint{});
+  pushLight(Light{});
+}
 
 void Scene::setBackground(const Background& bg) {
   background_ = bg;
   ++revision_;
 }
 
-void Scene::setViewpoint(const Viewpoint& vp) {
+int Scene::setViewpoint(const Viewpoint& vp) {
+  viewpoint_ = vp;
+  viewpointId_ = nextId_++;
+  ++revision_;
+  return viewpointId_;
+}
+
+void Scene::updateViewpoint(const Viewpoint& vp) {
   viewpoint_ = vp;
   ++revision_;
 }

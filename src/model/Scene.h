@@ -36,7 +36,11 @@ class Scene {
   const Background& background() const { return background_; }
   void setBackground(const Background& bg);
   const Viewpoint& viewpoint() const { return viewpoint_; }
-  void setViewpoint(const Viewpoint& vp);
+  // Replaces the viewpoint; returns its new id.
+  int setViewpoint(const Viewpoint& vp);
+  // Changes the viewpoint in place (mouse navigation): same object, same id.
+  void updateViewpoint(const Viewpoint& vp);
+  int viewpointId() const { return viewpointId_; }
 
   // Returns the new object's id.
   int pushShape(std::shared_ptr<const Shape> shape);
@@ -62,6 +66,7 @@ class Scene {
   void recomputeBounds();
 
   Viewpoint viewpoint_;
+  int viewpointId_ = 0;
   Background background_;
   std::vector<Entry<Shape>> shapes_;
   std::vector<Entry<Light>> lights_;

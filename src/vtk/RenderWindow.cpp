@@ -98,6 +98,8 @@ void RenderWindow::noteResized(int width, int height) {
 
 bool RenderWindow::offscreen() const { return impl_->offscreen; }
 
+vtkRenderWindow* RenderWindow::vtkWindow() const { return impl_->window; }
+
 unsigned long RenderWindow::xWindow() const {
   return static_cast<unsigned long>(impl_->window->GetWindowId());
 }

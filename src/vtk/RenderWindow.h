@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+class vtkRenderWindow;
+
 namespace rglvtk {
 namespace vtk {
 
@@ -32,6 +34,8 @@ class RenderWindow {
   bool offscreen() const;
   // X window id, 0 for none; used to route X events to their device.
   unsigned long xWindow() const;
+  // For the other classes of this layer (the interactor).
+  vtkRenderWindow* vtkWindow() const;
 
  private:
   struct Impl;

@@ -294,6 +294,7 @@ void ShapeActors::Impl::updateVisibleFaces(SideActor& side, const std::vector<vt
     vtkSmartPointer<vtkDataArray> subset;
     subset.TakeReference(source->NewInstance());
     subset->SetNumberOfComponents(source->GetNumberOfComponents());
+    subset->SetNumberOfTuples(static_cast<vtkIdType>(ids.size()));  // GetTuples needs the room
     subset->SetName(source->GetName());
     source->GetTuples(idList, subset);
     kept->AddArray(subset);

@@ -108,3 +108,24 @@ centre_of <- function(img, rgb, tol = 2) {
 tri_x <- c(-1, 1, 0)
 tri_y <- c(-1, -1, 1)
 tri_z <- c(0, 0, 0)
+
+# A unit sphere of quads (counter-clockwise seen from outside), for lighting.
+sphere_quads <- function(n = 24, centre = c(0, 0, 0), radius = 1) {
+  th <- seq(0, 2 * pi, length.out = 2 * n + 1)
+  ph <- seq(-pi / 2, pi / 2, length.out = n + 1)
+  i <- rep(seq_len(2 * n), n)
+  j <- rep(seq_len(n), each = 2 * n)
+  ti <- cbind(th[i], th[i + 1], th[i + 1], th[i])
+  pj <- cbind(ph[j], ph[j], ph[j + 1], ph[j + 1])
+  flat <- function(m) as.vector(t(m))
+  list(x = centre[1] + radius * flat(cos(pj) * sin(ti)),
+       y = centre[2] + radius * flat(sin(pj)),
+       z = centre[3] + radius * flat(cos(pj) * cos(ti)))
+}
+
+# Mean brightness (red channel) of the left and right halves of the lit pixels.
+half_brightness <- function(img) {
+  w <- dim(img)[2]
+  r <- img[, , 1]
+  c(left = mean(r[, seq_len(w %/% 2)]), right = mean(r[, (w %/% 2 + 1):w]))
+}

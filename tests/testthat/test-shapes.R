@@ -117,6 +117,30 @@ test_that("one-sided outlines honour culling: front = line shows only front face
   expect_identical(ahead[32, 32, ], c(0, 0, 0))
 })
 
+test_that("one-sided outlines of lit, flat-coloured faces keep their cell data", {
+  close_all()
+  local_device(64, 64)
+  s <- sphere_quads(12)
+  n <- length(s$x)
+  rgl.quads(s$x, s$y, s$z, color = rep(c("red", "red", "red", "red", "blue", "blue", "blue",
+                                         "blue"), length.out = n),
+            smooth = FALSE, front = "line", back = "fill")
+  img <- snapshot_pixels("sphere-outline")
+  expect_gt(count_not(img), 300)
+  # Red and blue outlines, lit, and between them the inside of the far half.
+  expect_gt(sum(img[, , 1] > 60 & img[, , 3] < 30), 20)
+  expect_gt(sum(img[, , 3] > 60 & img[, , 1] < 30), 20)
+  rgl.viewpoint(theta = 37, phi = 50)  # a new view culls other faces
+  turned <- snapshot_pixels("sphere-outline-turned")
+  expect_gt(count_not(turned), 300)
+  expect_gt(mean(abs(turned - img)), 1)
+  rgl.viewpoint()
+  rgl.clear()
+  rgl.quads(s$x, s$y, s$z, color = rep(c("red", "red", "red", "red", "blue", "blue", "blue",
+                                         "blue"), length.out = n), smooth = FALSE)
+  expect_gt(mean(abs(snapshot_pixels("sphere-filled") - img)), 5)
+})
+
 test_that("recycled colours colour the points in turn", {
   close_all()
   local_device(96, 32)

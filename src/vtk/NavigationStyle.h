@@ -1,0 +1,65 @@
+#pragma once
+#include <functional>
+
+#include <vtkInteractorStyle.h>
+
+#include "model/Viewpoint.h"
+
+namespace rglvtk {
+namespace vtk {
+
+// Mouse navigation of thesis table 4.2: left drag turns the viewpoint (x:
+// theta, y: phi), middle drag changes the field of view, right drag the
+// zoom; the wheel zooms too. It edits the scene's Viewpoint object (through
+// the two callbacks), so rgl.scene() reports what the user did, and the
+// camera follows from the model as after any other change.
+class NavigationStyle : public vtkInteractorStyle {
+ public:
+  static NavigationStyle* New();
+  vtkTypeMacro(NavigationStyle, vtkInteractorStyle);
+
+  std::function<model::Viewpoint()> getViewpoint;
+  std::function<void(const model::Viewpoint&)> setViewpoint;
+
+  void OnLeftButtonDown() override { begin(Drag::Turn); }
+  void OnMiddleButtonDown() override { begin(Drag::Fov); }
+  void OnRightButtonDown() override { begin(Drag::Zoom); }
+  void OnLeftButtonUp() override { end(); }
+  void OnMiddleButtonUp() override { end(); }
+  void OnRightButtonUp() override { end(); }
+  void OnMouseMove() override;
+  void OnMouseWheelForward() override { wheel(+1); }
+  void OnMouseWheelBackward() override { wheel(-1); }
+  // No keyboard actions: VTK's defaults would quit, reset the camera or
+  // switch actors to wireframe behind the scene's back.
+  void OnChar() override {}
+  void OnKeyPress() override {}
+
+ protected:
+  NavigationStyle() = default;
+  ~NavigationStyle() override = default;
+
+ private:
+  NavigationStyle(const NavigationStyle&) = delete;
+  void operator=(const NavigationStyle&) = delete;
+
+  enum class Drag { Idle, Turn, Fov, Zoom };
+  void begin(Drag drag);
+  void end() { drag_ = Drag::Idle; }
+  void wheel(int direction);
+  void apply(const model::Viewpoint& vp);
+
+  Drag drag_ = Drag::Idle;
+  int lastX_ = 0;
+  int lastY_ = 0;
+};
+
+// The viewpoint after dragging by (dx, dy) pixels in a window of the given
+// size (pure arithmetic, shared with the tests' expectations):
+// a drag across the whole window turns by 180 degrees, changes the field
+// of view by 180 degrees or the zoom by 1.
+model::Viewpoint dragViewpoint(model::Viewpoint vp, int button, int dx, int dy, int width,
+                               int height);
+
+}  // namespace vtk
+}  // namespace rglvtk
