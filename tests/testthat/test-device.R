@@ -109,3 +109,25 @@ test_that("a window closed by the window manager closes its device cleanly", {
   expect_match(res$output, "cur 0")
   expect_match(res$output, "reopened 2")
 })
+
+test_that("a shown window that is resized renders and snapshots at its new size", {
+  skip_if_not(nzchar(Sys.which("xdotool")), "xdotool is not installed")
+  user <- local_user_display()
+  f <- tempfile(fileext = ".png")
+  res <- run_r(c(
+    "rgl.open(120, 90, offscreen = FALSE)",
+    "rgl.points(0, 0, 0, color = 'red', size = 5, lit = FALSE)",
+    "win <- format(rglvtk:::rglvtk_device_info()$window, scientific = FALSE)",
+    "system(sprintf('xdotool windowsize %s 200 150', win))",
+    "for (i in 1:20) Sys.sleep(0.05)",
+    "d <- rgl.scene()$device",
+    "cat('size', d$width, d$height, '\\n')",
+    sprintf("rgl.snapshot('%s')", f)
+  ), env = paste0("DISPLAY=", user$display))
+  expect_identical(res$status, 0L, info = res$output)
+  expect_match(res$output, "size 200 150")
+  img <- png::readPNG(f) * 255
+  expect_identical(dim(img), c(150L, 200L, 3L))
+  # The point is drawn at the centre of the new window.
+  expect_equal(unname(centre_of(img, c(255, 0, 0))), c(100.5, 75.5), tolerance = 0.03)
+})
