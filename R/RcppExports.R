@@ -61,6 +61,18 @@ rglvtk_shape_add <- function(kind, x, y, z, rgb, alpha, material) {
     .Call(`_rglvtk_rglvtk_shape_add`, kind, x, y, z, rgb, alpha, material)
 }
 
+rglvtk_spheres_add <- function(x, y, z, radius, rgb, alpha, material) {
+    .Call(`_rglvtk_rglvtk_spheres_add`, x, y, z, radius, rgb, alpha, material)
+}
+
+rglvtk_surface_add <- function(x, z, y, rgb, alpha, material) {
+    .Call(`_rglvtk_rglvtk_surface_add`, x, z, y, rgb, alpha, material)
+}
+
+rglvtk_texts_add <- function(x, y, z, text, justify, rgb, alpha, material, fontFile, fontSize) {
+    .Call(`_rglvtk_rglvtk_texts_add`, x, y, z, text, justify, rgb, alpha, material, fontFile, fontSize)
+}
+
 rglvtk_light_add <- function(theta, phi, viewpointRelative, ambient, diffuse, specular) {
     .Call(`_rglvtk_rglvtk_light_add`, theta, phi, viewpointRelative, ambient, diffuse, specular)
 }

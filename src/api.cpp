@@ -8,8 +8,12 @@
 #include <string>
 
 #include "device/DeviceManager.h"
+#include "device/Png.h"
+#include "model/Primitive.h"
 #include "model/Scene.h"
-#include "model/Shape.h"
+#include "model/Spheres.h"
+#include "model/Surface.h"
+#include "model/Texts.h"
 #include "device/EventLoop.h"
 #include "device/XDisplay.h"
 #include "vtk/Messages.h"
@@ -191,9 +195,79 @@ int rglvtk_shape_add(std::string kind, Rcpp::NumericVector x, Rcpp::NumericVecto
     throw std::invalid_argument("'x', 'y' and 'z' must have the same length");
   }
   rglvtk::device::Device& device = manager().currentDevice();
-  auto shape = std::make_shared<const rglvtk::model::Shape>(rglvtk::model::Shape::fromCoordinates(
+  auto shape = std::make_shared<const rglvtk::model::PrimitiveShape>(
+      rglvtk::model::PrimitiveShape::fromCoordinates(
       toShapeKind(kind), x.begin(), y.begin(), z.begin(), static_cast<std::size_t>(x.size()),
       toColorSpec(rgb, alpha), toMaterial(material)));
+  return pushAndShow(device, StackType::Shapes,
+                     [&](rglvtk::model::Scene& scene) { return scene.pushShape(shape); });
+}
+
+static std::shared_ptr<const rglvtk::model::Image> textureOf(const rglvtk::model::Material& m) {
+  if (m.texture.empty()) return nullptr;
+  return rglvtk::device::readPng(m.texture);
+}
+
+// [[Rcpp::export(rng = false)]]
+int rglvtk_spheres_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z,
+                       Rcpp::NumericVector radius, Rcpp::NumericMatrix rgb,
+                       Rcpp::NumericVector alpha, Rcpp::List material) {
+  if (x.size() != y.size() || x.size() != z.size()) {
+    throw std::invalid_argument("'x', 'y' and 'z' must have the same length");
+  }
+  const rglvtk::model::Material m = toMaterial(material);
+  auto texture = textureOf(m);  // before the device: a bad file changes nothing
+  rglvtk::device::Device& device = manager().currentDevice();
+  auto shape = std::make_shared<const rglvtk::model::SphereSet>(
+      rglvtk::model::SphereSet::fromCoordinates(
+          x.begin(), y.begin(), z.begin(), static_cast<std::size_t>(x.size()),
+          std::vector<double>(radius.begin(), radius.end()), toColorSpec(rgb, alpha), m,
+          texture));
+  return pushAndShow(device, StackType::Shapes,
+                     [&](rglvtk::model::Scene& scene) { return scene.pushShape(shape); });
+}
+
+// [[Rcpp::export(rng = false)]]
+int rglvtk_surface_add(Rcpp::NumericVector x, Rcpp::NumericVector z, Rcpp::NumericVector y,
+                       Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material) {
+  if (static_cast<double>(y.size()) != static_cast<double>(x.size()) * z.size()) {
+    throw std::invalid_argument("'y' must have length(x) * length(z) values");
+  }
+  const rglvtk::model::Material m = toMaterial(material);
+  auto texture = textureOf(m);
+  rglvtk::device::Device& device = manager().currentDevice();
+  auto shape = std::make_shared<const rglvtk::model::Surface>(rglvtk::model::Surface::fromGrid(
+      x.begin(), static_cast<std::size_t>(x.size()), z.begin(), static_cast<std::size_t>(z.size()),
+      y.begin(), toColorSpec(rgb, alpha), m, texture));
+  return pushAndShow(device, StackType::Shapes,
+                     [&](rglvtk::model::Scene& scene) { return scene.pushShape(shape); });
+}
+
+// [[Rcpp::export(rng = false)]]
+int rglvtk_texts_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z,
+                     Rcpp::CharacterVector text, std::string justify, Rcpp::NumericMatrix rgb,
+                     Rcpp::NumericVector alpha, Rcpp::List material, std::string fontFile,
+                     int fontSize) {
+  if (x.size() != y.size() || x.size() != z.size() || x.size() != text.size()) {
+    throw std::invalid_argument("'x', 'y', 'z' and 'text' must have the same length");
+  }
+  std::vector<std::string> texts(static_cast<std::size_t>(text.size()));
+  std::vector<bool> present(texts.size());
+  for (R_xlen_t i = 0; i < text.size(); ++i) {
+    present[static_cast<std::size_t>(i)] = text[i] != NA_STRING;
+    if (present[static_cast<std::size_t>(i)]) {
+      texts[static_cast<std::size_t>(i)] = Rcpp::as<std::string>(text[i]);
+    }
+  }
+  const rglvtk::model::Justify j = justify == "left"    ? rglvtk::model::Justify::Left
+                                   : justify == "right" ? rglvtk::model::Justify::Right
+                                                        : rglvtk::model::Justify::Center;
+  rglvtk::device::Device& device = manager().currentDevice();
+  auto shape = std::make_shared<const rglvtk::model::TextSet>(
+      rglvtk::model::TextSet::fromCoordinates(x.begin(), y.begin(), z.begin(),
+                                              static_cast<std::size_t>(x.size()), texts, present,
+                                              j, toColorSpec(rgb, alpha), toMaterial(material),
+                                              fontFile, fontSize));
   return pushAndShow(device, StackType::Shapes,
                      [&](rglvtk::model::Scene& scene) { return scene.pushShape(shape); });
 }

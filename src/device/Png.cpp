@@ -134,3 +134,48 @@ void writePng(const std::string& path, const std::vector<unsigned char>& rgbBott
 
 }  // namespace device
 }  // namespace rglvtk
+
+namespace rglvtk {
+namespace device {
+
+std::shared_ptr<const model::Image> readPng(const std::string& path) {
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) {
+    throw std::invalid_argument("cannot read the texture '" + path + "': " + strerror(errno));
+  }
+  unsigned char signature[8] = {0};
+  const std::size_t got = std::fread(signature, 1, sizeof(signature), file);
+  std::fclose(file);
+  if (got != sizeof(signature) || png_sig_cmp(signature, 0, sizeof(signature)) != 0) {
+    throw std::invalid_argument("the texture '" + path + "' is not a PNG file");
+  }
+  // libpng's simplified API reports errors through return codes, with no
+  // longjmp through our frames.
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&image, path.c_str())) {
+    const std::string why = image.message;
+    png_image_free(&image);
+    throw std::invalid_argument("the texture '" + path + "' is a broken PNG: " + why);
+  }
+  image.format = PNG_FORMAT_RGBA;
+  if (image.width == 0 || image.height == 0 || image.width > 16384 || image.height > 16384) {
+    png_image_free(&image);
+    throw std::invalid_argument("the texture '" + path + "' must be between 1 and 16384 pixels wide and high");
+  }
+  auto out = std::make_shared<model::Image>();
+  out->width = static_cast<int>(image.width);
+  out->height = static_cast<int>(image.height);
+  out->rgba.resize(PNG_IMAGE_SIZE(image));
+  // A negative row stride stores the rows bottom first, as OpenGL wants them.
+  const png_int_32 stride = -static_cast<png_int_32>(PNG_IMAGE_ROW_STRIDE(image));
+  if (!png_image_finish_read(&image, nullptr, out->rgba.data(), stride, nullptr)) {
+    const std::string why = image.message;
+    png_image_free(&image);
+    throw std::invalid_argument("the texture '" + path + "' is a broken PNG: " + why);
+  }
+  return out;
+}
+
+}  // namespace device
+}  // namespace rglvtk

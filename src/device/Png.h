@@ -1,6 +1,9 @@
 #pragma once
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "model/Shape.h"
 
 namespace rglvtk {
 namespace device {
@@ -11,6 +14,11 @@ namespace device {
 // compression: zlib level 0-9.
 void writePng(const std::string& path, const std::vector<unsigned char>& rgbBottomUp, int width,
               int height, int compression);
+
+// Reads a PNG file (any colour type) as RGBA, bottom row first, for a
+// texture. Throws std::invalid_argument naming the file when it is missing,
+// unreadable, not a PNG or corrupt.
+std::shared_ptr<const model::Image> readPng(const std::string& path);
 
 }  // namespace device
 }  // namespace rglvtk

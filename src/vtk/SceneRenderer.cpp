@@ -86,7 +86,7 @@ void SceneRenderer::Impl::syncShapes(const model::Scene& scene) {
   }
   for (const auto& e : scene.shapes()) {
     if (shapes.count(e.id) != 0) continue;
-    auto actors = std::make_unique<ShapeActors>(e.object);
+    auto actors = makeShapeActors(e.object);
     actors->setLightAmbient(lightAmbient);
     actors->addTo(renderer);
     shapes.emplace(e.id, std::move(actors));

@@ -2,7 +2,14 @@
 #include <memory>
 #include <vector>
 
+#include <vtkOpenGLPolyDataMapper.h>
+#include <vtkPolyData.h>
+#include <vtkProp.h>
+#include <vtkSmartPointer.h>
+#include <vtkTexture.h>
+
 #include "model/Color.h"
+#include "model/Material.h"
 #include "model/Shape.h"
 #include "model/geom.h"
 
@@ -11,15 +18,29 @@ class vtkRenderer;
 namespace rglvtk {
 namespace vtk {
 
-// The VTK actors that draw one model::Shape. VTK reads the shape's vertex and
-// colour arrays in place, so the shape is kept alive as long as its actors.
+// How a shape's VTK data is to be drawn (made by the geometry builders in
+// ShapeGeometry.cpp).
+struct ShapeDrawing {
+  vtkSmartPointer<vtkPolyData> data;     // points, cells, colours, normals, tcoords
+  bool faces = false;                    // polygons: front/back styles apply
+  bool cellScalars = false;              // colours per face (flat shading)
+  bool scalars = false;                  // colours per vertex or face, else uniformColor
+  model::Color uniformColor;
+  vtkSmartPointer<vtkTexture> texture;   // or null
+  // Makes the mapper; null: VTK's polygon mapper.
+  vtkSmartPointer<vtkOpenGLPolyDataMapper> (*makeMapper)(vtkPolyData*) = nullptr;
+  std::vector<vtkSmartPointer<vtkProp>> props;  // drawn as they are (text labels)
+};
+
+// The VTK actors that draw one model::Shape. VTK reads the shape's arrays in
+// place, so the shape is kept alive as long as its actors.
 //
 // A VTK actor has one polygon representation, but RGL lets the front and
 // back of faces differ (fill / line / point / cull): differing sides become
 // two actors over the same data, each culling the other side.
 class ShapeActors {
  public:
-  explicit ShapeActors(std::shared_ptr<const model::Shape> shape);
+  ShapeActors(std::shared_ptr<const model::Shape> shape, ShapeDrawing drawing);
   ~ShapeActors();
   ShapeActors(const ShapeActors&) = delete;
   ShapeActors& operator=(const ShapeActors&) = delete;
@@ -45,6 +66,9 @@ class ShapeActors {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// Builds the VTK data of any shape (ShapeGeometry.cpp).
+std::unique_ptr<ShapeActors> makeShapeActors(std::shared_ptr<const model::Shape> shape);
 
 }  // namespace vtk
 }  // namespace rglvtk

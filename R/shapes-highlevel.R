@@ -1,0 +1,135 @@
+#' Spheres
+#'
+#' Adds spheres with centres `x, y, z` to the current device's scene (a
+#' device is opened if none is). `radius`, `color` and `alpha` are recycled,
+#' one value per sphere. A sphere with a missing or infinite centre or radius
+#' is dropped. The scene's bounds, which the view frames, include the radii.
+#'
+#' Spheres are drawn as exact imposters (each ray-cast per pixel on the GPU:
+#' round at any size, and fast for many spheres). Textured spheres, and
+#' spheres whose front is not `"fill"`, are drawn as meshes of 16 rings and
+#' 32 segments instead; textures are mapped spherically (the image's width
+#' around the equator, its height from pole to pole).
+#'
+#' @inheritParams rgl.primitives
+#' @param radius Radii, recycled; finite and >= 0.
+#' @return The id of the new shape, invisibly.
+#' @examples
+#' rgl.open(width = 200, height = 200, offscreen = TRUE)
+#' rgl.spheres(rnorm(20), rnorm(20), rnorm(20), radius = runif(20, 0.1, 0.4),
+#'             color = rainbow(20))
+#' rgl.snapshot(tempfile(fileext = ".png"))
+#' rgl.close()
+#' @export
+rgl.spheres <- function(x, y = NULL, z = NULL, radius = 1, ...) {
+  xyz <- check_xyz(x, y, z)
+  if (!is.numeric(radius) || length(radius) == 0L) {
+    stop_arg("radius", "must be numbers >= 0")
+  }
+  if (any(radius < 0, na.rm = TRUE)) stop_arg("radius", "must be >= 0")
+  material <- material_from_dots(...)
+  ensure_device()
+  invisible(vtk_call(rglvtk_spheres_add, xyz$x, xyz$y, xyz$z, as.double(radius),
+                     material$color, material$alpha, material))
+}
+
+#' Surface from a height field
+#'
+#' Adds the surface over the grid `x` by `z` with heights `y` (R's
+#' [graphics::persp()] convention turned upright: y is up). One vertex per
+#' grid node, so lighting is smooth across the quads; `color` and `alpha` are
+#' recycled over the nodes in the order of `y`. A quad touching a missing
+#' height leaves a hole and nothing else: normals are computed from the quads
+#' that remain. The front of every quad faces up, whichever way `x` and `z`
+#' run. With `smooth = FALSE` each quad takes the colour of its `(i, j)`
+#' corner.
+#'
+#' A `texture` is mapped onto the x-z plane so that it spans the grid, its
+#' top row at the smallest `z` (far away in the default view).
+#'
+#' @param x,z Grid vectors (at least 2 values each).
+#' @param y A `length(x)` by `length(z)` matrix of heights.
+#' @param ... Material arguments, see [rgl.material()].
+#' @return The id of the new shape, invisibly.
+#' @examples
+#' rgl.open(width = 300, height = 220, offscreen = TRUE)
+#' y <- 2 * datasets::volcano
+#' x <- 10 * seq_len(nrow(y))
+#' z <- 10 * seq_len(ncol(y))
+#' colours <- grDevices::terrain.colors(64)[cut(y, 64)]
+#' rgl.surface(x, z, y, color = colours, specular = "grey20")
+#' rgl.viewpoint(theta = 30, phi = 35)
+#' rgl.snapshot(tempfile(fileext = ".png"))
+#' rgl.close()
+#' @export
+rgl.surface <- function(x, z, y, ...) {
+  for (arg in list(list(x, "x"), list(z, "z"))) {
+    if (!is.numeric(arg[[1]]) || is.matrix(arg[[1]]) || length(arg[[1]]) < 2L) {
+      stop_arg(arg[[2]], "must be a numeric vector of at least 2 grid values")
+    }
+  }
+  if (!is.numeric(y) && !(is.logical(y) && all(is.na(y)))) stop_arg("y", "must be numeric")
+  dims <- if (is.matrix(y)) dim(y) else length(y)
+  if (!identical(as.integer(dims), c(length(x), length(z)))) {
+    stop_arg("y", sprintf("must be a %d x %d matrix (length(x) x length(z)), not %s",
+                          length(x), length(z), paste(dims, collapse = " x ")))
+  }
+  material <- material_from_dots(...)
+  ensure_device()
+  invisible(vtk_call(rglvtk_surface_add, as.double(x), as.double(z), as.double(y),
+                     material$color, material$alpha, material))
+}
+
+#' Text labels
+#'
+#' Adds labels that always face the viewer, anchored at `x, y, z`, in
+#' VTK's FreeType text at a fixed pixel size. `justify = "left"` starts the
+#' text at its anchor, `"right"` ends it there, `"center"` centres it. One
+#' colour and alpha per label, recycled. Text is UTF-8 (Greek, accents and
+#' other scripts the font covers); the font is DejaVu Sans where it is
+#' installed (`options(rglvtk.font = path)` names another TrueType file, and
+#' `options(rglvtk.text.size = 16)` sets the size in pixels). A label whose
+#' text is `NA` or whose anchor is not finite is skipped.
+#'
+#' @inheritParams rgl.primitives
+#' @param text Labels, recycled to the number of anchors.
+#' @param justify `"left"`, `"center"` (or `"centre"`) or `"right"`.
+#' @return The id of the new shape, invisibly.
+#' @examples
+#' rgl.open(width = 200, height = 120, offscreen = TRUE)
+#' rgl.texts(c(-1, 1), c(0, 0), c(0, 0), c("alpha", "\u03b1\u03b2\u03b3"),
+#'           color = c("white", "yellow"))
+#' rgl.snapshot(tempfile(fileext = ".png"))
+#' rgl.close()
+#' @export
+rgl.texts <- function(x, y = NULL, z = NULL, text, justify = "center", ...) {
+  xyz <- check_xyz(x, y, z)
+  if (missing(text) || length(text) == 0L) stop_arg("text", "must hold at least one label")
+  if (!is.atomic(text)) stop_arg("text", "must be a character vector")
+  text <- enc2utf8(as.character(text))
+  n <- length(xyz$x)
+  if (n %% length(text) != 0L && n > 0) {
+    stop_arg("text", sprintf("has %d labels, which do not recycle to %d anchors",
+                             length(text), n))
+  }
+  text <- rep_len(text, n)
+  if (identical(justify, "centre")) justify <- "center"
+  justify <- check_choice(justify, "justify", c("left", "center", "right"))
+  material <- material_from_dots(...)
+  size <- check_count(getOption("rglvtk.text.size", 16), "rglvtk.text.size", min = 4, max = 512)
+  ensure_device()
+  invisible(vtk_call(rglvtk_texts_add, xyz$x, xyz$y, xyz$z, text, justify, material$color,
+                     material$alpha, material, font_file(), size))
+}
+
+# A TrueType font with Greek: VTK's built-in Arial has none.
+font_file <- function() {
+  chosen <- getOption("rglvtk.font")
+  if (is.character(chosen) && length(chosen) == 1L && file.exists(chosen)) return(chosen)
+  candidates <- c("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
+                  "/usr/share/fonts/TTF/DejaVuSans.ttf",
+                  "/usr/share/fonts/dejavu/DejaVuSans.ttf",
+                  "/usr/local/share/fonts/DejaVuSans.ttf")
+  hit <- candidates[file.exists(candidates)]
+  if (length(hit)) hit[1] else ""
+}

@@ -1,0 +1,39 @@
+#include "model/Texts.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace rglvtk {
+namespace model {
+
+TextSet TextSet::fromCoordinates(const double* x, const double* y, const double* z,
+                                 std::size_t n, const std::vector<std::string>& texts,
+                                 const std::vector<bool>& present, Justify justify,
+                                 const ColorSpec& colors, const Material& material,
+                                 std::string fontFile, int fontSize) {
+  colors.check();
+  if (texts.size() != n || present.size() != n) {
+    throw std::invalid_argument("'text' must have one string per anchor");
+  }
+  TextSet s;
+  s.kind_ = ShapeKind::Texts;
+  s.material_ = material;
+  s.justify_ = justify;
+  s.fontFile_ = std::move(fontFile);
+  s.fontSize_ = fontSize;
+  s.translucent_ = colors.translucent();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!present[i] || !std::isfinite(x[i]) || !std::isfinite(y[i]) || !std::isfinite(z[i])) {
+      ++s.dropped_;
+      continue;
+    }
+    s.anchors_.insert(s.anchors_.end(), {x[i], y[i], z[i]});
+    s.texts_.push_back(texts[i]);
+    s.colors_.push_back(colors.at(i));
+    s.bounds_.add(&s.anchors_[s.anchors_.size() - 3]);
+  }
+  return s;
+}
+
+}  // namespace model
+}  // namespace rglvtk

@@ -1,0 +1,44 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "model/Shape.h"
+
+namespace rglvtk {
+namespace model {
+
+enum class Justify { Left, Center, Right };
+
+// Screen-aligned text labels at 3D anchors (thesis 4.3.3), one colour per
+// label. A label with an NA text or a non-finite anchor is skipped.
+class TextSet : public Shape {
+ public:
+  // `present[i]` is false for an NA text.
+  static TextSet fromCoordinates(const double* x, const double* y, const double* z,
+                                 std::size_t n, const std::vector<std::string>& texts,
+                                 const std::vector<bool>& present, Justify justify,
+                                 const ColorSpec& colors, const Material& material,
+                                 std::string fontFile, int fontSize);
+
+  std::size_t vertexCount() const override { return texts_.size(); }
+  std::size_t primitiveCount() const override { return texts_.size(); }
+
+  const std::vector<double>& anchors() const { return anchors_; }  // xyz interleaved
+  const std::vector<std::string>& texts() const { return texts_; }  // UTF-8
+  const std::vector<Color>& colors() const { return colors_; }
+  Justify justify() const { return justify_; }
+  // A TrueType file (empty: the renderer's built-in font) and pixel height.
+  const std::string& fontFile() const { return fontFile_; }
+  int fontSize() const { return fontSize_; }
+
+ private:
+  std::vector<double> anchors_;
+  std::vector<std::string> texts_;
+  std::vector<Color> colors_;
+  Justify justify_ = Justify::Center;
+  std::string fontFile_;
+  int fontSize_ = 16;
+};
+
+}  // namespace model
+}  // namespace rglvtk

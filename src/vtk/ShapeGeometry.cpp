@@ -1,0 +1,40 @@
+// The one place that knows every kind of shape: picks the geometry builder.
+#include <stdexcept>
+
+#include "model/Primitive.h"
+#include "model/Spheres.h"
+#include "model/Surface.h"
+#include "model/Texts.h"
+#include "vtk/PrimitiveGeometry.h"
+#include "vtk/ShapeActors.h"
+#include "vtk/SphereGeometry.h"
+#include "vtk/SurfaceGeometry.h"
+#include "vtk/TextLabels.h"
+
+namespace rglvtk {
+namespace vtk {
+
+std::unique_ptr<ShapeActors> makeShapeActors(std::shared_ptr<const model::Shape> shape) {
+  using model::ShapeKind;
+  ShapeDrawing drawing;
+  switch (shape->kind()) {
+    case ShapeKind::Spheres:
+      drawing = sphereDrawing(static_cast<const model::SphereSet&>(*shape));
+      break;
+    case ShapeKind::Surface:
+      drawing = surfaceDrawing(static_cast<const model::Surface&>(*shape));
+      break;
+    case ShapeKind::Texts: {
+      const auto& texts = static_cast<const model::TextSet&>(*shape);
+      drawing = textDrawing(texts, texts.fontFile(), texts.fontSize());
+      break;
+    }
+    default:
+      drawing = primitiveDrawing(static_cast<const model::PrimitiveShape&>(*shape));
+      break;
+  }
+  return std::make_unique<ShapeActors>(std::move(shape), std::move(drawing));
+}
+
+}  // namespace vtk
+}  // namespace rglvtk
