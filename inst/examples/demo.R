@@ -1,34 +1,26 @@
-# The demo picture: Maunga Whau (R's volcano data) as lit, coloured quads,
-# rendered offscreen and written as PNG.
+# The demo picture: Maunga Whau (R's volcano data) as a lit surface with
+# spheres and a label, rendered offscreen and written as PNG.
 # Usage: Rscript demo.R [output.png]
 library(rglvtk)
 out <- commandArgs(trailingOnly = TRUE)
 out <- if (length(out)) out[1] else "demo.png"
 
-z <- datasets::volcano * 1.5              # heights (metres, exaggerated)
-x <- 10 * seq_len(nrow(z))                # 10 m grid
-y <- 10 * seq_len(ncol(z))
-# One quad per grid cell, counter-clockwise seen from above.
-i <- rep(seq_len(nrow(z) - 1), ncol(z) - 1)
-j <- rep(seq_len(ncol(z) - 1), each = nrow(z) - 1)
-ci <- cbind(i, i + 1, i + 1, i)
-cj <- cbind(j, j, j + 1, j + 1)
-corner <- function(v) as.vector(t(matrix(v, ncol = 4)))  # quad by quad, corner by corner
-qx <- corner(x[ci])
-qz <- -corner(y[cj])                      # the grid's y runs away from the viewer
-qy <- corner(z[cbind(as.vector(ci), as.vector(cj))])
-palette <- grDevices::terrain.colors(64)
-band <- cut(qy, 64, labels = FALSE)
+y <- 2 * datasets::volcano          # heights, exaggerated
+x <- 10 * seq_len(nrow(y))          # 10 m grid
+z <- 10 * seq_len(ncol(y))
+colours <- grDevices::terrain.colors(64)[cut(y, 64)]
 
 rgl.open(width = 640, height = 480, offscreen = TRUE)
 rgl.clear("lights")
-rgl.light(theta = 30, phi = 40, specular = "grey20")
-rgl.light(theta = -120, phi = 10, diffuse = "grey35", specular = "black")
-rgl.quads(qx, qy, qz, color = palette[band], specular = "grey10", shininess = 20)
-set.seed(42)
-n <- 60
-rgl.points(runif(n, min(x), max(x)), max(z) + runif(n, 20, 80), -runif(n, min(y), max(y)),
-           color = "white", size = 3, lit = FALSE)
+rgl.light(theta = 40, phi = 50, specular = "grey30")
+rgl.light(theta = -120, phi = 15, diffuse = "grey40", specular = "black")
+rgl.surface(x, z, y, color = colours, specular = "grey15", shininess = 30)
+set.seed(7)
+n <- 25
+rgl.spheres(runif(n, 100, 800), max(y) + runif(n, 20, 160), runif(n, 60, 560),
+            radius = runif(n, 8, 22), color = grDevices::hcl.colors(n, "Zissou 1"))
+rgl.texts(430, max(y) + 220, 310, "Maunga Whau \u2014 volcano", color = "white")
+rgl.viewpoint(theta = 25, phi = 30, fov = 50)
 rgl.snapshot(out)
 rgl.quit()
 cat("wrote", normalizePath(out), "\n")
