@@ -81,6 +81,22 @@ rglvtk_viewpoint_set <- function(theta, phi, fov, zoom, interactive) {
     .Call(`_rglvtk_rglvtk_viewpoint_set`, theta, phi, fov, zoom, interactive)
 }
 
+rglvtk_bg_set <- function(sphere, fogtype, rgb, alpha, material) {
+    .Call(`_rglvtk_rglvtk_bg_set`, sphere, fogtype, rgb, alpha, material)
+}
+
+rglvtk_bbox_set <- function(x, y, z, marklen, relative, rgb, alpha, material, fontFile, fontSize) {
+    .Call(`_rglvtk_rglvtk_bbox_set`, x, y, z, marklen, relative, rgb, alpha, material, fontFile, fontSize)
+}
+
+rglvtk_bbox_edges <- function(lo, hi, eye) {
+    .Call(`_rglvtk_rglvtk_bbox_edges`, lo, hi, eye)
+}
+
+rglvtk_bbox_ticks <- function(axis, lo, hi) {
+    .Call(`_rglvtk_rglvtk_bbox_ticks`, axis, lo, hi)
+}
+
 rglvtk_pop <- function(type) {
     .Call(`_rglvtk_rglvtk_pop`, type)
 }

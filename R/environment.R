@@ -76,3 +76,108 @@ rgl.light <- function(theta = 0, phi = 0, viewpoint.rel = FALSE, ambient = "#FFF
   ensure_device()
   invisible(vtk_call(rglvtk_light_add, theta, phi, viewpoint.rel, ambient, diffuse, specular))
 }
+
+#' Set the background and fog
+#'
+#' `color[1]` clears the window and is the colour of the fog. With
+#' `sphere = TRUE` an environment sphere, seen from inside, surrounds the
+#' scene in `color[2]` (textured with spherical mapping when a `texture` is
+#' given): it turns with the viewpoint but never moves with it. `back` says
+#' how its inside is drawn (the default, `"lines"`, a wire frame).
+#'
+#' Fog (`"linear"`, `"exp"`, `"exp2"`) mixes the fog colour into every shape
+#' whose material has `fog = TRUE` by the eye distance `z` of each fragment:
+#' the colour is `f * c + (1 - f) * fog` with linear `f = (far - z) / (far -
+#' near)` over the camera's near and far planes (the data sphere), exp `f =
+#' exp(-rho * z)` and exp2 `f = exp(-(rho * z)^2)`. The density is `rho = 1 /
+#' far`: the far side of the data sphere keeps `exp(-1)` (37\\%) of its colour,
+#' the near side more, whatever the scale of the data. Text labels are not
+#' fogged.
+#'
+#' @param sphere Whether to draw the environment sphere.
+#' @param fogtype `"none"`, `"linear"`, `"exp"` or `"exp2"`.
+#' @param color Background colour, then the sphere's colour (recycled).
+#' @param back Face style of the sphere's inside, as in [rgl.material()].
+#' @param ... Further material arguments for the sphere (`texture`, `lit`, ...).
+#' @return The id of the new background, invisibly.
+#' @examples
+#' rgl.open(width = 160, height = 120, offscreen = TRUE)
+#' rgl.bg(color = c("grey20", "steelblue"), sphere = TRUE, fogtype = "linear")
+#' rgl.spheres(rnorm(30), rnorm(30), rnorm(30), radius = 0.2, color = "orange")
+#' rgl.snapshot(tempfile(fileext = ".png"))
+#' rgl.close()
+#' @export
+rgl.bg <- function(sphere = FALSE, fogtype = "none", color = c("black", "white"),
+                   back = "lines", ...) {
+  sphere <- check_flag(sphere, "sphere")
+  fogtype <- check_choice(fogtype, "fogtype", c("none", "linear", "exp", "exp2"))
+  material <- material_from_dots(color = color, back = back, ...)
+  ensure_device()
+  invisible(vtk_call(rglvtk_bg_set, sphere, fogtype, material$color, material$alpha, material))
+}
+
+#' Set the bounding-box decoration
+#'
+#' Draws the box around all shapes (it follows them as they come and go) with
+#' only the inside of its far faces, in `color[1]`, and for each axis tick
+#' marks and labels, in `color[2]`, on the contour edge of the drawn faces
+#' nearest the viewer -- chosen again whenever the view turns (thesis section
+#' 5.5.2). `rgl.pop("bbox")` removes it.
+#'
+#' Per axis, ticks are at the values `at` (labelled `lab`, or the values), or
+#' at the multiples of `unit` > 0, or `len` ticks evenly over the extent;
+#' values outside the box, `NA` and duplicates are dropped, and a unit that
+#' would make more than 100 ticks falls back to `len` with a warning. Tick
+#' length: the radius of the box's bounding sphere divided by `marklen` when
+#' `marklen.rel`, else `marklen` in data units. The view frames the box with
+#' room for its ticks and labels.
+#'
+#' @param xat,yat,zat Tick values, or `NULL`.
+#' @param xlab,ylab,zlab Labels for `at`, or `NULL` for the values.
+#' @param xunit,yunit,zunit Tick spacing; 0 for none.
+#' @param xlen,ylen,zlen Number of evenly spaced ticks (0 to 100).
+#' @param marklen,marklen.rel Tick length, see Details.
+#' @param ... Material arguments: `color` (box, ticks), `alpha`, `lit`, ...
+#' @return The id of the new decoration, invisibly.
+#' @examples
+#' rgl.open(width = 200, height = 200, offscreen = TRUE)
+#' rgl.spheres(rnorm(30), rnorm(30), rnorm(30), radius = 0.1, color = "orange")
+#' rgl.bbox(color = c("#333377", "white"), xunit = 0.5)
+#' rgl.scene()$bbox$edges
+#' rgl.snapshot(tempfile(fileext = ".png"))
+#' rgl.close()
+#' @export
+rgl.bbox <- function(xat = NULL, xlab = NULL, xunit = 0, xlen = 5,
+                     yat = NULL, ylab = NULL, yunit = 0, ylen = 5,
+                     zat = NULL, zlab = NULL, zunit = 0, zlen = 5,
+                     marklen = 15, marklen.rel = TRUE, ...) {
+  axes <- list(bbox_axis(xat, xlab, xunit, xlen, "x"), bbox_axis(yat, ylab, yunit, ylen, "y"),
+               bbox_axis(zat, zlab, zunit, zlen, "z"))
+  marklen <- check_number(marklen, "marklen")
+  if (marklen <= 0) stop_arg("marklen", "must be greater than 0")
+  marklen.rel <- check_flag(marklen.rel, "marklen.rel")
+  material <- material_from_dots(...)
+  ensure_device()
+  invisible(vtk_call(rglvtk_bbox_set, axes[[1]], axes[[2]], axes[[3]], marklen, marklen.rel,
+                     material$color, material$alpha, material, font_file(),
+                     check_count(getOption("rglvtk.text.size", 16), "rglvtk.text.size", 4, 512)))
+}
+
+bbox_axis <- function(at, lab, unit, len, axis) {
+  name <- function(what) paste0(axis, what)
+  if (!is.null(at) && (!is.numeric(at) || length(at) == 0L)) {
+    stop_arg(name("at"), "must be numeric tick values or NULL")
+  }
+  if (!is.null(lab)) {
+    if (is.null(at)) stop_arg(name("lab"), sprintf("needs '%s'", name("at")))
+    if (!is.atomic(lab) || length(lab) != length(at)) {
+      stop_arg(name("lab"), sprintf("must have one label per value of '%s'", name("at")))
+    }
+  }
+  unit <- check_number(unit, name("unit"))
+  if (unit < 0) stop_arg(name("unit"), "must be >= 0")
+  len <- check_count(len, name("len"), min = 0, max = 100)
+  list(at = if (is.null(at)) numeric() else as.double(at),
+       lab = if (is.null(lab)) character() else enc2utf8(as.character(lab)),
+       unit = unit, len = len)
+}

@@ -235,6 +235,63 @@ BEGIN_RCPP
     return rcpp_result_gen;
 END_RCPP
 }
+// rglvtk_bg_set
+int rglvtk_bg_set(bool sphere, std::string fogtype, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material);
+RcppExport SEXP _rglvtk_rglvtk_bg_set(SEXP sphereSEXP, SEXP fogtypeSEXP, SEXP rgbSEXP, SEXP alphaSEXP, SEXP materialSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< bool >::type sphere(sphereSEXP);
+    Rcpp::traits::input_parameter< std::string >::type fogtype(fogtypeSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericMatrix >::type rgb(rgbSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type alpha(alphaSEXP);
+    Rcpp::traits::input_parameter< Rcpp::List >::type material(materialSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_bg_set(sphere, fogtype, rgb, alpha, material));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_bbox_set
+int rglvtk_bbox_set(Rcpp::List x, Rcpp::List y, Rcpp::List z, double marklen, bool relative, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material, std::string fontFile, int fontSize);
+RcppExport SEXP _rglvtk_rglvtk_bbox_set(SEXP xSEXP, SEXP ySEXP, SEXP zSEXP, SEXP marklenSEXP, SEXP relativeSEXP, SEXP rgbSEXP, SEXP alphaSEXP, SEXP materialSEXP, SEXP fontFileSEXP, SEXP fontSizeSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< Rcpp::List >::type x(xSEXP);
+    Rcpp::traits::input_parameter< Rcpp::List >::type y(ySEXP);
+    Rcpp::traits::input_parameter< Rcpp::List >::type z(zSEXP);
+    Rcpp::traits::input_parameter< double >::type marklen(marklenSEXP);
+    Rcpp::traits::input_parameter< bool >::type relative(relativeSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericMatrix >::type rgb(rgbSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type alpha(alphaSEXP);
+    Rcpp::traits::input_parameter< Rcpp::List >::type material(materialSEXP);
+    Rcpp::traits::input_parameter< std::string >::type fontFile(fontFileSEXP);
+    Rcpp::traits::input_parameter< int >::type fontSize(fontSizeSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_bbox_set(x, y, z, marklen, relative, rgb, alpha, material, fontFile, fontSize));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_bbox_edges
+Rcpp::List rglvtk_bbox_edges(Rcpp::NumericVector lo, Rcpp::NumericVector hi, Rcpp::NumericVector eye);
+RcppExport SEXP _rglvtk_rglvtk_bbox_edges(SEXP loSEXP, SEXP hiSEXP, SEXP eyeSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type lo(loSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type hi(hiSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type eye(eyeSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_bbox_edges(lo, hi, eye));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_bbox_ticks
+Rcpp::List rglvtk_bbox_ticks(Rcpp::List axis, double lo, double hi);
+RcppExport SEXP _rglvtk_rglvtk_bbox_ticks(SEXP axisSEXP, SEXP loSEXP, SEXP hiSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< Rcpp::List >::type axis(axisSEXP);
+    Rcpp::traits::input_parameter< double >::type lo(loSEXP);
+    Rcpp::traits::input_parameter< double >::type hi(hiSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_bbox_ticks(axis, lo, hi));
+    return rcpp_result_gen;
+END_RCPP
+}
 // rglvtk_pop
 bool rglvtk_pop(std::string type);
 RcppExport SEXP _rglvtk_rglvtk_pop(SEXP typeSEXP) {
@@ -313,6 +370,10 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_texts_add", (DL_FUNC) &_rglvtk_rglvtk_texts_add, 10},
     {"_rglvtk_rglvtk_light_add", (DL_FUNC) &_rglvtk_rglvtk_light_add, 6},
     {"_rglvtk_rglvtk_viewpoint_set", (DL_FUNC) &_rglvtk_rglvtk_viewpoint_set, 5},
+    {"_rglvtk_rglvtk_bg_set", (DL_FUNC) &_rglvtk_rglvtk_bg_set, 5},
+    {"_rglvtk_rglvtk_bbox_set", (DL_FUNC) &_rglvtk_rglvtk_bbox_set, 10},
+    {"_rglvtk_rglvtk_bbox_edges", (DL_FUNC) &_rglvtk_rglvtk_bbox_edges, 3},
+    {"_rglvtk_rglvtk_bbox_ticks", (DL_FUNC) &_rglvtk_rglvtk_bbox_ticks, 3},
     {"_rglvtk_rglvtk_pop", (DL_FUNC) &_rglvtk_rglvtk_pop, 1},
     {"_rglvtk_rglvtk_clear", (DL_FUNC) &_rglvtk_rglvtk_clear, 1},
     {"_rglvtk_rglvtk_scene", (DL_FUNC) &_rglvtk_rglvtk_scene, 0},

@@ -308,6 +308,118 @@ int rglvtk_viewpoint_set(double theta, double phi, double fov, double zoom, bool
   return id;
 }
 
+// [[Rcpp::export(rng = false)]]
+int rglvtk_bg_set(bool sphere, std::string fogtype, Rcpp::NumericMatrix rgb,
+                  Rcpp::NumericVector alpha, Rcpp::List material) {
+  rglvtk::model::Background bg;
+  bg.sphere = sphere;
+  bg.fog = fogtype == "linear" ? rglvtk::model::FogType::Linear
+           : fogtype == "exp"  ? rglvtk::model::FogType::Exp
+           : fogtype == "exp2" ? rglvtk::model::FogType::Exp2
+                               : rglvtk::model::FogType::NoFog;
+  const rglvtk::model::ColorSpec colors = toColorSpec(rgb, alpha);
+  colors.check();
+  bg.color = colors.at(0);
+  bg.color.a = 1.0;
+  bg.sphereColor = colors.at(1);
+  bg.material = toMaterial(material);
+  bg.texture = textureOf(bg.material);
+  rglvtk::device::Device& device = manager().currentDevice();
+  const rglvtk::model::Background previous = device.scene().background();
+  const int id = device.scene().setBackground(bg);
+  try {
+    device.changed();
+  } catch (...) {
+    device.scene().setBackground(previous);
+    throw;
+  }
+  EventLoop::processPending();
+  return id;
+}
+
+rglvtk::model::AxisTicks toAxis(const Rcpp::List& axis) {
+  rglvtk::model::AxisTicks a;
+  Rcpp::NumericVector at = axis["at"];
+  a.at.assign(at.begin(), at.end());
+  Rcpp::CharacterVector lab = axis["lab"];
+  for (R_xlen_t i = 0; i < lab.size(); ++i) a.labels.push_back(Rcpp::as<std::string>(lab[i]));
+  a.unit = Rcpp::as<double>(axis["unit"]);
+  a.len = Rcpp::as<int>(axis["len"]);
+  return a;
+}
+
+// [[Rcpp::export(rng = false)]]
+int rglvtk_bbox_set(Rcpp::List x, Rcpp::List y, Rcpp::List z, double marklen, bool relative,
+                    Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material,
+                    std::string fontFile, int fontSize) {
+  rglvtk::model::BBoxDecoration deco;
+  deco.axes = {toAxis(x), toAxis(y), toAxis(z)};
+  deco.marklen = marklen;
+  deco.marklenRelative = relative;
+  const rglvtk::model::ColorSpec colors = toColorSpec(rgb, alpha);
+  colors.check();
+  deco.boxColor = colors.at(0);
+  deco.tickColor = colors.at(1);
+  deco.material = toMaterial(material);
+  deco.fontFile = fontFile;
+  deco.fontSize = fontSize;
+  rglvtk::device::Device& device = manager().currentDevice();
+  const int id = device.scene().setBBox(deco);
+  try {
+    device.changed();
+  } catch (...) {
+    device.scene().pop(StackType::BBox);
+    throw;
+  }
+  EventLoop::processPending();
+  return id;
+}
+
+// The contour-edge choice of thesis 5.5.2 on its own, for exact tests.
+// [[Rcpp::export(rng = false)]]
+Rcpp::List rglvtk_bbox_edges(Rcpp::NumericVector lo, Rcpp::NumericVector hi,
+                             Rcpp::NumericVector eye) {
+  rglvtk::model::Bounds box;
+  box.add(lo.begin());
+  box.add(hi.begin());
+  const rglvtk::model::Vec3 e = {eye[0], eye[1], eye[2]};
+  const rglvtk::model::Vec3 c = box.center();
+  const rglvtk::model::EdgeChoice choice =
+      rglvtk::model::chooseEdges(box, e, false, rglvtk::model::sub(e, c));
+  Rcpp::LogicalVector faces(6);
+  for (int i = 0; i < 6; ++i) faces[i] = choice.visibleFaces[static_cast<std::size_t>(i)];
+  Rcpp::IntegerMatrix contour(static_cast<int>(choice.contour.size()), 2);
+  for (std::size_t i = 0; i < choice.contour.size(); ++i) {
+    contour(static_cast<int>(i), 0) = choice.contour[i][0] + 1;  // the thesis counts from 1
+    contour(static_cast<int>(i), 1) = choice.contour[i][1] + 1;
+  }
+  Rcpp::IntegerMatrix axes(3, 2);
+  for (int a = 0; a < 3; ++a) {
+    for (int k = 0; k < 2; ++k) {
+      const int v = choice.axisEdge[static_cast<std::size_t>(a)][static_cast<std::size_t>(k)];
+      axes(a, k) = v < 0 ? NA_INTEGER : v + 1;
+    }
+  }
+  return Rcpp::List::create(Rcpp::Named("faces") = faces, Rcpp::Named("contour") = contour,
+                            Rcpp::Named("axes") = axes);
+}
+
+// Tick values and labels of one axis, for exact tests of the tick rules.
+// [[Rcpp::export(rng = false)]]
+Rcpp::List rglvtk_bbox_ticks(Rcpp::List axis, double lo, double hi) {
+  bool capped = false;
+  const std::vector<rglvtk::model::Tick> ticks =
+      rglvtk::model::ticksFor(toAxis(axis), lo, hi, &capped);
+  Rcpp::NumericVector values(static_cast<R_xlen_t>(ticks.size()));
+  Rcpp::CharacterVector labels(static_cast<R_xlen_t>(ticks.size()));
+  for (std::size_t i = 0; i < ticks.size(); ++i) {
+    values[static_cast<R_xlen_t>(i)] = ticks[i].value;
+    labels[static_cast<R_xlen_t>(i)] = ticks[i].label;
+  }
+  return Rcpp::List::create(Rcpp::Named("at") = values, Rcpp::Named("labels") = labels,
+                            Rcpp::Named("capped") = capped);
+}
+
 // Returns whether there was something to remove.
 // [[Rcpp::export(rng = false)]]
 bool rglvtk_pop(std::string type) {
@@ -366,7 +478,7 @@ Rcpp::List rglvtk_scene() {
 
   const rglvtk::model::Viewpoint& vp = scene.viewpoint();
   const rglvtk::model::CameraFrame cam =
-      rglvtk::model::frameCamera(vp, scene.dataBounds(), width, height);
+      rglvtk::model::frameCamera(vp, scene.framingBounds(), width, height);
   auto vec = [](const rglvtk::model::Vec3& v) { return Rcpp::NumericVector::create(v[0], v[1], v[2]); };
   const rglvtk::model::Bounds& b = scene.dataBounds();
   SEXP bounds = R_NilValue;
@@ -374,6 +486,33 @@ Rcpp::List rglvtk_scene() {
   if (!b.empty) {
     boundsVector = Rcpp::NumericVector::create(b.lo[0], b.hi[0], b.lo[1], b.hi[1], b.lo[2], b.hi[2]);
     bounds = boundsVector;
+  }
+  const rglvtk::device::Device::PipelineInfo pipe = device.pipeline();
+  SEXP bboxInfo = R_NilValue;
+  Rcpp::List bboxList;
+  if (scene.bbox() && !scene.dataBounds().empty) {
+    // What the decoration shows from the model's camera (thesis 5.5.2).
+    const rglvtk::model::Bounds& box = scene.dataBounds();
+    const rglvtk::model::EdgeChoice choice = rglvtk::model::chooseEdges(
+        box, cam.position, cam.orthographic, rglvtk::model::sub(cam.position, cam.focalPoint));
+    Rcpp::IntegerMatrix edges(3, 2);
+    Rcpp::IntegerVector ticks(3);
+    for (int a = 0; a < 3; ++a) {
+      for (int k = 0; k < 2; ++k) {
+        const int v = choice.axisEdge[static_cast<std::size_t>(a)][static_cast<std::size_t>(k)];
+        edges(a, k) = v < 0 ? NA_INTEGER : v + 1;
+      }
+      ticks[a] = static_cast<int>(
+          rglvtk::model::ticksFor(scene.bbox()->axes[static_cast<std::size_t>(a)], box.lo[a],
+                                  box.hi[a], nullptr)
+              .size());
+    }
+    bboxList = Rcpp::List::create(Rcpp::Named("id") = scene.bboxId(),
+                                  Rcpp::Named("edges") = edges, Rcpp::Named("ticks") = ticks);
+    bboxInfo = bboxList;
+  } else if (scene.bbox()) {
+    bboxList = Rcpp::List::create(Rcpp::Named("id") = scene.bboxId());
+    bboxInfo = bboxList;
   }
   return Rcpp::List::create(
       Rcpp::Named("device") = Rcpp::List::create(
@@ -390,8 +529,15 @@ Rcpp::List rglvtk_scene() {
           Rcpp::Named("near") = cam.nearPlane, Rcpp::Named("far") = cam.farPlane,
           Rcpp::Named("orthographic") = cam.orthographic,
           Rcpp::Named("angle") = cam.viewAngle, Rcpp::Named("scale") = cam.parallelScale),
-      Rcpp::Named("background") =
-          Rcpp::List::create(Rcpp::Named("color") = colorToR(scene.background().color)),
+      Rcpp::Named("background") = Rcpp::List::create(
+          Rcpp::Named("id") = scene.backgroundId(),
+          Rcpp::Named("color") = colorToR(scene.background().color),
+          Rcpp::Named("sphere") = scene.background().sphere,
+          Rcpp::Named("fog") = rglvtk::model::fogTypeName(scene.background().fog)),
+      Rcpp::Named("bbox") = bboxInfo,
+      Rcpp::Named("pipeline") = Rcpp::List::create(
+          Rcpp::Named("background.sphere") = pipe.backgroundSphere,
+          Rcpp::Named("fogged.shapes") = static_cast<double>(pipe.foggedShapes)),
       Rcpp::Named("shapes") = Rcpp::List::create(
           Rcpp::Named("id") = shapeId, Rcpp::Named("kind") = shapeKind,
           Rcpp::Named("vertices") = vertices, Rcpp::Named("primitives") = primitives,

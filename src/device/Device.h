@@ -35,6 +35,8 @@ class Device {
 
   void size(int& width, int& height) const { window_.size(width, height); }
   std::size_t actorCount() const { return renderer_.actorCount(); }
+  using PipelineInfo = vtk::SceneRenderer::Pipeline;
+  PipelineInfo pipeline() const { return renderer_.pipeline(); }
 
   // Call after every change of the scene: a shown window redraws now, an
   // offscreen one when it is next read.

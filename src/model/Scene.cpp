@@ -8,12 +8,26 @@ namespace model {
 
 Scene::Scene() {
   setViewpoint(Viewpoint{});
+  setBackground(Background{});
   pushLight(Light{});
 }
 
-void Scene::setBackground(const Background& bg) {
+int Scene::setBackground(const Background& bg) {
   background_ = bg;
+  backgroundId_ = nextId_++;
   ++revision_;
+  return backgroundId_;
+}
+
+int Scene::setBBox(const BBoxDecoration& bbox) {
+  bbox_ = bbox;
+  bboxId_ = nextId_++;
+  ++revision_;
+  return bboxId_;
+}
+
+Bounds Scene::framingBounds() const {
+  return bbox_ ? decoratedBounds(*bbox_, dataBounds_) : dataBounds_;
 }
 
 int Scene::setViewpoint(const Viewpoint& vp) {
@@ -60,7 +74,10 @@ bool Scene::pop(StackType type) {
       lights_.pop_back();
       break;
     case StackType::BBox:
-      return false;  // the bounding-box decoration is not part of this scene model yet
+      if (!bbox_) return false;
+      bbox_.reset();
+      bboxId_ = 0;
+      break;
   }
   ++revision_;
   return true;
@@ -78,7 +95,10 @@ bool Scene::clear(StackType type) {
       lights_.clear();
       break;
     case StackType::BBox:
-      return false;
+      if (!bbox_) return false;
+      bbox_.reset();
+      bboxId_ = 0;
+      break;
   }
   ++revision_;
   return true;

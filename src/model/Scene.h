@@ -4,6 +4,9 @@
 #include <memory>
 #include <vector>
 
+#include <optional>
+
+#include "model/BBox.h"
 #include "model/Background.h"
 #include "model/Light.h"
 #include "model/Shape.h"
@@ -34,7 +37,14 @@ class Scene {
   Scene();
 
   const Background& background() const { return background_; }
-  void setBackground(const Background& bg);
+  // Replaces the background; returns its new id.
+  int setBackground(const Background& bg);
+  int backgroundId() const { return backgroundId_; }
+
+  // The optional bounding-box decoration; popping "bbox" removes it.
+  const std::optional<BBoxDecoration>& bbox() const { return bbox_; }
+  int setBBox(const BBoxDecoration& bbox);
+  int bboxId() const { return bboxId_; }
   const Viewpoint& viewpoint() const { return viewpoint_; }
   // Replaces the viewpoint; returns its new id.
   int setViewpoint(const Viewpoint& vp);
@@ -57,6 +67,8 @@ class Scene {
 
   // Bounds of all shapes: grown on push, recomputed on pop and clear.
   const Bounds& dataBounds() const { return dataBounds_; }
+  // What the view frames: the data, or the decorated box with its ticks.
+  Bounds framingBounds() const;
   bool hasTranslucentShapes() const;
 
   // Bumped on every change; the VTK layer syncs when it differs from its own.
@@ -68,6 +80,9 @@ class Scene {
   Viewpoint viewpoint_;
   int viewpointId_ = 0;
   Background background_;
+  int backgroundId_ = 0;
+  std::optional<BBoxDecoration> bbox_;
+  int bboxId_ = 0;
   std::vector<Entry<Shape>> shapes_;
   std::vector<Entry<Light>> lights_;
   Bounds dataBounds_;

@@ -52,9 +52,7 @@ RenderWindow::~RenderWindow() {
   }
 }
 
-void RenderWindow::addRenderer(SceneRenderer& renderer) {
-  impl_->window->AddRenderer(renderer.renderer());
-}
+void RenderWindow::addRenderer(SceneRenderer& renderer) { renderer.attach(impl_->window); }
 
 void RenderWindow::render() { impl_->window->Render(); }
 

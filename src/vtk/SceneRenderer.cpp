@@ -8,10 +8,14 @@
 #include <vtkCamera.h>
 #include <vtkCommand.h>
 #include <vtkLight.h>
+#include <vtkLightCollection.h>
 #include <vtkNew.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
+#include "model/Spheres.h"
 #include "model/Viewpoint.h"
+#include "vtk/BBoxActor.h"
 #include "vtk/Messages.h"
 #include "vtk/ShapeActors.h"
 
@@ -20,6 +24,7 @@ namespace vtk {
 
 struct SceneRenderer::Impl {
   vtkNew<vtkRenderer> renderer;
+  vtkRenderWindow* window = nullptr;
   std::uint64_t syncedRevision = 0;
   int syncedWidth = 0;
   int syncedHeight = 0;
@@ -27,13 +32,43 @@ struct SceneRenderer::Impl {
   std::vector<int> lightIds;
   model::Color lightAmbient{0, 0, 0, 1};
 
+  // The background: its id, and with sphere = TRUE a renderer of its own
+  // on the layer below the scene, whose camera shares only the orientation.
+  int backgroundId = 0;
+  model::Background background;
+  vtkSmartPointer<vtkRenderer> sphereRenderer;
+  std::unique_ptr<ShapeActors> sphere;
+
+  int bboxId = 0;
+  std::unique_ptr<BBoxActor> bbox;
+
   vtkNew<vtkCallbackCommand> beforeRender;
+  vtkNew<vtkCallbackCommand> beforeBackground;
 
   void syncShapes(const model::Scene& scene);
-  void updateForView();
   bool syncLights(const model::Scene& scene);
+  void syncBackground(const model::Scene& scene);
+  void syncBBox(const model::Scene& scene);
   void syncCamera(const model::Scene& scene, int width, int height);
+  void updateForView();
+  void updateBackgroundCamera();
 };
+
+namespace {
+
+template <typename F>
+void guarded(const char* what, F f) {
+  // VTK callbacks: nothing may escape into VTK or R.
+  try {
+    f();
+  } catch (const std::exception& e) {
+    pushMessage(std::string(what) + " failed: " + e.what());
+  } catch (...) {
+    pushMessage(std::string(what) + " failed");
+  }
+}
+
+}  // namespace
 
 SceneRenderer::SceneRenderer() : impl_(std::make_unique<Impl>()) {
   vtkRenderer* r = impl_->renderer;
@@ -44,34 +79,64 @@ SceneRenderer::SceneRenderer() : impl_(std::make_unique<Impl>()) {
   r->TwoSidedLightingOn();
   r->LightFollowCameraOn();  // moves viewpoint-relative (camera) lights
   // Every render, also those VTK's interactors start, first brings the
-  // view-dependent parts of shapes up to date.
+  // view-dependent parts of the scene up to date.
   impl_->beforeRender->SetClientData(impl_.get());
   impl_->beforeRender->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
-    try {
-      static_cast<Impl*>(self)->updateForView();
-    } catch (const std::exception& e) {
-      pushMessage(std::string("preparing the render failed: ") + e.what());
-    } catch (...) {
-      pushMessage("preparing the render failed");
-    }
+    guarded("preparing the render", [self] { static_cast<Impl*>(self)->updateForView(); });
   });
   r->AddObserver(vtkCommand::StartEvent, impl_->beforeRender);
+  impl_->beforeBackground->SetClientData(impl_.get());
+  impl_->beforeBackground->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+    guarded("preparing the background",
+            [self] { static_cast<Impl*>(self)->updateBackgroundCamera(); });
+  });
+}
+
+// The window goes first (Device's member order) and removes all renderers.
+SceneRenderer::~SceneRenderer() = default;
+
+void SceneRenderer::attach(vtkRenderWindow* window) {
+  impl_->window = window;
+  window->AddRenderer(impl_->renderer);
 }
 
 void SceneRenderer::Impl::updateForView() {
   vtkCamera* cam = renderer->GetActiveCamera();
-  double p[3], f[3];
+  double p[3], f[3], range[2];
   cam->GetPosition(p);
   cam->GetFocalPoint(f);
+  cam->GetClippingRange(range);
   const model::Vec3 eye = {p[0], p[1], p[2]};
   const model::Vec3 towards = {p[0] - f[0], p[1] - f[1], p[2] - f[2]};
   const bool ortho = cam->GetParallelProjection() != 0;
   for (auto& entry : shapes) {
     if (entry.second->needsViewUpdates()) entry.second->updateForView(eye, towards, ortho);
+    if (entry.second->fogged()) entry.second->setFogRange(range[0], range[1], ortho);
   }
+  if (bbox) bbox->updateForView(eye, towards, ortho);
 }
 
-SceneRenderer::~SceneRenderer() = default;
+void SceneRenderer::Impl::updateBackgroundCamera() {
+  if (!sphereRenderer) return;
+  vtkCamera* main = renderer->GetActiveCamera();
+  vtkCamera* cam = sphereRenderer->GetActiveCamera();
+  double p[3], f[3];
+  main->GetPosition(p);
+  main->GetFocalPoint(f);
+  // At the sphere's centre, looking the way the scene's camera looks: the
+  // sphere turns with the view but never moves with it.
+  cam->SetPosition(0, 0, 0);
+  cam->SetFocalPoint(f[0] - p[0], f[1] - p[1], f[2] - p[2]);
+  cam->SetViewUp(main->GetViewUp());
+  cam->SetViewAngle(main->GetParallelProjection() ? 60.0 : main->GetViewAngle());
+  cam->SetUseHorizontalViewAngle(main->GetUseHorizontalViewAngle());
+  cam->SetClippingRange(0.01, 10.0);
+  if (sphere && sphere->needsViewUpdates()) {
+    const model::Vec3 eye = {0, 0, 0};
+    const model::Vec3 towards = {p[0] - f[0], p[1] - f[1], p[2] - f[2]};
+    sphere->updateForView(eye, towards, false);
+  }
+}
 
 void SceneRenderer::Impl::syncShapes(const model::Scene& scene) {
   std::set<int> present;
@@ -88,6 +153,7 @@ void SceneRenderer::Impl::syncShapes(const model::Scene& scene) {
     if (shapes.count(e.id) != 0) continue;
     auto actors = makeShapeActors(e.object);
     actors->setLightAmbient(lightAmbient);
+    actors->setFog(background.fog, background.color);
     actors->addTo(renderer);
     shapes.emplace(e.id, std::move(actors));
   }
@@ -135,12 +201,72 @@ bool SceneRenderer::Impl::syncLights(const model::Scene& scene) {
     black->SetAmbientColor(0, 0, 0);
     renderer->AddLight(black);
   }
+  if (sphereRenderer) sphereRenderer->SetLightCollection(renderer->GetLights());
   return true;
+}
+
+void SceneRenderer::Impl::syncBackground(const model::Scene& scene) {
+  if (scene.backgroundId() == backgroundId) return;
+  backgroundId = scene.backgroundId();
+  background = scene.background();
+  const model::Color& c = background.color;
+  renderer->SetBackground(c.r, c.g, c.b);
+  for (auto& entry : shapes) entry.second->setFog(background.fog, background.color);
+
+  if (sphereRenderer) {
+    if (sphere) sphere->removeFrom(sphereRenderer);
+    sphere.reset();
+    if (window) window->RemoveRenderer(sphereRenderer);
+    sphereRenderer->RemoveObserver(beforeBackground);
+    sphereRenderer = nullptr;
+    renderer->SetLayer(0);
+    if (window) window->SetNumberOfLayers(1);
+  }
+  if (!background.sphere || !window) return;
+  // The scene moves up a layer and keeps the sphere's colour buffer.
+  sphereRenderer = vtkSmartPointer<vtkRenderer>::New();
+  sphereRenderer->SetLayer(0);
+  sphereRenderer->SetBackground(c.r, c.g, c.b);
+  sphereRenderer->SetBackgroundAlpha(1.0);
+  sphereRenderer->AutomaticLightCreationOff();
+  sphereRenderer->TwoSidedLightingOn();
+  sphereRenderer->SetLightCollection(renderer->GetLights());
+  sphereRenderer->InteractiveOff();
+  sphereRenderer->AddObserver(vtkCommand::StartEvent, beforeBackground);
+  renderer->SetLayer(1);
+  window->SetNumberOfLayers(2);
+  window->AddRenderer(sphereRenderer);
+
+  model::ColorSpec colors;
+  colors.colors = {background.sphereColor};
+  colors.alphas = {background.sphereColor.a};
+  model::Material m = background.material;
+  m.front = model::FaceStyle::Cull;  // seen from inside: only the back side shows
+  const double origin[3] = {0, 0, 0};
+  auto shape = std::make_shared<const model::SphereSet>(model::SphereSet::fromCoordinates(
+      origin, origin + 1, origin + 2, 1, {1.0}, colors, m, background.texture));
+  sphere = makeShapeActors(shape);
+  sphere->setLightAmbient(lightAmbient);
+  sphere->addTo(sphereRenderer);
+}
+
+void SceneRenderer::Impl::syncBBox(const model::Scene& scene) {
+  if (scene.bboxId() != bboxId) {
+    if (bbox) bbox->removeFrom(renderer);
+    bbox.reset();
+    bboxId = scene.bboxId();
+    if (scene.bbox()) {
+      const model::BBoxDecoration& deco = *scene.bbox();
+      bbox = std::make_unique<BBoxActor>(deco, deco.fontFile, deco.fontSize);
+      bbox->addTo(renderer);
+    }
+  }
+  if (bbox) bbox->setBox(scene.dataBounds());
 }
 
 void SceneRenderer::Impl::syncCamera(const model::Scene& scene, int width, int height) {
   const model::CameraFrame f =
-      model::frameCamera(scene.viewpoint(), scene.dataBounds(), width, height);
+      model::frameCamera(scene.viewpoint(), scene.framingBounds(), width, height);
   vtkCamera* cam = renderer->GetActiveCamera();
   cam->SetFocalPoint(f.focalPoint[0], f.focalPoint[1], f.focalPoint[2]);
   cam->SetPosition(f.position[0], f.position[1], f.position[2]);
@@ -163,13 +289,14 @@ void SceneRenderer::sync(const model::Scene& scene, int width, int height) {
       s.syncedHeight == height) {
     return;
   }
-  const model::Color& c = scene.background().color;
-  s.renderer->SetBackground(c.r, c.g, c.b);
   const bool lightsChanged = s.syncLights(scene);
+  s.syncBackground(scene);
   s.syncShapes(scene);
   if (lightsChanged) {
     for (auto& entry : s.shapes) entry.second->setLightAmbient(s.lightAmbient);
+    if (s.sphere) s.sphere->setLightAmbient(s.lightAmbient);
   }
+  s.syncBBox(scene);
   s.syncCamera(scene, width, height);
   s.syncedRevision = scene.revision();
   s.syncedWidth = width;
@@ -182,6 +309,13 @@ std::size_t SceneRenderer::actorCount() const {
   std::size_t n = 0;
   for (const auto& entry : impl_->shapes) n += entry.second->actorCount();
   return n;
+}
+
+SceneRenderer::Pipeline SceneRenderer::pipeline() const {
+  Pipeline p;
+  p.backgroundSphere = static_cast<bool>(impl_->sphereRenderer);
+  for (const auto& entry : impl_->shapes) p.foggedShapes += entry.second->fogged() ? 1 : 0;
+  return p;
 }
 
 }  // namespace vtk

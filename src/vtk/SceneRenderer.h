@@ -1,10 +1,12 @@
 #pragma once
+#include <array>
 #include <cstdint>
 #include <memory>
 
 #include "model/Scene.h"
 
 class vtkRenderer;
+class vtkRenderWindow;
 
 namespace rglvtk {
 namespace vtk {
@@ -23,6 +25,15 @@ class SceneRenderer {
   void sync(const model::Scene& scene, int width, int height);
 
   vtkRenderer* renderer() const;
+  // Adds the scene's renderer(s) to the window.
+  void attach(vtkRenderWindow* window);
+
+  // What runs, for rgl.scene(): only what the scene calls for.
+  struct Pipeline {
+    bool backgroundSphere = false;
+    std::size_t foggedShapes = 0;
+  };
+  Pipeline pipeline() const;
   // Number of VTK actors drawing shapes (two for faces whose sides differ).
   std::size_t actorCount() const;
 

@@ -1,6 +1,7 @@
 #include "vtk/ShapeActors.h"
 
 #include <algorithm>
+#include <string>
 
 #include <vtkActor.h>
 #include <vtkCellArray.h>
@@ -71,10 +72,55 @@ struct ShapeActors::Impl {
   std::shared_ptr<const model::Shape> shape;
   ShapeDrawing drawing;
   std::vector<SideActor> sides;
+  // The fragment-shader additions in force; the shader is rebuilt only when
+  // they change.
   bool ambientShader = false;
+  model::FogType fog = model::FogType::NoFog;
 
   void updateVisibleFaces(SideActor& side, const std::vector<vtkIdType>& ids);
+  void updateShader(bool ambient, model::FogType fogType);
 };
+
+// Appends to VTK's lighting code, where gl_FragData[0] holds the lit colour:
+// the ambient term (see setLightAmbient) and the fog of SPEC 6, with the eye
+// distance of the fragment from 1 / gl_FragCoord.w (perspective) or from the
+// depth (orthographic).
+void ShapeActors::Impl::updateShader(bool ambient, model::FogType fogType) {
+  if (ambient == ambientShader && fogType == fog) return;
+  std::string code = "//VTK::Light::Impl\n";
+  if (ambient) code += "  gl_FragData[0].rgb += rglAmbient;\n";
+  if (fogType != model::FogType::NoFog) {
+    code +=
+        "  {\n"
+        "    float rglZ = rglFogOrtho > 0.5 ? mix(rglFogNear, rglFogFar, gl_FragCoord.z)\n"
+        "                                   : 1.0 / gl_FragCoord.w;\n"
+        "    float rglF = 1.0;\n";
+    switch (fogType) {
+      case model::FogType::Linear:
+        code += "    rglF = (rglFogFar - rglZ) / (rglFogFar - rglFogNear);\n";
+        break;
+      case model::FogType::Exp:
+        code += "    rglF = exp(-rglZ / rglFogFar);\n";
+        break;
+      default:
+        code += "    rglF = exp(-(rglZ / rglFogFar) * (rglZ / rglFogFar));\n";
+        break;
+    }
+    code +=
+        "    gl_FragData[0].rgb = mix(rglFogColor, gl_FragData[0].rgb, clamp(rglF, 0.0, 1.0));\n"
+        "  }\n";
+  }
+  for (auto& side : sides) {
+    vtkShaderProperty* sp = side.actor->GetShaderProperty();
+    sp->ClearAllFragmentShaderReplacements();
+    if (ambient || fogType != model::FogType::NoFog) {
+      // VTK declares custom uniforms itself (//VTK::CustomUniforms::Dec).
+      sp->AddFragmentShaderReplacement("//VTK::Light::Impl", true, code, false);
+    }
+  }
+  ambientShader = ambient;
+  fog = fogType;
+}
 
 ShapeActors::ShapeActors(std::shared_ptr<const model::Shape> shape, ShapeDrawing drawing)
     : impl_(std::make_unique<Impl>()) {
@@ -230,20 +276,37 @@ void ShapeActors::setLightAmbient(const model::Color& sum) {
       static_cast<float>(std::min(1.0, m.ambient.g * sum.g + m.emission.g)),
       static_cast<float>(std::min(1.0, m.ambient.b * sum.b + m.emission.b))};
   const bool needed = term[0] > 0 || term[1] > 0 || term[2] > 0;
-  if (!needed && !impl_->ambientShader) return;  // the default: nothing to add, no shader change
+  // The default (no material ambient or emission) adds no shader code.
+  impl_->updateShader(needed, impl_->fog);
+  if (!needed) return;
   for (auto& side : impl_->sides) {
-    vtkShaderProperty* sp = side.actor->GetShaderProperty();
-    if (!impl_->ambientShader) {
-      // VTK declares custom uniforms itself (//VTK::CustomUniforms::Dec).
-      sp->AddFragmentShaderReplacement("//VTK::Light::Impl", true,
-                                       "//VTK::Light::Impl\n"
-                                       "  gl_FragData[0].rgb += rglAmbient;\n",
-                                       false);
-    }
-    sp->GetFragmentCustomUniforms()->SetUniform3f("rglAmbient", term);
+    side.actor->GetShaderProperty()->GetFragmentCustomUniforms()->SetUniform3f("rglAmbient",
+                                                                               term);
   }
-  impl_->ambientShader = true;
 }
+
+void ShapeActors::setFog(model::FogType type, const model::Color& color) {
+  if (!impl_->shape->material().fog) type = model::FogType::NoFog;
+  impl_->updateShader(impl_->ambientShader, type);
+  if (type == model::FogType::NoFog) return;
+  const float c[3] = {static_cast<float>(color.r), static_cast<float>(color.g),
+                      static_cast<float>(color.b)};
+  for (auto& side : impl_->sides) {
+    side.actor->GetShaderProperty()->GetFragmentCustomUniforms()->SetUniform3f("rglFogColor", c);
+  }
+}
+
+void ShapeActors::setFogRange(double nearPlane, double farPlane, bool orthographic) {
+  if (impl_->fog == model::FogType::NoFog) return;
+  for (auto& side : impl_->sides) {
+    vtkUniforms* u = side.actor->GetShaderProperty()->GetFragmentCustomUniforms();
+    u->SetUniformf("rglFogNear", static_cast<float>(nearPlane));
+    u->SetUniformf("rglFogFar", static_cast<float>(farPlane));
+    u->SetUniformf("rglFogOrtho", orthographic ? 1.0f : 0.0f);
+  }
+}
+
+bool ShapeActors::fogged() const { return impl_->fog != model::FogType::NoFog; }
 
 }  // namespace vtk
 }  // namespace rglvtk

@@ -8,6 +8,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkTexture.h>
 
+#include "model/Background.h"
 #include "model/Color.h"
 #include "model/Material.h"
 #include "model/Shape.h"
@@ -52,6 +53,13 @@ class ShapeActors {
   // colours (OpenGL: ambient = material ambient * sum of light ambients,
   // plus emission; VTK has neither term, so it is added here).
   void setLightAmbient(const model::Color& lightAmbientSum);
+
+  // Fog of the background (only shapes whose material has fog = TRUE take
+  // it; others, and fog "none", carry no fog shader code).
+  void setFog(model::FogType type, const model::Color& color);
+  // Before each render: the camera's depth range the fog is measured in.
+  void setFogRange(double nearPlane, double farPlane, bool orthographic);
+  bool fogged() const;
 
   std::size_t actorCount() const;
 

@@ -1,0 +1,78 @@
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include "model/Color.h"
+#include "model/Material.h"
+#include "model/geom.h"
+
+namespace rglvtk {
+namespace model {
+
+// Tick marks of one axis (thesis 4.3.7, SPEC 7): user values `at` (with
+// labels), else multiples of `unit` > 0, else `len` ticks evenly over the
+// extent.
+struct AxisTicks {
+  std::vector<double> at;
+  std::vector<std::string> labels;  // for `at`; empty: formatted values
+  double unit = 0.0;
+  int len = 5;
+};
+
+struct Tick {
+  double value;
+  std::string label;
+};
+
+// At most this many ticks per axis; more (a unit tiny against the extent)
+// fall back to `len` ticks, with a warning from ticksFor().
+constexpr std::size_t kMaxTicks = 100;
+
+// The ticks of one axis over [lo, hi]: values outside it, NA and duplicates
+// are dropped. `capped` is set when the unit method asked for more than
+// kMaxTicks.
+std::vector<Tick> ticksFor(const AxisTicks& axis, double lo, double hi, bool* capped);
+
+// Labels for computed ticks: shortest decimal form that tells neighbours apart.
+std::string formatTick(double value, double step);
+
+// The bounding-box decoration (thesis 4.3.7): a box around all shapes of
+// which only the inside of the far faces is drawn, in colors[0], with ticks
+// and labels in colors[1] on one contour edge per axis.
+struct BBoxDecoration {
+  std::array<AxisTicks, 3> axes;
+  double marklen = 15.0;
+  bool marklenRelative = true;
+  Color boxColor{0.4, 0.4, 0.6, 1.0};
+  Color tickColor{1, 1, 1, 1};
+  Material material;
+  std::string fontFile;  // TrueType file for the labels; empty: built-in
+  int fontSize = 14;
+};
+
+// Tick length in data units: the bounding sphere radius of `box` divided by
+// marklen when relative, else marklen.
+double tickLength(const BBoxDecoration& deco, const Bounds& box);
+
+// The box with room for its ticks and labels, which the view frames.
+Bounds decoratedBounds(const BBoxDecoration& deco, const Bounds& box);
+
+// Corner k of the box: bit 0 of k selects x hi, bit 1 y hi, bit 2 z hi (the
+// thesis's vertex k + 1 in figure 5.11).
+Vec3 boxCorner(const Bounds& box, int k);
+
+// Thesis 5.5.2: which faces' insides the eye sees (face 2a + s: axis a,
+// side s = 0 lo, 1 hi), the contour edges between seen and unseen faces, and
+// for each axis the contour edge parallel to it nearest the eye (corner
+// indices), or {-1, -1} when there is none (the eye inside the box).
+struct EdgeChoice {
+  std::array<bool, 6> visibleFaces{};
+  std::vector<std::array<int, 2>> contour;
+  std::array<std::array<int, 2>, 3> axisEdge{};
+};
+EdgeChoice chooseEdges(const Bounds& box, const Vec3& eye, bool orthographic,
+                       const Vec3& towardsEye);
+
+}  // namespace model
+}  // namespace rglvtk
