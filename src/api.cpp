@@ -5,6 +5,7 @@
 // layer against misuse of the internal functions.
 #include <Rcpp.h>
 
+#include <optional>
 #include <string>
 
 #include "device/DeviceManager.h"
@@ -29,19 +30,25 @@ using rglvtk::model::StackType;
 
 DeviceManager& manager() { return DeviceManager::instance(); }
 
-// Pushes with `push`, then shows the change; if showing fails the object is
-// popped again, so a failed call leaves the scene as it was.
-template <typename Push>
-int pushAndShow(rglvtk::device::Device& device, StackType type, Push push) {
-  const int id = push(device.scene());
+// Changes the scene with `change`, then shows it; if showing fails, `undo`
+// puts the scene back, so a failed call leaves it as it was.
+template <typename Change, typename Undo>
+int replaceAndShow(rglvtk::device::Device& device, Change change, Undo undo) {
+  const int id = change(device.scene());
   try {
     device.changed();
   } catch (...) {
-    device.scene().pop(type);
+    undo(device.scene());
     throw;
   }
   EventLoop::processPending();
   return id;
+}
+
+// Pushes onto a stack; undone by popping it again.
+template <typename Push>
+int pushAndShow(rglvtk::device::Device& device, StackType type, Push push) {
+  return replaceAndShow(device, push, [type](rglvtk::model::Scene& scene) { scene.pop(type); });
 }
 
 Color toColor(const Rcpp::NumericVector& rgb) {
@@ -297,15 +304,9 @@ int rglvtk_viewpoint_set(double theta, double phi, double fov, double zoom, bool
   vp.zoom = zoom;
   vp.interactive = interactive;
   const rglvtk::model::Viewpoint previous = device.scene().viewpoint();
-  const int id = device.scene().setViewpoint(vp);
-  try {
-    device.changed();
-  } catch (...) {
-    device.scene().setViewpoint(previous);
-    throw;
-  }
-  EventLoop::processPending();
-  return id;
+  return replaceAndShow(
+      device, [&](rglvtk::model::Scene& scene) { return scene.setViewpoint(vp); },
+      [&](rglvtk::model::Scene& scene) { scene.setViewpoint(previous); });
 }
 
 // [[Rcpp::export(rng = false)]]
@@ -326,15 +327,9 @@ int rglvtk_bg_set(bool sphere, std::string fogtype, Rcpp::NumericMatrix rgb,
   bg.texture = textureOf(bg.material);
   rglvtk::device::Device& device = manager().currentDevice();
   const rglvtk::model::Background previous = device.scene().background();
-  const int id = device.scene().setBackground(bg);
-  try {
-    device.changed();
-  } catch (...) {
-    device.scene().setBackground(previous);
-    throw;
-  }
-  EventLoop::processPending();
-  return id;
+  return replaceAndShow(
+      device, [&](rglvtk::model::Scene& scene) { return scene.setBackground(bg); },
+      [&](rglvtk::model::Scene& scene) { scene.setBackground(previous); });
 }
 
 rglvtk::model::AxisTicks toAxis(const Rcpp::List& axis) {
@@ -364,15 +359,16 @@ int rglvtk_bbox_set(Rcpp::List x, Rcpp::List y, Rcpp::List z, double marklen, bo
   deco.fontFile = fontFile;
   deco.fontSize = fontSize;
   rglvtk::device::Device& device = manager().currentDevice();
-  const int id = device.scene().setBBox(deco);
-  try {
-    device.changed();
-  } catch (...) {
-    device.scene().pop(StackType::BBox);
-    throw;
-  }
-  EventLoop::processPending();
-  return id;
+  const std::optional<rglvtk::model::BBoxDecoration> previous = device.scene().bbox();
+  return replaceAndShow(
+      device, [&](rglvtk::model::Scene& scene) { return scene.setBBox(deco); },
+      [&](rglvtk::model::Scene& scene) {
+        if (previous) {
+          scene.setBBox(*previous);
+        } else {
+          scene.pop(StackType::BBox);
+        }
+      });
 }
 
 // The contour-edge choice of thesis 5.5.2 on its own, for exact tests.

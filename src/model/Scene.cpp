@@ -62,39 +62,22 @@ int Scene::pushLight(const Light& light) {
   return id;
 }
 
-bool Scene::pop(StackType type) {
-  switch (type) {
-    case StackType::Shapes:
-      if (shapes_.empty()) return false;
-      shapes_.pop_back();
-      recomputeBounds();
-      break;
-    case StackType::Lights:
-      if (lights_.empty()) return false;
-      lights_.pop_back();
-      break;
-    case StackType::BBox:
-      if (!bbox_) return false;
-      bbox_.reset();
-      bboxId_ = 0;
-      break;
-  }
-  ++revision_;
-  return true;
-}
+bool Scene::pop(StackType type) { return remove(type, false); }
 
-bool Scene::clear(StackType type) {
+bool Scene::clear(StackType type) { return remove(type, true); }
+
+bool Scene::remove(StackType type, bool all) {
   switch (type) {
     case StackType::Shapes:
       if (shapes_.empty()) return false;
-      shapes_.clear();
+      shapes_.erase(all ? shapes_.begin() : shapes_.end() - 1, shapes_.end());
       recomputeBounds();
       break;
     case StackType::Lights:
       if (lights_.empty()) return false;
-      lights_.clear();
+      lights_.erase(all ? lights_.begin() : lights_.end() - 1, lights_.end());
       break;
-    case StackType::BBox:
+    case StackType::BBox:  // a slot: popping and clearing are the same
       if (!bbox_) return false;
       bbox_.reset();
       bboxId_ = 0;

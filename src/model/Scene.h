@@ -75,6 +75,8 @@ class Scene {
   std::uint64_t revision() const { return revision_; }
 
  private:
+  // The top object (all: every object) of a stack; false if it was empty.
+  bool remove(StackType type, bool all);
   void recomputeBounds();
 
   Viewpoint viewpoint_;
