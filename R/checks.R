@@ -75,6 +75,7 @@ check_colors <- function(x, name, single = FALSE) {
 }
 
 check_alpha <- function(x, name = "alpha") {
+  if (length(x) > 0L && all(is.na(x)) && is.logical(x)) stop_arg(name, "must be in [0, 1], without NA")
   if (!is.numeric(x) || length(x) == 0L) stop_arg(name, "must be numbers in [0, 1]")
   if (anyNA(x) || any(x < 0 | x > 1)) stop_arg(name, "must be in [0, 1], without NA")
   as.double(x)
@@ -97,6 +98,11 @@ check_face_style <- function(x, name) {
 # x works), checked to be numeric, of one length that R can index.
 check_xyz <- function(x, y, z) {
   if (missing(x) || is.null(x)) stop_arg("x", "must hold coordinates, not NULL")
+  # Before anything is copied or allocated: VTK's 32-bit counts and R's
+  # integer ids cannot address more vertices.
+  if (max(length(x), length(y), length(z)) > .Machine$integer.max) {
+    stop("more than 2^31 - 1 vertices are not supported", call. = FALSE)
+  }
   for (arg in list(list(x, "x"), list(y, "y"), list(z, "z"))) {
     v <- arg[[1]]
     if (is.null(v) || is.list(v) || is.matrix(v)) next
@@ -109,9 +115,6 @@ check_xyz <- function(x, y, z) {
   for (k in c("x", "y", "z")) {
     if (!is.numeric(xyz[[k]]) && !all(is.na(xyz[[k]]))) stop_arg(k, "must be numeric")
     xyz[[k]] <- as.double(xyz[[k]])
-  }
-  if (length(xyz$x) > .Machine$integer.max) {
-    stop("more than 2^31 - 1 vertices are not supported", call. = FALSE)
   }
   xyz[c("x", "y", "z")]
 }
