@@ -109,6 +109,14 @@ rglvtk_scene <- function() {
     .Call(`_rglvtk_rglvtk_scene`)
 }
 
+rglvtk_quality_set <- function(q) {
+    invisible(.Call(`_rglvtk_rglvtk_quality_set`, q))
+}
+
+rglvtk_quality_get <- function() {
+    .Call(`_rglvtk_rglvtk_quality_get`)
+}
+
 rglvtk_process_events <- function() {
     invisible(.Call(`_rglvtk_rglvtk_process_events`))
 }

@@ -34,6 +34,8 @@
 #'   reports it), or one of VTK's camera styles `"trackball"`, `"joystick"`,
 #'   `"terrain"` (these move the camera directly, and the next change of the
 #'   scene frames it from the viewpoint again). Offscreen devices have none.
+#' @param quality A preset of [rgl.quality()] (`"draft"`, `"default"`,
+#'   `"best"`) or a list of settings.
 #' @param id Id of an open device.
 #' @return `rgl.open()`: the new device's id, invisibly. `rgl.close()`: the id
 #'   of the device that is current afterwards (0 if none), invisibly.
@@ -54,14 +56,18 @@ NULL
 
 #' @rdname rgl.open
 #' @export
-rgl.open <- function(width = 512, height = 512, offscreen = NA, interactor = "rgl") {
+rgl.open <- function(width = 512, height = 512, offscreen = NA, interactor = "rgl",
+                     quality = "default") {
   width <- check_count(width, "width", max = 8192)
   height <- check_count(height, "height", max = 8192)
   offscreen <- check_flag(offscreen, "offscreen", na_ok = TRUE)
   interactor <- check_choice(interactor, "interactor", c("rgl", "trackball", "joystick", "terrain"))
+  settings <- check_quality(quality_preset(quality))
   info <- ensure_display(offscreen)
   hidden <- isTRUE(offscreen) || info$private
-  invisible(vtk_call(rglvtk_device_open, width, height, hidden, interactor))
+  id <- vtk_call(rglvtk_device_open, width, height, hidden, interactor)
+  vtk_call(rglvtk_quality_set, settings)
+  invisible(id)
 }
 
 #' @rdname rgl.open

@@ -7,8 +7,8 @@
 #'
 #' PNGs are compressed with zlib level 1 by default: on an 800 x 800 render
 #' that took 11 ms for a 120 KB file, against 50 ms for 85 KB with libpng's
-#' default settings. Set `options(rglvtk.png.compression = 0:9)` to trade time
-#' for size.
+#' default settings. `rgl.quality(png = 0:9)` sets the level per device;
+#' `options(rglvtk.png.compression = 0:9)` overrides it for all devices.
 #'
 #' @param filename Path of the PNG file to write (`~` is expanded).
 #' @param format File format; only `"png"` is supported.
@@ -24,8 +24,8 @@
 rgl.snapshot <- function(filename, format = "png") {
   filename <- check_string(filename, "filename")
   format <- check_choice(format, "format", "png")
-  level <- check_count(getOption("rglvtk.png.compression", 1L), "rglvtk.png.compression",
-                       min = 0, max = 9)
+  level <- getOption("rglvtk.png.compression")
+  level <- if (is.null(level)) -1L else check_count(level, "rglvtk.png.compression", 0, 9)
   if (rglvtk_device_cur() == 0L) stop("no device is open", call. = FALSE)
   vtk_call(rglvtk_snapshot, path.expand(filename), level)
   invisible(filename)

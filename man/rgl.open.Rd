@@ -8,7 +8,13 @@
 \alias{rgl.quit}
 \title{Open, select and close RGL devices}
 \usage{
-rgl.open(width = 512, height = 512, offscreen = NA, interactor = "rgl")
+rgl.open(
+  width = 512,
+  height = 512,
+  offscreen = NA,
+  interactor = "rgl",
+  quality = "default"
+)
 
 rgl.close()
 
@@ -32,6 +38,9 @@ right drag and the wheel zoom; it edits the viewpoint, so [rgl.scene()]
 reports it), or one of VTK's camera styles `"trackball"`, `"joystick"`,
 `"terrain"` (these move the camera directly, and the next change of the
 scene frames it from the viewpoint again). Offscreen devices have none.}
+
+\item{quality}{A preset of [rgl.quality()] (`"draft"`, `"default"`,
+`"best"`) or a list of settings.}
 
 \item{id}{Id of an open device.}
 }

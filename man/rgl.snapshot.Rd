@@ -23,8 +23,8 @@ directory, a full disk) leaves no partial file behind.
 \details{
 PNGs are compressed with zlib level 1 by default: on an 800 x 800 render
 that took 11 ms for a 120 KB file, against 50 ms for 85 KB with libpng's
-default settings. Set `options(rglvtk.png.compression = 0:9)` to trade time
-for size.
+default settings. `rgl.quality(png = 0:9)` sets the level per device;
+`options(rglvtk.png.compression = 0:9)` overrides it for all devices.
 }
 \examples{
 rgl.open(width = 120, height = 80, offscreen = TRUE)

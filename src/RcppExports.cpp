@@ -321,6 +321,24 @@ BEGIN_RCPP
     return rcpp_result_gen;
 END_RCPP
 }
+// rglvtk_quality_set
+void rglvtk_quality_set(Rcpp::List q);
+RcppExport SEXP _rglvtk_rglvtk_quality_set(SEXP qSEXP) {
+BEGIN_RCPP
+    Rcpp::traits::input_parameter< Rcpp::List >::type q(qSEXP);
+    rglvtk_quality_set(q);
+    return R_NilValue;
+END_RCPP
+}
+// rglvtk_quality_get
+Rcpp::List rglvtk_quality_get();
+RcppExport SEXP _rglvtk_rglvtk_quality_get() {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    rcpp_result_gen = Rcpp::wrap(rglvtk_quality_get());
+    return rcpp_result_gen;
+END_RCPP
+}
 // rglvtk_process_events
 void rglvtk_process_events();
 RcppExport SEXP _rglvtk_rglvtk_process_events() {
@@ -377,6 +395,8 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_pop", (DL_FUNC) &_rglvtk_rglvtk_pop, 1},
     {"_rglvtk_rglvtk_clear", (DL_FUNC) &_rglvtk_rglvtk_clear, 1},
     {"_rglvtk_rglvtk_scene", (DL_FUNC) &_rglvtk_rglvtk_scene, 0},
+    {"_rglvtk_rglvtk_quality_set", (DL_FUNC) &_rglvtk_rglvtk_quality_set, 1},
+    {"_rglvtk_rglvtk_quality_get", (DL_FUNC) &_rglvtk_rglvtk_quality_get, 0},
     {"_rglvtk_rglvtk_process_events", (DL_FUNC) &_rglvtk_rglvtk_process_events, 0},
     {"_rglvtk_rglvtk_test_vtk_message", (DL_FUNC) &_rglvtk_rglvtk_test_vtk_message, 2},
     {"_rglvtk_rglvtk_test_send_close", (DL_FUNC) &_rglvtk_rglvtk_test_send_close, 1},

@@ -109,6 +109,27 @@ rglvtk::model::ShapeKind toShapeKind(const std::string& kind) {
 
 Rcpp::NumericVector colorToR(const Color& c) { return Rcpp::NumericVector::create(c.r, c.g, c.b); }
 
+Rcpp::List pipelineToR(const rglvtk::device::Device::PipelineInfo& p) {
+  auto n = [](std::size_t v) { return static_cast<double>(v); };
+  Rcpp::List passes = Rcpp::List::create(
+      Rcpp::Named("translucent") = p.translucent, Rcpp::Named("depth.peeling") = p.depthPeeling,
+      Rcpp::Named("peels") = p.peels, Rcpp::Named("occlusion") = p.occlusion,
+      Rcpp::Named("fifo") = p.fifo, Rcpp::Named("fxaa") = p.fxaa, Rcpp::Named("ssaa") = p.ssaa,
+      Rcpp::Named("background.sphere") = p.backgroundSphere, Rcpp::Named("bbox") = p.bbox);
+  Rcpp::List shapes = Rcpp::List::create(
+      Rcpp::Named("fogged.shapes") = n(p.foggedShapes),
+      Rcpp::Named("ambient.shaders") = n(p.ambientShaders),
+      Rcpp::Named("with.normals") = n(p.shapesWithNormals),
+      Rcpp::Named("with.texture.coordinates") = n(p.shapesWithTextureCoordinates),
+      Rcpp::Named("view.dependent") = n(p.viewDependentShapes),
+      Rcpp::Named("sphere.imposters") = n(p.sphereImposters));
+  // One flat list: passes first, then what the shapes carry.
+  for (R_xlen_t i = 0; i < shapes.size(); ++i) {
+    passes.push_back(shapes[i], Rcpp::as<std::string>(Rcpp::CharacterVector(shapes.names())[i]));
+  }
+  return passes;
+}
+
 }  // namespace
 
 // [[Rcpp::export(rng = false)]]
@@ -187,7 +208,7 @@ void rglvtk_quit() { manager().quit(); }
 
 // [[Rcpp::export(rng = false)]]
 void rglvtk_snapshot(std::string filename, int compression) {
-  if (compression < 0 || compression > 9) {
+  if (compression < -1 || compression > 9) {
     throw std::invalid_argument("'compression' must be an integer from 0 to 9");
   }
   manager().currentDevice().snapshot(filename, compression);
@@ -531,9 +552,7 @@ Rcpp::List rglvtk_scene() {
           Rcpp::Named("sphere") = scene.background().sphere,
           Rcpp::Named("fog") = rglvtk::model::fogTypeName(scene.background().fog)),
       Rcpp::Named("bbox") = bboxInfo,
-      Rcpp::Named("pipeline") = Rcpp::List::create(
-          Rcpp::Named("background.sphere") = pipe.backgroundSphere,
-          Rcpp::Named("fogged.shapes") = static_cast<double>(pipe.foggedShapes)),
+      Rcpp::Named("pipeline") = pipelineToR(pipe),
       Rcpp::Named("shapes") = Rcpp::List::create(
           Rcpp::Named("id") = shapeId, Rcpp::Named("kind") = shapeKind,
           Rcpp::Named("vertices") = vertices, Rcpp::Named("primitives") = primitives,
@@ -543,6 +562,42 @@ Rcpp::List rglvtk_scene() {
           Rcpp::Named("id") = lightId, Rcpp::Named("theta") = lightTheta,
           Rcpp::Named("phi") = lightPhi, Rcpp::Named("viewpoint.rel") = lightRelative),
       Rcpp::Named("bounds") = bounds);
+}
+
+// [[Rcpp::export(rng = false)]]
+void rglvtk_quality_set(Rcpp::List q) {
+  using Q = rglvtk::model::Quality;
+  Q quality;
+  const std::string transparency = Rcpp::as<std::string>(q["transparency"]);
+  quality.transparency = transparency == "fifo" ? Q::Transparency::Fifo : Q::Transparency::Peel;
+  quality.peels = Rcpp::as<int>(q["peels"]);
+  quality.occlusion = Rcpp::as<double>(q["occlusion"]);
+  const std::string aa = Rcpp::as<std::string>(q["antialias"]);
+  quality.antialias = aa == "fxaa" ? Q::AntiAlias::Fxaa
+                      : aa == "ssaa" ? Q::AntiAlias::Ssaa
+                                     : Q::AntiAlias::Off;
+  quality.spheres = Rcpp::as<std::string>(q["spheres"]) == "mesh" ? Q::Spheres::Mesh
+                                                                   : Q::Spheres::Imposter;
+  quality.sphereSegments = Rcpp::as<int>(q["segments"]);
+  quality.pngLevel = Rcpp::as<int>(q["png"]);
+  quality.ssaaFactor = Rcpp::as<int>(q["ssaa"]);
+  manager().currentDevice().setQuality(quality);
+  EventLoop::processPending();
+}
+
+// [[Rcpp::export(rng = false)]]
+Rcpp::List rglvtk_quality_get() {
+  using Q = rglvtk::model::Quality;
+  const Q& q = manager().currentDevice().quality();
+  return Rcpp::List::create(
+      Rcpp::Named("transparency") = q.transparency == Q::Transparency::Fifo ? "fifo" : "peel",
+      Rcpp::Named("peels") = q.peels, Rcpp::Named("occlusion") = q.occlusion,
+      Rcpp::Named("antialias") = q.antialias == Q::AntiAlias::Fxaa   ? "fxaa"
+                                 : q.antialias == Q::AntiAlias::Ssaa ? "ssaa"
+                                                                     : "none",
+      Rcpp::Named("spheres") = q.spheres == Q::Spheres::Mesh ? "mesh" : "imposter",
+      Rcpp::Named("ssaa") = q.ssaaFactor, Rcpp::Named("segments") = q.sphereSegments,
+      Rcpp::Named("png") = q.pngLevel);
 }
 
 // [[Rcpp::export(rng = false)]]

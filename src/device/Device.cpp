@@ -63,13 +63,65 @@ void Device::resized(int width, int height) {
   redraw();
 }
 
-void Device::snapshot(const std::string& path, int compression) {
-  requireAlive();
+void Device::setQuality(const model::Quality& quality) {
+  quality_ = quality;
+  renderer_.setQuality(quality);
+  changed();
+}
+
+std::vector<unsigned char> Device::supersampled(int factor, int& width, int& height) {
+  // Render k times larger (offscreen, so the window does not change on
+  // screen), with pixel sizes scaled to match, and average k x k blocks.
+  window_.size(width, height);
+  struct Restore {
+    Device& d;
+    int w, h;
+    ~Restore() {
+      d.renderer_.setPixelScale(1.0);
+      d.window_.setSize(w, h);
+      d.sync();
+    }
+  } restore{*this, width, height};
+  window_.setSize(width * factor, height * factor);
+  renderer_.setPixelScale(factor);
   sync();
   window_.render();
+  int bigW = 0, bigH = 0;
+  const std::vector<unsigned char> big = window_.readPixels(bigW, bigH);
+  if (bigW != width * factor || bigH != height * factor) {
+    throw std::runtime_error("the supersampled frame has the wrong size");
+  }
+  std::vector<unsigned char> rgb(static_cast<std::size_t>(width) * height * 3);
+  const int n = factor * factor;
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      for (int c = 0; c < 3; ++c) {
+        int sum = 0;
+        for (int dy = 0; dy < factor; ++dy) {
+          const unsigned char* row =
+              big.data() + (static_cast<std::size_t>(y * factor + dy) * bigW + x * factor) * 3;
+          for (int dx = 0; dx < factor; ++dx) sum += row[dx * 3 + c];
+        }
+        rgb[(static_cast<std::size_t>(y) * width + x) * 3 + c] =
+            static_cast<unsigned char>((sum + n / 2) / n);
+      }
+    }
+  }
+  return rgb;
+}
+
+void Device::snapshot(const std::string& path, int compression) {
+  requireAlive();
   int width = 0, height = 0;
-  const std::vector<unsigned char> rgb = window_.readPixels(width, height);
-  writePng(path, rgb, width, height, compression);
+  std::vector<unsigned char> rgb;
+  if (quality_.antialias == model::Quality::AntiAlias::Ssaa && window_.offscreen()) {
+    rgb = supersampled(quality_.ssaaFactor, width, height);
+  } else {
+    sync();
+    window_.render();
+    rgb = window_.readPixels(width, height);
+  }
+  writePng(path, rgb, width, height, compression < 0 ? quality_.pngLevel : compression);
 }
 
 }  // namespace device

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "device/XDisplay.h"
+#include "model/Quality.h"
 #include "model/Scene.h"
 #include "vtk/RenderWindow.h"
 #include "vtk/SceneRenderer.h"
@@ -48,15 +49,20 @@ class Device {
   void dispatchInput(void* xEvent);
   // The window manager gave the shown window a new size.
   void resized(int width, int height);
+  const model::Quality& quality() const { return quality_; }
+  void setQuality(const model::Quality& quality);
   // Render now and write the frame to `path` as PNG.
+  // compression < 0: the device's quality setting.
   void snapshot(const std::string& path, int compression);
 
  private:
   void sync();
+  std::vector<unsigned char> supersampled(int factor, int& width, int& height);
 
   int id_;
   std::shared_ptr<XDisplay> display_;  // first member: outlives the window
   model::Scene scene_;
+  model::Quality quality_;
   vtk::SceneRenderer renderer_;  // declared before window_: outlives it
   vtk::RenderWindow window_;
   std::unique_ptr<vtk::WindowInteractor> interactor_;  // after window_: goes first

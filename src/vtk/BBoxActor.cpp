@@ -224,6 +224,14 @@ void BBoxActor::updateForView(const model::Vec3& eye, const model::Vec3& towards
   s.buildTicks();
 }
 
+void BBoxActor::setPixelScale(double scale) {
+  Impl& s = *impl_;
+  s.ticks->GetProperty()->SetLineWidth(static_cast<float>(s.deco.material.size * scale));
+  for (auto& l : s.labels) {
+    l->GetTextProperty()->SetFontSize(static_cast<int>(s.fontSize * scale + 0.5));
+  }
+}
+
 std::array<std::array<int, 2>, 3> BBoxActor::edges() const { return impl_->edges; }
 
 std::array<std::size_t, 3> BBoxActor::tickCounts() const {

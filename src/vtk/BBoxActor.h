@@ -31,6 +31,8 @@ class BBoxActor {
   // The edges in use (corner indices per axis), for rgl.scene().
   std::array<std::array<int, 2>, 3> edges() const;
   std::array<std::size_t, 3> tickCounts() const;
+  // Line width and label size times `scale` (supersampling).
+  void setPixelScale(double scale);
 
  private:
   struct Impl;

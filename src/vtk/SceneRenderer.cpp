@@ -6,6 +6,8 @@
 
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
+#include <vtkOpenGLFXAAPass.h>
+#include <vtkRenderStepsPass.h>
 #include <vtkCommand.h>
 #include <vtkLight.h>
 #include <vtkLightCollection.h>
@@ -42,6 +44,11 @@ struct SceneRenderer::Impl {
   int bboxId = 0;
   std::unique_ptr<BBoxActor> bbox;
 
+  model::Quality quality;
+  bool qualityChanged = true;
+  bool peeling = false;  // in force
+  bool translucent = false;
+
   vtkNew<vtkCallbackCommand> beforeRender;
   vtkNew<vtkCallbackCommand> beforeBackground;
 
@@ -50,6 +57,7 @@ struct SceneRenderer::Impl {
   void syncBackground(const model::Scene& scene);
   void syncBBox(const model::Scene& scene);
   void syncCamera(const model::Scene& scene, int width, int height);
+  void configurePasses();
   void updateForView();
   void updateBackgroundCamera();
 };
@@ -151,7 +159,7 @@ void SceneRenderer::Impl::syncShapes(const model::Scene& scene) {
   }
   for (const auto& e : scene.shapes()) {
     if (shapes.count(e.id) != 0) continue;
-    auto actors = makeShapeActors(e.object);
+    auto actors = makeShapeActors(e.object, quality);
     actors->setLightAmbient(lightAmbient);
     actors->setFog(background.fog, background.color);
     actors->addTo(renderer);
@@ -245,7 +253,7 @@ void SceneRenderer::Impl::syncBackground(const model::Scene& scene) {
   const double origin[3] = {0, 0, 0};
   auto shape = std::make_shared<const model::SphereSet>(model::SphereSet::fromCoordinates(
       origin, origin + 1, origin + 2, 1, {1.0}, colors, m, background.texture));
-  sphere = makeShapeActors(shape);
+  sphere = makeShapeActors(shape, quality);
   sphere->setLightAmbient(lightAmbient);
   sphere->addTo(sphereRenderer);
 }
@@ -283,6 +291,53 @@ void SceneRenderer::Impl::syncCamera(const model::Scene& scene, int width, int h
   cam->SetClippingRange(f.nearPlane, f.farPlane);
 }
 
+void SceneRenderer::setQuality(const model::Quality& quality) {
+  Impl& s = *impl_;
+  const bool sphereChange = quality.spheres != s.quality.spheres ||
+                            quality.sphereSegments != s.quality.sphereSegments;
+  s.quality = quality;
+  s.qualityChanged = true;
+  if (sphereChange) {
+    // Spheres are built for one way of drawing them: build them all again.
+    for (auto& entry : s.shapes) entry.second->removeFrom(s.renderer);
+    s.shapes.clear();
+    s.backgroundId = 0;
+  }
+  s.syncedRevision = 0;
+}
+
+// Pay for what the scene uses: depth peeling only while it holds a
+// translucent shape, anti-aliasing only when asked for.
+void SceneRenderer::Impl::configurePasses() {
+  const bool fifo = quality.transparency == model::Quality::Transparency::Fifo;
+  const bool peel = translucent && !fifo;
+  if (!qualityChanged && peel == peeling) return;
+  qualityChanged = false;
+  peeling = peel;
+  const bool fxaa = quality.antialias == model::Quality::AntiAlias::Fxaa;
+  renderer->SetMaximumNumberOfPeels(quality.peels);
+  renderer->SetOcclusionRatio(quality.occlusion);
+  if (!fifo) {
+    renderer->SetPass(nullptr);
+    renderer->SetUseDepthPeeling(peel);
+    renderer->SetUseFXAA(fxaa);
+    return;
+  }
+  // The thesis's order: VTK's plain steps draw translucent shapes in stack
+  // order with a read-only depth buffer (without a pass of its own, VTK 9
+  // blends them order-independently, which is approximate in another way).
+  renderer->SetUseDepthPeeling(false);
+  renderer->SetUseFXAA(false);  // only honoured without a custom pass
+  vtkNew<vtkRenderStepsPass> steps;
+  if (fxaa) {
+    vtkNew<vtkOpenGLFXAAPass> antialiased;
+    antialiased->SetDelegatePass(steps);
+    renderer->SetPass(antialiased);
+  } else {
+    renderer->SetPass(steps);
+  }
+}
+
 void SceneRenderer::sync(const model::Scene& scene, int width, int height) {
   Impl& s = *impl_;
   if (s.syncedRevision == scene.revision() && s.syncedWidth == width &&
@@ -297,6 +352,8 @@ void SceneRenderer::sync(const model::Scene& scene, int width, int height) {
     if (s.sphere) s.sphere->setLightAmbient(s.lightAmbient);
   }
   s.syncBBox(scene);
+  s.translucent = scene.hasTranslucentShapes();
+  s.configurePasses();
   s.syncCamera(scene, width, height);
   s.syncedRevision = scene.revision();
   s.syncedWidth = width;
@@ -305,6 +362,11 @@ void SceneRenderer::sync(const model::Scene& scene, int width, int height) {
 
 vtkRenderer* SceneRenderer::renderer() const { return impl_->renderer; }
 
+void SceneRenderer::setPixelScale(double scale) {
+  for (auto& entry : impl_->shapes) entry.second->setPixelScale(scale);
+  if (impl_->bbox) impl_->bbox->setPixelScale(scale);
+}
+
 std::size_t SceneRenderer::actorCount() const {
   std::size_t n = 0;
   for (const auto& entry : impl_->shapes) n += entry.second->actorCount();
@@ -312,9 +374,26 @@ std::size_t SceneRenderer::actorCount() const {
 }
 
 SceneRenderer::Pipeline SceneRenderer::pipeline() const {
+  const Impl& s = *impl_;
   Pipeline p;
-  p.backgroundSphere = static_cast<bool>(impl_->sphereRenderer);
-  for (const auto& entry : impl_->shapes) p.foggedShapes += entry.second->fogged() ? 1 : 0;
+  p.translucent = s.translucent;
+  p.depthPeeling = s.peeling;
+  p.peels = s.peeling ? s.quality.peels : 0;
+  p.occlusion = s.quality.occlusion;
+  p.fxaa = s.quality.antialias == model::Quality::AntiAlias::Fxaa;
+  p.ssaa = s.quality.antialias == model::Quality::AntiAlias::Ssaa;
+  p.fifo = s.quality.transparency == model::Quality::Transparency::Fifo;
+  p.backgroundSphere = static_cast<bool>(s.sphereRenderer);
+  p.bbox = static_cast<bool>(s.bbox);
+  for (const auto& entry : s.shapes) {
+    const ShapeActors& a = *entry.second;
+    p.foggedShapes += a.fogged() ? 1 : 0;
+    p.ambientShaders += a.ambientShader() ? 1 : 0;
+    p.shapesWithNormals += a.hasNormals() ? 1 : 0;
+    p.shapesWithTextureCoordinates += a.hasTextureCoordinates() ? 1 : 0;
+    p.viewDependentShapes += a.needsViewUpdates() ? 1 : 0;
+    p.sphereImposters += a.imposters() ? 1 : 0;
+  }
   return p;
 }
 

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <memory>
 
+#include "model/Quality.h"
 #include "model/Scene.h"
 
 class vtkRenderer;
@@ -25,13 +26,30 @@ class SceneRenderer {
   void sync(const model::Scene& scene, int width, int height);
 
   vtkRenderer* renderer() const;
+  // Changes what the device spends on accuracy; applied at the next sync.
+  void setQuality(const model::Quality& quality);
+  // Sizes in pixels (points, lines, text) times `scale`: for supersampling.
+  void setPixelScale(double scale);
   // Adds the scene's renderer(s) to the window.
   void attach(vtkRenderWindow* window);
 
   // What runs, for rgl.scene(): only what the scene calls for.
   struct Pipeline {
+    bool translucent = false;
+    bool depthPeeling = false;
+    int peels = 0;
+    double occlusion = 0;
+    bool fxaa = false;
+    bool ssaa = false;
+    bool fifo = false;
     bool backgroundSphere = false;
+    bool bbox = false;
     std::size_t foggedShapes = 0;
+    std::size_t ambientShaders = 0;
+    std::size_t shapesWithNormals = 0;
+    std::size_t shapesWithTextureCoordinates = 0;
+    std::size_t viewDependentShapes = 0;
+    std::size_t sphereImposters = 0;
   };
   Pipeline pipeline() const;
   // Number of VTK actors drawing shapes (two for faces whose sides differ).

@@ -4,6 +4,8 @@
 #include <string>
 
 #include <vtkActor.h>
+#include <vtkBillboardTextActor3D.h>
+#include <vtkTextProperty.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkIdList.h>
@@ -18,6 +20,8 @@
 #include <vtkShaderProperty.h>
 #include <vtkTexture.h>
 #include <vtkUniforms.h>
+
+#include "model/Texts.h"
 
 namespace rglvtk {
 namespace vtk {
@@ -307,6 +311,37 @@ void ShapeActors::setFogRange(double nearPlane, double farPlane, bool orthograph
 }
 
 bool ShapeActors::fogged() const { return impl_->fog != model::FogType::NoFog; }
+
+bool ShapeActors::ambientShader() const { return impl_->ambientShader; }
+
+bool ShapeActors::hasNormals() const {
+  vtkPolyData* d = impl_->drawing.data;
+  return d != nullptr &&
+         (d->GetPointData()->GetNormals() != nullptr || d->GetCellData()->GetNormals() != nullptr);
+}
+
+void ShapeActors::setPixelScale(double scale) {
+  const double size = impl_->shape->material().size * scale;
+  for (auto& side : impl_->sides) {
+    side.actor->GetProperty()->SetPointSize(static_cast<float>(size));
+    side.actor->GetProperty()->SetLineWidth(static_cast<float>(size));
+  }
+  if (impl_->shape->kind() == model::ShapeKind::Texts) {
+    const int pixels = static_cast<const model::TextSet&>(*impl_->shape).fontSize();
+    for (auto& prop : impl_->drawing.props) {
+      if (auto* label = vtkBillboardTextActor3D::SafeDownCast(prop)) {
+        label->GetTextProperty()->SetFontSize(static_cast<int>(pixels * scale + 0.5));
+      }
+    }
+  }
+}
+
+bool ShapeActors::imposters() const { return impl_->drawing.makeMapper != nullptr; }
+
+bool ShapeActors::hasTextureCoordinates() const {
+  vtkPolyData* d = impl_->drawing.data;
+  return d != nullptr && d->GetPointData()->GetTCoords() != nullptr;
+}
 
 }  // namespace vtk
 }  // namespace rglvtk

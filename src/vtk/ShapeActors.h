@@ -11,6 +11,7 @@
 #include "model/Background.h"
 #include "model/Color.h"
 #include "model/Material.h"
+#include "model/Quality.h"
 #include "model/Shape.h"
 #include "model/geom.h"
 
@@ -60,6 +61,13 @@ class ShapeActors {
   // Before each render: the camera's depth range the fog is measured in.
   void setFogRange(double nearPlane, double farPlane, bool orthographic);
   bool fogged() const;
+  // What this shape's actors carry, for rgl.scene()$pipeline.
+  bool ambientShader() const;
+  bool hasNormals() const;
+  bool hasTextureCoordinates() const;
+  bool imposters() const;
+  // Point sizes, line widths and text sizes times `scale` (supersampling).
+  void setPixelScale(double scale);
 
   std::size_t actorCount() const;
 
@@ -76,7 +84,8 @@ class ShapeActors {
 };
 
 // Builds the VTK data of any shape (ShapeGeometry.cpp).
-std::unique_ptr<ShapeActors> makeShapeActors(std::shared_ptr<const model::Shape> shape);
+std::unique_ptr<ShapeActors> makeShapeActors(std::shared_ptr<const model::Shape> shape,
+                                             const model::Quality& quality);
 
 }  // namespace vtk
 }  // namespace rglvtk

@@ -14,12 +14,13 @@
 namespace rglvtk {
 namespace vtk {
 
-std::unique_ptr<ShapeActors> makeShapeActors(std::shared_ptr<const model::Shape> shape) {
+std::unique_ptr<ShapeActors> makeShapeActors(std::shared_ptr<const model::Shape> shape,
+                                             const model::Quality& quality) {
   using model::ShapeKind;
   ShapeDrawing drawing;
   switch (shape->kind()) {
     case ShapeKind::Spheres:
-      drawing = sphereDrawing(static_cast<const model::SphereSet&>(*shape));
+      drawing = sphereDrawing(static_cast<const model::SphereSet&>(*shape), quality);
       break;
     case ShapeKind::Surface:
       drawing = surfaceDrawing(static_cast<const model::Surface&>(*shape));

@@ -1,5 +1,6 @@
 #include "vtk/SphereGeometry.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <vtkCellArray.h>
@@ -52,10 +53,9 @@ ShapeDrawing imposters(const model::SphereSet& s) {
   return d;
 }
 
-ShapeDrawing meshes(const model::SphereSet& s) {
+ShapeDrawing meshes(const model::SphereSet& s, int segments) {
   const std::size_t n = s.radii().size();
-  const int rings = kSphereRings;
-  const int segments = kSphereSegments;
+  const int rings = std::max(2, segments / 2);
   const std::size_t perSphere = static_cast<std::size_t>((rings + 1) * (segments + 1));
   const model::Material& m = s.material();
   const bool textured = static_cast<bool>(s.texture());
@@ -136,10 +136,10 @@ ShapeDrawing meshes(const model::SphereSet& s) {
 
 }  // namespace
 
-ShapeDrawing sphereDrawing(const model::SphereSet& spheres) {
-  const bool imposterOk =
-      !spheres.texture() && spheres.material().front == model::FaceStyle::Fill;
-  return imposterOk ? imposters(spheres) : meshes(spheres);
+ShapeDrawing sphereDrawing(const model::SphereSet& spheres, const model::Quality& quality) {
+  const bool imposterOk = quality.spheres == model::Quality::Spheres::Imposter &&
+                          !spheres.texture() && spheres.material().front == model::FaceStyle::Fill;
+  return imposterOk ? imposters(spheres) : meshes(spheres, std::max(4, quality.sphereSegments));
 }
 
 }  // namespace vtk

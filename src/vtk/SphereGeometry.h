@@ -1,4 +1,5 @@
 #pragma once
+#include "model/Quality.h"
 #include "model/Spheres.h"
 #include "vtk/ShapeActors.h"
 
@@ -9,11 +10,9 @@ namespace vtk {
 // the sphere ray-cast in the fragment shader), or as tessellated meshes
 // where imposters cannot serve: textures, and front sides that are not
 // filled (outlines, points, culled).
-ShapeDrawing sphereDrawing(const model::SphereSet& spheres);
-
-// Rings and segments of the tessellated spheres.
-constexpr int kSphereRings = 16;
-constexpr int kSphereSegments = 32;
+// quality.spheres = Mesh draws every sphere as a mesh of
+// quality.sphereSegments segments and half as many rings.
+ShapeDrawing sphereDrawing(const model::SphereSet& spheres, const model::Quality& quality);
 
 }  // namespace vtk
 }  // namespace rglvtk

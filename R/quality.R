@@ -1,0 +1,96 @@
+#' What a device spends on accuracy
+#'
+#' Each device has quality settings: how translucency is composited,
+#' anti-aliasing, how spheres are drawn and how hard snapshots are
+#' compressed. `rgl.quality()` with no arguments returns the current device's
+#' settings; with a preset and/or single settings it changes them (and the
+#' picture) and returns the previous settings invisibly, so they can be
+#' restored. `rgl.open(quality = )` takes the same presets or a list.
+#'
+#' Presets:
+#' * `"draft"`: translucency in stack order (fast, wrong where translucent
+#'   shapes overlap), no anti-aliasing.
+#' * `"default"`: exact translucency by depth peeling (at most 8 peels), no
+#'   anti-aliasing, sphere imposters, PNG level 1.
+#' * `"best"`: up to 100 peels, 3x supersampled snapshots, PNG level 6.
+#'
+#' Whatever the settings, only what the scene calls for runs: depth peeling
+#' only while a translucent shape is on the stack, fog shaders only in fogged
+#' scenes on shapes with `fog = TRUE`, normals only for lit faces, texture
+#' coordinates only with a texture. `rgl.scene()$pipeline` reports it.
+#' `inst/bench/accuracy.R` measures what each setting costs in time and
+#' gains in accuracy.
+#'
+#' @param preset `"draft"`, `"default"` or `"best"`, or `NULL` to start from
+#'   the current settings.
+#' @param transparency `"peel"` (exact, per pixel, whatever the order of the
+#'   stack) or `"fifo"` (the thesis's stack order with a read-only depth
+#'   buffer).
+#' @param peels Maximum number of depth peels (1 to 1000); each peel adds one
+#'   more layer of translucent surfaces composited exactly.
+#' @param occlusion Peeling stops when fewer than this share of pixels
+#'   changed in a peel (0 to 0.5; 0 is exact).
+#' @param antialias `"none"`, `"fxaa"` (VTK's post-process, on screen too) or
+#'   `"ssaa"` (supersampling: snapshots of offscreen devices are rendered
+#'   `ssaa` times larger, point sizes, line widths and text with them, and
+#'   averaged down; shown windows draw without it).
+#' @param ssaa Supersampling factor, 2 to 4.
+#' @param spheres `"imposter"` (exact, ray-cast per pixel) or `"mesh"`.
+#' @param segments Segments around a mesh sphere (4 to 256; rings: half).
+#' @param png zlib compression level of snapshots, 0 to 9.
+#' @return The settings before the call (a list), invisibly when changing them.
+#' @examples
+#' rgl.open(width = 128, height = 128, offscreen = TRUE)
+#' old <- rgl.quality("best")
+#' rgl.quality()$antialias
+#' rgl.quality(spheres = "mesh", segments = 16)
+#' rgl.quality(old$transparency)
+#' rgl.close()
+#' @export
+rgl.quality <- function(preset = NULL, transparency = NULL, peels = NULL, occlusion = NULL,
+                        antialias = NULL, ssaa = NULL, spheres = NULL, segments = NULL,
+                        png = NULL) {
+  require_device()
+  current <- vtk_call(rglvtk_quality_get)
+  changes <- list(transparency = transparency, peels = peels, occlusion = occlusion,
+                  antialias = antialias, ssaa = ssaa, spheres = spheres, segments = segments,
+                  png = png)
+  changes <- changes[!vapply(changes, is.null, logical(1))]
+  if (is.null(preset) && length(changes) == 0L) return(current)
+  settings <- if (is.null(preset)) current else quality_preset(preset)
+  settings[names(changes)] <- changes
+  vtk_call(rglvtk_quality_set, check_quality(settings))
+  invisible(current)
+}
+
+quality_presets <- list(
+  draft = list(transparency = "fifo", peels = 8L, occlusion = 0, antialias = "none",
+               ssaa = 3L, spheres = "imposter", segments = 16L, png = 1L),
+  default = list(transparency = "peel", peels = 8L, occlusion = 0, antialias = "none",
+                 ssaa = 3L, spheres = "imposter", segments = 32L, png = 1L),
+  best = list(transparency = "peel", peels = 100L, occlusion = 0, antialias = "ssaa",
+              ssaa = 3L, spheres = "imposter", segments = 64L, png = 6L)
+)
+
+quality_preset <- function(preset) {
+  if (is.list(preset)) return(utils::modifyList(quality_presets$default, preset))
+  quality_presets[[check_choice(preset, "quality", names(quality_presets))]]
+}
+
+check_quality <- function(q) {
+  known <- names(quality_presets$default)
+  unknown <- setdiff(names(q), known)
+  if (length(unknown)) {
+    stop(sprintf("unknown quality setting %s; settings are %s",
+                 paste0("'", unknown, "'", collapse = ", "), paste(known, collapse = ", ")),
+         call. = FALSE)
+  }
+  list(transparency = check_choice(q$transparency, "transparency", c("peel", "fifo")),
+       peels = check_count(q$peels, "peels", min = 1, max = 1000),
+       occlusion = check_number(q$occlusion, "occlusion", 0, 0.5),
+       antialias = check_choice(q$antialias, "antialias", c("none", "fxaa", "ssaa")),
+       ssaa = check_count(q$ssaa, "ssaa", min = 2, max = 4),
+       spheres = check_choice(q$spheres, "spheres", c("imposter", "mesh")),
+       segments = check_count(q$segments, "segments", min = 4, max = 256),
+       png = check_count(q$png, "png", min = 0, max = 9))
+}
