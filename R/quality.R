@@ -44,7 +44,7 @@
 #' old <- rgl.quality("best")
 #' rgl.quality()$antialias
 #' rgl.quality(spheres = "mesh", segments = 16)
-#' rgl.quality(old$transparency)
+#' do.call(rgl.quality, old)  # back to the settings before
 #' rgl.close()
 #' @export
 rgl.quality <- function(preset = NULL, transparency = NULL, peels = NULL, occlusion = NULL,

@@ -52,15 +52,20 @@ rgl.spheres <- function(x, y = NULL, z = NULL, radius = 1, ...) {
 #' @param ... Material arguments, see [rgl.material()].
 #' @return The id of the new shape, invisibly.
 #' @examples
-#' rgl.open(width = 300, height = 220, offscreen = TRUE)
+#' # Maunga Whau (R's volcano data); example(rgl.surface) leaves it open for
+#' # the round flight of the thesis (see the vignette).
+#' if (rgl.cur() == 0) rgl.open(width = 480, height = 360)
+#' rgl.clear()
+#' rgl.clear("lights")
+#' rgl.light(theta = 40, phi = 50, specular = "grey30")
+#' rgl.light(theta = -120, phi = 15, diffuse = "grey40", specular = "black")
 #' y <- 2 * datasets::volcano
 #' x <- 10 * seq_len(nrow(y))
 #' z <- 10 * seq_len(ncol(y))
 #' colours <- grDevices::terrain.colors(64)[cut(y, 64)]
-#' rgl.surface(x, z, y, color = colours, specular = "grey20")
-#' rgl.viewpoint(theta = 30, phi = 35)
+#' rgl.surface(x, z, y, color = colours, specular = "grey15", shininess = 30)
+#' rgl.viewpoint(theta = 25, phi = 30, fov = 50)
 #' rgl.snapshot(tempfile(fileext = ".png"))
-#' rgl.close()
 #' @export
 rgl.surface <- function(x, z, y, ...) {
   for (arg in list(list(x, "x"), list(z, "z"))) {

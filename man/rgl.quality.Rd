@@ -74,6 +74,6 @@ rgl.open(width = 128, height = 128, offscreen = TRUE)
 old <- rgl.quality("best")
 rgl.quality()$antialias
 rgl.quality(spheres = "mesh", segments = 16)
-rgl.quality(old$transparency)
+do.call(rgl.quality, old)  # back to the settings before
 rgl.close()
 }

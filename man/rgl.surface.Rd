@@ -31,13 +31,18 @@ A `texture` is mapped onto the x-z plane so that it spans the grid, its
 top row at the smallest `z` (far away in the default view).
 }
 \examples{
-rgl.open(width = 300, height = 220, offscreen = TRUE)
+# Maunga Whau (R's volcano data); example(rgl.surface) leaves it open for
+# the round flight of the thesis (see the vignette).
+if (rgl.cur() == 0) rgl.open(width = 480, height = 360)
+rgl.clear()
+rgl.clear("lights")
+rgl.light(theta = 40, phi = 50, specular = "grey30")
+rgl.light(theta = -120, phi = 15, diffuse = "grey40", specular = "black")
 y <- 2 * datasets::volcano
 x <- 10 * seq_len(nrow(y))
 z <- 10 * seq_len(ncol(y))
 colours <- grDevices::terrain.colors(64)[cut(y, 64)]
-rgl.surface(x, z, y, color = colours, specular = "grey20")
-rgl.viewpoint(theta = 30, phi = 35)
+rgl.surface(x, z, y, color = colours, specular = "grey15", shininess = 30)
+rgl.viewpoint(theta = 25, phi = 30, fov = 50)
 rgl.snapshot(tempfile(fileext = ".png"))
-rgl.close()
 }

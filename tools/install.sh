@@ -6,6 +6,7 @@ set -eu
 cd "$(dirname "$0")/.."
 
 PACKAGES="r-base-dev r-cran-rcpp r-cran-testthat r-cran-png r-cran-withr
+r-cran-knitr r-cran-rmarkdown r-cran-sm pandoc imagemagick
 libvtk9-dev libpng-dev libx11-dev libgl-dev libgl1-mesa-dri libglx-mesa0
 xvfb xauth xdotool fonts-dejavu-core"
 
