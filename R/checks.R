@@ -6,14 +6,18 @@ stop_arg <- function(name, what) {
   stop(sprintf("'%s' %s", name, what), call. = FALSE)
 }
 
-check_count <- function(x, name, min = 1, max = .Machine$integer.max) {
-  if (!is.numeric(x) || length(x) != 1L || is.na(x) || !is.finite(x) || x != round(x)) {
-    stop_arg(name, "must be a single whole number")
-  }
+check_range <- function(x, name, min, max) {
   if (x < min || x > max) {
     stop_arg(name, sprintf("must be between %s and %s, not %s", format(min), format(max),
                            format(x)))
   }
+}
+
+check_count <- function(x, name, min = 1, max = .Machine$integer.max) {
+  if (!is.numeric(x) || length(x) != 1L || is.na(x) || !is.finite(x) || x != round(x)) {
+    stop_arg(name, "must be a single whole number")
+  }
+  check_range(x, name, min, max)
   as.integer(x)
 }
 
@@ -45,10 +49,7 @@ check_number <- function(x, name, min = -Inf, max = Inf) {
   if (!is.numeric(x) || length(x) != 1L || is.na(x) || !is.finite(x)) {
     stop_arg(name, "must be a single finite number")
   }
-  if (x < min || x > max) {
-    stop_arg(name, sprintf("must be between %s and %s, not %s", format(min), format(max),
-                           format(x)))
-  }
+  check_range(x, name, min, max)
   as.double(x)
 }
 

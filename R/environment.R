@@ -159,8 +159,7 @@ rgl.bbox <- function(xat = NULL, xlab = NULL, xunit = 0, xlen = 5,
   material <- material_from_dots(...)
   ensure_device()
   invisible(vtk_call(rglvtk_bbox_set, axes[[1]], axes[[2]], axes[[3]], marklen, marklen.rel,
-                     material$color, material$alpha, material, font_file(),
-                     check_count(getOption("rglvtk.text.size", 16), "rglvtk.text.size", 4, 512)))
+                     material$color, material$alpha, material, font_file(), text_size()))
 }
 
 bbox_axis <- function(at, lab, unit, len, axis) {

@@ -121,10 +121,15 @@ rgl.texts <- function(x, y = NULL, z = NULL, text, justify = "center", ...) {
   if (identical(justify, "centre")) justify <- "center"
   justify <- check_choice(justify, "justify", c("left", "center", "right"))
   material <- material_from_dots(...)
-  size <- check_count(getOption("rglvtk.text.size", 16), "rglvtk.text.size", min = 4, max = 512)
+  size <- text_size()
   ensure_device()
   invisible(vtk_call(rglvtk_texts_add, xyz$x, xyz$y, xyz$z, text, justify, material$color,
                      material$alpha, material, font_file(), size))
+}
+
+# Label height in pixels, for texts and bbox labels.
+text_size <- function() {
+  check_count(getOption("rglvtk.text.size", 16), "rglvtk.text.size", min = 4, max = 512)
 }
 
 # A TrueType font with Greek: VTK's built-in Arial has none.

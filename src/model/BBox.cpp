@@ -92,6 +92,17 @@ Bounds decoratedBounds(const BBoxDecoration& deco, const Bounds& box) {
   return out;
 }
 
+std::array<int, 4> boxFace(int axis, int side) {
+  const int b = (axis + 1) % 3, c = (axis + 2) % 3;
+  const int cycle[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  std::array<int, 4> face;
+  for (int k = 0; k < 4; ++k) face[k] = (side << axis) | (cycle[k][0] << b) | (cycle[k][1] << c);
+  // (b, c, axis) is right-handed: this cycle is counter-clockwise seen from
+  // +axis, i.e. from outside the hi face; reversed for the lo face.
+  if (side == 0) std::reverse(face.begin(), face.end());
+  return face;
+}
+
 Vec3 boxCorner(const Bounds& box, int k) {
   return {(k & 1) ? box.hi[0] : box.lo[0], (k & 2) ? box.hi[1] : box.lo[1],
           (k & 4) ? box.hi[2] : box.lo[2]};
@@ -115,17 +126,9 @@ EdgeChoice chooseEdges(const Bounds& box, const Vec3& eye, bool orthographic,
   // seen faces appears once in each direction.
   std::array<std::array<int, 8>, 8> adjacent{};
   for (int a = 0; a < 3; ++a) {
-    const int b = (a + 1) % 3, c = (a + 2) % 3;
     for (int s = 0; s < 2; ++s) {
       if (!choice.visibleFaces[2 * a + s]) continue;
-      std::array<int, 4> face;
-      const int cycle[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-      for (int k = 0; k < 4; ++k) {
-        face[k] = (s << a) | (cycle[k][0] << b) | (cycle[k][1] << c);
-      }
-      // (b, c, a) is right-handed: this cycle is counter-clockwise seen from
-      // +a, i.e. from outside the hi face; reverse it for the lo face.
-      if (s == 0) std::reverse(face.begin(), face.end());
+      const std::array<int, 4> face = boxFace(a, s);
       for (int k = 0; k < 4; ++k) adjacent[face[k]][face[(k + 1) % 4]] = 1;
     }
   }

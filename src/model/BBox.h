@@ -62,6 +62,10 @@ Bounds decoratedBounds(const BBoxDecoration& deco, const Bounds& box);
 // thesis's vertex k + 1 in figure 5.11).
 Vec3 boxCorner(const Bounds& box, int k);
 
+// The corners of face 2a + s (axis a, side s = 0 lo, 1 hi), counter-clockwise
+// seen from outside the box.
+std::array<int, 4> boxFace(int axis, int side);
+
 // Thesis 5.5.2: which faces' insides the eye sees (face 2a + s: axis a,
 // side s = 0 lo, 1 hi), the contour edges between seen and unseen faces, and
 // for each axis the contour edge parallel to it nearest the eye (corner

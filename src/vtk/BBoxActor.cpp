@@ -113,12 +113,9 @@ void BBoxActor::Impl::buildFaces() {
   vtkNew<vtkFloatArray> normals;
   normals->SetNumberOfComponents(3);
   for (int a = 0; a < 3; ++a) {
-    const int b = (a + 1) % 3, c = (a + 2) % 3;
     for (int side = 0; side < 2; ++side) {
-      vtkIdType q[4];
-      const int cycle[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-      for (int k = 0; k < 4; ++k) q[k] = (side << a) | (cycle[k][0] << b) | (cycle[k][1] << c);
-      if (side == 0) std::swap(q[1], q[3]);
+      const std::array<int, 4> face = model::boxFace(a, side);
+      const vtkIdType q[4] = {face[0], face[1], face[2], face[3]};
       quads->InsertNextCell(4, q);
       float n[3] = {0, 0, 0};
       n[a] = side ? 1.0f : -1.0f;
@@ -232,11 +229,6 @@ void BBoxActor::setPixelScale(double scale) {
   }
 }
 
-std::array<std::array<int, 2>, 3> BBoxActor::edges() const { return impl_->edges; }
-
-std::array<std::size_t, 3> BBoxActor::tickCounts() const {
-  return {impl_->axisTicks[0].size(), impl_->axisTicks[1].size(), impl_->axisTicks[2].size()};
-}
 
 }  // namespace vtk
 }  // namespace rglvtk

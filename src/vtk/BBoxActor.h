@@ -28,9 +28,6 @@ class BBoxActor {
   void setBox(const model::Bounds& box);
   // Before each render.
   void updateForView(const model::Vec3& eye, const model::Vec3& towardsEye, bool orthographic);
-  // The edges in use (corner indices per axis), for rgl.scene().
-  std::array<std::array<int, 2>, 3> edges() const;
-  std::array<std::size_t, 3> tickCounts() const;
   // Line width and label size times `scale` (supersampling).
   void setPixelScale(double scale);
 
