@@ -53,6 +53,10 @@ rglvtk_quit <- function() {
     invisible(.Call(`_rglvtk_rglvtk_quit`))
 }
 
+rglvtk_render_now <- function() {
+    invisible(.Call(`_rglvtk_rglvtk_render_now`))
+}
+
 rglvtk_snapshot <- function(filename, compression) {
     invisible(.Call(`_rglvtk_rglvtk_snapshot`, filename, compression))
 }

@@ -130,6 +130,14 @@ BEGIN_RCPP
     return R_NilValue;
 END_RCPP
 }
+// rglvtk_render_now
+void rglvtk_render_now();
+RcppExport SEXP _rglvtk_rglvtk_render_now() {
+BEGIN_RCPP
+    rglvtk_render_now();
+    return R_NilValue;
+END_RCPP
+}
 // rglvtk_snapshot
 void rglvtk_snapshot(std::string filename, int compression);
 RcppExport SEXP _rglvtk_rglvtk_snapshot(SEXP filenameSEXP, SEXP compressionSEXP) {
@@ -381,6 +389,7 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_device_ids", (DL_FUNC) &_rglvtk_rglvtk_device_ids, 0},
     {"_rglvtk_rglvtk_device_info", (DL_FUNC) &_rglvtk_rglvtk_device_info, 0},
     {"_rglvtk_rglvtk_quit", (DL_FUNC) &_rglvtk_rglvtk_quit, 0},
+    {"_rglvtk_rglvtk_render_now", (DL_FUNC) &_rglvtk_rglvtk_render_now, 0},
     {"_rglvtk_rglvtk_snapshot", (DL_FUNC) &_rglvtk_rglvtk_snapshot, 2},
     {"_rglvtk_rglvtk_shape_add", (DL_FUNC) &_rglvtk_rglvtk_shape_add, 7},
     {"_rglvtk_rglvtk_spheres_add", (DL_FUNC) &_rglvtk_rglvtk_spheres_add, 7},

@@ -206,6 +206,14 @@ Rcpp::List rglvtk_device_info() {
 // [[Rcpp::export(rng = false)]]
 void rglvtk_quit() { manager().quit(); }
 
+// Not exported from the namespace: inst/bench/bench.R times a render apart
+// from the snapshot's read-back and PNG encoding.
+// [[Rcpp::export(rng = false)]]
+void rglvtk_render_now() {
+  manager().currentDevice().renderNow();
+  EventLoop::processPending();
+}
+
 // [[Rcpp::export(rng = false)]]
 void rglvtk_snapshot(std::string filename, int compression) {
   if (compression < -1 || compression > 9) {

@@ -42,6 +42,7 @@ void Device::sync() {
 }
 
 void Device::changed() {
+  frameCurrent_ = false;
   requireAlive();
   sync();
   if (!window_.offscreen()) window_.render();
@@ -53,12 +54,21 @@ void Device::redraw() {
   window_.render();
 }
 
+void Device::renderNow() {
+  requireAlive();
+  sync();
+  window_.render();
+  window_.finish();
+  frameCurrent_ = window_.offscreen();
+}
+
 void Device::dispatchInput(void* xEvent) {
   if (!interactor_ || !alive() || !scene_.viewpoint().interactive) return;
   interactor_->dispatch(xEvent);
 }
 
 void Device::resized(int width, int height) {
+  frameCurrent_ = false;
   window_.noteResized(width, height);
   redraw();
 }
@@ -72,6 +82,7 @@ void Device::setQuality(const model::Quality& quality) {
 std::vector<unsigned char> Device::supersampled(int factor, int& width, int& height) {
   // Render k times larger (offscreen, so the window does not change on
   // screen), with pixel sizes scaled to match, and average k x k blocks.
+  frameCurrent_ = false;  // the framebuffer is about to hold the large frame
   window_.size(width, height);
   struct Restore {
     Device& d;
@@ -117,8 +128,14 @@ void Device::snapshot(const std::string& path, int compression) {
   if (quality_.antialias == model::Quality::AntiAlias::Ssaa && window_.offscreen()) {
     rgb = supersampled(quality_.ssaaFactor, width, height);
   } else {
-    sync();
-    window_.render();
+    // An offscreen frame stays in its framebuffer until the next render, so
+    // when nothing changed since, it is read as it is. (A shown window's back
+    // buffer is undefined after a swap: it is always drawn again.)
+    if (!frameCurrent_) {
+      sync();
+      window_.render();
+      frameCurrent_ = window_.offscreen();
+    }
     rgb = window_.readPixels(width, height);
   }
   writePng(path, rgb, width, height, compression < 0 ? quality_.pngLevel : compression);

@@ -44,6 +44,9 @@ class Device {
   void changed();
   // Redraw a shown window (expose, resize).
   void redraw();
+  // Render the current scene now, shown or offscreen, and wait until the GL
+  // has finished it: what a snapshot does before its read-back. For timing.
+  void renderNow();
   // Mouse and keyboard input of the shown window (an XEvent*), for the
   // interactor; ignored while the viewpoint is not interactive.
   void dispatchInput(void* xEvent);
@@ -66,6 +69,9 @@ class Device {
   vtk::SceneRenderer renderer_;  // declared before window_: outlives it
   vtk::RenderWindow window_;
   std::unique_ptr<vtk::WindowInteractor> interactor_;  // after window_: goes first
+  // The offscreen framebuffer holds the current scene as last rendered:
+  // a snapshot need not render it again.
+  bool frameCurrent_ = false;
 };
 
 }  // namespace device

@@ -16,7 +16,7 @@ Surface Surface::fromGrid(const double* x, std::size_t nx, const double* z, std:
   if (nx < 2 || nz < 2) {
     throw std::invalid_argument("a surface needs at least 2 grid values in 'x' and in 'z'");
   }
-  if (nx * nz > std::numeric_limits<std::uint32_t>::max()) {
+  if (nx * nz > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
     throw std::invalid_argument("the surface grid has too many nodes");
   }
   Surface s;
@@ -28,10 +28,6 @@ Surface Surface::fromGrid(const double* x, std::size_t nx, const double* z, std:
   s.nz_ = nz;
   const std::size_t n = nx * nz;
   auto node = [nx](std::size_t i, std::size_t j) { return i + nx * j; };
-  auto finiteNode = [&](std::size_t i, std::size_t j) {
-    return std::isfinite(x[i]) && std::isfinite(z[j]) && std::isfinite(y[node(i, j)]);
-  };
-
   // A stand-in for missing heights that keeps the vertex array finite and
   // within the data's range.
   double fill = 0.0;
@@ -56,42 +52,60 @@ Surface Surface::fromGrid(const double* x, std::size_t nx, const double* z, std:
     }
   }
 
-  // Quads with four finite corners, turned to face up.
-  std::vector<Vec3> quadNormals;
+  // Quads with four finite corners, turned to face up. Node tests and the
+  // bounds are done once per node, not once per quad corner.
+  std::vector<unsigned char> finite(n), used(n, 0);
+  for (std::size_t j = 0; j < nz; ++j) {
+    for (std::size_t i = 0; i < nx; ++i) {
+      finite[node(i, j)] = std::isfinite(x[i]) && std::isfinite(z[j]) && std::isfinite(y[node(i, j)]);
+    }
+  }
+  // Quad (i, j)'s unit normal at i + (nx - 1) * j; zero where dropped.
+  const std::size_t cellsX = nx - 1;
+  std::vector<Vec3> quadNormals(cellsX * (nz - 1), Vec3{0, 0, 0});
+  s.quads_.reserve(cellsX * (nz - 1));
+  const double* xyz = s.xyz_.data();
   for (std::size_t j = 0; j + 1 < nz; ++j) {
     for (std::size_t i = 0; i + 1 < nx; ++i) {
-      if (!finiteNode(i, j) || !finiteNode(i + 1, j) || !finiteNode(i + 1, j + 1) ||
-          !finiteNode(i, j + 1)) {
-        ++s.dropped_;
-        continue;
-      }
       std::array<std::uint32_t, 4> q = {static_cast<std::uint32_t>(node(i, j)),
                                         static_cast<std::uint32_t>(node(i, j + 1)),
                                         static_cast<std::uint32_t>(node(i + 1, j + 1)),
                                         static_cast<std::uint32_t>(node(i + 1, j))};
-      double corners[12];
-      for (int c = 0; c < 4; ++c) std::copy_n(&s.xyz_[3 * q[c]], 3, corners + 3 * c);
-      Vec3 normal = polygonNormal(corners, 4);
+      if (!(finite[q[0]] && finite[q[1]] && finite[q[2]] && finite[q[3]])) {
+        ++s.dropped_;
+        continue;
+      }
+      Vec3 normal = quadNormal(xyz + 3 * q[0], xyz + 3 * q[1], xyz + 3 * q[2], xyz + 3 * q[3]);
       if (normal[1] < 0) {
         std::swap(q[1], q[3]);  // same first corner, the other way round
         normal = scale(normal, -1.0);
       }
       s.quads_.push_back(q);
-      quadNormals.push_back(normal);
-      for (int c = 0; c < 4; ++c) s.bounds_.add(&s.xyz_[3 * q[c]]);
+      quadNormals[i + cellsX * j] = normal;
+      for (std::uint32_t v : q) used[v] = 1;
     }
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    if (used[k]) s.bounds_.add(xyz + 3 * k);
   }
 
   if (material.lit) {
-    std::vector<Vec3> sum(n, Vec3{0, 0, 0});
-    for (std::size_t f = 0; f < s.quads_.size(); ++f) {
-      for (std::uint32_t v : s.quads_[f]) sum[v] = add(sum[v], quadNormals[f]);
-    }
+    // Each node averages the (up to four) quads around it, gathered in grid
+    // order rather than scattered quad by quad: one pass, in cache order.
     s.normals_.resize(3 * n);
-    for (std::size_t k = 0; k < n; ++k) {
-      const double len = norm(sum[k]);
-      const Vec3 u = len > 0 && std::isfinite(len) ? scale(sum[k], 1.0 / len) : Vec3{0, 1, 0};
-      for (int c = 0; c < 3; ++c) s.normals_[3 * k + c] = static_cast<float>(u[c]);
+    for (std::size_t j = 0; j < nz; ++j) {
+      for (std::size_t i = 0; i < nx; ++i) {
+        Vec3 sum{0, 0, 0};
+        for (std::size_t qj = (j > 0 ? j - 1 : 0); qj <= j && qj + 1 < nz; ++qj) {
+          for (std::size_t qi = (i > 0 ? i - 1 : 0); qi <= i && qi + 1 < nx; ++qi) {
+            sum = add(sum, quadNormals[qi + cellsX * qj]);
+          }
+        }
+        const double len = norm(sum);
+        const Vec3 u = len > 0 && std::isfinite(len) ? scale(sum, 1.0 / len) : Vec3{0, 1, 0};
+        const std::size_t k = node(i, j);
+        for (int c = 0; c < 3; ++c) s.normals_[3 * k + c] = static_cast<float>(u[c]);
+      }
     }
   }
 

@@ -71,5 +71,14 @@ Vec3 polygonNormal(const double* xyz, std::size_t n) {
   return scale(sum, 1.0 / length);
 }
 
+Vec3 quadNormal(const double* a, const double* b, const double* c, const double* d) {
+  const Vec3 p = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const Vec3 q = {d[0] - b[0], d[1] - b[1], d[2] - b[2]};
+  const Vec3 n = {p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2], p[0] * q[1] - p[1] * q[0]};
+  const double length = norm(n);
+  if (!(length > 0) || !std::isfinite(length)) return {0, 0, 1};
+  return scale(n, 1.0 / length);
+}
+
 }  // namespace model
 }  // namespace rglvtk

@@ -43,6 +43,9 @@ Vec3 orbitUp(double thetaDeg, double phiDeg);
 // clockwise = front, by Newell's method (robust for non-planar quads).
 // Degenerate polygons get (0, 0, 1) rather than NaN.
 Vec3 polygonNormal(const double* xyz, std::size_t n);
+// The same for the quad a, b, c, d in one step: Newell's normal of a quad is
+// exactly half the cross product of its diagonals, (c - a) x (d - b).
+Vec3 quadNormal(const double* a, const double* b, const double* c, const double* d);
 
 }  // namespace model
 }  // namespace rglvtk

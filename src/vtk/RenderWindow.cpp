@@ -56,6 +56,8 @@ void RenderWindow::addRenderer(SceneRenderer& renderer) { renderer.attach(impl_-
 
 void RenderWindow::render() { impl_->window->Render(); }
 
+void RenderWindow::finish() { impl_->window->WaitForCompletion(); }
+
 std::vector<unsigned char> RenderWindow::readPixels(int& width, int& height) {
   const int* size = impl_->window->GetSize();
   width = size[0];

@@ -23,6 +23,9 @@ class RenderWindow {
 
   void addRenderer(SceneRenderer& renderer);
   void render();
+  // Block until the GL has executed everything queued (llvmpipe renders
+  // asynchronously after Render() returns).
+  void finish();
 
   // The rendered frame as tightly packed RGB rows, bottom row first.
   std::vector<unsigned char> readPixels(int& width, int& height);

@@ -5,7 +5,7 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
-#include <vtkTypeInt64Array.h>
+#include <vtkTypeInt32Array.h>
 #include <vtkUnsignedCharArray.h>
 
 #include "vtk/DataArrays.h"
@@ -20,11 +20,13 @@ ShapeDrawing surfaceDrawing(const model::Surface& s) {
   data->SetPoints(wrapPoints(s.xyz()));
 
   const std::size_t nq = s.quads().size();
-  vtkNew<vtkTypeInt64Array> connectivity;
+  // The model's node indices are 32-bit (Surface::fromGrid refuses larger
+  // grids), so VTK's connectivity is too: half the memory of 64-bit ids.
+  vtkNew<vtkTypeInt32Array> connectivity;
   connectivity->SetNumberOfValues(static_cast<vtkIdType>(4 * nq));
-  vtkTypeInt64* c = connectivity->GetPointer(0);
+  vtkTypeInt32* c = connectivity->GetPointer(0);
   for (std::size_t q = 0; q < nq; ++q) {
-    for (int k = 0; k < 4; ++k) c[4 * q + k] = s.quads()[q][k];
+    for (int k = 0; k < 4; ++k) c[4 * q + k] = static_cast<vtkTypeInt32>(s.quads()[q][k]);
   }
   vtkNew<vtkCellArray> polys;
   polys->SetData(4, connectivity);

@@ -95,3 +95,58 @@ test_that("the compression level option changes the size, not the picture", {
   expect_error(withr::with_options(list(rglvtk.png.compression = 12),
                                    rgl.snapshot(f0)), "rglvtk.png.compression")
 })
+
+test_that("a snapshot reuses the offscreen frame only while nothing changed", {
+  # Snapshots of an unchanged offscreen scene read the frame already
+  # rendered; every kind of change must still show in the next snapshot.
+  close_all()
+  local_device(48, 48)
+  red <- c(255, 0, 0)
+  rgl.bg(color = "black")
+  rgl.quads(c(-1, 1, 1, -1), c(-1, -1, 1, 1), rep(0, 4), color = "red", lit = FALSE)
+  first <- snapshot_pixels("reuse-first")
+  expect_gt(share_of_colour(first, red), 0.2)
+  expect_identical(snapshot_pixels("reuse-again"), first, ignore_attr = TRUE)
+
+  # A refused call changes nothing, and the frame is still the same.
+  expect_error(rgl.points(1, 2, "a"))
+  expect_equal(snapshot_pixels("reuse-refused"), first, ignore_attr = TRUE)
+
+  rgl.viewpoint(theta = 80, phi = 0)  # nearly edge-on: far less red
+  turned <- snapshot_pixels("reuse-turned")
+  expect_lt(share_of_colour(turned, red), share_of_colour(first, red) / 2)
+
+  rglvtk:::rglvtk_render_now()  # a render of its own, then the snapshot reads it
+  expect_equal(snapshot_pixels("reuse-rendered"), turned, ignore_attr = TRUE)
+
+  rgl.bg(color = "blue")
+  expect_gt(share_of_colour(snapshot_pixels("reuse-bg"), c(0, 0, 255)), 0.5)
+  rgl.pop()
+  expect_all_pixels(snapshot_pixels("reuse-popped"), c(0, 0, 255))
+})
+
+test_that("another device's renders leave a device's reused frame alone", {
+  close_all()
+  a <- local_device(32, 32)
+  rgl.bg(color = "red")
+  expect_all_pixels(snapshot_pixels("frame-a"), c(255, 0, 0))
+  local_device(32, 32)
+  rgl.bg(color = "green")
+  expect_all_pixels(snapshot_pixels("frame-b"), c(0, 255, 0))
+  rgl.set(a)
+  expect_all_pixels(snapshot_pixels("frame-a-again"), c(255, 0, 0))
+})
+
+test_that("a quality change and a supersampled snapshot show in the next snapshot", {
+  close_all()
+  local_device(40, 40)
+  rgl.bg(color = "black")
+  rgl.spheres(0, 0, 0, radius = 1, color = "white", lit = FALSE)
+  plain <- snapshot_pixels("quality-plain")
+  rgl.quality(antialias = "ssaa", ssaa = 2)
+  smooth <- snapshot_pixels("quality-ssaa")
+  expect_false(isTRUE(all.equal(plain, smooth, check.attributes = FALSE)))
+  rgl.quality(antialias = "none")
+  # After the large supersampled frame, the plain one is rendered again.
+  expect_equal(snapshot_pixels("quality-plain-again"), plain, ignore_attr = TRUE)
+})

@@ -1,0 +1,139 @@
+# One benchmark case in a fresh R process, for inst/bench/bench.R:
+#
+#   Rscript bench-case.R IMPL CASE DATADIR OUTDIR
+#
+# IMPL is rglvtk or rgl; CASE as in rawvtk.cpp. Prints `phase=seconds` lines.
+# The data is read before the clock starts: it stands for the user's vectors.
+# rglvtk renders offscreen like the raw-VTK driver; rgl (which has no
+# offscreen device) draws in a window on the same X server.
+
+args <- commandArgs(trailingOnly = TRUE)
+stopifnot(length(args) == 4L)
+impl <- args[[1]]
+case <- args[[2]]
+data_dir <- args[[3]]
+out_dir <- args[[4]]
+
+read_doubles <- function(name) {
+  path <- file.path(data_dir, paste0(name, ".bin"))
+  readBin(path, "double", n = file.size(path) / 8)
+}
+now <- function() proc.time()[["elapsed"]]
+report <- function(...) {
+  values <- c(...)
+  cat(sprintf("%s=%.6f\n", names(values), values), sep = "")
+}
+peak_rss <- function() {
+  status <- readLines("/proc/self/status")
+  as.numeric(sub("[^0-9]*([0-9]+).*", "\\1", grep("^VmHWM:", status, value = TRUE))) * 1024
+}
+png_file <- function(name) file.path(out_dir, sprintf("%s-%s.png", impl, name))
+
+if (impl == "rglvtk") {
+  suppressPackageStartupMessages(library(rglvtk))
+  open_device <- function() {
+    rgl.open(800, 800, offscreen = TRUE)
+    rgl.bg(color = "white")
+  }
+  render <- function() rglvtk:::rglvtk_render_now()
+  turn <- function(theta) {
+    rgl.viewpoint(theta = theta, phi = 15)
+    render()
+  }
+  snapshot <- function(file) rgl.snapshot(file)
+  add_points <- function(x, y, z) rgl.points(x, y, z, color = "blue")
+  add_spheres <- function(x, y, z, r, col) rgl.spheres(x, y, z, radius = r, color = col)
+  add_surface <- function(x, z, y, alpha) {
+    rgl.surface(x, z, y, color = "#339933", alpha = alpha)
+  }
+  begin_build <- function() invisible()
+} else if (impl == "rgl") {
+  options(rgl.useNULL = FALSE)
+  suppressPackageStartupMessages(library(rgl))
+  if (rgl.useNULL()) stop("rgl could not open the X display '", Sys.getenv("DISPLAY"), "'")
+  open_device <- function() {
+    open3d(windowRect = c(0, 0, 800, 800))
+    bg3d(color = "white")
+  }
+  # rgl draws after every call; skipRedraw holds it so that building and
+  # the first render are timed apart.
+  begin_build <- function() par3d(skipRedraw = TRUE)
+  render <- function() par3d(skipRedraw = FALSE)
+  turn <- function(theta) view3d(theta = theta, phi = 15)
+  snapshot <- function(file) rgl.snapshot(file, fmt = "png")
+  # rgl's defaults differ (points of size 3); the scene is set to match.
+  add_points <- function(x, y, z) points3d(x, y, z, color = "blue", size = 1)
+  add_spheres <- function(x, y, z, r, col) spheres3d(x, y, z, radius = r, color = col)
+  # rgl.surface, like rglvtk's, takes the heights as y (surface3d as z).
+  add_surface <- function(x, z, y, alpha) {
+    suppressWarnings(rgl.surface(x, z, y, color = "#339933", alpha = alpha))
+  }
+} else {
+  stop("unknown implementation ", impl)
+}
+
+scene_case <- function(add) {
+  open_device()
+  snapshot(tempfile(fileext = ".png"))  # the GL context exists before the clock starts
+  begin_build()
+  t0 <- now()
+  add()
+  build <- now() - t0
+  t0 <- now()
+  render()
+  first <- now() - t0
+  t0 <- now()
+  turn(1)
+  turned <- now() - t0
+  t0 <- now()
+  snapshot(png_file(case))
+  report(build = build, render = first, turn = turned, snapshot = now() - t0)
+}
+
+switch(case,
+  points = {
+    x <- read_doubles("points-x"); y <- read_doubles("points-y"); z <- read_doubles("points-z")
+    scene_case(function() add_points(x, y, z))
+  },
+  spheres = {
+    x <- read_doubles("spheres-x"); y <- read_doubles("spheres-y"); z <- read_doubles("spheres-z")
+    r <- read_doubles("spheres-r")
+    rgb <- matrix(read_doubles("spheres-rgb"), ncol = 3)
+    col <- grDevices::rgb(rgb[, 1], rgb[, 2], rgb[, 3])
+    scene_case(function() add_spheres(x, y, z, r, col))
+  },
+  surface = , translucent = {
+    x <- read_doubles("surface-x"); z <- read_doubles("surface-y")
+    y <- matrix(read_doubles("surface-z"), length(x), length(z))
+    alpha <- if (case == "translucent") 0.5 else 1
+    scene_case(function() add_surface(x, z, y, alpha))
+  },
+  orbit = {
+    open_device()
+    heights <- matrix(read_doubles("volcano-z"), 87, 61)
+    add_surface(10 * seq_len(87), 10 * seq_len(61), 2 * heights, 1)
+    t0 <- now()
+    for (frame in seq_len(360)) {
+      turn(frame)
+      snapshot(file.path(out_dir, sprintf("orbit-%03d.png", frame)))
+    }
+    report(frames = now() - t0)
+  },
+  open = {
+    t0 <- now()
+    open_device()
+    snapshot(png_file("open"))
+    report(open = now() - t0)
+  },
+  memory = {
+    x <- read_doubles("memory-x"); y <- read_doubles("memory-y"); z <- read_doubles("memory-z")
+    open_device()
+    snapshot(tempfile(fileext = ".png"))
+    invisible(gc())
+    before <- peak_rss()
+    add_points(x, y, z)
+    snapshot(png_file("memory"))
+    report(bytes = peak_rss() - before)
+  },
+  stop("unknown case ", case)
+)
