@@ -73,7 +73,12 @@ material_from_dots <- function(...) {
   if (length(args) && (is.null(given) || any(!nzchar(given)))) {
     stop("material arguments must be named (e.g. color = \"red\")", call. = FALSE)
   }
-  hit <- pmatch(given, known, duplicates.ok = FALSE)
+  hit <- pmatch(given, known, duplicates.ok = TRUE)
+  twice <- unique(known[hit[!is.na(hit) & duplicated(hit)]])
+  if (length(twice)) {
+    stop(sprintf("material argument %s given more than once",
+                 paste0("'", twice, "'", collapse = ", ")), call. = FALSE)
+  }
   if (anyNA(hit)) {
     stop(sprintf("unknown material argument %s; material arguments are %s",
                  paste0("'", given[is.na(hit)], "'", collapse = ", "),

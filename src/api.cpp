@@ -114,7 +114,8 @@ Rcpp::List pipelineToR(const rglvtk::device::Device::PipelineInfo& p) {
   Rcpp::List passes = Rcpp::List::create(
       Rcpp::Named("translucent") = p.translucent, Rcpp::Named("depth.peeling") = p.depthPeeling,
       Rcpp::Named("peels") = p.peels, Rcpp::Named("occlusion") = p.occlusion,
-      Rcpp::Named("fifo") = p.fifo, Rcpp::Named("fxaa") = p.fxaa, Rcpp::Named("ssaa") = p.ssaa,
+      Rcpp::Named("fifo") = p.fifo, Rcpp::Named("ordered.surface") = p.orderedSurface,
+      Rcpp::Named("fxaa") = p.fxaa, Rcpp::Named("ssaa") = p.ssaa,
       Rcpp::Named("background.sphere") = p.backgroundSphere, Rcpp::Named("bbox") = p.bbox);
   Rcpp::List shapes = Rcpp::List::create(
       Rcpp::Named("fogged.shapes") = n(p.foggedShapes),

@@ -26,6 +26,18 @@ Surface Surface::fromGrid(const double* x, std::size_t nx, const double* z, std:
   s.translucent_ = colors.translucent();
   s.nx_ = nx;
   s.nz_ = nz;
+  auto strictlyMonotone = [](const double* v, std::size_t n) {
+    bool up = true, down = true;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!std::isfinite(v[k])) return false;
+      if (k > 0) {
+        up = up && v[k] > v[k - 1];
+        down = down && v[k] < v[k - 1];
+      }
+    }
+    return up || down;
+  };
+  s.heightField_ = strictlyMonotone(x, nx) && strictlyMonotone(z, nz);
   const std::size_t n = nx * nz;
   auto node = [nx](std::size_t i, std::size_t j) { return i + nx * j; };
   // A stand-in for missing heights that keeps the vertex array finite and

@@ -39,10 +39,15 @@ class Surface : public Shape {
   const std::vector<std::uint8_t>& rgba() const { return rgba_; }
   const Color& uniformColor() const { return uniformColor_; }
   const std::shared_ptr<const Image>& texture() const { return texture_; }
+  // Whether the grid axes x and z are finite and strictly monotone: then no
+  // vertical line meets the surface twice and its triangles have a back-to-
+  // front order for every eye (model/SurfaceOrder.h).
+  bool heightField() const { return heightField_; }
 
  private:
   std::size_t nx_ = 0;
   std::size_t nz_ = 0;
+  bool heightField_ = false;
   std::vector<double> xyz_;
   std::vector<std::array<std::uint32_t, 4>> quads_;
   std::vector<float> normals_;

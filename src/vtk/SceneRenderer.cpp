@@ -48,6 +48,10 @@ struct SceneRenderer::Impl {
   bool qualityChanged = true;
   bool peeling = false;  // in force
   bool translucent = false;
+  // The scene's one translucent shape is a surface drawn back to front:
+  // exact in one pass, without depth peeling.
+  bool orderedSurface = false;
+  bool stepsPass = false;  // a vtkRenderStepsPass is installed
 
   vtkNew<vtkCallbackCommand> beforeRender;
   vtkNew<vtkCallbackCommand> beforeBackground;
@@ -310,14 +314,30 @@ void SceneRenderer::setQuality(const model::Quality& quality) {
 // translucent shape, anti-aliasing only when asked for.
 void SceneRenderer::Impl::configurePasses() {
   const bool fifo = quality.transparency == model::Quality::Transparency::Fifo;
-  const bool peel = translucent && !fifo;
-  if (!qualityChanged && peel == peeling) return;
+  // Exact translucency: one translucent height-field surface (the common
+  // case: a translucent persp() surface over opaque shapes) is drawn back to
+  // front in one pass; anything else is depth-peeled.
+  ShapeActors* only = nullptr;
+  std::size_t translucentShapes = 0;
+  for (auto& entry : shapes) {
+    if (entry.second->translucent()) {
+      ++translucentShapes;
+      only = entry.second.get();
+    }
+  }
+  const bool ordered = !fifo && translucentShapes == 1 && only->orderable();
+  for (auto& entry : shapes) entry.second->setOrdered(ordered && entry.second.get() == only);
+  orderedSurface = ordered;
+  const bool peel = translucent && !fifo && !ordered;
+  const bool inOrder = fifo || ordered;
+  if (!qualityChanged && peel == peeling && inOrder == stepsPass) return;
   qualityChanged = false;
   peeling = peel;
+  stepsPass = inOrder;
   const bool fxaa = quality.antialias == model::Quality::AntiAlias::Fxaa;
   renderer->SetMaximumNumberOfPeels(quality.peels);
   renderer->SetOcclusionRatio(quality.occlusion);
-  if (!fifo) {
+  if (!inOrder) {
     renderer->SetPass(nullptr);
     renderer->SetUseDepthPeeling(peel);
     renderer->SetUseFXAA(fxaa);
@@ -326,6 +346,7 @@ void SceneRenderer::Impl::configurePasses() {
   // The thesis's order: VTK's plain steps draw translucent shapes in stack
   // order with a read-only depth buffer (without a pass of its own, VTK 9
   // blends them order-independently, which is approximate in another way).
+  // An ordered surface is drawn the same way, its triangles back to front.
   renderer->SetUseDepthPeeling(false);
   renderer->SetUseFXAA(false);  // only honoured without a custom pass
   vtkNew<vtkRenderStepsPass> steps;
@@ -383,6 +404,7 @@ SceneRenderer::Pipeline SceneRenderer::pipeline() const {
   p.fxaa = s.quality.antialias == model::Quality::AntiAlias::Fxaa;
   p.ssaa = s.quality.antialias == model::Quality::AntiAlias::Ssaa;
   p.fifo = s.quality.transparency == model::Quality::Transparency::Fifo;
+  p.orderedSurface = s.orderedSurface;
   p.backgroundSphere = static_cast<bool>(s.sphereRenderer);
   p.bbox = static_cast<bool>(s.bbox);
   for (const auto& entry : s.shapes) {

@@ -42,6 +42,7 @@ class SceneRenderer {
     bool fxaa = false;
     bool ssaa = false;
     bool fifo = false;
+    bool orderedSurface = false;  // one translucent surface drawn back to front
     bool backgroundSphere = false;
     bool bbox = false;
     std::size_t foggedShapes = 0;

@@ -19,8 +19,11 @@
 #include <vtkRenderer.h>
 #include <vtkShaderProperty.h>
 #include <vtkTexture.h>
+#include <vtkTypeInt32Array.h>
 #include <vtkUniforms.h>
 
+#include "model/Surface.h"
+#include "model/SurfaceOrder.h"
 #include "model/Texts.h"
 
 namespace rglvtk {
@@ -80,8 +83,23 @@ struct ShapeActors::Impl {
   // they change.
   bool ambientShader = false;
   model::FogType fog = model::FogType::NoFog;
+  // Translucent lit shapes clamp their colour before it is blended, as
+  // OpenGL does with any colour written to a fixed-point buffer. Depth
+  // peeling blends in floating point and would let highlights brighter than
+  // 1 shine through where drawing back to front (and RGL) saturates.
+  bool clampColour = false;
+  bool shaderBuilt = false;
+
+  // Back-to-front drawing of a translucent surface: the quads as built, and
+  // the view the triangles were last ordered for.
+  bool ordered = false;
+  vtkSmartPointer<vtkCellArray> quads;
+  bool orderValid = false;
+  model::Vec3 orderedEye{0, 0, 0}, orderedTowards{0, 0, 0};
+  bool orderedOrtho = false;
 
   void updateVisibleFaces(SideActor& side, const std::vector<vtkIdType>& ids);
+  void updateOrder(const model::Vec3& eye, const model::Vec3& towardsEye, bool orthographic);
   void updateShader(bool ambient, model::FogType fogType);
 };
 
@@ -90,7 +108,8 @@ struct ShapeActors::Impl {
 // distance of the fragment from 1 / gl_FragCoord.w (perspective) or from the
 // depth (orthographic).
 void ShapeActors::Impl::updateShader(bool ambient, model::FogType fogType) {
-  if (ambient == ambientShader && fogType == fog) return;
+  if (shaderBuilt && ambient == ambientShader && fogType == fog) return;
+  shaderBuilt = true;
   std::string code = "//VTK::Light::Impl\n";
   if (ambient) code += "  gl_FragData[0].rgb += rglAmbient;\n";
   if (fogType != model::FogType::NoFog) {
@@ -114,10 +133,11 @@ void ShapeActors::Impl::updateShader(bool ambient, model::FogType fogType) {
         "    gl_FragData[0].rgb = mix(rglFogColor, gl_FragData[0].rgb, clamp(rglF, 0.0, 1.0));\n"
         "  }\n";
   }
+  if (clampColour) code += "  gl_FragData[0] = clamp(gl_FragData[0], 0.0, 1.0);\n";
   for (auto& side : sides) {
     vtkShaderProperty* sp = side.actor->GetShaderProperty();
     sp->ClearAllFragmentShaderReplacements();
-    if (ambient || fogType != model::FogType::NoFog) {
+    if (ambient || fogType != model::FogType::NoFog || clampColour) {
       // VTK declares custom uniforms itself (//VTK::CustomUniforms::Dec).
       sp->AddFragmentShaderReplacement("//VTK::Light::Impl", true, code, false);
     }
@@ -185,6 +205,8 @@ ShapeActors::ShapeActors(std::shared_ptr<const model::Shape> shape, ShapeDrawing
     sa.actor = actor;
     impl_->sides.push_back(std::move(sa));
   }
+  impl_->clampColour = m.lit && impl_->shape->translucent();
+  if (impl_->clampColour) impl_->updateShader(false, model::FogType::NoFog);
 }
 
 ShapeActors::~ShapeActors() = default;
@@ -203,7 +225,55 @@ std::size_t ShapeActors::actorCount() const {
   return impl_->sides.size() + impl_->drawing.props.size();
 }
 
+bool ShapeActors::translucent() const { return impl_->shape->translucent(); }
+
+bool ShapeActors::orderable() const {
+  const Impl& s = *impl_;
+  if (s.shape->kind() != model::ShapeKind::Surface || !s.shape->translucent()) return false;
+  if (!static_cast<const model::Surface&>(*s.shape).heightField()) return false;
+  if (s.drawing.cellScalars || s.sides.size() != 1 || s.sides[0].cullOnCpu) return false;
+  return s.sides[0].actor->GetProperty()->GetRepresentation() == VTK_SURFACE;
+}
+
+void ShapeActors::setOrdered(bool ordered) {
+  Impl& s = *impl_;
+  if (ordered == s.ordered || (ordered && !orderable())) return;
+  vtkPolyData* data = s.drawing.data;
+  if (ordered) {
+    s.quads = data->GetPolys();
+    s.orderValid = false;  // ordered before the next render
+  } else {
+    data->SetPolys(s.quads);
+    s.quads = nullptr;
+  }
+  s.ordered = ordered;
+}
+
+bool ShapeActors::ordered() const { return impl_->ordered; }
+
+void ShapeActors::Impl::updateOrder(const model::Vec3& eye, const model::Vec3& towardsEye,
+                                    bool orthographic) {
+  if (orderValid && eye == orderedEye && towardsEye == orderedTowards &&
+      orthographic == orderedOrtho) {
+    return;
+  }
+  vtkNew<vtkTypeInt32Array> connectivity;
+  std::vector<std::int32_t> triangles;
+  model::surfaceTrianglesFarToNear(static_cast<const model::Surface&>(*shape), eye, towardsEye,
+                                   orthographic, triangles);
+  connectivity->SetNumberOfValues(static_cast<vtkIdType>(triangles.size()));
+  std::copy(triangles.begin(), triangles.end(), connectivity->GetPointer(0));
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(3, connectivity);
+  drawing.data->SetPolys(cells);
+  orderValid = true;
+  orderedEye = eye;
+  orderedTowards = towardsEye;
+  orderedOrtho = orthographic;
+}
+
 bool ShapeActors::needsViewUpdates() const {
+  if (impl_->ordered) return true;
   for (const auto& side : impl_->sides) {
     if (side.cullOnCpu) return true;
   }
@@ -212,6 +282,10 @@ bool ShapeActors::needsViewUpdates() const {
 
 void ShapeActors::updateForView(const model::Vec3& eye, const model::Vec3& towardsEye,
                                 bool orthographic) {
+  if (impl_->ordered) {
+    impl_->updateOrder(eye, towardsEye, orthographic);
+    return;  // an ordered surface has one filled side: nothing to cull
+  }
   if (!needsViewUpdates()) return;
   vtkPolyData* data = impl_->drawing.data;
   vtkPoints* points = data->GetPoints();

@@ -71,7 +71,18 @@ class ShapeActors {
 
   std::size_t actorCount() const;
 
-  // Whether updateForView() has work to do (outlines or points of one side).
+  bool translucent() const;
+  // Whether this shape can be drawn exactly without depth peeling: a
+  // translucent height-field surface drawn by one filled actor, without
+  // per-face colours, whose triangles are put back to front before each
+  // render (model/SurfaceOrder.h).
+  bool orderable() const;
+  // Draw back to front (true) or in the stack's cell order (false).
+  void setOrdered(bool ordered);
+  bool ordered() const;
+
+  // Whether updateForView() has work to do (outlines or points of one side,
+  // or an ordered surface).
   bool needsViewUpdates() const;
   // Before each render: the camera's eye point, the direction towards it
   // (orthographic) and the projection, to keep only the faces turned the

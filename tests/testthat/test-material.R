@@ -51,6 +51,8 @@ test_that("shape calls reject bad input and leave the scene as it was", {
   expect_error(rgl.points(0, 0, 0, size = -3), "'size'")
   expect_error(rgl.triangles(tri_x, tri_y, tri_z, front = "sideways"), "'front'")
   expect_error(rgl.points(0, 0, 0, colour = "red"), "unknown material argument 'colour'")
+  expect_error(rgl.points(0, 0, 0, color = "red", col = "blue"),
+               "material argument 'color' given more than once")
   expect_error(rgl.points(0, 0, 0, "red"), "material arguments must be named")
   expect_error(rgl.points(NULL), "'x' must hold coordinates")
   expect_error(rgl.points(complex(real = 1), 0, 0), "'x' must be numeric, not complex")

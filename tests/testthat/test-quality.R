@@ -143,3 +143,78 @@ test_that("the PNG level of the quality settings is used by snapshots", {
   expect_gt(file.size(f0), file.size(f9))
   expect_identical(png::readPNG(f0), png::readPNG(f9))
 })
+
+# A folded translucent height field in front of and around an opaque sphere:
+# several layers deep from most directions.
+folded_surface <- function(x = seq(-3, 3, length.out = 60), alpha = 0.4, color = "#cc3333",
+                           ...) {
+  z <- seq(3, -3, length.out = 50)  # a decreasing axis too
+  y <- outer(x, z, function(a, b) 2 * sin(2 * a) * cos(2 * b) + 0.1 * a * b)
+  rgl.surface(x, z, y, color = color, alpha = alpha, ...)
+}
+
+test_that("one translucent surface is drawn back to front: as exact as peeling, without it", {
+  close_all()
+  local_device(160, 160)
+  rgl.light(theta = 30, phi = 40)
+  rgl.spheres(0, 0, 0, radius = 0.8, color = "blue")
+  folded_surface()
+  p <- rgl.scene()$pipeline
+  expect_true(p$ordered.surface)
+  expect_false(p$depth.peeling)
+  rgl.quality(peels = 100)
+  views <- list(c(0, 15, 60), c(135, 30, 60), c(250, -30, 60), c(10, 90, 60), c(30, -90, 60),
+                c(70, 2, 0), c(200, 40, 0), c(0, 0, 120))
+  for (v in views) {
+    label <- paste(v, collapse = "/")
+    rgl.viewpoint(theta = v[1], phi = v[2], fov = v[3])
+    ordered <- snapshot_pixels("ordered")
+    # A second translucent shape (invisible, at a grid node so the framing
+    # stays) makes the scene depth-peeled: the exact reference.
+    rgl.points(-3, 2 * sin(-6) * cos(6) + 0.9, 3, alpha = 0)
+    expect_true(rgl.scene()$pipeline$depth.peeling, info = label)
+    peeled <- snapshot_pixels("peeled")
+    rgl.quality(transparency = "fifo")
+    stacked <- snapshot_pixels("stack-order")
+    rgl.quality(transparency = "peel")
+    rgl.pop()
+    differs <- function(a, b) mean(apply(abs(a - b), c(1, 2), max) > 3)
+    expect_lt(differs(ordered, peeled), 0.002, label = paste("ordered vs peeled at", label))
+    if (v[2] == 15) {
+      # The stack's order is visibly wrong here: the comparison can tell.
+      expect_gt(differs(stacked, peeled), 0.01, label = "stack order vs peeled")
+    }
+  }
+})
+
+test_that("back-to-front drawing is used only where it is exact", {
+  close_all()
+  local_device(32, 32)
+  ordered <- function() rgl.scene()$pipeline$ordered.surface
+  peeling <- function() rgl.scene()$pipeline$depth.peeling
+  folded_surface()
+  expect_true(ordered())
+  rgl.quads(c(-1, 1, 1, -1), c(-1, -1, 1, 1), rep(0, 4), alpha = 0.5)  # two translucent shapes
+  expect_false(ordered())
+  expect_true(peeling())
+  rgl.pop()
+  expect_true(ordered())
+  rgl.quality(transparency = "fifo")
+  expect_false(ordered())
+  expect_false(peeling())
+  rgl.quality(transparency = "peel")
+  rgl.clear()
+  folded_surface(x = c(-3, -1, -2, 0, 3))  # x not monotone: a vertical line may cross it twice
+  expect_false(ordered())
+  expect_true(peeling())
+  rgl.clear()
+  folded_surface(front = "line")  # outlines
+  expect_false(ordered())
+  rgl.clear()
+  folded_surface(smooth = FALSE, color = rainbow(60 * 50))  # colours per face
+  expect_false(ordered())
+  rgl.clear()
+  folded_surface(alpha = 1)  # opaque: nothing to order
+  expect_false(ordered())
+  expect_false(peeling())
+})
