@@ -1,6 +1,8 @@
 #include "vtk/ShapeActors.h"
 
 #include <algorithm>
+#include <cctype>
+#include <cstring>
 #include <string>
 
 #include <vtkActor.h>
@@ -26,11 +28,40 @@
 #include "model/SurfaceOrder.h"
 #include "model/Texts.h"
 
+// VTK's polygon fragment-shader template (vtkPolyDataFS.glsl, exported by
+// VTK's OpenGL2 library; VTK installs no header for it).
+extern const char* vtkPolyDataFS;
+
 namespace rglvtk {
 namespace vtk {
 namespace {
 
 using model::FaceStyle;
+
+// VTK's template with its "alpha <= 0: discard" test taken out, for opaque,
+// untextured shapes, where alpha is 1 and the test never fires. A shader
+// that may discard keeps llvmpipe from testing and writing depth early:
+// without it 1e6 points render 10 % faster (inst/bench/RESULTS.md). Empty
+// when the template is not the one this was written against: VTK's own is
+// used then.
+const std::string& opaqueFragmentTemplate() {
+  static const std::string code = [] {
+    std::string fs = vtkPolyDataFS != nullptr ? vtkPolyDataFS : "";
+    const std::string tag = "//VTK::TCoord::Impl";
+    const std::size_t at = fs.find(tag);
+    if (at == std::string::npos || fs.find(tag, at + 1) != std::string::npos) return std::string();
+    // The test that follows the tag, whatever the whitespace around it.
+    std::size_t p = at + tag.size();
+    for (const char* piece : {"if (gl_FragData[0].a <= 0.0)", "{", "discard;", "}"}) {
+      while (p < fs.size() && std::isspace(static_cast<unsigned char>(fs[p]))) ++p;
+      if (fs.compare(p, std::strlen(piece), piece) != 0) return std::string();
+      p += std::strlen(piece);
+    }
+    fs.erase(at + tag.size(), p - (at + tag.size()));
+    return fs;
+  }();
+  return code;
+}
 
 // One actor drawing one side (or both) of the faces.
 struct SideActor {
@@ -88,6 +119,8 @@ struct ShapeActors::Impl {
   // peeling blends in floating point and would let highlights brighter than
   // 1 shine through where drawing back to front (and RGL) saturates.
   bool clampColour = false;
+  // Drawn with opaqueFragmentTemplate().
+  bool opaqueTemplate = false;
   bool shaderBuilt = false;
 
   // Back-to-front drawing of a translucent surface: the quads as built, and
@@ -136,7 +169,8 @@ void ShapeActors::Impl::updateShader(bool ambient, model::FogType fogType) {
   if (clampColour) code += "  gl_FragData[0] = clamp(gl_FragData[0], 0.0, 1.0);\n";
   for (auto& side : sides) {
     vtkShaderProperty* sp = side.actor->GetShaderProperty();
-    sp->ClearAllFragmentShaderReplacements();
+    sp->ClearAllFragmentShaderReplacements();  // VTK 9.1: the shader code too
+    if (opaqueTemplate) sp->SetFragmentShaderCode(opaqueFragmentTemplate().c_str());
     if (ambient || fogType != model::FogType::NoFog || clampColour) {
       // VTK declares custom uniforms itself (//VTK::CustomUniforms::Dec).
       sp->AddFragmentShaderReplacement("//VTK::Light::Impl", true, code, false);
@@ -205,8 +239,10 @@ ShapeActors::ShapeActors(std::shared_ptr<const model::Shape> shape, ShapeDrawing
     sa.actor = actor;
     impl_->sides.push_back(std::move(sa));
   }
+  impl_->opaqueTemplate = !d.makeMapper && !d.texture && !impl_->shape->translucent() &&
+                          !opaqueFragmentTemplate().empty();
   impl_->clampColour = m.lit && impl_->shape->translucent();
-  if (impl_->clampColour) impl_->updateShader(false, model::FogType::NoFog);
+  impl_->updateShader(false, model::FogType::NoFog);
 }
 
 ShapeActors::~ShapeActors() = default;
