@@ -14,6 +14,13 @@
 #'   anti-aliasing, sphere imposters, PNG level 1.
 #' * `"best"`: up to 100 peels, 3x supersampled snapshots, PNG level 6.
 #'
+#' Exact translucency needs depth peeling only where no cheaper exact method
+#' exists: when the scene's one translucent shape is a surface over strictly
+#' monotone grid values (a height field), drawn filled without per-face
+#' colours, its triangles are sorted back to front for each view and drawn
+#' in one pass -- the same picture as peeling, at any depth complexity
+#' (`rgl.scene()$pipeline$ordered.surface` is then `TRUE`).
+#'
 #' Whatever the settings, only what the scene calls for runs: depth peeling
 #' only while a translucent shape is on the stack, fog shaders only in fogged
 #' scenes on shapes with `fog = TRUE`, normals only for lit faces, texture

@@ -34,36 +34,76 @@ PrimitiveShape PrimitiveShape::fromCoordinates(ShapeKind kind, const double* x, 
   const bool uniform = colors.uniform();
   s.translucent_ = colors.translucent();
 
-  // Count first, so the one allocation is exact.
-  std::size_t kept = 0;
-  for (std::size_t p = 0; p < n; p += per) {
-    bool finite = true;
-    for (std::size_t v = p; v < p + per && finite; ++v) {
-      finite = std::isfinite(x[v]) && std::isfinite(y[v]) && std::isfinite(z[v]);
+  // One pass per coordinate vector (vectorised): its range, and whether it
+  // is all finite -- the usual case, where nothing needs to be dropped.
+  double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+  bool allFinite = n > 0;
+  const double* in[3] = {x, y, z};
+  for (int k = 0; k < 3 && allFinite; ++k) {
+    const double* c = in[k];
+    double mn = c[0], mx = c[0], sum = 0;
+    for (std::size_t v = 0; v < n; ++v) {
+      mn = c[v] < mn ? c[v] : mn;
+      mx = c[v] > mx ? c[v] : mx;
+      sum += c[v] * 0.0;  // NaN if any value is NaN or infinite
     }
-    if (finite) kept += per;
+    allFinite = sum == 0 && std::isfinite(mn) && std::isfinite(mx);
+    lo[k] = mn;
+    hi[k] = mx;
+  }
+  // Otherwise count first, so the one allocation is exact.
+  std::size_t kept = n;
+  if (!allFinite) {
+    kept = 0;
+    for (std::size_t p = 0; p < n; p += per) {
+      bool finite = true;
+      for (std::size_t v = p; v < p + per && finite; ++v) {
+        finite = std::isfinite(x[v]) && std::isfinite(y[v]) && std::isfinite(z[v]);
+      }
+      if (finite) kept += per;
+    }
   }
   s.dropped_ = (n - kept) / per;
-  s.xyz_.reserve(3 * kept);
-  if (!uniform) s.rgba_.reserve(4 * kept);
-
-  for (std::size_t p = 0; p < n; p += per) {
-    bool finite = true;
-    for (std::size_t v = p; v < p + per && finite; ++v) {
-      finite = std::isfinite(x[v]) && std::isfinite(y[v]) && std::isfinite(z[v]);
+  if (allFinite) {
+    // Nothing dropped (the usual case): straight copies, no per-vertex tests.
+    s.xyz_.resize(3 * n);
+    double* out = s.xyz_.data();
+    for (std::size_t v = 0; v < n; ++v) {
+      out[3 * v] = x[v];
+      out[3 * v + 1] = y[v];
+      out[3 * v + 2] = z[v];
     }
-    if (!finite) continue;
-    for (std::size_t v = p; v < p + per; ++v) {
-      s.xyz_.push_back(x[v]);
-      s.xyz_.push_back(y[v]);
-      s.xyz_.push_back(z[v]);
-      s.bounds_.add(&s.xyz_[s.xyz_.size() - 3]);
-      if (!uniform) {
-        // Recycled by the vertex's position in the user's data, so dropping
-        // a primitive does not shift the colours of the others.
-        colors.appendBytes(v, s.rgba_);
+    if (!uniform) {
+      s.rgba_.reserve(4 * n);
+      for (std::size_t v = 0; v < n; ++v) colors.appendBytes(v, s.rgba_);
+    }
+  } else {
+    s.xyz_.reserve(3 * kept);
+    if (!uniform) s.rgba_.reserve(4 * kept);
+    for (std::size_t p = 0; p < n; p += per) {
+      bool finite = true;
+      for (std::size_t v = p; v < p + per && finite; ++v) {
+        finite = std::isfinite(x[v]) && std::isfinite(y[v]) && std::isfinite(z[v]);
+      }
+      if (!finite) continue;
+      for (std::size_t v = p; v < p + per; ++v) {
+        s.xyz_.push_back(x[v]);
+        s.xyz_.push_back(y[v]);
+        s.xyz_.push_back(z[v]);
+        if (!uniform) {
+          // Recycled by the vertex's position in the user's data, so dropping
+          // a primitive does not shift the colours of the others.
+          colors.appendBytes(v, s.rgba_);
+        }
       }
     }
+  }
+  if (allFinite) {
+    s.bounds_.lo = {lo[0], lo[1], lo[2]};
+    s.bounds_.hi = {hi[0], hi[1], hi[2]};
+    s.bounds_.empty = false;
+  } else {
+    s.bounds_ = boundsOf(s.xyz_.data(), s.xyz_.size() / 3);
   }
   s.uniformColor_ = colors.at(0);
   return s;

@@ -43,7 +43,11 @@ vtkSmartPointer<vtkCellArray> fixedSizeCells(std::size_t vertices, std::size_t p
 
 vtkSmartPointer<vtkCellArray> makeCells(std::size_t vertices, std::size_t per) {
   // 32-bit indices halve the memory of the index arrays when they suffice.
-  if (vertices < static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
+  // Not for points: VTK builds its index buffer cell by cell, and reads
+  // vtkIdType (64-bit) cells in place but copies 32-bit ones into a list
+  // first -- for one-vertex cells that made the first render of 1e6 points
+  // 20 ms slower (inst/bench/RESULTS.md), worth more than 8 bytes a point.
+  if (per > 1 && vertices < static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
     return fixedSizeCells<vtkTypeInt32Array>(vertices, per);
   }
   return fixedSizeCells<vtkTypeInt64Array>(vertices, per);
