@@ -14,8 +14,12 @@ dir.create(out_dir, showWarnings = FALSE, recursive = TRUE)
 size <- 400
 runs <- 5
 
+# A snapshot of an unchanged offscreen scene reuses the frame already
+# rendered; each timed snapshot here renders it again first (internal hook),
+# except supersampled ones, which always render their large frame.
 snapshot <- function() {
   f <- tempfile(fileext = ".png")
+  if (rgl.quality()$antialias != "ssaa") rglvtk:::rglvtk_render_now()
   rgl.snapshot(f)
   img <- png::readPNG(f) * 255
   attr(img, "bytes") <- file.size(f)
