@@ -247,6 +247,30 @@ if ("memory" %in% cases) {
                           "one copy (24 B/pt)", format_value(r$rglvtk, r$phase),
                           r$rglvtk / 1e7 <= 24))
 }
+# Each implementation must have drawn the scene: the share of each final
+# picture that is not the white background (a timing of an empty frame
+# would be worthless).
+drawn <- function(impl, case) {
+  file <- file.path(out_dir, sprintf("%s-%s.png", impl, case))
+  if (!file.exists(file)) return(NA_real_)
+  img <- png::readPNG(file)
+  mean(img[, , 1] < 0.95 | img[, , 2] < 0.95 | img[, , 3] < 0.95)
+}
+picture_cases <- intersect(cases, c("points", "spheres", "surface", "translucent", "memory"))
+if (length(picture_cases) && requireNamespace("png", quietly = TRUE)) {
+  lines <- c(lines, "", "## Pictures", "",
+             "Share of each implementation's last picture that is not background (all must draw):",
+             "", paste0("| case | ", paste(impls, collapse = " | "), " |"),
+             paste0("|---|", paste(rep("---:", length(impls)), collapse = "|"), "|"))
+  for (case in picture_cases) {
+    shares <- vapply(impls, drawn, numeric(1), case = case)
+    lines <- c(lines, sprintf("| %s | %s |", case,
+                              paste(ifelse(is.na(shares), "–", sprintf("%.1f %%", 100 * shares)),
+                                    collapse = " | ")))
+    empty <- impls[!is.na(shares) & shares < 0.001]
+    if (length(empty)) warning(sprintf("%s: %s drew nothing", case, paste(empty, collapse = ", ")))
+  }
+}
 cat(lines, sep = "\n")
 cat("\n")
 # RESULTS.md keeps its hand-written profile below the generated part.
