@@ -197,8 +197,6 @@ machine <- local({
   cpu <- grep("^model name", readLines("/proc/cpuinfo"), value = TRUE)
   cpu <- if (length(cpu)) sub(".*: *", "", cpu[[1]]) else "unknown CPU"
   mem <- grep("^MemTotal", readLines("/proc/meminfo"), value = TRUE)
-  gl <- tryCatch(system2("sh", c("-c", shQuote("glxinfo -B 2>/dev/null | grep 'OpenGL renderer'")),
-                         stdout = TRUE), error = function(e) character())
   sprintf("%s, %d cores, %s; %s; R %s; VTK %s; rgl %s",
           cpu, parallel::detectCores(), sub("MemTotal: *", "", mem),
           utils::sessionInfo()$running, paste(R.version$major, R.version$minor, sep = "."),

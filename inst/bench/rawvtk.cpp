@@ -347,6 +347,7 @@ void memoryCase(const std::string& data, const std::string& out) {
     mapper->SetInputData(poly);
     vtkNew<vtkActor> actor;
     actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(0, 0, 1);
     w.renderer->AddActor(actor);
     w.renderer->ResetCamera();
     w.png(out + "/rawvtk-memory.png");
