@@ -54,12 +54,16 @@ void Device::redraw() {
   window_.render();
 }
 
-void Device::renderNow() {
-  requireAlive();
+void Device::renderFrame() {
   sync();
   window_.render();
-  window_.finish();
   frameCurrent_ = window_.offscreen();
+}
+
+void Device::renderNow() {
+  requireAlive();
+  renderFrame();
+  window_.finish();
 }
 
 void Device::dispatchInput(void* xEvent) {
@@ -131,11 +135,7 @@ void Device::snapshot(const std::string& path, int compression) {
     // An offscreen frame stays in its framebuffer until the next render, so
     // when nothing changed since, it is read as it is. (A shown window's back
     // buffer is undefined after a swap: it is always drawn again.)
-    if (!frameCurrent_) {
-      sync();
-      window_.render();
-      frameCurrent_ = window_.offscreen();
-    }
+    if (!frameCurrent_) renderFrame();
     rgb = window_.readPixels(width, height);
   }
   writePng(path, rgb, width, height, compression < 0 ? quality_.pngLevel : compression);

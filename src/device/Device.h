@@ -60,6 +60,8 @@ class Device {
 
  private:
   void sync();
+  // Sync and render; the offscreen frame is then current (frameCurrent_).
+  void renderFrame();
   std::vector<unsigned char> supersampled(int factor, int& width, int& height);
 
   int id_;

@@ -51,19 +51,6 @@ PrimitiveShape PrimitiveShape::fromCoordinates(ShapeKind kind, const double* x, 
     lo[k] = mn;
     hi[k] = mx;
   }
-  // Otherwise count first, so the one allocation is exact.
-  std::size_t kept = n;
-  if (!allFinite) {
-    kept = 0;
-    for (std::size_t p = 0; p < n; p += per) {
-      bool finite = true;
-      for (std::size_t v = p; v < p + per && finite; ++v) {
-        finite = std::isfinite(x[v]) && std::isfinite(y[v]) && std::isfinite(z[v]);
-      }
-      if (finite) kept += per;
-    }
-  }
-  s.dropped_ = (n - kept) / per;
   if (allFinite) {
     // Nothing dropped (the usual case): straight copies, no per-vertex tests.
     s.xyz_.resize(3 * n);
@@ -77,19 +64,30 @@ PrimitiveShape PrimitiveShape::fromCoordinates(ShapeKind kind, const double* x, 
       s.rgba_.reserve(4 * n);
       for (std::size_t v = 0; v < n; ++v) colors.appendBytes(v, s.rgba_);
     }
+    s.bounds_.lo = {lo[0], lo[1], lo[2]};
+    s.bounds_.hi = {hi[0], hi[1], hi[2]};
+    s.bounds_.empty = false;
   } else {
+    // A primitive is kept only if all its vertices are finite.
+    auto finitePrimitive = [&](std::size_t p) {
+      for (std::size_t v = p; v < p + per; ++v) {
+        if (!(std::isfinite(x[v]) && std::isfinite(y[v]) && std::isfinite(z[v]))) return false;
+      }
+      return true;
+    };
+    // Count first, so the one allocation is exact.
+    std::size_t kept = 0;
+    for (std::size_t p = 0; p < n; p += per) kept += finitePrimitive(p) ? per : 0;
+    s.dropped_ = (n - kept) / per;
     s.xyz_.reserve(3 * kept);
     if (!uniform) s.rgba_.reserve(4 * kept);
     for (std::size_t p = 0; p < n; p += per) {
-      bool finite = true;
-      for (std::size_t v = p; v < p + per && finite; ++v) {
-        finite = std::isfinite(x[v]) && std::isfinite(y[v]) && std::isfinite(z[v]);
-      }
-      if (!finite) continue;
+      if (!finitePrimitive(p)) continue;
       for (std::size_t v = p; v < p + per; ++v) {
         s.xyz_.push_back(x[v]);
         s.xyz_.push_back(y[v]);
         s.xyz_.push_back(z[v]);
+        s.bounds_.add(&s.xyz_[s.xyz_.size() - 3]);
         if (!uniform) {
           // Recycled by the vertex's position in the user's data, so dropping
           // a primitive does not shift the colours of the others.
@@ -97,13 +95,6 @@ PrimitiveShape PrimitiveShape::fromCoordinates(ShapeKind kind, const double* x, 
         }
       }
     }
-  }
-  if (allFinite) {
-    s.bounds_.lo = {lo[0], lo[1], lo[2]};
-    s.bounds_.hi = {hi[0], hi[1], hi[2]};
-    s.bounds_.empty = false;
-  } else {
-    s.bounds_ = boundsOf(s.xyz_.data(), s.xyz_.size() / 3);
   }
   s.uniformColor_ = colors.at(0);
   return s;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
+#include <vector>
 
 namespace rglvtk {
 namespace model {
@@ -24,7 +25,7 @@ double cross2(double ax, double az, double bx, double bz) { return ax * bz - az 
 }  // namespace
 
 void surfaceTrianglesFarToNear(const Surface& s, const Vec3& eye, const Vec3& towardsEye,
-                               bool orthographic, std::vector<std::int32_t>& triangles) {
+                               bool orthographic, std::int32_t* triangles) {
   if (!s.heightField()) throw std::logic_error("the surface's grid axes are not monotone");
   const std::size_t nx = s.nx(), nz = s.nz();
   const std::vector<double>& xyz = s.xyz();
@@ -76,8 +77,7 @@ void surfaceTrianglesFarToNear(const Surface& s, const Vec3& eye, const Vec3& to
     order[count[buckets - 1 - keys[q]]++] = static_cast<std::uint32_t>(q);
   }
 
-  triangles.resize(6 * quads.size());
-  std::int32_t* out = triangles.data();
+  std::int32_t* out = triangles;
   for (std::uint32_t q : order) {
     const auto& v = quads[q];
     const double* a = &xyz[3 * v[0]];

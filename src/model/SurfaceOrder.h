@@ -1,6 +1,5 @@
 #pragma once
 #include <cstdint>
-#include <vector>
 
 #include "model/Surface.h"
 #include "model/geom.h"
@@ -24,9 +23,10 @@ namespace model {
 //
 // Needs strictly monotone, finite grid axes (Surface::heightField()).
 // `towardsEye` is the direction from the scene to the eye (used when
-// orthographic). Fills `triangles` with three node indices per triangle.
+// orthographic). Writes three node indices per triangle to `triangles`,
+// which has room for 6 * surface.quads().size() of them.
 void surfaceTrianglesFarToNear(const Surface& surface, const Vec3& eye, const Vec3& towardsEye,
-                               bool orthographic, std::vector<std::int32_t>& triangles);
+                               bool orthographic, std::int32_t* triangles);
 
 }  // namespace model
 }  // namespace rglvtk

@@ -19,23 +19,6 @@ Vec3 rotate(const Vec3& v, double thetaDeg, double phiDeg) {
 }
 }  // namespace
 
-Bounds boundsOf(const double* xyz, std::size_t n) {
-  Bounds b;
-  if (n == 0) return b;
-  double lo[3] = {xyz[0], xyz[1], xyz[2]}, hi[3] = {xyz[0], xyz[1], xyz[2]};
-  for (std::size_t i = 1; i < n; ++i) {
-    const double* p = xyz + 3 * i;
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = p[k] < lo[k] ? p[k] : lo[k];
-      hi[k] = p[k] > hi[k] ? p[k] : hi[k];
-    }
-  }
-  b.lo = {lo[0], lo[1], lo[2]};
-  b.hi = {hi[0], hi[1], hi[2]};
-  b.empty = false;
-  return b;
-}
-
 void Bounds::add(const double* p) {
   if (empty) {
     lo = {p[0], p[1], p[2]};

@@ -32,9 +32,6 @@ struct Bounds {
   double radius() const;
 };
 
-// The bounds of n interleaved xyz points (all finite), in one pass.
-Bounds boundsOf(const double* xyz, std::size_t n);
-
 // (0, 0, 1) rotated by -phi about x, then by theta about y (degrees): the
 // direction from the centre towards the viewer (SPEC 4) or a light (SPEC 5).
 Vec3 orbitDirection(double thetaDeg, double phiDeg);

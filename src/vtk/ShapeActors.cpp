@@ -285,20 +285,17 @@ void ShapeActors::setOrdered(bool ordered) {
   s.ordered = ordered;
 }
 
-bool ShapeActors::ordered() const { return impl_->ordered; }
-
 void ShapeActors::Impl::updateOrder(const model::Vec3& eye, const model::Vec3& towardsEye,
                                     bool orthographic) {
   if (orderValid && eye == orderedEye && towardsEye == orderedTowards &&
       orthographic == orderedOrtho) {
     return;
   }
+  const auto& surface = static_cast<const model::Surface&>(*shape);
   vtkNew<vtkTypeInt32Array> connectivity;
-  std::vector<std::int32_t> triangles;
-  model::surfaceTrianglesFarToNear(static_cast<const model::Surface&>(*shape), eye, towardsEye,
-                                   orthographic, triangles);
-  connectivity->SetNumberOfValues(static_cast<vtkIdType>(triangles.size()));
-  std::copy(triangles.begin(), triangles.end(), connectivity->GetPointer(0));
+  connectivity->SetNumberOfValues(static_cast<vtkIdType>(6 * surface.quads().size()));
+  model::surfaceTrianglesFarToNear(surface, eye, towardsEye, orthographic,
+                                   connectivity->GetPointer(0));
   vtkNew<vtkCellArray> cells;
   cells->SetData(3, connectivity);
   drawing.data->SetPolys(cells);

@@ -79,7 +79,6 @@ class ShapeActors {
   bool orderable() const;
   // Draw back to front (true) or in the stack's cell order (false).
   void setOrdered(bool ordered);
-  bool ordered() const;
 
   // Whether updateForView() has work to do (outlines or points of one side,
   // or an ordered surface).
