@@ -73,8 +73,8 @@ rglvtk_surface_add <- function(x, z, y, rgb, alpha, material) {
     .Call(`_rglvtk_rglvtk_surface_add`, x, z, y, rgb, alpha, material)
 }
 
-rglvtk_texts_add <- function(x, y, z, text, justify, rgb, alpha, material, fontFile, fontSize) {
-    .Call(`_rglvtk_rglvtk_texts_add`, x, y, z, text, justify, rgb, alpha, material, fontFile, fontSize)
+rglvtk_texts_add <- function(x, y, z, text, adj, rgb, alpha, material, fontFile, fontSize) {
+    .Call(`_rglvtk_rglvtk_texts_add`, x, y, z, text, adj, rgb, alpha, material, fontFile, fontSize)
 }
 
 rglvtk_light_add <- function(theta, phi, viewpointRelative, ambient, diffuse, specular) {

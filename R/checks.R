@@ -120,6 +120,15 @@ check_xyz <- function(x, y, z) {
   xyz[c("x", "y", "z")]
 }
 
+# Text adjustment as graphics::text() takes it: one value (horizontal) or
+# two; the vertical one defaults to the centre.
+check_adj <- function(adj) {
+  if (!is.numeric(adj) || !length(adj) %in% 1:2 || anyNA(adj) || any(!is.finite(adj))) {
+    stop_arg("adj", "must be one or two finite numbers")
+  }
+  as.double(if (length(adj) == 1L) c(adj, 0.5) else adj)
+}
+
 clamp_with_warning <- function(x, name, min, max) {
   if (x < min || x > max) {
     clamped <- min(max(x, min), max)

@@ -36,7 +36,10 @@
 #'   scene frames it from the viewpoint again). Offscreen devices have none.
 #' @param quality A preset of [rgl.quality()] (`"draft"`, `"default"`,
 #'   `"best"`) or a list of settings.
-#' @param id Id of an open device.
+#' @param which Id of an open device.
+#' @param silent Classic RGL's flag for setting the current device without
+#'   raising its window; rglvtk never raises a window on `rgl.set()`, so it
+#'   only needs to be `TRUE` or `FALSE`.
 #' @return `rgl.open()`: the new device's id, invisibly. `rgl.close()`: the id
 #'   of the device that is current afterwards (0 if none), invisibly.
 #'   `rgl.cur()`: the current device's id, or 0. `rgl.set()`: the previously
@@ -87,11 +90,12 @@ rgl.cur <- function() {
 
 #' @rdname rgl.open
 #' @export
-rgl.set <- function(id) {
-  id <- check_count(id, "id")
+rgl.set <- function(which, silent = FALSE) {
+  id <- check_count(which, "which")
+  check_flag(silent, "silent")
   open <- rglvtk_device_ids()
   if (!id %in% open) {
-    stop(sprintf("'id' %d is not an open device (open: %s)", id,
+    stop(sprintf("'which' %d is not an open device (open: %s)", id,
                  if (length(open)) paste(open, collapse = ", ") else "none"), call. = FALSE)
   }
   previous <- rglvtk_device_cur()

@@ -28,12 +28,16 @@
 #'   abbreviation work too. Points and lines ignore them.
 #' @param size Point size and line width in pixels (> 0).
 #' @param fog Whether fog (see the background) affects the shape.
+#' @section Classic RGL:
+#' The thesis prints the default colour `"#666699"`; every RGL release
+#' shipped `"white"` (points in `"#666699"` are nearly invisible on the
+#' default black background). rglvtk follows RGL as shipped.
 #' @return A list with the checked material: colours as a 3-row matrix of
 #'   components in \[0, 1\], the other parameters normalised.
 #' @examples
 #' str(rgl.material(color = c("red", "blue"), alpha = 0.5, front = "lines"))
 #' @export
-rgl.material <- function(color = "#666699", lit = TRUE, ambient = "#000000",
+rgl.material <- function(color = "white", lit = TRUE, ambient = "#000000",
                          specular = "#FFFFFF", emission = "#000000", shininess = 50,
                          alpha = 1, smooth = TRUE, texture = NULL, front = "fill",
                          back = "fill", size = 1, fog = TRUE) {

@@ -57,12 +57,18 @@
 rgl.quality <- function(preset = NULL, transparency = NULL, peels = NULL, occlusion = NULL,
                         antialias = NULL, ssaa = NULL, spheres = NULL, segments = NULL,
                         png = NULL) {
-  require_device()
-  current <- vtk_call(rglvtk_quality_get)
   changes <- list(transparency = transparency, peels = peels, occlusion = occlusion,
                   antialias = antialias, ssaa = ssaa, spheres = spheres, segments = segments,
                   png = png)
   changes <- changes[!vapply(changes, is.null, logical(1))]
+  if (rglvtk_device_cur() == 0L) {
+    # Checked before a device is opened for them: bad settings change nothing.
+    wanted <- quality_preset(if (is.null(preset)) "default" else preset)
+    wanted[names(changes)] <- changes
+    check_quality(wanted)
+    ensure_device()
+  }
+  current <- vtk_call(rglvtk_quality_get)
   if (is.null(preset) && length(changes) == 0L) return(current)
   settings <- if (is.null(preset)) current else quality_preset(preset)
   settings[names(changes)] <- changes

@@ -1,12 +1,17 @@
 #' Remove objects from the scene
 #'
 #' `rgl.pop()` removes the most recently added object of a kind (the thesis's
-#' undo); `rgl.clear()` removes all of them. Both act on the current device;
-#' without one they are an error. The view re-frames to the remaining shapes.
+#' undo); `rgl.clear()` removes all of them. Both act on the current device,
+#' and open one when none is open, as RGL as shipped did (nearly every classic
+#' script starts with `rgl.clear()`; the thesis's text has no such rule). The
+#' view re-frames to the remaining shapes.
 #'
 #' @param type Which objects: `"shapes"`, `"lights"` or `"bbox"` (the
-#'   bounding-box decoration), by partial match (`"shape"` works). A vector
-#'   acts on each.
+#'   bounding-box decoration; classic RGL's name `"bboxdeco"` works too), or
+#'   `"all"` for all three, by partial match (`"shape"` works). A vector
+#'   acts on each. `rgl.clear()` also takes classic RGL's `"viewpoint"`
+#'   (back to the default viewpoint) and `"material"` (nothing to do: a
+#'   material never persists between calls).
 #' @return `NULL`, invisibly. Popping an empty stack warns "stack is empty".
 #' @seealso [rgl.ids()], [rgl.scene()]
 #' @examples
@@ -16,11 +21,12 @@
 #' rgl.pop()                 # removes the triangles
 #' nrow(rgl.ids())           # 1
 #' rgl.clear(c("shapes", "lights"))
+#' rgl.clear("all")          # classic RGL's spelling: shapes, lights and bbox
 #' rgl.close()
 #' @export
 rgl.pop <- function(type = "shapes") {
   types <- check_scene_types(type)
-  require_device()
+  ensure_device()
   for (t in types) {
     if (!vtk_call(rglvtk_pop, t)) {
       warning(if (t == "bbox") "there is no bbox to remove" else
@@ -33,9 +39,10 @@ rgl.pop <- function(type = "shapes") {
 #' @rdname rgl.pop
 #' @export
 rgl.clear <- function(type = "shapes") {
-  types <- check_scene_types(type)
-  require_device()
-  for (t in types) vtk_call(rglvtk_clear, t)
+  types <- check_scene_types(type, extra = c("viewpoint", "material"))
+  ensure_device()
+  for (t in setdiff(types, c("viewpoint", "material"))) vtk_call(rglvtk_clear, t)
+  if ("viewpoint" %in% types) rgl.viewpoint()
   invisible(NULL)
 }
 
@@ -54,7 +61,7 @@ rgl.clear <- function(type = "shapes") {
 #' @export
 rgl.ids <- function(type = "shapes") {
   types <- check_scene_types(type)
-  require_device()
+  ensure_device()
   s <- vtk_call(rglvtk_scene)
   parts <- lapply(types, function(t) switch(t,
     shapes = data.frame(id = s$shapes$id, type = s$shapes$kind, stringsAsFactors = FALSE),
@@ -91,26 +98,30 @@ rgl.ids <- function(type = "shapes") {
 #' rgl.close()
 #' @export
 rgl.scene <- function() {
-  require_device()
+  ensure_device()
   s <- vtk_call(rglvtk_scene)
   s$shapes <- as.data.frame(s$shapes, stringsAsFactors = FALSE)
   s$lights <- as.data.frame(s$lights, stringsAsFactors = FALSE, check.names = FALSE)
   s
 }
 
-check_scene_types <- function(type) {
-  choices <- c("shapes", "lights", "bbox")
+# Classic RGL's names: "bboxdeco" is the bbox, "all" every kind; "viewpoint"
+# and "material" are accepted too (rgl.clear resets the viewpoint; the
+# material never persists here, so there is nothing to clear).
+check_scene_types <- function(type, extra = character()) {
+  choices <- c("shapes", "lights", "bbox", "bboxdeco", "all", extra)
+  shown <- paste0('"', setdiff(choices, "bboxdeco"), '"', collapse = ", ")
   if (!is.character(type) || length(type) == 0L || anyNA(type)) {
-    stop_arg("type", 'must name "shapes", "lights" or "bbox"')
+    stop_arg("type", sprintf("must name %s", shown))
   }
   hit <- pmatch(type, choices, duplicates.ok = TRUE)
+  # "bbox" is a prefix of "bboxdeco": an exact match wins.
+  hit[type == "bbox"] <- 3L
   if (anyNA(hit)) {
-    stop_arg("type", sprintf('must be "shapes", "lights" or "bbox", not "%s"',
-                             type[is.na(hit)][1]))
+    stop_arg("type", sprintf('must be one of %s, not "%s"', shown, type[is.na(hit)][1]))
   }
-  unique(choices[hit])
-}
-
-require_device <- function() {
-  if (rglvtk_device_cur() == 0L) stop("no device is open", call. = FALSE)
+  out <- choices[hit]
+  out[out == "bboxdeco"] <- "bbox"
+  if ("all" %in% out) out <- c(setdiff(out, "all"), "shapes", "lights", "bbox")
+  unique(out)
 }

@@ -48,7 +48,8 @@ rgl.spheres <- function(x, y = NULL, z = NULL, radius = 1, ...) {
 #' top row at the smallest `z` (far away in the default view).
 #'
 #' @param x,z Grid vectors (at least 2 values each).
-#' @param y A `length(x)` by `length(z)` matrix of heights.
+#' @param y A `length(x)` by `length(z)` matrix of heights, or (as classic
+#'   RGL takes it) a vector of `length(x) * length(z)` heights in that order.
 #' @param ... Material arguments, see [rgl.material()].
 #' @return The id of the new shape, invisibly.
 #' @examples
@@ -74,10 +75,16 @@ rgl.surface <- function(x, z, y, ...) {
     }
   }
   if (!is.numeric(y) && !(is.logical(y) && all(is.na(y)))) stop_arg("y", "must be numeric")
+  # Classic RGL also takes the heights as a plain vector in the matrix's
+  # order (x varying fastest).
   dims <- if (is.matrix(y)) dim(y) else length(y)
-  if (!identical(as.integer(dims), c(length(x), length(z)))) {
-    stop_arg("y", sprintf("must be a %d x %d matrix (length(x) x length(z)), not %s",
-                          length(x), length(z), paste(dims, collapse = " x ")))
+  fits <- if (is.matrix(y)) identical(as.integer(dims), c(length(x), length(z))) else
+    length(y) == length(x) * length(z)
+  if (!fits) {
+    stop_arg("y", sprintf(paste("must be a %d x %d matrix (length(x) x length(z)) or a vector",
+                                "of %d heights, not %s"),
+                          length(x), length(z), length(x) * length(z),
+                          paste(dims, collapse = " x ")))
   }
   material <- material_from_dots(...)
   ensure_device()
@@ -88,8 +95,11 @@ rgl.surface <- function(x, z, y, ...) {
 #' Text labels
 #'
 #' Adds labels that always face the viewer, anchored at `x, y, z`, in
-#' VTK's FreeType text at a fixed pixel size. `justify = "left"` starts the
-#' text at its anchor, `"right"` ends it there, `"center"` centres it. One
+#' VTK's FreeType text at a fixed pixel size. `adj` places them as R's
+#' [graphics::text()] does: `adj = 0` starts the text at its anchor, `1` ends
+#' it there, `0.5` (the default) centres it; a second value does the same
+#' vertically (bottom 0, centre 0.5, top 1). The thesis's `justify = "left"`,
+#' `"center"`, `"right"` still works and means `adj = 0`, `0.5`, `1`. One
 #' colour and alpha per label, recycled. Text is UTF-8 (Greek, accents and
 #' other scripts the font covers); the font is DejaVu Sans where it is
 #' installed (`options(rglvtk.font = path)` names another TrueType file, and
@@ -98,16 +108,20 @@ rgl.surface <- function(x, z, y, ...) {
 #'
 #' @inheritParams rgl.primitives
 #' @param text Labels, recycled to the number of anchors.
-#' @param justify `"left"`, `"center"` (or `"centre"`) or `"right"`.
+#' @param adj Horizontal adjustment, or horizontal and vertical (classic
+#'   RGL's argument; the vertical one defaults to 0.5).
+#' @param justify The thesis's `"left"`, `"center"` (or `"centre"`) or
+#'   `"right"`, used when `adj` is not given.
 #' @return The id of the new shape, invisibly.
 #' @examples
 #' rgl.open(width = 200, height = 120, offscreen = TRUE)
 #' rgl.texts(c(-1, 1), c(0, 0), c(0, 0), c("alpha", "\u03b1\u03b2\u03b3"),
 #'           color = c("white", "yellow"))
+#' rgl.texts(0, -0.5, 0, "left end at the anchor", adj = 0)
 #' rgl.snapshot(tempfile(fileext = ".png"))
 #' rgl.close()
 #' @export
-rgl.texts <- function(x, y = NULL, z = NULL, text, justify = "center", ...) {
+rgl.texts <- function(x, y = NULL, z = NULL, text, adj = 0.5, justify, ...) {
   xyz <- check_xyz(x, y, z)
   if (missing(text) || length(text) == 0L) stop_arg("text", "must hold at least one label")
   if (!is.atomic(text)) stop_arg("text", "must be a character vector")
@@ -118,12 +132,17 @@ rgl.texts <- function(x, y = NULL, z = NULL, text, justify = "center", ...) {
                              length(text), n))
   }
   text <- rep_len(text, n)
-  if (identical(justify, "centre")) justify <- "center"
-  justify <- check_choice(justify, "justify", c("left", "center", "right"))
+  if (!missing(justify)) {
+    if (!missing(adj)) stop("give 'adj' or 'justify', not both", call. = FALSE)
+    if (identical(justify, "centre")) justify <- "center"
+    justify <- check_choice(justify, "justify", c("left", "center", "right"))
+    adj <- c(left = 0, center = 0.5, right = 1)[[justify]]
+  }
+  adj <- check_adj(adj)
   material <- material_from_dots(...)
   size <- text_size()
   ensure_device()
-  invisible(vtk_call(rglvtk_texts_add, xyz$x, xyz$y, xyz$z, text, justify, material$color,
+  invisible(vtk_call(rglvtk_texts_add, xyz$x, xyz$y, xyz$z, text, adj, material$color,
                      material$alpha, material, font_file(), size))
 }
 

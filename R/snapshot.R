@@ -26,7 +26,7 @@ rgl.snapshot <- function(filename, format = "png") {
   format <- check_choice(format, "format", "png")
   level <- getOption("rglvtk.png.compression")
   level <- if (is.null(level)) -1L else check_count(level, "rglvtk.png.compression", 0, 9)
-  if (rglvtk_device_cur() == 0L) stop("no device is open", call. = FALSE)
+  ensure_device()
   vtk_call(rglvtk_snapshot, path.expand(filename), level)
   invisible(filename)
 }

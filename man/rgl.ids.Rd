@@ -8,8 +8,11 @@ rgl.ids(type = "shapes")
 }
 \arguments{
 \item{type}{Which objects: `"shapes"`, `"lights"` or `"bbox"` (the
-bounding-box decoration), by partial match (`"shape"` works). A vector
-acts on each.}
+bounding-box decoration; classic RGL's name `"bboxdeco"` works too), or
+`"all"` for all three, by partial match (`"shape"` works). A vector
+acts on each. `rgl.clear()` also takes classic RGL's `"viewpoint"`
+(back to the default viewpoint) and `"material"` (nothing to do: a
+material never persists between calls).}
 }
 \value{
 A data frame with columns `id` and `type` (the kind of object:

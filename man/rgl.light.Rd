@@ -7,7 +7,7 @@
 rgl.light(
   theta = 0,
   phi = 0,
-  viewpoint.rel = FALSE,
+  viewpoint.rel = TRUE,
   ambient = "#FFFFFF",
   diffuse = "#FFFFFF",
   specular = "#FFFFFF"
@@ -17,12 +17,12 @@ rgl.light(
 \item{theta, phi}{Direction towards the light, in degrees; `phi` outside
 \[-90, 90\] is clamped with a warning.}
 
-\item{viewpoint.rel}{`FALSE`: the light is fixed in the scene; `TRUE`: it
-moves with the viewer (the direction is relative to the camera).}
+\item{viewpoint.rel}{`TRUE` (the default): the light moves with the viewer
+(the direction is relative to the camera); `FALSE`: it is fixed in the
+scene.}
 
 \item{ambient, diffuse, specular}{Single colours of the light's components,
-multiplying the material's. (VTK colours the diffuse and specular terms
-alike with `diffuse`.)}
+multiplying the material's.}
 }
 \value{
 The id of the new light, invisibly.
@@ -32,9 +32,25 @@ Adds a directional light to the current device's scene (a device is
 opened if none is). Its direction is that of a viewer at (`theta`, `phi`)
 on the viewpoint's orbit: `(0, 0, 1)` rotated by `-phi` about the
 x axis, then by `theta` about the y axis. A scene holds at most 8 lights; a
-new device has one, with the default arguments. Lighting is two-sided and
-there is no global ambient light.
+new device has one, with the default arguments: a headlight, shining from
+the viewer whichever way the view turns. Lighting is two-sided and there
+is no global ambient light.
 }
+\details{
+Lit shapes follow OpenGL's fixed-function lighting model, which RGL used:
+directional lights and an infinite viewer (Blinn's half vector between the
+light and the view direction), so a flat face has one colour, without a
+hot spot.
+}
+\section{Classic RGL}{
+
+The thesis prints `viewpoint.rel = FALSE`; RGL as shipped defaults to
+`TRUE` (since 2004), and its C++ default light was viewpoint-relative from
+the first revision. rglvtk follows RGL as shipped: a light fixed in the
+scene at `theta = phi = 0` leaves faces that point up or sideways black
+once the view turns.
+}
+
 \examples{
 rgl.open(width = 128, height = 128, offscreen = TRUE)
 rgl.clear("lights")

@@ -5,7 +5,7 @@
 \title{Appearance of shapes}
 \usage{
 rgl.material(
-  color = "#666699",
+  color = "white",
   lit = TRUE,
   ambient = "#000000",
   specular = "#FFFFFF",
@@ -65,6 +65,13 @@ component, and a light's ambient colour multiplies `ambient`, which adds
 to `emission` and the diffuse and specular terms. There is no global
 ambient light. Unlit shapes show their colours as given.
 }
+\section{Classic RGL}{
+
+The thesis prints the default colour `"#666699"`; every RGL release
+shipped `"white"` (points in `"#666699"` are nearly invisible on the
+default black background). rglvtk follows RGL as shipped.
+}
+
 \examples{
 str(rgl.material(color = c("red", "blue"), alpha = 0.5, front = "lines"))
 }

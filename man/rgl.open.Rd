@@ -20,7 +20,7 @@ rgl.close()
 
 rgl.cur()
 
-rgl.set(id)
+rgl.set(which, silent = FALSE)
 
 rgl.quit()
 }
@@ -42,7 +42,11 @@ scene frames it from the viewpoint again). Offscreen devices have none.}
 \item{quality}{A preset of [rgl.quality()] (`"draft"`, `"default"`,
 `"best"`) or a list of settings.}
 
-\item{id}{Id of an open device.}
+\item{which}{Id of an open device.}
+
+\item{silent}{Classic RGL's flag for setting the current device without
+raising its window; rglvtk never raises a window on `rgl.set()`, so it
+only needs to be `TRUE` or `FALSE`.}
 }
 \value{
 `rgl.open()`: the new device's id, invisibly. `rgl.close()`: the id

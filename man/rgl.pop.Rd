@@ -11,16 +11,21 @@ rgl.clear(type = "shapes")
 }
 \arguments{
 \item{type}{Which objects: `"shapes"`, `"lights"` or `"bbox"` (the
-bounding-box decoration), by partial match (`"shape"` works). A vector
-acts on each.}
+bounding-box decoration; classic RGL's name `"bboxdeco"` works too), or
+`"all"` for all three, by partial match (`"shape"` works). A vector
+acts on each. `rgl.clear()` also takes classic RGL's `"viewpoint"`
+(back to the default viewpoint) and `"material"` (nothing to do: a
+material never persists between calls).}
 }
 \value{
 `NULL`, invisibly. Popping an empty stack warns "stack is empty".
 }
 \description{
 `rgl.pop()` removes the most recently added object of a kind (the thesis's
-undo); `rgl.clear()` removes all of them. Both act on the current device;
-without one they are an error. The view re-frames to the remaining shapes.
+undo); `rgl.clear()` removes all of them. Both act on the current device,
+and open one when none is open, as RGL as shipped did (nearly every classic
+script starts with `rgl.clear()`; the thesis's text has no such rule). The
+view re-frames to the remaining shapes.
 }
 \examples{
 rgl.open(width = 128, height = 128, offscreen = TRUE)
@@ -29,6 +34,7 @@ rgl.triangles(c(0, 1, 0), c(0, 0, 1), c(0, 0, 0))
 rgl.pop()                 # removes the triangles
 nrow(rgl.ids())           # 1
 rgl.clear(c("shapes", "lights"))
+rgl.clear("all")          # classic RGL's spelling: shapes, lights and bbox
 rgl.close()
 }
 \seealso{

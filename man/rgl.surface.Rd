@@ -9,7 +9,8 @@ rgl.surface(x, z, y, ...)
 \arguments{
 \item{x, z}{Grid vectors (at least 2 values each).}
 
-\item{y}{A `length(x)` by `length(z)` matrix of heights.}
+\item{y}{A `length(x)` by `length(z)` matrix of heights, or (as classic
+RGL takes it) a vector of `length(x) * length(z)` heights in that order.}
 
 \item{...}{Material arguments, see [rgl.material()].}
 }

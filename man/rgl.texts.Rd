@@ -4,7 +4,7 @@
 \alias{rgl.texts}
 \title{Text labels}
 \usage{
-rgl.texts(x, y = NULL, z = NULL, text, justify = "center", ...)
+rgl.texts(x, y = NULL, z = NULL, text, adj = 0.5, justify, ...)
 }
 \arguments{
 \item{x, y, z}{Coordinates, as [grDevices::xyz.coords()] takes them: three
@@ -12,7 +12,11 @@ vectors, or a matrix, list or data frame in `x`.}
 
 \item{text}{Labels, recycled to the number of anchors.}
 
-\item{justify}{`"left"`, `"center"` (or `"centre"`) or `"right"`.}
+\item{adj}{Horizontal adjustment, or horizontal and vertical (classic
+RGL's argument; the vertical one defaults to 0.5).}
+
+\item{justify}{The thesis's `"left"`, `"center"` (or `"centre"`) or
+`"right"`, used when `adj` is not given.}
 
 \item{...}{Material arguments, see [rgl.material()]: `color` and `alpha`
 are recycled over the vertices.}
@@ -22,8 +26,11 @@ The id of the new shape, invisibly.
 }
 \description{
 Adds labels that always face the viewer, anchored at `x, y, z`, in
-VTK's FreeType text at a fixed pixel size. `justify = "left"` starts the
-text at its anchor, `"right"` ends it there, `"center"` centres it. One
+VTK's FreeType text at a fixed pixel size. `adj` places them as R's
+[graphics::text()] does: `adj = 0` starts the text at its anchor, `1` ends
+it there, `0.5` (the default) centres it; a second value does the same
+vertically (bottom 0, centre 0.5, top 1). The thesis's `justify = "left"`,
+`"center"`, `"right"` still works and means `adj = 0`, `0.5`, `1`. One
 colour and alpha per label, recycled. Text is UTF-8 (Greek, accents and
 other scripts the font covers); the font is DejaVu Sans where it is
 installed (`options(rglvtk.font = path)` names another TrueType file, and
@@ -34,6 +41,7 @@ text is `NA` or whose anchor is not finite is skipped.
 rgl.open(width = 200, height = 120, offscreen = TRUE)
 rgl.texts(c(-1, 1), c(0, 0), c(0, 0), c("alpha", "\u03b1\u03b2\u03b3"),
           color = c("white", "yellow"))
+rgl.texts(0, -0.5, 0, "left end at the anchor", adj = 0)
 rgl.snapshot(tempfile(fileext = ".png"))
 rgl.close()
 }

@@ -196,21 +196,21 @@ BEGIN_RCPP
 END_RCPP
 }
 // rglvtk_texts_add
-int rglvtk_texts_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z, Rcpp::CharacterVector text, std::string justify, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material, std::string fontFile, int fontSize);
-RcppExport SEXP _rglvtk_rglvtk_texts_add(SEXP xSEXP, SEXP ySEXP, SEXP zSEXP, SEXP textSEXP, SEXP justifySEXP, SEXP rgbSEXP, SEXP alphaSEXP, SEXP materialSEXP, SEXP fontFileSEXP, SEXP fontSizeSEXP) {
+int rglvtk_texts_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z, Rcpp::CharacterVector text, Rcpp::NumericVector adj, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material, std::string fontFile, int fontSize);
+RcppExport SEXP _rglvtk_rglvtk_texts_add(SEXP xSEXP, SEXP ySEXP, SEXP zSEXP, SEXP textSEXP, SEXP adjSEXP, SEXP rgbSEXP, SEXP alphaSEXP, SEXP materialSEXP, SEXP fontFileSEXP, SEXP fontSizeSEXP) {
 BEGIN_RCPP
     Rcpp::RObject rcpp_result_gen;
     Rcpp::traits::input_parameter< Rcpp::NumericVector >::type x(xSEXP);
     Rcpp::traits::input_parameter< Rcpp::NumericVector >::type y(ySEXP);
     Rcpp::traits::input_parameter< Rcpp::NumericVector >::type z(zSEXP);
     Rcpp::traits::input_parameter< Rcpp::CharacterVector >::type text(textSEXP);
-    Rcpp::traits::input_parameter< std::string >::type justify(justifySEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type adj(adjSEXP);
     Rcpp::traits::input_parameter< Rcpp::NumericMatrix >::type rgb(rgbSEXP);
     Rcpp::traits::input_parameter< Rcpp::NumericVector >::type alpha(alphaSEXP);
     Rcpp::traits::input_parameter< Rcpp::List >::type material(materialSEXP);
     Rcpp::traits::input_parameter< std::string >::type fontFile(fontFileSEXP);
     Rcpp::traits::input_parameter< int >::type fontSize(fontSizeSEXP);
-    rcpp_result_gen = Rcpp::wrap(rglvtk_texts_add(x, y, z, text, justify, rgb, alpha, material, fontFile, fontSize));
+    rcpp_result_gen = Rcpp::wrap(rglvtk_texts_add(x, y, z, text, adj, rgb, alpha, material, fontFile, fontSize));
     return rcpp_result_gen;
 END_RCPP
 }

@@ -282,7 +282,7 @@ int rglvtk_surface_add(Rcpp::NumericVector x, Rcpp::NumericVector z, Rcpp::Numer
 
 // [[Rcpp::export(rng = false)]]
 int rglvtk_texts_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z,
-                     Rcpp::CharacterVector text, std::string justify, Rcpp::NumericMatrix rgb,
+                     Rcpp::CharacterVector text, Rcpp::NumericVector adj, Rcpp::NumericMatrix rgb,
                      Rcpp::NumericVector alpha, Rcpp::List material, std::string fontFile,
                      int fontSize) {
   if (x.size() != y.size() || x.size() != z.size() || x.size() != text.size()) {
@@ -296,9 +296,8 @@ int rglvtk_texts_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::Numeric
       texts[static_cast<std::size_t>(i)] = Rcpp::as<std::string>(text[i]);
     }
   }
-  const rglvtk::model::Justify j = justify == "left"    ? rglvtk::model::Justify::Left
-                                   : justify == "right" ? rglvtk::model::Justify::Right
-                                                        : rglvtk::model::Justify::Center;
+  if (adj.size() != 2) throw std::invalid_argument("'adj' must have 2 values");
+  const rglvtk::model::Adjust j{adj[0], adj[1]};
   rglvtk::device::Device& device = manager().currentDevice();
   auto shape = std::make_shared<const rglvtk::model::TextSet>(
       rglvtk::model::TextSet::fromCoordinates(x.begin(), y.begin(), z.begin(),

@@ -9,7 +9,8 @@ namespace model {
 struct Light {
   double theta = 0.0;
   double phi = 0.0;
-  bool viewpointRelative = false;
+  // RGL's default light, a headlight, moves with the viewer (SPEC 3, 12).
+  bool viewpointRelative = true;
   Color ambient{1, 1, 1, 1};
   Color diffuse{1, 1, 1, 1};
   Color specular{1, 1, 1, 1};

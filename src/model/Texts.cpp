@@ -8,7 +8,7 @@ namespace model {
 
 TextSet TextSet::fromCoordinates(const double* x, const double* y, const double* z,
                                  std::size_t n, const std::vector<std::string>& texts,
-                                 const std::vector<bool>& present, Justify justify,
+                                 const std::vector<bool>& present, Adjust adj,
                                  const ColorSpec& colors, const Material& material,
                                  std::string fontFile, int fontSize) {
   colors.check();
@@ -18,7 +18,10 @@ TextSet TextSet::fromCoordinates(const double* x, const double* y, const double*
   TextSet s;
   s.kind_ = ShapeKind::Texts;
   s.material_ = material;
-  s.justify_ = justify;
+  if (!std::isfinite(adj.x) || !std::isfinite(adj.y)) {
+    throw std::invalid_argument("'adj' must be finite");
+  }
+  s.adj_ = adj;
   s.fontFile_ = std::move(fontFile);
   s.fontSize_ = fontSize;
   s.translucent_ = colors.translucent();

@@ -7,7 +7,13 @@
 namespace rglvtk {
 namespace model {
 
-enum class Justify { Left, Center, Right };
+// Where a label sits against its anchor, as R's text(adj = ): x = 0 starts
+// the text at the anchor, 1 ends it there, 0.5 centres it; y likewise from
+// the bottom (0) to the top (1). Any value works (1.5 leaves a gap).
+struct Adjust {
+  double x = 0.5;
+  double y = 0.5;
+};
 
 // Screen-aligned text labels at 3D anchors (thesis 4.3.3), one colour per
 // label. A label with an NA text or a non-finite anchor is skipped.
@@ -16,7 +22,7 @@ class TextSet : public Shape {
   // `present[i]` is false for an NA text.
   static TextSet fromCoordinates(const double* x, const double* y, const double* z,
                                  std::size_t n, const std::vector<std::string>& texts,
-                                 const std::vector<bool>& present, Justify justify,
+                                 const std::vector<bool>& present, Adjust adj,
                                  const ColorSpec& colors, const Material& material,
                                  std::string fontFile, int fontSize);
 
@@ -26,7 +32,7 @@ class TextSet : public Shape {
   const std::vector<double>& anchors() const { return anchors_; }  // xyz interleaved
   const std::vector<std::string>& texts() const { return texts_; }  // UTF-8
   const std::vector<Color>& colors() const { return colors_; }
-  Justify justify() const { return justify_; }
+  Adjust adj() const { return adj_; }
   // A TrueType file (empty: the renderer's built-in font) and pixel height.
   const std::string& fontFile() const { return fontFile_; }
   int fontSize() const { return fontSize_; }
@@ -35,7 +41,7 @@ class TextSet : public Shape {
   std::vector<double> anchors_;
   std::vector<std::string> texts_;
   std::vector<Color> colors_;
-  Justify justify_ = Justify::Center;
+  Adjust adj_;
   std::string fontFile_;
   int fontSize_ = 16;
 };

@@ -18,7 +18,9 @@
 #include <vtkSmartPointer.h>
 #include <vtkTextProperty.h>
 
+#include "model/Primitive.h"
 #include "vtk/Messages.h"
+#include "vtk/ShapeActors.h"
 
 namespace rglvtk {
 namespace vtk {
@@ -28,8 +30,13 @@ struct BBoxActor::Impl {
   std::string fontFile;
   int fontSize = 14;
   model::Bounds box;
-  vtkSmartPointer<vtkActor> faces;
-  vtkSmartPointer<vtkPolyData> faceData;
+  // The faces are a quads shape of the decoration's material, drawn by the
+  // shape actors (so the box is lit, emissive and fogged like any shape),
+  // built again when the box changes.
+  std::unique_ptr<ShapeActors> faces;
+  ShapeActors::Lighting lighting;
+  model::FogType fog = model::FogType::NoFog;
+  model::Color fogColor{0, 0, 0, 1};
   vtkSmartPointer<vtkActor> ticks;
   vtkSmartPointer<vtkPolyData> tickData;
   std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> labels;
@@ -52,26 +59,7 @@ BBoxActor::BBoxActor(const model::BBoxDecoration& decoration, const std::string&
   s.fontSize = fontSize;
   for (auto& e : s.edges) e = {-1, -1};
 
-  s.faceData = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPolyDataMapper> faceMapper;
-  faceMapper->SetInputData(s.faceData);
-  faceMapper->ScalarVisibilityOff();
-  s.faces = vtkSmartPointer<vtkActor>::New();
-  s.faces->SetMapper(faceMapper);
-  vtkProperty* p = s.faces->GetProperty();
-  const model::Color& c = s.deco.boxColor;
-  p->SetColor(c.r, c.g, c.b);
-  p->SetOpacity(c.a);
-  p->SetAmbient(0.0);
-  p->SetDiffuse(1.0);
   const model::Material& m = s.deco.material;
-  p->SetLighting(m.lit);
-  p->SetSpecular(m.lit ? 1.0 : 0.0);
-  p->SetSpecularColor(m.specular.r, m.specular.g, m.specular.b);
-  p->SetSpecularPower(m.shininess);
-  // Only the inside of the far faces: cull those turned to the viewer.
-  p->FrontfaceCullingOn();
-
   s.tickData = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkPolyDataMapper> tickMapper;
   tickMapper->SetInputData(s.tickData);
@@ -89,44 +77,65 @@ BBoxActor::~BBoxActor() = default;
 
 void BBoxActor::addTo(vtkRenderer* renderer) {
   impl_->renderer = renderer;
-  renderer->AddActor(impl_->faces);
+  if (impl_->faces) impl_->faces->addTo(renderer);
   renderer->AddActor(impl_->ticks);
   for (auto& l : impl_->labels) renderer->AddViewProp(l);
 }
 
 void BBoxActor::removeFrom(vtkRenderer* renderer) {
-  renderer->RemoveActor(impl_->faces);
+  if (impl_->faces) impl_->faces->removeFrom(renderer);
   renderer->RemoveActor(impl_->ticks);
   for (auto& l : impl_->labels) renderer->RemoveViewProp(l);
   impl_->renderer = nullptr;
 }
 
 void BBoxActor::Impl::buildFaces() {
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  for (int k = 0; k < 8; ++k) {
-    const model::Vec3 c = model::boxCorner(box, k);
-    points->InsertNextPoint(c[0], c[1], c[2]);
-  }
-  // Counter-clockwise seen from outside, with outward normals.
-  vtkNew<vtkCellArray> quads;
-  vtkNew<vtkFloatArray> normals;
-  normals->SetNumberOfComponents(3);
+  if (faces && renderer) faces->removeFrom(renderer);
+  faces.reset();
+  if (box.empty) return;
+  // Counter-clockwise seen from outside; only the inside of the far faces
+  // is drawn, so the sides turned to the viewer are culled.
+  std::vector<double> x, y, z;
   for (int a = 0; a < 3; ++a) {
     for (int side = 0; side < 2; ++side) {
-      const std::array<int, 4> face = model::boxFace(a, side);
-      const vtkIdType q[4] = {face[0], face[1], face[2], face[3]};
-      quads->InsertNextCell(4, q);
-      float n[3] = {0, 0, 0};
-      n[a] = side ? 1.0f : -1.0f;
-      normals->InsertNextTypedTuple(n);
+      for (int k : model::boxFace(a, side)) {
+        const model::Vec3 c = model::boxCorner(box, k);
+        x.push_back(c[0]);
+        y.push_back(c[1]);
+        z.push_back(c[2]);
+      }
     }
   }
-  faceData->SetPoints(points);
-  faceData->SetPolys(quads);
-  faceData->GetCellData()->SetNormals(normals);
-  faceData->Modified();
+  model::ColorSpec colors;
+  colors.colors = {deco.boxColor};
+  colors.alphas = {deco.boxColor.a};
+  model::Material m = deco.material;
+  m.front = model::FaceStyle::Cull;
+  m.back = model::FaceStyle::Fill;
+  auto shape = std::make_shared<const model::PrimitiveShape>(model::PrimitiveShape::fromCoordinates(
+      model::ShapeKind::Quads, x.data(), y.data(), z.data(), x.size(), colors, m));
+  faces = makeShapeActors(shape, model::Quality{});
+  faces->setLighting(lighting);
+  faces->setFog(fog, fogColor);
+  if (renderer) faces->addTo(renderer);
 }
+
+void BBoxActor::setLighting(const ShapeActors::Lighting& lighting) {
+  impl_->lighting = lighting;
+  if (impl_->faces) impl_->faces->setLighting(lighting);
+}
+
+void BBoxActor::setFog(model::FogType type, const model::Color& color) {
+  impl_->fog = type;
+  impl_->fogColor = color;
+  if (impl_->faces) impl_->faces->setFog(type, color);
+}
+
+void BBoxActor::setFogRange(double nearPlane, double farPlane, bool orthographic) {
+  if (impl_->faces) impl_->faces->setFogRange(nearPlane, farPlane, orthographic);
+}
+
+bool BBoxActor::translucent() const { return impl_->deco.boxColor.a < 1.0; }
 
 void BBoxActor::setBox(const model::Bounds& box) {
   Impl& s = *impl_;
@@ -134,13 +143,12 @@ void BBoxActor::setBox(const model::Bounds& box) {
   if (same) return;
   s.box = box;
   s.edgesValid = false;
-  s.faces->SetVisibility(!box.empty);
   s.ticks->SetVisibility(!box.empty);
+  s.buildFaces();
   if (box.empty) {
     s.setLabels({});
     return;
   }
-  s.buildFaces();
   for (int a = 0; a < 3; ++a) {
     bool capped = false;
     s.axisTicks[a] = model::ticksFor(s.deco.axes[a], box.lo[a], box.hi[a], &capped);

@@ -3,7 +3,9 @@
 #include <string>
 
 #include "model/BBox.h"
+#include "model/Background.h"
 #include "model/geom.h"
+#include "vtk/ShapeActors.h"
 
 class vtkRenderer;
 
@@ -30,6 +32,12 @@ class BBoxActor {
   void updateForView(const model::Vec3& eye, const model::Vec3& towardsEye, bool orthographic);
   // Line width and label size times `scale` (supersampling).
   void setPixelScale(double scale);
+  // The box's faces are lit and fogged like shapes (ShapeActors).
+  void setLighting(const ShapeActors::Lighting& lighting);
+  void setFog(model::FogType type, const model::Color& color);
+  void setFogRange(double nearPlane, double farPlane, bool orthographic);
+  // Whether the faces are translucent (alpha < 1).
+  bool translucent() const;
 
  private:
   struct Impl;

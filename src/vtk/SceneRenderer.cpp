@@ -32,7 +32,7 @@ struct SceneRenderer::Impl {
   int syncedHeight = 0;
   std::map<int, std::unique_ptr<ShapeActors>> shapes;
   std::vector<int> lightIds;
-  model::Color lightAmbient{0, 0, 0, 1};
+  ShapeActors::Lighting lighting;
 
   // The background: its id, and with sphere = TRUE a renderer of its own
   // on the layer below the scene, whose camera shares only the orientation.
@@ -125,7 +125,10 @@ void SceneRenderer::Impl::updateForView() {
     if (entry.second->needsViewUpdates()) entry.second->updateForView(eye, towards, ortho);
     if (entry.second->fogged()) entry.second->setFogRange(range[0], range[1], ortho);
   }
-  if (bbox) bbox->updateForView(eye, towards, ortho);
+  if (bbox) {
+    bbox->updateForView(eye, towards, ortho);
+    bbox->setFogRange(range[0], range[1], ortho);
+  }
 }
 
 void SceneRenderer::Impl::updateBackgroundCamera() {
@@ -164,7 +167,7 @@ void SceneRenderer::Impl::syncShapes(const model::Scene& scene) {
   for (const auto& e : scene.shapes()) {
     if (shapes.count(e.id) != 0) continue;
     auto actors = makeShapeActors(e.object, quality);
-    actors->setLightAmbient(lightAmbient);
+    actors->setLighting(lighting);
     actors->setFog(background.fog, background.color);
     actors->addTo(renderer);
     shapes.emplace(e.id, std::move(actors));
@@ -177,7 +180,7 @@ bool SceneRenderer::Impl::syncLights(const model::Scene& scene) {
   if (ids == lightIds) return false;
   lightIds = ids;
   renderer->RemoveAllLights();
-  lightAmbient = {0, 0, 0, 1};
+  lighting = ShapeActors::Lighting{};
   for (const auto& e : scene.lights()) {
     const model::Light& l = *e.object;
     const model::Vec3 dir = model::orbitDirection(l.theta, l.phi);
@@ -193,14 +196,16 @@ bool SceneRenderer::Impl::syncLights(const model::Scene& scene) {
     light->SetFocalPoint(0, 0, 0);
     light->SetIntensity(1.0);
     // VTK's shaders use one colour per light for the diffuse and specular
-    // terms; it is the diffuse colour (the specular one is kept for export).
+    // terms: the diffuse colour. The specular term is computed again with
+    // the light's specular colour (ShapeActors::Lighting).
     light->SetDiffuseColor(l.diffuse.r, l.diffuse.g, l.diffuse.b);
     light->SetSpecularColor(l.specular.r, l.specular.g, l.specular.b);
     light->SetAmbientColor(l.ambient.r, l.ambient.g, l.ambient.b);
     renderer->AddLight(light);
-    lightAmbient.r += l.ambient.r;
-    lightAmbient.g += l.ambient.g;
-    lightAmbient.b += l.ambient.b;
+    lighting.ambientSum.r += l.ambient.r;
+    lighting.ambientSum.g += l.ambient.g;
+    lighting.ambientSum.b += l.ambient.b;
+    lighting.specular.push_back(l.specular);
   }
   if (scene.lights().empty()) {
     // Without lights VTK stops lighting and shows lit shapes in their full
@@ -212,6 +217,7 @@ bool SceneRenderer::Impl::syncLights(const model::Scene& scene) {
     black->SetSpecularColor(0, 0, 0);
     black->SetAmbientColor(0, 0, 0);
     renderer->AddLight(black);
+    lighting.specular.push_back(model::Color{0, 0, 0, 1});
   }
   if (sphereRenderer) sphereRenderer->SetLightCollection(renderer->GetLights());
   return true;
@@ -224,6 +230,7 @@ void SceneRenderer::Impl::syncBackground(const model::Scene& scene) {
   const model::Color& c = background.color;
   renderer->SetBackground(c.r, c.g, c.b);
   for (auto& entry : shapes) entry.second->setFog(background.fog, background.color);
+  if (bbox) bbox->setFog(background.fog, background.color);
 
   if (sphereRenderer) {
     if (sphere) sphere->removeFrom(sphereRenderer);
@@ -258,7 +265,7 @@ void SceneRenderer::Impl::syncBackground(const model::Scene& scene) {
   auto shape = std::make_shared<const model::SphereSet>(model::SphereSet::fromCoordinates(
       origin, origin + 1, origin + 2, 1, {1.0}, colors, m, background.texture));
   sphere = makeShapeActors(shape, quality);
-  sphere->setLightAmbient(lightAmbient);
+  sphere->setLighting(lighting);
   sphere->addTo(sphereRenderer);
 }
 
@@ -270,6 +277,8 @@ void SceneRenderer::Impl::syncBBox(const model::Scene& scene) {
     if (scene.bbox()) {
       const model::BBoxDecoration& deco = *scene.bbox();
       bbox = std::make_unique<BBoxActor>(deco, deco.fontFile, deco.fontSize);
+      bbox->setLighting(lighting);
+      bbox->setFog(background.fog, background.color);
       bbox->addTo(renderer);
     }
   }
@@ -369,11 +378,12 @@ void SceneRenderer::sync(const model::Scene& scene, int width, int height) {
   s.syncBackground(scene);
   s.syncShapes(scene);
   if (lightsChanged) {
-    for (auto& entry : s.shapes) entry.second->setLightAmbient(s.lightAmbient);
-    if (s.sphere) s.sphere->setLightAmbient(s.lightAmbient);
+    for (auto& entry : s.shapes) entry.second->setLighting(s.lighting);
+    if (s.sphere) s.sphere->setLighting(s.lighting);
+    if (s.bbox) s.bbox->setLighting(s.lighting);
   }
   s.syncBBox(scene);
-  s.translucent = scene.hasTranslucentShapes();
+  s.translucent = scene.hasTranslucentShapes() || (s.bbox && s.bbox->translucent());
   s.configurePasses();
   s.syncCamera(scene, width, height);
   s.syncedRevision = scene.revision();

@@ -27,6 +27,7 @@
 #include "model/Surface.h"
 #include "model/SurfaceOrder.h"
 #include "model/Texts.h"
+#include "vtk/TextLabels.h"
 
 // VTK's polygon fragment-shader template (vtkPolyDataFS.glsl, exported by
 // VTK's OpenGL2 library; VTK installs no header for it).
@@ -83,7 +84,7 @@ void applyMaterial(vtkProperty* p, const model::Material& m, const ShapeDrawing&
   p->SetOpacity(d.scalars ? 1.0 : c.a);
   p->SetDiffuse(1.0);
   // VTK's ambient term would take the vertex colours; ours is added by
-  // setLightAmbient() instead.
+  // setLighting() instead.
   p->SetAmbient(0.0);
   if (m.lit) {
     p->LightingOn();
@@ -114,6 +115,8 @@ struct ShapeActors::Impl {
   // they change.
   bool ambientShader = false;
   model::FogType fog = model::FogType::NoFog;
+  // Lights the specular term is computed for (lit shapes only; 0: none).
+  std::size_t specularLights = 0;
   // Translucent lit shapes clamp their colour before it is blended, as
   // OpenGL does with any colour written to a fixed-point buffer. Depth
   // peeling blends in floating point and would let highlights brighter than
@@ -133,17 +136,49 @@ struct ShapeActors::Impl {
 
   void updateVisibleFaces(SideActor& side, const std::vector<vtkIdType>& ids);
   void updateOrder(const model::Vec3& eye, const model::Vec3& towardsEye, bool orthographic);
-  void updateShader(bool ambient, model::FogType fogType);
+  void updateShader(bool ambient, model::FogType fogType, std::size_t lights);
 };
 
+// OpenGL's fixed-function specular term (Blinn's half vector with an
+// infinite viewer, GL_LIGHT_MODEL_LOCAL_VIEWER false), which RGL used: a flat
+// face has one colour. It replaces VTK's, which reflects towards the eye
+// point and so draws a radial hot spot. Runs after VTK's code for directional
+// lights, whose `diffuse` (already times the material colour), ambientColor,
+// lightDirectionVC<i> and normalVCVSOutput it reads.
+static std::string infiniteViewerSpecular(std::size_t lights) {
+  std::string code =
+      "  {\n"
+      "    vec3 rglSpecular = vec3(0.0);\n"
+      "    float rglNL;\n";
+  for (std::size_t i = 0; i < lights; ++i) {
+    const std::string n = std::to_string(i);
+    code += "    rglNL = dot(normalVCVSOutput, -lightDirectionVC" + n + ");\n"
+            "    if (rglNL > 0.0) {\n"
+            "      float rglNH = max(0.0, dot(normalVCVSOutput,\n"
+            "                                 normalize(vec3(0.0, 0.0, 1.0) - lightDirectionVC" + n +
+            ")));\n"
+            // OpenGL takes 0^0 as 1: shininess 0 is a uniform highlight.
+            "      rglSpecular += (specularPower > 0.0 ? pow(rglNH, specularPower) : 1.0) *\n"
+            "                     rglLightSpecular" + n + ";\n"
+            "    }\n";
+  }
+  code +=
+      "    gl_FragData[0].rgb = ambientColor + diffuse + rglSpecular * specularColor;\n"
+      "  }\n";
+  return code;
+}
+
 // Appends to VTK's lighting code, where gl_FragData[0] holds the lit colour:
-// the ambient term (see setLightAmbient) and the fog of SPEC 6, with the eye
-// distance of the fragment from 1 / gl_FragCoord.w (perspective) or from the
-// depth (orthographic).
-void ShapeActors::Impl::updateShader(bool ambient, model::FogType fogType) {
-  if (shaderBuilt && ambient == ambientShader && fogType == fog) return;
+// the infinite-viewer specular term, the ambient term (see setLighting) and
+// the fog of SPEC 6, with the eye distance of the fragment from
+// 1 / gl_FragCoord.w (perspective) or from the depth (orthographic).
+void ShapeActors::Impl::updateShader(bool ambient, model::FogType fogType, std::size_t lights) {
+  if (shaderBuilt && ambient == ambientShader && fogType == fog && lights == specularLights) {
+    return;
+  }
   shaderBuilt = true;
   std::string code = "//VTK::Light::Impl\n";
+  if (lights > 0) code += infiniteViewerSpecular(lights);
   if (ambient) code += "  gl_FragData[0].rgb += rglAmbient;\n";
   if (fogType != model::FogType::NoFog) {
     code +=
@@ -171,13 +206,14 @@ void ShapeActors::Impl::updateShader(bool ambient, model::FogType fogType) {
     vtkShaderProperty* sp = side.actor->GetShaderProperty();
     sp->ClearAllFragmentShaderReplacements();  // VTK 9.1: the shader code too
     if (opaqueTemplate) sp->SetFragmentShaderCode(opaqueFragmentTemplate().c_str());
-    if (ambient || fogType != model::FogType::NoFog || clampColour) {
+    if (lights > 0 || ambient || fogType != model::FogType::NoFog || clampColour) {
       // VTK declares custom uniforms itself (//VTK::CustomUniforms::Dec).
       sp->AddFragmentShaderReplacement("//VTK::Light::Impl", true, code, false);
     }
   }
   ambientShader = ambient;
   fog = fogType;
+  specularLights = lights;
 }
 
 ShapeActors::ShapeActors(std::shared_ptr<const model::Shape> shape, ShapeDrawing drawing)
@@ -236,13 +272,17 @@ ShapeActors::ShapeActors(std::shared_ptr<const model::Shape> shape, ShapeDrawing
       actor->GetProperty()->SetBackfaceCulling(side.cullBack);
     }
     if (d.texture) actor->SetTexture(d.texture);
+    for (const auto& edit : d.geometryShaderEdits) {
+      actor->GetShaderProperty()->AddGeometryShaderReplacement(edit.first, true, edit.second,
+                                                               true);
+    }
     sa.actor = actor;
     impl_->sides.push_back(std::move(sa));
   }
   impl_->opaqueTemplate = !d.makeMapper && !d.texture && !impl_->shape->translucent() &&
                           !opaqueFragmentTemplate().empty();
   impl_->clampColour = m.lit && impl_->shape->translucent();
-  impl_->updateShader(false, model::FogType::NoFog);
+  impl_->updateShader(false, model::FogType::NoFog, 0);
 }
 
 ShapeActors::~ShapeActors() = default;
@@ -379,26 +419,35 @@ void ShapeActors::Impl::updateVisibleFaces(SideActor& side, const std::vector<vt
   side.visible->Modified();
 }
 
-void ShapeActors::setLightAmbient(const model::Color& sum) {
+void ShapeActors::setLighting(const Lighting& lighting) {
   const model::Material& m = impl_->shape->material();
-  if (!m.lit) return;
+  if (!m.lit || impl_->sides.empty()) return;
+  const model::Color& sum = lighting.ambientSum;
   const float term[3] = {
       static_cast<float>(std::min(1.0, m.ambient.r * sum.r + m.emission.r)),
       static_cast<float>(std::min(1.0, m.ambient.g * sum.g + m.emission.g)),
       static_cast<float>(std::min(1.0, m.ambient.b * sum.b + m.emission.b))};
   const bool needed = term[0] > 0 || term[1] > 0 || term[2] > 0;
-  // The default (no material ambient or emission) adds no shader code.
-  impl_->updateShader(needed, impl_->fog);
-  if (!needed) return;
+  // The default (no material ambient or emission) adds no ambient code.
+  // Points and lines carry no normals: VTK's shader then has no normal for
+  // the specular term to use, and keeps its own lighting.
+  const std::size_t lights = hasNormals() || imposters() ? lighting.specular.size() : 0;
+  impl_->updateShader(needed, impl_->fog, lights);
   for (auto& side : impl_->sides) {
-    side.actor->GetShaderProperty()->GetFragmentCustomUniforms()->SetUniform3f("rglAmbient",
-                                                                               term);
+    vtkUniforms* u = side.actor->GetShaderProperty()->GetFragmentCustomUniforms();
+    if (needed) u->SetUniform3f("rglAmbient", term);
+    for (std::size_t i = 0; i < lights; ++i) {
+      const model::Color& c = lighting.specular[i];
+      const float rgb[3] = {static_cast<float>(c.r), static_cast<float>(c.g),
+                            static_cast<float>(c.b)};
+      u->SetUniform3f(("rglLightSpecular" + std::to_string(i)).c_str(), rgb);
+    }
   }
 }
 
 void ShapeActors::setFog(model::FogType type, const model::Color& color) {
   if (!impl_->shape->material().fog) type = model::FogType::NoFog;
-  impl_->updateShader(impl_->ambientShader, type);
+  impl_->updateShader(impl_->ambientShader, type, impl_->specularLights);
   if (type == model::FogType::NoFog) return;
   const float c[3] = {static_cast<float>(color.r), static_cast<float>(color.g),
                       static_cast<float>(color.b)};
@@ -437,7 +486,8 @@ void ShapeActors::setPixelScale(double scale) {
     const int pixels = static_cast<const model::TextSet&>(*impl_->shape).fontSize();
     for (auto& prop : impl_->drawing.props) {
       if (auto* label = vtkBillboardTextActor3D::SafeDownCast(prop)) {
-        label->GetTextProperty()->SetFontSize(static_cast<int>(pixels * scale + 0.5));
+        sizeLabel(label, static_cast<int>(pixels * scale + 0.5),
+                  static_cast<const model::TextSet&>(*impl_->shape).adj());
       }
     }
   }

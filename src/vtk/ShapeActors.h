@@ -1,5 +1,7 @@
 #pragma once
 #include <memory>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <vtkOpenGLPolyDataMapper.h>
@@ -32,6 +34,9 @@ struct ShapeDrawing {
   // Makes the mapper; null: VTK's polygon mapper.
   vtkSmartPointer<vtkOpenGLPolyDataMapper> (*makeMapper)(vtkPolyData*) = nullptr;
   std::vector<vtkSmartPointer<vtkProp>> props;  // drawn as they are (text labels)
+  // Changes to the mapper's geometry shader: (VTK's text, ours), every
+  // occurrence, before VTK's own substitutions.
+  std::vector<std::pair<std::string, std::string>> geometryShaderEdits;
 };
 
 // The VTK actors that draw one model::Shape. VTK reads the shape's arrays in
@@ -50,10 +55,18 @@ class ShapeActors {
   void addTo(vtkRenderer* renderer);
   void removeFrom(vtkRenderer* renderer);
 
-  // The light-dependent part of a lit material: sum of the lights' ambient
-  // colours (OpenGL: ambient = material ambient * sum of light ambients,
-  // plus emission; VTK has neither term, so it is added here).
-  void setLightAmbient(const model::Color& lightAmbientSum);
+  // The light-dependent part of a lit material (SPEC 5). OpenGL's ambient
+  // term is the material ambient times the sum of the lights' ambient
+  // colours, plus emission; VTK has neither, so it is added here. VTK's
+  // specular term assumes a local viewer and the light's diffuse colour;
+  // OpenGL's (and RGL's) assumes an infinite viewer and the light's own
+  // specular colour, so lit shapes compute it again that way.
+  struct Lighting {
+    model::Color ambientSum{0, 0, 0, 1};
+    // One per VTK light, in the renderer's order.
+    std::vector<model::Color> specular;
+  };
+  void setLighting(const Lighting& lighting);
 
   // Fog of the background (only shapes whose material has fog = TRUE take
   // it; others, and fog "none", carry no fog shader code).

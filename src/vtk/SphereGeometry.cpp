@@ -46,10 +46,40 @@ ShapeDrawing imposters(const model::SphereSet& s) {
   data->GetPointData()->AddArray(radius);
   ShapeDrawing d;
   d.data = data;
-  d.scalars = !s.rgba().empty();
-  if (d.scalars) data->GetPointData()->SetScalars(wrapColors(s.rgba()));
+  // Always colours per sphere: without scalars VTK's imposter mapper colours
+  // its spheres with vtkProperty::GetColor(), the mean of the diffuse and
+  // specular colours (a lit orange sphere came out half white).
+  d.scalars = true;
+  if (!s.rgba().empty()) {
+    data->GetPointData()->SetScalars(wrapColors(s.rgba()));
+  } else {
+    vtkNew<vtkUnsignedCharArray> same;
+    same->SetName("colors");
+    same->SetNumberOfComponents(4);
+    same->SetNumberOfTuples(static_cast<vtkIdType>(n));
+    const model::Color& c = s.uniformColor();
+    auto byte = [](double v) { return static_cast<unsigned char>(std::lround(255 * v)); };
+    const unsigned char rgba[4] = {byte(c.r), byte(c.g), byte(c.b), byte(c.a)};
+    for (vtkIdType i = 0; i < static_cast<vtkIdType>(n); ++i) same->SetTypedTuple(i, rgba);
+    data->GetPointData()->SetScalars(same);
+  }
   d.uniformColor = s.uniformColor();
   d.makeMapper = makeImposterMapper;
+  // VTK's imposter is a triangle around the disc of the sphere's radius in
+  // the plane through its centre facing the eye. In perspective the
+  // silhouette is larger: the cone from the eye touching the sphere (half
+  // angle a, sin a = r / d) cuts that plane in a circle of radius r / cos a,
+  // so the triangle grows by 1 / cos a or the outline is clipped.
+  d.geometryShaderEdits = {
+      {"//VTK::Picking::Impl",
+       "//VTK::Picking::Impl\n"
+       "  float rglGrow = 1.0;\n"
+       "  if (cameraParallel == 0) {\n"
+       "    float rglD2 = dot(centerVCGSOutput, centerVCGSOutput);\n"
+       "    float rglR2 = radiusVCGSOutput * radiusVCGSOutput;\n"
+       "    rglGrow = inversesqrt(max(1.0 - rglR2 / max(rglD2, 1e-30), 1e-4));\n"
+       "  }\n"},
+      {"offset = vec4(", "offset = rglGrow * vec4("}};
   return d;
 }
 

@@ -1,11 +1,53 @@
 #include "vtk/TextLabels.h"
 
+#include <cmath>
+
 #include <vtkBillboardTextActor3D.h>
 #include <vtkSmartPointer.h>
 #include <vtkTextProperty.h>
+#include <vtkTextRenderer.h>
 
 namespace rglvtk {
 namespace vtk {
+
+namespace {
+
+// VTK's own justification where adj says left, centre or right (bottom,
+// centre, top): exact, whatever the text's metrics.
+bool justifyByVtk(vtkTextProperty* p, model::Adjust adj) {
+  auto one = [](double a) { return a == 0.0 || a == 0.5 || a == 1.0; };
+  if (!one(adj.x) || !one(adj.y)) return false;
+  if (adj.x == 0.0) p->SetJustificationToLeft();
+  if (adj.x == 0.5) p->SetJustificationToCentered();
+  if (adj.x == 1.0) p->SetJustificationToRight();
+  if (adj.y == 0.0) p->SetVerticalJustificationToBottom();
+  if (adj.y == 0.5) p->SetVerticalJustificationToCentered();
+  if (adj.y == 1.0) p->SetVerticalJustificationToTop();
+  return true;
+}
+
+}  // namespace
+
+void sizeLabel(vtkBillboardTextActor3D* label, int pixels, model::Adjust adj) {
+  vtkTextProperty* p = label->GetTextProperty();
+  p->SetFontSize(pixels);
+  if (justifyByVtk(p, adj)) return;
+  // Any other adj: anchored at the bottom left and moved by the fraction of
+  // the text's extent that adj asks for.
+  p->SetJustificationToLeft();
+  p->SetVerticalJustificationToBottom();
+  int box[4] = {0, 0, 0, 0};
+  vtkTextRenderer* text = vtkTextRenderer::GetInstance();
+  if (text == nullptr || label->GetInput() == nullptr ||
+      !text->GetBoundingBox(p, label->GetInput(), box, 72)) {
+    return;
+  }
+  const double w = box[1] - box[0] + 1;
+  const double h = box[3] - box[2] + 1;
+  int offset[2] = {static_cast<int>(std::lround(-adj.x * w)),
+                   static_cast<int>(std::lround(-adj.y * h))};
+  label->SetDisplayOffset(offset);
+}
 
 ShapeDrawing textDrawing(const model::TextSet& texts, const std::string& fontFile, int pixels) {
   ShapeDrawing d;
@@ -19,16 +61,10 @@ ShapeDrawing textDrawing(const model::TextSet& texts, const std::string& fontFil
       p->SetFontFamily(VTK_FONT_FILE);
       p->SetFontFile(fontFile.c_str());
     }
-    p->SetFontSize(pixels);
     const model::Color& c = texts.colors()[i];
     p->SetColor(c.r, c.g, c.b);
     p->SetOpacity(c.a);
-    p->SetVerticalJustificationToCentered();
-    switch (texts.justify()) {
-      case model::Justify::Left: p->SetJustificationToLeft(); break;
-      case model::Justify::Right: p->SetJustificationToRight(); break;
-      default: p->SetJustificationToCentered(); break;
-    }
+    sizeLabel(label, pixels, texts.adj());
     d.props.push_back(label);
   }
   return d;

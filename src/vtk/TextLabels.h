@@ -4,6 +4,8 @@
 #include "model/Texts.h"
 #include "vtk/ShapeActors.h"
 
+class vtkBillboardTextActor3D;
+
 namespace rglvtk {
 namespace vtk {
 
@@ -11,6 +13,10 @@ namespace vtk {
 // fixed pixel size (vtkBillboardTextActor3D). `fontFile` names a TrueType
 // font (VTK's built-in font has no Greek); empty: VTK's Arial.
 ShapeDrawing textDrawing(const model::TextSet& texts, const std::string& fontFile, int pixels);
+
+// Sets a label's pixel size (supersampling scales it) and places it against
+// its anchor by `adj`.
+void sizeLabel(vtkBillboardTextActor3D* label, int pixels, model::Adjust adj);
 
 }  // namespace vtk
 }  // namespace rglvtk

@@ -80,8 +80,9 @@ test_that("bad rgl.open arguments are clear errors that open nothing", {
   expect_error(rgl.open(width = Inf), "'width'")
   expect_error(rgl.open(offscreen = "yes"), "'offscreen' must be TRUE, FALSE or NA")
   expect_error(rgl.open(offscreen = c(TRUE, FALSE)), "'offscreen'")
-  expect_error(rgl.set("a"), "'id' must be a single whole number")
-  expect_error(rgl.set(0), "'id'")
+  expect_error(rgl.set("a"), "'which' must be a single whole number")
+  expect_error(rgl.set(0), "'which'")
+  expect_error(rgl.set(1, silent = NA), "'silent' must be TRUE or FALSE")
   expect_identical(rgl.cur(), 0L)
 })
 

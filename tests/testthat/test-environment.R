@@ -122,7 +122,8 @@ test_that("the bbox follows push and pop, frames the view with its ticks, and po
   local_device(120, 120)
   rgl.points(c(0, 1), c(0, 1), c(0, 1), lit = FALSE)
   plain <- rgl.scene()$camera
-  rgl.bbox(color = c("#333377", "white"), xunit = 0.25)
+  # Unlit: the far faces show their colour exactly.
+  rgl.bbox(color = c("#333377", "white"), xunit = 0.25, lit = FALSE)
   s <- rgl.scene()
   expect_identical(s$bbox$ticks, c(5L, 5L, 5L))
   expect_true(all(!is.na(s$bbox$edges)))

@@ -173,6 +173,49 @@ test_that("text of each justification sits right of, centred on and left of its 
   expect_error(rgl.texts(0, 0, 0, "a", justify = "top"), "'justify' must be one of")
 })
 
+test_that("classic adj places text like justify, and any fraction in between", {
+  close_all()
+  local_device(200, 60)
+  rgl.points(c(-1, 1), c(0, 0), c(0, 0), color = "black", lit = FALSE)
+  rgl.viewpoint(phi = 0)
+  text_box <- function(...) {
+    id <- rgl.texts(0, 0, 0, "MMMM", color = "white", ...)
+    img <- snapshot_pixels("text-adj")
+    rgl.pop()
+    on <- img[, , 1] > 120
+    c(x = unname(centre_of(img, c(255, 255, 255), tol = 120)["x"]),
+      left = min(which(colSums(on) > 0)), right = max(which(colSums(on) > 0)),
+      top = min(which(rowSums(on) > 0)), bottom = max(which(rowSums(on) > 0)))
+  }
+  expect_equal(text_box(adj = 0), text_box(justify = "left"))
+  expect_equal(text_box(adj = 1), text_box(justify = "right"))
+  expect_equal(text_box(), text_box(adj = c(0.5, 0.5)))
+  quarter <- text_box(adj = 0.25)
+  left <- text_box(adj = 0)
+  width <- left[["right"]] - left[["left"]]
+  expect_equal(quarter[["left"]], left[["left"]] - width / 4, tolerance = 2.5, scale = 1)
+  # A second value moves the text vertically: adj = c(0.5, 0) puts it above.
+  up <- text_box(adj = c(0.5, 0))
+  centred <- text_box()
+  expect_lt(up[["bottom"]], centred[["bottom"]] - 3)
+  expect_error(rgl.texts(0, 0, 0, "a", adj = NA), "'adj' must be one or two finite numbers")
+  expect_error(rgl.texts(0, 0, 0, "a", adj = 1:3), "'adj'")
+  expect_error(rgl.texts(0, 0, 0, "a", adj = 0, justify = "left"), "not both")
+})
+
+test_that("rgl.surface takes the heights as a plain vector too, as classic RGL did", {
+  close_all()
+  local_device(96, 96)
+  y <- outer(1:4, 1:5, function(a, b) sin(a) + cos(b))
+  rgl.surface(1:4, 1:5, y, color = "orange")
+  as_matrix <- snapshot_pixels("surface-matrix")
+  rgl.clear()
+  rgl.surface(1:4, 1:5, as.vector(y), color = "orange")
+  as_vector <- snapshot_pixels("surface-vector")
+  expect_identical(c(as_vector), c(as_matrix))
+  expect_error(rgl.surface(1:4, 1:5, 1:7), "'y' must be a 4 x 5 matrix")
+})
+
 test_that("a Greek label renders, and NA labels are skipped", {
   close_all()
   local_device(120, 60)

@@ -1,6 +1,6 @@
 test_that("rgl.material has the SPEC's defaults", {
   m <- rgl.material()
-  expect_equal(m$color[, 1], c(0x66, 0x66, 0x99) / 255)
+  expect_equal(m$color[, 1], c(1, 1, 1))  # white, as RGL shipped (SPEC 12)
   expect_identical(m[c("lit", "smooth", "fog", "front", "back", "size", "shininess", "alpha")],
                    list(lit = TRUE, smooth = TRUE, fog = TRUE, front = "fill", back = "fill",
                         size = 1, shininess = 50, alpha = 1))
@@ -75,11 +75,14 @@ test_that("coordinates may come as a matrix, a list or a data frame in x", {
 test_that("lighting: a face turned to the light is brighter than one turned away", {
   close_all()
   local_device(64, 64)
+  # A light fixed in the scene, shining along +z onto the triangle.
+  rgl.clear("lights")
+  rgl.light(viewpoint.rel = FALSE, specular = "black")
   rgl.triangles(tri_x, tri_y, tri_z, color = "red", specular = "black")
   facing <- snapshot_pixels("lit-facing")[40, 32, ]
   expect_equal(facing, c(255, 0, 0), tolerance = 0.02)
   rgl.clear("lights")
-  rgl.light(theta = 60, specular = "black")
+  rgl.light(theta = 60, viewpoint.rel = FALSE, specular = "black")
   slanted <- snapshot_pixels("lit-slanted")[40, 32, ]
   # Diffuse term cos(60 degrees) = 0.5.
   expect_equal(slanted[1], 255 * 0.5, tolerance = 0.03)

@@ -7,7 +7,7 @@ test_that("a new device holds the default viewpoint, a black background and one 
   expect_identical(s$background$color, c(0, 0, 0))
   expect_identical(nrow(s$lights), 1L)
   expect_identical(s$lights$theta, 0)
-  expect_false(s$lights$viewpoint.rel)
+  expect_true(s$lights$viewpoint.rel)  # a headlight, as RGL shipped (SPEC 3)
   expect_identical(nrow(s$shapes), 0L)
   expect_null(s$bounds)
 })
@@ -84,22 +84,52 @@ test_that("rgl.light places its direction, clamps phi and checks colours", {
   expect_error(rgl.light(theta = NA), "'theta' must be a single finite number")
 })
 
-test_that("scene functions need a device; shape functions open one", {
+test_that("every function that needs a device opens one, as classic RGL did", {
+  for (call in list(quote(rgl.clear()), quote(rgl.clear("lights")), quote(rgl.ids()),
+                    quote(rgl.scene()), quote(rgl.pop("lights")))) {
+    close_all()
+    eval(call)
+    expect_gt(rgl.cur(), 0L)
+  }
   close_all()
-  expect_error(rgl.pop(), "no device is open")
-  expect_error(rgl.clear(), "no device is open")
-  expect_error(rgl.scene(), "no device is open")
-  expect_error(rgl.ids(), "no device is open")
+  expect_warning(rgl.pop(), "stack is empty")
+  expect_gt(rgl.cur(), 0L)
+  close_all()
   id <- rgl.points(0, 0, 0)
   expect_gt(rgl.cur(), 0L)
   expect_identical(rgl.ids()$id, id)
   close_all()
 })
 
+test_that("classic type names: bboxdeco, all, viewpoint and material", {
+  close_all()
+  local_device(64, 64)
+  rgl.points(0, 0, 0)
+  rgl.bbox()
+  rgl.clear(type = "bboxdeco")
+  expect_null(rgl.scene()$bbox)
+  rgl.bbox()
+  rgl.light()
+  rgl.clear("all")
+  s <- rgl.scene()
+  expect_equal(nrow(s$shapes), 0)
+  expect_equal(nrow(s$lights), 0)
+  expect_null(s$bbox)
+  rgl.viewpoint(theta = 40, phi = 20)
+  rgl.clear(c("viewpoint", "material"))
+  expect_equal(rgl.scene()$viewpoint[c("theta", "phi", "fov")],
+               list(theta = 0, phi = 15, fov = 60))
+  rgl.points(0, 0, 0)
+  expect_warning(rgl.pop("bboxdeco"), "no bbox")  # the shape stays
+  expect_equal(nrow(rgl.ids()), 1)
+  expect_error(rgl.pop("viewpoint"), "'type' must be one of")
+})
+
 test_that("unknown types for pop, clear and ids are clear errors", {
   close_all()
   local_device()
-  expect_error(rgl.pop("shpes"), "'type' must be \"shapes\", \"lights\" or \"bbox\", not \"shpes\"")
+  expect_error(rgl.pop("shpes"),
+               "'type' must be one of \"shapes\", \"lights\", \"bbox\", \"all\", not \"shpes\"")
   expect_error(rgl.clear(NA), "'type'")
   expect_error(rgl.ids(1), "'type'")
   expect_warning(rgl.pop("bbox"), "no bbox")

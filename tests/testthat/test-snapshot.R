@@ -35,11 +35,13 @@ test_that("format is matched case-insensitively and unknown formats are refused"
   expect_false(file.exists(g))
 })
 
-test_that("snapshot without a device is an error", {
+test_that("snapshot without a device opens one, as classic RGL did", {
   close_all()
   f <- tempfile(fileext = ".png")
-  expect_error(rgl.snapshot(f), "no device is open")
-  expect_false(file.exists(f))
+  rgl.snapshot(f)
+  expect_gt(rgl.cur(), 0L)
+  expect_true(file.exists(f))
+  close_all()
 })
 
 test_that("bad file names are clear errors and leave no file behind", {

@@ -143,7 +143,7 @@ test_that("a scene light stays put when the camera turns; a viewpoint.rel light 
   s <- sphere_quads()
   rgl.quads(s$x, s$y, s$z, color = "white", specular = "black")
   rgl.clear("lights")
-  rgl.light(theta = 90, specular = "black")               # from +x, in the scene
+  rgl.light(theta = 90, viewpoint.rel = FALSE, specular = "black")  # from +x, in the scene
   rgl.viewpoint(theta = 90, phi = 0)                      # now looking from +x
   fixed <- snapshot_pixels("scene-light")
   expect_gt(fixed[32, 32, 1], 200)                         # the lit side faces us
