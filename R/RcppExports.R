@@ -69,6 +69,10 @@ rglvtk_spheres_add <- function(x, y, z, radius, rgb, alpha, material) {
     .Call(`_rglvtk_rglvtk_spheres_add`, x, y, z, radius, rgb, alpha, material)
 }
 
+rglvtk_sprites_add <- function(x, y, z, radius, rgb, alpha, material) {
+    .Call(`_rglvtk_rglvtk_sprites_add`, x, y, z, radius, rgb, alpha, material)
+}
+
 rglvtk_surface_add <- function(x, z, y, rgb, alpha, material) {
     .Call(`_rglvtk_rglvtk_surface_add`, x, z, y, rgb, alpha, material)
 }

@@ -129,3 +129,13 @@ clamp_with_warning <- function(x, name, min, max) {
   }
   x
 }
+
+# Radii of spheres and sprites: numbers >= 0; NA and Inf drop their item.
+check_radius <- function(radius, name = "radius") {
+  if (!(is.numeric(radius) || (is.logical(radius) && all(is.na(radius)))) ||
+      length(radius) == 0L) {
+    stop_arg(name, "must be numbers >= 0")
+  }
+  if (any(radius < 0, na.rm = TRUE)) stop_arg(name, "must be >= 0")
+  as.double(radius)
+}

@@ -28,15 +28,47 @@
 #'   abbreviation work too. Points and lines ignore them.
 #' @param size Point size and line width in pixels (> 0).
 #' @param fog Whether fog (see the background) affects the shape.
+#' @param textype What the texture image defines, as in classic RGL (after
+#'   OpenGL's texture formats); the texture multiplies the shape's (lit) colour
+#'   and alpha:
+#'   * `"rgb"`: the colour; the image's alpha is ignored;
+#'   * `"rgba"`: colour and alpha;
+#'   * `"alpha"`: only the alpha, the colour stays the material's (a grey image
+#'     without alpha gives its grey as alpha, as for RGL's particle textures);
+#'   * `"luminance"`: a grey level (the image's red, OpenGL's luminance), alpha
+#'     stays the material's;
+#'   * `"luminance.alpha"`: grey level and the image's alpha.
+#'
+#'   Texels with alpha below 1 make the shape translucent.
+#' @param texmipmap Whether mipmaps (the image at halved sizes) are built, for
+#'   the mipmap minification filters.
+#' @param texminfilter How a texture drawn smaller than its image is sampled:
+#'   `"nearest"`, `"linear"`, or, with `texmipmap = TRUE`,
+#'   `"nearest.mipmap.nearest"`, `"nearest.mipmap.linear"`,
+#'   `"linear.mipmap.nearest"` or `"linear.mipmap.linear"` (RGL's order of
+#'   rising quality). As in RGL, a mipmap filter without `texmipmap = TRUE` is
+#'   `"linear"`, and `texmipmap = TRUE` with `"linear"` or `"nearest"` uses
+#'   only the full-size image.
+#' @param texmagfilter How a texture drawn larger than its image is sampled:
+#'   `"nearest"` (the nearest texel: blocks) or `"linear"` (interpolated).
 #' @return A list with the checked material: colours as a 3-row matrix of
 #'   components in \[0, 1\], the other parameters normalised.
 #' @examples
 #' str(rgl.material(color = c("red", "blue"), alpha = 0.5, front = "lines"))
+#' # A grey particle image as the alpha of white sprites, blended:
+#' particle <- system.file("textures", "particle.png", package = "rglvtk")
+#' rgl.open(width = 128, height = 128, offscreen = TRUE)
+#' rgl.sprites(rnorm(30), rnorm(30), rnorm(30), color = "white", lit = FALSE,
+#'             texture = particle, textype = "alpha", alpha = 0.5)
+#' rgl.snapshot(tempfile(fileext = ".png"))
+#' rgl.close()
 #' @export
 rgl.material <- function(color = "#666699", lit = TRUE, ambient = "#000000",
                          specular = "#FFFFFF", emission = "#000000", shininess = 50,
                          alpha = 1, smooth = TRUE, texture = NULL, front = "fill",
-                         back = "fill", size = 1, fog = TRUE) {
+                         back = "fill", size = 1, fog = TRUE,
+                         textype = "rgb", texmipmap = FALSE, texminfilter = "linear",
+                         texmagfilter = "linear") {
   if (!is.null(texture)) {
     texture <- check_string(texture, "texture")
     if (!file.exists(texture)) stop_arg("texture", sprintf("names no file: \"%s\"", texture))
@@ -54,9 +86,17 @@ rgl.material <- function(color = "#666699", lit = TRUE, ambient = "#000000",
     front = check_face_style(front, "front"),
     back = check_face_style(back, "back"),
     size = check_size(size),
-    fog = check_flag(fog, "fog")
+    fog = check_flag(fog, "fog"),
+    textype = check_choice(textype, "textype", texture_types),
+    texmipmap = check_flag(texmipmap, "texmipmap"),
+    texminfilter = check_choice(texminfilter, "texminfilter", texture_min_filters),
+    texmagfilter = check_choice(texmagfilter, "texmagfilter", c("nearest", "linear"))
   )
 }
+
+texture_types <- c("rgb", "rgba", "alpha", "luminance", "luminance.alpha")
+texture_min_filters <- c("nearest", "linear", "nearest.mipmap.nearest", "nearest.mipmap.linear",
+                         "linear.mipmap.nearest", "linear.mipmap.linear")
 
 check_size <- function(size) {
   size <- check_number(size, "size", 0, 1024)

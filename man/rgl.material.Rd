@@ -17,7 +17,11 @@ rgl.material(
   front = "fill",
   back = "fill",
   size = 1,
-  fog = TRUE
+  fog = TRUE,
+  textype = "rgb",
+  texmipmap = FALSE,
+  texminfilter = "linear",
+  texmagfilter = "linear"
 )
 }
 \arguments{
@@ -48,6 +52,33 @@ abbreviation work too. Points and lines ignore them.}
 \item{size}{Point size and line width in pixels (> 0).}
 
 \item{fog}{Whether fog (see the background) affects the shape.}
+
+\item{textype}{What the texture image defines, as in classic RGL (after
+  OpenGL's texture formats); the texture multiplies the shape's (lit) colour
+  and alpha:
+  * `"rgb"`: the colour; the image's alpha is ignored;
+  * `"rgba"`: colour and alpha;
+  * `"alpha"`: only the alpha, the colour stays the material's (a grey image
+    without alpha gives its grey as alpha, as for RGL's particle textures);
+  * `"luminance"`: a grey level (the image's red, OpenGL's luminance), alpha
+    stays the material's;
+  * `"luminance.alpha"`: grey level and the image's alpha.
+
+  Texels with alpha below 1 make the shape translucent.}
+
+\item{texmipmap}{Whether mipmaps (the image at halved sizes) are built, for
+the mipmap minification filters.}
+
+\item{texminfilter}{How a texture drawn smaller than its image is sampled:
+`"nearest"`, `"linear"`, or, with `texmipmap = TRUE`,
+`"nearest.mipmap.nearest"`, `"nearest.mipmap.linear"`,
+`"linear.mipmap.nearest"` or `"linear.mipmap.linear"` (RGL's order of
+rising quality). As in RGL, a mipmap filter without `texmipmap = TRUE` is
+`"linear"`, and `texmipmap = TRUE` with `"linear"` or `"nearest"` uses
+only the full-size image.}
+
+\item{texmagfilter}{How a texture drawn larger than its image is sampled:
+`"nearest"` (the nearest texel: blocks) or `"linear"` (interpolated).}
 }
 \value{
 A list with the checked material: colours as a 3-row matrix of
@@ -67,4 +98,11 @@ ambient light. Unlit shapes show their colours as given.
 }
 \examples{
 str(rgl.material(color = c("red", "blue"), alpha = 0.5, front = "lines"))
+# A grey particle image as the alpha of white sprites, blended:
+particle <- system.file("textures", "particle.png", package = "rglvtk")
+rgl.open(width = 128, height = 128, offscreen = TRUE)
+rgl.sprites(rnorm(30), rnorm(30), rnorm(30), color = "white", lit = FALSE,
+            texture = particle, textype = "alpha", alpha = 0.5)
+rgl.snapshot(tempfile(fileext = ".png"))
+rgl.close()
 }

@@ -13,6 +13,7 @@
 #include "model/Primitive.h"
 #include "model/Scene.h"
 #include "model/Spheres.h"
+#include "model/Sprites.h"
 #include "model/Surface.h"
 #include "model/Texts.h"
 #include "device/EventLoop.h"
@@ -64,6 +65,27 @@ FaceStyle toFaceStyle(const std::string& s) {
   throw std::invalid_argument("unknown face style '" + s + "'");
 }
 
+rglvtk::model::TexType toTexType(const std::string& s) {
+  using rglvtk::model::TexType;
+  if (s == "rgb") return TexType::Rgb;
+  if (s == "rgba") return TexType::Rgba;
+  if (s == "alpha") return TexType::Alpha;
+  if (s == "luminance") return TexType::Luminance;
+  if (s == "luminance.alpha") return TexType::LuminanceAlpha;
+  throw std::invalid_argument("unknown textype '" + s + "'");
+}
+
+rglvtk::model::TexFilter toTexFilter(const std::string& s) {
+  using rglvtk::model::TexFilter;
+  if (s == "nearest") return TexFilter::Nearest;
+  if (s == "linear") return TexFilter::Linear;
+  if (s == "nearest.mipmap.nearest") return TexFilter::NearestMipmapNearest;
+  if (s == "nearest.mipmap.linear") return TexFilter::NearestMipmapLinear;
+  if (s == "linear.mipmap.nearest") return TexFilter::LinearMipmapNearest;
+  if (s == "linear.mipmap.linear") return TexFilter::LinearMipmapLinear;
+  throw std::invalid_argument("unknown texture filter '" + s + "'");
+}
+
 rglvtk::model::Material toMaterial(const Rcpp::List& m) {
   rglvtk::model::Material out;
   out.lit = Rcpp::as<bool>(m["lit"]);
@@ -77,6 +99,10 @@ rglvtk::model::Material toMaterial(const Rcpp::List& m) {
   out.back = toFaceStyle(Rcpp::as<std::string>(m["back"]));
   out.size = Rcpp::as<double>(m["size"]);
   out.fog = Rcpp::as<bool>(m["fog"]);
+  out.textype = toTexType(Rcpp::as<std::string>(m["textype"]));
+  out.texmipmap = Rcpp::as<bool>(m["texmipmap"]);
+  out.texminfilter = toTexFilter(Rcpp::as<std::string>(m["texminfilter"]));
+  out.texmagfilter = toTexFilter(Rcpp::as<std::string>(m["texmagfilter"]));
   return out;
 }
 
@@ -257,6 +283,25 @@ int rglvtk_spheres_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::Numer
   rglvtk::device::Device& device = manager().currentDevice();
   auto shape = std::make_shared<const rglvtk::model::SphereSet>(
       rglvtk::model::SphereSet::fromCoordinates(
+          x.begin(), y.begin(), z.begin(), static_cast<std::size_t>(x.size()),
+          std::vector<double>(radius.begin(), radius.end()), toColorSpec(rgb, alpha), m,
+          texture));
+  return pushAndShow(device, StackType::Shapes,
+                     [&](rglvtk::model::Scene& scene) { return scene.pushShape(shape); });
+}
+
+// [[Rcpp::export(rng = false)]]
+int rglvtk_sprites_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z,
+                       Rcpp::NumericVector radius, Rcpp::NumericMatrix rgb,
+                       Rcpp::NumericVector alpha, Rcpp::List material) {
+  if (x.size() != y.size() || x.size() != z.size()) {
+    throw std::invalid_argument("'x', 'y' and 'z' must have the same length");
+  }
+  const rglvtk::model::Material m = toMaterial(material);
+  auto texture = textureOf(m);  // before the device: a bad file changes nothing
+  rglvtk::device::Device& device = manager().currentDevice();
+  auto shape = std::make_shared<const rglvtk::model::SpriteSet>(
+      rglvtk::model::SpriteSet::fromCoordinates(
           x.begin(), y.begin(), z.begin(), static_cast<std::size_t>(x.size()),
           std::vector<double>(radius.begin(), radius.end()), toColorSpec(rgb, alpha), m,
           texture));

@@ -158,6 +158,10 @@ std::shared_ptr<const model::Image> readPng(const std::string& path) {
     png_image_free(&image);
     throw std::invalid_argument("the texture '" + path + "' is a broken PNG: " + why);
   }
+  // What the file holds, for the texture's textype (model/TextureImage.h).
+  const int channels = (image.format & PNG_FORMAT_FLAG_ALPHA) != 0   ? 4
+                       : (image.format & PNG_FORMAT_FLAG_COLOR) != 0 ? 3
+                                                                     : 1;
   image.format = PNG_FORMAT_RGBA;
   if (image.width == 0 || image.height == 0 || image.width > 16384 || image.height > 16384) {
     png_image_free(&image);
@@ -166,6 +170,7 @@ std::shared_ptr<const model::Image> readPng(const std::string& path) {
   auto out = std::make_shared<model::Image>();
   out->width = static_cast<int>(image.width);
   out->height = static_cast<int>(image.height);
+  out->channels = channels;
   out->rgba.resize(PNG_IMAGE_SIZE(image));
   // A negative row stride stores the rows bottom first, as OpenGL wants them.
   const png_int_32 stride = -static_cast<png_int_32>(PNG_IMAGE_ROW_STRIDE(image));

@@ -9,6 +9,21 @@ namespace model {
 // How one side of a face is drawn (thesis table 4.6).
 enum class FaceStyle { Fill, Line, Point, Cull };
 
+// What a texture image defines (classic RGL's textype, after OpenGL's
+// internal texture formats; see model/TextureImage.h).
+enum class TexType { Rgb, Rgba, Alpha, Luminance, LuminanceAlpha };
+
+// OpenGL's texture filters, in RGL's order; magnification takes only the
+// first two.
+enum class TexFilter {
+  Nearest,
+  Linear,
+  NearestMipmapNearest,
+  NearestMipmapLinear,
+  LinearMipmapNearest,
+  LinearMipmapLinear
+};
+
 // Appearance of a shape (SPEC 8). Colours and alpha per vertex live in the
 // shape; this holds what is one value per shape.
 struct Material {
@@ -23,6 +38,11 @@ struct Material {
   FaceStyle back = FaceStyle::Fill;
   double size = 1.0;        // point size and line width, pixels
   bool fog = true;
+  // Texture settings (only with a texture).
+  TexType textype = TexType::Rgb;
+  bool texmipmap = false;
+  TexFilter texminfilter = TexFilter::Linear;
+  TexFilter texmagfilter = TexFilter::Linear;
 };
 
 const char* faceStyleName(FaceStyle style);

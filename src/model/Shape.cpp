@@ -23,6 +23,7 @@ const char* shapeKindName(ShapeKind kind) {
     case ShapeKind::Spheres: return "spheres";
     case ShapeKind::Surface: return "surface";
     case ShapeKind::Texts: return "texts";
+    case ShapeKind::Sprites: return "sprites";
   }
   return "unknown";
 }

@@ -11,7 +11,7 @@
 namespace rglvtk {
 namespace model {
 
-enum class ShapeKind { Points, Lines, Triangles, Quads, Spheres, Surface, Texts };
+enum class ShapeKind { Points, Lines, Triangles, Quads, Spheres, Surface, Texts, Sprites };
 
 const char* shapeKindName(ShapeKind kind);
 
@@ -31,9 +31,12 @@ struct ColorSpec {
 };
 
 // A decoded texture image: RGBA rows, bottom row first (as OpenGL wants).
+// `channels` says what the file held, which textype's conversion needs
+// (model/TextureImage.h): 1 grey, 3 colour, 4 with alpha (grey or colour).
 struct Image {
   int width = 0;
   int height = 0;
+  int channels = 4;
   std::vector<std::uint8_t> rgba;
 };
 

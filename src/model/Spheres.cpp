@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "model/TextureImage.h"
+
 namespace rglvtk {
 namespace model {
 
@@ -15,8 +17,8 @@ SphereSet SphereSet::fromCoordinates(const double* x, const double* y, const dou
   SphereSet s;
   s.kind_ = ShapeKind::Spheres;
   s.material_ = material;
-  s.texture_ = std::move(texture);
-  s.translucent_ = colors.translucent();
+  s.texture_ = textureImage(texture, material.textype);
+  s.translucent_ = colors.translucent() || (s.texture_ && translucentTexels(*s.texture_));
   const bool uniform = colors.uniform();
   for (std::size_t i = 0; i < n; ++i) {
     const double r = radius[i % radius.size()];

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "model/TextureImage.h"
+
 namespace rglvtk {
 namespace model {
 
@@ -22,8 +24,8 @@ Surface Surface::fromGrid(const double* x, std::size_t nx, const double* z, std:
   Surface s;
   s.kind_ = ShapeKind::Surface;
   s.material_ = material;
-  s.texture_ = std::move(texture);
-  s.translucent_ = colors.translucent();
+  s.texture_ = textureImage(texture, material.textype);
+  s.translucent_ = colors.translucent() || (s.texture_ && translucentTexels(*s.texture_));
   s.nx_ = nx;
   s.nz_ = nz;
   auto strictlyMonotone = [](const double* v, std::size_t n) {

@@ -114,15 +114,17 @@ void SceneRenderer::attach(vtkRenderWindow* window) {
 
 void SceneRenderer::Impl::updateForView() {
   vtkCamera* cam = renderer->GetActiveCamera();
-  double p[3], f[3], range[2];
+  double p[3], f[3], range[2], u[3];
   cam->GetPosition(p);
   cam->GetFocalPoint(f);
   cam->GetClippingRange(range);
+  cam->GetViewUp(u);
   const model::Vec3 eye = {p[0], p[1], p[2]};
   const model::Vec3 towards = {p[0] - f[0], p[1] - f[1], p[2] - f[2]};
+  const model::Vec3 up = {u[0], u[1], u[2]};
   const bool ortho = cam->GetParallelProjection() != 0;
   for (auto& entry : shapes) {
-    if (entry.second->needsViewUpdates()) entry.second->updateForView(eye, towards, ortho);
+    if (entry.second->needsViewUpdates()) entry.second->updateForView(eye, towards, ortho, up);
     if (entry.second->fogged()) entry.second->setFogRange(range[0], range[1], ortho);
   }
   if (bbox) bbox->updateForView(eye, towards, ortho);
@@ -146,7 +148,8 @@ void SceneRenderer::Impl::updateBackgroundCamera() {
   if (sphere && sphere->needsViewUpdates()) {
     const model::Vec3 eye = {0, 0, 0};
     const model::Vec3 towards = {p[0] - f[0], p[1] - f[1], p[2] - f[2]};
-    sphere->updateForView(eye, towards, false);
+    const double* u = main->GetViewUp();
+    sphere->updateForView(eye, towards, false, {u[0], u[1], u[2]});
   }
 }
 

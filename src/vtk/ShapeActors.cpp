@@ -306,7 +306,7 @@ void ShapeActors::Impl::updateOrder(const model::Vec3& eye, const model::Vec3& t
 }
 
 bool ShapeActors::needsViewUpdates() const {
-  if (impl_->ordered) return true;
+  if (impl_->ordered || impl_->drawing.viewUpdate) return true;
   for (const auto& side : impl_->sides) {
     if (side.cullOnCpu) return true;
   }
@@ -314,12 +314,15 @@ bool ShapeActors::needsViewUpdates() const {
 }
 
 void ShapeActors::updateForView(const model::Vec3& eye, const model::Vec3& towardsEye,
-                                bool orthographic) {
+                                bool orthographic, const model::Vec3& up) {
   if (impl_->ordered) {
     impl_->updateOrder(eye, towardsEye, orthographic);
     return;  // an ordered surface has one filled side: nothing to cull
   }
-  if (!needsViewUpdates()) return;
+  if (impl_->drawing.viewUpdate) impl_->drawing.viewUpdate(towardsEye, up);
+  bool culled = false;
+  for (const auto& side : impl_->sides) culled = culled || side.cullOnCpu;
+  if (!culled) return;
   vtkPolyData* data = impl_->drawing.data;
   vtkPoints* points = data->GetPoints();
   vtkCellArray* polys = data->GetPolys();

@@ -1,4 +1,5 @@
 #pragma once
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -32,6 +33,10 @@ struct ShapeDrawing {
   // Makes the mapper; null: VTK's polygon mapper.
   vtkSmartPointer<vtkOpenGLPolyDataMapper> (*makeMapper)(vtkPolyData*) = nullptr;
   std::vector<vtkSmartPointer<vtkProp>> props;  // drawn as they are (text labels)
+  // Geometry that follows the camera (sprites): called before each render
+  // with the direction towards the eye and the camera's view-up; it updates
+  // `data` in place.
+  std::function<void(const model::Vec3& towardsEye, const model::Vec3& up)> viewUpdate;
 };
 
 // The VTK actors that draw one model::Shape. VTK reads the shape's arrays in
@@ -81,12 +86,14 @@ class ShapeActors {
   void setOrdered(bool ordered);
 
   // Whether updateForView() has work to do (outlines or points of one side,
-  // or an ordered surface).
+  // an ordered surface, or geometry that faces the camera).
   bool needsViewUpdates() const;
   // Before each render: the camera's eye point, the direction towards it
   // (orthographic) and the projection, to keep only the faces turned the
-  // way each one-sided outline or point actor draws.
-  void updateForView(const model::Vec3& eye, const model::Vec3& towardsEye, bool orthographic);
+  // way each one-sided outline or point actor draws; `up` is the camera's
+  // view-up, which sprites are aligned with.
+  void updateForView(const model::Vec3& eye, const model::Vec3& towardsEye, bool orthographic,
+                     const model::Vec3& up);
 
  private:
   struct Impl;

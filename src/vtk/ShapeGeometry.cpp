@@ -3,11 +3,13 @@
 
 #include "model/Primitive.h"
 #include "model/Spheres.h"
+#include "model/Sprites.h"
 #include "model/Surface.h"
 #include "model/Texts.h"
 #include "vtk/PrimitiveGeometry.h"
 #include "vtk/ShapeActors.h"
 #include "vtk/SphereGeometry.h"
+#include "vtk/SpriteGeometry.h"
 #include "vtk/SurfaceGeometry.h"
 #include "vtk/TextLabels.h"
 
@@ -21,6 +23,9 @@ std::unique_ptr<ShapeActors> makeShapeActors(std::shared_ptr<const model::Shape>
   switch (shape->kind()) {
     case ShapeKind::Spheres:
       drawing = sphereDrawing(static_cast<const model::SphereSet&>(*shape), quality);
+      break;
+    case ShapeKind::Sprites:
+      drawing = spriteDrawing(static_cast<const model::SpriteSet&>(*shape));
       break;
     case ShapeKind::Surface:
       drawing = surfaceDrawing(static_cast<const model::Surface&>(*shape));

@@ -130,7 +130,7 @@ ShapeDrawing meshes(const model::SphereSet& s, int segments) {
   d.scalars = perSphereColors;
   if (perSphereColors) data->GetPointData()->SetScalars(colors);
   d.uniformColor = s.uniformColor();
-  d.texture = makeTexture(s.texture());
+  d.texture = makeTexture(s.texture(), s.material());
   return d;
 }
 

@@ -55,7 +55,7 @@ ShapeDrawing surfaceDrawing(const model::Surface& s) {
   if (!s.textureCoordinates().empty()) {
     data->GetPointData()->SetTCoords(wrapFloats(s.textureCoordinates(), 2, "tcoords"));
   }
-  d.texture = makeTexture(s.texture());
+  d.texture = makeTexture(s.texture(), s.material());
   d.data = data;
   return d;
 }

@@ -2,14 +2,71 @@
 
 #include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLTexture.h>
 #include <vtkPointData.h>
-#include <vtkTexture.h>
+#include <vtkTextureObject.h>
 #include <vtkUnsignedCharArray.h>
+
+#include "model/TextureImage.h"
 
 namespace rglvtk {
 namespace vtk {
+namespace {
 
-vtkSmartPointer<vtkTexture> makeTexture(const std::shared_ptr<const model::Image>& image) {
+int toVtkFilter(model::TexFilter f) {
+  switch (f) {
+    case model::TexFilter::Nearest: return vtkTextureObject::Nearest;
+    case model::TexFilter::Linear: return vtkTextureObject::Linear;
+    case model::TexFilter::NearestMipmapNearest: return vtkTextureObject::NearestMipmapNearest;
+    case model::TexFilter::NearestMipmapLinear: return vtkTextureObject::NearestMipmapLinear;
+    case model::TexFilter::LinearMipmapNearest: return vtkTextureObject::LinearMipmapNearest;
+    case model::TexFilter::LinearMipmapLinear: return vtkTextureObject::LinearMipmapLinear;
+  }
+  return vtkTextureObject::Linear;
+}
+
+// vtkTexture knows one filter for both directions (Interpolate) and one
+// mipmap filter (Mipmap: linear-mipmap-linear). OpenGL's filters are set on
+// the texture object once VTK has loaded it: every render, the texture is
+// bound then and the values only change when they differ.
+class FilteredTexture : public vtkOpenGLTexture {
+ public:
+  static FilteredTexture* New();
+  vtkTypeMacro(FilteredTexture, vtkOpenGLTexture);
+
+  void setFilters(int minification, int magnification) {
+    minification_ = minification;
+    magnification_ = magnification;
+  }
+
+  void Load(vtkRenderer* renderer) override {
+    vtkOpenGLTexture::Load(renderer);
+    vtkTextureObject* t = GetTextureObject();
+    if (t == nullptr || !t->IsBound()) return;
+    if (t->GetMinificationFilter() != minification_ ||
+        t->GetMagnificationFilter() != magnification_) {
+      t->SetMinificationFilter(minification_);
+      t->SetMagnificationFilter(magnification_);
+      t->SendParameters();
+    }
+  }
+
+ protected:
+  FilteredTexture() = default;
+  ~FilteredTexture() override = default;
+
+ private:
+  int minification_ = vtkTextureObject::Linear;
+  int magnification_ = vtkTextureObject::Linear;
+};
+
+vtkStandardNewMacro(FilteredTexture);
+
+}  // namespace
+
+vtkSmartPointer<vtkTexture> makeTexture(const std::shared_ptr<const model::Image>& image,
+                                        const model::Material& material) {
   if (!image || image->width <= 0 || image->height <= 0) return nullptr;
   vtkNew<vtkImageData> pixels;
   pixels->SetDimensions(image->width, image->height, 1);
@@ -18,12 +75,18 @@ vtkSmartPointer<vtkTexture> makeTexture(const std::shared_ptr<const model::Image
   rgba->SetArray(const_cast<std::uint8_t*>(image->rgba.data()),
                  static_cast<vtkIdType>(image->rgba.size()), 1);
   pixels->GetPointData()->SetScalars(rgba);
-  auto texture = vtkSmartPointer<vtkTexture>::New();
+  auto texture = vtkSmartPointer<FilteredTexture>::New();
   texture->SetInputData(pixels);
-  texture->InterpolateOn();
   texture->RepeatOn();
   texture->SetColorModeToDirectScalars();
   texture->SetBlendingMode(vtkTexture::VTK_TEXTURE_BLENDING_MODE_MODULATE);
+  const model::TexFilter minFilter = model::effectiveMinFilter(material);
+  // VTK builds the mipmap levels when Mipmap is on; RGL's mipmaps had no
+  // anisotropic filtering.
+  texture->SetMipmap(model::usesMipmaps(material));
+  texture->SetMaximumAnisotropicFiltering(1.0f);
+  texture->SetInterpolate(material.texmagfilter != model::TexFilter::Nearest);
+  texture->setFilters(toVtkFilter(minFilter), toVtkFilter(material.texmagfilter));
   return texture;
 }
 

@@ -1,0 +1,72 @@
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "model/Shape.h"
+#include "model/geom.h"
+
+namespace rglvtk {
+namespace model {
+
+// Classic RGL's sprites: squares parallel to the screen, centred at their
+// points, of side `radius` in data units (RGL's "radius" is the square's side:
+// radius 1 draws the 1 by 1 squares its help describes), so they shrink with
+// distance in a perspective view. Radius, colour and alpha are recycled, one
+// per sprite; a sprite with a non-finite centre or radius is dropped. The
+// bounds hold each square however it turns: a sphere of half its diagonal.
+class SpriteSet : public Shape {
+ public:
+  static SpriteSet fromCoordinates(const double* x, const double* y, const double* z,
+                                   std::size_t n, const std::vector<double>& radius,
+                                   const ColorSpec& colors, const Material& material,
+                                   std::shared_ptr<const Image> texture);
+
+  std::size_t vertexCount() const override { return 4 * sizes_.size(); }
+  std::size_t primitiveCount() const override { return sizes_.size(); }
+
+  const std::vector<double>& centres() const { return centres_; }  // xyz interleaved
+  const std::vector<double>& sizes() const { return sizes_; }      // sides
+  // RGBA bytes per sprite; empty when all have uniformColor().
+  const std::vector<std::uint8_t>& rgba() const { return rgba_; }
+  const Color& uniformColor() const { return uniformColor_; }
+  // The texture image as it modulates the colour (model/TextureImage.h).
+  const std::shared_ptr<const Image>& texture() const { return texture_; }
+
+  // The four corners of every sprite for a camera whose screen axes are
+  // `right` and `up` (unit vectors, world coordinates), counter-clockwise as
+  // the viewer sees them from the lower left: 12 values per sprite into `out`.
+  // Texture coordinates (0, 0), (1, 0), (1, 1), (0, 1) go with them.
+  template <typename T>
+  void corners(const Vec3& right, const Vec3& up, T* out) const;
+
+ private:
+  std::vector<double> centres_;
+  std::vector<double> sizes_;
+  std::vector<std::uint8_t> rgba_;
+  Color uniformColor_;
+  std::shared_ptr<const Image> texture_;
+};
+
+// The screen axes of a camera looking along -towardsEye with view-up `up`:
+// right = up x towardsEye and the up vector made orthogonal, both unit.
+// False when the directions are degenerate (zero or parallel).
+bool screenAxes(const Vec3& towardsEye, const Vec3& up, Vec3& right, Vec3& screenUp);
+
+template <typename T>
+void SpriteSet::corners(const Vec3& right, const Vec3& up, T* out) const {
+  static const double kSigns[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  const std::size_t n = sizes_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* c = &centres_[3 * i];
+    const double h = 0.5 * sizes_[i];
+    for (const auto& s : kSigns) {
+      for (int k = 0; k < 3; ++k) {
+        *out++ = static_cast<T>(c[k] + h * (s[0] * right[k] + s[1] * up[k]));
+      }
+    }
+  }
+}
+
+}  // namespace model
+}  // namespace rglvtk

@@ -1,0 +1,150 @@
+#include "vtk/SpriteGeometry.h"
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFloatArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkTypeInt32Array.h>
+#include <vtkTypeInt64Array.h>
+#include <vtkUnsignedCharArray.h>
+
+#include "vtk/Texture.h"
+
+namespace rglvtk {
+namespace vtk {
+namespace {
+
+// The quads 0-1-2-3, 4-5-6-7, ... over an implicit connectivity.
+template <typename ArrayT>
+vtkSmartPointer<vtkCellArray> quadCells(std::size_t vertices) {
+  using IndexT = typename ArrayT::ValueType;
+  vtkNew<ArrayT> connectivity;
+  connectivity->SetNumberOfValues(static_cast<vtkIdType>(vertices));
+  IndexT* c = connectivity->GetPointer(0);
+  for (std::size_t i = 0; i < vertices; ++i) c[i] = static_cast<IndexT>(i);
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->SetData(4, connectivity);
+  return cells;
+}
+
+// What the per-render update changes, and the camera axes it last used.
+struct SpriteView {
+  const model::SpriteSet* sprites = nullptr;
+  vtkSmartPointer<vtkDoubleArray> coordinates;
+  vtkSmartPointer<vtkFloatArray> normals;  // null when unlit
+  vtkSmartPointer<vtkPolyData> data;
+  model::Vec3 right{0, 0, 0}, up{0, 0, 0};
+  bool valid = false;
+
+  void update(const model::Vec3& towardsEye, const model::Vec3& viewUp) {
+    model::Vec3 r, u;
+    if (!model::screenAxes(towardsEye, viewUp, r, u)) return;
+    if (valid && r == right && u == up) return;  // the camera moved, but did not turn
+    right = r;
+    up = u;
+    valid = true;
+    place();
+  }
+
+  void place() {
+    sprites->corners(right, up, coordinates->GetPointer(0));
+    coordinates->Modified();
+    if (normals) {
+      // The normal points at the viewer: the screen's out-of-plane axis.
+      const model::Vec3 n = model::cross(right, up);
+      float* out = normals->GetPointer(0);
+      const vtkIdType count = normals->GetNumberOfTuples();
+      for (vtkIdType i = 0; i < count; ++i) {
+        out[3 * i] = static_cast<float>(n[0]);
+        out[3 * i + 1] = static_cast<float>(n[1]);
+        out[3 * i + 2] = static_cast<float>(n[2]);
+      }
+      normals->Modified();
+    }
+    data->GetPoints()->Modified();
+    data->Modified();
+  }
+};
+
+}  // namespace
+
+ShapeDrawing spriteDrawing(const model::SpriteSet& s) {
+  const std::size_t n = s.sizes().size();
+  const std::size_t vertices = 4 * n;
+  const model::Material& m = s.material();
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+
+  auto view = std::make_shared<SpriteView>();
+  view->sprites = &s;  // the shape outlives its actors' drawing
+  view->data = data;
+  view->coordinates = vtkSmartPointer<vtkDoubleArray>::New();
+  view->coordinates->SetNumberOfComponents(3);
+  view->coordinates->SetNumberOfTuples(static_cast<vtkIdType>(vertices));
+  vtkNew<vtkPoints> points;
+  points->SetData(view->coordinates);
+  data->SetPoints(points);
+  if (vertices < static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
+    data->SetPolys(quadCells<vtkTypeInt32Array>(vertices));
+  } else {
+    data->SetPolys(quadCells<vtkTypeInt64Array>(vertices));
+  }
+
+  if (m.lit) {
+    view->normals = vtkSmartPointer<vtkFloatArray>::New();
+    view->normals->SetName("normals");
+    view->normals->SetNumberOfComponents(3);
+    view->normals->SetNumberOfTuples(static_cast<vtkIdType>(vertices));
+    data->GetPointData()->SetNormals(view->normals);
+  }
+  if (s.texture()) {
+    vtkNew<vtkFloatArray> tcoords;
+    tcoords->SetName("tcoords");
+    tcoords->SetNumberOfComponents(2);
+    tcoords->SetNumberOfTuples(static_cast<vtkIdType>(vertices));
+    float* t = tcoords->GetPointer(0);
+    static const float kCorner[8] = {0, 0, 1, 0, 1, 1, 0, 1};
+    for (std::size_t i = 0; i < n; ++i) {
+      for (int k = 0; k < 8; ++k) t[8 * i + k] = kCorner[k];
+    }
+    data->GetPointData()->SetTCoords(tcoords);
+  }
+
+  ShapeDrawing d;
+  d.faces = true;
+  d.uniformColor = s.uniformColor();
+  d.scalars = !s.rgba().empty();
+  if (d.scalars) {
+    // One colour per sprite, on each of its corners.
+    vtkNew<vtkUnsignedCharArray> colors;
+    colors->SetName("colors");
+    colors->SetNumberOfComponents(4);
+    colors->SetNumberOfTuples(static_cast<vtkIdType>(vertices));
+    std::uint8_t* out = colors->GetPointer(0);
+    const std::uint8_t* in = s.rgba().data();
+    for (std::size_t i = 0; i < n; ++i) {
+      for (int corner = 0; corner < 4; ++corner) {
+        for (int k = 0; k < 4; ++k) *out++ = in[4 * i + k];
+      }
+    }
+    data->GetPointData()->SetScalars(colors);
+  }
+  d.texture = makeTexture(s.texture(), m);
+  d.data = data;
+
+  // Until the first render: the default view's axes.
+  view->update({0, 0, 1}, {0, 1, 0});
+  d.viewUpdate = [view](const model::Vec3& towardsEye, const model::Vec3& up) {
+    view->update(towardsEye, up);
+  };
+  return d;
+}
+
+}  // namespace vtk
+}  // namespace rglvtk
