@@ -1,14 +1,14 @@
 #include "device/Png.h"
 
 #include <png.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+
+#include "device/AtomicFile.h"
 
 namespace rglvtk {
 namespace device {
@@ -62,18 +62,6 @@ bool encode(std::FILE* file, png_bytep* rows, int width, int height, int compres
   return true;
 }
 
-std::string directoryOf(const std::string& path) {
-  const std::size_t slash = path.rfind('/');
-  if (slash == std::string::npos) return ".";
-  if (slash == 0) return "/";
-  return path.substr(0, slash);
-}
-
-std::string baseOf(const std::string& path) {
-  const std::size_t slash = path.rfind('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
 }  // namespace
 
 void writePng(const std::string& path, const std::vector<unsigned char>& rgbBottomUp, int width,
@@ -83,28 +71,9 @@ void writePng(const std::string& path, const std::vector<unsigned char>& rgbBott
   if (rgbBottomUp.size() < stride * static_cast<std::size_t>(height)) {
     throw std::invalid_argument("the pixel buffer is smaller than the image");
   }
-  struct stat target {};
-  if (stat(path.c_str(), &target) == 0 && S_ISDIR(target.st_mode)) {
-    throw std::runtime_error("cannot write the snapshot to '" + path + "': it is a directory");
-  }
-
-  std::string temporary = directoryOf(path) + "/." + baseOf(path) + ".XXXXXX";
-  const int fd = mkstemp(&temporary[0]);
-  if (fd < 0) {
-    throw std::runtime_error("cannot write the snapshot to '" + path + "': " + strerror(errno));
-  }
-  // mkstemp creates 0600; give the file the permissions a plain fopen would.
-  const mode_t mask = umask(0);
-  umask(mask);
-  fchmod(fd, 0666 & ~mask);
-
-  std::FILE* file = fdopen(fd, "wb");
-  if (file == nullptr) {
-    const int err = errno;
-    close(fd);
-    unlink(temporary.c_str());
-    throw std::runtime_error("cannot write the snapshot to '" + path + "': " + strerror(err));
-  }
+  AtomicFile out(path, "the snapshot");
+  std::FILE* file = std::fopen(out.temporaryPath().c_str(), "wb");
+  if (file == nullptr) out.fail(strerror(errno));
 
   // PNG rows run top to bottom: point at the GL rows in reverse, no copy.
   std::vector<png_bytep> rows(static_cast<std::size_t>(height));
@@ -120,16 +89,11 @@ void writePng(const std::string& path, const std::vector<unsigned char>& rgbBott
   const int flushErrno = errno;
   const bool closed = std::fclose(file) == 0;
   if (!encoded || !flushed || !closed) {
-    unlink(temporary.c_str());
     const std::string reason = !encoded ? std::string(failure.message)
                                         : std::string(strerror(flushErrno));
     throw std::runtime_error("writing the snapshot to '" + path + "' failed: " + reason);
   }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    unlink(temporary.c_str());
-    throw std::runtime_error("cannot write the snapshot to '" + path + "': " + strerror(err));
-  }
+  out.commit();
 }
 
 }  // namespace device
