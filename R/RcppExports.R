@@ -133,3 +133,23 @@ rglvtk_test_send_close <- function(id) {
     invisible(.Call(`_rglvtk_rglvtk_test_send_close`, id))
 }
 
+rglvtk_pixels <- function(x, y, width, height, color, depth) {
+    .Call(`_rglvtk_rglvtk_pixels`, x, y, width, height, color, depth)
+}
+
+rglvtk_projection <- function() {
+    .Call(`_rglvtk_rglvtk_projection`)
+}
+
+rglvtk_postscript <- function(filename, format, text) {
+    invisible(.Call(`_rglvtk_rglvtk_postscript`, filename, format, text))
+}
+
+rglvtk_bringtotop <- function() {
+    invisible(.Call(`_rglvtk_rglvtk_bringtotop`))
+}
+
+rglvtk_test_vtk_camera <- function() {
+    .Call(`_rglvtk_rglvtk_test_vtk_camera`)
+}
+

@@ -129,3 +129,34 @@ clamp_with_warning <- function(x, name, min, max) {
   }
   x
 }
+
+# A block of the window: x, y (bottom-left corner) and width, height in
+# pixels, whole numbers, inside the window of `size` (width, height).
+check_viewport <- function(x, name, size) {
+  if (!is.numeric(x) || length(x) != 4L || anyNA(x) || any(!is.finite(x)) ||
+      any(x != round(x))) {
+    stop_arg(name, "must be 4 whole numbers: x, y, width, height")
+  }
+  if (any(x[1:2] < 0) || any(x[3:4] < 0)) {
+    stop_arg(name, "must have x, y, width and height >= 0")
+  }
+  if (x[1] + x[3] > size[1] || x[2] + x[4] > size[2]) {
+    stop_arg(name, sprintf("c(%s) reaches outside the %d x %d window",
+                           paste(format(x, trim = TRUE), collapse = ", "), size[1], size[2]))
+  }
+  as.integer(x)
+}
+
+# What rgl.projection() returns: 4 x 4 matrices model and proj, and the
+# viewport view (x, y, width, height) with a positive size.
+check_projection <- function(x, name = "projection") {
+  ok_matrix <- function(m) is.numeric(m) && is.matrix(m) && all(dim(m) == 4L) && all(is.finite(m))
+  if (!is.list(x) || !ok_matrix(x$model) || !ok_matrix(x$proj)) {
+    stop_arg(name, "must be a list with 4 x 4 finite matrices 'model' and 'proj', as from rgl.projection()")
+  }
+  if (!is.numeric(x$view) || length(x$view) != 4L || any(!is.finite(x$view)) ||
+      any(x$view[3:4] <= 0)) {
+    stop_arg(name, "must have a viewport 'view' = c(x, y, width, height) with width, height > 0")
+  }
+  x
+}

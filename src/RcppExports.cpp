@@ -374,6 +374,58 @@ BEGIN_RCPP
     return R_NilValue;
 END_RCPP
 }
+// rglvtk_pixels
+Rcpp::List rglvtk_pixels(int x, int y, int width, int height, bool color, bool depth);
+RcppExport SEXP _rglvtk_rglvtk_pixels(SEXP xSEXP, SEXP ySEXP, SEXP widthSEXP, SEXP heightSEXP, SEXP colorSEXP, SEXP depthSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< int >::type x(xSEXP);
+    Rcpp::traits::input_parameter< int >::type y(ySEXP);
+    Rcpp::traits::input_parameter< int >::type width(widthSEXP);
+    Rcpp::traits::input_parameter< int >::type height(heightSEXP);
+    Rcpp::traits::input_parameter< bool >::type color(colorSEXP);
+    Rcpp::traits::input_parameter< bool >::type depth(depthSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_pixels(x, y, width, height, color, depth));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_projection
+Rcpp::List rglvtk_projection();
+RcppExport SEXP _rglvtk_rglvtk_projection() {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    rcpp_result_gen = Rcpp::wrap(rglvtk_projection());
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_postscript
+void rglvtk_postscript(std::string filename, std::string format, bool text);
+RcppExport SEXP _rglvtk_rglvtk_postscript(SEXP filenameSEXP, SEXP formatSEXP, SEXP textSEXP) {
+BEGIN_RCPP
+    Rcpp::traits::input_parameter< std::string >::type filename(filenameSEXP);
+    Rcpp::traits::input_parameter< std::string >::type format(formatSEXP);
+    Rcpp::traits::input_parameter< bool >::type text(textSEXP);
+    rglvtk_postscript(filename, format, text);
+    return R_NilValue;
+END_RCPP
+}
+// rglvtk_bringtotop
+void rglvtk_bringtotop();
+RcppExport SEXP _rglvtk_rglvtk_bringtotop() {
+BEGIN_RCPP
+    rglvtk_bringtotop();
+    return R_NilValue;
+END_RCPP
+}
+// rglvtk_test_vtk_camera
+Rcpp::List rglvtk_test_vtk_camera();
+RcppExport SEXP _rglvtk_rglvtk_test_vtk_camera() {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    rcpp_result_gen = Rcpp::wrap(rglvtk_test_vtk_camera());
+    return rcpp_result_gen;
+END_RCPP
+}
 
 static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_init", (DL_FUNC) &_rglvtk_rglvtk_init, 0},
@@ -409,6 +461,11 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_process_events", (DL_FUNC) &_rglvtk_rglvtk_process_events, 0},
     {"_rglvtk_rglvtk_test_vtk_message", (DL_FUNC) &_rglvtk_rglvtk_test_vtk_message, 2},
     {"_rglvtk_rglvtk_test_send_close", (DL_FUNC) &_rglvtk_rglvtk_test_send_close, 1},
+    {"_rglvtk_rglvtk_pixels", (DL_FUNC) &_rglvtk_rglvtk_pixels, 6},
+    {"_rglvtk_rglvtk_projection", (DL_FUNC) &_rglvtk_rglvtk_projection, 0},
+    {"_rglvtk_rglvtk_postscript", (DL_FUNC) &_rglvtk_rglvtk_postscript, 3},
+    {"_rglvtk_rglvtk_bringtotop", (DL_FUNC) &_rglvtk_rglvtk_bringtotop, 0},
+    {"_rglvtk_rglvtk_test_vtk_camera", (DL_FUNC) &_rglvtk_rglvtk_test_vtk_camera, 0},
     {NULL, NULL, 0}
 };
 

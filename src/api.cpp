@@ -5,6 +5,7 @@
 // layer against misuse of the internal functions.
 #include <Rcpp.h>
 
+#include <array>
 #include <optional>
 #include <string>
 
@@ -626,4 +627,73 @@ void rglvtk_test_send_close(int id) {
   rglvtk::device::Device* d = m.find(id);
   if (d == nullptr) throw std::invalid_argument("no device with id " + std::to_string(id));
   if (m.display() != nullptr) m.display()->sendCloseMessage(d->xWindow());
+}
+
+// --- classic RGL's device-level functions (R/classic-device.R) -------------
+
+namespace {
+
+Rcpp::NumericMatrix matrixToR(const std::array<double, 16>& m) {
+  Rcpp::NumericMatrix out(4, 4);
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) out(r, c) = m[static_cast<std::size_t>(4 * r + c)];
+  }
+  return out;
+}
+
+rglvtk::vtk::VectorFormat toVectorFormat(const std::string& format) {
+  using rglvtk::vtk::VectorFormat;
+  if (format == "ps") return VectorFormat::Ps;
+  if (format == "eps") return VectorFormat::Eps;
+  if (format == "pdf") return VectorFormat::Pdf;
+  if (format == "tex") return VectorFormat::Tex;
+  if (format == "svg") return VectorFormat::Svg;
+  throw std::invalid_argument("unknown vector format '" + format + "'");
+}
+
+}  // namespace
+
+// RGBA bytes (4 per pixel) and depth values of a block of the current frame,
+// rows bottom first; either is empty when not asked for.
+// [[Rcpp::export(rng = false)]]
+Rcpp::List rglvtk_pixels(int x, int y, int width, int height, bool color, bool depth) {
+  const rglvtk::device::Device::Pixels p =
+      manager().currentDevice().pixels(x, y, width, height, color, depth);
+  EventLoop::processPending();
+  Rcpp::RawVector rgba(p.rgba.begin(), p.rgba.end());
+  Rcpp::NumericVector z(p.depth.begin(), p.depth.end());
+  return Rcpp::List::create(Rcpp::Named("rgba") = rgba, Rcpp::Named("depth") = z);
+}
+
+// [[Rcpp::export(rng = false)]]
+Rcpp::List rglvtk_projection() {
+  const rglvtk::model::Projection p = manager().currentDevice().projection();
+  Rcpp::IntegerVector view = Rcpp::IntegerVector::create(
+      Rcpp::Named("x") = p.viewport[0], Rcpp::Named("y") = p.viewport[1],
+      Rcpp::Named("width") = p.viewport[2], Rcpp::Named("height") = p.viewport[3]);
+  return Rcpp::List::create(Rcpp::Named("model") = matrixToR(p.model.m),
+                            Rcpp::Named("proj") = matrixToR(p.proj.m),
+                            Rcpp::Named("view") = view);
+}
+
+// [[Rcpp::export(rng = false)]]
+void rglvtk_postscript(std::string filename, std::string format, bool text) {
+  manager().currentDevice().postscript(filename, toVectorFormat(format), text);
+  EventLoop::processPending();
+}
+
+// [[Rcpp::export(rng = false)]]
+void rglvtk_bringtotop() {
+  manager().currentDevice().bringToTop();
+  EventLoop::processPending();
+}
+
+// VTK's own camera matrices of the current device, for the tests of
+// rgl.projection().
+// [[Rcpp::export(rng = false)]]
+Rcpp::List rglvtk_test_vtk_camera() {
+  std::array<double, 16> model{}, proj{};
+  manager().currentDevice().vtkCameraMatrices(model, proj);
+  return Rcpp::List::create(Rcpp::Named("model") = matrixToR(model),
+                            Rcpp::Named("proj") = matrixToR(proj));
 }

@@ -1,8 +1,13 @@
 #include "device/Device.h"
 
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
+#include <sys/stat.h>
 
+#include "device/AtomicFile.h"
 #include "device/Png.h"
+#include "vtk/CameraMatrices.h"
 
 namespace rglvtk {
 namespace device {
@@ -58,6 +63,13 @@ void Device::renderFrame() {
   sync();
   window_.render();
   frameCurrent_ = window_.offscreen();
+}
+
+void Device::currentFrame() {
+  // An offscreen frame stays in its framebuffer until the next render, so
+  // when nothing changed since, it is read as it is. (A shown window's back
+  // buffer is undefined after a swap: it is always drawn again.)
+  if (!frameCurrent_) renderFrame();
 }
 
 void Device::renderNow() {
@@ -132,13 +144,116 @@ void Device::snapshot(const std::string& path, int compression) {
   if (quality_.antialias == model::Quality::AntiAlias::Ssaa && window_.offscreen()) {
     rgb = supersampled(quality_.ssaaFactor, width, height);
   } else {
-    // An offscreen frame stays in its framebuffer until the next render, so
-    // when nothing changed since, it is read as it is. (A shown window's back
-    // buffer is undefined after a swap: it is always drawn again.)
-    if (!frameCurrent_) renderFrame();
+    currentFrame();
     rgb = window_.readPixels(width, height);
   }
   writePng(path, rgb, width, height, compression < 0 ? quality_.pngLevel : compression);
+}
+
+namespace {
+
+// GL2PS's TeX output includes the picture's graphics by the name it wrote
+// the file under: point it at the name the file gets (without extension, as
+// LaTeX's \includegraphics wants it).
+void retargetTexInclude(const std::string& file, const std::string& written,
+                        const std::string& final) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  in.close();
+  std::string s = text.str();
+  const std::string stem =
+      final.size() > 4 && final.compare(final.size() - 4, 4, ".tex") == 0
+          ? final.substr(0, final.size() - 4)
+          : final;
+  const std::string from = "{" + written + "}";
+  const std::size_t at = s.find(from);
+  if (at == std::string::npos) return;
+  s.replace(at, from.size(), "{" + stem + "}");
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out << s;
+}
+
+}  // namespace
+
+Device::Pixels Device::pixels(int x, int y, int width, int height, bool color, bool depth) {
+  requireAlive();
+  currentFrame();
+  Pixels out;
+  if (color) out.rgba = window_.readRgba(x, y, width, height);
+  if (depth) out.depth = window_.readDepth(x, y, width, height);
+  return out;
+}
+
+model::Projection Device::projection() const {
+  int width = 0, height = 0;
+  window_.size(width, height);
+  return model::projectionOf(
+      model::frameCamera(scene_.viewpoint(), scene_.framingBounds(), width, height), width,
+      height);
+}
+
+void Device::postscript(const std::string& path, vtk::VectorFormat format, bool text) {
+  requireAlive();
+  const std::string suffix = std::string(".") + vtk::vectorExtension(format);
+  AtomicFile out(path, "the vector graphics", suffix);
+  const std::string& temporary = out.temporaryPath();
+  const std::string prefix = temporary.substr(0, temporary.size() - suffix.size());
+  {
+    // The export reads the shapes' triangles: sphere imposters have none
+    // (they are squares ray-cast per pixel), so it draws spheres as meshes;
+    // and FXAA would only blur the raster background. The device's own
+    // settings come back whatever happens.
+    sync();
+    const vtk::SceneRenderer::Pipeline pipe = renderer_.pipeline();
+    model::Quality exportQuality = quality_;
+    bool swap = false;
+    if (quality_.spheres == model::Quality::Spheres::Imposter &&
+        pipe.sphereImposters > 0) {
+      exportQuality.spheres = model::Quality::Spheres::Mesh;
+      swap = true;
+    }
+    if (quality_.antialias == model::Quality::AntiAlias::Fxaa) {
+      exportQuality.antialias = model::Quality::AntiAlias::Off;
+      swap = true;
+    }
+    struct Restore {
+      Device& d;
+      bool active;
+      ~Restore() {
+        if (!active) return;
+        try {
+          d.renderer_.setQuality(d.quality_);
+          d.sync();
+        } catch (...) {
+          // The next change or render syncs again.
+        }
+      }
+    } restore{*this, swap};
+    if (swap) renderer_.setQuality(exportQuality);
+    // The exporter takes the shapes' geometry as last rendered, and renders
+    // the frame its own way: afterwards it is not the device's frame.
+    renderFrame();
+    frameCurrent_ = false;
+    vtk::exportVector(window_, renderer_, prefix, format, text);
+  }
+  if (format == vtk::VectorFormat::Tex) retargetTexInclude(temporary, prefix, path);
+  struct stat written {};
+  if (stat(temporary.c_str(), &written) != 0 || written.st_size == 0) {
+    out.fail("VTK's GL2PS exporter wrote nothing");
+  }
+  out.commit();
+}
+
+void Device::bringToTop() {
+  requireAlive();
+  if (window_.offscreen()) return;
+  display_->raise(window_.xWindow());
+}
+
+void Device::vtkCameraMatrices(std::array<double, 16>& model, std::array<double, 16>& proj) {
+  sync();
+  vtk::cameraMatrices(renderer_, model, proj);
 }
 
 }  // namespace device

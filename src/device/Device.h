@@ -1,12 +1,16 @@
 #pragma once
+#include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "device/XDisplay.h"
+#include "model/Projection.h"
 #include "model/Quality.h"
 #include "model/Scene.h"
 #include "vtk/RenderWindow.h"
 #include "vtk/SceneRenderer.h"
+#include "vtk/VectorExport.h"
 #include "vtk/WindowInteractor.h"
 
 namespace rglvtk {
@@ -58,10 +62,32 @@ class Device {
   // compression < 0: the device's quality setting.
   void snapshot(const std::string& path, int compression);
 
+  // --- classic RGL's read-backs and exports (rgl.pixels() and friends) ----
+  // A block of the frame (bottom-left origin, inside the window), rendered
+  // first unless the offscreen frame is current: RGBA bytes (`color`) and
+  // depth values in [0, 1] (`depth`), rows bottom first. Never supersampled.
+  struct Pixels {
+    std::vector<unsigned char> rgba;
+    std::vector<float> depth;
+  };
+  Pixels pixels(int x, int y, int width, int height, bool color, bool depth);
+  // The model camera's modelview and projection matrices and the viewport.
+  model::Projection projection() const;
+  // Writes the scene as vector graphics to `path`, whole or not at all.
+  // Sphere imposters do not survive GL2PS: the export draws spheres as
+  // meshes, and puts the device's quality back afterwards.
+  void postscript(const std::string& path, vtk::VectorFormat format, bool text);
+  // Raises a shown window above the others; nothing for offscreen devices.
+  void bringToTop();
+  // VTK's camera matrices, row-major (for tests against projection()).
+  void vtkCameraMatrices(std::array<double, 16>& model, std::array<double, 16>& proj);
+
  private:
   void sync();
   // Sync and render; the offscreen frame is then current (frameCurrent_).
   void renderFrame();
+  // Renders unless the offscreen frame already shows the current scene.
+  void currentFrame();
   std::vector<unsigned char> supersampled(int factor, int& width, int& height);
 
   int id_;

@@ -205,6 +205,13 @@ void XDisplay::sendCloseMessage(unsigned long window) {
   XSync(d, False);
 }
 
+void XDisplay::raise(unsigned long window) {
+  if (window == 0 || !alive()) return;
+  Display* d = static_cast<Display*>(display_);
+  XRaiseWindow(d, static_cast<Window>(window));
+  XSync(d, False);
+}
+
 bool XDisplay::isCloseMessage(long datum) const {
   return static_cast<unsigned long>(datum) == wmDeleteWindow_;
 }

@@ -33,6 +33,8 @@ class XDisplay {
   void requestCloseMessages(unsigned long window);
   // Send `window` the message a window manager sends when the user closes it.
   void sendCloseMessage(unsigned long window);
+  // Put `window` on top of its siblings (a window manager may refuse).
+  void raise(unsigned long window);
   // Whether an X ClientMessage event's first datum is WM_DELETE_WINDOW.
   bool isCloseMessage(long datum) const;
 

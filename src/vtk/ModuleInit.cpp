@@ -8,3 +8,7 @@ VTK_MODULE_INIT(vtkRenderingOpenGL2);
 VTK_MODULE_INIT(vtkRenderingFreeType);
 VTK_MODULE_INIT(vtkInteractionStyle);
 VTK_MODULE_INIT(vtkRenderingUI);
+// rgl.postscript(): VTK's GL2PS exporter and the helper its OpenGL2 mappers
+// and text actors draw into while it captures the scene.
+VTK_MODULE_INIT(vtkRenderingGL2PSOpenGL2);
+VTK_MODULE_INIT(vtkIOExportGL2PS);

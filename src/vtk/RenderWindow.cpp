@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include <vtkFloatArray.h>
 #include <vtkNew.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
@@ -82,6 +83,44 @@ std::vector<unsigned char> RenderWindow::readPixels(int& width, int& height) {
     std::copy(data->GetPointer(0), data->GetPointer(0) + n, rgb.begin());
   }
   return rgb;
+}
+
+namespace {
+
+void checkBlock(vtkRenderWindow* w, int x, int y, int width, int height) {
+  const int* size = w->GetSize();
+  if (x < 0 || y < 0 || width <= 0 || height <= 0 || x + width > size[0] ||
+      y + height > size[1]) {
+    throw std::invalid_argument("the pixel block lies outside the window");
+  }
+}
+
+}  // namespace
+
+std::vector<unsigned char> RenderWindow::readRgba(int x, int y, int width, int height) {
+  checkBlock(impl_->window, x, y, width, height);
+  vtkNew<vtkUnsignedCharArray> data;
+  // The back buffer VTK rendered into, as readPixels().
+  if (impl_->window->GetRGBACharPixelData(x, y, x + width - 1, y + height - 1, 0, data, 0) ==
+      VTK_ERROR) {
+    throw std::runtime_error("reading the rendered pixels back failed");
+  }
+  const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4u;
+  if (static_cast<std::size_t>(data->GetNumberOfValues()) < n) {
+    throw std::runtime_error("the pixel read-back returned too few values");
+  }
+  return std::vector<unsigned char>(data->GetPointer(0), data->GetPointer(0) + n);
+}
+
+std::vector<float> RenderWindow::readDepth(int x, int y, int width, int height) {
+  checkBlock(impl_->window, x, y, width, height);
+  const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  std::vector<float> depth(n);
+  if (impl_->window->GetZbufferData(x, y, x + width - 1, y + height - 1, depth.data()) ==
+      VTK_ERROR) {
+    throw std::runtime_error("reading the depth buffer back failed");
+  }
+  return depth;
 }
 
 void RenderWindow::setSize(int width, int height) { impl_->window->SetSize(width, height); }

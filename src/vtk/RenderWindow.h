@@ -29,6 +29,11 @@ class RenderWindow {
 
   // The rendered frame as tightly packed RGB rows, bottom row first.
   std::vector<unsigned char> readPixels(int& width, int& height);
+  // A block of the rendered frame, `width` x `height` pixels from (x, y)
+  // (bottom-left origin), inside the window: RGBA bytes, or depth values in
+  // [0, 1] (1 where nothing was drawn); rows bottom first.
+  std::vector<unsigned char> readRgba(int x, int y, int width, int height);
+  std::vector<float> readDepth(int x, int y, int width, int height);
 
   void setSize(int width, int height);
   void size(int& width, int& height) const;
