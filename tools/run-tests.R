@@ -10,9 +10,11 @@ if (status != 0) {
 }
 
 library(testthat)
+# max_failures = Inf: testthat otherwise stops the whole run at the 10th failure, and
+# the count below would leave out every file after it.
+reporter <- testthat::ProgressReporter$new(show_praise = FALSE, max_failures = Inf)
 results <- testthat::test_dir("tests/testthat", package = "rglvtk", load_package = "installed",
-                              reporter = testthat::ProgressReporter$new(show_praise = FALSE),
-                              stop_on_failure = FALSE)
+                              reporter = reporter, stop_on_failure = FALSE)
 df <- as.data.frame(results)
 passed <- sum(df$passed)
 failed <- sum(df$failed) + sum(df$error)
