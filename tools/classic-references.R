@@ -1,0 +1,112 @@
+# Renders the reference pictures of the classic scripts with the real rgl (1.0.1, the
+# Debian package r-cran-rgl) for tests/testthat/test-classic.R.
+#
+# Usage, from the top of the checkout:
+#   Rscript tools/classic-references.R [--only=hist3d,bbox] [--out=DIR] [--no-variants]
+#
+# Each script tests/testthat/classic/<name>.R runs in a fresh Rscript process under
+# xvfb-run, on a 256 x 256 rgl window, with the textures of tests/testthat/helper-classic.R;
+# its snapshot goes to DIR/<name>.png (DIR: tests/testthat/ref/classic). The calibration
+# variants of classic_variants() go to DIR/variants/<variant>.png. rgl and rglvtk never
+# share a process: this tool loads only rgl, the test suite only rglvtk.
+
+args <- commandArgs(trailingOnly = TRUE)
+arg_value <- function(name, default = NULL) {
+  hit <- grep(sprintf("^--%s=", name), args, value = TRUE)
+  if (length(hit) == 0) default else sub(sprintf("^--%s=", name), "", hit[length(hit)])
+}
+only <- arg_value("only")
+only <- if (is.null(only)) NULL else strsplit(only, ",")[[1]]
+out_dir <- arg_value("out", file.path("tests", "testthat", "ref", "classic"))
+with_variants <- !"--no-variants" %in% args
+
+helper <- normalizePath(file.path("tests", "testthat", "helper-classic.R"))
+source(helper)
+scripts <- classic_scripts(file.path("tests", "testthat", "classic"))
+variants <- classic_variants()
+
+if (!nzchar(Sys.which("xvfb-run"))) stop("xvfb-run is needed (Debian: xvfb)")
+if (!nzchar(system.file(package = "rgl"))) stop("rgl is not installed")
+dir.create(file.path(out_dir, "variants"), recursive = TRUE, showWarnings = FALSE)
+
+# The R code of one rendering process. `variant` is NULL or a name in classic_variants().
+driver_code <- function(script, png_file, variant = NULL) {
+  perturb <- if (is.null(variant)) "NULL" else sprintf("classic_variants()[[%s]]$perturb",
+                                                        deparse(variant))
+  factor <- if (is.null(variant)) 1 else max(1, variants[[variant]]$supersample)
+  size <- 256 * factor
+  c("options(rgl.useNULL = FALSE, warn = 1)",
+    "suppressPackageStartupMessages(library(rgl))",
+    sprintf("source(%s)", deparse(helper)),
+    "texture_dir <- make_classic_textures(file.path(tempdir(), 'textures'))",
+    # rgl 1.0.1 deprecates every rgl.* function; the warnings say nothing here.
+    "quiet <- function(expr) withCallingHandlers(expr, warning = function(w) {",
+    "  if (grepl('deprecated', conditionMessage(w))) invokeRestart('muffleWarning')",
+    "})",
+    "quiet({",
+    "  rgl.open()",
+    sprintf("  par3d(windowRect = c(0, 0, %d, %d))", size, size),
+    # The window manager may take a moment to resize the window.
+    sprintf("  for (i in 1:50) if (all(par3d('viewport')[3:4] == %d)) break else Sys.sleep(0.1)",
+            size),
+    sprintf("  run_classic_script(%s, texture_dir, %s)", deparse(script), perturb),
+    sprintf("  stopifnot(all(par3d('viewport')[3:4] == %d))", size),
+    sprintf("  rgl.snapshot(%s)", deparse(png_file)),
+    "})",
+    if (factor > 1) c(
+      sprintf("big <- png::readPNG(%s)", deparse(png_file)),
+      sprintf("k <- %d; small <- array(0, c(256, 256, 3))", factor),
+      "for (i in 1:k) for (j in 1:k) small <- small + big[seq(i, 256 * k, k), seq(j, 256 * k, k), 1:3] / k^2",
+      sprintf("png::writePNG(small, %s)", deparse(png_file))),
+    sprintf("size <- dim(png::readPNG(%s))[1:2]", deparse(png_file)),
+    "if (!identical(size, c(256L, 256L))) stop('the snapshot is ', size[2], ' x ', size[1])",
+    "cat('rendered', size[2], 'x', size[1], '\\n')")
+}
+
+# One rendering process; TRUE when it wrote a 256 x 256 PNG.
+render_once <- function(script, png_file, variant) {
+  driver <- tempfile(fileext = ".R")
+  writeLines(driver_code(script, normalizePath(png_file, mustWork = FALSE), variant), driver)
+  unlink(png_file)
+  output <- suppressWarnings(system2(
+    "xvfb-run", c("-a", "-s", shQuote("-screen 0 1024x768x24"),
+                  file.path(R.home("bin"), "Rscript"), "--vanilla", shQuote(driver)),
+    stdout = TRUE, stderr = TRUE, timeout = 300))
+  ok <- file.exists(png_file) && any(grepl("^rendered 256 x 256", output))
+  if (!ok) cat(paste0("    ", utils::tail(output, 15)), sep = "\n")
+  ok
+}
+
+# Renders twice in separate processes and keeps the picture only when both agree pixel
+# for pixel, so that a reference never records a transient state of the window.
+render <- function(label, script, png_file, variant = NULL) {
+  started <- Sys.time()
+  second <- tempfile(fileext = ".png")
+  ok <- FALSE
+  for (attempt in 1:3) {
+    if (!render_once(script, png_file, variant) || !render_once(script, second, variant)) break
+    ok <- identical(png::readPNG(png_file), png::readPNG(second))
+    if (ok) break
+    cat(sprintf("    %s: two renderings differ, again\n", label))
+  }
+  if (!ok) unlink(png_file)
+  cat(sprintf("%-32s %-6s %5.1f s  %s\n", label, if (ok) "ok" else "FAILED",
+              as.numeric(Sys.time() - started, units = "secs"),
+              if (ok) png_file else ""))
+  ok
+}
+
+results <- c()
+for (name in names(scripts)) {
+  if (!is.null(only) && !name %in% only) next
+  results[name] <- render(name, scripts[[name]], file.path(out_dir, paste0(name, ".png")))
+}
+if (with_variants) {
+  for (v in names(variants)) {
+    if (!is.null(only) && !variants[[v]]$script %in% only && !v %in% only) next
+    results[v] <- render(v, scripts[[variants[[v]]$script]],
+                         file.path(out_dir, "variants", paste0(v, ".png")), variant = v)
+  }
+}
+cat(sprintf("%d rendered, %d failed\n", sum(results), sum(!results)))
+quit(status = if (all(results)) 0 else 1)
