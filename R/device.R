@@ -5,7 +5,10 @@
 #' functions act on it. Device ids are positive integers that are never
 #' reused within an R session.
 #'
-#' `rgl.open()` opens a new device and makes it current. `rgl.close()` closes
+#' `rgl.open()` opens a new device and makes it current. Its scene starts as
+#' RGL's did: a black background, one headlight (see [rgl.light()]) and the
+#' viewpoint `theta = 0, phi = 15` with a 90 degree field of view (RGL's first
+#' view; [rgl.viewpoint()]'s own default is 60). `rgl.close()` closes
 #' the current device; the most recently opened remaining device becomes
 #' current. `rgl.cur()` returns the id of the current device, 0 when none is
 #' open. `rgl.set()` makes another open device current. `rgl.quit()` closes all

@@ -20,7 +20,8 @@
 #' @param alpha Opacities in \[0, 1\], recycled like `color`; below 1 the shape
 #'   is translucent.
 #' @param smooth `TRUE` interpolates colours across faces (Gouraud); `FALSE`
-#'   fills each face with its first vertex's colour.
+#'   fills each face with its last vertex's colour (OpenGL's provoking
+#'   vertex, as RGL shipped it; the thesis prints the first).
 #' @param texture Path of a PNG file, or `NULL`. Primitive shapes ignore it.
 #' @param front,back How the front (counter-clockwise) and back sides of faces
 #'   are drawn: `"fill"`, `"line"`, `"point"` or `"cull"` (not drawn); the

@@ -21,11 +21,12 @@ std::vector<double> evenly(double lo, double hi, int len) {
 
 std::string formatTick(double value, double step) {
   if (value == 0 || std::fabs(value) < std::fabs(step) * 1e-9) return "0";
-  // Enough significant digits to tell ticks `step` apart.
-  int digits = 3;
+  // RGL's 4 significant digits ("%.4g"), or more where ticks `step` apart
+  // would otherwise get the same label (data far from 0).
+  int digits = 4;
   if (step > 0 && std::isfinite(step)) {
     const double need = std::log10(std::fabs(value) / step) + 2;
-    digits = std::clamp(static_cast<int>(std::ceil(need)), 2, 15);
+    digits = std::clamp(static_cast<int>(std::ceil(need)), 4, 15);
   }
   char buffer[64];
   std::snprintf(buffer, sizeof(buffer), "%.*g", digits, value);

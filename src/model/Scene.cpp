@@ -7,7 +7,11 @@ namespace rglvtk {
 namespace model {
 
 Scene::Scene() {
-  setViewpoint(Viewpoint{});
+  // RGL as shipped: a new device looks with a 90 degree field of view until
+  // rgl.viewpoint() is called (whose own default is 60).
+  Viewpoint first;
+  first.fov = 90.0;
+  setViewpoint(first);
   setBackground(Background{});
   pushLight(Light{});
 }

@@ -33,7 +33,8 @@ class Scene {
  public:
   static constexpr std::size_t kMaxLights = 8;
 
-  // A new device's scene: default viewpoint, black background, one default light.
+  // A new device's scene: classic RGL's first viewpoint (phi 15, fov 90), a
+  // black background and one headlight.
   Scene();
 
   const Background& background() const { return background_; }

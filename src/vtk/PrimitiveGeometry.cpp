@@ -83,13 +83,15 @@ ShapeDrawing primitiveDrawing(const PrimitiveShape& shape) {
       vtkNew<vtkUnsignedCharArray> colors;
       colors->SetName("colors");
       colors->SetNumberOfComponents(4);
-      // Flat: the face takes its FIRST vertex's colour (thesis 4.3.8);
-      // OpenGL's provoking vertex would be the last one.
+      // Flat: the face takes its LAST vertex's colour, OpenGL's provoking
+      // vertex, as RGL shipped it (the thesis, 4.3.8, prints the first).
       const std::size_t cellCount = n / per;
       colors->SetNumberOfTuples(static_cast<vtkIdType>(cellCount));
       std::uint8_t* out = colors->GetPointer(0);
       const std::uint8_t* in = shape.rgba().data();
-      for (std::size_t c = 0; c < cellCount; ++c) std::copy_n(in + 4 * per * c, 4, out + 4 * c);
+      for (std::size_t c = 0; c < cellCount; ++c) {
+        std::copy_n(in + 4 * (per * c + per - 1), 4, out + 4 * c);
+      }
       data->GetCellData()->SetScalars(colors);
     }
   }

@@ -8,8 +8,11 @@ close_all <- function() {
 }
 
 # Opens a fresh offscreen device that is closed when the calling test ends.
+# The tests' pictures are laid out for the viewpoint of rgl.viewpoint()'s
+# defaults (fov 60), not for the 90 degrees of a new device (RGL's first view).
 local_device <- function(width = 64, height = 64, env = parent.frame()) {
   id <- rgl.open(width = width, height = height, offscreen = TRUE)
+  rgl.viewpoint()
   withr::defer(if (id %in% rglvtk:::rglvtk_device_ids()) {
     rgl.set(id)
     rgl.close()

@@ -53,15 +53,15 @@ test_that("alpha 0.5 white over black is mid grey", {
   expect_identical(sum(colour_mask(img, c(255, 255, 255), tol = 10)), 0L)
 })
 
-test_that("flat shading shows only the first vertex colour while smooth blends", {
+test_that("flat shading shows only the last vertex colour (OpenGL's, as RGL) while smooth blends", {
   close_all()
   local_device(64, 64)
   rgl.triangles(tri_x, tri_y, tri_z, color = c("red", "green", "blue"), lit = FALSE,
                 smooth = FALSE)
   flat <- snapshot_pixels("flat")
-  red <- sum(colour_mask(flat, c(255, 0, 0), tol = 0))
-  expect_identical(red + sum(colour_mask(flat, c(0, 0, 0), tol = 0)), 64L * 64L)
-  expect_gt(red, 500)
+  blue <- sum(colour_mask(flat, c(0, 0, 255), tol = 0))
+  expect_identical(blue + sum(colour_mask(flat, c(0, 0, 0), tol = 0)), 64L * 64L)
+  expect_gt(blue, 500)
   rgl.clear()
   rgl.triangles(tri_x, tri_y, tri_z, color = c("red", "green", "blue"), lit = FALSE)
   smooth <- snapshot_pixels("smooth")

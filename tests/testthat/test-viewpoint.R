@@ -162,6 +162,7 @@ test_that("mouse drags in a window change the viewpoint while R keeps answering"
   user <- local_user_display()
   res <- run_r(c(
     "rgl.open(300, 300, offscreen = FALSE)",
+    "rgl.viewpoint()",  # from fov 60, not the new device's 90
     "rgl.points(rnorm(50), rnorm(50), rnorm(50), lit = FALSE)",
     "win <- format(rglvtk:::rglvtk_device_info()$window, scientific = FALSE)",
     "drag <- function(button, from, to) {",
