@@ -73,6 +73,18 @@ rglvtk_sprites_add <- function(x, y, z, radius, rgb, alpha, material) {
     .Call(`_rglvtk_rglvtk_sprites_add`, x, y, z, radius, rgb, alpha, material)
 }
 
+rglvtk_abclines_add <- function(x, y, z, a, b, c, rgb, alpha, material) {
+    .Call(`_rglvtk_rglvtk_abclines_add`, x, y, z, a, b, c, rgb, alpha, material)
+}
+
+rglvtk_planes_add <- function(a, b, c, d, rgb, alpha, material) {
+    .Call(`_rglvtk_rglvtk_planes_add`, a, b, c, d, rgb, alpha, material)
+}
+
+rglvtk_clipplanes_add <- function(a, b, c, d) {
+    .Call(`_rglvtk_rglvtk_clipplanes_add`, a, b, c, d)
+}
+
 rglvtk_surface_add <- function(x, z, y, rgb, alpha, material) {
     .Call(`_rglvtk_rglvtk_surface_add`, x, z, y, rgb, alpha, material)
 }

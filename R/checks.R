@@ -96,26 +96,33 @@ check_face_style <- function(x, name) {
 }
 
 # x, y, z as xyz.coords() understands them (a matrix, list or data frame in
-# x works), checked to be numeric, of one length that R can index.
-check_xyz <- function(x, y, z) {
-  if (missing(x) || is.null(x)) stop_arg("x", "must hold coordinates, not NULL")
+# x works), checked to be numeric, of one length that R can index. `names`
+# are the arguments' names in messages (a, b, c for directions and normals);
+# `recycle` recycles the three to the longest, as classic RGL's rgl.vertex().
+check_xyz <- function(x, y, z, names = c("x", "y", "z"), recycle = FALSE) {
+  if (missing(x) || is.null(x)) stop_arg(names[1], "must hold coordinates, not NULL")
   # Before anything is copied or allocated: VTK's 32-bit counts and R's
   # integer ids cannot address more vertices.
   if (max(length(x), length(y), length(z)) > .Machine$integer.max) {
     stop("more than 2^31 - 1 vertices are not supported", call. = FALSE)
   }
-  for (arg in list(list(x, "x"), list(y, "y"), list(z, "z"))) {
+  for (arg in list(list(x, names[1]), list(y, names[2]), list(z, names[3]))) {
     v <- arg[[1]]
     if (is.null(v) || is.list(v) || is.matrix(v)) next
     if (!is.numeric(v) && !(is.logical(v) && all(is.na(v)))) {
       stop_arg(arg[[2]], sprintf("must be numeric, not %s", class(v)[1]))
     }
   }
-  xyz <- tryCatch(grDevices::xyz.coords(x, y, z),
-                  error = function(e) stop(conditionMessage(e), call. = FALSE))
-  for (k in c("x", "y", "z")) {
-    if (!is.numeric(xyz[[k]]) && !all(is.na(xyz[[k]]))) stop_arg(k, "must be numeric")
-    xyz[[k]] <- as.double(xyz[[k]])
+  xyz <- tryCatch(grDevices::xyz.coords(x, y, z, recycle = recycle), error = function(e) {
+    msg <- conditionMessage(e)
+    for (k in 1:3) msg <- gsub(sprintf("'%s'", c("x", "y", "z")[k]), sprintf("'%s'", names[k]),
+                               msg, fixed = TRUE)
+    stop(msg, call. = FALSE)
+  })
+  for (k in 1:3) {
+    v <- xyz[[c("x", "y", "z")[k]]]
+    if (!is.numeric(v) && !all(is.na(v))) stop_arg(names[k], "must be numeric")
+    xyz[[c("x", "y", "z")[k]]] <- as.double(v)
   }
   xyz[c("x", "y", "z")]
 }
@@ -138,4 +145,16 @@ check_radius <- function(radius, name = "radius") {
   }
   if (any(radius < 0, na.rm = TRUE)) stop_arg(name, "must be >= 0")
   as.double(radius)
+}
+
+# Normals a, b, c (as xyz.coords() takes them) and offsets d of planes.
+check_plane_args <- function(a, b, c, d) {
+  normal <- check_xyz(a, b, c, names = c("a", "b", "c"), recycle = TRUE)
+  if (length(normal$x) == 0L) stop_arg("a", "must hold at least one normal")
+  if (!(is.numeric(d) || (is.logical(d) && all(is.na(d)))) || is.matrix(d) ||
+      length(d) == 0L) {
+    stop_arg("d", "must be a numeric vector of at least one offset")
+  }
+  normal$d <- as.double(d)
+  normal
 }

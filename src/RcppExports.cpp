@@ -196,6 +196,53 @@ BEGIN_RCPP
     return rcpp_result_gen;
 END_RCPP
 }
+// rglvtk_abclines_add
+int rglvtk_abclines_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z, Rcpp::NumericVector a, Rcpp::NumericVector b, Rcpp::NumericVector c, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material);
+RcppExport SEXP _rglvtk_rglvtk_abclines_add(SEXP xSEXP, SEXP ySEXP, SEXP zSEXP, SEXP aSEXP, SEXP bSEXP, SEXP cSEXP, SEXP rgbSEXP, SEXP alphaSEXP, SEXP materialSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type x(xSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type y(ySEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type z(zSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type a(aSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type b(bSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type c(cSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericMatrix >::type rgb(rgbSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type alpha(alphaSEXP);
+    Rcpp::traits::input_parameter< Rcpp::List >::type material(materialSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_abclines_add(x, y, z, a, b, c, rgb, alpha, material));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_planes_add
+int rglvtk_planes_add(Rcpp::NumericVector a, Rcpp::NumericVector b, Rcpp::NumericVector c, Rcpp::NumericVector d, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material);
+RcppExport SEXP _rglvtk_rglvtk_planes_add(SEXP aSEXP, SEXP bSEXP, SEXP cSEXP, SEXP dSEXP, SEXP rgbSEXP, SEXP alphaSEXP, SEXP materialSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type a(aSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type b(bSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type c(cSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type d(dSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericMatrix >::type rgb(rgbSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type alpha(alphaSEXP);
+    Rcpp::traits::input_parameter< Rcpp::List >::type material(materialSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_planes_add(a, b, c, d, rgb, alpha, material));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_clipplanes_add
+int rglvtk_clipplanes_add(Rcpp::NumericVector a, Rcpp::NumericVector b, Rcpp::NumericVector c, Rcpp::NumericVector d);
+RcppExport SEXP _rglvtk_rglvtk_clipplanes_add(SEXP aSEXP, SEXP bSEXP, SEXP cSEXP, SEXP dSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type a(aSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type b(bSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type c(cSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type d(dSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_clipplanes_add(a, b, c, d));
+    return rcpp_result_gen;
+END_RCPP
+}
 // rglvtk_surface_add
 int rglvtk_surface_add(Rcpp::NumericVector x, Rcpp::NumericVector z, Rcpp::NumericVector y, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material);
 RcppExport SEXP _rglvtk_rglvtk_surface_add(SEXP xSEXP, SEXP zSEXP, SEXP ySEXP, SEXP rgbSEXP, SEXP alphaSEXP, SEXP materialSEXP) {
@@ -410,6 +457,9 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_shape_add", (DL_FUNC) &_rglvtk_rglvtk_shape_add, 7},
     {"_rglvtk_rglvtk_spheres_add", (DL_FUNC) &_rglvtk_rglvtk_spheres_add, 7},
     {"_rglvtk_rglvtk_sprites_add", (DL_FUNC) &_rglvtk_rglvtk_sprites_add, 7},
+    {"_rglvtk_rglvtk_abclines_add", (DL_FUNC) &_rglvtk_rglvtk_abclines_add, 9},
+    {"_rglvtk_rglvtk_planes_add", (DL_FUNC) &_rglvtk_rglvtk_planes_add, 7},
+    {"_rglvtk_rglvtk_clipplanes_add", (DL_FUNC) &_rglvtk_rglvtk_clipplanes_add, 4},
     {"_rglvtk_rglvtk_surface_add", (DL_FUNC) &_rglvtk_rglvtk_surface_add, 6},
     {"_rglvtk_rglvtk_texts_add", (DL_FUNC) &_rglvtk_rglvtk_texts_add, 10},
     {"_rglvtk_rglvtk_light_add", (DL_FUNC) &_rglvtk_rglvtk_light_add, 6},

@@ -10,6 +10,8 @@
 
 #include "device/DeviceManager.h"
 #include "device/Png.h"
+#include "model/AbcLines.h"
+#include "model/Planes.h"
 #include "model/Primitive.h"
 #include "model/Scene.h"
 #include "model/Spheres.h"
@@ -305,6 +307,56 @@ int rglvtk_sprites_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::Numer
           x.begin(), y.begin(), z.begin(), static_cast<std::size_t>(x.size()),
           std::vector<double>(radius.begin(), radius.end()), toColorSpec(rgb, alpha), m,
           texture));
+  return pushAndShow(device, StackType::Shapes,
+                     [&](rglvtk::model::Scene& scene) { return scene.pushShape(shape); });
+}
+
+// [[Rcpp::export(rng = false)]]
+int rglvtk_abclines_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z,
+                        Rcpp::NumericVector a, Rcpp::NumericVector b, Rcpp::NumericVector c,
+                        Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha,
+                        Rcpp::List material) {
+  if (x.size() != y.size() || x.size() != z.size() || a.size() != b.size() ||
+      a.size() != c.size()) {
+    throw std::invalid_argument("'x', 'y', 'z' and 'a', 'b', 'c' must have matching lengths");
+  }
+  rglvtk::device::Device& device = manager().currentDevice();
+  auto shape = std::make_shared<const rglvtk::model::AbcLineSet>(
+      rglvtk::model::AbcLineSet::fromCoordinates(
+          x.begin(), y.begin(), z.begin(), static_cast<std::size_t>(x.size()), a.begin(),
+          b.begin(), c.begin(), static_cast<std::size_t>(a.size()), toColorSpec(rgb, alpha),
+          toMaterial(material)));
+  return pushAndShow(device, StackType::Shapes,
+                     [&](rglvtk::model::Scene& scene) { return scene.pushShape(shape); });
+}
+
+// [[Rcpp::export(rng = false)]]
+int rglvtk_planes_add(Rcpp::NumericVector a, Rcpp::NumericVector b, Rcpp::NumericVector c,
+                      Rcpp::NumericVector d, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha,
+                      Rcpp::List material) {
+  if (a.size() != b.size() || a.size() != c.size()) {
+    throw std::invalid_argument("'a', 'b' and 'c' must have the same length");
+  }
+  rglvtk::device::Device& device = manager().currentDevice();
+  auto shape = std::make_shared<const rglvtk::model::PlaneSet>(
+      rglvtk::model::PlaneSet::fromCoefficients(
+          a.begin(), b.begin(), c.begin(), static_cast<std::size_t>(a.size()), d.begin(),
+          static_cast<std::size_t>(d.size()), toColorSpec(rgb, alpha), toMaterial(material)));
+  return pushAndShow(device, StackType::Shapes,
+                     [&](rglvtk::model::Scene& scene) { return scene.pushShape(shape); });
+}
+
+// [[Rcpp::export(rng = false)]]
+int rglvtk_clipplanes_add(Rcpp::NumericVector a, Rcpp::NumericVector b, Rcpp::NumericVector c,
+                          Rcpp::NumericVector d) {
+  if (a.size() != b.size() || a.size() != c.size()) {
+    throw std::invalid_argument("'a', 'b' and 'c' must have the same length");
+  }
+  rglvtk::device::Device& device = manager().currentDevice();
+  auto shape = std::make_shared<const rglvtk::model::ClipPlaneSet>(
+      rglvtk::model::ClipPlaneSet::fromCoefficients(a.begin(), b.begin(), c.begin(),
+                                                    static_cast<std::size_t>(a.size()),
+                                                    d.begin(), static_cast<std::size_t>(d.size())));
   return pushAndShow(device, StackType::Shapes,
                      [&](rglvtk::model::Scene& scene) { return scene.pushShape(shape); });
 }

@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "model/Planes.h"
+
 namespace rglvtk {
 namespace model {
 
@@ -44,9 +46,23 @@ void Scene::updateViewpoint(const Viewpoint& vp) {
 
 int Scene::pushShape(std::shared_ptr<const Shape> shape) {
   if (!shape) throw std::invalid_argument("no shape to push");
+  const bool clips = shape->kind() == ShapeKind::ClipPlanes;
+  if (clips) {
+    const auto& more = static_cast<const ClipPlaneSet&>(*shape).planes();
+    if (clipPlanes_.size() + more.size() > kMaxClipPlanes) {
+      throw std::length_error("a scene holds at most " + std::to_string(kMaxClipPlanes) +
+                              " clip planes; it has " + std::to_string(clipPlanes_.size()) +
+                              " and " + std::to_string(more.size()) + " more were given");
+    }
+  }
   const int id = nextId_++;
-  dataBounds_.add(shape->bounds());
+  unclippedBounds_.add(shape->bounds());
   shapes_.push_back({id, std::move(shape)});
+  if (clips) {
+    recomputeBounds();
+  } else {
+    dataBounds_ = clipBounds(unclippedBounds_, clipPlanes_);
+  }
   ++revision_;
   return id;
 }
@@ -95,8 +111,16 @@ bool Scene::hasTranslucentShapes() const {
 }
 
 void Scene::recomputeBounds() {
-  dataBounds_ = Bounds{};
-  for (const auto& e : shapes_) dataBounds_.add(e.object->bounds());
+  unclippedBounds_ = Bounds{};
+  clipPlanes_.clear();
+  for (const auto& e : shapes_) {
+    unclippedBounds_.add(e.object->bounds());
+    if (e.object->kind() == ShapeKind::ClipPlanes) {
+      const auto& planes = static_cast<const ClipPlaneSet&>(*e.object).planes();
+      clipPlanes_.insert(clipPlanes_.end(), planes.begin(), planes.end());
+    }
+  }
+  dataBounds_ = clipBounds(unclippedBounds_, clipPlanes_);
 }
 
 }  // namespace model

@@ -8,6 +8,7 @@
 
 #include "model/BBox.h"
 #include "model/Background.h"
+#include "model/Clipping.h"
 #include "model/Light.h"
 #include "model/Shape.h"
 #include "model/Viewpoint.h"
@@ -32,6 +33,8 @@ struct Entry {
 class Scene {
  public:
   static constexpr std::size_t kMaxLights = 8;
+  // VTK's mappers take at most 6 clipping planes.
+  static constexpr std::size_t kMaxClipPlanes = 6;
 
   // A new device's scene: default viewpoint, black background, one default light.
   Scene();
@@ -52,7 +55,8 @@ class Scene {
   void updateViewpoint(const Viewpoint& vp);
   int viewpointId() const { return viewpointId_; }
 
-  // Returns the new object's id.
+  // Returns the new object's id. Throws std::length_error, changing
+  // nothing, when a clip-plane shape would bring more than kMaxClipPlanes.
   int pushShape(std::shared_ptr<const Shape> shape);
   // Throws std::length_error, changing nothing, when 8 lights are on the stack.
   int pushLight(const Light& light);
@@ -65,8 +69,11 @@ class Scene {
   const std::vector<Entry<Shape>>& shapes() const { return shapes_; }
   const std::vector<Entry<Light>>& lights() const { return lights_; }
 
-  // Bounds of all shapes: grown on push, recomputed on pop and clear.
+  // Bounds of all shapes: grown on push, recomputed on pop and clear; with
+  // clip planes, of the part of them that is kept (as rgl does).
   const Bounds& dataBounds() const { return dataBounds_; }
+  // The planes of every clip-plane shape, oldest first.
+  const std::vector<Plane>& clipPlanes() const { return clipPlanes_; }
   // What the view frames: the data, or the decorated box with its ticks.
   Bounds framingBounds() const;
   bool hasTranslucentShapes() const;
@@ -88,6 +95,8 @@ class Scene {
   std::vector<Entry<Shape>> shapes_;
   std::vector<Entry<Light>> lights_;
   Bounds dataBounds_;
+  Bounds unclippedBounds_;
+  std::vector<Plane> clipPlanes_;
   int nextId_ = 1;
   std::uint64_t revision_ = 1;
 };

@@ -24,8 +24,15 @@ const char* shapeKindName(ShapeKind kind) {
     case ShapeKind::Surface: return "surface";
     case ShapeKind::Texts: return "texts";
     case ShapeKind::Sprites: return "sprites";
+    case ShapeKind::AbcLines: return "abclines";
+    case ShapeKind::Planes: return "planes";
+    case ShapeKind::ClipPlanes: return "clipplanes";
   }
   return "unknown";
+}
+
+bool clippedToScene(ShapeKind kind) {
+  return kind == ShapeKind::AbcLines || kind == ShapeKind::Planes;
 }
 
 const char* faceStyleName(FaceStyle style) {

@@ -11,9 +11,24 @@
 namespace rglvtk {
 namespace model {
 
-enum class ShapeKind { Points, Lines, Triangles, Quads, Spheres, Surface, Texts, Sprites };
+enum class ShapeKind {
+  Points,
+  Lines,
+  Triangles,
+  Quads,
+  Spheres,
+  Surface,
+  Texts,
+  Sprites,
+  AbcLines,
+  Planes,
+  ClipPlanes
+};
 
 const char* shapeKindName(ShapeKind kind);
+// Shapes drawn where they cut the bounds of the others (abclines, planes):
+// built again when those bounds change; they do not count in them.
+bool clippedToScene(ShapeKind kind);
 
 // Colours as R gave them: a palette and a vector of alphas, each recycled
 // over the vertices or items (SPEC 8).

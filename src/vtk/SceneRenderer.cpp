@@ -12,6 +12,8 @@
 #include <vtkLight.h>
 #include <vtkLightCollection.h>
 #include <vtkNew.h>
+#include <vtkPlane.h>
+#include <vtkPlaneCollection.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
@@ -44,6 +46,13 @@ struct SceneRenderer::Impl {
   int bboxId = 0;
   std::unique_ptr<BBoxActor> bbox;
 
+  // The bounds abclines and planes were drawn for, and the scene's clip
+  // planes as VTK's mappers take them (null: none).
+  model::Bounds shapeBounds;
+  bool clipPlanesBuilt = false;  // the shapes were built for a clipped scene
+  std::vector<model::Plane> clipPlanes;
+  vtkSmartPointer<vtkPlaneCollection> clipCollection;
+
   model::Quality quality;
   bool qualityChanged = true;
   bool peeling = false;  // in force
@@ -57,6 +66,7 @@ struct SceneRenderer::Impl {
   vtkNew<vtkCallbackCommand> beforeBackground;
 
   void syncShapes(const model::Scene& scene);
+  void syncClipPlanes(const model::Scene& scene);
   bool syncLights(const model::Scene& scene);
   void syncBackground(const model::Scene& scene);
   void syncBBox(const model::Scene& scene);
@@ -164,14 +174,67 @@ void SceneRenderer::Impl::syncShapes(const model::Scene& scene) {
       ++it;
     }
   }
+  // Built again: abclines and planes, drawn for the bounds of the other
+  // shapes, when those change; spheres when clip planes come or go (VTK's
+  // clipping planes do not reach the imposters' ray-cast pixels: with clip
+  // planes spheres are meshes).
+  const model::Bounds& b = scene.dataBounds();
+  const bool boundsChanged =
+      b.empty != shapeBounds.empty || b.lo != shapeBounds.lo || b.hi != shapeBounds.hi;
+  const bool clipping = !scene.clipPlanes().empty();
+  const bool clippingChanged = clipping != clipPlanesBuilt;
+  shapeBounds = b;
+  clipPlanesBuilt = clipping;
+  bool rebuilt = false;
+  for (const auto& e : scene.shapes()) {
+    const model::ShapeKind kind = e.object->kind();
+    if (!(boundsChanged && model::clippedToScene(kind)) &&
+        !(clippingChanged && kind == model::ShapeKind::Spheres)) {
+      continue;
+    }
+    auto it = shapes.find(e.id);
+    if (it == shapes.end()) continue;
+    it->second->removeFrom(renderer);
+    shapes.erase(it);
+    rebuilt = true;
+  }
+  model::Quality shapeQuality = quality;
+  if (clipping) shapeQuality.spheres = model::Quality::Spheres::Mesh;
   for (const auto& e : scene.shapes()) {
     if (shapes.count(e.id) != 0) continue;
-    auto actors = makeShapeActors(e.object, quality);
+    auto actors = makeShapeActors(e.object, shapeQuality, scene.dataBounds());
     actors->setLightAmbient(lightAmbient);
     actors->setFog(background.fog, background.color);
     actors->addTo(renderer);
     shapes.emplace(e.id, std::move(actors));
   }
+  if (rebuilt) {
+    // The renderer draws in the order actors were added, which FIFO
+    // translucency shows: put the rebuilt ones back in their stack place.
+    for (const auto& e : scene.shapes()) shapes.at(e.id)->removeFrom(renderer);
+    for (const auto& e : scene.shapes()) shapes.at(e.id)->addTo(renderer);
+  }
+}
+
+void SceneRenderer::Impl::syncClipPlanes(const model::Scene& scene) {
+  if (scene.clipPlanes() != clipPlanes) {
+    clipPlanes = scene.clipPlanes();
+    clipCollection = nullptr;
+    if (!clipPlanes.empty()) {
+      // A new collection: the mappers see the change and rebuild their shaders.
+      clipCollection = vtkSmartPointer<vtkPlaneCollection>::New();
+      for (const model::Plane& p : clipPlanes) {
+        // VTK's plane function is n . (x - origin): the origin is the point
+        // of the plane nearest 0, so that it equals a x + b y + c z + d.
+        const double s = -p.offset / model::dot(p.normal, p.normal);
+        vtkNew<vtkPlane> plane;
+        plane->SetNormal(p.normal[0], p.normal[1], p.normal[2]);
+        plane->SetOrigin(s * p.normal[0], s * p.normal[1], s * p.normal[2]);
+        clipCollection->AddItem(plane);
+      }
+    }
+  }
+  for (auto& entry : shapes) entry.second->setClippingPlanes(clipCollection);
 }
 
 bool SceneRenderer::Impl::syncLights(const model::Scene& scene) {
@@ -371,6 +434,7 @@ void SceneRenderer::sync(const model::Scene& scene, int width, int height) {
   const bool lightsChanged = s.syncLights(scene);
   s.syncBackground(scene);
   s.syncShapes(scene);
+  s.syncClipPlanes(scene);
   if (lightsChanged) {
     for (auto& entry : s.shapes) entry.second->setLightAmbient(s.lightAmbient);
     if (s.sphere) s.sphere->setLightAmbient(s.lightAmbient);

@@ -13,6 +13,7 @@
 #include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkOpenGLPolyDataMapper.h>
+#include <vtkPlaneCollection.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -444,6 +445,10 @@ void ShapeActors::setPixelScale(double scale) {
       }
     }
   }
+}
+
+void ShapeActors::setClippingPlanes(vtkPlaneCollection* planes) {
+  for (auto& side : impl_->sides) side.actor->GetMapper()->SetClippingPlanes(planes);
 }
 
 bool ShapeActors::imposters() const { return impl_->drawing.makeMapper != nullptr; }

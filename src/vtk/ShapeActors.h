@@ -16,6 +16,7 @@
 #include "model/Shape.h"
 #include "model/geom.h"
 
+class vtkPlaneCollection;
 class vtkRenderer;
 
 namespace rglvtk {
@@ -37,6 +38,9 @@ struct ShapeDrawing {
   // with the direction towards the eye and the camera's view-up; it updates
   // `data` in place.
   std::function<void(const model::Vec3& towardsEye, const model::Vec3& up)> viewUpdate;
+  // A shape built from this one for drawing (abclines and planes clipped to
+  // the scene's bounds), whose arrays `data` reads: kept alive with it.
+  std::shared_ptr<const model::Shape> derived;
 };
 
 // The VTK actors that draw one model::Shape. VTK reads the shape's arrays in
@@ -73,6 +77,9 @@ class ShapeActors {
   bool imposters() const;
   // Point sizes, line widths and text sizes times `scale` (supersampling).
   void setPixelScale(double scale);
+  // The scene's clip planes (null: none) on every mapper: VTK keeps the side
+  // where each plane's function is >= 0.
+  void setClippingPlanes(vtkPlaneCollection* planes);
 
   std::size_t actorCount() const;
 
@@ -100,9 +107,11 @@ class ShapeActors {
   std::unique_ptr<Impl> impl_;
 };
 
-// Builds the VTK data of any shape (ShapeGeometry.cpp).
+// Builds the VTK data of any shape (ShapeGeometry.cpp); abclines and planes
+// are drawn where they cut `sceneBounds` (model::clippedToScene()).
 std::unique_ptr<ShapeActors> makeShapeActors(std::shared_ptr<const model::Shape> shape,
-                                             const model::Quality& quality);
+                                             const model::Quality& quality,
+                                             const model::Bounds& sceneBounds = {});
 
 }  // namespace vtk
 }  // namespace rglvtk
