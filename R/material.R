@@ -21,7 +21,8 @@
 #'   is translucent.
 #' @param smooth `TRUE` interpolates colours across faces (Gouraud); `FALSE`
 #'   fills each face with its first vertex's colour.
-#' @param texture Path of a PNG file, or `NULL`. Primitive shapes ignore it.
+#' @param texture Path of a PNG file, or `NULL`. Spheres, surfaces, sprites and the
+#'   background sphere take it; points, lines, triangles and quads ignore it.
 #' @param front,back How the front (counter-clockwise) and back sides of faces
 #'   are drawn: `"fill"`, `"line"`, `"point"` or `"cull"` (not drawn); the
 #'   longer `"filled"`, `"lines"`, `"points"`, `"culled"` and any unique

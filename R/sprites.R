@@ -35,7 +35,7 @@
 #' rgl.snapshot(tempfile(fileext = ".png"))
 #' # A particle cloud:
 #' rgl.clear()
-#' rgl.sprites(rnorm(300), rnorm(300), rnorm(300), radius = 0.5, color = rainbow(300),
+#' rgl.sprites(rnorm(300), rnorm(300), rnorm(300), color = rainbow(300),
 #'             lit = FALSE, alpha = 0.3, textype = "alpha",
 #'             texture = system.file("textures", "particle.png", package = "rglvtk"))
 #' rgl.snapshot(tempfile(fileext = ".png"))

@@ -42,7 +42,8 @@ is translucent.}
 \item{smooth}{`TRUE` interpolates colours across faces (Gouraud); `FALSE`
 fills each face with its first vertex's colour.}
 
-\item{texture}{Path of a PNG file, or `NULL`. Primitive shapes ignore it.}
+\item{texture}{Path of a PNG file, or `NULL`. Spheres, surfaces, sprites and the
+background sphere take it; points, lines, triangles and quads ignore it.}
 
 \item{front, back}{How the front (counter-clockwise) and back sides of faces
 are drawn: `"fill"`, `"line"`, `"point"` or `"cull"` (not drawn); the
