@@ -19,7 +19,10 @@
 #' monotone grid values (a height field), drawn filled without per-face
 #' colours, its triangles are sorted back to front for each view and drawn
 #' in one pass -- the same picture as peeling, at any depth complexity
-#' (`rgl.scene()$pipeline$ordered.surface` is then `TRUE`).
+#' (`rgl.scene()$pipeline$ordered.surface` is then `TRUE`). Translucent
+#' sprites, all parallel to the screen, are sorted likewise when they are the
+#' scene's one translucent shape (`ordered.sprites`): a particle cloud of
+#' 1e5 sprites then renders in about a tenth of the time of 8 peels.
 #'
 #' Whatever the settings, only what the scene calls for runs: depth peeling
 #' only while a translucent shape is on the stack, fog shaders only in fogged

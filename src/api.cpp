@@ -144,6 +144,7 @@ Rcpp::List pipelineToR(const rglvtk::device::Device::PipelineInfo& p) {
       Rcpp::Named("peels") = p.peels, Rcpp::Named("occlusion") = p.occlusion,
       Rcpp::Named("fifo") = p.fifo, Rcpp::Named("ordered.surface") = p.orderedSurface,
       Rcpp::Named("fxaa") = p.fxaa, Rcpp::Named("ssaa") = p.ssaa,
+      Rcpp::Named("ordered.sprites") = p.orderedSprites,
       Rcpp::Named("background.sphere") = p.backgroundSphere, Rcpp::Named("bbox") = p.bbox);
   Rcpp::List shapes = Rcpp::List::create(
       Rcpp::Named("fogged.shapes") = n(p.foggedShapes),

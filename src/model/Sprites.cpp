@@ -1,6 +1,8 @@
 #include "model/Sprites.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
 
 #include "model/TextureImage.h"
@@ -40,6 +42,20 @@ SpriteSet SpriteSet::fromCoordinates(const double* x, const double* y, const dou
   }
   s.uniformColor_ = colors.at(0);
   return s;
+}
+
+std::vector<std::uint32_t> SpriteSet::farToNear(const Vec3& towardsEye) const {
+  const std::size_t n = sizes_.size();
+  std::vector<double> depth(n);  // larger: nearer the eye
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* c = &centres_[3 * i];
+    depth[i] = c[0] * towardsEye[0] + c[1] * towardsEye[1] + c[2] * towardsEye[2];
+  }
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  std::stable_sort(order.begin(), order.end(),
+                   [&depth](std::uint32_t a, std::uint32_t b) { return depth[a] < depth[b]; });
+  return order;
 }
 
 bool screenAxes(const Vec3& towardsEye, const Vec3& up, Vec3& right, Vec3& screenUp) {

@@ -36,9 +36,17 @@ class SpriteSet : public Shape {
   // The four corners of every sprite for a camera whose screen axes are
   // `right` and `up` (unit vectors, world coordinates), counter-clockwise as
   // the viewer sees them from the lower left: 12 values per sprite into `out`.
-  // Texture coordinates (0, 0), (1, 0), (1, 1), (0, 1) go with them.
+  // Texture coordinates (0, 0), (1, 0), (1, 1), (0, 1) go with them. With
+  // `order`, slot k holds sprite order[k].
   template <typename T>
-  void corners(const Vec3& right, const Vec3& up, T* out) const;
+  void corners(const Vec3& right, const Vec3& up, T* out,
+               const std::uint32_t* order = nullptr) const;
+
+  // The sprites from the farthest to the nearest for a viewer looking along
+  // -towardsEye (any length): exact back-to-front order for drawing
+  // translucent sprites, since they all lie parallel to the screen. Ties keep
+  // the data's order.
+  std::vector<std::uint32_t> farToNear(const Vec3& towardsEye) const;
 
  private:
   std::vector<double> centres_;
@@ -54,10 +62,12 @@ class SpriteSet : public Shape {
 bool screenAxes(const Vec3& towardsEye, const Vec3& up, Vec3& right, Vec3& screenUp);
 
 template <typename T>
-void SpriteSet::corners(const Vec3& right, const Vec3& up, T* out) const {
+void SpriteSet::corners(const Vec3& right, const Vec3& up, T* out,
+                        const std::uint32_t* order) const {
   static const double kSigns[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
   const std::size_t n = sizes_.size();
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = order != nullptr ? order[k] : k;
     const double* c = &centres_[3 * i];
     const double h = 0.5 * sizes_[i];
     for (const auto& s : kSigns) {

@@ -60,6 +60,7 @@ struct SceneRenderer::Impl {
   // The scene's one translucent shape is a surface drawn back to front:
   // exact in one pass, without depth peeling.
   bool orderedSurface = false;
+  bool orderedSprites = false;
   bool stepsPass = false;  // a vtkRenderStepsPass is installed
 
   vtkNew<vtkCallbackCommand> beforeRender;
@@ -381,8 +382,9 @@ void SceneRenderer::setQuality(const model::Quality& quality) {
 void SceneRenderer::Impl::configurePasses() {
   const bool fifo = quality.transparency == model::Quality::Transparency::Fifo;
   // Exact translucency: one translucent height-field surface (the common
-  // case: a translucent persp() surface over opaque shapes) is drawn back to
-  // front in one pass; anything else is depth-peeled.
+  // case: a translucent persp() surface over opaque shapes) or one set of
+  // translucent sprites (particles) is drawn back to front in one pass;
+  // anything else is depth-peeled.
   ShapeActors* only = nullptr;
   std::size_t translucentShapes = 0;
   for (auto& entry : shapes) {
@@ -393,7 +395,8 @@ void SceneRenderer::Impl::configurePasses() {
   }
   const bool ordered = !fifo && translucentShapes == 1 && only->orderable();
   for (auto& entry : shapes) entry.second->setOrdered(ordered && entry.second.get() == only);
-  orderedSurface = ordered;
+  orderedSurface = ordered && only->kind() == model::ShapeKind::Surface;
+  orderedSprites = ordered && only->kind() == model::ShapeKind::Sprites;
   const bool peel = translucent && !fifo && !ordered;
   const bool inOrder = fifo || ordered;
   if (!qualityChanged && peel == peeling && inOrder == stepsPass) return;
@@ -472,6 +475,7 @@ SceneRenderer::Pipeline SceneRenderer::pipeline() const {
   p.ssaa = s.quality.antialias == model::Quality::AntiAlias::Ssaa;
   p.fifo = s.quality.transparency == model::Quality::Transparency::Fifo;
   p.orderedSurface = s.orderedSurface;
+  p.orderedSprites = s.orderedSprites;
   p.backgroundSphere = static_cast<bool>(s.sphereRenderer);
   p.bbox = static_cast<bool>(s.bbox);
   for (const auto& entry : s.shapes) {

@@ -43,6 +43,7 @@ class SceneRenderer {
     bool ssaa = false;
     bool fifo = false;
     bool orderedSurface = false;  // one translucent surface drawn back to front
+    bool orderedSprites = false;  // translucent sprites, the only ones, drawn back to front
     bool backgroundSphere = false;
     bool bbox = false;
     std::size_t foggedShapes = 0;

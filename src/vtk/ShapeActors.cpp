@@ -264,10 +264,15 @@ std::size_t ShapeActors::actorCount() const {
 
 bool ShapeActors::translucent() const { return impl_->shape->translucent(); }
 
+model::ShapeKind ShapeActors::kind() const { return impl_->shape->kind(); }
+
 bool ShapeActors::orderable() const {
   const Impl& s = *impl_;
-  if (s.shape->kind() != model::ShapeKind::Surface || !s.shape->translucent()) return false;
-  if (!static_cast<const model::Surface&>(*s.shape).heightField()) return false;
+  if (!s.shape->translucent()) return false;
+  if (!s.drawing.order) {
+    if (s.shape->kind() != model::ShapeKind::Surface) return false;
+    if (!static_cast<const model::Surface&>(*s.shape).heightField()) return false;
+  }
   if (s.drawing.cellScalars || s.sides.size() != 1 || s.sides[0].cullOnCpu) return false;
   return s.sides[0].actor->GetProperty()->GetRepresentation() == VTK_SURFACE;
 }
@@ -275,6 +280,11 @@ bool ShapeActors::orderable() const {
 void ShapeActors::setOrdered(bool ordered) {
   Impl& s = *impl_;
   if (ordered == s.ordered || (ordered && !orderable())) return;
+  if (s.drawing.order) {
+    s.drawing.order(ordered);  // sorted by the shape's own view update
+    s.ordered = ordered;
+    return;
+  }
   vtkPolyData* data = s.drawing.data;
   if (ordered) {
     s.quads = data->GetPolys();
@@ -316,7 +326,7 @@ bool ShapeActors::needsViewUpdates() const {
 
 void ShapeActors::updateForView(const model::Vec3& eye, const model::Vec3& towardsEye,
                                 bool orthographic, const model::Vec3& up) {
-  if (impl_->ordered) {
+  if (impl_->ordered && !impl_->drawing.order) {
     impl_->updateOrder(eye, towardsEye, orthographic);
     return;  // an ordered surface has one filled side: nothing to cull
   }

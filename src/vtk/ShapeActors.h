@@ -38,6 +38,10 @@ struct ShapeDrawing {
   // with the direction towards the eye and the camera's view-up; it updates
   // `data` in place.
   std::function<void(const model::Vec3& towardsEye, const model::Vec3& up)> viewUpdate;
+  // Draws the primitives back to front for each view (on) or in the data's
+  // order (off): where that is exact for any view (sprites, parallel to the
+  // screen), a translucent shape needs no depth peeling.
+  std::function<void(bool)> order;
   // A shape built from this one for drawing (abclines and planes clipped to
   // the scene's bounds), whose arrays `data` reads: kept alive with it.
   std::shared_ptr<const model::Shape> derived;
@@ -84,10 +88,12 @@ class ShapeActors {
   std::size_t actorCount() const;
 
   bool translucent() const;
+  model::ShapeKind kind() const;
   // Whether this shape can be drawn exactly without depth peeling: a
   // translucent height-field surface drawn by one filled actor, without
   // per-face colours, whose triangles are put back to front before each
-  // render (model/SurfaceOrder.h).
+  // render (model/SurfaceOrder.h), or translucent filled sprites, sorted
+  // likewise (ShapeDrawing::order).
   bool orderable() const;
   // Draw back to front (true) or in the stack's cell order (false).
   void setOrdered(bool ordered);

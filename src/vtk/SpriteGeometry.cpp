@@ -38,10 +38,22 @@ vtkSmartPointer<vtkCellArray> quadCells(std::size_t vertices) {
 struct SpriteView {
   const model::SpriteSet* sprites = nullptr;
   vtkSmartPointer<vtkDoubleArray> coordinates;
-  vtkSmartPointer<vtkFloatArray> normals;  // null when unlit
+  vtkSmartPointer<vtkFloatArray> normals;       // null when unlit
+  vtkSmartPointer<vtkUnsignedCharArray> colors;  // null when uniform
   vtkSmartPointer<vtkPolyData> data;
   model::Vec3 right{0, 0, 0}, up{0, 0, 0};
   bool valid = false;
+  // Back to front (translucent sprites drawn without depth peeling): the
+  // sprite in each slot, for the current view.
+  bool ordered = false;
+  std::vector<std::uint32_t> order;
+  bool colorsWritten = false;
+
+  void setOrdered(bool on) {
+    if (on == ordered) return;
+    ordered = on;
+    if (valid) place();
+  }
 
   void update(const model::Vec3& towardsEye, const model::Vec3& viewUp) {
     model::Vec3 r, u;
@@ -54,8 +66,19 @@ struct SpriteView {
   }
 
   void place() {
-    sprites->corners(right, up, coordinates->GetPointer(0));
+    // Colours move only with the order: written when sorted, or when the
+    // data's order returns.
+    const bool recolor = ordered || !order.empty() || !colorsWritten;
+    if (ordered) {
+      order = sprites->farToNear(model::cross(right, up));
+    } else {
+      order.clear();
+    }
+    const std::uint32_t* slots = order.empty() ? nullptr : order.data();
+    sprites->corners(right, up, coordinates->GetPointer(0), slots);
     coordinates->Modified();
+    if (colors && recolor) writeColors(slots);
+    colorsWritten = true;
     if (normals) {
       // The normal points at the viewer: the screen's out-of-plane axis.
       const model::Vec3 n = model::cross(right, up);
@@ -70,6 +93,20 @@ struct SpriteView {
     }
     data->GetPoints()->Modified();
     data->Modified();
+  }
+
+  // One colour per sprite, on each of its corners, slot k holding sprite slots[k].
+  void writeColors(const std::uint32_t* slots) {
+    std::uint8_t* out = colors->GetPointer(0);
+    const std::uint8_t* in = sprites->rgba().data();
+    const std::size_t n = sprites->sizes().size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint8_t* c = in + 4 * (slots != nullptr ? slots[k] : k);
+      for (int corner = 0; corner < 4; ++corner) {
+        for (int j = 0; j < 4; ++j) *out++ = c[j];
+      }
+    }
+    colors->Modified();
   }
 };
 
@@ -121,19 +158,11 @@ ShapeDrawing spriteDrawing(const model::SpriteSet& s) {
   d.uniformColor = s.uniformColor();
   d.scalars = !s.rgba().empty();
   if (d.scalars) {
-    // One colour per sprite, on each of its corners.
-    vtkNew<vtkUnsignedCharArray> colors;
-    colors->SetName("colors");
-    colors->SetNumberOfComponents(4);
-    colors->SetNumberOfTuples(static_cast<vtkIdType>(vertices));
-    std::uint8_t* out = colors->GetPointer(0);
-    const std::uint8_t* in = s.rgba().data();
-    for (std::size_t i = 0; i < n; ++i) {
-      for (int corner = 0; corner < 4; ++corner) {
-        for (int k = 0; k < 4; ++k) *out++ = in[4 * i + k];
-      }
-    }
-    data->GetPointData()->SetScalars(colors);
+    view->colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    view->colors->SetName("colors");
+    view->colors->SetNumberOfComponents(4);
+    view->colors->SetNumberOfTuples(static_cast<vtkIdType>(vertices));
+    data->GetPointData()->SetScalars(view->colors);
   }
   d.texture = makeTexture(s.texture(), m);
   d.data = data;
@@ -143,6 +172,7 @@ ShapeDrawing spriteDrawing(const model::SpriteSet& s) {
   d.viewUpdate = [view](const model::Vec3& towardsEye, const model::Vec3& up) {
     view->update(towardsEye, up);
   };
+  d.order = [view](bool on) { view->setOrdered(on); };
   return d;
 }
 

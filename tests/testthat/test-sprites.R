@@ -119,6 +119,38 @@ test_that("translucent particle sprites blend the same in either order", {
   expect_gt(length(unique(round(one[32, , 1]))), 10)
 })
 
+test_that("one set of translucent sprites is sorted back to front: as exact as peeling", {
+  close_all()
+  local_device(96, 96)
+  particle <- system.file("textures", "particle.png", package = "rglvtk")
+  set.seed(7)
+  n <- 60
+  rgl.spheres(0, 0, 0, radius = 0.4, color = "grey60", lit = FALSE)
+  rgl.sprites(rnorm(n), rnorm(n), rnorm(n), radius = 0.8, color = rainbow(n), alpha = 0.6,
+              lit = FALSE, texture = particle, textype = "alpha")
+  p <- rgl.scene()$pipeline
+  expect_true(p$ordered.sprites)
+  expect_false(p$ordered.surface)
+  expect_false(p$depth.peeling)
+  rgl.quality(peels = 100)
+  differs <- function(a, b) mean(apply(abs(a - b), c(1, 2), max) > 3)
+  for (v in list(c(0, 15, 60), c(140, -40, 60), c(250, 70, 0))) {
+    label <- paste(v, collapse = "/")
+    rgl.viewpoint(theta = v[1], phi = v[2], fov = v[3])
+    sorted <- snapshot_pixels("sprites-sorted")
+    # A second translucent shape (invisible) makes the scene depth-peeled.
+    rgl.points(0, 0, 0, alpha = 0)
+    expect_true(rgl.scene()$pipeline$depth.peeling, label = label)
+    peeled <- snapshot_pixels("sprites-peeled")
+    rgl.quality(transparency = "fifo")
+    stacked <- snapshot_pixels("sprites-stack-order")
+    rgl.quality(transparency = "peel")
+    rgl.pop()
+    expect_lt(differs(sorted, peeled), 0.003, label = paste("sorted vs peeled at", label))
+    expect_gt(differs(stacked, peeled), 0.01, label = paste("data order vs peeled at", label))
+  }
+})
+
 test_that("lit sprites face the headlight from any view; outlines follow the turn", {
   close_all()
   local_device(64, 64)
