@@ -12,6 +12,8 @@
 #include <vtkLight.h>
 #include <vtkLightCollection.h>
 #include <vtkNew.h>
+#include <vtkPlane.h>
+#include <vtkPlaneCollection.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
@@ -44,6 +46,13 @@ struct SceneRenderer::Impl {
   int bboxId = 0;
   std::unique_ptr<BBoxActor> bbox;
 
+  // The bounds abclines and planes were drawn for, and the scene's clip
+  // planes as VTK's mappers take them (null: none).
+  model::Bounds shapeBounds;
+  bool clipPlanesBuilt = false;  // the shapes were built for a clipped scene
+  std::vector<model::Plane> clipPlanes;
+  vtkSmartPointer<vtkPlaneCollection> clipCollection;
+
   model::Quality quality;
   bool qualityChanged = true;
   bool peeling = false;  // in force
@@ -51,12 +60,14 @@ struct SceneRenderer::Impl {
   // The scene's one translucent shape is a surface drawn back to front:
   // exact in one pass, without depth peeling.
   bool orderedSurface = false;
+  bool orderedSprites = false;
   bool stepsPass = false;  // a vtkRenderStepsPass is installed
 
   vtkNew<vtkCallbackCommand> beforeRender;
   vtkNew<vtkCallbackCommand> beforeBackground;
 
   void syncShapes(const model::Scene& scene);
+  void syncClipPlanes(const model::Scene& scene);
   bool syncLights(const model::Scene& scene);
   void syncBackground(const model::Scene& scene);
   void syncBBox(const model::Scene& scene);
@@ -167,14 +178,67 @@ void SceneRenderer::Impl::syncShapes(const model::Scene& scene) {
       ++it;
     }
   }
+  // Built again: abclines and planes, drawn for the bounds of the other
+  // shapes, when those change; spheres when clip planes come or go (VTK's
+  // clipping planes do not reach the imposters' ray-cast pixels: with clip
+  // planes spheres are meshes).
+  const model::Bounds& b = scene.dataBounds();
+  const bool boundsChanged =
+      b.empty != shapeBounds.empty || b.lo != shapeBounds.lo || b.hi != shapeBounds.hi;
+  const bool clipping = !scene.clipPlanes().empty();
+  const bool clippingChanged = clipping != clipPlanesBuilt;
+  shapeBounds = b;
+  clipPlanesBuilt = clipping;
+  bool rebuilt = false;
+  for (const auto& e : scene.shapes()) {
+    const model::ShapeKind kind = e.object->kind();
+    if (!(boundsChanged && model::clippedToScene(kind)) &&
+        !(clippingChanged && kind == model::ShapeKind::Spheres)) {
+      continue;
+    }
+    auto it = shapes.find(e.id);
+    if (it == shapes.end()) continue;
+    it->second->removeFrom(renderer);
+    shapes.erase(it);
+    rebuilt = true;
+  }
+  model::Quality shapeQuality = quality;
+  if (clipping) shapeQuality.spheres = model::Quality::Spheres::Mesh;
   for (const auto& e : scene.shapes()) {
     if (shapes.count(e.id) != 0) continue;
-    auto actors = makeShapeActors(e.object, quality);
+    auto actors = makeShapeActors(e.object, shapeQuality, scene.dataBounds());
     actors->setLighting(lighting);
     actors->setFog(background.fog, background.color);
     actors->addTo(renderer);
     shapes.emplace(e.id, std::move(actors));
   }
+  if (rebuilt) {
+    // The renderer draws in the order actors were added, which FIFO
+    // translucency shows: put the rebuilt ones back in their stack place.
+    for (const auto& e : scene.shapes()) shapes.at(e.id)->removeFrom(renderer);
+    for (const auto& e : scene.shapes()) shapes.at(e.id)->addTo(renderer);
+  }
+}
+
+void SceneRenderer::Impl::syncClipPlanes(const model::Scene& scene) {
+  if (scene.clipPlanes() != clipPlanes) {
+    clipPlanes = scene.clipPlanes();
+    clipCollection = nullptr;
+    if (!clipPlanes.empty()) {
+      // A new collection: the mappers see the change and rebuild their shaders.
+      clipCollection = vtkSmartPointer<vtkPlaneCollection>::New();
+      for (const model::Plane& p : clipPlanes) {
+        // VTK's plane function is n . (x - origin): the origin is the point
+        // of the plane nearest 0, so that it equals a x + b y + c z + d.
+        const double s = -p.offset / model::dot(p.normal, p.normal);
+        vtkNew<vtkPlane> plane;
+        plane->SetNormal(p.normal[0], p.normal[1], p.normal[2]);
+        plane->SetOrigin(s * p.normal[0], s * p.normal[1], s * p.normal[2]);
+        clipCollection->AddItem(plane);
+      }
+    }
+  }
+  for (auto& entry : shapes) entry.second->setClippingPlanes(clipCollection);
 }
 
 bool SceneRenderer::Impl::syncLights(const model::Scene& scene) {
@@ -327,8 +391,9 @@ void SceneRenderer::setQuality(const model::Quality& quality) {
 void SceneRenderer::Impl::configurePasses() {
   const bool fifo = quality.transparency == model::Quality::Transparency::Fifo;
   // Exact translucency: one translucent height-field surface (the common
-  // case: a translucent persp() surface over opaque shapes) is drawn back to
-  // front in one pass; anything else is depth-peeled.
+  // case: a translucent persp() surface over opaque shapes) or one set of
+  // translucent sprites (particles) is drawn back to front in one pass;
+  // anything else is depth-peeled.
   ShapeActors* only = nullptr;
   std::size_t translucentShapes = 0;
   for (auto& entry : shapes) {
@@ -339,7 +404,8 @@ void SceneRenderer::Impl::configurePasses() {
   }
   const bool ordered = !fifo && translucentShapes == 1 && only->orderable();
   for (auto& entry : shapes) entry.second->setOrdered(ordered && entry.second.get() == only);
-  orderedSurface = ordered;
+  orderedSurface = ordered && only->kind() == model::ShapeKind::Surface;
+  orderedSprites = ordered && only->kind() == model::ShapeKind::Sprites;
   const bool peel = translucent && !fifo && !ordered;
   const bool inOrder = fifo || ordered;
   if (!qualityChanged && peel == peeling && inOrder == stepsPass) return;
@@ -380,6 +446,7 @@ void SceneRenderer::sync(const model::Scene& scene, int width, int height) {
   const bool lightsChanged = s.syncLights(scene);
   s.syncBackground(scene);
   s.syncShapes(scene);
+  s.syncClipPlanes(scene);
   if (lightsChanged) {
     for (auto& entry : s.shapes) entry.second->setLighting(s.lighting);
     if (s.sphere) s.sphere->setLighting(s.lighting);
@@ -418,6 +485,7 @@ SceneRenderer::Pipeline SceneRenderer::pipeline() const {
   p.ssaa = s.quality.antialias == model::Quality::AntiAlias::Ssaa;
   p.fifo = s.quality.transparency == model::Quality::Transparency::Fifo;
   p.orderedSurface = s.orderedSurface;
+  p.orderedSprites = s.orderedSprites;
   p.backgroundSphere = static_cast<bool>(s.sphereRenderer);
   p.bbox = static_cast<bool>(s.bbox);
   for (const auto& entry : s.shapes) {

@@ -18,6 +18,7 @@
 #include "model/Shape.h"
 #include "model/geom.h"
 
+class vtkPlaneCollection;
 class vtkRenderer;
 
 namespace rglvtk {
@@ -42,6 +43,13 @@ struct ShapeDrawing {
   // with the direction towards the eye and the camera's view-up; it updates
   // `data` in place.
   std::function<void(const model::Vec3& towardsEye, const model::Vec3& up)> viewUpdate;
+  // Draws the primitives back to front for each view (on) or in the data's
+  // order (off): where that is exact for any view (sprites, parallel to the
+  // screen), a translucent shape needs no depth peeling.
+  std::function<void(bool)> order;
+  // A shape built from this one for drawing (abclines and planes clipped to
+  // the scene's bounds), whose arrays `data` reads: kept alive with it.
+  std::shared_ptr<const model::Shape> derived;
 };
 
 // The VTK actors that draw one model::Shape. VTK reads the shape's arrays in
@@ -86,14 +94,19 @@ class ShapeActors {
   bool imposters() const;
   // Point sizes, line widths and text sizes times `scale` (supersampling).
   void setPixelScale(double scale);
+  // The scene's clip planes (null: none) on every mapper: VTK keeps the side
+  // where each plane's function is >= 0.
+  void setClippingPlanes(vtkPlaneCollection* planes);
 
   std::size_t actorCount() const;
 
   bool translucent() const;
+  model::ShapeKind kind() const;
   // Whether this shape can be drawn exactly without depth peeling: a
   // translucent height-field surface drawn by one filled actor, without
   // per-face colours, whose triangles are put back to front before each
-  // render (model/SurfaceOrder.h).
+  // render (model/SurfaceOrder.h), or translucent filled sprites, sorted
+  // likewise (ShapeDrawing::order).
   bool orderable() const;
   // Draw back to front (true) or in the stack's cell order (false).
   void setOrdered(bool ordered);
@@ -113,9 +126,11 @@ class ShapeActors {
   std::unique_ptr<Impl> impl_;
 };
 
-// Builds the VTK data of any shape (ShapeGeometry.cpp).
+// Builds the VTK data of any shape (ShapeGeometry.cpp); abclines and planes
+// are drawn where they cut `sceneBounds` (model::clippedToScene()).
 std::unique_ptr<ShapeActors> makeShapeActors(std::shared_ptr<const model::Shape> shape,
-                                             const model::Quality& quality);
+                                             const model::Quality& quality,
+                                             const model::Bounds& sceneBounds = {});
 
 }  // namespace vtk
 }  // namespace rglvtk
