@@ -11,7 +11,12 @@
 #' `options(rglvtk.png.compression = 0:9)` overrides it for all devices.
 #'
 #' @param filename Path of the PNG file to write (`~` is expanded).
-#' @param format File format; only `"png"` is supported.
+#' @param fmt File format, classic RGL's name for it; only `"png"` is
+#'   supported (vector formats: [rgl.postscript()]).
+#' @param top Classic RGL's flag for raising the window first; rglvtk reads
+#'   the frame without raising anything, so it only needs to be `TRUE` or
+#'   `FALSE`.
+#' @param format The thesis's name for `fmt`.
 #' @return `filename`, invisibly.
 #' @seealso [rgl.open()]
 #' @examples
@@ -21,9 +26,10 @@
 #' file.info(f)$size > 0
 #' rgl.close()
 #' @export
-rgl.snapshot <- function(filename, format = "png") {
+rgl.snapshot <- function(filename, fmt = "png", top = TRUE, format = fmt) {
   filename <- check_string(filename, "filename")
-  format <- check_choice(format, "format", "png")
+  check_choice(format, if (missing(format)) "fmt" else "format", "png")
+  check_flag(top, "top")
   level <- getOption("rglvtk.png.compression")
   level <- if (is.null(level)) -1L else check_count(level, "rglvtk.png.compression", 0, 9)
   ensure_device()

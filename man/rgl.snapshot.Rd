@@ -4,12 +4,19 @@
 \alias{rgl.snapshot}
 \title{Save the current device's picture as a PNG file}
 \usage{
-rgl.snapshot(filename, format = "png")
+rgl.snapshot(filename, fmt = "png", top = TRUE, format = fmt)
 }
 \arguments{
 \item{filename}{Path of the PNG file to write (`~` is expanded).}
 
-\item{format}{File format; only `"png"` is supported.}
+\item{fmt}{File format, classic RGL's name for it; only `"png"` is
+supported (vector formats: [rgl.postscript()]).}
+
+\item{top}{Classic RGL's flag for raising the window first; rglvtk reads
+the frame without raising anything, so it only needs to be `TRUE` or
+`FALSE`.}
+
+\item{format}{The thesis's name for `fmt`.}
 }
 \value{
 `filename`, invisibly.

@@ -33,6 +33,12 @@ test_that("format is matched case-insensitively and unknown formats are refused"
   g <- tempfile(fileext = ".jpg")
   expect_error(rgl.snapshot(g, format = "jpeg"), "'format' must be one of \"png\"")
   expect_false(file.exists(g))
+  # Classic RGL's names: rgl.snapshot(filename, fmt = "png", top = TRUE).
+  expect_silent(rgl.snapshot(f, fmt = "png", top = FALSE))
+  expect_silent(rgl.snapshot(f, "png"))
+  expect_error(rgl.snapshot(g, fmt = "gif"), "'fmt' must be one of \"png\"")
+  expect_error(rgl.snapshot(f, top = NA), "'top' must be TRUE or FALSE")
+  expect_false(file.exists(g))
 })
 
 test_that("snapshot without a device opens one, as classic RGL did", {
