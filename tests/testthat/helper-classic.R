@@ -136,9 +136,12 @@ classic_wrapper <- function(real, on_rgl) {
 #   after   an expression evaluated after it
 #   fun, n, change   the n-th call of the function named `fun` has its arguments passed
 #           through `change` (a function of the argument list); change = NULL drops the call
-run_classic_script <- function(file, texture_dir, perturb = NULL) {
+# `bindings` are further variables or functions for the script's environment
+# (tools/classic-mirror-check.R gives rgl's own scripts a system.file() and rgl.open()).
+run_classic_script <- function(file, texture_dir, perturb = NULL, bindings = list()) {
   env <- new.env(parent = globalenv())
   env$texture_dir <- texture_dir
+  for (b in names(bindings)) env[[b]] <- bindings[[b]]
   on_rgl <- "rgl" %in% loadedNamespaces()
   if (!on_rgl) env$sm.density <- sm_density_without_rgl
   for (f in classic_drawing_functions) {

@@ -181,15 +181,16 @@ write_diff_png <- function(img, ref, file, limits = classic_limits()) {
 
 # Expects `img` (a PNG file or an array) to look like the reference PNG `ref_file`. On
 # failure the picture, the reference and a diff picture are kept in one folder
-# ($RGLVTK_CLASSIC_DIFFS, else /tmp/rglvtk-classic-diffs) and the message gives their
-# paths and the numbers.
+# ($RGLVTK_CLASSIC_DIFFS, else /tmp/rglvtk-classic-diffs-<process id>) and the message
+# gives their paths and the numbers.
 expect_like_reference <- function(img, ref_file, name = basename(ref_file),
                                   limits = classic_limits()) {
   cmp <- compare_with_reference(img, ref_file, limits)
   if (cmp$verdict != "match") {
-    # Outside R's session directory, which Rscript removes when it ends.
-    dir <- Sys.getenv("RGLVTK_CLASSIC_DIFFS",
-                      file.path(dirname(tempdir()), "rglvtk-classic-diffs"))
+    # Outside R's session directory, which Rscript removes when it ends; one folder per
+    # process, as several people may run the suite on one machine.
+    dir <- Sys.getenv("RGLVTK_CLASSIC_DIFFS", file.path(
+      dirname(tempdir()), paste0("rglvtk-classic-diffs-", Sys.getpid())))
     dir.create(dir, showWarnings = FALSE, recursive = TRUE)
     stem <- file.path(dir, sub("\\.png$", "", name))
     got <- paste0(stem, "-rglvtk.png")

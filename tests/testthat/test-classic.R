@@ -44,6 +44,9 @@ for (name in names(classic_scripts())) {
     expect(file.exists(ref), sprintf(
       "no reference %s: run Rscript tools/classic-references.R --only=%s", ref, name))
     skip_if_not(file.exists(ref))
+    if (any(grepl("require(sm", readLines(classic_scripts()[[name]]), fixed = TRUE))) {
+      skip_if_not_installed("sm")
+    }
     result <- classic_render(name)
     expect(is.null(result$error), sprintf("%s stopped with an error: %s", name,
                                           paste(result$error, collapse = " ")))
