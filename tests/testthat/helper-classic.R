@@ -100,16 +100,32 @@ classic_drawing_functions <- c("rgl.points", "rgl.lines", "rgl.triangles", "rgl.
                                "rgl.spheres", "rgl.sprites", "rgl.surface", "rgl.texts",
                                "rgl.bbox", "rgl.bg", "rgl.material")
 
-# Classic material semantics on rgl 1.0.1, where two defaults changed since 0.64-0.92:
-# classic rgl.material() had size = 1 (1.0.1: size = 3, so its points are 3 pixels) and
-# used `size` as the line width too (1.0.1 reads the width from a new `lwd`). In the rgl
-# process the references are drawn with the classic meaning restored: size = 1 unless
-# given, and lwd = size. Nothing else is changed.
-classic_material_on_rgl <- function(args) {
+# Classic semantics on rgl 1.0.1, which changed three things since 0.64-0.92 that these
+# scripts use. In the rgl process the references are drawn with the classic meaning
+# restored, and nothing else is changed:
+# - classic rgl.material() had size = 1 (1.0.1: size = 3, so its points are 3 pixels):
+#   size = 1 unless given;
+# - classic used `size` as the line width too (1.0.1 reads a new `lwd`): lwd = size;
+# - classic rgl.surface() read heights given as a plain vector column by column, y[ix, iz]
+#   (src/Surface.cpp: in_y[iz * nx + ix]); 1.0.1 fills the matrix by row
+#   (matrix(y, nx, nz, byrow = TRUE), since 2022): the vector becomes matrix(y, nx, nz).
+classic_material_on_rgl <- function(args, fun = "") {
   given <- names(args)
   if (is.null(given)) given <- rep("", length(args))
   if (!"size" %in% given) args$size <- 1
   if (!"lwd" %in% given) args$lwd <- args$size
+  if (fun == "rgl.surface") {
+    # x, z, y: by name, else the unnamed arguments in that order.
+    unnamed <- which(given == "")
+    at <- function(name, k) if (name %in% given) match(name, given) else unnamed[k]
+    ix <- at("x", 1)
+    iz <- at("z", 2)
+    iy <- at("y", 3)
+    if (!is.na(iy) && !is.matrix(args[[iy]]) && !is.matrix(args[[ix]]) &&
+        !is.matrix(args[[iz]])) {
+      args[[iy]] <- matrix(args[[iy]], length(args[[ix]]), length(args[[iz]]))
+    }
+  }
   args
 }
 
@@ -117,11 +133,12 @@ classic_material_on_rgl <- function(args) {
 # right as written (classic rgl forced x, y, z, then radius; rgl 1.0.1 forces y, z, x and
 # rglvtk x, y, z, radius, so rnorm() written into a call would otherwise draw different
 # numbers in each), then handed over by value.
-classic_wrapper <- function(real, on_rgl) {
+classic_wrapper <- function(real, on_rgl, fun = "") {
   force(real)
+  force(fun)
   function(...) {
     args <- list(...)
-    if (on_rgl) args <- classic_material_on_rgl(args)
+    if (on_rgl) args <- classic_material_on_rgl(args, fun)
     do.call(real, args)
   }
 }
@@ -146,7 +163,7 @@ run_classic_script <- function(file, texture_dir, perturb = NULL, bindings = lis
   if (!on_rgl) env$sm.density <- sm_density_without_rgl
   for (f in classic_drawing_functions) {
     if (exists(f, envir = globalenv(), mode = "function")) {
-      env[[f]] <- classic_wrapper(get(f, envir = globalenv(), mode = "function"), on_rgl)
+      env[[f]] <- classic_wrapper(get(f, envir = globalenv(), mode = "function"), on_rgl, f)
     }
   }
   if (!is.null(perturb$fun)) {
