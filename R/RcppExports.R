@@ -121,6 +121,10 @@ rglvtk_pop <- function(type) {
     .Call(`_rglvtk_rglvtk_pop`, type)
 }
 
+rglvtk_pop_id <- function(id) {
+    .Call(`_rglvtk_rglvtk_pop_id`, id)
+}
+
 rglvtk_clear <- function(type) {
     .Call(`_rglvtk_rglvtk_clear`, type)
 }

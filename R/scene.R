@@ -8,11 +8,16 @@
 #'
 #' @param type Which objects: `"shapes"`, `"lights"` or `"bbox"` (the
 #'   bounding-box decoration; classic RGL's name `"bboxdeco"` works too), or
-#'   `"all"` for all three, by partial match (`"shape"` works). A vector
+#'   `"all"` for all three (`rgl.clear("all")` resets the viewpoint too, as
+#'   classic RGL did), by partial match (`"shape"` works). A vector
 #'   acts on each. `rgl.clear()` also takes classic RGL's `"viewpoint"`
 #'   (back to the default viewpoint) and `"material"` (nothing to do: a
 #'   material never persists between calls).
-#' @return `NULL`, invisibly. Popping an empty stack warns "stack is empty".
+#' @param id For `rgl.pop()`: ids of shapes or lights (from [rgl.ids()]) to
+#'   remove wherever they are on their stack, as classic RGL's
+#'   `rgl.pop(id = )`; the default 0 removes the top of the stack of `type`.
+#' @return `NULL`, invisibly. Popping an empty stack warns "stack is empty",
+#'   an id that is not in the scene "no shape or light with id".
 #' @seealso [rgl.ids()], [rgl.scene()]
 #' @examples
 #' rgl.open(width = 128, height = 128, offscreen = TRUE)
@@ -24,9 +29,22 @@
 #' rgl.clear("all")          # classic RGL's spelling: shapes, lights and bbox
 #' rgl.close()
 #' @export
-rgl.pop <- function(type = "shapes") {
+rgl.pop <- function(type = "shapes", id = 0) {
   types <- check_scene_types(type)
+  if (!is.numeric(id) || length(id) == 0L || anyNA(id) || any(id != round(id)) || any(id < 0)) {
+    stop_arg("id", "must be whole numbers >= 0 (0: the top of the stack)")
+  }
   ensure_device()
+  id <- as.integer(id[id != 0])
+  if (length(id)) {
+    # Classic RGL's rgl.pop(id = ): those objects, wherever they are.
+    missing <- id[!vapply(id, function(one) vtk_call(rglvtk_pop_id, one), logical(1))]
+    if (length(missing)) {
+      warning(sprintf("no shape or light with id %s", paste(missing, collapse = ", ")),
+              call. = FALSE)
+    }
+    return(invisible(NULL))
+  }
   for (t in types) {
     if (!vtk_call(rglvtk_pop, t)) {
       warning(if (t == "bbox") "there is no bbox to remove" else
@@ -40,6 +58,8 @@ rgl.pop <- function(type = "shapes") {
 #' @export
 rgl.clear <- function(type = "shapes") {
   types <- check_scene_types(type, extra = c("viewpoint", "material"))
+  # Classic RGL's "all" names every kind, the viewpoint too.
+  if (is.character(type) && "all" %in% type) types <- union(types, "viewpoint")
   ensure_device()
   for (t in setdiff(types, c("viewpoint", "material"))) vtk_call(rglvtk_clear, t)
   if ("viewpoint" %in% types) rgl.viewpoint()

@@ -9,7 +9,8 @@ rgl.ids(type = "shapes")
 \arguments{
 \item{type}{Which objects: `"shapes"`, `"lights"` or `"bbox"` (the
 bounding-box decoration; classic RGL's name `"bboxdeco"` works too), or
-`"all"` for all three, by partial match (`"shape"` works). A vector
+`"all"` for all three (`rgl.clear("all")` resets the viewpoint too, as
+classic RGL did), by partial match (`"shape"` works). A vector
 acts on each. `rgl.clear()` also takes classic RGL's `"viewpoint"`
 (back to the default viewpoint) and `"material"` (nothing to do: a
 material never persists between calls).}

@@ -5,20 +5,26 @@
 \alias{rgl.clear}
 \title{Remove objects from the scene}
 \usage{
-rgl.pop(type = "shapes")
+rgl.pop(type = "shapes", id = 0)
 
 rgl.clear(type = "shapes")
 }
 \arguments{
 \item{type}{Which objects: `"shapes"`, `"lights"` or `"bbox"` (the
 bounding-box decoration; classic RGL's name `"bboxdeco"` works too), or
-`"all"` for all three, by partial match (`"shape"` works). A vector
+`"all"` for all three (`rgl.clear("all")` resets the viewpoint too, as
+classic RGL did), by partial match (`"shape"` works). A vector
 acts on each. `rgl.clear()` also takes classic RGL's `"viewpoint"`
 (back to the default viewpoint) and `"material"` (nothing to do: a
 material never persists between calls).}
+
+\item{id}{For `rgl.pop()`: ids of shapes or lights (from [rgl.ids()]) to
+remove wherever they are on their stack, as classic RGL's
+`rgl.pop(id = )`; the default 0 removes the top of the stack of `type`.}
 }
 \value{
-`NULL`, invisibly. Popping an empty stack warns "stack is empty".
+`NULL`, invisibly. Popping an empty stack warns "stack is empty",
+  an id that is not in the scene "no shape or light with id".
 }
 \description{
 `rgl.pop()` removes the most recently added object of a kind (the thesis's

@@ -373,6 +373,16 @@ BEGIN_RCPP
     return rcpp_result_gen;
 END_RCPP
 }
+// rglvtk_pop_id
+bool rglvtk_pop_id(int id);
+RcppExport SEXP _rglvtk_rglvtk_pop_id(SEXP idSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< int >::type id(idSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_pop_id(id));
+    return rcpp_result_gen;
+END_RCPP
+}
 // rglvtk_clear
 bool rglvtk_clear(std::string type);
 RcppExport SEXP _rglvtk_rglvtk_clear(SEXP typeSEXP) {
@@ -521,6 +531,7 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_bbox_edges", (DL_FUNC) &_rglvtk_rglvtk_bbox_edges, 3},
     {"_rglvtk_rglvtk_bbox_ticks", (DL_FUNC) &_rglvtk_rglvtk_bbox_ticks, 3},
     {"_rglvtk_rglvtk_pop", (DL_FUNC) &_rglvtk_rglvtk_pop, 1},
+    {"_rglvtk_rglvtk_pop_id", (DL_FUNC) &_rglvtk_rglvtk_pop_id, 1},
     {"_rglvtk_rglvtk_clear", (DL_FUNC) &_rglvtk_rglvtk_clear, 1},
     {"_rglvtk_rglvtk_scene", (DL_FUNC) &_rglvtk_rglvtk_scene, 0},
     {"_rglvtk_rglvtk_quality_set", (DL_FUNC) &_rglvtk_rglvtk_quality_set, 1},

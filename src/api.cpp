@@ -554,6 +554,16 @@ bool rglvtk_pop(std::string type) {
   return removed;
 }
 
+// Returns whether a shape or light had that id.
+// [[Rcpp::export(rng = false)]]
+bool rglvtk_pop_id(int id) {
+  rglvtk::device::Device& device = manager().currentDevice();
+  const bool removed = device.scene().removeId(id);
+  if (removed) device.changed();
+  EventLoop::processPending();
+  return removed;
+}
+
 // [[Rcpp::export(rng = false)]]
 bool rglvtk_clear(std::string type) {
   rglvtk::device::Device& device = manager().currentDevice();

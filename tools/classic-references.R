@@ -49,6 +49,9 @@ driver_code <- function(script, png_file, variant = NULL) {
     # The window manager may take a moment to resize the window.
     sprintf("  for (i in 1:50) if (all(par3d('viewport')[3:4] == %d)) break else Sys.sleep(0.1)",
             size),
+    # SPEC 3 fixes a black background for a new device, where RGL's started grey
+    # (0.3): the references start from the same background, so that they test the rest.
+    "  rgl.bg(color = 'black')",
     sprintf("  run_classic_script(%s, texture_dir, %s)", deparse(script), perturb),
     sprintf("  stopifnot(all(par3d('viewport')[3:4] == %d))", size),
     sprintf("  rgl.snapshot(%s)", deparse(png_file)),

@@ -1,5 +1,6 @@
 #include "model/Scene.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -102,6 +103,21 @@ bool Scene::remove(StackType type, bool all) {
       bbox_.reset();
       bboxId_ = 0;
       break;
+  }
+  ++revision_;
+  return true;
+}
+
+bool Scene::removeId(int id) {
+  auto byId = [id](const auto& e) { return e.id == id; };
+  const auto shape = std::find_if(shapes_.begin(), shapes_.end(), byId);
+  if (shape != shapes_.end()) {
+    shapes_.erase(shape);
+    recomputeBounds();
+  } else {
+    const auto light = std::find_if(lights_.begin(), lights_.end(), byId);
+    if (light == lights_.end()) return false;
+    lights_.erase(light);
   }
   ++revision_;
   return true;

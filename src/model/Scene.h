@@ -66,6 +66,9 @@ class Scene {
   bool pop(StackType type);
   // Empties the stack; false when it was empty already.
   bool clear(StackType type);
+  // Removes the shape or light with this id wherever it is on its stack
+  // (classic RGL's rgl.pop(id = )); false, changing nothing, if there is none.
+  bool removeId(int id);
 
   const std::vector<Entry<Shape>>& shapes() const { return shapes_; }
   const std::vector<Entry<Light>>& lights() const { return lights_; }

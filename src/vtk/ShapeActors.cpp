@@ -146,8 +146,13 @@ struct ShapeActors::Impl {
 // point and so draws a radial hot spot. Runs after VTK's code for directional
 // lights, whose `diffuse` (already times the material colour), ambientColor,
 // lightDirectionVC<i> and normalVCVSOutput it reads.
-static std::string infiniteViewerSpecular(std::size_t lights) {
+//
+// With a texture the highlight is added after the texture has modulated the
+// colour, as RGL did (GL_SEPARATE_SPECULAR_COLOR): a white highlight on a
+// textured surface stays white.
+static std::string infiniteViewerSpecular(std::size_t lights, bool separate) {
   std::string code =
+      "  vec3 rglSeparateSpecular = vec3(0.0);\n"
       "  {\n"
       "    vec3 rglSpecular = vec3(0.0);\n"
       "    float rglNL;\n";
@@ -163,9 +168,10 @@ static std::string infiniteViewerSpecular(std::size_t lights) {
             "                     rglLightSpecular" + n + ";\n"
             "    }\n";
   }
-  code +=
-      "    gl_FragData[0].rgb = ambientColor + diffuse + rglSpecular * specularColor;\n"
-      "  }\n";
+  code += separate ? "    rglSeparateSpecular = rglSpecular * specularColor;\n"
+                    "    gl_FragData[0].rgb = ambientColor + diffuse;\n"
+                  : "    gl_FragData[0].rgb = ambientColor + diffuse + rglSpecular * specularColor;\n";
+  code += "  }\n";
   return code;
 }
 
@@ -179,7 +185,8 @@ void ShapeActors::Impl::updateShader(bool ambient, model::FogType fogType, std::
   }
   shaderBuilt = true;
   std::string code = "//VTK::Light::Impl\n";
-  if (lights > 0) code += infiniteViewerSpecular(lights);
+  const bool separate = lights > 0 && drawing.texture;
+  if (lights > 0) code += infiniteViewerSpecular(lights, separate);
   if (ambient) code += "  gl_FragData[0].rgb += rglAmbient;\n";
   if (fogType != model::FogType::NoFog) {
     code +=
@@ -210,6 +217,13 @@ void ShapeActors::Impl::updateShader(bool ambient, model::FogType fogType, std::
     if (lights > 0 || ambient || fogType != model::FogType::NoFog || clampColour) {
       // VTK declares custom uniforms itself (//VTK::CustomUniforms::Dec).
       sp->AddFragmentShaderReplacement("//VTK::Light::Impl", true, code, false);
+    }
+    if (separate) {
+      // After VTK's texture code, which takes the place of its tag.
+      sp->AddFragmentShaderReplacement("//VTK::TCoord::Impl", true,
+                                       "//VTK::TCoord::Impl\n"
+                                       "  gl_FragData[0].rgb += rglSeparateSpecular;\n",
+                                       false);
     }
   }
   ambientShader = ambient;
