@@ -625,10 +625,11 @@ Rcpp::List rglvtk_scene() {
   SEXP bboxInfo = R_NilValue;
   Rcpp::List bboxList;
   if (scene.bbox() && !scene.dataBounds().empty) {
-    // What the decoration shows from the model's camera (thesis 5.5.2).
+    // What the decoration shows from the model's camera (thesis 5.5.2), by
+    // the view direction as the renderer chooses it (vtk/BBoxActor).
     const rglvtk::model::Bounds& box = scene.dataBounds();
     const rglvtk::model::EdgeChoice choice = rglvtk::model::chooseEdges(
-        box, cam.position, cam.orthographic, rglvtk::model::sub(cam.position, cam.focalPoint));
+        box, cam.position, true, rglvtk::model::sub(cam.position, cam.focalPoint));
     Rcpp::IntegerMatrix edges(3, 2);
     Rcpp::IntegerVector ticks(3);
     for (int a = 0; a < 3; ++a) {

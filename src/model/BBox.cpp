@@ -115,7 +115,8 @@ EdgeChoice chooseEdges(const Bounds& box, const Vec3& eye, bool orthographic,
   // 1. The faces whose inside the eye sees: those it is on the inner side of.
   for (int a = 0; a < 3; ++a) {
     if (orthographic) {
-      choice.visibleFaces[2 * a] = towardsEye[a] > 0;      // lo face, seen from +a
+      // An exact tie (a face edge-on) draws the lo face, as RGL does.
+      choice.visibleFaces[2 * a] = towardsEye[a] >= 0;     // lo face, seen from +a
       choice.visibleFaces[2 * a + 1] = towardsEye[a] < 0;  // hi face, seen from -a
     } else {
       choice.visibleFaces[2 * a] = eye[a] > box.lo[a];

@@ -44,6 +44,9 @@ struct BBoxActor::Impl {
   std::array<std::vector<model::Tick>, 3> axisTicks;
   std::array<std::array<int, 2>, 3> edges{};
   bool edgesValid = false;
+  // The faces drawn: those whose inside the view direction sees.
+  std::array<bool, 6> faceSet{};
+  bool facesValid = false;
 
   void buildFaces();
   void buildTicks();
@@ -93,11 +96,12 @@ void BBoxActor::Impl::buildFaces() {
   if (faces && renderer) faces->removeFrom(renderer);
   faces.reset();
   if (box.empty) return;
-  // Counter-clockwise seen from outside; only the inside of the far faces
-  // is drawn, so the sides turned to the viewer are culled.
+  // Counter-clockwise seen from outside; only the far faces, chosen by the
+  // view direction (updateForView), are built.
   std::vector<double> x, y, z;
   for (int a = 0; a < 3; ++a) {
     for (int side = 0; side < 2; ++side) {
+      if (!faceSet[2 * a + side]) continue;
       for (int k : model::boxFace(a, side)) {
         const model::Vec3 c = model::boxCorner(box, k);
         x.push_back(c[0]);
@@ -109,8 +113,9 @@ void BBoxActor::Impl::buildFaces() {
   model::ColorSpec colors;
   colors.colors = {deco.boxColor};
   colors.alphas = {deco.boxColor.a};
+  if (x.empty()) return;
   model::Material m = deco.material;
-  m.front = model::FaceStyle::Cull;
+  m.front = model::FaceStyle::Fill;
   m.back = model::FaceStyle::Fill;
   auto shape = std::make_shared<const model::PrimitiveShape>(model::PrimitiveShape::fromCoordinates(
       model::ShapeKind::Quads, x.data(), y.data(), z.data(), x.size(), colors, m));
@@ -143,6 +148,7 @@ void BBoxActor::setBox(const model::Bounds& box) {
   if (same) return;
   s.box = box;
   s.edgesValid = false;
+  s.facesValid = false;
   s.ticks->SetVisibility(!box.empty);
   s.buildFaces();
   if (box.empty) {
@@ -222,7 +228,16 @@ void BBoxActor::updateForView(const model::Vec3& eye, const model::Vec3& towards
                               bool orthographic) {
   Impl& s = *impl_;
   if (s.box.empty) return;
-  const model::EdgeChoice choice = model::chooseEdges(s.box, eye, orthographic, towardsEye);
+  (void)orthographic;
+  // As RGL draws it, in perspective too: the faces and edges the view
+  // direction sees (with the eye inside the box's slab along an axis, both
+  // faces of that axis would be far faces for the eye point; RGL draws one).
+  const model::EdgeChoice choice = model::chooseEdges(s.box, eye, true, towardsEye);
+  if (!s.facesValid || choice.visibleFaces != s.faceSet) {
+    s.faceSet = choice.visibleFaces;
+    s.facesValid = true;
+    s.buildFaces();
+  }
   if (s.edgesValid && choice.axisEdge == s.edges) return;  // same edges: nothing to redo
   s.edges = choice.axisEdge;
   s.edgesValid = true;

@@ -38,6 +38,25 @@ classic_render <- function(name) {
   classic_renders[[name]]
 }
 
+# Where rglvtk's picture differs from rgl 1.0.1's on purpose or for a reason found and
+# not fixed yet. These scripts must still run without an error; their comparison must
+# still say "differ", so that a fix shows up here and the entry goes (strict, like an
+# expected failure). Each reason is in the closing notes of the classic-fidelity issue.
+classic_known_differences <- c(
+  bbox = paste("SPEC 7 (thesis 5.5.2) puts each axis's ticks on the contour edge nearest",
+               "the viewer; rgl 1.0.1 puts the z ticks on the lowest edge on screen"),
+  "bg-envmap" = paste("rgl 1.0.1 draws the background sphere as a lit sphere around the",
+                      "data, flattened in depth; classic RGL 0.64 and SPEC 6 draw it seen",
+                      "from inside, around the viewer"),
+  "bg-holo" = "the background sphere, as for bg-envmap",
+  regression = "the background sphere, as for bg-envmap",
+  subdivision = paste("translucent wire lines lying on opaque faces: depth ties resolve",
+                      "otherwise, and rgl lights per vertex (highlights at the vertices)"),
+  "surface-vector" = paste("rgl lights per vertex with a local viewer (its highlights on a",
+                           "coarse textured grid sit at vertices); rglvtk lights per",
+                           "fragment with SPEC 5's infinite viewer")
+)
+
 for (name in names(classic_scripts())) {
   test_that(sprintf("classic script %s runs and looks like rgl's picture", name), {
     ref <- file.path(classic_ref_dir, paste0(name, ".png"))
@@ -51,7 +70,14 @@ for (name in names(classic_scripts())) {
     expect(is.null(result$error), sprintf("%s stopped with an error: %s", name,
                                           paste(result$error, collapse = " ")))
     expect(file.exists(result$png), sprintf("%s left no device to snapshot", name))
-    if (file.exists(result$png)) expect_like_reference(result$png, ref, paste0(name, ".png"))
+    if (name %in% names(classic_known_differences)) {
+      cmp <- compare_with_reference(result$png, ref)
+      expect(cmp$verdict == "differ", sprintf(
+        "%s now looks like rgl's picture (%s): take it off classic_known_differences",
+        name, format_comparison(cmp)))
+    } else if (file.exists(result$png)) {
+      expect_like_reference(result$png, ref, paste0(name, ".png"))
+    }
     # sm (bivar) must not have brought rgl in: rgl and rglvtk never share a process.
     expect_false("rgl" %in% loadedNamespaces())
   })
