@@ -11,10 +11,10 @@
 #' Values are scaled to \[0, 1\]: the colour components are the frame's 8-bit
 #' values divided by 255, exactly what [rgl.snapshot()] writes (the frame as
 #' drawn, never supersampled by `rgl.quality(antialias = "ssaa")`);
-#' `"alpha"` is 1 where the opaque background was cleared; `"depth"` is the
-#' depth buffer, 1 where nothing was drawn and the window depth of the
-#' nearest surface elsewhere (see [rgl.user2window()]); `"luminance"` is
-#' the sum of red, green and blue, truncated at 1 (OpenGL's
+#' `"alpha"` is 1 everywhere (the window is cleared opaque, as in RGL);
+#' `"depth"` is the depth buffer, 1 where nothing was drawn and the window
+#' depth of the nearest surface elsewhere (see [rgl.user2window()]);
+#' `"luminance"` is the sum of red, green and blue, truncated at 1 (OpenGL's
 #' `GL_LUMINANCE`). Components may be abbreviated.
 #'
 #' As in RGL the result is indexed `[x, y]` from the bottom-left corner of
@@ -35,10 +35,10 @@
 #' @examples
 #' rgl.open(width = 64, height = 48, offscreen = TRUE)
 #' rgl.viewpoint(fov = 0)
-#' rgl.quads(c(-1, 0, 0, -1), c(-1, -1, 1, 1), 0, color = "red", lit = FALSE)
+#' rgl.quads(c(-1, 0, 0, -1), c(-1, -1, 1, 1), rep(0, 4), color = "red", lit = FALSE)
 #' red <- rgl.pixels("red")
 #' dim(red)                 # 64 48
-#' range(which(rowSums(red) > 0))  # the columns the quad covers, from the left
+#' range(which(rowSums(red) > 0))  # the x positions the quad covers, from the left
 #' depth <- rgl.pixels("depth")
 #' table(depth == 1)        # empty pixels have depth 1
 #' str(rgl.pixels(c("red", "depth"), viewport = c(10, 10, 4, 3)))
@@ -198,7 +198,8 @@ check_coordinates <- function(x, y, z) {
 #' and PDF files; SVG files get a rectangle in the background colour (the
 #' GL2PS library Debian ships cannot embed images in SVG). PDFs with text are
 #' sorted by depth per primitive instead of by a BSP tree (GL2PS 1.4.2
-#' garbles text in BSP-sorted PDFs), which can misorder faces that cross.
+#' garbles text in BSP-sorted PDFs), which can misorder faces that cross or
+#' overlap closely; `drawText = FALSE` or `fmt = "eps"` keep the exact order.
 #'
 #' @param filename Path of the file to write (`~` is expanded). The
 #'   extension is not added.

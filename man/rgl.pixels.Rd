@@ -31,10 +31,10 @@ drawn), as classic RGL's `rgl.pixels()` does.
 Values are scaled to \[0, 1\]: the colour components are the frame's 8-bit
 values divided by 255, exactly what [rgl.snapshot()] writes (the frame as
 drawn, never supersampled by `rgl.quality(antialias = "ssaa")`);
-`"alpha"` is 1 where the opaque background was cleared; `"depth"` is the
-depth buffer, 1 where nothing was drawn and the window depth of the
-nearest surface elsewhere (see [rgl.user2window()]); `"luminance"` is
-the sum of red, green and blue, truncated at 1 (OpenGL's
+`"alpha"` is 1 everywhere (the window is cleared opaque, as in RGL);
+`"depth"` is the depth buffer, 1 where nothing was drawn and the window
+depth of the nearest surface elsewhere (see [rgl.user2window()]);
+`"luminance"` is the sum of red, green and blue, truncated at 1 (OpenGL's
 `GL_LUMINANCE`). Components may be abbreviated.
 
 As in RGL the result is indexed `[x, y]` from the bottom-left corner of
@@ -44,10 +44,10 @@ bottom up (so `t(m)[nrow:1, ]` is the picture as a PNG stores it).
 \examples{
 rgl.open(width = 64, height = 48, offscreen = TRUE)
 rgl.viewpoint(fov = 0)
-rgl.quads(c(-1, 0, 0, -1), c(-1, -1, 1, 1), 0, color = "red", lit = FALSE)
+rgl.quads(c(-1, 0, 0, -1), c(-1, -1, 1, 1), rep(0, 4), color = "red", lit = FALSE)
 red <- rgl.pixels("red")
 dim(red)                 # 64 48
-range(which(rowSums(red) > 0))  # the columns the quad covers, from the left
+range(which(rowSums(red) > 0))  # the x positions the quad covers, from the left
 depth <- rgl.pixels("depth")
 table(depth == 1)        # empty pixels have depth 1
 str(rgl.pixels(c("red", "depth"), viewport = c(10, 10, 4, 3)))

@@ -41,7 +41,8 @@ background colour and a background sphere are a raster image in PS, EPS
 and PDF files; SVG files get a rectangle in the background colour (the
 GL2PS library Debian ships cannot embed images in SVG). PDFs with text are
 sorted by depth per primitive instead of by a BSP tree (GL2PS 1.4.2
-garbles text in BSP-sorted PDFs), which can misorder faces that cross.
+garbles text in BSP-sorted PDFs), which can misorder faces that cross or
+overlap closely; `drawText = FALSE` or `fmt = "eps"` keep the exact order.
 }
 \examples{
 rgl.open(width = 200, height = 150, offscreen = TRUE)

@@ -237,6 +237,8 @@ void Device::postscript(const std::string& path, vtk::VectorFormat format, bool 
     frameCurrent_ = false;
     vtk::exportVector(window_, renderer_, prefix, format, text);
   }
+  // The exporter's last render drew the window without the shapes.
+  if (!window_.offscreen()) window_.render();
   if (format == vtk::VectorFormat::Tex) retargetTexInclude(temporary, prefix, path);
   struct stat written {};
   if (stat(temporary.c_str(), &written) != 0 || written.st_size == 0) {

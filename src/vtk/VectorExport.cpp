@@ -455,8 +455,9 @@ void exportVector(RenderWindow& window, const SceneRenderer& scene, const std::s
   exporter->SetTitle("rglvtk");
   exporter->CompressOff();           // the file has the name it was given
   // Back to front as classic RGL asked GL2PS: a BSP tree, which splits
-  // faces that cross. GL2PS 1.4.2 writes text in a BSP-sorted PDF as
-  // streaks of lines, so PDFs with text are sorted by each primitive's depth.
+  // faces that cross. GL2PS 1.4.2 turns the text of a BSP-sorted PDF into
+  // streaks of lines (and VTK's text-as-path PDF code writes broken files),
+  // so PDFs with text are sorted by each primitive's mean depth instead.
   if (format == VectorFormat::Pdf && text) {
     exporter->SetSortToSimple();
   } else {
