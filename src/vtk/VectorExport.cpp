@@ -52,11 +52,12 @@ Vec3 unit(const Vec3& v) {
   return n > 0 ? Vec3{v[0] / n, v[1] / n, v[2] / n} : Vec3{0, 0, 1};
 }
 
-// A directional light in eye coordinates: the unit direction towards it and
-// its colour (VTK uses the diffuse colour for the specular term too).
+// A directional light in eye coordinates: the unit direction towards it,
+// its diffuse colour and its own specular colour (ShapeActors uses it too).
 struct EyeLight {
   Vec3 towards;
   std::array<double, 3> color;
+  std::array<double, 3> specular;
 };
 
 // One primitive for GL2PS, in window coordinates (pixels, depth in [0, 1]).
@@ -104,8 +105,9 @@ class Vectorizer {
         towards = unit(rotate(towards));
       }  // camera lights: camera-light coordinates are eye coordinates
       const double* c = light->GetDiffuseColor();
+      const double* sc = light->GetSpecularColor();
       const double i = light->GetIntensity();
-      lights_.push_back({towards, {c[0] * i, c[1] * i, c[2] * i}});
+      lights_.push_back({towards, {c[0] * i, c[1] * i, c[2] * i}, {sc[0] * i, sc[1] * i, sc[2] * i}});
     }
   }
 
@@ -158,7 +160,7 @@ class Vectorizer {
       double rgba[4];
       base(point, cell, rgba);
       const std::size_t k = static_cast<std::size_t>(point);
-      return vertex(pts.window[k], shade(look, {0, 0, 1}, towardsEye(pts.eye[k]), rgba));
+      return vertex(pts.window[k], shade(look, {0, 0, 1}, rgba));
     };
 
     vtkIdType npts = 0;
@@ -225,7 +227,7 @@ class Vectorizer {
         double rgba[4];
         base(ids[k], cellId, rgba);
         const std::size_t at = static_cast<std::size_t>(ids[k]);
-        corner.push_back(vertex(pts.window[at], shade(look, n, towardsEye(pts.eye[at]), rgba)));
+        corner.push_back(vertex(pts.window[at], shade(look, n, rgba)));
       }
       if (representation == VTK_POINTS) {
         for (const GL2PSvertex& v : corner) primitives_.push_back({GL2PS_POINT, {v}, size});
@@ -263,7 +265,6 @@ class Vectorizer {
   }
 
  private:
-  static Vec3 towardsEye(const Vec3& eye) { return unit({-eye[0], -eye[1], -eye[2]}); }
 
   static Vec3 tupleOf(vtkDataArray* a, vtkIdType i) {
     double t[3] = {0, 0, 0};
@@ -341,23 +342,21 @@ class Vectorizer {
     return out;
   }
 
-  // The lighting of VTK's shaders with directional lights, per vertex.
-  std::array<double, 4> shade(const Look& look, const Vec3& normal, const Vec3& toEye,
-                              const double rgba[4]) const {
+  // The lighting the shapes are drawn with (ShapeActors), per vertex:
+  // OpenGL's directional lights with an infinite viewer (Blinn's half vector
+  // between the light and the view direction, +z in eye coordinates).
+  std::array<double, 4> shade(const Look& look, const Vec3& normal, const double rgba[4]) const {
     if (!look.lit) return {rgba[0], rgba[1], rgba[2], rgba[3]};
     std::array<double, 4> out{look.ambient[0], look.ambient[1], look.ambient[2], rgba[3]};
     for (const EyeLight& l : lights_) {
       const double diffuse = std::max(0.0, dot(normal, l.towards));
       if (diffuse <= 0) continue;
-      // VTK's specular term: the light reflected about the normal, against
-      // the direction from the vertex to the eye.
-      const double nl = dot(normal, l.towards);
-      const Vec3 reflected = {2 * nl * normal[0] - l.towards[0], 2 * nl * normal[1] - l.towards[1],
-                              2 * nl * normal[2] - l.towards[2]};
-      const double specular = std::pow(std::max(0.0, dot(reflected, toEye)), look.power);
+      const Vec3 half = unit({l.towards[0], l.towards[1], l.towards[2] + 1.0});
+      const double nh = std::max(0.0, dot(normal, half));
+      const double specular = look.power > 0 ? std::pow(nh, look.power) : 1.0;
       for (int k = 0; k < 3; ++k) {
         const std::size_t u = static_cast<std::size_t>(k);
-        out[u] += l.color[u] * (rgba[k] * diffuse + look.specular[u] * specular);
+        out[u] += l.color[u] * rgba[k] * diffuse + l.specular[u] * look.specular[u] * specular;
       }
     }
     for (int k = 0; k < 3; ++k) out[static_cast<std::size_t>(k)] = std::min(1.0, out[static_cast<std::size_t>(k)]);

@@ -193,7 +193,7 @@ test_that("classic adj places text like justify, and any fraction in between", {
   quarter <- text_box(adj = 0.25)
   left <- text_box(adj = 0)
   width <- left[["right"]] - left[["left"]]
-  expect_equal(quarter[["left"]], left[["left"]] - width / 4, tolerance = 2.5, scale = 1)
+  expect_lte(abs(quarter[["left"]] - (left[["left"]] - width / 4)), 2.5)
   # A second value moves the text vertically: adj = c(0.5, 0) puts it above.
   up <- text_box(adj = c(0.5, 0))
   centred <- text_box()

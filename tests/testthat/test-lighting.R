@@ -103,7 +103,7 @@ test_that("a flat lit face has one colour: no radial hot spot", {
   spec <- h[3]^50
   diffuse <- l[3]
   expected <- pmin(255, round(255 * (c(1, 165 / 255, 0) * diffuse + spec)))
-  expect_equal(as.numeric(face[40, 40, ]), expected, tolerance = 1.5 / 255, scale = 255)
+  expect_lte(max(abs(as.numeric(face[40, 40, ]) - expected)), 1.5)
 })
 
 test_that("a light's specular colour colours the highlight", {
@@ -114,7 +114,7 @@ test_that("a light's specular colour colours the highlight", {
   rgl.viewpoint(theta = 0, phi = 0)
   img <- snapshot_pixels("black-specular")
   # Facing the headlight: diffuse only, the material's colour.
-  expect_equal(as.numeric(img[64, 64, ]), c(255, 165, 0), tolerance = 1.5 / 255, scale = 255)
+  expect_lte(max(abs(as.numeric(img[64, 64, ]) - c(255, 165, 0))), 1.5)
 })
 
 test_that("the bbox takes its material: emission shows without lights", {
