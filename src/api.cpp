@@ -275,42 +275,37 @@ static std::shared_ptr<const rglvtk::model::Image> textureOf(const rglvtk::model
   return rglvtk::device::readPng(m.texture);
 }
 
-// [[Rcpp::export(rng = false)]]
-int rglvtk_spheres_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z,
-                       Rcpp::NumericVector radius, Rcpp::NumericMatrix rgb,
-                       Rcpp::NumericVector alpha, Rcpp::List material) {
+// Spheres and sprites: centres with a radius, colour and alpha each.
+template <typename Set>
+int addCentredShape(const Rcpp::NumericVector& x, const Rcpp::NumericVector& y,
+                    const Rcpp::NumericVector& z, const Rcpp::NumericVector& radius,
+                    const Rcpp::NumericMatrix& rgb, const Rcpp::NumericVector& alpha,
+                    const Rcpp::List& material) {
   if (x.size() != y.size() || x.size() != z.size()) {
     throw std::invalid_argument("'x', 'y' and 'z' must have the same length");
   }
   const rglvtk::model::Material m = toMaterial(material);
   auto texture = textureOf(m);  // before the device: a bad file changes nothing
   rglvtk::device::Device& device = manager().currentDevice();
-  auto shape = std::make_shared<const rglvtk::model::SphereSet>(
-      rglvtk::model::SphereSet::fromCoordinates(
-          x.begin(), y.begin(), z.begin(), static_cast<std::size_t>(x.size()),
-          std::vector<double>(radius.begin(), radius.end()), toColorSpec(rgb, alpha), m,
-          texture));
+  auto shape = std::make_shared<const Set>(Set::fromCoordinates(
+      x.begin(), y.begin(), z.begin(), static_cast<std::size_t>(x.size()),
+      std::vector<double>(radius.begin(), radius.end()), toColorSpec(rgb, alpha), m, texture));
   return pushAndShow(device, StackType::Shapes,
                      [&](rglvtk::model::Scene& scene) { return scene.pushShape(shape); });
+}
+
+// [[Rcpp::export(rng = false)]]
+int rglvtk_spheres_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z,
+                       Rcpp::NumericVector radius, Rcpp::NumericMatrix rgb,
+                       Rcpp::NumericVector alpha, Rcpp::List material) {
+  return addCentredShape<rglvtk::model::SphereSet>(x, y, z, radius, rgb, alpha, material);
 }
 
 // [[Rcpp::export(rng = false)]]
 int rglvtk_sprites_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z,
                        Rcpp::NumericVector radius, Rcpp::NumericMatrix rgb,
                        Rcpp::NumericVector alpha, Rcpp::List material) {
-  if (x.size() != y.size() || x.size() != z.size()) {
-    throw std::invalid_argument("'x', 'y' and 'z' must have the same length");
-  }
-  const rglvtk::model::Material m = toMaterial(material);
-  auto texture = textureOf(m);  // before the device: a bad file changes nothing
-  rglvtk::device::Device& device = manager().currentDevice();
-  auto shape = std::make_shared<const rglvtk::model::SpriteSet>(
-      rglvtk::model::SpriteSet::fromCoordinates(
-          x.begin(), y.begin(), z.begin(), static_cast<std::size_t>(x.size()),
-          std::vector<double>(radius.begin(), radius.end()), toColorSpec(rgb, alpha), m,
-          texture));
-  return pushAndShow(device, StackType::Shapes,
-                     [&](rglvtk::model::Scene& scene) { return scene.pushShape(shape); });
+  return addCentredShape<rglvtk::model::SpriteSet>(x, y, z, radius, rgb, alpha, material);
 }
 
 // [[Rcpp::export(rng = false)]]

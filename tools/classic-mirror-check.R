@@ -276,6 +276,9 @@ driver_code <- function(side, script, tree, png_file, status_file) {
       "  rgl::rgl.open(...)",
       "  par3d(windowRect = c(0, 0, 256, 256))",
       "  for (i in 1:50) if (all(par3d('viewport')[3:4] == 256)) break else Sys.sleep(0.1)",
+      # SPEC 3: rglvtk's new devices are black where RGL's were grey (0.3); the
+      # comparison starts both from black, as tools/classic-references.R does.
+      "  rgl.bg(color = 'black')",
       "}",
       common,
       "suppressWarnings({",

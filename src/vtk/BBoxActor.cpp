@@ -21,6 +21,7 @@
 #include "model/Primitive.h"
 #include "vtk/Messages.h"
 #include "vtk/ShapeActors.h"
+#include "vtk/TextLabels.h"
 
 namespace rglvtk {
 namespace vtk {
@@ -172,7 +173,7 @@ void BBoxActor::Impl::setLabels(const std::vector<std::pair<model::Vec3, std::st
     labels.pop_back();
   }
   while (labels.size() < wanted.size()) {
-    auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+    auto label = newLabel();
     vtkTextProperty* p = label->GetTextProperty();
     if (!fontFile.empty()) {
       p->SetFontFamily(VTK_FONT_FILE);

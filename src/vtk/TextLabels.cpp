@@ -2,7 +2,11 @@
 
 #include <cmath>
 
+#include <vtkActor.h>
 #include <vtkBillboardTextActor3D.h>
+#include <vtkNew.h>
+#include <vtkPropCollection.h>
+#include <vtkProperty.h>
 #include <vtkSmartPointer.h>
 #include <vtkTextProperty.h>
 #include <vtkTextRenderer.h>
@@ -27,6 +31,17 @@ bool justifyByVtk(vtkTextProperty* p, model::Adjust adj) {
 }
 
 }  // namespace
+
+vtkSmartPointer<vtkBillboardTextActor3D> newLabel() {
+  auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+  vtkNew<vtkPropCollection> parts;
+  label->GetActors(parts);
+  parts->InitTraversal();
+  while (vtkProp* part = parts->GetNextProp()) {
+    if (auto* actor = vtkActor::SafeDownCast(part)) actor->GetProperty()->LightingOff();
+  }
+  return label;
+}
 
 void sizeLabel(vtkBillboardTextActor3D* label, int pixels, model::Adjust adj) {
   vtkTextProperty* p = label->GetTextProperty();
@@ -53,7 +68,7 @@ ShapeDrawing textDrawing(const model::TextSet& texts, const std::string& fontFil
   ShapeDrawing d;
   const std::vector<double>& at = texts.anchors();
   for (std::size_t i = 0; i < texts.texts().size(); ++i) {
-    auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+    auto label = newLabel();
     label->SetInput(texts.texts()[i].c_str());
     label->SetPosition(at[3 * i], at[3 * i + 1], at[3 * i + 2]);
     vtkTextProperty* p = label->GetTextProperty();

@@ -1,6 +1,8 @@
 #pragma once
 #include <string>
 
+#include <vtkSmartPointer.h>
+
 #include "model/Texts.h"
 #include "vtk/ShapeActors.h"
 
@@ -13,6 +15,11 @@ namespace vtk {
 // fixed pixel size (vtkBillboardTextActor3D). `fontFile` names a TrueType
 // font (VTK's built-in font has no Greek); empty: VTK's Arial.
 ShapeDrawing textDrawing(const model::TextSet& texts, const std::string& fontFile, int pixels);
+
+// A new screen-aligned label. VTK draws it as a textured quad whose actor is
+// lit like any other, so a light away from the viewer greyed white text:
+// labels are unlit, as RGL's were.
+vtkSmartPointer<vtkBillboardTextActor3D> newLabel();
 
 // Sets a label's pixel size (supersampling scales it) and places it against
 // its anchor by `adj`.

@@ -146,3 +146,15 @@ test_that("the default material colour is white, as in every RGL release", {
   img <- snapshot_pixels("default-colour")
   expect_equal(as.numeric(img[32, 32, ]), c(255, 255, 255))
 })
+
+test_that("labels are not lit: white text stays white whatever the lights", {
+  local_device(200, 80)
+  rgl.clear("lights")
+  rgl.light(theta = 20, phi = 60)  # away from the viewer
+  rgl.points(c(-1, 1), c(0, 0), c(0, 0), color = "black", lit = FALSE)
+  rgl.texts(0, 0, 0, "MMMM", color = "white")
+  rgl.bbox(color = c("black", "white"), lit = FALSE, xlen = 2, ylen = 0, zlen = 0)
+  img <- snapshot_pixels("unlit-text")
+  expect_equal(max(img[, , 2]), 255)
+  expect_gt(sum(img[, , 1] == 255 & img[, , 2] == 255 & img[, , 3] == 255), 40)
+})
