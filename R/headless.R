@@ -41,6 +41,12 @@ ensure_display <- function(offscreen) {
 }
 
 xvfb_program <- function() {
+  chosen <- getOption("rglvtk.xvfb")
+  if (!is.null(chosen) && !(is.character(chosen) && length(chosen) == 1L && !is.na(chosen) &&
+                            nzchar(chosen) && file.exists(chosen))) {
+    stop(sprintf("options(rglvtk.xvfb = %s) names no program; set it to the path of Xvfb",
+                 paste(deparse(chosen), collapse = "")), call. = FALSE)
+  }
   program <- getOption("rglvtk.xvfb", unname(Sys.which("Xvfb")))
   if (!is.character(program) || length(program) != 1L || is.na(program)) return("")
   if (nzchar(program) && !file.exists(program)) return("")

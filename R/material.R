@@ -22,7 +22,7 @@
 #' @param smooth `TRUE` interpolates colours across faces (Gouraud); `FALSE`
 #'   fills each face with its last vertex's colour (OpenGL's provoking
 #'   vertex, as RGL shipped it; the thesis prints the first).
-#' @param texture Path of a PNG file, or `NULL`. Spheres, surfaces, sprites and the
+#' @param texture Path of a PNG file (a regular file), or `NULL`. Spheres, surfaces, sprites and the
 #'   background sphere take it; points, lines, triangles and quads ignore it.
 #' @param front,back How the front (counter-clockwise) and back sides of faces
 #'   are drawn: `"fill"`, `"line"`, `"point"` or `"cull"` (not drawn); the

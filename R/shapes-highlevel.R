@@ -107,7 +107,8 @@ rgl.surface <- function(x, z, y, ...) {
 #' text is `NA` or whose anchor is not finite is skipped.
 #'
 #' @inheritParams rgl.primitives
-#' @param text Labels, recycled to the number of anchors.
+#' @param text Labels, recycled to the number of anchors; UTF-8 (invalid UTF-8
+#'   is an error).
 #' @param adj Horizontal adjustment, or horizontal and vertical (classic
 #'   RGL's argument; the vertical one defaults to 0.5).
 #' @param justify The thesis's `"left"`, `"center"` (or `"centre"`) or
@@ -126,6 +127,10 @@ rgl.texts <- function(x, y = NULL, z = NULL, text, adj = 0.5, justify, ...) {
   if (missing(text) || length(text) == 0L) stop_arg("text", "must hold at least one label")
   if (!is.atomic(text)) stop_arg("text", "must be a character vector")
   text <- enc2utf8(as.character(text))
+  bad <- which(!is.na(text) & !validUTF8(text))
+  if (length(bad)) {
+    stop_arg("text", sprintf("holds invalid UTF-8 (label %s)", paste(utils::head(bad, 3), collapse = ", ")))
+  }
   n <- length(xyz$x)
   if (n %% length(text) != 0L && n > 0) {
     stop_arg("text", sprintf("has %d labels, which do not recycle to %d anchors",

@@ -43,7 +43,7 @@ is translucent.}
 fills each face with its last vertex's colour (OpenGL's provoking
 vertex, as RGL shipped it; the thesis prints the first).}
 
-\item{texture}{Path of a PNG file, or `NULL`. Spheres, surfaces, sprites and the
+\item{texture}{Path of a PNG file (a regular file), or `NULL`. Spheres, surfaces, sprites and the
 background sphere take it; points, lines, triangles and quads ignore it.}
 
 \item{front, back}{How the front (counter-clockwise) and back sides of faces

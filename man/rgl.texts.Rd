@@ -10,7 +10,8 @@ rgl.texts(x, y = NULL, z = NULL, text, adj = 0.5, justify, ...)
 \item{x, y, z}{Coordinates, as [grDevices::xyz.coords()] takes them: three
 vectors, or a matrix, list or data frame in `x`.}
 
-\item{text}{Labels, recycled to the number of anchors.}
+\item{text}{Labels, recycled to the number of anchors; UTF-8 (invalid UTF-8
+is an error).}
 
 \item{adj}{Horizontal adjustment, or horizontal and vertical (classic
 RGL's argument; the vertical one defaults to 0.5).}

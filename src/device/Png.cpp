@@ -8,6 +8,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include <sys/stat.h>
+
 #include "device/AtomicFile.h"
 
 namespace rglvtk {
@@ -103,6 +105,16 @@ namespace rglvtk {
 namespace device {
 
 std::shared_ptr<const model::Image> readPng(const std::string& path) {
+  // Opening a FIFO (or a device) for reading blocks until a writer comes:
+  // only regular files are read.
+  struct stat info;
+  if (stat(path.c_str(), &info) != 0) {
+    throw std::invalid_argument("cannot read the texture '" + path + "': " + strerror(errno));
+  }
+  if (!S_ISREG(info.st_mode)) {
+    throw std::invalid_argument("'texture' must name a regular file; '" + path +
+                                "' is a directory, FIFO, socket or device");
+  }
   std::FILE* file = std::fopen(path.c_str(), "rb");
   if (file == nullptr) {
     throw std::invalid_argument("cannot read the texture '" + path + "': " + strerror(errno));

@@ -53,6 +53,19 @@ test_that("on-screen windows without any display are a clear error, R survives",
 })
 
 test_that("without Xvfb and without a display the error says how to install it", {
+  # No Xvfb on the PATH (Rscript itself is started by its full path).
+  res <- run_r(c(
+    "r <- tryCatch(rgl.open(30, 20), error = conditionMessage)",
+    "cat('result:', r, '\\n')",
+    "cat('cur', rgl.cur(), '\\n')"
+  ), env = c("DISPLAY=", "PATH=/nonexistent"))
+  expect_identical(res$status, 0L, info = res$output)
+  expect_match(res$output, "Xvfb is not installed")
+  expect_match(res$output, "apt-get install xvfb")
+  expect_match(res$output, "cur 0")
+})
+
+test_that("an rglvtk.xvfb option that names no program is an error naming the option", {
   res <- run_r(c(
     "options(rglvtk.xvfb = '/nonexistent/Xvfb')",
     "r <- tryCatch(rgl.open(30, 20), error = conditionMessage)",
@@ -60,8 +73,7 @@ test_that("without Xvfb and without a display the error says how to install it",
     "cat('cur', rgl.cur(), '\\n')"
   ), env = "DISPLAY=")
   expect_identical(res$status, 0L, info = res$output)
-  expect_match(res$output, "Xvfb is not installed")
-  expect_match(res$output, "apt-get install xvfb")
+  expect_match(res$output, "options\\(rglvtk.xvfb = \"/nonexistent/Xvfb\"\\) names no program")
   expect_match(res$output, "cur 0")
 })
 
