@@ -4,6 +4,8 @@
 
 fuzz_script <- function(calls, seed, dir) {
   c(sprintf("set.seed(%d); calls <- %d; dir <- '%s'", seed, calls, dir),
+    # Files the fuzzer names ("#12345", "lights") land in its own directory.
+    "setwd(dir)",
     "options(rglvtk.display = 'private', warn = 1)",
     "texture_ok <- file.path(dir, 'ok.png'); png::writePNG(array(0.5, c(4, 4, 3)), texture_ok)",
     "texture_bad <- file.path(dir, 'bad.png'); writeLines('not a png', texture_bad)",
@@ -23,6 +25,10 @@ fuzz_script <- function(calls, seed, dir) {
     "  rgl.viewpoint = rgl.viewpoint, rgl.light = rgl.light, rgl.bg = rgl.bg,",
     "  rgl.bbox = rgl.bbox, rgl.pop = rgl.pop, rgl.clear = rgl.clear, rgl.set = rgl.set,",
     "  rgl.snapshot = rgl.snapshot, rgl.quality = rgl.quality,",
+  "  rgl.sprites = rgl.sprites, rgl.abclines = rgl.abclines, rgl.planes = rgl.planes,",
+  "  rgl.clipplanes = rgl.clipplanes, rgl.pixels = rgl.pixels, rgl.postscript = rgl.postscript,",
+  "  rgl.projection = rgl.projection, rgl.user2window = rgl.user2window,",
+  "  rgl.window2user = rgl.window2user, rgl.bringtotop = rgl.bringtotop,",
     "  rgl.open = function(...) rgl.open(..., offscreen = TRUE), rgl.close = function(...) rgl.close())",
     "scene <- function() if (rgl.cur() > 0) rgl.scene() else NULL",
     "failures <- 0; unchanged <- 0; changed_on_error <- character()",
