@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <stdexcept>
+#include <utility>
 
-#include "model/TextureImage.h"
 
 namespace rglvtk {
 namespace model {
@@ -14,33 +13,10 @@ SpriteSet SpriteSet::fromCoordinates(const double* x, const double* y, const dou
                                      std::size_t n, const std::vector<double>& radius,
                                      const ColorSpec& colors, const Material& material,
                                      std::shared_ptr<const Image> texture) {
-  colors.check();
-  if (radius.empty()) throw std::invalid_argument("'radius' must have at least one value");
+  // The bounds: a sphere of half the square's diagonal holds it however it turns.
   SpriteSet s;
-  s.kind_ = ShapeKind::Sprites;
-  s.material_ = material;
-  s.texture_ = textureImage(texture, material.textype);
-  s.translucent_ = colors.translucent() || (s.texture_ && translucentTexels(*s.texture_));
-  const bool uniform = colors.uniform();
-  const double halfDiagonal = 0.5 * std::sqrt(2.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double r = radius[i % radius.size()];
-    if (!std::isfinite(x[i]) || !std::isfinite(y[i]) || !std::isfinite(z[i]) ||
-        !std::isfinite(r) || r < 0) {
-      ++s.dropped_;
-      continue;
-    }
-    s.centres_.insert(s.centres_.end(), {x[i], y[i], z[i]});
-    s.sizes_.push_back(r);
-    // Recycled by the sprite's position in the user's data.
-    if (!uniform) colors.appendBytes(i, s.rgba_);
-    const double e = r * halfDiagonal;
-    const double lo[3] = {x[i] - e, y[i] - e, z[i] - e};
-    const double hi[3] = {x[i] + e, y[i] + e, z[i] + e};
-    s.bounds_.add(lo);
-    s.bounds_.add(hi);
-  }
-  s.uniformColor_ = colors.at(0);
+  s.fill(ShapeKind::Sprites, x, y, z, n, radius, colors, material, std::move(texture),
+         0.5 * std::sqrt(2.0));
   return s;
 }
 

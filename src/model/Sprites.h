@@ -3,7 +3,7 @@
 #include <memory>
 #include <vector>
 
-#include "model/Shape.h"
+#include "model/CentredSet.h"
 #include "model/geom.h"
 
 namespace rglvtk {
@@ -15,7 +15,7 @@ namespace model {
 // distance in a perspective view. Radius, colour and alpha are recycled, one
 // per sprite; a sprite with a non-finite centre or radius is dropped. The
 // bounds hold each square however it turns: a sphere of half its diagonal.
-class SpriteSet : public Shape {
+class SpriteSet : public CentredSet {
  public:
   static SpriteSet fromCoordinates(const double* x, const double* y, const double* z,
                                    std::size_t n, const std::vector<double>& radius,
@@ -25,13 +25,7 @@ class SpriteSet : public Shape {
   std::size_t vertexCount() const override { return 4 * sizes_.size(); }
   std::size_t primitiveCount() const override { return sizes_.size(); }
 
-  const std::vector<double>& centres() const { return centres_; }  // xyz interleaved
-  const std::vector<double>& sizes() const { return sizes_; }      // sides
-  // RGBA bytes per sprite; empty when all have uniformColor().
-  const std::vector<std::uint8_t>& rgba() const { return rgba_; }
-  const Color& uniformColor() const { return uniformColor_; }
-  // The texture image as it modulates the colour (model/TextureImage.h).
-  const std::shared_ptr<const Image>& texture() const { return texture_; }
+  const std::vector<double>& sizes() const { return sizes_; }  // sides
 
   // The four corners of every sprite for a camera whose screen axes are
   // `right` and `up` (unit vectors, world coordinates), counter-clockwise as
@@ -47,13 +41,6 @@ class SpriteSet : public Shape {
   // translucent sprites, since they all lie parallel to the screen. Ties keep
   // the data's order.
   std::vector<std::uint32_t> farToNear(const Vec3& towardsEye) const;
-
- private:
-  std::vector<double> centres_;
-  std::vector<double> sizes_;
-  std::vector<std::uint8_t> rgba_;
-  Color uniformColor_;
-  std::shared_ptr<const Image> texture_;
 };
 
 // The screen axes of a camera looking along -towardsEye with view-up `up`:

@@ -225,11 +225,9 @@ void BBoxActor::Impl::buildTicks() {
   setLabels(wanted);
 }
 
-void BBoxActor::updateForView(const model::Vec3& eye, const model::Vec3& towardsEye,
-                              bool orthographic) {
+void BBoxActor::updateForView(const model::Vec3& eye, const model::Vec3& towardsEye) {
   Impl& s = *impl_;
   if (s.box.empty) return;
-  (void)orthographic;
   // As RGL draws it, in perspective too: the faces and edges the view
   // direction sees (with the eye inside the box's slab along an axis, both
   // faces of that axis would be far faces for the eye point; RGL draws one).

@@ -29,7 +29,9 @@ class BBoxActor {
   // After every change of the shapes: the box to decorate (the data bounds).
   void setBox(const model::Bounds& box);
   // Before each render.
-  void updateForView(const model::Vec3& eye, const model::Vec3& towardsEye, bool orthographic);
+  // Before each render: the faces and edges follow the view direction, in
+  // perspective too, as RGL's do.
+  void updateForView(const model::Vec3& eye, const model::Vec3& towardsEye);
   // Line width and label size times `scale` (supersampling).
   void setPixelScale(double scale);
   // The box's faces are lit and fogged like shapes (ShapeActors).

@@ -41,6 +41,8 @@ vtkSmartPointer<vtkCellArray> fixedSizeCells(std::size_t vertices, std::size_t p
   return cells;
 }
 
+}  // namespace
+
 vtkSmartPointer<vtkCellArray> makeCells(std::size_t vertices, std::size_t per) {
   // 32-bit indices halve the memory of the index arrays when they suffice.
   // Not for points: VTK builds its index buffer cell by cell, and reads
@@ -53,7 +55,6 @@ vtkSmartPointer<vtkCellArray> makeCells(std::size_t vertices, std::size_t per) {
   return fixedSizeCells<vtkTypeInt64Array>(vertices, per);
 }
 
-}  // namespace
 
 ShapeDrawing primitiveDrawing(const PrimitiveShape& shape) {
   const std::size_t n = shape.vertexCount();

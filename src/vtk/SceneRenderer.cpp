@@ -139,7 +139,7 @@ void SceneRenderer::Impl::updateForView() {
     if (entry.second->fogged()) entry.second->setFogRange(range[0], range[1], ortho);
   }
   if (bbox) {
-    bbox->updateForView(eye, towards, ortho);
+    bbox->updateForView(eye, towards);
     bbox->setFogRange(range[0], range[1], ortho);
   }
 }

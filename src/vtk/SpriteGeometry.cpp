@@ -1,7 +1,6 @@
 #include "vtk/SpriteGeometry.h"
 
 #include <cstdint>
-#include <limits>
 #include <memory>
 
 #include <vtkCellArray.h>
@@ -11,28 +10,14 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkTypeInt32Array.h>
-#include <vtkTypeInt64Array.h>
 #include <vtkUnsignedCharArray.h>
 
+#include "vtk/PrimitiveGeometry.h"
 #include "vtk/Texture.h"
 
 namespace rglvtk {
 namespace vtk {
 namespace {
-
-// The quads 0-1-2-3, 4-5-6-7, ... over an implicit connectivity.
-template <typename ArrayT>
-vtkSmartPointer<vtkCellArray> quadCells(std::size_t vertices) {
-  using IndexT = typename ArrayT::ValueType;
-  vtkNew<ArrayT> connectivity;
-  connectivity->SetNumberOfValues(static_cast<vtkIdType>(vertices));
-  IndexT* c = connectivity->GetPointer(0);
-  for (std::size_t i = 0; i < vertices; ++i) c[i] = static_cast<IndexT>(i);
-  auto cells = vtkSmartPointer<vtkCellArray>::New();
-  cells->SetData(4, connectivity);
-  return cells;
-}
 
 // What the per-render update changes, and the camera axes it last used.
 struct SpriteView {
@@ -127,11 +112,7 @@ ShapeDrawing spriteDrawing(const model::SpriteSet& s) {
   vtkNew<vtkPoints> points;
   points->SetData(view->coordinates);
   data->SetPoints(points);
-  if (vertices < static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
-    data->SetPolys(quadCells<vtkTypeInt32Array>(vertices));
-  } else {
-    data->SetPolys(quadCells<vtkTypeInt64Array>(vertices));
-  }
+  data->SetPolys(makeCells(vertices, 4));  // the quads 0-1-2-3, 4-5-6-7, ...
 
   if (m.lit) {
     view->normals = vtkSmartPointer<vtkFloatArray>::New();
