@@ -31,7 +31,8 @@
 #' @export
 rgl.pop <- function(type = "shapes", id = 0) {
   types <- check_scene_types(type)
-  if (!is.numeric(id) || length(id) == 0L || anyNA(id) || any(id != round(id)) || any(id < 0)) {
+  if (!is.numeric(id) || length(id) == 0L || anyNA(id) || any(id != round(id)) || any(id < 0) ||
+      any(id > .Machine$integer.max)) {
     stop_arg("id", "must be whole numbers >= 0 (0: the top of the stack)")
   }
   ensure_device()

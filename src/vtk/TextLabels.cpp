@@ -1,5 +1,6 @@
 #include "vtk/TextLabels.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <vtkActor.h>
@@ -59,8 +60,11 @@ void sizeLabel(vtkBillboardTextActor3D* label, int pixels, model::Adjust adj) {
   }
   const double w = box[1] - box[0] + 1;
   const double h = box[3] - box[2] + 1;
-  int offset[2] = {static_cast<int>(std::lround(-adj.x * w)),
-                   static_cast<int>(std::lround(-adj.y * h))};
+  // Huge adj values stay representable (a label far off screen).
+  auto toPixels = [](double v) {
+    return static_cast<int>(std::lround(std::clamp(v, -1e6, 1e6)));
+  };
+  int offset[2] = {toPixels(-adj.x * w), toPixels(-adj.y * h)};
   label->SetDisplayOffset(offset);
 }
 

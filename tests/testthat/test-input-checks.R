@@ -28,3 +28,13 @@ test_that("a label with invalid UTF-8 is an error naming text", {
   expect_equal(nrow(rgl.ids()), 0)
   expect_silent(rgl.texts(0, 0, 0, "fine"))
 })
+
+test_that("extreme adj values and ids are handled, not undefined", {
+  close_all()
+  local_device(32, 32)
+  expect_silent(rgl.texts(0, 0, 0, "far", adj = c(1e300, -1e300)))
+  expect_silent(rgl.snapshot(tempfile(fileext = ".png")))
+  expect_error(rgl.pop(id = 1e10), "'id' must be whole numbers >= 0")
+  expect_error(rgl.pop(id = -1), "'id'")
+  expect_equal(nrow(rgl.ids()), 1)
+})
