@@ -482,7 +482,8 @@ int rglvtk_bbox_set(Rcpp::List x, Rcpp::List y, Rcpp::List z, double marklen, bo
   deco.fontFile = fontFile;
   deco.fontSize = fontSize;
   rglvtk::device::Device& device = manager().currentDevice();
-  const std::optional<rglvtk::model::BBoxDecoration> previous = device.scene().bbox();
+  std::optional<rglvtk::model::BBoxDecoration> previous;
+  if (device.scene().bbox()) previous = *device.scene().bbox();
   return replaceAndShow(
       device, [&](rglvtk::model::Scene& scene) { return scene.setBBox(deco); },
       [&](rglvtk::model::Scene& scene) {

@@ -19,12 +19,38 @@ Device::Device(int id, std::shared_ptr<XDisplay> display, int width, int height,
       window_(display_->handle(), width, height, offscreen, "RGL device " + std::to_string(id)) {
   window_.addRenderer(renderer_);
   if (!offscreen) {
-    interactor_ = std::make_unique<vtk::WindowInteractor>(
-        window_, interactor, [this] { return scene_.viewpoint(); },
-        [this](const model::Viewpoint& vp) {
-          scene_.updateViewpoint(vp);
-          changed();
-        });
+    // Navigation may outlive the subscene it began in: an id that is gone
+    // reads as a viewpoint that takes no input and changes nothing.
+    vtk::Navigation nav;
+    nav.subsceneAt = [this](int x, int y) {
+      int w = 0, h = 0;
+      window_.size(w, h);
+      return scene_.subsceneAt(x, y, w, h);
+    };
+    nav.viewpoint = [this](int id) {
+      if (scene_.findSubscene(id) == nullptr) {
+        model::Viewpoint none;
+        none.interactive = false;
+        return none;
+      }
+      return scene_.viewpointOf(id);
+    };
+    nav.setViewpoint = [this](int id, const model::Viewpoint& vp) { navigated(id, vp); };
+    nav.cameraMoved = [this](int id, const model::CameraPose& pose) {
+      if (scene_.findSubscene(id) == nullptr) return;
+      const model::Viewpoint vp = scene_.viewpointOf(id);
+      if (!vp.interactive) {
+        changed();  // the camera goes back to the model's
+        return;
+      }
+      int w = 0, h = 0;
+      window_.size(w, h);
+      const model::PixelRect r = scene_.pixelViewport(id, w, h);
+      navigated(id, model::viewpointForPose(vp, scene_.framingBoundsOf(id), r.width, r.height,
+                                            pose));
+    };
+    interactor_ = std::make_unique<vtk::WindowInteractor>(window_, interactor, renderer_,
+                                                          std::move(nav));
     display_->requestCloseMessages(window_.xWindow());
   }
   changed();
@@ -79,8 +105,19 @@ void Device::renderNow() {
 }
 
 void Device::dispatchInput(void* xEvent) {
-  if (!interactor_ || !alive() || !scene_.viewpoint().interactive) return;
+  if (!interactor_ || !alive()) return;
   interactor_->dispatch(xEvent);
+}
+
+void Device::navigated(int id, const model::Viewpoint& vp) {
+  const model::Subscene* s = scene_.findSubscene(id);
+  if (s == nullptr) return;
+  scene_.updateViewpoint(id, vp);
+  // rgl's par3d("listeners"): the subscenes that move with this one.
+  for (int other : s->listeners()) {
+    if (other != id && scene_.findSubscene(other) != nullptr) scene_.updateViewpoint(other, vp);
+  }
+  changed();
 }
 
 void Device::resized(int width, int height) {
@@ -188,9 +225,12 @@ Device::Pixels Device::pixels(int x, int y, int width, int height, bool color, b
 model::Projection Device::projection() const {
   int width = 0, height = 0;
   window_.size(width, height);
-  return model::projectionOf(
-      model::frameCamera(scene_.viewpoint(), scene_.framingBounds(), width, height), width,
-      height);
+  const model::PixelRect r = scene_.pixelViewport(scene_.currentId(), width, height);
+  model::Projection p = model::projectionOf(
+      model::frameCamera(scene_.viewpoint(), scene_.framingBounds(), r.width, r.height), r.width,
+      r.height);
+  p.viewport = {r.x, r.y, r.width, r.height};
+  return p;
 }
 
 void Device::postscript(const std::string& path, vtk::VectorFormat format, bool text) {

@@ -52,7 +52,7 @@ class Device {
   // has finished it: what a snapshot does before its read-back. For timing.
   void renderNow();
   // Mouse and keyboard input of the shown window (an XEvent*), for the
-  // interactor; ignored while the viewpoint is not interactive.
+  // interactor (which ignores subscenes whose viewpoint is not interactive).
   void dispatchInput(void* xEvent);
   // The window manager gave the shown window a new size.
   void resized(int width, int height);
@@ -83,6 +83,8 @@ class Device {
   void vtkCameraMatrices(std::array<double, 16>& model, std::array<double, 16>& proj);
 
  private:
+  // The mouse moved the viewpoint of subscene `id` (and its listeners).
+  void navigated(int id, const model::Viewpoint& vp);
   void sync();
   // Sync and render; the offscreen frame is then current (frameCurrent_).
   void renderFrame();

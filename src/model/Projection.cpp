@@ -17,23 +17,6 @@ Vec3 normalized(const Vec3& v) {
 
 }  // namespace
 
-Matrix4 Matrix4::identity() {
-  Matrix4 out;
-  for (int i = 0; i < 4; ++i) out.at(i, i) = 1.0;
-  return out;
-}
-
-Matrix4 multiply(const Matrix4& a, const Matrix4& b) {
-  Matrix4 out;
-  for (int r = 0; r < 4; ++r) {
-    for (int c = 0; c < 4; ++c) {
-      double s = 0.0;
-      for (int k = 0; k < 4; ++k) s += a.at(r, k) * b.at(k, c);
-      out.at(r, c) = s;
-    }
-  }
-  return out;
-}
 
 Matrix4 lookAt(const Vec3& eye, const Vec3& target, const Vec3& up) {
   // Rows: the camera's right, up and backward axes; then the eye moved to 0.
@@ -74,7 +57,7 @@ Projection projectionOf(const CameraFrame& camera, int width, int height) {
   if (width <= 0 || height <= 0) throw std::invalid_argument("the window has no pixels");
   Projection p;
   p.viewport = {0, 0, width, height};
-  p.model = lookAt(camera.position, camera.focalPoint, camera.viewUp);
+  p.model = multiply(lookAt(camera.position, camera.focalPoint, camera.viewUp), camera.modelMatrix);
   // Half of the smaller side, on the near plane (perspective) or in world
   // units (orthographic); the larger side follows the window's aspect.
   const double smaller = camera.orthographic

@@ -6,16 +6,6 @@
 namespace rglvtk {
 namespace model {
 
-// A 4 x 4 matrix of doubles, row-major: at(row, column).
-struct Matrix4 {
-  std::array<double, 16> m{};
-  double& at(int row, int column) { return m[static_cast<std::size_t>(4 * row + column)]; }
-  double at(int row, int column) const { return m[static_cast<std::size_t>(4 * row + column)]; }
-  static Matrix4 identity();
-};
-
-Matrix4 multiply(const Matrix4& a, const Matrix4& b);
-
 // What OpenGL's fixed-function pipeline (and classic RGL's rgl.projection())
 // calls the modelview and projection matrices, and the viewport in pixels:
 // eye = model * (x, y, z, 1); clip = proj * eye; window coordinates are

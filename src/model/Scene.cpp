@@ -9,7 +9,22 @@
 namespace rglvtk {
 namespace model {
 
+namespace {
+
+std::size_t clipPlaneCount(const Shape& shape) {
+  return shape.kind() == ShapeKind::ClipPlanes
+             ? static_cast<const ClipPlaneSet&>(shape).planes().size()
+             : 0;
+}
+
+}  // namespace
+
 Scene::Scene() {
+  rootId_ = nextId_++;
+  Subscene root;
+  root.id_ = rootId_;
+  subscenes_.emplace(rootId_, std::move(root));
+  currentId_ = rootId_;
   // RGL as shipped: a new device looks with a 90 degree field of view until
   // rgl.viewpoint() is called (whose own default is 60).
   Viewpoint first;
@@ -19,66 +34,383 @@ Scene::Scene() {
   pushLight(Light{});
 }
 
-int Scene::setBackground(const Background& bg) {
-  background_ = bg;
-  backgroundId_ = nextId_++;
+// --- the tree ----------------------------------------------------------------
+
+const Subscene* Scene::findSubscene(int id) const {
+  const auto it = subscenes_.find(id);
+  return it == subscenes_.end() ? nullptr : &it->second;
+}
+
+const Subscene& Scene::subscene(int id) const {
+  const Subscene* s = findSubscene(id);
+  if (s == nullptr) throw std::invalid_argument("there is no subscene " + std::to_string(id));
+  return *s;
+}
+
+Subscene& Scene::mutableSubscene(int id) {
+  return const_cast<Subscene&>(subscene(id));
+}
+
+void Scene::setCurrent(int id) {
+  subscene(id);
+  currentId_ = id;
+}
+
+void Scene::collectSubtree(int id, std::vector<int>& out) const {
+  out.push_back(id);
+  for (int child : subscene(id).children()) collectSubtree(child, out);
+}
+
+std::vector<int> Scene::subsceneIds() const {
+  std::vector<int> out;
+  collectSubtree(rootId_, out);
+  return out;
+}
+
+int Scene::addSubscene(int parent, const Embeddings& embeddings, bool ignoreExtent) {
+  Subscene& p = mutableSubscene(parent);
+  if (embeddings.mouse == Embedding::Modify) {
+    throw std::invalid_argument("the mouse embedding cannot be 'modify'");
+  }
+  Subscene s;
+  s.id_ = nextId_++;
+  s.parent_ = parent;
+  s.embeddings_ = embeddings;
+  s.ignoreExtent_ = ignoreExtent;
+  // Its own viewpoint starts as the view it is made in.
+  s.viewpoint_ = viewpointOf(parent);
+  s.viewpointId_ = nextId_++;
+  p.children_.push_back(s.id_);
+  const int id = s.id_;
+  subscenes_.emplace(id, std::move(s));
   ++revision_;
-  return backgroundId_;
+  return id;
+}
+
+void Scene::setViewport(int id, const Viewport& viewport) {
+  if (!(viewport.width > 0) || !(viewport.height > 0)) {
+    throw std::invalid_argument("a viewport needs a positive width and height");
+  }
+  mutableSubscene(id).viewport_ = viewport;
+  ++revision_;
+}
+
+void Scene::setEmbeddings(int id, const Embeddings& embeddings) {
+  Subscene& s = mutableSubscene(id);
+  if (embeddings.mouse == Embedding::Modify) {
+    throw std::invalid_argument("the mouse embedding cannot be 'modify'");
+  }
+  if (id == rootId_ && (embeddings.viewport != Embedding::Replace ||
+                        embeddings.projection != Embedding::Replace ||
+                        embeddings.model != Embedding::Replace)) {
+    throw std::invalid_argument("the root subscene has no parent to inherit from");
+  }
+  s.embeddings_ = embeddings;
+  ++revision_;
+}
+
+void Scene::setListeners(int id, const std::vector<int>& listeners) {
+  for (int l : listeners) subscene(l);
+  mutableSubscene(id).listeners_ = listeners;
+}
+
+int Scene::modelSource(int id) const {
+  const Subscene* s = &subscene(id);
+  while (s->parent() != 0 && s->embeddings().model == Embedding::Inherit) {
+    s = &subscene(s->parent());
+  }
+  return s->id();
+}
+
+int Scene::projectionSource(int id) const {
+  const Subscene* s = &subscene(id);
+  while (s->parent() != 0 && s->embeddings().projection == Embedding::Inherit) {
+    s = &subscene(s->parent());
+  }
+  return s->id();
+}
+
+Viewpoint Scene::viewpointOf(int id) const {
+  const Subscene& s = subscene(id);
+  const Subscene& m = subscene(modelSource(id));
+  const Subscene& p = subscene(projectionSource(id));
+  Viewpoint vp = m.ownViewpoint();
+  if (m.embeddings().model == Embedding::Modify && m.parent() != 0) {
+    // "modify": the parent's orbit, then this subscene's own user matrix.
+    const Viewpoint outer = viewpointOf(m.parent());
+    const Matrix4 inner = vp.userMatrix;
+    vp = outer;
+    vp.userMatrix = multiply(outer.userMatrix, inner);
+  }
+  vp.fov = p.ownViewpoint().fov;
+  vp.zoom = p.ownViewpoint().zoom;
+  vp.interactive = s.ownViewpoint().interactive && m.ownViewpoint().interactive;
+  return vp;
+}
+
+Bounds Scene::extentOf(int id) const {
+  const Subscene& s = subscene(id);
+  Bounds b = s.dataBounds();
+  for (int child : s.children()) {
+    if (!subscene(child).ignoreExtent()) b.add(extentOf(child));
+  }
+  return b;
+}
+
+Bounds Scene::framingBoundsOf(int id) const {
+  const Subscene& p = subscene(projectionSource(id));
+  const Bounds data = extentOf(p.id());
+  return p.bbox() ? decoratedBounds(*p.bbox(), data) : data;
+}
+
+const Background& Scene::backgroundOf(int id) const {
+  const Subscene* s = &subscene(id);
+  while (s->background() == nullptr) s = &subscene(s->parent());
+  return *s->background();
+}
+
+PixelRect Scene::pixelViewport(int id, int windowWidth, int windowHeight) const {
+  const Subscene& s = subscene(id);
+  PixelRect outer{0, 0, windowWidth, windowHeight};
+  if (s.parent() != 0 && s.embeddings().viewport != Embedding::Replace) {
+    outer = pixelViewport(s.parent(), windowWidth, windowHeight);
+  }
+  const Viewport& v = s.parent() != 0 && s.embeddings().viewport == Embedding::Inherit
+                          ? Viewport{}
+                          : s.viewport();
+  PixelRect r;
+  r.x = outer.x + static_cast<int>(v.x * outer.width);
+  r.y = outer.y + static_cast<int>(v.y * outer.height);
+  r.width = std::max(1, static_cast<int>(v.width * outer.width));
+  r.height = std::max(1, static_cast<int>(v.height * outer.height));
+  return r;
+}
+
+int Scene::subsceneAt(int x, int y, int windowWidth, int windowHeight) const {
+  int found = 0;
+  for (int id : subsceneIds()) {
+    if (pixelViewport(id, windowWidth, windowHeight).contains(x, y)) found = id;
+  }
+  return found;
+}
+
+void Scene::updateViewpoint(int id, const Viewpoint& vp) {
+  Subscene& m = mutableSubscene(modelSource(id));
+  Subscene& p = mutableSubscene(projectionSource(id));
+  // The orbit and user matrix go to the model source, fov and zoom to the
+  // projection source; each keeps the rest of its own.
+  const Viewpoint before = m.viewpoint_;
+  m.viewpoint_ = vp;
+  m.viewpoint_.interactive = before.interactive;
+  if (&p != &m) {
+    m.viewpoint_.fov = before.fov;
+    m.viewpoint_.zoom = before.zoom;
+  }
+  p.viewpoint_.fov = vp.fov;
+  p.viewpoint_.zoom = vp.zoom;
+  ++revision_;
+}
+
+// --- the registry --------------------------------------------------------------
+
+std::optional<ObjectType> Scene::typeOf(int id) const {
+  if (subscenes_.count(id) != 0) return ObjectType::Subscene;
+  const auto it = objects_.find(id);
+  if (it == objects_.end()) return std::nullopt;
+  return it->second.type;
+}
+
+void Scene::place(Subscene& s, int id, const Object& object) {
+  switch (object.type) {
+    case ObjectType::Shape: {
+      const std::size_t planes = clipPlaneCount(*object.shape);
+      if (planes > 0 && s.clipPlanes_.size() + planes > kMaxClipPlanes) {
+        throw std::length_error("a scene holds at most " + std::to_string(kMaxClipPlanes) +
+                                " clip planes; it has " + std::to_string(s.clipPlanes_.size()) +
+                                " and " + std::to_string(planes) + " more were given");
+      }
+      s.shapes_.push_back({id, object.shape});
+      s.unclippedBounds_.add(object.shape->bounds());
+      if (planes > 0) {
+        s.recomputeBounds();
+      } else {
+        s.dataBounds_ = clipBounds(s.unclippedBounds_, s.clipPlanes_);
+      }
+      break;
+    }
+    case ObjectType::Light:
+      if (s.lights_.size() >= kMaxLights) {
+        throw std::length_error("a scene holds at most " + std::to_string(kMaxLights) +
+                                " lights; remove one with rgl.pop(\"lights\") first");
+      }
+      s.lights_.push_back({id, object.light});
+      break;
+    case ObjectType::BBox:
+      s.bbox_ = object.bbox;
+      s.bboxId_ = id;
+      break;
+    case ObjectType::Background:
+      s.background_ = object.background;
+      s.backgroundId_ = id;
+      break;
+    case ObjectType::Subscene:
+      throw std::invalid_argument("a subscene cannot be added to another");
+  }
+}
+
+bool Scene::unplace(Subscene& s, int id) {
+  auto byId = [id](const auto& e) { return e.id == id; };
+  const auto shape = std::find_if(s.shapes_.begin(), s.shapes_.end(), byId);
+  if (shape != s.shapes_.end()) {
+    s.shapes_.erase(shape);
+    s.recomputeBounds();
+    return true;
+  }
+  const auto light = std::find_if(s.lights_.begin(), s.lights_.end(), byId);
+  if (light != s.lights_.end()) {
+    s.lights_.erase(light);
+    return true;
+  }
+  if (s.bboxId_ == id && id != 0) {
+    s.bbox_.reset();
+    s.bboxId_ = 0;
+    return true;
+  }
+  if (s.backgroundId_ == id && id != 0) {
+    if (s.id_ == rootId_) return false;  // the root keeps its background
+    s.background_.reset();
+    s.backgroundId_ = 0;
+    return true;
+  }
+  return false;
+}
+
+void Scene::forgetUnused(const std::vector<int>& ids) {
+  for (int id : ids) {
+    const bool used = std::any_of(subscenes_.begin(), subscenes_.end(),
+                                  [id](const auto& s) { return s.second.contains(id); });
+    if (!used) objects_.erase(id);
+  }
+}
+
+void Scene::addToSubscene(int to, int id) {
+  Subscene& s = mutableSubscene(to);
+  const auto it = objects_.find(id);
+  if (it == objects_.end()) {
+    throw std::invalid_argument(subscenes_.count(id) != 0
+                                    ? "a subscene cannot be added to another"
+                                    : "there is no object " + std::to_string(id));
+  }
+  if (s.contains(id)) {
+    throw std::invalid_argument("subscene " + std::to_string(to) + " holds " +
+                                std::to_string(id) + " already");
+  }
+  // Replacing a bbox or background drops the old one where no one else shows it.
+  std::vector<int> replaced;
+  if (it->second.type == ObjectType::BBox && s.bboxId_ != 0) replaced.push_back(s.bboxId_);
+  if (it->second.type == ObjectType::Background && s.backgroundId_ != 0) {
+    replaced.push_back(s.backgroundId_);
+  }
+  place(s, id, it->second);
+  forgetUnused(replaced);
+  ++revision_;
+}
+
+bool Scene::removeFromSubscene(int from, int id) {
+  if (!unplace(mutableSubscene(from), id)) return false;
+  ++revision_;
+  return true;
+}
+
+bool Scene::removeId(int id) {
+  const auto sub = subscenes_.find(id);
+  if (sub != subscenes_.end()) {
+    if (id == rootId_) return false;
+    std::vector<int> gone;
+    collectSubtree(id, gone);
+    const int parent = sub->second.parent();
+    Subscene& p = mutableSubscene(parent);
+    p.children_.erase(std::remove(p.children_.begin(), p.children_.end(), id), p.children_.end());
+    std::vector<int> held;
+    for (int g : gone) {
+      const Subscene& s = subscene(g);
+      for (const auto& e : s.shapes()) held.push_back(e.id);
+      for (const auto& e : s.lights()) held.push_back(e.id);
+      if (s.bboxId() != 0) held.push_back(s.bboxId());
+      if (s.backgroundId() != 0) held.push_back(s.backgroundId());
+      if (g == currentId_) currentId_ = parent;
+    }
+    for (int g : gone) subscenes_.erase(g);
+    for (auto& entry : subscenes_) {
+      auto& l = entry.second.listeners_;
+      for (int g : gone) l.erase(std::remove(l.begin(), l.end(), g), l.end());
+    }
+    forgetUnused(held);
+    ++revision_;
+    return true;
+  }
+  if (objects_.count(id) == 0) return false;
+  // The root's background can be replaced, not removed.
+  if (subscene(rootId_).backgroundId() == id) return false;
+  for (auto& entry : subscenes_) unplace(entry.second, id);
+  objects_.erase(id);
+  ++revision_;
+  return true;
+}
+
+// --- the current subscene ------------------------------------------------------
+
+int Scene::setBackground(const Background& bg) {
+  const int id = nextId_++;
+  Object o{ObjectType::Background, nullptr, nullptr, std::make_shared<const Background>(bg),
+           nullptr};
+  objects_.emplace(id, o);
+  Subscene& s = mutableSubscene(currentId_);
+  const int old = s.backgroundId_;
+  place(s, id, o);
+  forgetUnused({old});
+  ++revision_;
+  return id;
 }
 
 int Scene::setBBox(const BBoxDecoration& bbox) {
-  bbox_ = bbox;
-  bboxId_ = nextId_++;
+  const int id = nextId_++;
+  Object o{ObjectType::BBox, nullptr, nullptr, nullptr,
+           std::make_shared<const BBoxDecoration>(bbox)};
+  objects_.emplace(id, o);
+  Subscene& s = mutableSubscene(currentId_);
+  const int old = s.bboxId_;
+  place(s, id, o);
+  if (old != 0) forgetUnused({old});
   ++revision_;
-  return bboxId_;
-}
-
-Bounds Scene::framingBounds() const {
-  return bbox_ ? decoratedBounds(*bbox_, dataBounds_) : dataBounds_;
+  return id;
 }
 
 int Scene::setViewpoint(const Viewpoint& vp) {
-  viewpoint_ = vp;
-  viewpointId_ = nextId_++;
-  ++revision_;
-  return viewpointId_;
-}
-
-void Scene::updateViewpoint(const Viewpoint& vp) {
-  viewpoint_ = vp;
-  ++revision_;
+  updateViewpoint(currentId_, vp);
+  Subscene& m = mutableSubscene(modelSource(currentId_));
+  m.viewpoint_.interactive = vp.interactive;
+  m.viewpointId_ = nextId_++;
+  return m.viewpointId_;
 }
 
 int Scene::pushShape(std::shared_ptr<const Shape> shape) {
   if (!shape) throw std::invalid_argument("no shape to push");
-  const bool clips = shape->kind() == ShapeKind::ClipPlanes;
-  if (clips) {
-    const auto& more = static_cast<const ClipPlaneSet&>(*shape).planes();
-    if (clipPlanes_.size() + more.size() > kMaxClipPlanes) {
-      throw std::length_error("a scene holds at most " + std::to_string(kMaxClipPlanes) +
-                              " clip planes; it has " + std::to_string(clipPlanes_.size()) +
-                              " and " + std::to_string(more.size()) + " more were given");
-    }
-  }
-  const int id = nextId_++;
-  unclippedBounds_.add(shape->bounds());
-  shapes_.push_back({id, std::move(shape)});
-  if (clips) {
-    recomputeBounds();
-  } else {
-    dataBounds_ = clipBounds(unclippedBounds_, clipPlanes_);
-  }
+  Object o{ObjectType::Shape, std::move(shape), nullptr, nullptr, nullptr};
+  const int id = nextId_;
+  place(mutableSubscene(currentId_), id, o);  // throws before anything changed
+  ++nextId_;
+  objects_.emplace(id, std::move(o));
   ++revision_;
   return id;
 }
 
 int Scene::pushLight(const Light& light) {
-  if (lights_.size() >= kMaxLights) {
-    throw std::length_error("a scene holds at most " + std::to_string(kMaxLights) +
-                            " lights; remove one with rgl.pop(\"lights\") first");
-  }
-  const int id = nextId_++;
-  lights_.push_back({id, std::make_shared<const Light>(light)});
+  Object o{ObjectType::Light, nullptr, std::make_shared<const Light>(light), nullptr, nullptr};
+  const int id = nextId_;
+  place(mutableSubscene(currentId_), id, o);
+  ++nextId_;
+  objects_.emplace(id, std::move(o));
   ++revision_;
   return id;
 }
@@ -88,59 +420,34 @@ bool Scene::pop(StackType type) { return remove(type, false); }
 bool Scene::clear(StackType type) { return remove(type, true); }
 
 bool Scene::remove(StackType type, bool all) {
+  Subscene& s = mutableSubscene(currentId_);
+  std::vector<int> gone;
   switch (type) {
     case StackType::Shapes:
-      if (shapes_.empty()) return false;
-      shapes_.erase(all ? shapes_.begin() : shapes_.end() - 1, shapes_.end());
-      recomputeBounds();
+      if (s.shapes_.empty()) return false;
+      for (auto it = all ? s.shapes_.begin() : s.shapes_.end() - 1; it != s.shapes_.end(); ++it) {
+        gone.push_back(it->id);
+      }
+      s.shapes_.erase(all ? s.shapes_.begin() : s.shapes_.end() - 1, s.shapes_.end());
+      s.recomputeBounds();
       break;
     case StackType::Lights:
-      if (lights_.empty()) return false;
-      lights_.erase(all ? lights_.begin() : lights_.end() - 1, lights_.end());
+      if (s.lights_.empty()) return false;
+      for (auto it = all ? s.lights_.begin() : s.lights_.end() - 1; it != s.lights_.end(); ++it) {
+        gone.push_back(it->id);
+      }
+      s.lights_.erase(all ? s.lights_.begin() : s.lights_.end() - 1, s.lights_.end());
       break;
     case StackType::BBox:  // a slot: popping and clearing are the same
-      if (!bbox_) return false;
-      bbox_.reset();
-      bboxId_ = 0;
+      if (!s.bbox_) return false;
+      gone.push_back(s.bboxId_);
+      s.bbox_.reset();
+      s.bboxId_ = 0;
       break;
   }
+  forgetUnused(gone);
   ++revision_;
   return true;
-}
-
-bool Scene::removeId(int id) {
-  auto byId = [id](const auto& e) { return e.id == id; };
-  const auto shape = std::find_if(shapes_.begin(), shapes_.end(), byId);
-  if (shape != shapes_.end()) {
-    shapes_.erase(shape);
-    recomputeBounds();
-  } else {
-    const auto light = std::find_if(lights_.begin(), lights_.end(), byId);
-    if (light == lights_.end()) return false;
-    lights_.erase(light);
-  }
-  ++revision_;
-  return true;
-}
-
-bool Scene::hasTranslucentShapes() const {
-  for (const auto& e : shapes_) {
-    if (e.object->translucent()) return true;
-  }
-  return false;
-}
-
-void Scene::recomputeBounds() {
-  unclippedBounds_ = Bounds{};
-  clipPlanes_.clear();
-  for (const auto& e : shapes_) {
-    unclippedBounds_.add(e.object->bounds());
-    if (e.object->kind() == ShapeKind::ClipPlanes) {
-      const auto& planes = static_cast<const ClipPlaneSet&>(*e.object).planes();
-      clipPlanes_.insert(clipPlanes_.end(), planes.begin(), planes.end());
-    }
-  }
-  dataBounds_ = clipBounds(unclippedBounds_, clipPlanes_);
 }
 
 }  // namespace model

@@ -1,18 +1,13 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
-#include <optional>
-
-#include "model/BBox.h"
-#include "model/Background.h"
-#include "model/Clipping.h"
-#include "model/Light.h"
-#include "model/Shape.h"
-#include "model/Viewpoint.h"
-#include "model/geom.h"
+#include "model/Subscene.h"
 
 namespace rglvtk {
 namespace model {
@@ -20,16 +15,14 @@ namespace model {
 // What rgl.pop() and rgl.clear() act on (thesis 4.4.2).
 enum class StackType { Shapes, Lights, BBox };
 
-// An object on a stack, with the id rgl.ids() reports.
-template <typename T>
-struct Entry {
-  int id;
-  std::shared_ptr<const T> object;
-};
+// What an id in a scene names (rgl's ids3d() types).
+enum class ObjectType { Shape, Light, BBox, Background, Subscene };
 
-// The scene database of one device (thesis 4.3.2, SPEC 3): single-object
-// slots for viewpoint and background, stacks of shapes and lights. Pure C++:
-// no VTK, no R. Ids count up from 1 per scene and are never reused.
+// The scene database of one device (thesis 4.3.2, SPEC 3, rgl 1.x): a
+// registry of objects by id and a tree of subscenes that show them. The
+// thesis's calls (push, pop, clear, the viewpoint and background slots)
+// act on the current subscene, the root unless another was chosen. Pure
+// C++: no VTK, no R. Ids count up from 1 per scene and are never reused.
 class Scene {
  public:
   static constexpr std::size_t kMaxLights = 8;
@@ -37,24 +30,83 @@ class Scene {
   static constexpr std::size_t kMaxClipPlanes = 6;
 
   // A new device's scene: classic RGL's first viewpoint (phi 15, fov 90), a
-  // black background and one headlight.
+  // black background and one headlight, in the root subscene.
   Scene();
 
-  const Background& background() const { return background_; }
-  // Replaces the background; returns its new id.
+  // --- the subscene tree ---------------------------------------------------
+  int rootId() const { return rootId_; }
+  int currentId() const { return currentId_; }
+  // Throws std::invalid_argument when `id` is no subscene of this scene.
+  void setCurrent(int id);
+  const Subscene& subscene(int id) const;
+  const Subscene* findSubscene(int id) const;
+  const Subscene& current() const { return subscene(currentId_); }
+  // Every subscene, parents before children, siblings in the order they
+  // were made: the order they are drawn in.
+  std::vector<int> subsceneIds() const;
+  // A new child of `parent` with its own copy of the parent's viewpoint
+  // and nothing in it; the current subscene does not change.
+  int addSubscene(int parent, const Embeddings& embeddings, bool ignoreExtent);
+  void setViewport(int id, const Viewport& viewport);
+  void setEmbeddings(int id, const Embeddings& embeddings);
+  void setListeners(int id, const std::vector<int>& listeners);
+
+  // What subscene `id` draws with, after its embeddings: the orbit and
+  // user matrix of its model source, fov and zoom of its projection source.
+  Viewpoint viewpointOf(int id) const;
+  // The subscene whose viewpoint holds the model (orbit) part for `id`,
+  // and the one holding the projection part.
+  int modelSource(int id) const;
+  int projectionSource(int id) const;
+  // What the camera of `id` frames: the data of its projection source and
+  // of the children that count in its extent, or the decorated box.
+  Bounds framingBoundsOf(int id) const;
+  // The shapes' bounds of `id` and of its children that count in its extent.
+  Bounds extentOf(int id) const;
+  // The background `id` shows: its own or its nearest ancestor's (whose
+  // colour is the fog colour of the subscene).
+  const Background& backgroundOf(int id) const;
+  PixelRect pixelViewport(int id, int windowWidth, int windowHeight) const;
+  // The subscene a mouse event at window pixel (x, y) goes to: the last
+  // drawn that contains it, then up its "inherit" mouse embeddings. 0 when
+  // none does.
+  int subsceneAt(int x, int y, int windowWidth, int windowHeight) const;
+  // Changes the viewpoint in place (mouse navigation) where `id` takes its
+  // model and projection from: same objects, same ids.
+  void updateViewpoint(int id, const Viewpoint& vp);
+
+  // --- the registry ----------------------------------------------------------
+  std::optional<ObjectType> typeOf(int id) const;
+  // Adds an existing shape, light, bbox or background to subscene `to`.
+  // Throws std::invalid_argument, changing nothing, for an unknown id or
+  // one the subscene holds already, and std::length_error past the limits.
+  void addToSubscene(int to, int id);
+  // Takes an object out of subscene `from`, keeping it in the registry
+  // (rgl's delFromSubscene3d()); false when the subscene did not hold it.
+  bool removeFromSubscene(int from, int id);
+  // Removes an object from the registry and from every subscene; a
+  // subscene other than the root is removed with its descendants (the
+  // current one moves to the removed one's parent). False, changing
+  // nothing, if there is no such object.
+  bool removeId(int id);
+
+  // --- the current subscene: the thesis's scene interface -------------------
+  // The background of the current subscene (inherited when it has none).
+  const Background& background() const { return backgroundOf(currentId_); }
+  // Replaces the current subscene's background; returns its new id.
   int setBackground(const Background& bg);
-  int backgroundId() const { return backgroundId_; }
+  int backgroundId() const { return current().backgroundId(); }
 
   // The optional bounding-box decoration; popping "bbox" removes it.
-  const std::optional<BBoxDecoration>& bbox() const { return bbox_; }
+  const BBoxDecoration* bbox() const { return current().bbox(); }
   int setBBox(const BBoxDecoration& bbox);
-  int bboxId() const { return bboxId_; }
-  const Viewpoint& viewpoint() const { return viewpoint_; }
-  // Replaces the viewpoint; returns its new id.
+  int bboxId() const { return current().bboxId(); }
+  Viewpoint viewpoint() const { return viewpointOf(currentId_); }
+  // Replaces the viewpoint (in the subscenes the current one takes it
+  // from); returns its new id.
   int setViewpoint(const Viewpoint& vp);
-  // Changes the viewpoint in place (mouse navigation): same object, same id.
-  void updateViewpoint(const Viewpoint& vp);
-  int viewpointId() const { return viewpointId_; }
+  void updateViewpoint(const Viewpoint& vp) { updateViewpoint(currentId_, vp); }
+  int viewpointId() const { return subscene(modelSource(currentId_)).viewpointId(); }
 
   // Returns the new object's id. Throws std::length_error, changing
   // nothing, when a clip-plane shape would bring more than kMaxClipPlanes.
@@ -66,41 +118,41 @@ class Scene {
   bool pop(StackType type);
   // Empties the stack; false when it was empty already.
   bool clear(StackType type);
-  // Removes the shape or light with this id wherever it is on its stack
-  // (classic RGL's rgl.pop(id = )); false, changing nothing, if there is none.
-  bool removeId(int id);
 
-  const std::vector<Entry<Shape>>& shapes() const { return shapes_; }
-  const std::vector<Entry<Light>>& lights() const { return lights_; }
+  const std::vector<Entry<Shape>>& shapes() const { return current().shapes(); }
+  const std::vector<Entry<Light>>& lights() const { return current().lights(); }
 
-  // Bounds of all shapes: grown on push, recomputed on pop and clear; with
-  // clip planes, of the part of them that is kept (as rgl does).
-  const Bounds& dataBounds() const { return dataBounds_; }
-  // The planes of every clip-plane shape, oldest first.
-  const std::vector<Plane>& clipPlanes() const { return clipPlanes_; }
-  // What the view frames: the data, or the decorated box with its ticks.
-  Bounds framingBounds() const;
-  bool hasTranslucentShapes() const;
+  const Bounds& dataBounds() const { return current().dataBounds(); }
+  const std::vector<Plane>& clipPlanes() const { return current().clipPlanes(); }
+  Bounds framingBounds() const { return framingBoundsOf(currentId_); }
+  bool hasTranslucentShapes() const { return current().hasTranslucentShapes(); }
 
   // Bumped on every change; the VTK layer syncs when it differs from its own.
   std::uint64_t revision() const { return revision_; }
 
  private:
-  // The top object (all: every object) of a stack; false if it was empty.
-  bool remove(StackType type, bool all);
-  void recomputeBounds();
+  struct Object {
+    ObjectType type;
+    std::shared_ptr<const Shape> shape;
+    std::shared_ptr<const Light> light;
+    std::shared_ptr<const Background> background;
+    std::shared_ptr<const BBoxDecoration> bbox;
+  };
 
-  Viewpoint viewpoint_;
-  int viewpointId_ = 0;
-  Background background_;
-  int backgroundId_ = 0;
-  std::optional<BBoxDecoration> bbox_;
-  int bboxId_ = 0;
-  std::vector<Entry<Shape>> shapes_;
-  std::vector<Entry<Light>> lights_;
-  Bounds dataBounds_;
-  Bounds unclippedBounds_;
-  std::vector<Plane> clipPlanes_;
+  Subscene& mutableSubscene(int id);
+  // Puts a registered object into a subscene, checking the limits first.
+  void place(Subscene& s, int id, const Object& object);
+  // Takes `id` out of `s`; true if it was there.
+  bool unplace(Subscene& s, int id);
+  // Objects no subscene shows any more leave the registry.
+  void forgetUnused(const std::vector<int>& ids);
+  bool remove(StackType type, bool all);
+  void collectSubtree(int id, std::vector<int>& out) const;
+
+  std::map<int, Object> objects_;
+  std::map<int, Subscene> subscenes_;
+  int rootId_ = 0;
+  int currentId_ = 0;
   int nextId_ = 1;
   std::uint64_t revision_ = 1;
 };

@@ -1,5 +1,7 @@
 #include "model/Viewpoint.h"
 
+#include "model/Projection.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -7,6 +9,18 @@ namespace rglvtk {
 namespace model {
 namespace {
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
+}
+
+Matrix4 modelMatrixOf(const Viewpoint& vp, const Vec3& center) {
+  // T(c) U S T(-c): scale and transform about the centre, so that the
+  // identity leaves the thesis's orbit exactly as it was.
+  Matrix4 toOrigin = Matrix4::identity(), back = Matrix4::identity(), s = Matrix4::identity();
+  for (int i = 0; i < 3; ++i) {
+    toOrigin.at(i, 3) = -center[static_cast<std::size_t>(i)];
+    back.at(i, 3) = center[static_cast<std::size_t>(i)];
+    s.at(i, i) = vp.scale[static_cast<std::size_t>(i)];
+  }
+  return multiply(back, multiply(vp.userMatrix, multiply(s, toOrigin)));
 }
 
 CameraFrame frameCamera(const Viewpoint& vp, const Bounds& bounds, int width, int height) {
@@ -31,6 +45,7 @@ CameraFrame frameCamera(const Viewpoint& vp, const Bounds& bounds, int width, in
 
   CameraFrame f;
   f.focalPoint = center;
+  f.modelMatrix = modelMatrixOf(vp, center);
   f.viewUp = orbitUp(vp.theta, phi);
   f.horizontalAngle = width < height;
   if (fov <= 0.0) {
@@ -55,6 +70,50 @@ CameraFrame frameCamera(const Viewpoint& vp, const Bounds& bounds, int width, in
   // A near plane at 0 (fov near 180) would break the depth buffer.
   f.nearPlane = std::max(f.nearPlane, f.farPlane * 1e-6);
   return f;
+}
+
+Viewpoint viewpointForPose(const Viewpoint& vp, const Bounds& bounds, int width, int height,
+                           const CameraPose& pose) {
+  const CameraFrame f = frameCamera(vp, bounds, width, height);
+  Viewpoint out = vp;
+  // The dolly: how much nearer (or, orthographic, how much smaller the
+  // view) the camera came, as a magnification.
+  const double modelDistance = norm(sub(f.position, f.focalPoint));
+  const double poseDistance = norm(sub(pose.position, pose.focalPoint));
+  if (!(poseDistance > 0) || !std::isfinite(poseDistance)) return out;
+  double ratio = 1.0;
+  if (f.orthographic) {
+    const double modelScale = f.parallelScale;
+    if (pose.parallelScale > 0 && std::isfinite(pose.parallelScale)) {
+      // VTK's parallel scale is half the height; the model's half the
+      // smaller side: the ratio of the two is what changed.
+      const double aspect = width < height && width > 0 ? static_cast<double>(height) / width : 1.0;
+      ratio = modelScale * aspect / pose.parallelScale;
+    }
+  } else {
+    ratio = modelDistance / poseDistance;
+  }
+  const double magnify = (1.0 + 9.0 * std::clamp(vp.zoom, 0.0, 1.0)) * ratio;
+  out.zoom = std::clamp((magnify - 1.0) / 9.0, 0.0, 1.0);
+
+  // The camera at the model's distance, looking as the pose looks.
+  const Vec3 back = scale(sub(pose.position, pose.focalPoint), modelDistance / poseDistance);
+  const Vec3 eye = add(pose.focalPoint, back);
+  // modelview = V M = V' M_old, so M = V^-1 V' M_old; then the user matrix
+  // from M = T(c) U S T(-c).
+  const Matrix4 v = lookAt(f.position, f.focalPoint, f.viewUp);
+  const Matrix4 vPose = lookAt(eye, pose.focalPoint, pose.viewUp);
+  const Matrix4 m = multiply(inverseAffine(v), multiply(vPose, f.modelMatrix));
+  Matrix4 toOrigin = Matrix4::identity(), toCentre = Matrix4::identity();
+  Matrix4 unscale = Matrix4::identity();
+  for (int i = 0; i < 3; ++i) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    toOrigin.at(i, 3) = -f.focalPoint[k];
+    toCentre.at(i, 3) = f.focalPoint[k];
+    unscale.at(i, i) = vp.scale[k] != 0 ? 1.0 / vp.scale[k] : 1.0;
+  }
+  out.userMatrix = multiply(toOrigin, multiply(m, multiply(toCentre, unscale)));
+  return out;
 }
 
 }  // namespace model

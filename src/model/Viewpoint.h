@@ -12,6 +12,10 @@ struct Viewpoint {
   double fov = 60.0;   // field of view, degrees, [0, 179]; 0 = orthographic
   double zoom = 0.0;   // [0, 1]; the frustum's extent is divided by 1 + 9 zoom
   bool interactive = true;
+  // rgl 1.x's user matrix and scale: the data is scaled, then transformed
+  // by the matrix, about the centre of what the view frames.
+  Matrix4 userMatrix = Matrix4::identity();
+  Vec3 scale{1.0, 1.0, 1.0};
 };
 
 // Where the camera is and what it sees, ready for any renderer.
@@ -28,12 +32,34 @@ struct CameraFrame {
   double parallelScale = 1.0;
   // True when the smaller side is the width, so the angle is horizontal.
   bool horizontalAngle = false;
+  // Data coordinates to the world the camera above looks at: the
+  // viewpoint's scale and user matrix about the framed centre.
+  Matrix4 modelMatrix = Matrix4::identity();
 };
 
 // The frustum that encloses the bounding sphere of `bounds` (an empty scene
 // uses the unit sphere; zero extent a small positive radius): with
 // a = fov/2, d = r / sin a, near = d - r, far = near + 2r.
+// The viewpoint's data-to-world matrix about `center` (CameraFrame::modelMatrix).
+Matrix4 modelMatrixOf(const Viewpoint& viewpoint, const Vec3& center);
+
 CameraFrame frameCamera(const Viewpoint& viewpoint, const Bounds& bounds, int width, int height);
+
+// Where a camera is, as a renderer's own navigation left it.
+struct CameraPose {
+  Vec3 position{0, 0, 1};
+  Vec3 focalPoint{0, 0, 0};
+  Vec3 viewUp{0, 1, 0};
+  double parallelScale = 1.0;  // orthographic: half the smaller side
+};
+
+// The viewpoint that frames `bounds` the way `pose` looks at it, keeping
+// the orbit, fov and scale of `vp`: a changed distance (dolly) becomes zoom
+// (clamped to [0, 1]), every turn or shift of the camera the user matrix.
+// The inverse of frameCamera for any camera a navigation style can make,
+// so that such a style writes into the model instead of around it.
+Viewpoint viewpointForPose(const Viewpoint& vp, const Bounds& bounds, int width, int height,
+                           const CameraPose& pose);
 
 }  // namespace model
 }  // namespace rglvtk

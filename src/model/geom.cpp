@@ -1,6 +1,8 @@
 #include "model/geom.h"
 
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
 
 namespace rglvtk {
 namespace model {
@@ -78,6 +80,61 @@ Vec3 quadNormal(const double* a, const double* b, const double* c, const double*
   const double length = norm(n);
   if (!(length > 0) || !std::isfinite(length)) return {0, 0, 1};
   return scale(n, 1.0 / length);
+}
+
+Matrix4 Matrix4::identity() {
+  Matrix4 out;
+  for (int i = 0; i < 4; ++i) out.at(i, i) = 1.0;
+  return out;
+}
+
+Matrix4 multiply(const Matrix4& a, const Matrix4& b) {
+  Matrix4 out;
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) {
+      double s = 0.0;
+      for (int k = 0; k < 4; ++k) s += a.at(r, k) * b.at(k, c);
+      out.at(r, c) = s;
+    }
+  }
+  return out;
+}
+
+Vec3 transformPoint(const Matrix4& a, const Vec3& p) {
+  Vec3 out{};
+  for (int r = 0; r < 3; ++r) {
+    out[static_cast<std::size_t>(r)] =
+        a.at(r, 0) * p[0] + a.at(r, 1) * p[1] + a.at(r, 2) * p[2] + a.at(r, 3);
+  }
+  return out;
+}
+
+Matrix4 inverseAffine(const Matrix4& a) {
+  // The 3 x 3 part by its adjugate, then the translation through it.
+  const double m00 = a.at(0, 0), m01 = a.at(0, 1), m02 = a.at(0, 2);
+  const double m10 = a.at(1, 0), m11 = a.at(1, 1), m12 = a.at(1, 2);
+  const double m20 = a.at(2, 0), m21 = a.at(2, 1), m22 = a.at(2, 2);
+  const double c00 = m11 * m22 - m12 * m21, c01 = m02 * m21 - m01 * m22,
+               c02 = m01 * m12 - m02 * m11;
+  const double det = m00 * c00 + m10 * c01 + m20 * c02;
+  if (!std::isfinite(det) || std::fabs(det) < 1e-300) {
+    throw std::invalid_argument("the matrix is singular");
+  }
+  Matrix4 inv = Matrix4::identity();
+  inv.at(0, 0) = c00 / det;
+  inv.at(0, 1) = c01 / det;
+  inv.at(0, 2) = c02 / det;
+  inv.at(1, 0) = (m12 * m20 - m10 * m22) / det;
+  inv.at(1, 1) = (m00 * m22 - m02 * m20) / det;
+  inv.at(1, 2) = (m02 * m10 - m00 * m12) / det;
+  inv.at(2, 0) = (m10 * m21 - m11 * m20) / det;
+  inv.at(2, 1) = (m01 * m20 - m00 * m21) / det;
+  inv.at(2, 2) = (m00 * m11 - m01 * m10) / det;
+  for (int r = 0; r < 3; ++r) {
+    inv.at(r, 3) = -(inv.at(r, 0) * a.at(0, 3) + inv.at(r, 1) * a.at(1, 3) +
+                     inv.at(r, 2) * a.at(2, 3));
+  }
+  return inv;
 }
 
 }  // namespace model

@@ -19,6 +19,22 @@ inline Vec3 cross(const Vec3& a, const Vec3& b) {
 }
 inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
 
+// A 4 x 4 matrix of doubles, row-major: at(row, column).
+struct Matrix4 {
+  std::array<double, 16> m{};
+  double& at(int row, int column) { return m[static_cast<std::size_t>(4 * row + column)]; }
+  double at(int row, int column) const { return m[static_cast<std::size_t>(4 * row + column)]; }
+  static Matrix4 identity();
+};
+
+Matrix4 multiply(const Matrix4& a, const Matrix4& b);
+
+// a * (x, y, z, 1), without the division by w.
+Vec3 transformPoint(const Matrix4& a, const Vec3& p);
+// The inverse of a rigid or scaling transform (any invertible affine one);
+// throws std::invalid_argument when it is singular.
+Matrix4 inverseAffine(const Matrix4& a);
+
 // Axis-aligned bounds; empty until a point is added.
 struct Bounds {
   Vec3 lo{0, 0, 0};

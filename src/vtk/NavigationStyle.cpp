@@ -36,8 +36,17 @@ model::Viewpoint dragViewpoint(model::Viewpoint vp, int button, int dx, int dy, 
   return vp;
 }
 
+int NavigationStyle::targetHere() const {
+  if (!this->Interactor || !navigation.subsceneAt || !navigation.viewpoint) return 0;
+  const int* p = this->Interactor->GetEventPosition();
+  const int id = navigation.subsceneAt(p[0], p[1]);
+  if (id == 0 || !navigation.viewpoint(id).interactive) return 0;
+  return id;
+}
+
 void NavigationStyle::begin(Drag drag) {
-  if (!getViewpoint || !getViewpoint().interactive) return;
+  target_ = targetHere();
+  if (target_ == 0) return;
   drag_ = drag;
   const int* p = this->Interactor->GetEventPosition();
   lastX_ = p[0];
@@ -54,13 +63,13 @@ void NavigationStyle::OnMouseMove() {
   if (dx == 0 && dy == 0) return;
   const int* size = this->Interactor->GetRenderWindow()->GetSize();
   const int button = drag_ == Drag::Turn ? 1 : (drag_ == Drag::Fov ? 2 : 3);
-  apply(dragViewpoint(getViewpoint(), button, dx, dy, size[0], size[1]));
+  apply(dragViewpoint(navigation.viewpoint(target_), button, dx, dy, size[0], size[1]));
 }
 
 void NavigationStyle::wheel(int direction) {
-  if (!getViewpoint) return;
-  model::Viewpoint vp = getViewpoint();
-  if (!vp.interactive) return;
+  target_ = targetHere();
+  if (target_ == 0) return;
+  model::Viewpoint vp = navigation.viewpoint(target_);
   vp.zoom = std::clamp(vp.zoom + 0.05 * direction, 0.0, 1.0);
   apply(vp);
 }
@@ -68,7 +77,7 @@ void NavigationStyle::wheel(int direction) {
 void NavigationStyle::apply(const model::Viewpoint& vp) {
   // Called from VTK's event dispatch: nothing may escape into VTK or R.
   try {
-    if (setViewpoint) setViewpoint(vp);
+    if (navigation.setViewpoint) navigation.setViewpoint(target_, vp);
   } catch (const std::exception& e) {
     pushMessage(std::string("navigation failed: ") + e.what());
     drag_ = Drag::Idle;

@@ -4,22 +4,23 @@
 #include <vtkInteractorStyle.h>
 
 #include "model/Viewpoint.h"
+#include "vtk/WindowInteractor.h"
 
 namespace rglvtk {
 namespace vtk {
 
 // Mouse navigation of thesis table 4.2: left drag turns the viewpoint (x:
 // theta, y: phi), middle drag changes the field of view, right drag the
-// zoom; the wheel zooms too. It edits the scene's Viewpoint object (through
-// the two callbacks), so rgl.scene() reports what the user did, and the
-// camera follows from the model as after any other change.
+// zoom; the wheel zooms too. It edits the Viewpoint of the subscene under
+// the pointer where the drag began (through `navigation`), so rgl.scene()
+// reports what the user did, and the camera follows from the model as
+// after any other change.
 class NavigationStyle : public vtkInteractorStyle {
  public:
   static NavigationStyle* New();
   vtkTypeMacro(NavigationStyle, vtkInteractorStyle);
 
-  std::function<model::Viewpoint()> getViewpoint;
-  std::function<void(const model::Viewpoint&)> setViewpoint;
+  Navigation navigation;
 
   void OnLeftButtonDown() override { begin(Drag::Turn); }
   void OnMiddleButtonDown() override { begin(Drag::Fov); }
@@ -45,10 +46,14 @@ class NavigationStyle : public vtkInteractorStyle {
 
   enum class Drag { Idle, Turn, Fov, Zoom };
   void begin(Drag drag);
+  // The subscene under the event's position, if it takes mouse input.
+  int targetHere() const;
   void end() { drag_ = Drag::Idle; }
   void wheel(int direction);
   void apply(const model::Viewpoint& vp);
 
+  // The subscene being dragged.
+  int target_ = 0;
   Drag drag_ = Drag::Idle;
   int lastX_ = 0;
   int lastY_ = 0;

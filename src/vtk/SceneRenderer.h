@@ -1,10 +1,12 @@
 #pragma once
-#include <array>
-#include <cstdint>
+#include <cstddef>
+#include <map>
 #include <memory>
+#include <vector>
 
 #include "model/Quality.h"
 #include "model/Scene.h"
+#include "vtk/SubsceneRenderer.h"
 
 class vtkRenderer;
 class vtkRenderWindow;
@@ -12,9 +14,10 @@ class vtkRenderWindow;
 namespace rglvtk {
 namespace vtk {
 
-// Keeps one vtkRenderer in step with one model::Scene: adds and removes
-// exactly the actors of shapes that came or went, rebuilds the (at most 8)
-// lights when they changed, and frames the camera (SPEC 4) for the window.
+// Keeps a window's renderers in step with a model::Scene's subscene tree:
+// one SubsceneRenderer per subscene, made and dropped with the subscenes,
+// each in its own viewport, drawn in the tree's order (parents first) in
+// one layer, so that nothing window-wide belongs to any one subscene.
 class SceneRenderer {
  public:
   SceneRenderer();
@@ -25,41 +28,35 @@ class SceneRenderer {
   // Bring the VTK objects up to date; cheap when nothing changed.
   void sync(const model::Scene& scene, int width, int height);
 
+  // The root subscene's renderer (what the exporters and tests read).
   vtkRenderer* renderer() const;
-  // Changes what the device spends on accuracy; applied at the next sync.
+  // Subscene `id`'s renderer, or null before it was synced.
+  vtkRenderer* rendererOf(int id) const;
+  // The subscene drawn by `renderer`, or 0.
+  int subsceneOf(vtkRenderer* renderer) const;
   void setQuality(const model::Quality& quality);
   // Sizes in pixels (points, lines, text) times `scale`: for supersampling.
   void setPixelScale(double scale);
-  // Adds the scene's renderer(s) to the window.
+  // The window the renderers are drawn in.
   void attach(vtkRenderWindow* window);
 
-  // What runs, for rgl.scene(): only what the scene calls for.
-  struct Pipeline {
-    bool translucent = false;
-    bool depthPeeling = false;
-    int peels = 0;
-    double occlusion = 0;
-    bool fxaa = false;
-    bool ssaa = false;
-    bool fifo = false;
-    bool orderedSurface = false;  // one translucent surface drawn back to front
-    bool orderedSprites = false;  // translucent sprites, the only ones, drawn back to front
-    bool backgroundSphere = false;
-    bool bbox = false;
-    std::size_t foggedShapes = 0;
-    std::size_t ambientShaders = 0;
-    std::size_t shapesWithNormals = 0;
-    std::size_t shapesWithTextureCoordinates = 0;
-    std::size_t viewDependentShapes = 0;
-    std::size_t sphereImposters = 0;
-  };
+  // What runs, for rgl.scene(): over every subscene, only what the scene
+  // calls for.
+  using Pipeline = SubsceneRenderer::Pipeline;
   Pipeline pipeline() const;
   // Number of VTK actors drawing shapes (two for faces whose sides differ).
   std::size_t actorCount() const;
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  void arrange();
+
+  vtkRenderWindow* window_ = nullptr;
+  model::Quality quality_;
+  double pixelScale_ = 1.0;
+  int rootId_ = 0;
+  std::map<int, std::unique_ptr<SubsceneRenderer>> subscenes_;
+  std::vector<int> order_;
+  std::vector<vtkRenderer*> arranged_;
 };
 
 }  // namespace vtk

@@ -5,17 +5,21 @@
 #include <X11/Xlib.h>  // before VTK's X interactor header, which uses XEvent
 
 #include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
 #include <vtkCommand.h>
 #include <vtkInteractorStyleJoystickCamera.h>
 #include <vtkInteractorStyleTerrain.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkNew.h>
 #include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkXRenderWindowInteractor.h>
 
 #include "vtk/NavigationStyle.h"
+#include "vtk/Messages.h"
 #include "vtk/RenderWindow.h"
+#include "vtk/SceneRenderer.h"
 
 namespace rglvtk {
 namespace vtk {
@@ -24,16 +28,38 @@ struct WindowInteractor::Impl {
   vtkSmartPointer<vtkXRenderWindowInteractor> interactor;
   vtkSmartPointer<vtkInteractorStyle> style;
   vtkNew<vtkCallbackCommand> ignoreExit;
+  vtkNew<vtkCallbackCommand> cameraMoved;
+  const SceneRenderer* renderers = nullptr;
+  Navigation navigation;
+
+  // After a step of one of VTK's styles: its camera back into the model.
+  void writeBack() {
+    vtkRenderer* r = style->GetCurrentRenderer();
+    if (r == nullptr || !navigation.cameraMoved) return;
+    const int id = renderers->subsceneOf(r);
+    if (id == 0) return;
+    vtkCamera* cam = r->GetActiveCamera();
+    model::CameraPose pose;
+    double v[3];
+    cam->GetPosition(v);
+    pose.position = {v[0], v[1], v[2]};
+    cam->GetFocalPoint(v);
+    pose.focalPoint = {v[0], v[1], v[2]};
+    cam->GetViewUp(v);
+    pose.viewUp = {v[0], v[1], v[2]};
+    pose.parallelScale = cam->GetParallelScale();
+    navigation.cameraMoved(id, pose);
+  }
 };
 
 WindowInteractor::WindowInteractor(RenderWindow& window, const std::string& style,
-                                   std::function<model::Viewpoint()> getViewpoint,
-                                   std::function<void(const model::Viewpoint&)> setViewpoint)
+                                   const SceneRenderer& renderers, Navigation navigation)
     : impl_(std::make_unique<Impl>()) {
+  impl_->renderers = &renderers;
+  impl_->navigation = navigation;
   if (style == "rgl") {
     auto own = vtkSmartPointer<NavigationStyle>::New();
-    own->getViewpoint = std::move(getViewpoint);
-    own->setViewpoint = std::move(setViewpoint);
+    own->navigation = std::move(navigation);
     impl_->style = own;
   } else if (style == "trackball") {
     impl_->style = vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
@@ -43,6 +69,21 @@ WindowInteractor::WindowInteractor(RenderWindow& window, const std::string& styl
     impl_->style = vtkSmartPointer<vtkInteractorStyleTerrain>::New();
   } else {
     throw std::invalid_argument("unknown interactor style '" + style + "'");
+  }
+  if (style != "rgl") {
+    impl_->cameraMoved->SetClientData(impl_.get());
+    impl_->cameraMoved->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+      // Inside VTK's event dispatch: nothing may escape.
+      try {
+        static_cast<Impl*>(self)->writeBack();
+      } catch (const std::exception& e) {
+        pushMessage(std::string("navigation failed: ") + e.what());
+      } catch (...) {
+        pushMessage("navigation failed");
+      }
+    });
+    impl_->style->AddObserver(vtkCommand::InteractionEvent, impl_->cameraMoved);
+    impl_->style->AddObserver(vtkCommand::EndInteractionEvent, impl_->cameraMoved);
   }
   impl_->interactor = vtkSmartPointer<vtkXRenderWindowInteractor>::New();
   impl_->interactor->SetRenderWindow(window.vtkWindow());

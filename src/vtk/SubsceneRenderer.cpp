@@ -1,0 +1,548 @@
+#include "vtk/SubsceneRenderer.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <vector>
+
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkOpenGLFXAAPass.h>
+#include <vtkRenderStepsPass.h>
+#include <vtkCommand.h>
+#include <vtkLight.h>
+#include <vtkLightCollection.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkPlane.h>
+#include <vtkPlaneCollection.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+
+#include "model/Spheres.h"
+#include "model/Viewpoint.h"
+#include "vtk/BBoxActor.h"
+#include "vtk/Messages.h"
+#include "vtk/ShapeActors.h"
+
+namespace rglvtk {
+namespace vtk {
+
+struct SubsceneRenderer::Impl {
+  vtkNew<vtkRenderer> renderer;
+  std::uint64_t syncedRevision = 0;
+  int syncedWidth = 0;
+  int syncedHeight = 0;
+  std::map<int, std::unique_ptr<ShapeActors>> shapes;
+  std::vector<int> lightIds;
+  ShapeActors::Lighting lighting;
+
+  // The background shown (its id; owned or inherited), and with sphere =
+  // TRUE a renderer of its own drawn first in the same viewport, whose
+  // camera shares only the orientation.
+  int backgroundId = 0;
+  bool ownBackground = false;
+  int viewportWidth = 1;
+  int viewportHeight = 1;
+  // The camera's model transform and its inverse (view updates need the
+  // eye in data coordinates).
+  model::Matrix4 dataToWorld = model::Matrix4::identity();
+  model::Matrix4 worldToData = model::Matrix4::identity();
+  model::Background background;
+  vtkSmartPointer<vtkRenderer> sphereRenderer;
+  std::unique_ptr<ShapeActors> sphere;
+
+  int bboxId = 0;
+  std::unique_ptr<BBoxActor> bbox;
+
+  // The bounds abclines and planes were drawn for, and the scene's clip
+  // planes as VTK's mappers take them (null: none).
+  model::Bounds shapeBounds;
+  bool clipPlanesBuilt = false;  // the shapes were built for a clipped scene
+  std::vector<model::Plane> clipPlanes;
+  vtkSmartPointer<vtkPlaneCollection> clipCollection;
+
+  model::Quality quality;
+  bool qualityChanged = true;
+  bool peeling = false;  // in force
+  bool translucent = false;
+  // The scene's one translucent shape is a surface drawn back to front:
+  // exact in one pass, without depth peeling.
+  bool orderedSurface = false;
+  bool orderedSprites = false;
+  bool stepsPass = false;  // a vtkRenderStepsPass is installed
+
+  vtkNew<vtkCallbackCommand> beforeRender;
+  vtkNew<vtkCallbackCommand> beforeBackground;
+
+  void syncShapes(const model::Subscene& scene);
+  void syncClipPlanes(const model::Subscene& scene);
+  bool syncLights(const model::Subscene& scene);
+  void syncBackground(const model::Scene& scene, int id);
+  void syncBBox(const model::Subscene& scene, const model::Bounds& extent);
+  void syncCamera(const model::Scene& scene, int id, int width, int height);
+  void syncViewport(const model::Scene& scene, int id, int width, int height);
+  void configurePasses();
+  void updateForView();
+  void updateBackgroundCamera();
+};
+
+namespace {
+
+template <typename F>
+void guarded(const char* what, F f) {
+  // VTK callbacks: nothing may escape into VTK or R.
+  try {
+    f();
+  } catch (const std::exception& e) {
+    pushMessage(std::string(what) + " failed: " + e.what());
+  } catch (...) {
+    pushMessage(std::string(what) + " failed");
+  }
+}
+
+}  // namespace
+
+SubsceneRenderer::SubsceneRenderer() : impl_(std::make_unique<Impl>()) {
+  vtkRenderer* r = impl_->renderer;
+  // An opaque clear: PNGs are written without alpha and must show the colour.
+  r->SetBackgroundAlpha(1.0);
+  // Only the scene's lights: no automatic headlight when there are none.
+  r->AutomaticLightCreationOff();
+  r->TwoSidedLightingOn();
+  r->LightFollowCameraOn();  // moves viewpoint-relative (camera) lights
+  // Every render, also those VTK's interactors start, first brings the
+  // view-dependent parts of the scene up to date.
+  impl_->beforeRender->SetClientData(impl_.get());
+  impl_->beforeRender->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+    guarded("preparing the render", [self] { static_cast<Impl*>(self)->updateForView(); });
+  });
+  r->AddObserver(vtkCommand::StartEvent, impl_->beforeRender);
+  impl_->beforeBackground->SetClientData(impl_.get());
+  impl_->beforeBackground->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+    guarded("preparing the background",
+            [self] { static_cast<Impl*>(self)->updateBackgroundCamera(); });
+  });
+}
+
+// The window goes first (Device's member order) and removes all renderers.
+SubsceneRenderer::~SubsceneRenderer() = default;
+
+void SubsceneRenderer::Impl::updateForView() {
+  vtkCamera* cam = renderer->GetActiveCamera();
+  double p[3], f[3], range[2], u[3];
+  cam->GetPosition(p);
+  cam->GetFocalPoint(f);
+  cam->GetClippingRange(range);
+  cam->GetViewUp(u);
+  // The shapes live in data coordinates, under the camera's model
+  // transform (the user matrix): so must the eye they face.
+  const model::Vec3 eye = model::transformPoint(worldToData, {p[0], p[1], p[2]});
+  const model::Vec3 towards = model::sub(eye, model::transformPoint(worldToData, {f[0], f[1], f[2]}));
+  const model::Vec3 up = model::sub(model::transformPoint(worldToData, {u[0], u[1], u[2]}),
+                                    model::transformPoint(worldToData, {0, 0, 0}));
+  const bool ortho = cam->GetParallelProjection() != 0;
+  for (auto& entry : shapes) {
+    if (entry.second->needsViewUpdates()) entry.second->updateForView(eye, towards, ortho, up);
+    if (entry.second->fogged()) entry.second->setFogRange(range[0], range[1], ortho);
+  }
+  if (bbox) {
+    bbox->updateForView(eye, towards);
+    bbox->setFogRange(range[0], range[1], ortho);
+  }
+}
+
+void SubsceneRenderer::Impl::updateBackgroundCamera() {
+  if (!sphereRenderer) return;
+  vtkCamera* main = renderer->GetActiveCamera();
+  vtkCamera* cam = sphereRenderer->GetActiveCamera();
+  double p[3], f[3];
+  main->GetPosition(p);
+  main->GetFocalPoint(f);
+  // At the sphere's centre, looking the way the scene's camera looks: the
+  // sphere turns with the view but never moves with it.
+  // In data directions: the sphere turns with the user matrix too.
+  const model::Vec3 o = model::transformPoint(worldToData, {0, 0, 0});
+  const model::Vec3 look =
+      model::sub(model::transformPoint(worldToData, {f[0] - p[0], f[1] - p[1], f[2] - p[2]}), o);
+  const double* wu = main->GetViewUp();
+  const model::Vec3 up = model::sub(model::transformPoint(worldToData, {wu[0], wu[1], wu[2]}), o);
+  cam->SetPosition(0, 0, 0);
+  cam->SetFocalPoint(look[0], look[1], look[2]);
+  cam->SetViewUp(up[0], up[1], up[2]);
+  cam->SetViewAngle(main->GetParallelProjection() ? 60.0 : main->GetViewAngle());
+  cam->SetUseHorizontalViewAngle(main->GetUseHorizontalViewAngle());
+  cam->SetClippingRange(0.01, 10.0);
+  if (sphere && sphere->needsViewUpdates()) {
+    sphere->updateForView({0, 0, 0}, model::scale(look, -1.0), false, up);
+  }
+}
+
+void SubsceneRenderer::Impl::syncShapes(const model::Subscene& scene) {
+  std::set<int> present;
+  for (const auto& e : scene.shapes()) present.insert(e.id);
+  for (auto it = shapes.begin(); it != shapes.end();) {
+    if (present.count(it->first) == 0) {
+      it->second->removeFrom(renderer);
+      it = shapes.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  // Built again: abclines and planes, drawn for the bounds of the other
+  // shapes, when those change; spheres when clip planes come or go (VTK's
+  // clipping planes do not reach the imposters' ray-cast pixels: with clip
+  // planes spheres are meshes).
+  const model::Bounds& b = scene.dataBounds();
+  const bool boundsChanged =
+      b.empty != shapeBounds.empty || b.lo != shapeBounds.lo || b.hi != shapeBounds.hi;
+  const bool clipping = !scene.clipPlanes().empty();
+  const bool clippingChanged = clipping != clipPlanesBuilt;
+  shapeBounds = b;
+  clipPlanesBuilt = clipping;
+  bool rebuilt = false;
+  for (const auto& e : scene.shapes()) {
+    const model::ShapeKind kind = e.object->kind();
+    if (!(boundsChanged && model::clippedToScene(kind)) &&
+        !(clippingChanged && kind == model::ShapeKind::Spheres)) {
+      continue;
+    }
+    auto it = shapes.find(e.id);
+    if (it == shapes.end()) continue;
+    it->second->removeFrom(renderer);
+    shapes.erase(it);
+    rebuilt = true;
+  }
+  model::Quality shapeQuality = quality;
+  if (clipping) shapeQuality.spheres = model::Quality::Spheres::Mesh;
+  for (const auto& e : scene.shapes()) {
+    if (shapes.count(e.id) != 0) continue;
+    auto actors = makeShapeActors(e.object, shapeQuality, scene.dataBounds());
+    actors->setLighting(lighting);
+    actors->setFog(background.fog, background.color);
+    actors->addTo(renderer);
+    shapes.emplace(e.id, std::move(actors));
+  }
+  if (rebuilt) {
+    // The renderer draws in the order actors were added, which FIFO
+    // translucency shows: put the rebuilt ones back in their stack place.
+    for (const auto& e : scene.shapes()) shapes.at(e.id)->removeFrom(renderer);
+    for (const auto& e : scene.shapes()) shapes.at(e.id)->addTo(renderer);
+  }
+}
+
+void SubsceneRenderer::Impl::syncClipPlanes(const model::Subscene& scene) {
+  if (scene.clipPlanes() != clipPlanes) {
+    clipPlanes = scene.clipPlanes();
+    clipCollection = nullptr;
+    if (!clipPlanes.empty()) {
+      // A new collection: the mappers see the change and rebuild their shaders.
+      clipCollection = vtkSmartPointer<vtkPlaneCollection>::New();
+      for (const model::Plane& p : clipPlanes) {
+        // VTK's plane function is n . (x - origin): the origin is the point
+        // of the plane nearest 0, so that it equals a x + b y + c z + d.
+        const double s = -p.offset / model::dot(p.normal, p.normal);
+        vtkNew<vtkPlane> plane;
+        plane->SetNormal(p.normal[0], p.normal[1], p.normal[2]);
+        plane->SetOrigin(s * p.normal[0], s * p.normal[1], s * p.normal[2]);
+        clipCollection->AddItem(plane);
+      }
+    }
+  }
+  for (auto& entry : shapes) entry.second->setClippingPlanes(clipCollection);
+}
+
+bool SubsceneRenderer::Impl::syncLights(const model::Subscene& scene) {
+  std::vector<int> ids;
+  for (const auto& e : scene.lights()) ids.push_back(e.id);
+  if (ids == lightIds) return false;
+  lightIds = ids;
+  renderer->RemoveAllLights();
+  lighting = ShapeActors::Lighting{};
+  for (const auto& e : scene.lights()) {
+    const model::Light& l = *e.object;
+    const model::Vec3 dir = model::orbitDirection(l.theta, l.phi);
+    vtkNew<vtkLight> light;
+    light->SetPositional(false);
+    if (l.viewpointRelative) {
+      // Camera-light coordinates: the camera at (0, 0, 1) looking at 0.
+      light->SetLightTypeToCameraLight();
+    } else {
+      light->SetLightTypeToSceneLight();
+    }
+    light->SetPosition(dir[0], dir[1], dir[2]);
+    light->SetFocalPoint(0, 0, 0);
+    light->SetIntensity(1.0);
+    // VTK's shaders use one colour per light for the diffuse and specular
+    // terms: the diffuse colour. The specular term is computed again with
+    // the light's specular colour (ShapeActors::Lighting).
+    light->SetDiffuseColor(l.diffuse.r, l.diffuse.g, l.diffuse.b);
+    light->SetSpecularColor(l.specular.r, l.specular.g, l.specular.b);
+    light->SetAmbientColor(l.ambient.r, l.ambient.g, l.ambient.b);
+    renderer->AddLight(light);
+    lighting.ambientSum.r += l.ambient.r;
+    lighting.ambientSum.g += l.ambient.g;
+    lighting.ambientSum.b += l.ambient.b;
+    lighting.specular.push_back(l.specular);
+  }
+  if (scene.lights().empty()) {
+    // Without lights VTK stops lighting and shows lit shapes in their full
+    // colour; OpenGL (and RGL) shows them black. A black light keeps VTK
+    // lighting them.
+    vtkNew<vtkLight> black;
+    black->SetPositional(false);
+    black->SetDiffuseColor(0, 0, 0);
+    black->SetSpecularColor(0, 0, 0);
+    black->SetAmbientColor(0, 0, 0);
+    renderer->AddLight(black);
+    lighting.specular.push_back(model::Color{0, 0, 0, 1});
+  }
+  if (sphereRenderer) sphereRenderer->SetLightCollection(renderer->GetLights());
+  return true;
+}
+
+void SubsceneRenderer::Impl::syncBackground(const model::Scene& scene, int id) {
+  // The background this subscene shows: its own, or (for the fog colour
+  // and for nothing else) its nearest ancestor's.
+  const model::Subscene* owner = &scene.subscene(id);
+  while (owner->background() == nullptr) owner = &scene.subscene(owner->parent());
+  const bool own = owner->id() == id;
+  if (owner->backgroundId() == backgroundId && own == ownBackground) return;
+  backgroundId = owner->backgroundId();
+  ownBackground = own;
+  background = *owner->background();
+  const model::Color& c = background.color;
+  renderer->SetBackground(c.r, c.g, c.b);
+  // Without a background of its own a subscene is drawn over the picture
+  // below it, as rgl draws it: neither colour nor depth is cleared.
+  renderer->SetPreserveColorBuffer(own ? 0 : 1);
+  renderer->SetPreserveDepthBuffer(own ? 0 : 1);
+  for (auto& entry : shapes) entry.second->setFog(background.fog, background.color);
+  if (bbox) bbox->setFog(background.fog, background.color);
+
+  if (sphereRenderer) {
+    if (sphere) sphere->removeFrom(sphereRenderer);
+    sphere.reset();
+    sphereRenderer->RemoveObserver(beforeBackground);
+    sphereRenderer = nullptr;
+  }
+  if (!own || !background.sphere) return;
+  // A renderer of its own, drawn just before the subscene's in the same
+  // viewport (SceneRenderer orders them), clears to the colour and draws the
+  // sphere; the subscene's renderer then keeps that colour buffer.
+  sphereRenderer = vtkSmartPointer<vtkRenderer>::New();
+  sphereRenderer->SetBackground(c.r, c.g, c.b);
+  sphereRenderer->SetBackgroundAlpha(1.0);
+  sphereRenderer->AutomaticLightCreationOff();
+  sphereRenderer->TwoSidedLightingOn();
+  sphereRenderer->SetLightCollection(renderer->GetLights());
+  sphereRenderer->InteractiveOff();
+  sphereRenderer->AddObserver(vtkCommand::StartEvent, beforeBackground);
+  renderer->SetPreserveColorBuffer(1);
+
+  model::ColorSpec colors;
+  colors.colors = {background.sphereColor};
+  colors.alphas = {background.sphereColor.a};
+  model::Material m = background.material;
+  m.front = model::FaceStyle::Cull;  // seen from inside: only the back side shows
+  const double origin[3] = {0, 0, 0};
+  auto shape = std::make_shared<const model::SphereSet>(model::SphereSet::fromCoordinates(
+      origin, origin + 1, origin + 2, 1, {1.0}, colors, m, background.texture));
+  sphere = makeShapeActors(shape, quality);
+  sphere->setLighting(lighting);
+  sphere->addTo(sphereRenderer);
+}
+
+void SubsceneRenderer::Impl::syncBBox(const model::Subscene& scene, const model::Bounds& extent) {
+  if (scene.bboxId() != bboxId) {
+    if (bbox) bbox->removeFrom(renderer);
+    bbox.reset();
+    bboxId = scene.bboxId();
+    if (scene.bbox()) {
+      const model::BBoxDecoration& deco = *scene.bbox();
+      bbox = std::make_unique<BBoxActor>(deco, deco.fontFile, deco.fontSize);
+      bbox->setLighting(lighting);
+      bbox->setFog(background.fog, background.color);
+      bbox->addTo(renderer);
+    }
+  }
+  if (bbox) bbox->setBox(extent);
+}
+
+void SubsceneRenderer::Impl::syncViewport(const model::Scene& scene, int id, int width,
+                                          int height) {
+  const model::PixelRect r = scene.pixelViewport(id, width, height);
+  const double w = std::max(width, 1), h = std::max(height, 1);
+  renderer->SetViewport(r.x / w, r.y / h, (r.x + r.width) / w, (r.y + r.height) / h);
+  if (sphereRenderer) sphereRenderer->SetViewport(renderer->GetViewport());
+  viewportWidth = r.width;
+  viewportHeight = r.height;
+}
+
+void SubsceneRenderer::Impl::syncCamera(const model::Scene& scene, int id, int width,
+                                        int height) {
+  const model::CameraFrame f =
+      model::frameCamera(scene.viewpointOf(id), scene.framingBoundsOf(id), width, height);
+  vtkCamera* cam = renderer->GetActiveCamera();
+  cam->SetFocalPoint(f.focalPoint[0], f.focalPoint[1], f.focalPoint[2]);
+  cam->SetPosition(f.position[0], f.position[1], f.position[2]);
+  cam->SetViewUp(f.viewUp[0], f.viewUp[1], f.viewUp[2]);
+  cam->SetParallelProjection(f.orthographic);
+  cam->SetUseHorizontalViewAngle(f.horizontalAngle);
+  if (f.orthographic) {
+    // VTK's parallel scale is always half the height.
+    const double aspect = height > 0 ? static_cast<double>(height) / width : 1.0;
+    cam->SetParallelScale(f.horizontalAngle ? f.parallelScale * aspect : f.parallelScale);
+  } else {
+    cam->SetViewAngle(f.viewAngle);
+  }
+  cam->SetClippingRange(f.nearPlane, f.farPlane);
+  // The user matrix and scale move the data, not the camera: VTK applies
+  // a camera's model transform to every actor it sees.
+  vtkNew<vtkMatrix4x4> m;
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) m->SetElement(r, c, f.modelMatrix.at(r, c));
+  }
+  cam->SetModelTransformMatrix(m);
+  dataToWorld = f.modelMatrix;
+  worldToData = model::inverseAffine(f.modelMatrix);
+}
+
+void SubsceneRenderer::setQuality(const model::Quality& quality) {
+  Impl& s = *impl_;
+  const bool sphereChange = quality.spheres != s.quality.spheres ||
+                            quality.sphereSegments != s.quality.sphereSegments;
+  s.quality = quality;
+  s.qualityChanged = true;
+  if (sphereChange) {
+    // Spheres are built for one way of drawing them: build them all again.
+    for (auto& entry : s.shapes) entry.second->removeFrom(s.renderer);
+    s.shapes.clear();
+    s.backgroundId = 0;
+  }
+  s.syncedRevision = 0;
+}
+
+// Pay for what the scene uses: depth peeling only while it holds a
+// translucent shape, anti-aliasing only when asked for.
+void SubsceneRenderer::Impl::configurePasses() {
+  const bool fifo = quality.transparency == model::Quality::Transparency::Fifo;
+  // Exact translucency: one translucent height-field surface (the common
+  // case: a translucent persp() surface over opaque shapes) or one set of
+  // translucent sprites (particles) is drawn back to front in one pass;
+  // anything else is depth-peeled.
+  ShapeActors* only = nullptr;
+  std::size_t translucentShapes = 0;
+  for (auto& entry : shapes) {
+    if (entry.second->translucent()) {
+      ++translucentShapes;
+      only = entry.second.get();
+    }
+  }
+  const bool ordered = !fifo && translucentShapes == 1 && only->orderable();
+  for (auto& entry : shapes) entry.second->setOrdered(ordered && entry.second.get() == only);
+  orderedSurface = ordered && only->kind() == model::ShapeKind::Surface;
+  orderedSprites = ordered && only->kind() == model::ShapeKind::Sprites;
+  const bool peel = translucent && !fifo && !ordered;
+  const bool inOrder = fifo || ordered;
+  if (!qualityChanged && peel == peeling && inOrder == stepsPass) return;
+  qualityChanged = false;
+  peeling = peel;
+  stepsPass = inOrder;
+  const bool fxaa = quality.antialias == model::Quality::AntiAlias::Fxaa;
+  renderer->SetMaximumNumberOfPeels(quality.peels);
+  renderer->SetOcclusionRatio(quality.occlusion);
+  if (!inOrder) {
+    renderer->SetPass(nullptr);
+    renderer->SetUseDepthPeeling(peel);
+    renderer->SetUseFXAA(fxaa);
+    return;
+  }
+  // The thesis's order: VTK's plain steps draw translucent shapes in stack
+  // order with a read-only depth buffer (without a pass of its own, VTK 9
+  // blends them order-independently, which is approximate in another way).
+  // An ordered surface is drawn the same way, its triangles back to front.
+  renderer->SetUseDepthPeeling(false);
+  renderer->SetUseFXAA(false);  // only honoured without a custom pass
+  vtkNew<vtkRenderStepsPass> steps;
+  if (fxaa) {
+    vtkNew<vtkOpenGLFXAAPass> antialiased;
+    antialiased->SetDelegatePass(steps);
+    renderer->SetPass(antialiased);
+  } else {
+    renderer->SetPass(steps);
+  }
+}
+
+void SubsceneRenderer::sync(const model::Scene& scene, int id, int width, int height) {
+  Impl& s = *impl_;
+  if (s.syncedRevision == scene.revision() && s.syncedWidth == width &&
+      s.syncedHeight == height) {
+    return;
+  }
+  const model::Subscene& sub = scene.subscene(id);
+  const bool lightsChanged = s.syncLights(sub);
+  s.syncBackground(scene, id);
+  s.syncShapes(sub);
+  s.syncClipPlanes(sub);
+  if (lightsChanged) {
+    for (auto& entry : s.shapes) entry.second->setLighting(s.lighting);
+    if (s.sphere) s.sphere->setLighting(s.lighting);
+    if (s.bbox) s.bbox->setLighting(s.lighting);
+  }
+  s.syncBBox(sub, scene.extentOf(id));
+  s.translucent = sub.hasTranslucentShapes() || (s.bbox && s.bbox->translucent());
+  s.configurePasses();
+  s.syncViewport(scene, id, width, height);
+  s.syncCamera(scene, id, s.viewportWidth, s.viewportHeight);
+  s.syncedRevision = scene.revision();
+  s.syncedWidth = width;
+  s.syncedHeight = height;
+}
+
+void SubsceneRenderer::renderersInOrder(std::vector<vtkRenderer*>& out) const {
+  if (impl_->sphereRenderer) out.push_back(impl_->sphereRenderer);
+  out.push_back(impl_->renderer);
+}
+
+vtkRenderer* SubsceneRenderer::renderer() const { return impl_->renderer; }
+
+void SubsceneRenderer::setPixelScale(double scale) {
+  for (auto& entry : impl_->shapes) entry.second->setPixelScale(scale);
+  if (impl_->bbox) impl_->bbox->setPixelScale(scale);
+}
+
+std::size_t SubsceneRenderer::actorCount() const {
+  std::size_t n = 0;
+  for (const auto& entry : impl_->shapes) n += entry.second->actorCount();
+  return n;
+}
+
+SubsceneRenderer::Pipeline SubsceneRenderer::pipeline() const {
+  const Impl& s = *impl_;
+  Pipeline p;
+  p.translucent = s.translucent;
+  p.depthPeeling = s.peeling;
+  p.peels = s.peeling ? s.quality.peels : 0;
+  p.occlusion = s.quality.occlusion;
+  p.fxaa = s.quality.antialias == model::Quality::AntiAlias::Fxaa;
+  p.ssaa = s.quality.antialias == model::Quality::AntiAlias::Ssaa;
+  p.fifo = s.quality.transparency == model::Quality::Transparency::Fifo;
+  p.orderedSurface = s.orderedSurface;
+  p.orderedSprites = s.orderedSprites;
+  p.backgroundSphere = static_cast<bool>(s.sphereRenderer);
+  p.bbox = static_cast<bool>(s.bbox);
+  for (const auto& entry : s.shapes) {
+    const ShapeActors& a = *entry.second;
+    p.foggedShapes += a.fogged() ? 1 : 0;
+    p.ambientShaders += a.ambientShader() ? 1 : 0;
+    p.shapesWithNormals += a.hasNormals() ? 1 : 0;
+    p.shapesWithTextureCoordinates += a.hasTextureCoordinates() ? 1 : 0;
+    p.viewDependentShapes += a.needsViewUpdates() ? 1 : 0;
+    p.sphereImposters += a.imposters() ? 1 : 0;
+  }
+  return p;
+}
+
+}  // namespace vtk
+}  // namespace rglvtk
