@@ -173,3 +173,51 @@ rglvtk_test_vtk_camera <- function() {
     .Call(`_rglvtk_rglvtk_test_vtk_camera`)
 }
 
+rglvtk_subscene_new <- function(parent, embeddings, ignoreExtent) {
+    .Call(`_rglvtk_rglvtk_subscene_new`, parent, embeddings, ignoreExtent)
+}
+
+rglvtk_subscene_current <- function(root) {
+    .Call(`_rglvtk_rglvtk_subscene_current`, root)
+}
+
+rglvtk_subscene_use <- function(id) {
+    invisible(.Call(`_rglvtk_rglvtk_subscene_use`, id))
+}
+
+rglvtk_subscene_info <- function(id) {
+    .Call(`_rglvtk_rglvtk_subscene_info`, id)
+}
+
+rglvtk_subscene_set_embeddings <- function(id, embeddings) {
+    invisible(.Call(`_rglvtk_rglvtk_subscene_set_embeddings`, id, embeddings))
+}
+
+rglvtk_subscene_set_viewport <- function(id, pixels) {
+    invisible(.Call(`_rglvtk_rglvtk_subscene_set_viewport`, id, pixels))
+}
+
+rglvtk_subscene_set_listeners <- function(id, listeners) {
+    invisible(.Call(`_rglvtk_rglvtk_subscene_set_listeners`, id, listeners))
+}
+
+rglvtk_subscene_add <- function(id, ids) {
+    invisible(.Call(`_rglvtk_rglvtk_subscene_add`, id, ids))
+}
+
+rglvtk_subscene_delete <- function(id, ids) {
+    .Call(`_rglvtk_rglvtk_subscene_delete`, id, ids)
+}
+
+rglvtk_gc <- function(protect) {
+    .Call(`_rglvtk_rglvtk_gc`, protect)
+}
+
+rglvtk_subscene_ids <- function(id) {
+    .Call(`_rglvtk_rglvtk_subscene_ids`, id)
+}
+
+rglvtk_subscene_clear <- function(id, type) {
+    .Call(`_rglvtk_rglvtk_subscene_clear`, id, type)
+}
+

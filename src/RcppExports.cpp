@@ -499,6 +499,129 @@ BEGIN_RCPP
     return rcpp_result_gen;
 END_RCPP
 }
+// rglvtk_subscene_new
+int rglvtk_subscene_new(int parent, Rcpp::IntegerVector embeddings, bool ignoreExtent);
+RcppExport SEXP _rglvtk_rglvtk_subscene_new(SEXP parentSEXP, SEXP embeddingsSEXP, SEXP ignoreExtentSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< int >::type parent(parentSEXP);
+    Rcpp::traits::input_parameter< Rcpp::IntegerVector >::type embeddings(embeddingsSEXP);
+    Rcpp::traits::input_parameter< bool >::type ignoreExtent(ignoreExtentSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_subscene_new(parent, embeddings, ignoreExtent));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_subscene_current
+int rglvtk_subscene_current(bool root);
+RcppExport SEXP _rglvtk_rglvtk_subscene_current(SEXP rootSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< bool >::type root(rootSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_subscene_current(root));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_subscene_use
+void rglvtk_subscene_use(int id);
+RcppExport SEXP _rglvtk_rglvtk_subscene_use(SEXP idSEXP) {
+BEGIN_RCPP
+    Rcpp::traits::input_parameter< int >::type id(idSEXP);
+    rglvtk_subscene_use(id);
+    return R_NilValue;
+END_RCPP
+}
+// rglvtk_subscene_info
+Rcpp::List rglvtk_subscene_info(int id);
+RcppExport SEXP _rglvtk_rglvtk_subscene_info(SEXP idSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< int >::type id(idSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_subscene_info(id));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_subscene_set_embeddings
+void rglvtk_subscene_set_embeddings(int id, Rcpp::IntegerVector embeddings);
+RcppExport SEXP _rglvtk_rglvtk_subscene_set_embeddings(SEXP idSEXP, SEXP embeddingsSEXP) {
+BEGIN_RCPP
+    Rcpp::traits::input_parameter< int >::type id(idSEXP);
+    Rcpp::traits::input_parameter< Rcpp::IntegerVector >::type embeddings(embeddingsSEXP);
+    rglvtk_subscene_set_embeddings(id, embeddings);
+    return R_NilValue;
+END_RCPP
+}
+// rglvtk_subscene_set_viewport
+void rglvtk_subscene_set_viewport(int id, Rcpp::NumericVector pixels);
+RcppExport SEXP _rglvtk_rglvtk_subscene_set_viewport(SEXP idSEXP, SEXP pixelsSEXP) {
+BEGIN_RCPP
+    Rcpp::traits::input_parameter< int >::type id(idSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type pixels(pixelsSEXP);
+    rglvtk_subscene_set_viewport(id, pixels);
+    return R_NilValue;
+END_RCPP
+}
+// rglvtk_subscene_set_listeners
+void rglvtk_subscene_set_listeners(int id, Rcpp::IntegerVector listeners);
+RcppExport SEXP _rglvtk_rglvtk_subscene_set_listeners(SEXP idSEXP, SEXP listenersSEXP) {
+BEGIN_RCPP
+    Rcpp::traits::input_parameter< int >::type id(idSEXP);
+    Rcpp::traits::input_parameter< Rcpp::IntegerVector >::type listeners(listenersSEXP);
+    rglvtk_subscene_set_listeners(id, listeners);
+    return R_NilValue;
+END_RCPP
+}
+// rglvtk_subscene_add
+void rglvtk_subscene_add(int id, Rcpp::IntegerVector ids);
+RcppExport SEXP _rglvtk_rglvtk_subscene_add(SEXP idSEXP, SEXP idsSEXP) {
+BEGIN_RCPP
+    Rcpp::traits::input_parameter< int >::type id(idSEXP);
+    Rcpp::traits::input_parameter< Rcpp::IntegerVector >::type ids(idsSEXP);
+    rglvtk_subscene_add(id, ids);
+    return R_NilValue;
+END_RCPP
+}
+// rglvtk_subscene_delete
+Rcpp::IntegerVector rglvtk_subscene_delete(int id, Rcpp::IntegerVector ids);
+RcppExport SEXP _rglvtk_rglvtk_subscene_delete(SEXP idSEXP, SEXP idsSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< int >::type id(idSEXP);
+    Rcpp::traits::input_parameter< Rcpp::IntegerVector >::type ids(idsSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_subscene_delete(id, ids));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_gc
+int rglvtk_gc(Rcpp::IntegerVector protect);
+RcppExport SEXP _rglvtk_rglvtk_gc(SEXP protectSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< Rcpp::IntegerVector >::type protect(protectSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_gc(protect));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_subscene_ids
+Rcpp::List rglvtk_subscene_ids(int id);
+RcppExport SEXP _rglvtk_rglvtk_subscene_ids(SEXP idSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< int >::type id(idSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_subscene_ids(id));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_subscene_clear
+bool rglvtk_subscene_clear(int id, std::string type);
+RcppExport SEXP _rglvtk_rglvtk_subscene_clear(SEXP idSEXP, SEXP typeSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< int >::type id(idSEXP);
+    Rcpp::traits::input_parameter< std::string >::type type(typeSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_subscene_clear(id, type));
+    return rcpp_result_gen;
+END_RCPP
+}
 
 static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_init", (DL_FUNC) &_rglvtk_rglvtk_init, 0},
@@ -544,6 +667,18 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_postscript", (DL_FUNC) &_rglvtk_rglvtk_postscript, 3},
     {"_rglvtk_rglvtk_bringtotop", (DL_FUNC) &_rglvtk_rglvtk_bringtotop, 0},
     {"_rglvtk_rglvtk_test_vtk_camera", (DL_FUNC) &_rglvtk_rglvtk_test_vtk_camera, 0},
+    {"_rglvtk_rglvtk_subscene_new", (DL_FUNC) &_rglvtk_rglvtk_subscene_new, 3},
+    {"_rglvtk_rglvtk_subscene_current", (DL_FUNC) &_rglvtk_rglvtk_subscene_current, 1},
+    {"_rglvtk_rglvtk_subscene_use", (DL_FUNC) &_rglvtk_rglvtk_subscene_use, 1},
+    {"_rglvtk_rglvtk_subscene_info", (DL_FUNC) &_rglvtk_rglvtk_subscene_info, 1},
+    {"_rglvtk_rglvtk_subscene_set_embeddings", (DL_FUNC) &_rglvtk_rglvtk_subscene_set_embeddings, 2},
+    {"_rglvtk_rglvtk_subscene_set_viewport", (DL_FUNC) &_rglvtk_rglvtk_subscene_set_viewport, 2},
+    {"_rglvtk_rglvtk_subscene_set_listeners", (DL_FUNC) &_rglvtk_rglvtk_subscene_set_listeners, 2},
+    {"_rglvtk_rglvtk_subscene_add", (DL_FUNC) &_rglvtk_rglvtk_subscene_add, 2},
+    {"_rglvtk_rglvtk_subscene_delete", (DL_FUNC) &_rglvtk_rglvtk_subscene_delete, 2},
+    {"_rglvtk_rglvtk_gc", (DL_FUNC) &_rglvtk_rglvtk_gc, 1},
+    {"_rglvtk_rglvtk_subscene_ids", (DL_FUNC) &_rglvtk_rglvtk_subscene_ids, 1},
+    {"_rglvtk_rglvtk_subscene_clear", (DL_FUNC) &_rglvtk_rglvtk_subscene_clear, 2},
     {NULL, NULL, 0}
 };
 

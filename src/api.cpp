@@ -801,3 +801,227 @@ Rcpp::List rglvtk_test_vtk_camera() {
   return Rcpp::List::create(Rcpp::Named("model") = matrixToR(model),
                             Rcpp::Named("proj") = matrixToR(proj));
 }
+
+// --- subscenes (rgl 1.x's subscene3d() family, R/subscenes.R) --------------
+
+namespace {
+
+using rglvtk::model::Embedding;
+
+Embedding toEmbedding(int code) {
+  // R passes rgl's codes: 1 inherit, 2 modify, 3 replace.
+  if (code == 1) return Embedding::Inherit;
+  if (code == 2) return Embedding::Modify;
+  if (code == 3) return Embedding::Replace;
+  throw std::invalid_argument("unknown embedding code " + std::to_string(code));
+}
+
+int embeddingCode(Embedding e) {
+  return e == Embedding::Inherit ? 1 : e == Embedding::Modify ? 2 : 3;
+}
+
+rglvtk::model::Embeddings toEmbeddings(const Rcpp::IntegerVector& codes) {
+  if (codes.size() != 4) throw std::invalid_argument("four embeddings are needed");
+  rglvtk::model::Embeddings e;
+  e.viewport = toEmbedding(codes[0]);
+  e.projection = toEmbedding(codes[1]);
+  e.model = toEmbedding(codes[2]);
+  e.mouse = toEmbedding(codes[3]);
+  return e;
+}
+
+const char* objectTypeName(rglvtk::model::ObjectType type) {
+  using rglvtk::model::ObjectType;
+  switch (type) {
+    case ObjectType::Shape: return "shape";
+    case ObjectType::Light: return "light";
+    case ObjectType::BBox: return "bboxdeco";
+    case ObjectType::Background: return "background";
+    case ObjectType::Subscene: return "subscene";
+  }
+  return "unknown";
+}
+
+// Changes the current device's scene; shows it, or puts it back and rethrows.
+template <typename Change>
+void changeScene(Change change) {
+  rglvtk::device::Device& device = manager().currentDevice();
+  rglvtk::model::Scene before = device.scene();
+  change(device.scene());
+  try {
+    device.changed();
+  } catch (...) {
+    device.scene() = before;
+    throw;
+  }
+  EventLoop::processPending();
+}
+
+}  // namespace
+
+// [[Rcpp::export(rng = false)]]
+int rglvtk_subscene_new(int parent, Rcpp::IntegerVector embeddings, bool ignoreExtent) {
+  const rglvtk::model::Embeddings e = toEmbeddings(embeddings);
+  int id = 0;
+  changeScene([&](rglvtk::model::Scene& scene) { id = scene.addSubscene(parent, e, ignoreExtent); });
+  return id;
+}
+
+// [[Rcpp::export(rng = false)]]
+int rglvtk_subscene_current(bool root) {
+  const rglvtk::model::Scene& scene = manager().currentDevice().scene();
+  return root ? scene.rootId() : scene.currentId();
+}
+
+// [[Rcpp::export(rng = false)]]
+void rglvtk_subscene_use(int id) {
+  manager().currentDevice().scene().setCurrent(id);
+}
+
+// [[Rcpp::export(rng = false)]]
+Rcpp::List rglvtk_subscene_info(int id) {
+  rglvtk::device::Device& device = manager().currentDevice();
+  const rglvtk::model::Scene& scene = device.scene();
+  const rglvtk::model::Subscene& s = scene.subscene(id);
+  int width = 0, height = 0;
+  device.size(width, height);
+  const rglvtk::model::PixelRect r = scene.pixelViewport(id, width, height);
+  const rglvtk::model::Embeddings& e = s.embeddings();
+  const rglvtk::model::Viewport& v = s.viewport();
+  return Rcpp::List::create(
+      Rcpp::Named("id") = s.id(), Rcpp::Named("parent") = s.parent(),
+      Rcpp::Named("children") = Rcpp::IntegerVector(s.children().begin(), s.children().end()),
+      Rcpp::Named("embeddings") = Rcpp::IntegerVector::create(
+          embeddingCode(e.viewport), embeddingCode(e.projection), embeddingCode(e.model),
+          embeddingCode(e.mouse)),
+      Rcpp::Named("viewport") = Rcpp::NumericVector::create(v.x, v.y, v.width, v.height),
+      Rcpp::Named("pixels") = Rcpp::IntegerVector::create(r.x, r.y, r.width, r.height),
+      Rcpp::Named("listeners") =
+          Rcpp::IntegerVector(s.listeners().begin(), s.listeners().end()),
+      Rcpp::Named("has.objects") = !s.shapes().empty() || s.bbox() != nullptr);
+}
+
+// [[Rcpp::export(rng = false)]]
+void rglvtk_subscene_set_embeddings(int id, Rcpp::IntegerVector embeddings) {
+  const rglvtk::model::Embeddings e = toEmbeddings(embeddings);
+  changeScene([&](rglvtk::model::Scene& scene) { scene.setEmbeddings(id, e); });
+}
+
+// A viewport in pixels of the window (x, y from the bottom left); stored as
+// fractions of what the subscene's viewport embedding measures it against.
+// [[Rcpp::export(rng = false)]]
+void rglvtk_subscene_set_viewport(int id, Rcpp::NumericVector pixels) {
+  if (pixels.size() != 4) throw std::invalid_argument("'viewport' must have 4 values");
+  rglvtk::device::Device& device = manager().currentDevice();
+  int width = 0, height = 0;
+  device.size(width, height);
+  const rglvtk::model::Scene& scene = device.scene();
+  const rglvtk::model::Subscene& s = scene.subscene(id);
+  rglvtk::model::PixelRect outer{0, 0, width, height};
+  if (s.parent() != 0 && s.embeddings().viewport != Embedding::Replace) {
+    outer = scene.pixelViewport(s.parent(), width, height);
+  }
+  rglvtk::model::Viewport v;
+  v.x = (pixels[0] - outer.x) / outer.width;
+  v.y = (pixels[1] - outer.y) / outer.height;
+  v.width = pixels[2] / outer.width;
+  v.height = pixels[3] / outer.height;
+  changeScene([&](rglvtk::model::Scene& sc) { sc.setViewport(id, v); });
+}
+
+// [[Rcpp::export(rng = false)]]
+void rglvtk_subscene_set_listeners(int id, Rcpp::IntegerVector listeners) {
+  rglvtk::model::Scene& scene = manager().currentDevice().scene();
+  scene.setListeners(id, std::vector<int>(listeners.begin(), listeners.end()));
+}
+
+// [[Rcpp::export(rng = false)]]
+void rglvtk_subscene_add(int id, Rcpp::IntegerVector ids) {
+  changeScene([&](rglvtk::model::Scene& scene) {
+    for (int object : ids) scene.addToSubscene(id, object);
+  });
+}
+
+// Returns the ids the subscene did not hold.
+// [[Rcpp::export(rng = false)]]
+Rcpp::IntegerVector rglvtk_subscene_delete(int id, Rcpp::IntegerVector ids) {
+  std::vector<int> missing;
+  changeScene([&](rglvtk::model::Scene& scene) {
+    scene.subscene(id);
+    for (int object : ids) {
+      if (!scene.removeFromSubscene(id, object)) missing.push_back(object);
+    }
+  });
+  return Rcpp::IntegerVector(missing.begin(), missing.end());
+}
+
+// Removes from the registry what no subscene shows, except `protect`;
+// returns how many objects went.
+// [[Rcpp::export(rng = false)]]
+int rglvtk_gc(Rcpp::IntegerVector protect) {
+  int removed = 0;
+  changeScene([&](rglvtk::model::Scene& scene) {
+    removed = static_cast<int>(
+        scene.collectGarbage(std::vector<int>(protect.begin(), protect.end())));
+  });
+  return removed;
+}
+
+// Every object in subscene `id` (0: the whole scene, subscenes included),
+// with its type; shapes carry their kind.
+// [[Rcpp::export(rng = false)]]
+Rcpp::List rglvtk_subscene_ids(int id) {
+  const rglvtk::model::Scene& scene = manager().currentDevice().scene();
+  std::vector<int> ids;
+  std::vector<std::string> types;
+  auto addSubscene = [&](const rglvtk::model::Subscene& s) {
+    for (const auto& e : s.shapes()) {
+      ids.push_back(e.id);
+      types.push_back(rglvtk::model::shapeKindName(e.object->kind()));
+    }
+    for (const auto& e : s.lights()) {
+      ids.push_back(e.id);
+      types.push_back("light");
+    }
+    if (s.bboxId() != 0) {
+      ids.push_back(s.bboxId());
+      types.push_back("bboxdeco");
+    }
+    if (s.backgroundId() != 0) {
+      ids.push_back(s.backgroundId());
+      types.push_back("background");
+    }
+  };
+  if (id == 0) {
+    for (int sub : scene.subsceneIds()) {
+      addSubscene(scene.subscene(sub));
+      if (sub != scene.rootId()) {
+        ids.push_back(sub);
+        types.push_back(objectTypeName(rglvtk::model::ObjectType::Subscene));
+      }
+    }
+  } else {
+    const rglvtk::model::Subscene& s = scene.subscene(id);
+    addSubscene(s);
+    for (int child : s.children()) {
+      ids.push_back(child);
+      types.push_back(objectTypeName(rglvtk::model::ObjectType::Subscene));
+    }
+  }
+  return Rcpp::List::create(Rcpp::Named("id") = Rcpp::IntegerVector(ids.begin(), ids.end()),
+                            Rcpp::Named("type") = Rcpp::CharacterVector(types.begin(), types.end()));
+}
+
+// Clears `type` ("shapes", "lights", "bbox") in subscene `id`, leaving the
+// current subscene as it was; returns whether anything went.
+// [[Rcpp::export(rng = false)]]
+bool rglvtk_subscene_clear(int id, std::string type) {
+  bool removed = false;
+  changeScene([&](rglvtk::model::Scene& scene) {
+    const int current = scene.currentId();
+    scene.setCurrent(id);
+    removed = scene.clear(toStackType(type));
+    scene.setCurrent(current);
+  });
+  return removed;
+}

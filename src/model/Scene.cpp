@@ -358,6 +358,20 @@ bool Scene::removeId(int id) {
   return true;
 }
 
+std::size_t Scene::collectGarbage(const std::vector<int>& protect) {
+  std::vector<int> unused;
+  for (const auto& entry : objects_) {
+    const int id = entry.first;
+    if (std::find(protect.begin(), protect.end(), id) != protect.end()) continue;
+    const bool used = std::any_of(subscenes_.begin(), subscenes_.end(),
+                                  [id](const auto& s) { return s.second.contains(id); });
+    if (!used) unused.push_back(id);
+  }
+  for (int id : unused) objects_.erase(id);
+  if (!unused.empty()) ++revision_;
+  return unused.size();
+}
+
 // --- the current subscene ------------------------------------------------------
 
 int Scene::setBackground(const Background& bg) {

@@ -89,6 +89,9 @@ class Scene {
   // current one moves to the removed one's parent). False, changing
   // nothing, if there is no such object.
   bool removeId(int id);
+  // Removes from the registry every object no subscene shows, except those
+  // in `protect` (rgl's gc3d()); returns how many went.
+  std::size_t collectGarbage(const std::vector<int>& protect);
 
   // --- the current subscene: the thesis's scene interface -------------------
   // The background of the current subscene (inherited when it has none).
