@@ -149,6 +149,14 @@ rglvtk_test_vtk_message <- function(text, error) {
     invisible(.Call(`_rglvtk_rglvtk_test_vtk_message`, text, error))
 }
 
+rglvtk_test_name_table <- function(table) {
+    .Call(`_rglvtk_rglvtk_test_name_table`, table)
+}
+
+rglvtk_test_parse_name <- function(table, name, argument) {
+    .Call(`_rglvtk_rglvtk_test_parse_name`, table, name, argument)
+}
+
 rglvtk_test_send_close <- function(id) {
     invisible(.Call(`_rglvtk_rglvtk_test_send_close`, id))
 }

@@ -438,6 +438,28 @@ BEGIN_RCPP
     return R_NilValue;
 END_RCPP
 }
+// rglvtk_test_name_table
+Rcpp::CharacterVector rglvtk_test_name_table(std::string table);
+RcppExport SEXP _rglvtk_rglvtk_test_name_table(SEXP tableSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< std::string >::type table(tableSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_test_name_table(table));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_test_parse_name
+std::string rglvtk_test_parse_name(std::string table, std::string name, std::string argument);
+RcppExport SEXP _rglvtk_rglvtk_test_parse_name(SEXP tableSEXP, SEXP nameSEXP, SEXP argumentSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< std::string >::type table(tableSEXP);
+    Rcpp::traits::input_parameter< std::string >::type name(nameSEXP);
+    Rcpp::traits::input_parameter< std::string >::type argument(argumentSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_test_parse_name(table, name, argument));
+    return rcpp_result_gen;
+END_RCPP
+}
 // rglvtk_test_send_close
 void rglvtk_test_send_close(int id);
 RcppExport SEXP _rglvtk_rglvtk_test_send_close(SEXP idSEXP) {
@@ -538,6 +560,8 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_quality_get", (DL_FUNC) &_rglvtk_rglvtk_quality_get, 0},
     {"_rglvtk_rglvtk_process_events", (DL_FUNC) &_rglvtk_rglvtk_process_events, 0},
     {"_rglvtk_rglvtk_test_vtk_message", (DL_FUNC) &_rglvtk_rglvtk_test_vtk_message, 2},
+    {"_rglvtk_rglvtk_test_name_table", (DL_FUNC) &_rglvtk_rglvtk_test_name_table, 1},
+    {"_rglvtk_rglvtk_test_parse_name", (DL_FUNC) &_rglvtk_rglvtk_test_parse_name, 3},
     {"_rglvtk_rglvtk_test_send_close", (DL_FUNC) &_rglvtk_rglvtk_test_send_close, 1},
     {"_rglvtk_rglvtk_pixels", (DL_FUNC) &_rglvtk_rglvtk_pixels, 6},
     {"_rglvtk_rglvtk_projection", (DL_FUNC) &_rglvtk_rglvtk_projection, 0},

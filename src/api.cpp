@@ -4,14 +4,20 @@
 // Arguments arrive checked by R/checks.R; the checks here only guard the C++
 // layer against misuse of the internal functions.
 #include <Rcpp.h>
+#include <R_ext/eventloop.h>
 
 #include <array>
 #include <optional>
 #include <string>
 
+#include "base/Messages.h"
 #include "device/DeviceManager.h"
+#include "device/EventLoop.h"
 #include "device/Png.h"
+#include "device/XDisplay.h"
 #include "model/AbcLines.h"
+#include "model/Describe.h"
+#include "model/Names.h"
 #include "model/Planes.h"
 #include "model/Primitive.h"
 #include "model/Scene.h"
@@ -19,18 +25,19 @@
 #include "model/Sprites.h"
 #include "model/Surface.h"
 #include "model/Texts.h"
-#include "device/EventLoop.h"
-#include "device/XDisplay.h"
-#include "vtk/Messages.h"
+#include "vtk/VtkMessageSink.h"
 
 using rglvtk::device::DeviceManager;
 using rglvtk::device::EventLoop;
+using rglvtk::device::PendingEvents;
 
 namespace {
 
 using rglvtk::model::Color;
 using rglvtk::model::FaceStyle;
+using rglvtk::model::ShapeKind;
 using rglvtk::model::StackType;
+using rglvtk::model::parse;
 
 DeviceManager& manager() { return DeviceManager::instance(); }
 
@@ -45,7 +52,6 @@ int replaceAndShow(rglvtk::device::Device& device, Change change, Undo undo) {
     undo(device.scene());
     throw;
   }
-  EventLoop::processPending();
   return id;
 }
 
@@ -60,35 +66,6 @@ Color toColor(const Rcpp::NumericVector& rgb) {
   return Color{rgb[0], rgb[1], rgb[2], 1.0};
 }
 
-FaceStyle toFaceStyle(const std::string& s) {
-  if (s == "fill") return FaceStyle::Fill;
-  if (s == "line") return FaceStyle::Line;
-  if (s == "point") return FaceStyle::Point;
-  if (s == "cull") return FaceStyle::Cull;
-  throw std::invalid_argument("unknown face style '" + s + "'");
-}
-
-rglvtk::model::TexType toTexType(const std::string& s) {
-  using rglvtk::model::TexType;
-  if (s == "rgb") return TexType::Rgb;
-  if (s == "rgba") return TexType::Rgba;
-  if (s == "alpha") return TexType::Alpha;
-  if (s == "luminance") return TexType::Luminance;
-  if (s == "luminance.alpha") return TexType::LuminanceAlpha;
-  throw std::invalid_argument("unknown textype '" + s + "'");
-}
-
-rglvtk::model::TexFilter toTexFilter(const std::string& s) {
-  using rglvtk::model::TexFilter;
-  if (s == "nearest") return TexFilter::Nearest;
-  if (s == "linear") return TexFilter::Linear;
-  if (s == "nearest.mipmap.nearest") return TexFilter::NearestMipmapNearest;
-  if (s == "nearest.mipmap.linear") return TexFilter::NearestMipmapLinear;
-  if (s == "linear.mipmap.nearest") return TexFilter::LinearMipmapNearest;
-  if (s == "linear.mipmap.linear") return TexFilter::LinearMipmapLinear;
-  throw std::invalid_argument("unknown texture filter '" + s + "'");
-}
-
 rglvtk::model::Material toMaterial(const Rcpp::List& m) {
   rglvtk::model::Material out;
   out.lit = Rcpp::as<bool>(m["lit"]);
@@ -98,14 +75,16 @@ rglvtk::model::Material toMaterial(const Rcpp::List& m) {
   out.shininess = Rcpp::as<double>(m["shininess"]);
   out.smooth = Rcpp::as<bool>(m["smooth"]);
   out.texture = Rcpp::as<std::string>(m["texture"]);
-  out.front = toFaceStyle(Rcpp::as<std::string>(m["front"]));
-  out.back = toFaceStyle(Rcpp::as<std::string>(m["back"]));
+  out.front = parse<FaceStyle>(Rcpp::as<std::string>(m["front"]), "front");
+  out.back = parse<FaceStyle>(Rcpp::as<std::string>(m["back"]), "back");
   out.size = Rcpp::as<double>(m["size"]);
   out.fog = Rcpp::as<bool>(m["fog"]);
-  out.textype = toTexType(Rcpp::as<std::string>(m["textype"]));
+  out.textype = parse<rglvtk::model::TexType>(Rcpp::as<std::string>(m["textype"]), "textype");
   out.texmipmap = Rcpp::as<bool>(m["texmipmap"]);
-  out.texminfilter = toTexFilter(Rcpp::as<std::string>(m["texminfilter"]));
-  out.texmagfilter = toTexFilter(Rcpp::as<std::string>(m["texmagfilter"]));
+  out.texminfilter =
+      parse<rglvtk::model::TexFilter>(Rcpp::as<std::string>(m["texminfilter"]), "texminfilter");
+  out.texmagfilter =
+      parse<rglvtk::model::TexFilter>(Rcpp::as<std::string>(m["texmagfilter"]), "texmagfilter");
   return out;
 }
 
@@ -120,23 +99,19 @@ rglvtk::model::ColorSpec toColorSpec(const Rcpp::NumericMatrix& rgb,
   return spec;
 }
 
-StackType toStackType(const std::string& type) {
-  if (type == "shapes") return StackType::Shapes;
-  if (type == "lights") return StackType::Lights;
-  if (type == "bbox") return StackType::BBox;
-  throw std::invalid_argument("unknown type '" + type + "'");
-}
-
-rglvtk::model::ShapeKind toShapeKind(const std::string& kind) {
-  using rglvtk::model::ShapeKind;
-  if (kind == "points") return ShapeKind::Points;
-  if (kind == "lines") return ShapeKind::Lines;
-  if (kind == "triangles") return ShapeKind::Triangles;
-  if (kind == "quads") return ShapeKind::Quads;
-  throw std::invalid_argument("unknown shape kind '" + kind + "'");
-}
-
 Rcpp::NumericVector colorToR(const Color& c) { return Rcpp::NumericVector::create(c.r, c.g, c.b); }
+
+// Per axis the corners of its tick edge, counted from 1 as the thesis does; NA for none.
+Rcpp::IntegerMatrix axisEdgesToR(const std::array<std::array<int, 2>, 3>& edges) {
+  Rcpp::IntegerMatrix out(3, 2);
+  for (int a = 0; a < 3; ++a) {
+    for (int k = 0; k < 2; ++k) {
+      const int v = edges[static_cast<std::size_t>(a)][static_cast<std::size_t>(k)];
+      out(a, k) = v < 0 ? NA_INTEGER : v + 1;
+    }
+  }
+  return out;
+}
 
 Rcpp::List pipelineToR(const rglvtk::device::Device::PipelineInfo& p) {
   auto n = [](std::size_t v) { return static_cast<double>(v); };
@@ -161,23 +136,45 @@ Rcpp::List pipelineToR(const rglvtk::device::Device::PipelineInfo& p) {
   return passes;
 }
 
+// R's event loop watches the X connection: R calls us when it has data,
+// while the prompt waits (device/EventLoop serves the events).
+constexpr int kActivity = 0x52474C;  // "RGL": tags our handler in R's list
+InputHandler* inputHandler = nullptr;
+
+void onInput(void*) { EventLoop::processPending(); }
+
+void unwatchFd() {
+  if (inputHandler != nullptr) {
+    removeInputHandler(&R_InputHandlers, inputHandler);
+    inputHandler = nullptr;
+  }
+}
+
+void watchFd(int fd) {
+  unwatchFd();
+  inputHandler = addInputHandler(R_InputHandlers, fd, onInput, kActivity);
+}
+
 }  // namespace
 
 // [[Rcpp::export(rng = false)]]
 void rglvtk_init() {
   rglvtk::vtk::installMessageSink();
   rglvtk::device::installXErrorHandlers();
+  EventLoop::setHooks(watchFd, unwatchFd);
 }
 
 // [[Rcpp::export(rng = false)]]
 void rglvtk_shutdown() {
   manager().quit();
+  EventLoop::setHooks(nullptr, nullptr);
   rglvtk::vtk::removeMessageSink();
 }
 
+// No PendingEvents here: what draining pushed would wait for the next call.
 // [[Rcpp::export(rng = false)]]
 Rcpp::CharacterVector rglvtk_messages() {
-  const std::vector<std::string> messages = rglvtk::vtk::takeMessages();
+  const std::vector<std::string> messages = rglvtk::takeMessages();
   return Rcpp::CharacterVector(messages.begin(), messages.end());
 }
 
@@ -200,71 +197,81 @@ Rcpp::List rglvtk_display_info() {
 
 // [[Rcpp::export(rng = false)]]
 int rglvtk_device_open(int width, int height, bool offscreen, std::string interactor) {
-  const int id = manager().open(width, height, offscreen, interactor);
-  EventLoop::processPending();
-  return id;
+  PendingEvents drain;
+  return manager().open(width, height, offscreen, interactor);
 }
 
 // [[Rcpp::export(rng = false)]]
 void rglvtk_device_close(int id) {
+  PendingEvents drain;
   manager().close(id);
-  EventLoop::processPending();
 }
 
 // [[Rcpp::export(rng = false)]]
 int rglvtk_device_cur() {
-  EventLoop::processPending();  // a window closed by the user counts now
+  // Drains first, not on return: a window closed by the user counts now.
+  EventLoop::processPending();
   return manager().current();
 }
 
 // [[Rcpp::export(rng = false)]]
-void rglvtk_device_set(int id) { manager().setCurrent(id); }
+void rglvtk_device_set(int id) {
+  PendingEvents drain;
+  manager().setCurrent(id);
+}
 
 // [[Rcpp::export(rng = false)]]
 Rcpp::IntegerVector rglvtk_device_ids() {
-  EventLoop::processPending();
+  EventLoop::processPending();  // first, as in rglvtk_device_cur()
   const std::vector<int> ids = manager().ids();
   return Rcpp::IntegerVector(ids.begin(), ids.end());
 }
 
 // [[Rcpp::export(rng = false)]]
 Rcpp::List rglvtk_device_info() {
+  PendingEvents drain;
   rglvtk::device::Device& d = manager().currentDevice();
   return Rcpp::List::create(Rcpp::Named("id") = d.id(), Rcpp::Named("offscreen") = d.offscreen(),
                             Rcpp::Named("window") = static_cast<double>(d.xWindow()));
 }
 
 // [[Rcpp::export(rng = false)]]
-void rglvtk_quit() { manager().quit(); }
+void rglvtk_quit() {
+  PendingEvents drain;
+  manager().quit();
+}
 
 // Not exported from the namespace: inst/bench/bench.R times a render apart
 // from the snapshot's read-back and PNG encoding.
 // [[Rcpp::export(rng = false)]]
 void rglvtk_render_now() {
+  PendingEvents drain;
   manager().currentDevice().renderNow();
-  EventLoop::processPending();
 }
 
 // [[Rcpp::export(rng = false)]]
 void rglvtk_snapshot(std::string filename, int compression) {
+  PendingEvents drain;
   if (compression < -1 || compression > 9) {
     throw std::invalid_argument("'compression' must be an integer from 0 to 9");
   }
   manager().currentDevice().snapshot(filename, compression);
-  EventLoop::processPending();
 }
 
 // [[Rcpp::export(rng = false)]]
 int rglvtk_shape_add(std::string kind, Rcpp::NumericVector x, Rcpp::NumericVector y,
                      Rcpp::NumericVector z, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha,
                      Rcpp::List material) {
+  PendingEvents drain;
   if (x.size() != y.size() || x.size() != z.size()) {
     throw std::invalid_argument("'x', 'y' and 'z' must have the same length");
   }
   rglvtk::device::Device& device = manager().currentDevice();
   auto shape = std::make_shared<const rglvtk::model::PrimitiveShape>(
       rglvtk::model::PrimitiveShape::fromCoordinates(
-      toShapeKind(kind), x.begin(), y.begin(), z.begin(), static_cast<std::size_t>(x.size()),
+      parse<ShapeKind>(kind, "kind", {ShapeKind::Points, ShapeKind::Lines, ShapeKind::Triangles,
+                           ShapeKind::Quads}),
+      x.begin(), y.begin(), z.begin(), static_cast<std::size_t>(x.size()),
       toColorSpec(rgb, alpha), toMaterial(material)));
   return pushAndShow(device, StackType::Shapes,
                      [&](rglvtk::model::Scene& scene) { return scene.pushShape(shape); });
@@ -298,6 +305,7 @@ int addCentredShape(const Rcpp::NumericVector& x, const Rcpp::NumericVector& y,
 int rglvtk_spheres_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z,
                        Rcpp::NumericVector radius, Rcpp::NumericMatrix rgb,
                        Rcpp::NumericVector alpha, Rcpp::List material) {
+  PendingEvents drain;
   return addCentredShape<rglvtk::model::SphereSet>(x, y, z, radius, rgb, alpha, material);
 }
 
@@ -305,6 +313,7 @@ int rglvtk_spheres_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::Numer
 int rglvtk_sprites_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z,
                        Rcpp::NumericVector radius, Rcpp::NumericMatrix rgb,
                        Rcpp::NumericVector alpha, Rcpp::List material) {
+  PendingEvents drain;
   return addCentredShape<rglvtk::model::SpriteSet>(x, y, z, radius, rgb, alpha, material);
 }
 
@@ -313,6 +322,7 @@ int rglvtk_abclines_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::Nume
                         Rcpp::NumericVector a, Rcpp::NumericVector b, Rcpp::NumericVector c,
                         Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha,
                         Rcpp::List material) {
+  PendingEvents drain;
   if (x.size() != y.size() || x.size() != z.size() || a.size() != b.size() ||
       a.size() != c.size()) {
     throw std::invalid_argument("'x', 'y', 'z' and 'a', 'b', 'c' must have matching lengths");
@@ -331,6 +341,7 @@ int rglvtk_abclines_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::Nume
 int rglvtk_planes_add(Rcpp::NumericVector a, Rcpp::NumericVector b, Rcpp::NumericVector c,
                       Rcpp::NumericVector d, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha,
                       Rcpp::List material) {
+  PendingEvents drain;
   if (a.size() != b.size() || a.size() != c.size()) {
     throw std::invalid_argument("'a', 'b' and 'c' must have the same length");
   }
@@ -346,6 +357,7 @@ int rglvtk_planes_add(Rcpp::NumericVector a, Rcpp::NumericVector b, Rcpp::Numeri
 // [[Rcpp::export(rng = false)]]
 int rglvtk_clipplanes_add(Rcpp::NumericVector a, Rcpp::NumericVector b, Rcpp::NumericVector c,
                           Rcpp::NumericVector d) {
+  PendingEvents drain;
   if (a.size() != b.size() || a.size() != c.size()) {
     throw std::invalid_argument("'a', 'b' and 'c' must have the same length");
   }
@@ -361,6 +373,7 @@ int rglvtk_clipplanes_add(Rcpp::NumericVector a, Rcpp::NumericVector b, Rcpp::Nu
 // [[Rcpp::export(rng = false)]]
 int rglvtk_surface_add(Rcpp::NumericVector x, Rcpp::NumericVector z, Rcpp::NumericVector y,
                        Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material) {
+  PendingEvents drain;
   if (static_cast<double>(y.size()) != static_cast<double>(x.size()) * z.size()) {
     throw std::invalid_argument("'y' must have length(x) * length(z) values");
   }
@@ -379,6 +392,7 @@ int rglvtk_texts_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::Numeric
                      Rcpp::CharacterVector text, Rcpp::NumericVector adj, Rcpp::NumericMatrix rgb,
                      Rcpp::NumericVector alpha, Rcpp::List material, std::string fontFile,
                      int fontSize) {
+  PendingEvents drain;
   if (x.size() != y.size() || x.size() != z.size() || x.size() != text.size()) {
     throw std::invalid_argument("'x', 'y', 'z' and 'text' must have the same length");
   }
@@ -405,6 +419,7 @@ int rglvtk_texts_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::Numeric
 // [[Rcpp::export(rng = false)]]
 int rglvtk_light_add(double theta, double phi, bool viewpointRelative, Rcpp::NumericVector ambient,
                      Rcpp::NumericVector diffuse, Rcpp::NumericVector specular) {
+  PendingEvents drain;
   rglvtk::device::Device& device = manager().currentDevice();
   rglvtk::model::Light light;
   light.theta = theta;
@@ -419,6 +434,7 @@ int rglvtk_light_add(double theta, double phi, bool viewpointRelative, Rcpp::Num
 
 // [[Rcpp::export(rng = false)]]
 int rglvtk_viewpoint_set(double theta, double phi, double fov, double zoom, bool interactive) {
+  PendingEvents drain;
   rglvtk::device::Device& device = manager().currentDevice();
   rglvtk::model::Viewpoint vp;
   vp.theta = theta;
@@ -435,12 +451,10 @@ int rglvtk_viewpoint_set(double theta, double phi, double fov, double zoom, bool
 // [[Rcpp::export(rng = false)]]
 int rglvtk_bg_set(bool sphere, std::string fogtype, Rcpp::NumericMatrix rgb,
                   Rcpp::NumericVector alpha, Rcpp::List material) {
+  PendingEvents drain;
   rglvtk::model::Background bg;
   bg.sphere = sphere;
-  bg.fog = fogtype == "linear" ? rglvtk::model::FogType::Linear
-           : fogtype == "exp"  ? rglvtk::model::FogType::Exp
-           : fogtype == "exp2" ? rglvtk::model::FogType::Exp2
-                               : rglvtk::model::FogType::NoFog;
+  bg.fog = parse<rglvtk::model::FogType>(fogtype, "fogtype");
   const rglvtk::model::ColorSpec colors = toColorSpec(rgb, alpha);
   colors.check();
   bg.color = colors.at(0);
@@ -470,6 +484,7 @@ rglvtk::model::AxisTicks toAxis(const Rcpp::List& axis) {
 int rglvtk_bbox_set(Rcpp::List x, Rcpp::List y, Rcpp::List z, double marklen, bool relative,
                     Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material,
                     std::string fontFile, int fontSize) {
+  PendingEvents drain;
   rglvtk::model::BBoxDecoration deco;
   deco.axes = {toAxis(x), toAxis(y), toAxis(z)};
   deco.marklen = marklen;
@@ -512,15 +527,8 @@ Rcpp::List rglvtk_bbox_edges(Rcpp::NumericVector lo, Rcpp::NumericVector hi,
     contour(static_cast<int>(i), 0) = choice.contour[i][0] + 1;  // the thesis counts from 1
     contour(static_cast<int>(i), 1) = choice.contour[i][1] + 1;
   }
-  Rcpp::IntegerMatrix axes(3, 2);
-  for (int a = 0; a < 3; ++a) {
-    for (int k = 0; k < 2; ++k) {
-      const int v = choice.axisEdge[static_cast<std::size_t>(a)][static_cast<std::size_t>(k)];
-      axes(a, k) = v < 0 ? NA_INTEGER : v + 1;
-    }
-  }
   return Rcpp::List::create(Rcpp::Named("faces") = faces, Rcpp::Named("contour") = contour,
-                            Rcpp::Named("axes") = axes);
+                            Rcpp::Named("axes") = axisEdgesToR(choice.axisEdge));
 }
 
 // Tick values and labels of one axis, for exact tests of the tick rules.
@@ -542,115 +550,99 @@ Rcpp::List rglvtk_bbox_ticks(Rcpp::List axis, double lo, double hi) {
 // Returns whether there was something to remove.
 // [[Rcpp::export(rng = false)]]
 bool rglvtk_pop(std::string type) {
+  PendingEvents drain;
   rglvtk::device::Device& device = manager().currentDevice();
-  const bool removed = device.scene().pop(toStackType(type));
+  const bool removed = device.scene().pop(parse<StackType>(type, "type"));
   if (removed) device.changed();
-  EventLoop::processPending();
   return removed;
 }
 
 // Returns whether a shape or light had that id.
 // [[Rcpp::export(rng = false)]]
 bool rglvtk_pop_id(int id) {
+  PendingEvents drain;
   rglvtk::device::Device& device = manager().currentDevice();
   const bool removed = device.scene().removeId(id);
   if (removed) device.changed();
-  EventLoop::processPending();
   return removed;
 }
 
 // [[Rcpp::export(rng = false)]]
 bool rglvtk_clear(std::string type) {
+  PendingEvents drain;
   rglvtk::device::Device& device = manager().currentDevice();
-  const bool removed = device.scene().clear(toStackType(type));
+  const bool removed = device.scene().clear(parse<StackType>(type, "type"));
   if (removed) device.changed();
-  EventLoop::processPending();
   return removed;
 }
 
 // [[Rcpp::export(rng = false)]]
 Rcpp::List rglvtk_scene() {
+  PendingEvents drain;
   rglvtk::device::Device& device = manager().currentDevice();
-  const rglvtk::model::Scene& scene = device.scene();
   int width = 0, height = 0;
   device.size(width, height);
+  const rglvtk::model::SceneDescription d = rglvtk::model::describe(device.scene(), width, height);
+  auto n = [](std::size_t v) { return static_cast<double>(v); };
 
-  const auto& shapes = scene.shapes();
-  const R_xlen_t ns = static_cast<R_xlen_t>(shapes.size());
+  const R_xlen_t ns = static_cast<R_xlen_t>(d.shapes.size());
   Rcpp::IntegerVector shapeId(ns);
   Rcpp::CharacterVector shapeKind(ns);
   Rcpp::NumericVector vertices(ns), primitives(ns), dropped(ns);
   Rcpp::LogicalVector translucent(ns), lit(ns);
   for (R_xlen_t i = 0; i < ns; ++i) {
-    const auto& e = shapes[static_cast<std::size_t>(i)];
-    shapeId[i] = e.id;
-    shapeKind[i] = rglvtk::model::shapeKindName(e.object->kind());
-    vertices[i] = static_cast<double>(e.object->vertexCount());
-    primitives[i] = static_cast<double>(e.object->primitiveCount());
-    dropped[i] = static_cast<double>(e.object->droppedPrimitives());
-    translucent[i] = e.object->translucent();
-    lit[i] = e.object->material().lit;
+    const auto& row = d.shapes[static_cast<std::size_t>(i)];
+    shapeId[i] = row.id;
+    shapeKind[i] = rglvtk::model::name(row.kind);
+    vertices[i] = n(row.vertices);
+    primitives[i] = n(row.primitives);
+    dropped[i] = n(row.dropped);
+    translucent[i] = row.translucent;
+    lit[i] = row.lit;
   }
 
-  const auto& lights = scene.lights();
-  const R_xlen_t nl = static_cast<R_xlen_t>(lights.size());
+  const R_xlen_t nl = static_cast<R_xlen_t>(d.lights.size());
   Rcpp::IntegerVector lightId(nl);
   Rcpp::NumericVector lightTheta(nl), lightPhi(nl);
   Rcpp::LogicalVector lightRelative(nl);
   for (R_xlen_t i = 0; i < nl; ++i) {
-    const auto& e = lights[static_cast<std::size_t>(i)];
-    lightId[i] = e.id;
-    lightTheta[i] = e.object->theta;
-    lightPhi[i] = e.object->phi;
-    lightRelative[i] = e.object->viewpointRelative;
+    const auto& row = d.lights[static_cast<std::size_t>(i)];
+    lightId[i] = row.id;
+    lightTheta[i] = row.theta;
+    lightPhi[i] = row.phi;
+    lightRelative[i] = row.viewpointRelative;
   }
 
-  const rglvtk::model::Viewpoint& vp = scene.viewpoint();
-  const rglvtk::model::CameraFrame cam =
-      rglvtk::model::frameCamera(vp, scene.framingBounds(), width, height);
   auto vec = [](const rglvtk::model::Vec3& v) { return Rcpp::NumericVector::create(v[0], v[1], v[2]); };
-  const rglvtk::model::Bounds& b = scene.dataBounds();
   SEXP bounds = R_NilValue;
   Rcpp::NumericVector boundsVector;
-  if (!b.empty) {
+  if (!d.bounds.empty) {
+    const rglvtk::model::Bounds& b = d.bounds;
     boundsVector = Rcpp::NumericVector::create(b.lo[0], b.hi[0], b.lo[1], b.hi[1], b.lo[2], b.hi[2]);
     bounds = boundsVector;
   }
-  const rglvtk::device::Device::PipelineInfo pipe = device.pipeline();
   SEXP bboxInfo = R_NilValue;
   Rcpp::List bboxList;
-  if (scene.bbox() && !scene.dataBounds().empty) {
-    // What the decoration shows from the model's camera (thesis 5.5.2), by
-    // the view direction as the renderer chooses it (vtk/BBoxActor).
-    const rglvtk::model::Bounds& box = scene.dataBounds();
-    const rglvtk::model::EdgeChoice choice = rglvtk::model::chooseEdges(
-        box, cam.position, true, rglvtk::model::sub(cam.position, cam.focalPoint));
-    Rcpp::IntegerMatrix edges(3, 2);
+  if (d.bbox && d.bbox->drawn) {
     Rcpp::IntegerVector ticks(3);
-    for (int a = 0; a < 3; ++a) {
-      for (int k = 0; k < 2; ++k) {
-        const int v = choice.axisEdge[static_cast<std::size_t>(a)][static_cast<std::size_t>(k)];
-        edges(a, k) = v < 0 ? NA_INTEGER : v + 1;
-      }
-      ticks[a] = static_cast<int>(
-          rglvtk::model::ticksFor(scene.bbox()->axes[static_cast<std::size_t>(a)], box.lo[a],
-                                  box.hi[a], nullptr)
-              .size());
-    }
-    bboxList = Rcpp::List::create(Rcpp::Named("id") = scene.bboxId(),
-                                  Rcpp::Named("edges") = edges, Rcpp::Named("ticks") = ticks);
+    for (int a = 0; a < 3; ++a) ticks[a] = static_cast<int>(d.bbox->ticks[static_cast<std::size_t>(a)]);
+    bboxList = Rcpp::List::create(Rcpp::Named("id") = d.bbox->id,
+                                  Rcpp::Named("edges") = axisEdgesToR(d.bbox->edges),
+                                  Rcpp::Named("ticks") = ticks);
     bboxInfo = bboxList;
-  } else if (scene.bbox()) {
-    bboxList = Rcpp::List::create(Rcpp::Named("id") = scene.bboxId());
+  } else if (d.bbox) {
+    bboxList = Rcpp::List::create(Rcpp::Named("id") = d.bbox->id);
     bboxInfo = bboxList;
   }
+  const rglvtk::model::Viewpoint& vp = d.viewpoint;
+  const rglvtk::model::CameraFrame& cam = d.camera;
   return Rcpp::List::create(
       Rcpp::Named("device") = Rcpp::List::create(
           Rcpp::Named("id") = device.id(), Rcpp::Named("width") = width,
           Rcpp::Named("height") = height, Rcpp::Named("offscreen") = device.offscreen(),
           Rcpp::Named("actors") = static_cast<double>(device.actorCount())),
       Rcpp::Named("viewpoint") = Rcpp::List::create(
-          Rcpp::Named("id") = scene.viewpointId(), Rcpp::Named("theta") = vp.theta, Rcpp::Named("phi") = vp.phi,
+          Rcpp::Named("id") = d.viewpointId, Rcpp::Named("theta") = vp.theta, Rcpp::Named("phi") = vp.phi,
           Rcpp::Named("fov") = vp.fov, Rcpp::Named("zoom") = vp.zoom,
           Rcpp::Named("interactive") = vp.interactive),
       Rcpp::Named("camera") = Rcpp::List::create(
@@ -660,12 +652,12 @@ Rcpp::List rglvtk_scene() {
           Rcpp::Named("orthographic") = cam.orthographic,
           Rcpp::Named("angle") = cam.viewAngle, Rcpp::Named("scale") = cam.parallelScale),
       Rcpp::Named("background") = Rcpp::List::create(
-          Rcpp::Named("id") = scene.backgroundId(),
-          Rcpp::Named("color") = colorToR(scene.background().color),
-          Rcpp::Named("sphere") = scene.background().sphere,
-          Rcpp::Named("fog") = rglvtk::model::fogTypeName(scene.background().fog)),
+          Rcpp::Named("id") = d.background.id,
+          Rcpp::Named("color") = colorToR(d.background.color),
+          Rcpp::Named("sphere") = d.background.sphere,
+          Rcpp::Named("fog") = rglvtk::model::name(d.background.fog)),
       Rcpp::Named("bbox") = bboxInfo,
-      Rcpp::Named("pipeline") = pipelineToR(pipe),
+      Rcpp::Named("pipeline") = pipelineToR(device.pipeline()),
       Rcpp::Named("shapes") = Rcpp::List::create(
           Rcpp::Named("id") = shapeId, Rcpp::Named("kind") = shapeKind,
           Rcpp::Named("vertices") = vertices, Rcpp::Named("primitives") = primitives,
@@ -679,42 +671,35 @@ Rcpp::List rglvtk_scene() {
 
 // [[Rcpp::export(rng = false)]]
 void rglvtk_quality_set(Rcpp::List q) {
+  PendingEvents drain;
   using Q = rglvtk::model::Quality;
   Q quality;
-  const std::string transparency = Rcpp::as<std::string>(q["transparency"]);
-  quality.transparency = transparency == "fifo" ? Q::Transparency::Fifo : Q::Transparency::Peel;
+  quality.transparency =
+      parse<Q::Transparency>(Rcpp::as<std::string>(q["transparency"]), "transparency");
   quality.peels = Rcpp::as<int>(q["peels"]);
   quality.occlusion = Rcpp::as<double>(q["occlusion"]);
-  const std::string aa = Rcpp::as<std::string>(q["antialias"]);
-  quality.antialias = aa == "fxaa" ? Q::AntiAlias::Fxaa
-                      : aa == "ssaa" ? Q::AntiAlias::Ssaa
-                                     : Q::AntiAlias::Off;
-  quality.spheres = Rcpp::as<std::string>(q["spheres"]) == "mesh" ? Q::Spheres::Mesh
-                                                                   : Q::Spheres::Imposter;
+  quality.antialias = parse<Q::AntiAlias>(Rcpp::as<std::string>(q["antialias"]), "antialias");
+  quality.spheres = parse<Q::Spheres>(Rcpp::as<std::string>(q["spheres"]), "spheres");
   quality.sphereSegments = Rcpp::as<int>(q["segments"]);
   quality.pngLevel = Rcpp::as<int>(q["png"]);
   quality.ssaaFactor = Rcpp::as<int>(q["ssaa"]);
   manager().currentDevice().setQuality(quality);
-  EventLoop::processPending();
 }
 
 // [[Rcpp::export(rng = false)]]
 Rcpp::List rglvtk_quality_get() {
-  using Q = rglvtk::model::Quality;
-  const Q& q = manager().currentDevice().quality();
+  PendingEvents drain;
+  using rglvtk::model::name;
+  const rglvtk::model::Quality& q = manager().currentDevice().quality();
   return Rcpp::List::create(
-      Rcpp::Named("transparency") = q.transparency == Q::Transparency::Fifo ? "fifo" : "peel",
-      Rcpp::Named("peels") = q.peels, Rcpp::Named("occlusion") = q.occlusion,
-      Rcpp::Named("antialias") = q.antialias == Q::AntiAlias::Fxaa   ? "fxaa"
-                                 : q.antialias == Q::AntiAlias::Ssaa ? "ssaa"
-                                                                     : "none",
-      Rcpp::Named("spheres") = q.spheres == Q::Spheres::Mesh ? "mesh" : "imposter",
-      Rcpp::Named("ssaa") = q.ssaaFactor, Rcpp::Named("segments") = q.sphereSegments,
-      Rcpp::Named("png") = q.pngLevel);
+      Rcpp::Named("transparency") = name(q.transparency), Rcpp::Named("peels") = q.peels,
+      Rcpp::Named("occlusion") = q.occlusion, Rcpp::Named("antialias") = name(q.antialias),
+      Rcpp::Named("spheres") = name(q.spheres), Rcpp::Named("ssaa") = q.ssaaFactor,
+      Rcpp::Named("segments") = q.sphereSegments, Rcpp::Named("png") = q.pngLevel);
 }
 
 // [[Rcpp::export(rng = false)]]
-void rglvtk_process_events() { EventLoop::processPending(); }
+void rglvtk_process_events() { PendingEvents drain; }
 
 // --- for the test suite: drive real code paths that need an outside event --
 
@@ -723,7 +708,52 @@ void rglvtk_test_vtk_message(std::string text, bool error) {
   rglvtk::vtk::emitThroughVtk(text, error);
 }
 
+namespace {
+
+// Calls f with a value of the enum whose name table is called `table`.
+template <typename F>
+auto withNameTable(const std::string& table, F f) {
+  namespace m = rglvtk::model;
+  if (table == "FaceStyle") return f(m::FaceStyle{});
+  if (table == "TexType") return f(m::TexType{});
+  if (table == "TexFilter") return f(m::TexFilter{});
+  if (table == "StackType") return f(m::StackType{});
+  if (table == "ShapeKind") return f(m::ShapeKind{});
+  if (table == "FogType") return f(m::FogType{});
+  if (table == "Transparency") return f(m::Quality::Transparency{});
+  if (table == "AntiAlias") return f(m::Quality::AntiAlias{});
+  if (table == "Spheres") return f(m::Quality::Spheres{});
+  if (table == "VectorFormat") return f(m::VectorFormat{});
+  throw std::invalid_argument("unknown table '" + table + "'");
+}
+
+}  // namespace
+
+// Every name of a table, parsed and named again: equal to the table's names
+// when the two directions agree (tests/testthat/test-names.R).
+// [[Rcpp::export(rng = false)]]
+Rcpp::CharacterVector rglvtk_test_name_table(std::string table) {
+  return withNameTable(table, [](auto tag) {
+    using E = decltype(tag);
+    Rcpp::CharacterVector out;
+    for (const auto& [value, text] : rglvtk::model::NameTable<E>::entries) {
+      const E parsed = parse<E>(text, "name");
+      out.push_back(parsed == value ? rglvtk::model::name(parsed) : "(parsed to another value)");
+    }
+    return out;
+  });
+}
+
+// One name through one table, with the error an unknown one gets.
+// [[Rcpp::export(rng = false)]]
+std::string rglvtk_test_parse_name(std::string table, std::string name, std::string argument) {
+  return withNameTable(table, [&](auto tag) -> std::string {
+    return rglvtk::model::name(parse<decltype(tag)>(name, argument.c_str()));
+  });
+}
+
 // Sends the current device's window the close request a window manager sends.
+// No PendingEvents: the request must wait for the event loop, as a real one does.
 // [[Rcpp::export(rng = false)]]
 void rglvtk_test_send_close(int id) {
   DeviceManager& m = manager();
@@ -744,25 +774,15 @@ Rcpp::NumericMatrix matrixToR(const std::array<double, 16>& m) {
   return out;
 }
 
-rglvtk::vtk::VectorFormat toVectorFormat(const std::string& format) {
-  using rglvtk::vtk::VectorFormat;
-  if (format == "ps") return VectorFormat::Ps;
-  if (format == "eps") return VectorFormat::Eps;
-  if (format == "pdf") return VectorFormat::Pdf;
-  if (format == "tex") return VectorFormat::Tex;
-  if (format == "svg") return VectorFormat::Svg;
-  throw std::invalid_argument("unknown vector format '" + format + "'");
-}
-
 }  // namespace
 
 // RGBA bytes (4 per pixel) and depth values of a block of the current frame,
 // rows bottom first; either is empty when not asked for.
 // [[Rcpp::export(rng = false)]]
 Rcpp::List rglvtk_pixels(int x, int y, int width, int height, bool color, bool depth) {
+  PendingEvents drain;
   const rglvtk::device::Device::Pixels p =
       manager().currentDevice().pixels(x, y, width, height, color, depth);
-  EventLoop::processPending();
   Rcpp::RawVector rgba(p.rgba.begin(), p.rgba.end());
   Rcpp::NumericVector z(p.depth.begin(), p.depth.end());
   return Rcpp::List::create(Rcpp::Named("rgba") = rgba, Rcpp::Named("depth") = z);
@@ -770,6 +790,7 @@ Rcpp::List rglvtk_pixels(int x, int y, int width, int height, bool color, bool d
 
 // [[Rcpp::export(rng = false)]]
 Rcpp::List rglvtk_projection() {
+  PendingEvents drain;
   const rglvtk::model::Projection p = manager().currentDevice().projection();
   Rcpp::IntegerVector view = Rcpp::IntegerVector::create(
       Rcpp::Named("x") = p.viewport[0], Rcpp::Named("y") = p.viewport[1],
@@ -781,20 +802,22 @@ Rcpp::List rglvtk_projection() {
 
 // [[Rcpp::export(rng = false)]]
 void rglvtk_postscript(std::string filename, std::string format, bool text) {
-  manager().currentDevice().postscript(filename, toVectorFormat(format), text);
-  EventLoop::processPending();
+  PendingEvents drain;
+  manager().currentDevice().postscript(filename, parse<rglvtk::model::VectorFormat>(format, "fmt"),
+                                       text);
 }
 
 // [[Rcpp::export(rng = false)]]
 void rglvtk_bringtotop() {
+  PendingEvents drain;
   manager().currentDevice().bringToTop();
-  EventLoop::processPending();
 }
 
 // VTK's own camera matrices of the current device, for the tests of
 // rgl.projection().
 // [[Rcpp::export(rng = false)]]
 Rcpp::List rglvtk_test_vtk_camera() {
+  PendingEvents drain;
   std::array<double, 16> model{}, proj{};
   manager().currentDevice().vtkCameraMatrices(model, proj);
   return Rcpp::List::create(Rcpp::Named("model") = matrixToR(model),

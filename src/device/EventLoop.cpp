@@ -1,24 +1,19 @@
 #include "device/EventLoop.h"
 
-// R before VTK/X headers: keep R from defining macros such as length().
-#define R_NO_REMAP
-#include <R_ext/eventloop.h>
 #include <X11/Xlib.h>
 
 #include <vector>
 
 #include "device/DeviceManager.h"
-#include "vtk/Messages.h"
+#include "base/Messages.h"
 
 namespace rglvtk {
 namespace device {
 namespace {
 
-constexpr int kActivity = 0x52474C;  // "RGL": tags our handler in R's list
-InputHandler* handler = nullptr;
+EventLoop::Watch watchHook = nullptr;
+EventLoop::Unwatch unwatchHook = nullptr;
 bool processing = false;
-
-void onInput(void*) { EventLoop::processPending(); }
 
 void dispatch(DeviceManager& manager, XDisplay& display, const XEvent& event) {
   switch (event.type) {
@@ -56,16 +51,18 @@ void dispatch(DeviceManager& manager, XDisplay& display, const XEvent& event) {
 
 }  // namespace
 
+void EventLoop::setHooks(Watch watch, Unwatch unwatch) {
+  watchHook = watch;
+  unwatchHook = unwatch;
+}
+
 void EventLoop::attach(XDisplay& display) {
   detach();
-  handler = addInputHandler(R_InputHandlers, display.fd(), onInput, kActivity);
+  if (watchHook != nullptr) watchHook(display.fd());
 }
 
 void EventLoop::detach() {
-  if (handler != nullptr) {
-    removeInputHandler(&R_InputHandlers, handler);
-    handler = nullptr;
-  }
+  if (unwatchHook != nullptr) unwatchHook();
 }
 
 void EventLoop::processPending() {
@@ -85,11 +82,19 @@ void EventLoop::processPending() {
     // A dead connection's socket stays readable (EOF): stop R from polling it.
     if (display != nullptr && !display->alive()) detach();
   } catch (const std::exception& e) {
-    vtk::pushMessage(std::string("while handling window events: ") + e.what());
+    pushMessage(std::string("while handling window events: ") + e.what());
   } catch (...) {
-    vtk::pushMessage("while handling window events: unknown error");
+    pushMessage("while handling window events: unknown error");
   }
   processing = false;
+}
+
+PendingEvents::~PendingEvents() {
+  // A destructor may run while an exception unwinds: nothing may escape.
+  try {
+    EventLoop::processPending();
+  } catch (...) {
+  }
 }
 
 }  // namespace device

@@ -18,7 +18,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "vtk/Messages.h"
+#include "base/Messages.h"
 
 namespace rglvtk {
 namespace device {
@@ -31,7 +31,7 @@ std::set<Display*> deadDisplays;
 int onXError(Display* display, XErrorEvent* event) {
   char text[256] = {0};
   XGetErrorText(display, event->error_code, text, sizeof(text) - 1);
-  vtk::pushMessage(std::string("X error: ") + text + " (request " +
+  pushMessage(std::string("X error: ") + text + " (request " +
                    std::to_string(static_cast<int>(event->request_code)) + ")");
   return 0;  // carry on; Xlib's default handler would exit()
 }

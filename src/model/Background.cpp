@@ -6,16 +6,6 @@
 namespace rglvtk {
 namespace model {
 
-const char* fogTypeName(FogType type) {
-  switch (type) {
-    case FogType::NoFog: return "none";
-    case FogType::Linear: return "linear";
-    case FogType::Exp: return "exp";
-    case FogType::Exp2: return "exp2";
-  }
-  return "none";
-}
-
 double fogFactor(FogType type, double z, double nearPlane, double farPlane) {
   const double rho = farPlane > 0 ? 1.0 / farPlane : 0.0;
   double f = 1.0;

@@ -10,8 +10,6 @@ namespace model {
 
 enum class FogType { NoFog, Linear, Exp, Exp2 };
 
-const char* fogTypeName(FogType type);
-
 // The background slot of a scene (thesis 4.3.6, SPEC 6): always present,
 // replaced as a whole. `color` clears the window and is the fog colour; with
 // `sphere`, an environment sphere seen from inside, in `sphereColor` (and

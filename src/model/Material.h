@@ -45,7 +45,5 @@ struct Material {
   TexFilter texmagfilter = TexFilter::Linear;
 };
 
-const char* faceStyleName(FaceStyle style);
-
 }  // namespace model
 }  // namespace rglvtk

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "model/Names.h"
+
 namespace rglvtk {
 namespace model {
 namespace {
@@ -25,7 +27,7 @@ PrimitiveShape PrimitiveShape::fromCoordinates(ShapeKind kind, const double* x, 
   if (n % per != 0) {
     throw std::invalid_argument("the number of vertices (" + std::to_string(n) +
                                 ") must be a multiple of " + std::to_string(per) + " for " +
-                                shapeKindName(kind));
+                                name(kind));
   }
   colors.check();
   PrimitiveShape s;

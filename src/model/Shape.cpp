@@ -14,35 +14,8 @@ std::uint8_t toByte(double v) {
 
 }  // namespace
 
-const char* shapeKindName(ShapeKind kind) {
-  switch (kind) {
-    case ShapeKind::Points: return "points";
-    case ShapeKind::Lines: return "lines";
-    case ShapeKind::Triangles: return "triangles";
-    case ShapeKind::Quads: return "quads";
-    case ShapeKind::Spheres: return "spheres";
-    case ShapeKind::Surface: return "surface";
-    case ShapeKind::Texts: return "texts";
-    case ShapeKind::Sprites: return "sprites";
-    case ShapeKind::AbcLines: return "abclines";
-    case ShapeKind::Planes: return "planes";
-    case ShapeKind::ClipPlanes: return "clipplanes";
-  }
-  return "unknown";
-}
-
 bool clippedToScene(ShapeKind kind) {
   return kind == ShapeKind::AbcLines || kind == ShapeKind::Planes;
-}
-
-const char* faceStyleName(FaceStyle style) {
-  switch (style) {
-    case FaceStyle::Fill: return "fill";
-    case FaceStyle::Line: return "line";
-    case FaceStyle::Point: return "point";
-    case FaceStyle::Cull: return "cull";
-  }
-  return "unknown";
 }
 
 bool ColorSpec::translucent() const {

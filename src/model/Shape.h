@@ -25,7 +25,6 @@ enum class ShapeKind {
   ClipPlanes
 };
 
-const char* shapeKindName(ShapeKind kind);
 // Shapes drawn where they cut the bounds of the others (abclines, planes):
 // built again when those bounds change; they do not count in them.
 bool clippedToScene(ShapeKind kind);

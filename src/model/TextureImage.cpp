@@ -55,28 +55,5 @@ bool usesMipmaps(const Material& m) {
   return f != TexFilter::Nearest && f != TexFilter::Linear;
 }
 
-const char* texTypeName(TexType type) {
-  switch (type) {
-    case TexType::Rgb: return "rgb";
-    case TexType::Rgba: return "rgba";
-    case TexType::Alpha: return "alpha";
-    case TexType::Luminance: return "luminance";
-    case TexType::LuminanceAlpha: return "luminance.alpha";
-  }
-  return "unknown";
-}
-
-const char* texFilterName(TexFilter filter) {
-  switch (filter) {
-    case TexFilter::Nearest: return "nearest";
-    case TexFilter::Linear: return "linear";
-    case TexFilter::NearestMipmapNearest: return "nearest.mipmap.nearest";
-    case TexFilter::NearestMipmapLinear: return "nearest.mipmap.linear";
-    case TexFilter::LinearMipmapNearest: return "linear.mipmap.nearest";
-    case TexFilter::LinearMipmapLinear: return "linear.mipmap.linear";
-  }
-  return "unknown";
-}
-
 }  // namespace model
 }  // namespace rglvtk

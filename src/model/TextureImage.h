@@ -33,8 +33,5 @@ TexFilter effectiveMinFilter(const Material& material);
 // Whether the texture needs mipmap levels built.
 bool usesMipmaps(const Material& material);
 
-const char* texTypeName(TexType type);
-const char* texFilterName(TexFilter filter);
-
 }  // namespace model
 }  // namespace rglvtk

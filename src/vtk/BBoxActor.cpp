@@ -19,7 +19,7 @@
 #include <vtkTextProperty.h>
 
 #include "model/Primitive.h"
-#include "vtk/Messages.h"
+#include "base/Messages.h"
 #include "vtk/ShapeActors.h"
 #include "vtk/TextLabels.h"
 

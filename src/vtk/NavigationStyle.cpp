@@ -6,7 +6,7 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
 
-#include "vtk/Messages.h"
+#include "base/Messages.h"
 
 namespace rglvtk {
 namespace vtk {

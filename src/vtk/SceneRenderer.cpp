@@ -20,7 +20,7 @@
 #include "model/Spheres.h"
 #include "model/Viewpoint.h"
 #include "vtk/BBoxActor.h"
-#include "vtk/Messages.h"
+#include "base/Messages.h"
 #include "vtk/ShapeActors.h"
 
 namespace rglvtk {

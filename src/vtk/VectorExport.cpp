@@ -32,7 +32,7 @@
 #include <vtkShaderProperty.h>
 #include <vtkUniforms.h>
 
-#include "vtk/Messages.h"
+#include "base/Messages.h"
 #include "vtk/RenderWindow.h"
 #include "vtk/SceneRenderer.h"
 

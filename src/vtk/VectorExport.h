@@ -1,14 +1,15 @@
 #pragma once
 #include <string>
 
+#include "model/VectorFormat.h"
+
 namespace rglvtk {
 namespace vtk {
 
 class RenderWindow;
 class SceneRenderer;
 
-// Vector graphics formats of VTK's GL2PS exporter (rgl.postscript()).
-enum class VectorFormat { Ps, Eps, Pdf, Tex, Svg };
+using model::VectorFormat;
 
 // The file name extension the exporter appends: "ps", "eps", "pdf", ...
 const char* vectorExtension(VectorFormat format);

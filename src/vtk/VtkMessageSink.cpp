@@ -1,20 +1,15 @@
-#include "vtk/Messages.h"
-
-#include <mutex>
+#include "vtk/VtkMessageSink.h"
 
 #include <vtkLogger.h>
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
 #include <vtkSmartPointer.h>
 
+#include "base/Messages.h"
+
 namespace rglvtk {
 namespace vtk {
 namespace {
-
-std::mutex queueMutex;
-std::vector<std::string> queue;
-std::size_t dropped = 0;
-constexpr std::size_t kMaxQueued = 50;  // a render loop must not flood R
 
 // VTK formats messages as "ERROR: In /path/File.cxx, line N\nvtkClass (0x...): text".
 // The path means nothing to an R user; keep "vtkClass: text".
@@ -75,32 +70,12 @@ void removeMessageSink() {
   }
 }
 
-void pushMessage(const std::string& text) {
-  std::lock_guard<std::mutex> lock(queueMutex);
-  if (queue.size() < kMaxQueued) {
-    queue.push_back(text);
-  } else {
-    ++dropped;
-  }
-}
-
 void emitThroughVtk(const std::string& text, bool error) {
   if (error) {
     vtkOutputWindowDisplayErrorText(text.c_str());
   } else {
     vtkOutputWindowDisplayWarningText(text.c_str());
   }
-}
-
-std::vector<std::string> takeMessages() {
-  std::lock_guard<std::mutex> lock(queueMutex);
-  std::vector<std::string> out;
-  out.swap(queue);
-  if (dropped > 0) {
-    out.push_back(std::to_string(dropped) + " further VTK messages were dropped");
-    dropped = 0;
-  }
-  return out;
 }
 
 }  // namespace vtk
