@@ -4,7 +4,7 @@
 
 fuzz_script <- function(calls, seed, dir) {
   c(sprintf("set.seed(%d); calls <- %d; dir <- '%s'", seed, calls, dir),
-    # Files the fuzzer names ("#12345", "lights") land in its own directory.
+    # Relative names the fuzzer passes as file names resolve inside `dir`.
     "setwd(dir)",
     "options(rglvtk.display = 'private', warn = 1)",
     "texture_ok <- file.path(dir, 'ok.png'); png::writePNG(array(0.5, c(4, 4, 3)), texture_ok)",
@@ -53,8 +53,11 @@ fuzz_script <- function(calls, seed, dir) {
 
 test_that("1000+ random calls never kill R and failed calls leave the scene unchanged", {
   calls <- as.integer(Sys.getenv("RGLVTK_FUZZ_CALLS", "1200"))
+  # Everything the fuzzer writes (files it names, "#12345", "lights", ...)
+  # lands in a directory of the session's tempdir(), gone when the test ends.
   dir <- tempfile("fuzz")
   dir.create(dir)
+  withr::defer(unlink(dir, recursive = TRUE))
   res <- run_r(fuzz_script(calls, 20261213, dir), env = "DISPLAY=", timeout = 600)
   expect_identical(res$status, 0L, info = substr(res$output, nchar(res$output) - 2000, nchar(res$output)))
   expect_match(res$output, "alive")
