@@ -17,7 +17,7 @@
 #include <vtkXRenderWindowInteractor.h>
 
 #include "vtk/NavigationStyle.h"
-#include "vtk/Messages.h"
+#include "base/Messages.h"
 #include "vtk/RenderWindow.h"
 #include "vtk/SceneRenderer.h"
 
