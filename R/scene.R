@@ -102,7 +102,11 @@ rgl.ids <- function(type = "shapes") {
 #' @return A list with
 #'   * `device`: `id`, `width`, `height`, `offscreen` and `actors` (VTK actors
 #'     drawing shapes; faces with differing front and back sides take two);
-#'   * `viewpoint`: `theta`, `phi`, `fov`, `zoom`, `interactive`;
+#'   * `subscene`: the id of the current subscene, which the rest describes
+#'     (see [newSubscene3d()]);
+#'   * `viewpoint`: `theta`, `phi`, `fov`, `zoom`, `interactive`, and rgl
+#'     1.x's `userMatrix` (4 x 4; VTK's own mouse styles turn the view
+#'     through it) and `scale`;
 #'   * `background`: `color` (RGB in \[0, 1\]);
 #'   * `shapes`: a data frame with `id`, `kind`, `vertices` and `primitives`
 #'     drawn, `dropped` (primitives with non-finite coordinates), `translucent`

@@ -122,7 +122,7 @@ rgl.spheres(0, 0, 0, radius = 1, color = "red")
 useSubscene3d(rootSubscene())
 right <- newSubscene3d(newviewport = c(128, 0, 128, 128), copyBackground = FALSE)
 rgl.bg(color = "grey80")           # a background of its own
-rgl.quads(c(0, 1, 1, 0), c(0, 0, 1, 1), 0, color = "blue")
+rgl.quads(c(0, 1, 1, 0), c(0, 0, 1, 1), rep(0, 4), color = "blue")
 currentSubscene3d() == right
 subsceneInfo("root")$children
 rgl.close()

@@ -99,6 +99,14 @@ rglvtk::model::ColorSpec toColorSpec(const Rcpp::NumericMatrix& rgb,
   return spec;
 }
 
+Rcpp::NumericMatrix matrixToR(const std::array<double, 16>& m) {
+  Rcpp::NumericMatrix out(4, 4);
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) out(r, c) = m[static_cast<std::size_t>(4 * r + c)];
+  }
+  return out;
+}
+
 Rcpp::NumericVector colorToR(const Color& c) { return Rcpp::NumericVector::create(c.r, c.g, c.b); }
 
 // Per axis the corners of its tick edge, counted from 1 as the thesis does; NA for none.
@@ -645,7 +653,10 @@ Rcpp::List rglvtk_scene() {
       Rcpp::Named("viewpoint") = Rcpp::List::create(
           Rcpp::Named("id") = d.viewpointId, Rcpp::Named("theta") = vp.theta, Rcpp::Named("phi") = vp.phi,
           Rcpp::Named("fov") = vp.fov, Rcpp::Named("zoom") = vp.zoom,
-          Rcpp::Named("interactive") = vp.interactive),
+          Rcpp::Named("interactive") = vp.interactive,
+          Rcpp::Named("userMatrix") = matrixToR(vp.userMatrix.m),
+          Rcpp::Named("scale") = vec(vp.scale)),
+      Rcpp::Named("subscene") = d.subscene,
       Rcpp::Named("camera") = Rcpp::List::create(
           Rcpp::Named("position") = vec(cam.position),
           Rcpp::Named("focal") = vec(cam.focalPoint), Rcpp::Named("up") = vec(cam.viewUp),
@@ -766,14 +777,6 @@ void rglvtk_test_send_close(int id) {
 // --- classic RGL's device-level functions (R/classic-device.R) -------------
 
 namespace {
-
-Rcpp::NumericMatrix matrixToR(const std::array<double, 16>& m) {
-  Rcpp::NumericMatrix out(4, 4);
-  for (int r = 0; r < 4; ++r) {
-    for (int c = 0; c < 4; ++c) out(r, c) = m[static_cast<std::size_t>(4 * r + c)];
-  }
-  return out;
-}
 
 }  // namespace
 

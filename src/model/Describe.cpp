@@ -37,7 +37,9 @@ SceneDescription describe(const Scene& scene, int width, int height) {
   }
   d.viewpointId = scene.viewpointId();
   d.viewpoint = scene.viewpoint();
-  d.camera = frameCamera(d.viewpoint, scene.framingBounds(), width, height);
+  d.subscene = scene.currentId();
+  const PixelRect view = scene.pixelViewport(scene.currentId(), width, height);
+  d.camera = frameCamera(d.viewpoint, scene.framingBounds(), view.width, view.height);
   const Background& bg = scene.background();
   d.background = {scene.backgroundId(), bg.color, bg.sphere, bg.fog};
   if (scene.bbox()) d.bbox = describeBBox(scene, *scene.bbox(), d.camera);

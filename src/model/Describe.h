@@ -50,9 +50,10 @@ struct SceneDescription {
     std::array<std::size_t, 3> ticks{};
   };
 
+  int subscene = 0;  // the current subscene, which the rest describes
   int viewpointId = 0;
   Viewpoint viewpoint;
-  CameraFrame camera;  // for a window of the given size
+  CameraFrame camera;  // for the subscene's viewport in a window of the given size
   BackgroundPart background;
   std::optional<BBoxPart> bbox;
   std::vector<ShapeRow> shapes;  // bottom of the stack first

@@ -15,6 +15,10 @@ test_that("a new device is one root subscene that the rgl.* calls act on", {
   expect_identical(unname(info$embeddings), rep(c("replace", "inherit"), c(3, 1)))
   id <- rgl.points(1:3, 1:3, 1:3)
   expect_identical(ids3d()$id, id)
+  s <- rgl.scene()
+  expect_identical(s$subscene, root)
+  expect_identical(s$viewpoint$userMatrix, diag(4))
+  expect_identical(s$viewpoint$scale, c(1, 1, 1))
   expect_true(all(c("light", "background") %in% ids3d("all")$type))
 })
 
