@@ -61,6 +61,22 @@ int pushAndShow(rglvtk::device::Device& device, StackType type, Push push) {
   return replaceAndShow(device, push, [type](rglvtk::model::Scene& scene) { scene.pop(type); });
 }
 
+// Arguments R recycled to one length; a mismatch is a misuse of the
+// internal function.
+void requireSameLength(std::initializer_list<R_xlen_t> sizes, const char* names) {
+  for (R_xlen_t n : sizes) {
+    if (n != *sizes.begin()) {
+      throw std::invalid_argument(std::string(names) + " must have the same length");
+    }
+  }
+}
+
+// Pushes a shape onto the current device's current subscene and shows it.
+int addShape(std::shared_ptr<const rglvtk::model::Shape> shape) {
+  return pushAndShow(manager().currentDevice(), StackType::Shapes,
+                     [&](rglvtk::model::Scene& scene) { return scene.pushShape(shape); });
+}
+
 Color toColor(const Rcpp::NumericVector& rgb) {
   if (rgb.size() < 3) throw std::invalid_argument("a colour needs 3 components");
   return Color{rgb[0], rgb[1], rgb[2], 1.0};
@@ -271,18 +287,13 @@ int rglvtk_shape_add(std::string kind, Rcpp::NumericVector x, Rcpp::NumericVecto
                      Rcpp::NumericVector z, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha,
                      Rcpp::List material) {
   PendingEvents drain;
-  if (x.size() != y.size() || x.size() != z.size()) {
-    throw std::invalid_argument("'x', 'y' and 'z' must have the same length");
-  }
-  rglvtk::device::Device& device = manager().currentDevice();
-  auto shape = std::make_shared<const rglvtk::model::PrimitiveShape>(
+  requireSameLength({x.size(), y.size(), z.size()}, "'x', 'y' and 'z'");
+  return addShape(std::make_shared<const rglvtk::model::PrimitiveShape>(
       rglvtk::model::PrimitiveShape::fromCoordinates(
       parse<ShapeKind>(kind, "kind", {ShapeKind::Points, ShapeKind::Lines, ShapeKind::Triangles,
                            ShapeKind::Quads}),
       x.begin(), y.begin(), z.begin(), static_cast<std::size_t>(x.size()),
-      toColorSpec(rgb, alpha), toMaterial(material)));
-  return pushAndShow(device, StackType::Shapes,
-                     [&](rglvtk::model::Scene& scene) { return scene.pushShape(shape); });
+      toColorSpec(rgb, alpha), toMaterial(material))));
 }
 
 static std::shared_ptr<const rglvtk::model::Image> textureOf(const rglvtk::model::Material& m) {
@@ -296,17 +307,12 @@ int addCentredShape(const Rcpp::NumericVector& x, const Rcpp::NumericVector& y,
                     const Rcpp::NumericVector& z, const Rcpp::NumericVector& radius,
                     const Rcpp::NumericMatrix& rgb, const Rcpp::NumericVector& alpha,
                     const Rcpp::List& material) {
-  if (x.size() != y.size() || x.size() != z.size()) {
-    throw std::invalid_argument("'x', 'y' and 'z' must have the same length");
-  }
+  requireSameLength({x.size(), y.size(), z.size()}, "'x', 'y' and 'z'");
   const rglvtk::model::Material m = toMaterial(material);
   auto texture = textureOf(m);  // before the device: a bad file changes nothing
-  rglvtk::device::Device& device = manager().currentDevice();
-  auto shape = std::make_shared<const Set>(Set::fromCoordinates(
+  return addShape(std::make_shared<const Set>(Set::fromCoordinates(
       x.begin(), y.begin(), z.begin(), static_cast<std::size_t>(x.size()),
-      std::vector<double>(radius.begin(), radius.end()), toColorSpec(rgb, alpha), m, texture));
-  return pushAndShow(device, StackType::Shapes,
-                     [&](rglvtk::model::Scene& scene) { return scene.pushShape(shape); });
+      std::vector<double>(radius.begin(), radius.end()), toColorSpec(rgb, alpha), m, texture)));
 }
 
 // [[Rcpp::export(rng = false)]]
@@ -335,14 +341,11 @@ int rglvtk_abclines_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::Nume
       a.size() != c.size()) {
     throw std::invalid_argument("'x', 'y', 'z' and 'a', 'b', 'c' must have matching lengths");
   }
-  rglvtk::device::Device& device = manager().currentDevice();
-  auto shape = std::make_shared<const rglvtk::model::AbcLineSet>(
+  return addShape(std::make_shared<const rglvtk::model::AbcLineSet>(
       rglvtk::model::AbcLineSet::fromCoordinates(
           x.begin(), y.begin(), z.begin(), static_cast<std::size_t>(x.size()), a.begin(),
           b.begin(), c.begin(), static_cast<std::size_t>(a.size()), toColorSpec(rgb, alpha),
-          toMaterial(material)));
-  return pushAndShow(device, StackType::Shapes,
-                     [&](rglvtk::model::Scene& scene) { return scene.pushShape(shape); });
+          toMaterial(material))));
 }
 
 // [[Rcpp::export(rng = false)]]
@@ -350,32 +353,22 @@ int rglvtk_planes_add(Rcpp::NumericVector a, Rcpp::NumericVector b, Rcpp::Numeri
                       Rcpp::NumericVector d, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha,
                       Rcpp::List material) {
   PendingEvents drain;
-  if (a.size() != b.size() || a.size() != c.size()) {
-    throw std::invalid_argument("'a', 'b' and 'c' must have the same length");
-  }
-  rglvtk::device::Device& device = manager().currentDevice();
-  auto shape = std::make_shared<const rglvtk::model::PlaneSet>(
+  requireSameLength({a.size(), b.size(), c.size()}, "'a', 'b' and 'c'");
+  return addShape(std::make_shared<const rglvtk::model::PlaneSet>(
       rglvtk::model::PlaneSet::fromCoefficients(
           a.begin(), b.begin(), c.begin(), static_cast<std::size_t>(a.size()), d.begin(),
-          static_cast<std::size_t>(d.size()), toColorSpec(rgb, alpha), toMaterial(material)));
-  return pushAndShow(device, StackType::Shapes,
-                     [&](rglvtk::model::Scene& scene) { return scene.pushShape(shape); });
+          static_cast<std::size_t>(d.size()), toColorSpec(rgb, alpha), toMaterial(material))));
 }
 
 // [[Rcpp::export(rng = false)]]
 int rglvtk_clipplanes_add(Rcpp::NumericVector a, Rcpp::NumericVector b, Rcpp::NumericVector c,
                           Rcpp::NumericVector d) {
   PendingEvents drain;
-  if (a.size() != b.size() || a.size() != c.size()) {
-    throw std::invalid_argument("'a', 'b' and 'c' must have the same length");
-  }
-  rglvtk::device::Device& device = manager().currentDevice();
-  auto shape = std::make_shared<const rglvtk::model::ClipPlaneSet>(
+  requireSameLength({a.size(), b.size(), c.size()}, "'a', 'b' and 'c'");
+  return addShape(std::make_shared<const rglvtk::model::ClipPlaneSet>(
       rglvtk::model::ClipPlaneSet::fromCoefficients(a.begin(), b.begin(), c.begin(),
                                                     static_cast<std::size_t>(a.size()),
-                                                    d.begin(), static_cast<std::size_t>(d.size())));
-  return pushAndShow(device, StackType::Shapes,
-                     [&](rglvtk::model::Scene& scene) { return scene.pushShape(shape); });
+                                                    d.begin(), static_cast<std::size_t>(d.size()))));
 }
 
 // [[Rcpp::export(rng = false)]]
@@ -387,12 +380,9 @@ int rglvtk_surface_add(Rcpp::NumericVector x, Rcpp::NumericVector z, Rcpp::Numer
   }
   const rglvtk::model::Material m = toMaterial(material);
   auto texture = textureOf(m);
-  rglvtk::device::Device& device = manager().currentDevice();
-  auto shape = std::make_shared<const rglvtk::model::Surface>(rglvtk::model::Surface::fromGrid(
+  return addShape(std::make_shared<const rglvtk::model::Surface>(rglvtk::model::Surface::fromGrid(
       x.begin(), static_cast<std::size_t>(x.size()), z.begin(), static_cast<std::size_t>(z.size()),
-      y.begin(), toColorSpec(rgb, alpha), m, texture));
-  return pushAndShow(device, StackType::Shapes,
-                     [&](rglvtk::model::Scene& scene) { return scene.pushShape(shape); });
+      y.begin(), toColorSpec(rgb, alpha), m, texture)));
 }
 
 // [[Rcpp::export(rng = false)]]
@@ -414,14 +404,11 @@ int rglvtk_texts_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::Numeric
   }
   if (adj.size() != 2) throw std::invalid_argument("'adj' must have 2 values");
   const rglvtk::model::Adjust j{adj[0], adj[1]};
-  rglvtk::device::Device& device = manager().currentDevice();
-  auto shape = std::make_shared<const rglvtk::model::TextSet>(
+  return addShape(std::make_shared<const rglvtk::model::TextSet>(
       rglvtk::model::TextSet::fromCoordinates(x.begin(), y.begin(), z.begin(),
                                               static_cast<std::size_t>(x.size()), texts, present,
                                               j, toColorSpec(rgb, alpha), toMaterial(material),
-                                              fontFile, fontSize));
-  return pushAndShow(device, StackType::Shapes,
-                     [&](rglvtk::model::Scene& scene) { return scene.pushShape(shape); });
+                                              fontFile, fontSize)));
 }
 
 // [[Rcpp::export(rng = false)]]
