@@ -68,15 +68,16 @@ newSubscene3d <- function(viewport = "replace", projection = "replace", model = 
     mouse = check_embedding(mouseMode, "mouseMode")
   )
   if (codes[["mouse"]] == 2L) stop_arg("mouseMode", "cannot be \"modify\"")
-  parent <- check_subscene_id(parent, "parent")
   for (flag in c("copyLights", "copyShapes", "copyBBoxDeco", "copyBackground")) {
     check_flag(get(flag), flag)
   }
   if (missing(ignoreExtent)) ignoreExtent <- codes[["model"]] != 1L
   check_flag(ignoreExtent, "ignoreExtent")
   if (!missing(newviewport)) newviewport <- check_pixel_viewport(newviewport, "newviewport")
-  ensure_device()
+  parent <- if (missing(parent)) current_or_open() else existing_subscene(parent, "parent")
   id <- vtk_call(rglvtk_subscene_new, parent, as.integer(codes), ignoreExtent)
+  done <- FALSE
+  on.exit(if (!done) vtk_call(rglvtk_pop_id, id), add = TRUE)
   # What the new subscene shows of its parent's: the same objects.
   copies <- c(lights = copyLights, shapes = copyShapes, bboxdeco = copyBBoxDeco,
               background = copyBackground)
@@ -89,6 +90,7 @@ newSubscene3d <- function(viewport = "replace", projection = "replace", model = 
     vtk_call(rglvtk_subscene_set_viewport, id, newviewport)
   }
   vtk_call(rglvtk_subscene_use, id)
+  done <- TRUE
   invisible(id)
 }
 
@@ -114,11 +116,7 @@ rootSubscene <- function() {
 #' @param subscene A subscene id.
 #' @export
 useSubscene3d <- function(subscene) {
-  subscene <- check_subscene_id(subscene, "subscene")
-  ensure_device()
-  if (!subscene %in% all_subscenes()) {
-    stop_arg("subscene", sprintf("%d is not a subscene of device %d", subscene, rgl.cur()))
-  }
+  subscene <- existing_subscene(subscene, "subscene")
   vtk_call(rglvtk_subscene_use, subscene)
   invisible(subscene)
 }
@@ -129,8 +127,7 @@ useSubscene3d <- function(subscene) {
 #' @export
 addToSubscene3d <- function(ids, tags, subscene = currentSubscene3d()) {
   ids <- check_object_ids(ids, tags)
-  subscene <- check_subscene_id(subscene, "subscene")
-  ensure_device()
+  subscene <- if (missing(subscene)) current_or_open() else existing_subscene(subscene, "subscene")
   there <- vtk_call(rglvtk_subscene_ids, subscene)$id
   dups <- intersect(ids, there)
   if (length(dups)) {
@@ -144,8 +141,7 @@ addToSubscene3d <- function(ids, tags, subscene = currentSubscene3d()) {
 #' @export
 delFromSubscene3d <- function(ids, tags, subscene = currentSubscene3d()) {
   ids <- check_object_ids(ids, tags)
-  subscene <- check_subscene_id(subscene, "subscene")
-  ensure_device()
+  subscene <- if (missing(subscene)) current_or_open() else existing_subscene(subscene, "subscene")
   missing_ids <- vtk_call(rglvtk_subscene_delete, subscene, ids)
   if (length(missing_ids)) {
     warning(sprintf("subscene %d does not hold %s", subscene,
@@ -182,16 +178,14 @@ gc3d <- function(protect = NULL) {
 #' @export
 subsceneInfo <- function(id = NA, embeddings, recursive = FALSE) {
   check_flag(recursive, "recursive")
-  ensure_device()
-  if (length(id) == 1L && is.na(id)) {
-    id <- currentSubscene3d()
-  } else if (identical(id, "root")) {
-    id <- rootSubscene()
+  id <- if (identical(id, "root")) {
+    rootSubscene()
+  } else if (length(id) == 1L && is.atomic(id) && is.na(id)) {
+    current_or_open()
+  } else {
+    existing_subscene(id, "id")
   }
-  id <- check_subscene_id(id, "id")
-  if (!id %in% all_subscenes()) stop_arg("id", sprintf("%d is not a subscene", id))
   if (!missing(embeddings)) {
-    names_ <- c("inherit", "modify", "replace")
     if (!is.character(embeddings) || length(embeddings) != 4L) {
       stop_arg("embeddings", "must be 4 names for viewport, projection, model and mouse")
     }
@@ -241,14 +235,13 @@ subsceneInfo <- function(id = NA, embeddings, recursive = FALSE) {
 ids3d <- function(type = "shapes", subscene = NA, tags = FALSE) {
   kinds <- check_id_types(type)
   if (!identical(tags, FALSE)) stop_arg("tags", "are not supported: rglvtk's objects carry no tags")
-  ensure_device()
-  sub <- if (length(subscene) == 1L && is.na(subscene)) {
-    currentSubscene3d()
+  sub <- if (length(subscene) == 1L && is.atomic(subscene) && is.na(subscene)) {
+    current_or_open()
+  } else if (identical(check_subscene_id(subscene, "subscene", zero_ok = TRUE), 0L)) {
+    ensure_device()
+    0L
   } else {
-    check_subscene_id(subscene, "subscene", zero_ok = TRUE)
-  }
-  if (sub != 0L && !sub %in% all_subscenes()) {
-    stop_arg("subscene", sprintf("%d is not a subscene", sub))
+    existing_subscene(subscene, "subscene")
   }
   held <- vtk_call(rglvtk_subscene_ids, sub)
   keep <- subscene_id_kind(held$type) %in% kinds
@@ -279,8 +272,9 @@ pop3d <- function(type = "shapes", id = 0, tag = NULL) {
 #' with [newSubscene3d()] (so it has its own viewpoint, and the parent's
 #' lights), the first becomes current, and `next3d()` moves through them.
 #' The cells are remembered per device by `subsceneList()`; a new layout
-#' made without `parent` first removes the previous one
-#' (`clearSubsceneList()`).
+#' made without `parent` from inside the previous one replaces it (as
+#' `clearSubsceneList()` would). A layout has at most 1024 cells (each is
+#' a renderer of its own), and is made whole or not at all.
 #'
 #' @param nr,nc Rows and columns.
 #' @param byrow Whether cells are numbered by rows (as `mfrow`) or columns.
@@ -311,6 +305,10 @@ mfrow3d <- function(nr, nc, byrow = TRUE, parent = NA, sharedMouse = FALSE, ...)
   nr <- check_count(nr, "nr")
   nc <- check_count(nc, "nc")
   check_flag(byrow, "byrow")
+  if (as.double(nr) * nc > max_layout_cells) {
+    stop_arg("nr", sprintf("* nc is %.0f cells; a layout has at most %d", as.double(nr) * nc,
+                           max_layout_cells))
+  }
   cells <- matrix(seq_len(nr * nc), nr, nc, byrow = byrow)
   layout_cells(cells, rep(1, nc), rep(1, nr), parent, missing(parent), sharedMouse, ...)
 }
@@ -347,9 +345,11 @@ layout3d <- function(mat, widths = rep.int(1, ncol(mat)), heights = rep.int(1, n
 next3d <- function(current = NA, clear = TRUE, reuse = TRUE) {
   check_flag(clear, "clear")
   check_flag(reuse, "reuse")
-  ensure_device()
-  if (length(current) == 1L && is.na(current)) current <- currentSubscene3d()
-  current <- check_subscene_id(current, "current")
+  current <- if (length(current) == 1L && is.atomic(current) && is.na(current)) {
+    current_or_open()
+  } else {
+    existing_subscene(current, "current")
+  }
   cells <- subsceneList()
   while (!is.null(cells) && !current %in% cells) cells <- attr(cells, "prev")
   if (is.null(cells)) cells <- current
@@ -403,35 +403,68 @@ clearSubsceneList <- function(delete = currentSubscene3d() %in% subsceneList(),
 subscene_lists <- new.env(parent = emptyenv())
 
 # The cells of a layout matrix as subscenes of `parent`, in pixels of its
-# viewport; rows count from the top, as in graphics::layout().
+# viewport; rows count from the top, as in graphics::layout(). All or
+# nothing: a cell that cannot be made takes the others back with it, and
+# the previous layout goes only once the new one stands.
 layout_cells <- function(mat, widths, heights, parent, default_parent, sharedMouse, ...) {
   check_flag(sharedMouse, "sharedMouse")
+  if (max(mat) > max_layout_cells) {
+    stop_arg("mat", sprintf("asks for %d cells; a layout has at most %d", max(mat),
+                            max_layout_cells))
+  }
+  if (!(length(parent) == 1L && is.atomic(parent) && is.na(parent))) {
+    parent <- existing_subscene(parent, "parent")
+  }
   ensure_device()
-  if (default_parent) clearSubsceneList()
-  if (length(parent) == 1L && is.na(parent)) parent <- currentSubscene3d()
-  parent <- check_subscene_id(parent, "parent")
-  if (!parent %in% all_subscenes()) stop_arg("parent", sprintf("%d is not a subscene", parent))
+  old <- subsceneList()
+  alive <- all_subscenes()
+  current <- currentSubscene3d()
+  # rgl: a new layout made from inside the last one replaces it.
+  replacing <- default_parent && current %in% old
+  if (length(parent) == 1L && is.na(parent)) {
+    parent <- if (replacing) {
+      first <- old[old %in% alive][1]
+      subsceneInfo(first)$parent %||% rootSubscene()
+    } else {
+      current
+    }
+  }
   box <- subsceneInfo(parent)$pixels
   w <- box[["width"]] * widths / sum(widths)
   h <- box[["height"]] * heights / sum(heights)
   left <- box[["x"]] + c(0, cumsum(w))
   # The top row is at the top of the viewport.
   top <- box[["y"]] + box[["height"]] - c(0, cumsum(h))
-  cells <- integer(max(mat))
-  for (i in seq_along(cells)) {
+  cells <- integer()
+  done <- FALSE
+  on.exit(if (!done) {
+    for (cell in rev(cells)) vtk_call(rglvtk_pop_id, cell)
+    vtk_call(rglvtk_subscene_use, current)
+  }, add = TRUE)
+  for (i in seq_len(max(mat))) {
     rows <- range(row(mat)[mat == i])
     cols <- range(col(mat)[mat == i])
     vp <- c(left[cols[1]], top[rows[2] + 1], sum(w[cols[1]:cols[2]]), sum(h[rows[1]:rows[2]]))
-    cells[i] <- newSubscene3d(newviewport = vp, parent = parent, ...)
+    cells <- c(cells, newSubscene3d(newviewport = vp, parent = parent, ...))
   }
   if (sharedMouse) {
     for (cell in cells) vtk_call(rglvtk_subscene_set_listeners, cell, cells)
   }
+  done <- TRUE
+  if (replacing) {
+    for (cell in old[old %in% alive & !old %in% cells]) vtk_call(rglvtk_pop_id, cell)
+  }
   vtk_call(rglvtk_subscene_use, cells[1])
-  attr(cells, "prev") <- subsceneList()
+  attr(cells, "prev") <- if (default_parent) attr(old, "prev") else old
   subsceneList(cells)
   invisible(cells)
 }
+
+# Each cell is a renderer: a bound keeps a typo (mfrow3d(1e6, 1)) from
+# taking minutes.
+max_layout_cells <- 1024L
+
+`%||%` <- function(a, b) if (is.null(a)) b else a
 
 all_subscenes <- function() {
   held <- vtk_call(rglvtk_subscene_ids, 0L)
@@ -461,6 +494,22 @@ check_id_types <- function(type) {
   out <- c(choices, "bboxdeco")[hit]
   if ("all" %in% out) out <- choices[-length(choices)]
   unique(out)
+}
+
+# A subscene id the current device has; never opens a device (with none
+# open, no id names a subscene).
+existing_subscene <- function(x, name) {
+  id <- check_subscene_id(x, name)
+  if (rgl.cur() == 0L) stop_arg(name, sprintf("%d is not a subscene: no device is open", id))
+  if (!id %in% all_subscenes()) {
+    stop_arg(name, sprintf("%d is not a subscene of device %d", id, rgl.cur()))
+  }
+  id
+}
+
+current_or_open <- function() {
+  ensure_device()
+  vtk_call(rglvtk_subscene_current, FALSE)
 }
 
 check_embedding <- function(x, name) {

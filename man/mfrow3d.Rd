@@ -69,8 +69,9 @@ subscene moved to.}
 with [newSubscene3d()] (so it has its own viewpoint, and the parent's
 lights), the first becomes current, and `next3d()` moves through them.
 The cells are remembered per device by `subsceneList()`; a new layout
-made without `parent` first removes the previous one
-(`clearSubsceneList()`).
+made without `parent` from inside the previous one replaces it (as
+`clearSubsceneList()` would). A layout has at most 1024 cells (each is
+a renderer of its own), and is made whole or not at all.
 }
 \examples{
 rgl.open(width = 256, height = 128, offscreen = TRUE)

@@ -113,7 +113,7 @@ test_that("bad subscene calls are clear errors that change nothing", {
   expect_error(newSubscene3d(viewport = "bogus"), "'viewport'")
   expect_error(newSubscene3d(mouseMode = "modify"), "'mouseMode'")
   expect_error(newSubscene3d(newviewport = c(0, 0, -1, 10)), "'newviewport'")
-  expect_error(newSubscene3d(parent = 999), "subscene 999")
+  expect_error(newSubscene3d(parent = 999), "'parent'.*999")
   expect_error(useSubscene3d(999), "'subscene'")
   expect_error(useSubscene3d("a"), "'subscene'")
   expect_error(subsceneInfo(999), "'id'")
