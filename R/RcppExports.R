@@ -173,3 +173,15 @@ rglvtk_test_vtk_camera <- function() {
     .Call(`_rglvtk_rglvtk_test_vtk_camera`)
 }
 
+rglvtk_test_drawn_geometry <- function(kind, x, y, z, radius, segments, lit) {
+    .Call(`_rglvtk_rglvtk_test_drawn_geometry`, kind, x, y, z, radius, segments, lit)
+}
+
+rglvtk_test_fog_factor <- function(type, z, nearPlane, farPlane) {
+    .Call(`_rglvtk_rglvtk_test_fog_factor`, type, z, nearPlane, farPlane)
+}
+
+rglvtk_test_light_vertex <- function(normal, towardsViewer, base, ambient, specular, shininess, lights) {
+    .Call(`_rglvtk_rglvtk_test_light_vertex`, normal, towardsViewer, base, ambient, specular, shininess, lights)
+}
+

@@ -499,6 +499,51 @@ BEGIN_RCPP
     return rcpp_result_gen;
 END_RCPP
 }
+// rglvtk_test_drawn_geometry
+Rcpp::List rglvtk_test_drawn_geometry(std::string kind, Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z, double radius, int segments, bool lit);
+RcppExport SEXP _rglvtk_rglvtk_test_drawn_geometry(SEXP kindSEXP, SEXP xSEXP, SEXP ySEXP, SEXP zSEXP, SEXP radiusSEXP, SEXP segmentsSEXP, SEXP litSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< std::string >::type kind(kindSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type x(xSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type y(ySEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type z(zSEXP);
+    Rcpp::traits::input_parameter< double >::type radius(radiusSEXP);
+    Rcpp::traits::input_parameter< int >::type segments(segmentsSEXP);
+    Rcpp::traits::input_parameter< bool >::type lit(litSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_test_drawn_geometry(kind, x, y, z, radius, segments, lit));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_test_fog_factor
+double rglvtk_test_fog_factor(int type, double z, double nearPlane, double farPlane);
+RcppExport SEXP _rglvtk_rglvtk_test_fog_factor(SEXP typeSEXP, SEXP zSEXP, SEXP nearPlaneSEXP, SEXP farPlaneSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< int >::type type(typeSEXP);
+    Rcpp::traits::input_parameter< double >::type z(zSEXP);
+    Rcpp::traits::input_parameter< double >::type nearPlane(nearPlaneSEXP);
+    Rcpp::traits::input_parameter< double >::type farPlane(farPlaneSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_test_fog_factor(type, z, nearPlane, farPlane));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_test_light_vertex
+Rcpp::NumericVector rglvtk_test_light_vertex(Rcpp::NumericVector normal, Rcpp::NumericVector towardsViewer, Rcpp::NumericVector base, Rcpp::NumericVector ambient, Rcpp::NumericVector specular, double shininess, Rcpp::NumericMatrix lights);
+RcppExport SEXP _rglvtk_rglvtk_test_light_vertex(SEXP normalSEXP, SEXP towardsViewerSEXP, SEXP baseSEXP, SEXP ambientSEXP, SEXP specularSEXP, SEXP shininessSEXP, SEXP lightsSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type normal(normalSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type towardsViewer(towardsViewerSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type base(baseSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type ambient(ambientSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type specular(specularSEXP);
+    Rcpp::traits::input_parameter< double >::type shininess(shininessSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericMatrix >::type lights(lightsSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_test_light_vertex(normal, towardsViewer, base, ambient, specular, shininess, lights));
+    return rcpp_result_gen;
+END_RCPP
+}
 
 static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_init", (DL_FUNC) &_rglvtk_rglvtk_init, 0},
@@ -544,6 +589,9 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_postscript", (DL_FUNC) &_rglvtk_rglvtk_postscript, 3},
     {"_rglvtk_rglvtk_bringtotop", (DL_FUNC) &_rglvtk_rglvtk_bringtotop, 0},
     {"_rglvtk_rglvtk_test_vtk_camera", (DL_FUNC) &_rglvtk_rglvtk_test_vtk_camera, 0},
+    {"_rglvtk_rglvtk_test_drawn_geometry", (DL_FUNC) &_rglvtk_rglvtk_test_drawn_geometry, 7},
+    {"_rglvtk_rglvtk_test_fog_factor", (DL_FUNC) &_rglvtk_rglvtk_test_fog_factor, 4},
+    {"_rglvtk_rglvtk_test_light_vertex", (DL_FUNC) &_rglvtk_rglvtk_test_light_vertex, 7},
     {NULL, NULL, 0}
 };
 

@@ -12,6 +12,7 @@
 #include "device/DeviceManager.h"
 #include "device/Png.h"
 #include "model/AbcLines.h"
+#include "model/Lighting.h"
 #include "model/Planes.h"
 #include "model/Primitive.h"
 #include "model/Scene.h"
@@ -799,4 +800,95 @@ Rcpp::List rglvtk_test_vtk_camera() {
   manager().currentDevice().vtkCameraMatrices(model, proj);
   return Rcpp::List::create(Rcpp::Named("model") = matrixToR(model),
                             Rcpp::Named("proj") = matrixToR(proj));
+}
+
+// ---------------------------------------------------------------------------
+// The model's geometry and shading, for tests (issue 16, item 2): what a
+// shape draws, and the C++ fog and lighting that the GPU's pictures are
+// compared with. Nothing here needs a device or VTK.
+
+namespace {
+
+Rcpp::NumericMatrix rowsOf(const double* values, std::size_t rows, int columns) {
+  Rcpp::NumericMatrix m(static_cast<int>(rows), columns);
+  for (std::size_t r = 0; r < rows; ++r) {
+    for (int c = 0; c < columns; ++c) m(static_cast<int>(r), c) = values[columns * r + c];
+  }
+  return m;
+}
+
+}  // namespace
+
+// [[Rcpp::export(rng = false)]]
+Rcpp::List rglvtk_test_drawn_geometry(std::string kind, Rcpp::NumericVector x,
+                                      Rcpp::NumericVector y, Rcpp::NumericVector z,
+                                      double radius, int segments, bool lit) {
+  namespace m = rglvtk::model;
+  m::ColorSpec colors;
+  colors.colors = {Color{1, 1, 1, 1}};
+  colors.alphas = {1.0};
+  m::Material material;
+  material.lit = lit;
+  std::shared_ptr<const m::Shape> shape;
+  const std::size_t n = static_cast<std::size_t>(x.size());
+  if (kind == "spheres") {
+    shape = std::make_shared<m::SphereSet>(m::SphereSet::fromCoordinates(
+        x.begin(), y.begin(), z.begin(), n, {radius}, colors, material, nullptr));
+  } else if (kind == "surface") {
+    // x and z are the grid, y the heights (x.size() by z.size()).
+    shape = std::make_shared<m::Surface>(m::Surface::fromGrid(
+        x.begin(), n, z.begin(), static_cast<std::size_t>(z.size()), y.begin(), colors, material,
+        nullptr));
+  } else {
+    const m::ShapeKind k = kind == "points"      ? m::ShapeKind::Points
+                           : kind == "lines"     ? m::ShapeKind::Lines
+                           : kind == "triangles" ? m::ShapeKind::Triangles
+                                                 : m::ShapeKind::Quads;
+    shape = std::make_shared<m::PrimitiveShape>(m::PrimitiveShape::fromCoordinates(
+        k, x.begin(), y.begin(), z.begin(), n, colors, material));
+  }
+  m::DrawContext context;
+  context.sphereSegments = segments;
+  const std::shared_ptr<const m::DrawnGeometry> g = shape->drawn(context);
+  std::vector<double> normals(g->normals.begin(), g->normals.end());
+  const std::vector<std::uint32_t> triangles = g->triangles();
+  return Rcpp::List::create(
+      Rcpp::Named("vertices.per") = static_cast<int>(g->verticesPer()),
+      Rcpp::Named("positions") = rowsOf(g->positions.data(), g->vertexCount(), 3),
+      Rcpp::Named("normals") = rowsOf(normals.data(), normals.size() / 3, 3),
+      Rcpp::Named("normals.per.face") = g->normalsPerFace,
+      Rcpp::Named("indices") = Rcpp::IntegerVector(g->indices.begin(), g->indices.end()),
+      Rcpp::Named("primitives") = static_cast<double>(g->primitiveCount()),
+      Rcpp::Named("triangles") = Rcpp::IntegerVector(triangles.begin(), triangles.end()));
+}
+
+// `type`: 0 none, 1 linear, 2 exp, 3 exp2 (model::FogType's order).
+// [[Rcpp::export(rng = false)]]
+double rglvtk_test_fog_factor(int type, double z, double nearPlane, double farPlane) {
+  return rglvtk::model::fogFactor(static_cast<rglvtk::model::FogType>(type), z, nearPlane,
+                                  farPlane);
+}
+
+// One row per light: towards xyz, diffuse rgb, specular rgb (eye coordinates).
+// [[Rcpp::export(rng = false)]]
+Rcpp::NumericVector rglvtk_test_light_vertex(Rcpp::NumericVector normal,
+                                             Rcpp::NumericVector towardsViewer,
+                                             Rcpp::NumericVector base, Rcpp::NumericVector ambient,
+                                             Rcpp::NumericVector specular, double shininess,
+                                             Rcpp::NumericMatrix lights) {
+  namespace m = rglvtk::model;
+  m::LitMaterial material;
+  material.ambient = {ambient[0], ambient[1], ambient[2], 1};
+  material.specular = {specular[0], specular[1], specular[2], 1};
+  material.shininess = shininess;
+  std::vector<m::EyeLight> eyeLights;
+  for (int r = 0; r < lights.nrow(); ++r) {
+    eyeLights.push_back({{lights(r, 0), lights(r, 1), lights(r, 2)},
+                         {lights(r, 3), lights(r, 4), lights(r, 5), 1},
+                         {lights(r, 6), lights(r, 7), lights(r, 8), 1}});
+  }
+  const m::Color c = m::lightVertex({normal[0], normal[1], normal[2]},
+                                    {towardsViewer[0], towardsViewer[1], towardsViewer[2]},
+                                    {base[0], base[1], base[2], base[3]}, material, eyeLights);
+  return Rcpp::NumericVector::create(c.r, c.g, c.b, c.a);
 }

@@ -71,5 +71,9 @@ PrimitiveShape AbcLineSet::segments(const Bounds& box) const {
                                          perVertex, material_);
 }
 
+std::shared_ptr<const DrawnGeometry> AbcLineSet::drawn(const DrawContext& context) const {
+  return segments(context.sceneBounds).drawn(context);
+}
+
 }  // namespace model
 }  // namespace rglvtk

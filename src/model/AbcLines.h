@@ -1,5 +1,6 @@
 #pragma once
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "model/Primitive.h"
@@ -28,6 +29,8 @@ class AbcLineSet : public Shape {
   // The segments inside `box`, as line segments to draw (lines that miss it
   // are left out), each coloured as its line.
   PrimitiveShape segments(const Bounds& box) const;
+  // segments(context.sceneBounds)'s geometry.
+  std::shared_ptr<const DrawnGeometry> drawn(const DrawContext& context) const override;
 
  private:
   std::vector<double> bases_;       // xyz per kept line

@@ -39,5 +39,15 @@ void CentredSet::fill(ShapeKind kind, const double* x, const double* y, const do
   uniformColor_ = colors.at(0);
 }
 
+std::shared_ptr<DrawnGeometry> CentredSet::newQuads() const {
+  auto g = std::make_shared<DrawnGeometry>();
+  g->primitive = DrawnGeometry::Primitive::Quads;
+  g->material = material_;
+  g->uniformColor = uniformColor_;
+  g->colorsPerPrimitive = true;
+  g->texture = texture_;
+  return g;
+}
+
 }  // namespace model
 }  // namespace rglvtk

@@ -27,6 +27,10 @@ class CentredSet : public Shape {
             const std::vector<double>& size, const ColorSpec& colors, const Material& material,
             std::shared_ptr<const Image> texture, double extent);
 
+  // Empty quads drawn in this set's material, colour and texture, one
+  // colour per item.
+  std::shared_ptr<DrawnGeometry> newQuads() const;
+
   std::vector<double> centres_;
   std::vector<double> sizes_;
   std::vector<std::uint8_t> rgba_;

@@ -78,5 +78,15 @@ ClipPlaneSet ClipPlaneSet::fromCoefficients(const double* a, const double* b, co
   return s;
 }
 
+std::shared_ptr<const DrawnGeometry> PlaneSet::drawn(const DrawContext& context) const {
+  return triangles(context.sceneBounds).drawn(context);
+}
+
+std::shared_ptr<const DrawnGeometry> ClipPlaneSet::drawn(const DrawContext&) const {
+  auto g = std::make_shared<DrawnGeometry>();
+  g->material = material_;
+  return g;
+}
+
 }  // namespace model
 }  // namespace rglvtk

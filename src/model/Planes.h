@@ -1,5 +1,6 @@
 #pragma once
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "model/Clipping.h"
@@ -34,6 +35,8 @@ class PlaneSet : public Shape {
   // Each plane's polygon inside `box` as a fan of triangles, counter-
   // clockwise seen from the front (planes that miss the box are left out).
   PrimitiveShape triangles(const Bounds& box) const;
+  // triangles(context.sceneBounds)'s geometry.
+  std::shared_ptr<const DrawnGeometry> drawn(const DrawContext& context) const override;
 
  private:
   std::vector<Plane> planes_;
@@ -51,6 +54,8 @@ class ClipPlaneSet : public Shape {
   std::size_t vertexCount() const override { return 0; }
   std::size_t primitiveCount() const override { return planes_.size(); }
   const std::vector<Plane>& planes() const { return planes_; }
+  // Nothing: the renderer clips the other shapes.
+  std::shared_ptr<const DrawnGeometry> drawn(const DrawContext& context) const override;
 
  private:
   std::vector<Plane> planes_;

@@ -1,11 +1,35 @@
 #include "model/Primitive.h"
 
 #include <cmath>
+#include <memory>
+#include <utility>
 #include <stdexcept>
 
 namespace rglvtk {
 namespace model {
 namespace {
+
+DrawnGeometry::Primitive drawnPrimitive(ShapeKind kind) {
+  switch (verticesPerPrimitive(kind)) {
+    case 2: return DrawnGeometry::Primitive::Segments;
+    case 3: return DrawnGeometry::Primitive::Triangles;
+    case 4: return DrawnGeometry::Primitive::Quads;
+    default: return DrawnGeometry::Primitive::Points;
+  }
+}
+
+// Independent faces: one normal per face serves smooth and flat shading.
+void addFaceNormals(DrawnGeometry& g) {
+  const std::size_t per = g.verticesPer();
+  const std::size_t n = g.primitiveCount();
+  g.normalsPerFace = true;
+  g.normals.resize(3 * n);
+  const double* xyz = g.positions.data();
+  for (std::size_t c = 0; c < n; ++c) {
+    const Vec3 nrm = polygonNormal(xyz + 3 * per * c, per);
+    for (int k = 0; k < 3; ++k) g.normals[3 * c + k] = static_cast<float>(nrm[k]);
+  }
+}
 
 }  // namespace
 
@@ -31,6 +55,14 @@ PrimitiveShape PrimitiveShape::fromCoordinates(ShapeKind kind, const double* x, 
   PrimitiveShape s;
   s.kind_ = kind;
   s.material_ = material;
+  auto g = std::make_shared<DrawnGeometry>();
+  g->primitive = drawnPrimitive(kind);
+  g->material = material;
+  // Flat: the face takes its LAST vertex's colour, OpenGL's provoking
+  // vertex, as RGL shipped it (the thesis, 4.3.8, prints the first).
+  g->provokingVertex = per - 1;
+  std::vector<double>& xyz = g->positions;
+  std::vector<std::uint8_t>& rgba = g->rgba;
   const bool uniform = colors.uniform();
   s.translucent_ = colors.translucent();
 
@@ -53,16 +85,16 @@ PrimitiveShape PrimitiveShape::fromCoordinates(ShapeKind kind, const double* x, 
   }
   if (allFinite) {
     // Nothing dropped (the usual case): straight copies, no per-vertex tests.
-    s.xyz_.resize(3 * n);
-    double* out = s.xyz_.data();
+    xyz.resize(3 * n);
+    double* out = xyz.data();
     for (std::size_t v = 0; v < n; ++v) {
       out[3 * v] = x[v];
       out[3 * v + 1] = y[v];
       out[3 * v + 2] = z[v];
     }
     if (!uniform) {
-      s.rgba_.reserve(4 * n);
-      for (std::size_t v = 0; v < n; ++v) colors.appendBytes(v, s.rgba_);
+      rgba.reserve(4 * n);
+      for (std::size_t v = 0; v < n; ++v) colors.appendBytes(v, rgba);
     }
     s.bounds_.lo = {lo[0], lo[1], lo[2]};
     s.bounds_.hi = {hi[0], hi[1], hi[2]};
@@ -79,24 +111,26 @@ PrimitiveShape PrimitiveShape::fromCoordinates(ShapeKind kind, const double* x, 
     std::size_t kept = 0;
     for (std::size_t p = 0; p < n; p += per) kept += finitePrimitive(p) ? per : 0;
     s.dropped_ = (n - kept) / per;
-    s.xyz_.reserve(3 * kept);
-    if (!uniform) s.rgba_.reserve(4 * kept);
+    xyz.reserve(3 * kept);
+    if (!uniform) rgba.reserve(4 * kept);
     for (std::size_t p = 0; p < n; p += per) {
       if (!finitePrimitive(p)) continue;
       for (std::size_t v = p; v < p + per; ++v) {
-        s.xyz_.push_back(x[v]);
-        s.xyz_.push_back(y[v]);
-        s.xyz_.push_back(z[v]);
-        s.bounds_.add(&s.xyz_[s.xyz_.size() - 3]);
+        xyz.push_back(x[v]);
+        xyz.push_back(y[v]);
+        xyz.push_back(z[v]);
+        s.bounds_.add(&xyz[xyz.size() - 3]);
         if (!uniform) {
           // Recycled by the vertex's position in the user's data, so dropping
           // a primitive does not shift the colours of the others.
-          colors.appendBytes(v, s.rgba_);
+          colors.appendBytes(v, rgba);
         }
       }
     }
   }
-  s.uniformColor_ = colors.at(0);
+  g->uniformColor = colors.at(0);
+  if (material.lit && g->faces()) addFaceNormals(*g);
+  s.geometry_ = std::move(g);
   return s;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -12,7 +13,8 @@ namespace model {
 std::size_t verticesPerPrimitive(ShapeKind kind);
 
 // A primitive shape as plain geometry: the vertices of its complete, finite
-// primitives, interleaved xyz in double precision (the one copy of the
+// primitives, interleaved xyz in double precision, and for lit faces each
+// face's normal, held once in its drawn geometry (the one copy of the
 // user's data; VTK draws straight from it).
 class PrimitiveShape : public Shape {
  public:
@@ -23,20 +25,22 @@ class PrimitiveShape : public Shape {
   static PrimitiveShape fromCoordinates(ShapeKind kind, const double* x, const double* y, const double* z,
                                std::size_t n, const ColorSpec& colors, const Material& material);
 
-  const std::vector<double>& xyz() const { return xyz_; }
-  std::size_t vertexCount() const override { return xyz_.size() / 3; }
-  std::size_t primitiveCount() const override {
-    return vertexCount() / verticesPerPrimitive(kind_);
-  }
+  const std::vector<double>& xyz() const { return geometry_->positions; }
+  std::size_t vertexCount() const override { return geometry_->vertexCount(); }
+  std::size_t primitiveCount() const override { return geometry_->primitiveCount(); }
 
   // RGBA bytes per kept vertex; empty when every vertex has uniformColor().
-  const std::vector<std::uint8_t>& rgba() const { return rgba_; }
-  const Color& uniformColor() const { return uniformColor_; }
+  const std::vector<std::uint8_t>& rgba() const { return geometry_->rgba; }
+  const Color& uniformColor() const { return geometry_->uniformColor; }
+
+  // Built with the shape; the same whatever the context. It outlives the
+  // shape (shared), so a shape made only to be drawn may go.
+  std::shared_ptr<const DrawnGeometry> drawn(const DrawContext&) const override {
+    return geometry_;
+  }
 
  private:
-  std::vector<double> xyz_;
-  std::vector<std::uint8_t> rgba_;
-  Color uniformColor_;
+  std::shared_ptr<const DrawnGeometry> geometry_;
 };
 
 }  // namespace model

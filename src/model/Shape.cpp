@@ -1,5 +1,10 @@
 #include "model/Shape.h"
 
+#include "model/Spheres.h"
+#include "model/Sprites.h"
+#include "model/Surface.h"
+#include "model/Texts.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -44,6 +49,17 @@ const char* faceStyleName(FaceStyle style) {
   }
   return "unknown";
 }
+
+void ShapeVisitor::visit(const SphereSet& spheres) {
+  visit(static_cast<const Shape&>(spheres));
+}
+void ShapeVisitor::visit(const SpriteSet& sprites) {
+  visit(static_cast<const Shape&>(sprites));
+}
+void ShapeVisitor::visit(const Surface& surface) {
+  visit(static_cast<const Shape&>(surface));
+}
+void ShapeVisitor::visit(const TextSet& texts) { visit(static_cast<const Shape&>(texts)); }
 
 bool ColorSpec::translucent() const {
   for (double a : alphas) {

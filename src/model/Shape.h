@@ -1,10 +1,12 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "model/Color.h"
+#include "model/DrawnGeometry.h"
 #include "model/Material.h"
 #include "model/geom.h"
 
@@ -55,11 +57,40 @@ struct Image {
   std::vector<std::uint8_t> rgba;
 };
 
+class Shape;
+class SphereSet;
+class SpriteSet;
+class Surface;
+class TextSet;
+
+// For consumers that draw some kinds their own way (the VTK layer: sphere
+// imposters, text labels, sprites turned to the screen, ordered surfaces).
+// Every overload defaults to visit(const Shape&), so a new kind of shape
+// needs no new case anywhere: it is drawn from its drawn() geometry.
+class ShapeVisitor {
+ public:
+  virtual ~ShapeVisitor() = default;
+  virtual void visit(const Shape& shape) = 0;
+  virtual void visit(const SphereSet& spheres);
+  virtual void visit(const SpriteSet& sprites);
+  virtual void visit(const Surface& surface);
+  virtual void visit(const TextSet& texts);
+};
+
 // What every shape on the scene's stack has: a kind, a material, bounds
-// (which the view frames) and counts for rgl.scene().
+// (which the view frames), counts for rgl.scene(), and the geometry it draws.
 class Shape {
  public:
   virtual ~Shape() = default;
+
+  // The geometry to draw (model/DrawnGeometry.h). Shapes whose geometry
+  // depends only on their data (primitives, surfaces) build it once, when
+  // they are made, and return that; the others (spheres' meshes depend on
+  // the quality, abclines and planes on the scene's bounds, sprites on the
+  // view) build it on each call, which the renderer makes once per actor
+  // build. Whoever draws from it keeps the pointer as long as it reads it.
+  virtual std::shared_ptr<const DrawnGeometry> drawn(const DrawContext& context) const = 0;
+  virtual void accept(ShapeVisitor& visitor) const { visitor.visit(*this); }
 
   ShapeKind kind() const { return kind_; }
   const Material& material() const { return material_; }

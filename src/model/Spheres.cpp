@@ -1,5 +1,7 @@
 #include "model/Spheres.h"
 
+#include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace rglvtk {
@@ -12,6 +14,65 @@ SphereSet SphereSet::fromCoordinates(const double* x, const double* y, const dou
   SphereSet s;
   s.fill(ShapeKind::Spheres, x, y, z, n, radius, colors, material, std::move(texture), 1.0);
   return s;
+}
+
+std::shared_ptr<const DrawnGeometry> SphereSet::drawn(const DrawContext& context) const {
+  constexpr double kPi = 3.14159265358979323846;
+  const int segments = std::max(4, context.sphereSegments);
+  const int rings = std::max(2, segments / 2);
+  const std::size_t n = sizes_.size();
+  const std::size_t perSphere = static_cast<std::size_t>((rings + 1) * (segments + 1));
+  const std::shared_ptr<DrawnGeometry> g = newQuads();
+  const bool lit = material_.lit;
+  const bool textured = static_cast<bool>(texture_);
+  g->positions.reserve(3 * n * perSphere);
+  if (lit) g->normals.reserve(3 * n * perSphere);
+  if (textured) g->tcoords.reserve(2 * n * perSphere);
+  if (!rgba_.empty()) g->rgba.reserve(4 * n * perSphere);
+  g->indices.reserve(4 * n * static_cast<std::size_t>(rings * segments));
+  std::uint32_t p = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double* c = &centres_[3 * k];
+    const double r = sizes_[k];
+    const std::uint32_t first = p;
+    for (int j = 0; j <= rings; ++j) {
+      const double phi = -kPi / 2 + kPi * j / rings;
+      // Exactly 0 at the poles, so that their vertices coincide.
+      const double cosPhi = j == 0 || j == rings ? 0.0 : std::cos(phi);
+      for (int i = 0; i <= segments; ++i, ++p) {
+        const double theta = 2 * kPi * i / segments;
+        // Directions as in SPEC 4: theta about y from +z, phi up.
+        const double u[3] = {cosPhi * std::sin(theta), std::sin(phi), cosPhi * std::cos(theta)};
+        g->positions.insert(g->positions.end(), {c[0] + r * u[0], c[1] + r * u[1], c[2] + r * u[2]});
+        if (lit) {
+          g->normals.insert(g->normals.end(), {static_cast<float>(u[0]), static_cast<float>(u[1]),
+                                               static_cast<float>(u[2])});
+        }
+        if (textured) {
+          g->tcoords.insert(g->tcoords.end(), {static_cast<float>(static_cast<double>(i) / segments),
+                                               static_cast<float>(static_cast<double>(j) / rings)});
+        }
+        if (!rgba_.empty()) g->rgba.insert(g->rgba.end(), &rgba_[4 * k], &rgba_[4 * k] + 4);
+      }
+    }
+    auto at = [&](int i, int j) {
+      return first + static_cast<std::uint32_t>(j * (segments + 1) + i);
+    };
+    for (int j = 0; j < rings; ++j) {
+      for (int i = 0; i < segments; ++i) {
+        // Counter-clockwise seen from outside. At the top pole the quad
+        // starts at its second corner, so that the triangle the GPU fans
+        // first (corners 0 1 2) is the empty one at the pole, and the one
+        // drawn is the cap's triangle (i, j), (i + 1, j), (i, j + 1).
+        if (j == rings - 1) {
+          g->indices.insert(g->indices.end(), {at(i + 1, j), at(i + 1, j + 1), at(i, j + 1), at(i, j)});
+        } else {
+          g->indices.insert(g->indices.end(), {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+        }
+      }
+    }
+  }
+  return g;
 }
 
 }  // namespace model

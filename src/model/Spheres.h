@@ -21,6 +21,15 @@ class SphereSet : public CentredSet {
   std::size_t primitiveCount() const override { return sizes_.size(); }
 
   const std::vector<double>& radii() const { return sizes_; }
+
+  // Each sphere as a mesh of context.sphereSegments (at least 4) segments
+  // around and half as many rings: normals when lit, spherical texture
+  // coordinates (u around the equator, v from pole to pole) with a texture,
+  // colours per sphere. Quads, counter-clockwise seen from outside; the ones
+  // at the poles have two corners there and draw as triangles.
+  // (Renderers that ray-cast spheres read centres() and radii() instead.)
+  std::shared_ptr<const DrawnGeometry> drawn(const DrawContext& context) const override;
+  void accept(ShapeVisitor& visitor) const override { visitor.visit(*this); }
 };
 
 }  // namespace model

@@ -20,6 +20,34 @@ SpriteSet SpriteSet::fromCoordinates(const double* x, const double* y, const dou
   return s;
 }
 
+std::shared_ptr<const DrawnGeometry> SpriteSet::drawn(const DrawContext& context) const {
+  const std::size_t n = sizes_.size();
+  const std::shared_ptr<DrawnGeometry> g = newQuads();
+  g->positions.resize(12 * n);
+  corners(context.right, context.up, g->positions.data());
+  if (material_.lit) {
+    const Vec3 towardsViewer = cross(context.right, context.up);
+    g->normals.reserve(12 * n);
+    for (std::size_t v = 0; v < 4 * n; ++v) {
+      for (double c : towardsViewer) g->normals.push_back(static_cast<float>(c));
+    }
+  }
+  if (texture_) {
+    static const float kCorner[8] = {0, 0, 1, 0, 1, 1, 0, 1};
+    g->tcoords.reserve(8 * n);
+    for (std::size_t i = 0; i < n; ++i) g->tcoords.insert(g->tcoords.end(), kCorner, kCorner + 8);
+  }
+  if (!rgba_.empty()) {
+    g->rgba.reserve(16 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (int corner = 0; corner < 4; ++corner) {
+        g->rgba.insert(g->rgba.end(), &rgba_[4 * i], &rgba_[4 * i] + 4);
+      }
+    }
+  }
+  return g;
+}
+
 std::vector<std::uint32_t> SpriteSet::farToNear(const Vec3& towardsEye) const {
   const std::size_t n = sizes_.size();
   std::vector<double> depth(n);  // larger: nearer the eye

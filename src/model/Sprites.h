@@ -27,6 +27,14 @@ class SpriteSet : public CentredSet {
 
   const std::vector<double>& sizes() const { return sizes_; }  // sides
 
+  // The sprites as quads for the screen axes context.right and context.up:
+  // corners(), texture coordinates spanning each quad, colours per sprite
+  // and, when lit, the normal pointing at the viewer (RGL drew them with the
+  // eye-space normal (0, 0, 1)). It holds for that view only: a renderer
+  // turns the corners with each view (corners()).
+  std::shared_ptr<const DrawnGeometry> drawn(const DrawContext& context) const override;
+  void accept(ShapeVisitor& visitor) const override { visitor.visit(*this); }
+
   // The four corners of every sprite for a camera whose screen axes are
   // `right` and `up` (unit vectors, world coordinates), counter-clockwise as
   // the viewer sees them from the lower left: 12 values per sprite into `out`.

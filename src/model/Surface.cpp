@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "model/TextureImage.h"
 
@@ -24,8 +26,14 @@ Surface Surface::fromGrid(const double* x, std::size_t nx, const double* z, std:
   Surface s;
   s.kind_ = ShapeKind::Surface;
   s.material_ = material;
-  s.texture_ = textureImage(texture, material.textype);
-  s.translucent_ = colors.translucent() || (s.texture_ && translucentTexels(*s.texture_));
+  auto g = std::make_shared<DrawnGeometry>();
+  g->primitive = DrawnGeometry::Primitive::Quads;
+  g->material = material;
+  g->provokingVertex = 0;  // the quad's (i, j) corner
+  g->texture = textureImage(texture, material.textype);
+  s.translucent_ = colors.translucent() || (g->texture && translucentTexels(*g->texture));
+  std::vector<double>& positions = g->positions;
+  std::vector<std::uint32_t>& quads = g->indices;
   s.nx_ = nx;
   s.nz_ = nz;
   auto strictlyMonotone = [](const double* v, std::size_t n) {
@@ -56,13 +64,13 @@ Surface Surface::fromGrid(const double* x, std::size_t nx, const double* z, std:
   for (std::size_t i = 0; i < nx; ++i) if (std::isfinite(x[i])) { xFill = x[i]; break; }
   for (std::size_t j = 0; j < nz; ++j) if (std::isfinite(z[j])) { zFill = z[j]; break; }
 
-  s.xyz_.resize(3 * n);
+  positions.resize(3 * n);
   for (std::size_t j = 0; j < nz; ++j) {
     for (std::size_t i = 0; i < nx; ++i) {
       const std::size_t k = node(i, j);
-      s.xyz_[3 * k] = std::isfinite(x[i]) ? x[i] : xFill;
-      s.xyz_[3 * k + 1] = std::isfinite(y[k]) ? y[k] : fill;
-      s.xyz_[3 * k + 2] = std::isfinite(z[j]) ? z[j] : zFill;
+      positions[3 * k] = std::isfinite(x[i]) ? x[i] : xFill;
+      positions[3 * k + 1] = std::isfinite(y[k]) ? y[k] : fill;
+      positions[3 * k + 2] = std::isfinite(z[j]) ? z[j] : zFill;
     }
   }
 
@@ -77,8 +85,8 @@ Surface Surface::fromGrid(const double* x, std::size_t nx, const double* z, std:
   // Quad (i, j)'s unit normal at i + (nx - 1) * j; zero where dropped.
   const std::size_t cellsX = nx - 1;
   std::vector<Vec3> quadNormals(cellsX * (nz - 1), Vec3{0, 0, 0});
-  s.quads_.reserve(cellsX * (nz - 1));
-  const double* xyz = s.xyz_.data();
+  quads.reserve(4 * cellsX * (nz - 1));
+  const double* xyz = positions.data();
   for (std::size_t j = 0; j + 1 < nz; ++j) {
     for (std::size_t i = 0; i + 1 < nx; ++i) {
       std::array<std::uint32_t, 4> q = {static_cast<std::uint32_t>(node(i, j)),
@@ -94,7 +102,7 @@ Surface Surface::fromGrid(const double* x, std::size_t nx, const double* z, std:
         std::swap(q[1], q[3]);  // same first corner, the other way round
         normal = scale(normal, -1.0);
       }
-      s.quads_.push_back(q);
+      quads.insert(quads.end(), q.begin(), q.end());
       quadNormals[i + cellsX * j] = normal;
       for (std::uint32_t v : q) used[v] = 1;
     }
@@ -106,7 +114,7 @@ Surface Surface::fromGrid(const double* x, std::size_t nx, const double* z, std:
   if (material.lit) {
     // Each node averages the (up to four) quads around it, gathered in grid
     // order rather than scattered quad by quad: one pass, in cache order.
-    s.normals_.resize(3 * n);
+    g->normals.resize(3 * n);
     for (std::size_t j = 0; j < nz; ++j) {
       for (std::size_t i = 0; i < nx; ++i) {
         Vec3 sum{0, 0, 0};
@@ -118,30 +126,31 @@ Surface Surface::fromGrid(const double* x, std::size_t nx, const double* z, std:
         const double len = norm(sum);
         const Vec3 u = len > 0 && std::isfinite(len) ? scale(sum, 1.0 / len) : Vec3{0, 1, 0};
         const std::size_t k = node(i, j);
-        for (int c = 0; c < 3; ++c) s.normals_[3 * k + c] = static_cast<float>(u[c]);
+        for (int c = 0; c < 3; ++c) g->normals[3 * k + c] = static_cast<float>(u[c]);
       }
     }
   }
 
-  if (s.texture_) {
-    const double xlo = std::min(s.xyz_[0], s.xyz_[3 * (nx - 1)]);
-    const double xhi = std::max(s.xyz_[0], s.xyz_[3 * (nx - 1)]);
-    const double zlo = std::min(s.xyz_[2], s.xyz_[3 * node(0, nz - 1) + 2]);
-    const double zhi = std::max(s.xyz_[2], s.xyz_[3 * node(0, nz - 1) + 2]);
+  if (g->texture) {
+    const double xlo = std::min(xyz[0], xyz[3 * (nx - 1)]);
+    const double xhi = std::max(xyz[0], xyz[3 * (nx - 1)]);
+    const double zlo = std::min(xyz[2], xyz[3 * node(0, nz - 1) + 2]);
+    const double zhi = std::max(xyz[2], xyz[3 * node(0, nz - 1) + 2]);
     const double dx = xhi > xlo ? xhi - xlo : 1.0;
     const double dz = zhi > zlo ? zhi - zlo : 1.0;
-    s.tcoords_.resize(2 * n);
+    g->tcoords.resize(2 * n);
     for (std::size_t k = 0; k < n; ++k) {
-      s.tcoords_[2 * k] = static_cast<float>((s.xyz_[3 * k] - xlo) / dx);
-      s.tcoords_[2 * k + 1] = static_cast<float>((zhi - s.xyz_[3 * k + 2]) / dz);
+      g->tcoords[2 * k] = static_cast<float>((xyz[3 * k] - xlo) / dx);
+      g->tcoords[2 * k + 1] = static_cast<float>((zhi - xyz[3 * k + 2]) / dz);
     }
   }
 
   if (!colors.uniform()) {
-    s.rgba_.reserve(4 * n);
-    for (std::size_t k = 0; k < n; ++k) colors.appendBytes(k, s.rgba_);
+    g->rgba.reserve(4 * n);
+    for (std::size_t k = 0; k < n; ++k) colors.appendBytes(k, g->rgba);
   }
-  s.uniformColor_ = colors.at(0);
+  g->uniformColor = colors.at(0);
+  s.geometry_ = std::move(g);
   return s;
 }
 

@@ -57,12 +57,13 @@ void surfaceTrianglesFarToNear(const Surface& s, const Vec3& eye, const Vec3& to
   const std::size_t buckets = static_cast<std::size_t>(2 * range + 1);
 
   // Counting sort of the kept quads by key, far (large) first.
-  const auto& quads = s.quads();
+  const std::vector<std::uint32_t>& corners = s.quads();
+  const std::size_t quads = corners.size() / 4;
   std::vector<std::uint32_t> count(buckets + 1, 0);
-  std::vector<std::uint32_t> keys(quads.size());
-  for (std::size_t q = 0; q < quads.size(); ++q) {
-    const long i = static_cast<long>(quads[q][0] % nx);
-    const long j = static_cast<long>(quads[q][0] / nx);
+  std::vector<std::uint32_t> keys(quads);
+  for (std::size_t q = 0; q < quads; ++q) {
+    const long i = static_cast<long>(corners[4 * q] % nx);
+    const long j = static_cast<long>(corners[4 * q] / nx);
     keys[q] = static_cast<std::uint32_t>(key(i, j) + offset);
   }
   for (std::uint32_t k : keys) ++count[buckets - 1 - k];  // reversed: far first
@@ -72,14 +73,14 @@ void surfaceTrianglesFarToNear(const Surface& s, const Vec3& eye, const Vec3& to
     count[b] = start;
     start += c;
   }
-  std::vector<std::uint32_t> order(quads.size());
-  for (std::size_t q = 0; q < quads.size(); ++q) {
+  std::vector<std::uint32_t> order(quads);
+  for (std::size_t q = 0; q < quads; ++q) {
     order[count[buckets - 1 - keys[q]]++] = static_cast<std::uint32_t>(q);
   }
 
   std::int32_t* out = triangles;
   for (std::uint32_t q : order) {
-    const auto& v = quads[q];
+    const std::uint32_t* v = &corners[4 * q];
     const double* a = &xyz[3 * v[0]];
     const double* c = &xyz[3 * v[2]];
     const double* b = &xyz[3 * v[1]];

@@ -24,7 +24,7 @@ namespace model {
 // Needs strictly monotone, finite grid axes (Surface::heightField()).
 // `towardsEye` is the direction from the scene to the eye (used when
 // orthographic). Writes three node indices per triangle to `triangles`,
-// which has room for 6 * surface.quads().size() of them.
+// which has room for six per quad (surface.quads() holds four a quad).
 void surfaceTrianglesFarToNear(const Surface& surface, const Vec3& eye, const Vec3& towardsEye,
                                bool orthographic, std::int32_t* triangles);
 

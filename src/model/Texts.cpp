@@ -38,5 +38,20 @@ TextSet TextSet::fromCoordinates(const double* x, const double* y, const double*
   return s;
 }
 
+std::shared_ptr<const DrawnGeometry> TextSet::drawn(const DrawContext&) const {
+  auto g = std::make_shared<DrawnGeometry>();
+  g->primitive = DrawnGeometry::Primitive::Points;
+  g->material = material_;
+  g->positions = anchors_;
+  ColorSpec spec;
+  for (const Color& c : colors_) {
+    spec.colors.push_back(c);
+    spec.alphas.push_back(c.a);
+  }
+  for (std::size_t i = 0; i < colors_.size(); ++i) spec.appendBytes(i, g->rgba);
+  if (!colors_.empty()) g->uniformColor = colors_[0];
+  return g;
+}
+
 }  // namespace model
 }  // namespace rglvtk

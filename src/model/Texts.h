@@ -1,4 +1,5 @@
 #pragma once
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,12 @@ class TextSet : public Shape {
   // A TrueType file (empty: the renderer's built-in font) and pixel height.
   const std::string& fontFile() const { return fontFile_; }
   int fontSize() const { return fontSize_; }
+
+  // The anchors as points in the labels' colours. The glyphs themselves are
+  // drawn by the renderer's font engine, facing the screen at a fixed pixel
+  // size, so they are not part of the model's geometry.
+  std::shared_ptr<const DrawnGeometry> drawn(const DrawContext& context) const override;
+  void accept(ShapeVisitor& visitor) const override { visitor.visit(*this); }
 
  private:
   std::vector<double> anchors_;

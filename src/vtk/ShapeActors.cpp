@@ -6,8 +6,6 @@
 #include <string>
 
 #include <vtkActor.h>
-#include <vtkBillboardTextActor3D.h>
-#include <vtkTextProperty.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkIdList.h>
@@ -25,10 +23,8 @@
 #include <vtkTypeInt32Array.h>
 #include <vtkUniforms.h>
 
-#include "model/Surface.h"
-#include "model/SurfaceOrder.h"
-#include "model/Texts.h"
-#include "vtk/TextLabels.h"
+#include "model/Lighting.h"
+#include "vtk/ShadingCode.h"
 
 // VTK's polygon fragment-shader template (vtkPolyDataFS.glsl, exported by
 // VTK's OpenGL2 library; VTK installs no header for it).
@@ -140,45 +136,9 @@ struct ShapeActors::Impl {
   void updateShader(bool ambient, model::FogType fogType, std::size_t lights);
 };
 
-// OpenGL's fixed-function specular term (Blinn's half vector with an
-// infinite viewer, GL_LIGHT_MODEL_LOCAL_VIEWER false), which RGL used: a flat
-// face has one colour. It replaces VTK's, which reflects towards the eye
-// point and so draws a radial hot spot. Runs after VTK's code for directional
-// lights, whose `diffuse` (already times the material colour), ambientColor,
-// lightDirectionVC<i> and normalVCVSOutput it reads.
-//
-// With a texture the highlight is added after the texture has modulated the
-// colour, as RGL did (GL_SEPARATE_SPECULAR_COLOR): a white highlight on a
-// textured surface stays white.
-static std::string infiniteViewerSpecular(std::size_t lights, bool separate) {
-  std::string code =
-      "  vec3 rglSeparateSpecular = vec3(0.0);\n"
-      "  {\n"
-      "    vec3 rglSpecular = vec3(0.0);\n"
-      "    float rglNL;\n";
-  for (std::size_t i = 0; i < lights; ++i) {
-    const std::string n = std::to_string(i);
-    code += "    rglNL = dot(normalVCVSOutput, -lightDirectionVC" + n + ");\n"
-            "    if (rglNL > 0.0) {\n"
-            "      float rglNH = max(0.0, dot(normalVCVSOutput,\n"
-            "                                 normalize(vec3(0.0, 0.0, 1.0) - lightDirectionVC" + n +
-            ")));\n"
-            // OpenGL takes 0^0 as 1: shininess 0 is a uniform highlight.
-            "      rglSpecular += (specularPower > 0.0 ? pow(rglNH, specularPower) : 1.0) *\n"
-            "                     rglLightSpecular" + n + ";\n"
-            "    }\n";
-  }
-  code += separate ? "    rglSeparateSpecular = rglSpecular * specularColor;\n"
-                    "    gl_FragData[0].rgb = ambientColor + diffuse;\n"
-                  : "    gl_FragData[0].rgb = ambientColor + diffuse + rglSpecular * specularColor;\n";
-  code += "  }\n";
-  return code;
-}
-
 // Appends to VTK's lighting code, where gl_FragData[0] holds the lit colour:
 // the infinite-viewer specular term, the ambient term (see setLighting) and
-// the fog of SPEC 6, with the eye distance of the fragment from
-// 1 / gl_FragCoord.w (perspective) or from the depth (orthographic).
+// the fog of SPEC 6 (vtk/ShadingCode.h).
 void ShapeActors::Impl::updateShader(bool ambient, model::FogType fogType, std::size_t lights) {
   if (shaderBuilt && ambient == ambientShader && fogType == fog && lights == specularLights) {
     return;
@@ -186,29 +146,9 @@ void ShapeActors::Impl::updateShader(bool ambient, model::FogType fogType, std::
   shaderBuilt = true;
   std::string code = "//VTK::Light::Impl\n";
   const bool separate = lights > 0 && drawing.texture;
-  if (lights > 0) code += infiniteViewerSpecular(lights, separate);
+  if (lights > 0) code += specularCode(lights, separate);
   if (ambient) code += "  gl_FragData[0].rgb += rglAmbient;\n";
-  if (fogType != model::FogType::NoFog) {
-    code +=
-        "  {\n"
-        "    float rglZ = rglFogOrtho > 0.5 ? mix(rglFogNear, rglFogFar, gl_FragCoord.z)\n"
-        "                                   : 1.0 / gl_FragCoord.w;\n"
-        "    float rglF = 1.0;\n";
-    switch (fogType) {
-      case model::FogType::Linear:
-        code += "    rglF = (rglFogFar - rglZ) / (rglFogFar - rglFogNear);\n";
-        break;
-      case model::FogType::Exp:
-        code += "    rglF = exp(-rglZ / rglFogFar);\n";
-        break;
-      default:
-        code += "    rglF = exp(-(rglZ / rglFogFar) * (rglZ / rglFogFar));\n";
-        break;
-    }
-    code +=
-        "    gl_FragData[0].rgb = mix(rglFogColor, gl_FragData[0].rgb, clamp(rglF, 0.0, 1.0));\n"
-        "  }\n";
-  }
+  code += fogCode(fogType);
   if (clampColour) code += "  gl_FragData[0] = clamp(gl_FragData[0], 0.0, 1.0);\n";
   for (auto& side : sides) {
     vtkShaderProperty* sp = side.actor->GetShaderProperty();
@@ -323,10 +263,7 @@ model::ShapeKind ShapeActors::kind() const { return impl_->shape->kind(); }
 bool ShapeActors::orderable() const {
   const Impl& s = *impl_;
   if (!s.shape->translucent()) return false;
-  if (!s.drawing.order) {
-    if (s.shape->kind() != model::ShapeKind::Surface) return false;
-    if (!static_cast<const model::Surface&>(*s.shape).heightField()) return false;
-  }
+  if (!s.drawing.order && !s.drawing.farToNear) return false;
   if (s.drawing.cellScalars || s.sides.size() != 1 || s.sides[0].cullOnCpu) return false;
   return s.sides[0].actor->GetProperty()->GetRepresentation() == VTK_SURFACE;
 }
@@ -356,11 +293,9 @@ void ShapeActors::Impl::updateOrder(const model::Vec3& eye, const model::Vec3& t
       orthographic == orderedOrtho) {
     return;
   }
-  const auto& surface = static_cast<const model::Surface&>(*shape);
   vtkNew<vtkTypeInt32Array> connectivity;
-  connectivity->SetNumberOfValues(static_cast<vtkIdType>(6 * surface.quads().size()));
-  model::surfaceTrianglesFarToNear(surface, eye, towardsEye, orthographic,
-                                   connectivity->GetPointer(0));
+  connectivity->SetNumberOfValues(static_cast<vtkIdType>(3 * drawing.farToNearTriangles));
+  drawing.farToNear(eye, towardsEye, orthographic, connectivity->GetPointer(0));
   vtkNew<vtkCellArray> cells;
   cells->SetData(3, connectivity);
   drawing.data->SetPolys(cells);
@@ -450,11 +385,9 @@ void ShapeActors::Impl::updateVisibleFaces(SideActor& side, const std::vector<vt
 void ShapeActors::setLighting(const Lighting& lighting) {
   const model::Material& m = impl_->shape->material();
   if (!m.lit || impl_->sides.empty()) return;
-  const model::Color& sum = lighting.ambientSum;
-  const float term[3] = {
-      static_cast<float>(std::min(1.0, m.ambient.r * sum.r + m.emission.r)),
-      static_cast<float>(std::min(1.0, m.ambient.g * sum.g + m.emission.g)),
-      static_cast<float>(std::min(1.0, m.ambient.b * sum.b + m.emission.b))};
+  const model::Color ambient = model::litMaterial(m, lighting.ambientSum).ambient;
+  const float term[3] = {static_cast<float>(ambient.r), static_cast<float>(ambient.g),
+                         static_cast<float>(ambient.b)};
   const bool needed = term[0] > 0 || term[1] > 0 || term[2] > 0;
   // The default (no material ambient or emission) adds no ambient code.
   // Points and lines carry no normals: VTK's shader then has no normal for
@@ -510,15 +443,7 @@ void ShapeActors::setPixelScale(double scale) {
     side.actor->GetProperty()->SetPointSize(static_cast<float>(size));
     side.actor->GetProperty()->SetLineWidth(static_cast<float>(size));
   }
-  if (impl_->shape->kind() == model::ShapeKind::Texts) {
-    const int pixels = static_cast<const model::TextSet&>(*impl_->shape).fontSize();
-    for (auto& prop : impl_->drawing.props) {
-      if (auto* label = vtkBillboardTextActor3D::SafeDownCast(prop)) {
-        sizeLabel(label, static_cast<int>(pixels * scale + 0.5),
-                  static_cast<const model::TextSet&>(*impl_->shape).adj());
-      }
-    }
-  }
+  if (impl_->drawing.scaleProps) impl_->drawing.scaleProps(scale);
 }
 
 void ShapeActors::setClippingPlanes(vtkPlaneCollection* planes) {

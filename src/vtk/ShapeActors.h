@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -13,6 +14,7 @@
 
 #include "model/Background.h"
 #include "model/Color.h"
+#include "model/DrawnGeometry.h"
 #include "model/Material.h"
 #include "model/Quality.h"
 #include "model/Shape.h"
@@ -24,8 +26,8 @@ class vtkRenderer;
 namespace rglvtk {
 namespace vtk {
 
-// How a shape's VTK data is to be drawn (made by the geometry builders in
-// ShapeGeometry.cpp).
+// How a shape's VTK data is to be drawn (made from the shape's drawn
+// geometry by ShapeGeometry.cpp).
 struct ShapeDrawing {
   vtkSmartPointer<vtkPolyData> data;     // points, cells, colours, normals, tcoords
   bool faces = false;                    // polygons: front/back styles apply
@@ -47,9 +49,17 @@ struct ShapeDrawing {
   // order (off): where that is exact for any view (sprites, parallel to the
   // screen), a translucent shape needs no depth peeling.
   std::function<void(bool)> order;
-  // A shape built from this one for drawing (abclines and planes clipped to
-  // the scene's bounds), whose arrays `data` reads: kept alive with it.
-  std::shared_ptr<const model::Shape> derived;
+  // Triangles back to front for a view, three vertex indices each, into
+  // room for `farToNearTriangles` of them: the shape's order for every eye
+  // (height-field surfaces), drawn in place of its quads when translucent.
+  std::function<void(const model::Vec3& eye, const model::Vec3& towardsEye, bool orthographic,
+                     std::int32_t* triangles)>
+      farToNear;
+  std::size_t farToNearTriangles = 0;
+  // Sizes the props (text labels) for pixels times `scale` (supersampling).
+  std::function<void(double scale)> scaleProps;
+  // The model geometry whose arrays `data` reads: kept alive with it.
+  std::shared_ptr<const model::DrawnGeometry> geometry;
 };
 
 // The VTK actors that draw one model::Shape. VTK reads the shape's arrays in

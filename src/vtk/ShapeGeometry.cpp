@@ -1,57 +1,68 @@
-// The one place that knows every kind of shape: picks the geometry builder.
-#include <stdexcept>
+// Builds the VTK data of any shape from its drawn geometry; the few kinds
+// VTK draws its own way (sphere imposters, text labels, sprites turned to the
+// screen, ordered surfaces) add to it through model::ShapeVisitor.
+#include <utility>
 
-#include "model/AbcLines.h"
-#include "model/Planes.h"
-#include "model/Primitive.h"
-#include "model/Spheres.h"
-#include "model/Sprites.h"
+#include "model/Shape.h"
 #include "model/Surface.h"
-#include "model/Texts.h"
-#include "vtk/PlaneGeometry.h"
-#include "vtk/PrimitiveGeometry.h"
+#include "model/SurfaceOrder.h"
+#include "vtk/GeometryDrawing.h"
 #include "vtk/ShapeActors.h"
 #include "vtk/SphereGeometry.h"
 #include "vtk/SpriteGeometry.h"
-#include "vtk/SurfaceGeometry.h"
 #include "vtk/TextLabels.h"
 
 namespace rglvtk {
 namespace vtk {
+namespace {
+
+class DrawingBuilder : public model::ShapeVisitor {
+ public:
+  DrawingBuilder(const model::Quality& quality, const model::DrawContext& context)
+      : quality_(quality), context_(context) {}
+
+  ShapeDrawing take() { return std::move(drawing_); }
+
+  void visit(const model::Shape& shape) override {
+    drawing_ = geometryDrawing(shape.drawn(context_));
+  }
+  void visit(const model::SphereSet& spheres) override {
+    drawing_ = sphereDrawing(spheres, quality_, context_);
+  }
+  void visit(const model::SpriteSet& sprites) override {
+    drawing_ = spriteDrawing(sprites, context_);
+  }
+  void visit(const model::Surface& surface) override {
+    drawing_ = geometryDrawing(surface.drawn(context_));
+    if (surface.heightField()) {
+      // The surface outlives its actors' drawing.
+      const model::Surface* s = &surface;
+      drawing_.farToNear = [s](const model::Vec3& eye, const model::Vec3& towardsEye,
+                               bool orthographic, std::int32_t* triangles) {
+        model::surfaceTrianglesFarToNear(*s, eye, towardsEye, orthographic, triangles);
+      };
+      drawing_.farToNearTriangles = surface.quads().size() / 2;
+    }
+  }
+  void visit(const model::TextSet& texts) override { drawing_ = textDrawing(texts); }
+
+ private:
+  const model::Quality& quality_;
+  const model::DrawContext& context_;
+  ShapeDrawing drawing_;
+};
+
+}  // namespace
 
 std::unique_ptr<ShapeActors> makeShapeActors(std::shared_ptr<const model::Shape> shape,
                                              const model::Quality& quality,
                                              const model::Bounds& sceneBounds) {
-  using model::ShapeKind;
-  ShapeDrawing drawing;
-  switch (shape->kind()) {
-    case ShapeKind::Spheres:
-      drawing = sphereDrawing(static_cast<const model::SphereSet&>(*shape), quality);
-      break;
-    case ShapeKind::AbcLines:
-      drawing = abclineDrawing(static_cast<const model::AbcLineSet&>(*shape), sceneBounds);
-      break;
-    case ShapeKind::Planes:
-      drawing = planeDrawing(static_cast<const model::PlaneSet&>(*shape), sceneBounds);
-      break;
-    case ShapeKind::ClipPlanes:
-      break;  // nothing drawn: the scene renderer clips the other shapes
-    case ShapeKind::Sprites:
-      drawing = spriteDrawing(static_cast<const model::SpriteSet&>(*shape));
-      break;
-    case ShapeKind::Surface:
-      drawing = surfaceDrawing(static_cast<const model::Surface&>(*shape));
-      break;
-    case ShapeKind::Texts: {
-      const auto& texts = static_cast<const model::TextSet&>(*shape);
-      drawing = textDrawing(texts, texts.fontFile(), texts.fontSize());
-      break;
-    }
-    default:
-      drawing = primitiveDrawing(static_cast<const model::PrimitiveShape&>(*shape));
-      break;
-  }
-  return std::make_unique<ShapeActors>(std::move(shape), std::move(drawing));
+  model::DrawContext context;
+  context.sphereSegments = quality.sphereSegments;
+  context.sceneBounds = sceneBounds;
+  DrawingBuilder builder(quality, context);
+  shape->accept(builder);
+  return std::make_unique<ShapeActors>(std::move(shape), builder.take());
 }
 
 }  // namespace vtk

@@ -1,26 +1,21 @@
 #include "vtk/SphereGeometry.h"
 
-#include <algorithm>
 #include <cmath>
 
 #include <vtkCellArray.h>
-#include <vtkDoubleArray.h>
 #include <vtkFloatArray.h>
 #include <vtkNew.h>
 #include <vtkOpenGLSphereMapper.h>
 #include <vtkPointData.h>
-#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
 
 #include "vtk/DataArrays.h"
-#include "vtk/Texture.h"
+#include "vtk/GeometryDrawing.h"
 
 namespace rglvtk {
 namespace vtk {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 vtkSmartPointer<vtkOpenGLPolyDataMapper> makeImposterMapper(vtkPolyData*) {
   auto mapper = vtkSmartPointer<vtkOpenGLSphereMapper>::New();
@@ -83,93 +78,13 @@ ShapeDrawing imposters(const model::SphereSet& s) {
   return d;
 }
 
-ShapeDrawing meshes(const model::SphereSet& s, int segments) {
-  const std::size_t n = s.radii().size();
-  const int rings = std::max(2, segments / 2);
-  const std::size_t perSphere = static_cast<std::size_t>((rings + 1) * (segments + 1));
-  const model::Material& m = s.material();
-  const bool textured = static_cast<bool>(s.texture());
-
-  vtkNew<vtkDoubleArray> coordinates;
-  coordinates->SetNumberOfComponents(3);
-  coordinates->SetNumberOfTuples(static_cast<vtkIdType>(n * perSphere));
-  vtkNew<vtkFloatArray> normals;
-  normals->SetName("normals");
-  normals->SetNumberOfComponents(3);
-  if (m.lit) normals->SetNumberOfTuples(static_cast<vtkIdType>(n * perSphere));
-  vtkNew<vtkFloatArray> tcoords;
-  tcoords->SetName("tcoords");
-  tcoords->SetNumberOfComponents(2);
-  if (textured) tcoords->SetNumberOfTuples(static_cast<vtkIdType>(n * perSphere));
-  vtkNew<vtkUnsignedCharArray> colors;
-  colors->SetName("colors");
-  colors->SetNumberOfComponents(4);
-  const bool perSphereColors = !s.rgba().empty();
-  if (perSphereColors) colors->SetNumberOfTuples(static_cast<vtkIdType>(n * perSphere));
-
-  vtkNew<vtkCellArray> polys;
-  vtkIdType p = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double* c = &s.centres()[3 * k];
-    const double r = s.radii()[k];
-    const vtkIdType first = p;
-    for (int j = 0; j <= rings; ++j) {
-      const double phi = -kPi / 2 + kPi * j / rings;
-      for (int i = 0; i <= segments; ++i, ++p) {
-        const double theta = 2 * kPi * i / segments;
-        // Directions as in SPEC 4: theta about y from +z, phi up.
-        const double u[3] = {std::cos(phi) * std::sin(theta), std::sin(phi),
-                             std::cos(phi) * std::cos(theta)};
-        coordinates->SetTuple3(p, c[0] + r * u[0], c[1] + r * u[1], c[2] + r * u[2]);
-        if (m.lit) normals->SetTuple3(p, u[0], u[1], u[2]);
-        // Spherical mapping: u around the equator, v from pole to pole.
-        if (textured) {
-          tcoords->SetTuple2(p, static_cast<double>(i) / segments,
-                             static_cast<double>(j) / rings);
-        }
-        if (perSphereColors) colors->SetTypedTuple(p, &s.rgba()[4 * k]);
-      }
-    }
-    auto at = [&](int i, int j) { return first + j * (segments + 1) + i; };
-    for (int j = 0; j < rings; ++j) {
-      for (int i = 0; i < segments; ++i) {
-        // Counter-clockwise seen from outside; triangles at the poles.
-        if (j == 0) {
-          const vtkIdType t[3] = {at(i, 0), at(i + 1, 1), at(i, 1)};
-          polys->InsertNextCell(3, t);
-        } else if (j == rings - 1) {
-          const vtkIdType t[3] = {at(i, j), at(i + 1, j), at(i, j + 1)};
-          polys->InsertNextCell(3, t);
-        } else {
-          const vtkIdType q[4] = {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)};
-          polys->InsertNextCell(4, q);
-        }
-      }
-    }
-  }
-  auto data = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> points;
-  points->SetData(coordinates);
-  data->SetPoints(points);
-  data->SetPolys(polys);
-  if (m.lit) data->GetPointData()->SetNormals(normals);
-  if (textured) data->GetPointData()->SetTCoords(tcoords);
-  ShapeDrawing d;
-  d.data = data;
-  d.faces = true;
-  d.scalars = perSphereColors;
-  if (perSphereColors) data->GetPointData()->SetScalars(colors);
-  d.uniformColor = s.uniformColor();
-  d.texture = makeTexture(s.texture(), s.material());
-  return d;
-}
-
 }  // namespace
 
-ShapeDrawing sphereDrawing(const model::SphereSet& spheres, const model::Quality& quality) {
+ShapeDrawing sphereDrawing(const model::SphereSet& spheres, const model::Quality& quality,
+                           const model::DrawContext& context) {
   const bool imposterOk = quality.spheres == model::Quality::Spheres::Imposter &&
                           !spheres.texture() && spheres.material().front == model::FaceStyle::Fill;
-  return imposterOk ? imposters(spheres) : meshes(spheres, std::max(4, quality.sphereSegments));
+  return imposterOk ? imposters(spheres) : geometryDrawing(spheres.drawn(context));
 }
 
 }  // namespace vtk

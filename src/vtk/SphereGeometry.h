@@ -10,9 +10,10 @@ namespace vtk {
 // the sphere ray-cast in the fragment shader), or as tessellated meshes
 // where imposters cannot serve: textures, and front sides that are not
 // filled (outlines, points, culled).
-// quality.spheres = Mesh draws every sphere as a mesh of
-// quality.sphereSegments segments and half as many rings.
-ShapeDrawing sphereDrawing(const model::SphereSet& spheres, const model::Quality& quality);
+// quality.spheres = Mesh draws every sphere as a mesh: the model's
+// (SphereSet::drawn(), context.sphereSegments segments).
+ShapeDrawing sphereDrawing(const model::SphereSet& spheres, const model::Quality& quality,
+                           const model::DrawContext& context);
 
 }  // namespace vtk
 }  // namespace rglvtk

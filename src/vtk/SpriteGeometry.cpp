@@ -3,17 +3,13 @@
 #include <cstdint>
 #include <memory>
 
-#include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFloatArray.h>
-#include <vtkNew.h>
 #include <vtkPointData.h>
-#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
 
-#include "vtk/PrimitiveGeometry.h"
-#include "vtk/Texture.h"
+#include "vtk/GeometryDrawing.h"
 
 namespace rglvtk {
 namespace vtk {
@@ -97,59 +93,21 @@ struct SpriteView {
 
 }  // namespace
 
-ShapeDrawing spriteDrawing(const model::SpriteSet& s) {
-  const std::size_t n = s.sizes().size();
-  const std::size_t vertices = 4 * n;
-  const model::Material& m = s.material();
-  auto data = vtkSmartPointer<vtkPolyData>::New();
-
+ShapeDrawing spriteDrawing(const model::SpriteSet& s, const model::DrawContext& context) {
+  // VTK's own arrays, which the view updates rewrite.
+  ShapeDrawing d = geometryDrawing(s.drawn(context), true);
+  vtkPolyData* data = d.data;
   auto view = std::make_shared<SpriteView>();
   view->sprites = &s;  // the shape outlives its actors' drawing
   view->data = data;
-  view->coordinates = vtkSmartPointer<vtkDoubleArray>::New();
-  view->coordinates->SetNumberOfComponents(3);
-  view->coordinates->SetNumberOfTuples(static_cast<vtkIdType>(vertices));
-  vtkNew<vtkPoints> points;
-  points->SetData(view->coordinates);
-  data->SetPoints(points);
-  data->SetPolys(makeCells(vertices, 4));  // the quads 0-1-2-3, 4-5-6-7, ...
-
-  if (m.lit) {
-    view->normals = vtkSmartPointer<vtkFloatArray>::New();
-    view->normals->SetName("normals");
-    view->normals->SetNumberOfComponents(3);
-    view->normals->SetNumberOfTuples(static_cast<vtkIdType>(vertices));
-    data->GetPointData()->SetNormals(view->normals);
-  }
-  if (s.texture()) {
-    vtkNew<vtkFloatArray> tcoords;
-    tcoords->SetName("tcoords");
-    tcoords->SetNumberOfComponents(2);
-    tcoords->SetNumberOfTuples(static_cast<vtkIdType>(vertices));
-    float* t = tcoords->GetPointer(0);
-    static const float kCorner[8] = {0, 0, 1, 0, 1, 1, 0, 1};
-    for (std::size_t i = 0; i < n; ++i) {
-      for (int k = 0; k < 8; ++k) t[8 * i + k] = kCorner[k];
-    }
-    data->GetPointData()->SetTCoords(tcoords);
-  }
-
-  ShapeDrawing d;
-  d.faces = true;
-  d.uniformColor = s.uniformColor();
-  d.scalars = !s.rgba().empty();
-  if (d.scalars) {
-    view->colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
-    view->colors->SetName("colors");
-    view->colors->SetNumberOfComponents(4);
-    view->colors->SetNumberOfTuples(static_cast<vtkIdType>(vertices));
-    data->GetPointData()->SetScalars(view->colors);
-  }
-  d.texture = makeTexture(s.texture(), m);
-  d.data = data;
-
-  // Until the first render: the default view's axes.
-  view->update({0, 0, 1}, {0, 1, 0});
+  view->coordinates = vtkDoubleArray::SafeDownCast(data->GetPoints()->GetData());
+  view->normals = vtkFloatArray::SafeDownCast(data->GetPointData()->GetNormals());
+  view->colors = vtkUnsignedCharArray::SafeDownCast(data->GetPointData()->GetScalars());
+  // As drawn: the context's view, colours in the data's order.
+  view->right = context.right;
+  view->up = context.up;
+  view->valid = true;
+  view->colorsWritten = true;
   d.viewUpdate = [view](const model::Vec3& towardsEye, const model::Vec3& up) {
     view->update(towardsEye, up);
   };

@@ -68,7 +68,9 @@ void sizeLabel(vtkBillboardTextActor3D* label, int pixels, model::Adjust adj) {
   label->SetDisplayOffset(offset);
 }
 
-ShapeDrawing textDrawing(const model::TextSet& texts, const std::string& fontFile, int pixels) {
+ShapeDrawing textDrawing(const model::TextSet& texts) {
+  const std::string& fontFile = texts.fontFile();
+  const int pixels = texts.fontSize();
   ShapeDrawing d;
   const std::vector<double>& at = texts.anchors();
   for (std::size_t i = 0; i < texts.texts().size(); ++i) {
@@ -86,6 +88,16 @@ ShapeDrawing textDrawing(const model::TextSet& texts, const std::string& fontFil
     sizeLabel(label, pixels, texts.adj());
     d.props.push_back(label);
   }
+  // The labels outlive neither the drawing nor the texts.
+  std::vector<vtkSmartPointer<vtkProp>> labels = d.props;
+  const model::Adjust adj = texts.adj();
+  d.scaleProps = [labels, pixels, adj](double scale) {
+    for (const auto& prop : labels) {
+      if (auto* label = vtkBillboardTextActor3D::SafeDownCast(prop)) {
+        sizeLabel(label, static_cast<int>(pixels * scale + 0.5), adj);
+      }
+    }
+  };
   return d;
 }
 

@@ -11,10 +11,10 @@ class vtkBillboardTextActor3D;
 namespace rglvtk {
 namespace vtk {
 
-// Screen-aligned labels at 3D anchors, drawn by VTK's FreeType text at a
-// fixed pixel size (vtkBillboardTextActor3D). `fontFile` names a TrueType
-// font (VTK's built-in font has no Greek); empty: VTK's Arial.
-ShapeDrawing textDrawing(const model::TextSet& texts, const std::string& fontFile, int pixels);
+// Screen-aligned labels at 3D anchors, drawn by VTK's FreeType text at the
+// texts' fixed pixel size (vtkBillboardTextActor3D). Their font file names
+// a TrueType font (VTK's built-in font has no Greek); empty: VTK's Arial.
+ShapeDrawing textDrawing(const model::TextSet& texts);
 
 // A new screen-aligned label. VTK draws it as a textured quad whose actor is
 // lit like any other, so a light away from the viewer greyed white text:

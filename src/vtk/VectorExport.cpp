@@ -32,6 +32,8 @@
 #include <vtkShaderProperty.h>
 #include <vtkUniforms.h>
 
+#include "model/Lighting.h"
+#include "model/geom.h"
 #include "vtk/Messages.h"
 #include "vtk/RenderWindow.h"
 #include "vtk/SceneRenderer.h"
@@ -40,25 +42,12 @@ namespace rglvtk {
 namespace vtk {
 namespace {
 
-using Vec3 = std::array<double, 3>;
+using model::Vec3;
 
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
 Vec3 unit(const Vec3& v) {
-  const double n = std::sqrt(dot(v, v));
-  return n > 0 ? Vec3{v[0] / n, v[1] / n, v[2] / n} : Vec3{0, 0, 1};
+  const double n = model::norm(v);
+  return n > 0 ? model::scale(v, 1.0 / n) : Vec3{0, 0, 1};
 }
-
-// A directional light in eye coordinates: the unit direction towards it,
-// its diffuse colour and its own specular colour (ShapeActors uses it too).
-struct EyeLight {
-  Vec3 towards;
-  std::array<double, 3> color;
-  std::array<double, 3> specular;
-};
 
 // One primitive for GL2PS, in window coordinates (pixels, depth in [0, 1]).
 struct Primitive {
@@ -70,9 +59,7 @@ struct Primitive {
 // How one actor's vertices are coloured.
 struct Look {
   bool lit = false;
-  std::array<double, 3> ambient{0, 0, 0};  // material ambient x light ambients + emission
-  std::array<double, 3> specular{0, 0, 0};
-  double power = 1.0;
+  model::LitMaterial material;
   double rgba[4] = {1, 1, 1, 1};  // the uniform colour
   bool flat = false;
 };
@@ -107,7 +94,7 @@ class Vectorizer {
       const double* c = light->GetDiffuseColor();
       const double* sc = light->GetSpecularColor();
       const double i = light->GetIntensity();
-      lights_.push_back({towards, {c[0] * i, c[1] * i, c[2] * i}, {sc[0] * i, sc[1] * i, sc[2] * i}});
+      lights_.push_back({towards, {c[0] * i, c[1] * i, c[2] * i, 1}, {sc[0] * i, sc[1] * i, sc[2] * i, 1}});
     }
   }
 
@@ -238,6 +225,12 @@ class Vectorizer {
         }
       } else {
         for (std::size_t k = 1; k + 1 < corner.size(); ++k) {
+          // Not the empty triangles of quads with two corners in one place
+          // (a sphere mesh's poles): GL2PS's BSP takes a plane from them.
+          if (sameCorner(corner[0], corner[k]) || sameCorner(corner[k], corner[k + 1]) ||
+              sameCorner(corner[0], corner[k + 1])) {
+            continue;
+          }
           primitives_.push_back({GL2PS_TRIANGLE, {corner[0], corner[k], corner[k + 1]}, 0.0f});
         }
       }
@@ -295,8 +288,8 @@ class Vectorizer {
     look.rgba[3] = p->GetOpacity();
     const double* s = p->GetSpecularColor();
     const double ks = p->GetSpecular();
-    look.specular = {s[0] * ks, s[1] * ks, s[2] * ks};
-    look.power = p->GetSpecularPower();
+    look.material.specular = {s[0] * ks, s[1] * ks, s[2] * ks, 1};
+    look.material.shininess = p->GetSpecularPower();
     // The ambient and emission term ShapeActors adds in its fragment shader
     // (VTK has neither), when that code is in force.
     vtkShaderProperty* sp = actor->GetShaderProperty();
@@ -309,7 +302,7 @@ class Vectorizer {
     }
     float a[3] = {0, 0, 0};
     if (ambientCode && sp->GetFragmentCustomUniforms()->GetUniform3f("rglAmbient", a)) {
-      look.ambient = {a[0], a[1], a[2]};
+      look.material.ambient = {a[0], a[1], a[2], 1};
     }
     return look;
   }
@@ -342,25 +335,18 @@ class Vectorizer {
     return out;
   }
 
-  // The lighting the shapes are drawn with (ShapeActors), per vertex:
-  // OpenGL's directional lights with an infinite viewer (Blinn's half vector
-  // between the light and the view direction, +z in eye coordinates).
+  // The lighting the shapes are drawn with, per vertex: the model's, seen
+  // along +z in eye coordinates (an infinite viewer).
   std::array<double, 4> shade(const Look& look, const Vec3& normal, const double rgba[4]) const {
     if (!look.lit) return {rgba[0], rgba[1], rgba[2], rgba[3]};
-    std::array<double, 4> out{look.ambient[0], look.ambient[1], look.ambient[2], rgba[3]};
-    for (const EyeLight& l : lights_) {
-      const double diffuse = std::max(0.0, dot(normal, l.towards));
-      if (diffuse <= 0) continue;
-      const Vec3 half = unit({l.towards[0], l.towards[1], l.towards[2] + 1.0});
-      const double nh = std::max(0.0, dot(normal, half));
-      const double specular = look.power > 0 ? std::pow(nh, look.power) : 1.0;
-      for (int k = 0; k < 3; ++k) {
-        const std::size_t u = static_cast<std::size_t>(k);
-        out[u] += l.color[u] * rgba[k] * diffuse + l.specular[u] * look.specular[u] * specular;
-      }
-    }
-    for (int k = 0; k < 3; ++k) out[static_cast<std::size_t>(k)] = std::min(1.0, out[static_cast<std::size_t>(k)]);
-    return out;
+    const model::Color c = model::lightVertex(normal, {0, 0, 1},
+                                              {rgba[0], rgba[1], rgba[2], rgba[3]},
+                                              look.material, lights_);
+    return {c.r, c.g, c.b, c.a};
+  }
+
+  static bool sameCorner(const GL2PSvertex& a, const GL2PSvertex& b) {
+    return a.xyz[0] == b.xyz[0] && a.xyz[1] == b.xyz[1] && a.xyz[2] == b.xyz[2];
   }
 
   static GL2PSvertex vertex(const Vec3& window, const std::array<double, 4>& rgba) {
@@ -373,7 +359,7 @@ class Vectorizer {
   int width_, height_;
   vtkNew<vtkMatrix4x4> modelView_;
   vtkNew<vtkMatrix4x4> projection_;
-  std::vector<EyeLight> lights_;
+  std::vector<model::EyeLight> lights_;
   std::vector<Primitive> primitives_;
 };
 

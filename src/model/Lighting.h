@@ -1,0 +1,46 @@
+#pragma once
+#include <vector>
+
+#include "model/Color.h"
+#include "model/Material.h"
+#include "model/geom.h"
+
+namespace rglvtk {
+namespace model {
+
+// RGL's lighting model (SPEC 5): OpenGL's fixed-function lighting with
+// directional lights and an infinite viewer (GL_LIGHT_MODEL_LOCAL_VIEWER
+// false), two-sided. This is the one definition; the GPU runs the same
+// model (vtk/ShadingCode.h), and tests compare its pixels with this.
+
+// A directional light in eye coordinates.
+struct EyeLight {
+  Vec3 towards{0, 0, 1};  // unit direction towards the light
+  Color diffuse{1, 1, 1, 1};
+  Color specular{1, 1, 1, 1};
+};
+
+// The light-independent part of a material.
+struct LitMaterial {
+  // The material's ambient colour times the sum of the lights' ambient
+  // colours, plus its emission, each channel at most 1.
+  Color ambient{0, 0, 0, 1};
+  Color specular{1, 1, 1, 1};
+  double shininess = 50.0;
+};
+
+LitMaterial litMaterial(const Material& material, const Color& lightAmbientSum);
+
+// The colour of a vertex of colour `base` (the diffuse colour, with its
+// alpha) whose unit normal is `normal`, seen from the unit direction
+// `towardsViewer` (eye coordinates: (0, 0, 1)): the ambient term, plus per
+// light max(0, n.l) times the light's diffuse colour times base, plus where
+// n.l > 0 the Blinn term (n.h)^shininess (0^0 = 1) times the light's and the
+// material's specular colours, h the unit half vector of l and the view
+// direction; each channel at most 1. Two-sided lighting lights a back face
+// with its normal reversed: pass the normal of the side that is seen.
+Color lightVertex(const Vec3& normal, const Vec3& towardsViewer, const Color& base,
+                  const LitMaterial& material, const std::vector<EyeLight>& lights);
+
+}  // namespace model
+}  // namespace rglvtk
