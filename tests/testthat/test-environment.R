@@ -174,3 +174,14 @@ test_that("bbox hard cases: a tiny unit warns, zero extents stay finite, bad inp
   expect_error(rgl.bbox(marklen = 0), "'marklen' must be greater than 0")
   expect_silent(rgl.bbox(xat = c(5, NA, 5, 99), xlab = c("five", "na", "dup", "out")))
 })
+
+test_that("the GPU's fog is the model's fogFactor()", {
+  close_all()
+  local_device(80, 80)
+  # As above: the quad at eye distance 2r, near r, far 3r.
+  for (type in c("linear", "exp", "exp2")) {
+    code <- match(type, c("none", "linear", "exp", "exp2")) - 1L
+    expected <- 255 * rglvtk:::rglvtk_test_fog_factor(code, 2, 1, 3)
+    expect_lte(abs(fog_scene(type) - expected), 1.5)
+  }
+})

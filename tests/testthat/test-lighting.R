@@ -158,3 +158,23 @@ test_that("labels are not lit: white text stays white whatever the lights", {
   expect_equal(max(img[, , 2]), 255)
   expect_gt(sum(img[, , 1] == 255 & img[, , 2] == 255 & img[, , 3] == 255), 40)
 })
+
+test_that("a lit face renders as the model's lighting computes it", {
+  local_device(200, 200)
+  rgl.quads(c(-1, 1, 1, -1), c(-1, -1, 1, 1), c(0, 0, 0, 0), color = "orange",
+            ambient = "grey20", specular = "grey60", shininess = 20)
+  rgl.clear("lights")
+  rgl.light(theta = 30, phi = 20, ambient = "white", diffuse = "grey80", specular = "yellow")
+  rgl.viewpoint(theta = 0, phi = 0, fov = 60)
+  img <- snapshot_pixels("model-lighting")
+  # The headlight-relative light in eye coordinates, as rgl.light() places it.
+  th <- 30 * pi / 180
+  ph <- 20 * pi / 180
+  l <- c(sin(th) * cos(ph), sin(ph), cos(th) * cos(ph))
+  rgb <- function(name) as.numeric(col2rgb(name)) / 255
+  lit <- rglvtk:::rglvtk_test_light_vertex(
+    normal = c(0, 0, 1), towardsViewer = c(0, 0, 1), base = c(rgb("orange"), 1),
+    ambient = rgb("grey20") * 1, specular = rgb("grey60"), shininess = 20,
+    lights = matrix(c(l, rgb("grey80"), rgb("yellow")), nrow = 1))
+  expect_lte(max(abs(as.numeric(img[100, 100, ]) - 255 * lit[1:3])), 1.5)
+})
