@@ -4,7 +4,7 @@ namespace rglvtk {
 namespace model {
 
 std::size_t DrawnGeometry::primitiveCount() const {
-  return (indices.empty() ? vertexCount() : indices.size()) / verticesPer();
+  return (indexed ? indices.size() : vertexCount()) / verticesPer();
 }
 
 std::vector<std::uint32_t> DrawnGeometry::triangles() const {

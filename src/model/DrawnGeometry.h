@@ -39,9 +39,10 @@ struct DrawnGeometry {
 
   Primitive primitive = Primitive::Points;
   std::vector<double> positions;       // xyz per vertex
-  // Vertex indices, verticesPer() per primitive; empty: the vertices in
-  // order, 0, 1, 2, ... (independent primitives, the usual case, where an
-  // index list would only repeat the vertex numbers).
+  // With `indexed`, vertex indices, verticesPer() per primitive; without,
+  // the vertices in order, 0, 1, 2, ... (independent primitives, the usual
+  // case, where an index list would only repeat the vertex numbers).
+  bool indexed = false;
   std::vector<std::uint32_t> indices;
   // Unit normals, xyz per vertex, or per primitive when normalsPerFace
   // (independent faces: each face's normal is all of its vertices'); empty
@@ -69,7 +70,7 @@ struct DrawnGeometry {
   // Vertex v of primitive p.
   std::uint32_t vertex(std::size_t p, std::size_t v) const {
     const std::size_t k = verticesPer() * p + v;
-    return indices.empty() ? static_cast<std::uint32_t>(k) : indices[k];
+    return indexed ? indices[k] : static_cast<std::uint32_t>(k);
   }
   // The faces as triangles, three vertex indices each: quads split along
   // their first corner's diagonal (0 1 2, 0 2 3) as the GPU splits them;

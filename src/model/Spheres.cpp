@@ -23,6 +23,7 @@ std::shared_ptr<const DrawnGeometry> SphereSet::drawn(const DrawContext& context
   const std::size_t n = sizes_.size();
   const std::size_t perSphere = static_cast<std::size_t>((rings + 1) * (segments + 1));
   const std::shared_ptr<DrawnGeometry> g = newQuads();
+  g->indexed = true;
   const bool lit = material_.lit;
   const bool textured = static_cast<bool>(texture_);
   g->positions.reserve(3 * n * perSphere);

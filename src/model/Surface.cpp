@@ -30,6 +30,7 @@ Surface Surface::fromGrid(const double* x, std::size_t nx, const double* z, std:
   g->primitive = DrawnGeometry::Primitive::Quads;
   g->material = material;
   g->provokingVertex = 0;  // the quad's (i, j) corner
+  g->indexed = true;
   g->texture = textureImage(texture, material.textype);
   s.translucent_ = colors.translucent() || (g->texture && translucentTexels(*g->texture));
   std::vector<double>& positions = g->positions;

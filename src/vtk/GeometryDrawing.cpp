@@ -85,7 +85,7 @@ ShapeDrawing geometryDrawing(std::shared_ptr<const DrawnGeometry> geometry, bool
   // far-from-origin data exact.
   data->SetPoints(wrapPoints(g.positions));
   vtkSmartPointer<vtkCellArray> cells =
-      g.indices.empty() ? makeCells(g.vertexCount(), per) : indexedCells(g.indices, per);
+      g.indexed ? indexedCells(g.indices, per) : makeCells(g.vertexCount(), per);
   switch (g.primitive) {
     case DrawnGeometry::Primitive::Points: data->SetVerts(cells); break;
     case DrawnGeometry::Primitive::Segments: data->SetLines(cells); break;
