@@ -229,3 +229,15 @@ rglvtk_subscene_clear <- function(id, type) {
     .Call(`_rglvtk_rglvtk_subscene_clear`, id, type)
 }
 
+rglvtk_test_drawn_geometry <- function(kind, x, y, z, radius, segments, lit) {
+    .Call(`_rglvtk_rglvtk_test_drawn_geometry`, kind, x, y, z, radius, segments, lit)
+}
+
+rglvtk_test_fog_factor <- function(type, z, nearPlane, farPlane) {
+    .Call(`_rglvtk_rglvtk_test_fog_factor`, type, z, nearPlane, farPlane)
+}
+
+rglvtk_test_light_vertex <- function(normal, towardsViewer, base, ambient, specular, shininess, lights) {
+    .Call(`_rglvtk_rglvtk_test_light_vertex`, normal, towardsViewer, base, ambient, specular, shininess, lights)
+}
+
