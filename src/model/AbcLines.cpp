@@ -14,12 +14,9 @@ AbcLineSet AbcLineSet::fromCoordinates(const double* x, const double* y, const d
                                        std::size_t nBase, const double* a, const double* b,
                                        const double* c, std::size_t nDirection,
                                        const ColorSpec& colors, const Material& material) {
-  colors.check();
   AbcLineSet s;
-  s.kind_ = ShapeKind::AbcLines;
-  s.material_ = material;
+  s.style(ShapeKind::AbcLines, colors, material);
   s.colors_ = colors;
-  s.translucent_ = colors.translucent();
   if (nBase == 0 || nDirection == 0) return s;
   const std::size_t n = std::max(nBase, nDirection);
   for (std::size_t i = 0; i < n; ++i) {

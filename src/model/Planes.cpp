@@ -33,12 +33,9 @@ std::vector<Plane> planesFromCoefficients(const double* a, const double* b, cons
 PlaneSet PlaneSet::fromCoefficients(const double* a, const double* b, const double* c,
                                     std::size_t nNormal, const double* d, std::size_t nOffset,
                                     const ColorSpec& colors, const Material& material) {
-  colors.check();
   PlaneSet s;
-  s.kind_ = ShapeKind::Planes;
-  s.material_ = material;
+  s.style(ShapeKind::Planes, colors, material);
   s.colors_ = colors;
-  s.translucent_ = colors.translucent();
   s.planes_ = planesFromCoefficients(a, b, c, nNormal, d, nOffset, &s.index_, &s.dropped_);
   return s;  // empty bounds: the planes follow the scene, they do not frame it
 }

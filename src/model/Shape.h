@@ -100,6 +100,16 @@ class Shape {
   std::size_t droppedPrimitives() const { return dropped_; }
 
  protected:
+  // What every kind's factory starts with: checks the colours (throws
+  // std::invalid_argument without one of each) and takes kind, material and
+  // whether the colours are translucent.
+  void style(ShapeKind kind, const ColorSpec& colors, const Material& material) {
+    colors.check();
+    kind_ = kind;
+    material_ = material;
+    translucent_ = colors.translucent();
+  }
+
   ShapeKind kind_ = ShapeKind::Points;
   Material material_;
   Bounds bounds_;
