@@ -49,6 +49,12 @@ void SceneRenderer::arrange() {
   arranged_ = wanted;
 }
 
+std::vector<vtkRenderer*> SceneRenderer::shapeRenderers() const {
+  std::vector<vtkRenderer*> out;
+  for (int id : order_) out.push_back(subscenes_.at(id)->renderer());
+  return out;
+}
+
 vtkRenderer* SceneRenderer::renderer() const { return rendererOf(rootId_); }
 
 vtkRenderer* SceneRenderer::rendererOf(int id) const {

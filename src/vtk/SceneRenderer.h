@@ -30,6 +30,8 @@ class SceneRenderer {
 
   // The root subscene's renderer (what the exporters and tests read).
   vtkRenderer* renderer() const;
+  // The renderers that draw shapes, one per subscene, in drawing order.
+  std::vector<vtkRenderer*> shapeRenderers() const;
   // Subscene `id`'s renderer, or null before it was synced.
   vtkRenderer* rendererOf(int id) const;
   // The subscene drawn by `renderer`, or 0.

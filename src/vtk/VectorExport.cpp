@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -73,7 +74,14 @@ struct Projected {
 
 class Vectorizer {
  public:
-  Vectorizer(vtkRenderer* renderer, int width, int height) : width_(width), height_(height) {
+  // The shapes of `renderer`, drawn in its viewport of a window of
+  // width x height pixels.
+  Vectorizer(vtkRenderer* renderer, int width, int height) {
+    const double* vp = renderer->GetViewport();
+    x0_ = vp[0] * width;
+    y0_ = vp[1] * height;
+    width_ = (vp[2] - vp[0]) * width;
+    height_ = (vp[3] - vp[1]) * height;
     vtkCamera* camera = renderer->GetActiveCamera();
     modelView_->DeepCopy(camera->GetModelViewTransformMatrix());
     projection_->DeepCopy(
@@ -237,10 +245,11 @@ class Vectorizer {
     }
   }
 
-  // The window in one colour, behind everything.
+  // The viewport in one colour, behind everything.
   void addBackground(const double rgb[3]) {
     GL2PSvertex v[4];
-    const double xy[4][2] = {{0, 0}, {1.0 * width_, 0}, {1.0 * width_, 1.0 * height_}, {0, 1.0 * height_}};
+    const double x1 = x0_ + width_, y1 = y0_ + height_;
+    const double xy[4][2] = {{x0_, y0_}, {x1, y0_}, {x1, y1}, {x0_, y1}};
     for (int k = 0; k < 4; ++k) {
       v[k] = vertex({xy[k][0], xy[k][1], 1.0}, {rgb[0], rgb[1], rgb[2], 1.0});
     }
@@ -329,7 +338,8 @@ class Vectorizer {
       }
       const double z = c[2] / c[3];
       out.clipped[k] = z < -1.0 || z > 1.0 || !std::isfinite(z);
-      out.window[k] = {(c[0] / c[3] + 1.0) * 0.5 * width_, (c[1] / c[3] + 1.0) * 0.5 * height_,
+      out.window[k] = {x0_ + (c[0] / c[3] + 1.0) * 0.5 * width_,
+                       y0_ + (c[1] / c[3] + 1.0) * 0.5 * height_,
                        (z + 1.0) * 0.5};
     }
     return out;
@@ -356,7 +366,8 @@ class Vectorizer {
     return v;
   }
 
-  int width_, height_;
+  // The viewport in window pixels.
+  double x0_ = 0, y0_ = 0, width_ = 1, height_ = 1;
   vtkNew<vtkMatrix4x4> modelView_;
   vtkNew<vtkMatrix4x4> projection_;
   std::vector<model::EyeLight> lights_;
@@ -383,19 +394,27 @@ void exportVector(RenderWindow& window, const SceneRenderer& scene, const std::s
   window.size(width, height);
   if (width <= 0 || height <= 0) throw std::runtime_error("the window has no pixels");
 
-  // The shapes' primitives, from the frame as last rendered.
-  Vectorizer shapes(renderer, width, height);
-  if (format == VectorFormat::Svg) shapes.addBackground(renderer->GetBackground());
-  // The actors added to the renderer itself: GetActors() would also list
-  // the textured quads text actors draw with, which are not the text.
+  // The shapes' primitives of every subscene, in drawing order, from the
+  // frame as last rendered.
+  std::vector<std::unique_ptr<Vectorizer>> subscenes;
   std::vector<vtkActor*> hidden;
-  vtkPropCollection* props = renderer->GetViewProps();
-  props->InitTraversal();
-  while (vtkProp* prop = props->GetNextProp()) {
-    vtkActor* actor = vtkActor::SafeDownCast(prop);
-    if (actor == nullptr || !actor->GetVisibility()) continue;
-    shapes.add(actor);
-    hidden.push_back(actor);
+  for (vtkRenderer* r : scene.shapeRenderers()) {
+    subscenes.push_back(std::make_unique<Vectorizer>(r, width, height));
+    Vectorizer& shapes = *subscenes.back();
+    // A subscene that clears its viewport shows its background colour.
+    if (format == VectorFormat::Svg && !r->GetPreserveColorBuffer()) {
+      shapes.addBackground(r->GetBackground());
+    }
+    // The actors added to the renderer itself: GetActors() would also list
+    // the textured quads text actors draw with, which are not the text.
+    vtkPropCollection* props = r->GetViewProps();
+    props->InitTraversal();
+    while (vtkProp* prop = props->GetNextProp()) {
+      vtkActor* actor = vtkActor::SafeDownCast(prop);
+      if (actor == nullptr || !actor->GetVisibility()) continue;
+      shapes.add(actor);
+      hidden.push_back(actor);
+    }
   }
   // Out of VTK's raster background while it exports; back whatever happens.
   struct Show {
@@ -408,12 +427,14 @@ void exportVector(RenderWindow& window, const SceneRenderer& scene, const std::s
 
   // Into the page while VTK's exporter captures its vector props (text).
   vtkNew<vtkCallbackCommand> inject;
-  inject->SetClientData(&shapes);
+  inject->SetClientData(&subscenes);
   inject->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
     vtkOpenGLGL2PSHelper* gl2ps = vtkOpenGLGL2PSHelper::GetInstance();
     if (gl2ps == nullptr || gl2ps->GetActiveState() != vtkOpenGLGL2PSHelper::Capture) return;
     try {
-      static_cast<Vectorizer*>(client)->emit();
+      for (auto& shapes : *static_cast<std::vector<std::unique_ptr<Vectorizer>>*>(client)) {
+        shapes->emit();
+      }
     } catch (...) {
       pushMessage("adding the shapes to the vector graphics failed");
     }

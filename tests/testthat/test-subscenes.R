@@ -202,3 +202,27 @@ test_that("drags go to the subscene under the pointer; VTK's styles write back",
   expect_match(res$output, "moved TRUE", info = res$output)
   expect_match(res$output, "agree TRUE", info = res$output)
 })
+
+test_that("rgl.postscript() draws every subscene in its viewport", {
+  skip_if_not(nzchar(Sys.which("pdftoppm")), "pdftoppm (poppler-utils) is not installed")
+  close_all()
+  local_device(128, 64)
+  mfrow3d(1, 2)
+  rgl.bg(color = "white")
+  rgl.quads(c(-1, 1, 1, -1), c(-1, -1, 1, 1), rep(0, 4), color = "red", lit = FALSE)
+  next3d()
+  rgl.quads(c(-1, 1, 1, -1), c(-1, -1, 1, 1), rep(0, 4), color = "blue", lit = FALSE)
+  pdf <- tempfile(fileext = ".pdf")
+  rgl.postscript(pdf, fmt = "pdf")
+  stem <- tempfile()
+  system2("pdftoppm", c("-png", "-r", "72", "-aa", "no", "-aaVector", "no", "-singlefile",
+                        shQuote(pdf), shQuote(stem)))
+  img <- png::readPNG(paste0(stem, ".png")) * 255
+  half <- ncol(img) / 2
+  is_red <- img[, , 1] > 200 & img[, , 2] < 60 & img[, , 3] < 60
+  is_blue <- img[, , 3] > 200 & img[, , 1] < 60 & img[, , 2] < 60
+  expect_gt(mean(is_red[, 1:half]), 0.1)
+  expect_identical(sum(is_red[, -(1:half)]), 0L)
+  expect_gt(mean(is_blue[, -(1:half)]), 0.1)
+  expect_identical(sum(is_blue[, 1:half]), 0L)
+})
