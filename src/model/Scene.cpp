@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <unordered_set>
 
 #include "model/Planes.h"
 
@@ -285,11 +286,25 @@ bool Scene::unplace(Subscene& s, int id) {
   return false;
 }
 
+std::unordered_set<int> Scene::idsInUse() const {
+  std::unordered_set<int> used;
+  for (const auto& entry : subscenes_) {
+    const Subscene& s = entry.second;
+    for (const auto& e : s.shapes()) used.insert(e.id);
+    for (const auto& e : s.lights()) used.insert(e.id);
+    if (s.bboxId() != 0) used.insert(s.bboxId());
+    if (s.backgroundId() != 0) used.insert(s.backgroundId());
+  }
+  return used;
+}
+
 void Scene::forgetUnused(const std::vector<int>& ids) {
+  // One pass over the subscenes, not one per id: clearing n shapes stays
+  // linear in n.
+  if (ids.empty()) return;
+  const std::unordered_set<int> used = idsInUse();
   for (int id : ids) {
-    const bool used = std::any_of(subscenes_.begin(), subscenes_.end(),
-                                  [id](const auto& s) { return s.second.contains(id); });
-    if (!used) objects_.erase(id);
+    if (used.count(id) == 0) objects_.erase(id);
   }
 }
 
@@ -359,17 +374,19 @@ bool Scene::removeId(int id) {
 }
 
 std::size_t Scene::collectGarbage(const std::vector<int>& protect) {
-  std::vector<int> unused;
-  for (const auto& entry : objects_) {
-    const int id = entry.first;
-    if (std::find(protect.begin(), protect.end(), id) != protect.end()) continue;
-    const bool used = std::any_of(subscenes_.begin(), subscenes_.end(),
-                                  [id](const auto& s) { return s.second.contains(id); });
-    if (!used) unused.push_back(id);
+  std::unordered_set<int> keep = idsInUse();
+  keep.insert(protect.begin(), protect.end());
+  std::size_t removed = 0;
+  for (auto it = objects_.begin(); it != objects_.end();) {
+    if (keep.count(it->first) == 0) {
+      it = objects_.erase(it);
+      ++removed;
+    } else {
+      ++it;
+    }
   }
-  for (int id : unused) objects_.erase(id);
-  if (!unused.empty()) ++revision_;
-  return unused.size();
+  if (removed > 0) ++revision_;
+  return removed;
 }
 
 // --- the current subscene ------------------------------------------------------

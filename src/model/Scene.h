@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "model/Subscene.h"
@@ -149,6 +150,7 @@ class Scene {
   bool unplace(Subscene& s, int id);
   // Objects no subscene shows any more leave the registry.
   void forgetUnused(const std::vector<int>& ids);
+  std::unordered_set<int> idsInUse() const;
   bool remove(StackType type, bool all);
   void collectSubtree(int id, std::vector<int>& out) const;
 
