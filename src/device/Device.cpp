@@ -236,7 +236,7 @@ model::Projection Device::projection() const {
 void Device::postscript(const std::string& path, vtk::VectorFormat format, bool text) {
   requireAlive();
   const std::string suffix = std::string(".") + vtk::vectorExtension(format);
-  AtomicFile out(path, "the vector graphics", suffix);
+  AtomicFile out(path, "the vector graphics", "filename", AtomicFile::Staging::Named, suffix);
   const std::string& temporary = out.temporaryPath();
   const std::string prefix = temporary.substr(0, temporary.size() - suffix.size());
   {

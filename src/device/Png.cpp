@@ -73,9 +73,8 @@ void writePng(const std::string& path, const std::vector<unsigned char>& rgbBott
   if (rgbBottomUp.size() < stride * static_cast<std::size_t>(height)) {
     throw std::invalid_argument("the pixel buffer is smaller than the image");
   }
-  AtomicFile out(path, "the snapshot");
-  std::FILE* file = std::fopen(out.temporaryPath().c_str(), "wb");
-  if (file == nullptr) out.fail(strerror(errno));
+  AtomicFile out(path, "the snapshot", "filename");
+  std::FILE* file = out.stream();
 
   // PNG rows run top to bottom: point at the GL rows in reverse, no copy.
   std::vector<png_bytep> rows(static_cast<std::size_t>(height));
@@ -85,15 +84,13 @@ void writePng(const std::string& path, const std::vector<unsigned char>& rgbBott
   }
   PngFailure failure{};
   const bool encoded = encode(file, rows.data(), width, height, compression, &failure);
-  // A full disk shows up here or at fclose; no fsync, which would cost every
-  // frame of an animation a disk round trip.
+  // A full disk shows up here or when commit() closes the stream; no fsync,
+  // which would cost every frame of an animation a disk round trip.
   const bool flushed = std::fflush(file) == 0;
-  const int flushErrno = errno;
-  const bool closed = std::fclose(file) == 0;
-  if (!encoded || !flushed || !closed) {
-    const std::string reason = !encoded ? std::string(failure.message)
-                                        : std::string(strerror(flushErrno));
-    throw std::runtime_error("writing the snapshot to '" + path + "' failed: " + reason);
+  if (!encoded || !flushed) {
+    const std::string reason = !encoded ? std::string(failure.message) : strerror(errno);
+    throw std::runtime_error("writing the snapshot to '" + path +
+                             "' (argument 'filename') failed: " + reason);
   }
   out.commit();
 }
