@@ -13,12 +13,12 @@ rglvtk_messages <- function() {
     .Call(`_rglvtk_rglvtk_messages`)
 }
 
-rglvtk_display_connect <- function(name) {
-    .Call(`_rglvtk_rglvtk_display_connect`, name)
+rglvtk_display_connect <- function(name, timeout) {
+    .Call(`_rglvtk_rglvtk_display_connect`, name, timeout)
 }
 
-rglvtk_display_start_private <- function(program, logFile) {
-    invisible(.Call(`_rglvtk_rglvtk_display_start_private`, program, logFile))
+rglvtk_display_start_private <- function(program, logFile, timeout) {
+    invisible(.Call(`_rglvtk_rglvtk_display_start_private`, program, logFile, timeout))
 }
 
 rglvtk_display_info <- function() {

@@ -10,34 +10,66 @@ ensure_display <- function(offscreen) {
   info <- rglvtk_display_info()
   if (info$connected) return(info)
 
-  display <- Sys.getenv("DISPLAY")
-  forced <- identical(getOption("rglvtk.display"), "private")
+  timeout <- display_timeout()
+  choice <- display_choice()
+  forced <- identical(choice, "private")
+  named <- !is.null(choice) && !forced
+  display <- if (named) choice else Sys.getenv("DISPLAY")
   reason <- if (forced) {
     'option rglvtk.display is "private"'
   } else if (!nzchar(display)) {
     "DISPLAY is not set"
   } else {
-    vtk_call(rglvtk_display_connect, display)
+    vtk_call(rglvtk_display_connect, display, timeout)
   }
   if (!nzchar(reason)) return(rglvtk_display_info())
 
+  if (named) {
+    # The user asked for this display: no silent fallback.
+    stop(sprintf("options(rglvtk.display = \"%s\") names a display that cannot be used: %s",
+                 choice, reason), call. = FALSE)
+  }
   if (isFALSE(offscreen)) {
-    stop(sprintf(paste0("no X display for an on-screen window: %s.\n",
+    stop(sprintf(paste0("no X display for an on-screen window (offscreen = FALSE): %s.\n",
                         "Use offscreen = TRUE or NA to render on a private Xvfb."), reason),
          call. = FALSE)
   }
   xvfb <- xvfb_program()
   if (!nzchar(xvfb)) {
     stop(sprintf(paste0("no usable X display (%s), and Xvfb is not installed to render ",
-                        "without one.\nInstall it (Debian/Ubuntu: apt-get install xvfb xauth) ",
-                        "or set DISPLAY to a running X server with GLX."), reason),
+                        "without one.\nInstall it (Debian/Ubuntu: apt-get install xvfb xauth), ",
+                        "set DISPLAY to a running X server with GLX, or name the Xvfb ",
+                        "program with options(rglvtk.xvfb = path)."), reason),
          call. = FALSE)
   }
   if (!forced && nzchar(display)) {
-    message(sprintf("rglvtk: %s; rendering offscreen on a private Xvfb instead", reason))
+    warning(sprintf("rglvtk: DISPLAY=%s cannot be used: %s; rendering offscreen on a private Xvfb instead",
+                    display, reason), call. = FALSE)
   }
-  vtk_call(rglvtk_display_start_private, xvfb, file.path(tempdir(), "rglvtk-xvfb.log"))
+  # Our own server, just started: it gets at least the 15 s Xvfb had to start.
+  vtk_call(rglvtk_display_start_private, xvfb, file.path(tempdir(), "rglvtk-xvfb.log"),
+           max(timeout, 15))
   rglvtk_display_info()
+}
+
+# options(rglvtk.display): NULL (DISPLAY, with a private Xvfb as fallback),
+# "private", or the name of a display that must be used.
+display_choice <- function() {
+  choice <- getOption("rglvtk.display")
+  if (is.null(choice)) return(NULL)
+  if (!is.character(choice) || length(choice) != 1L || is.na(choice) || !nzchar(choice)) {
+    stop(sprintf(paste0("options(rglvtk.display = %s) must be \"private\" or the name of an ",
+                        "X display such as \":0\""), paste(deparse(choice), collapse = "")),
+         call. = FALSE)
+  }
+  choice
+}
+
+# Seconds to wait for an X server to answer: XOpenDisplay alone would wait
+# for ever on one that accepts connections but never replies.
+display_timeout <- function() {
+  check_number(getOption("rglvtk.display.timeout", 5), "rglvtk.display.timeout",
+               min = 0.01, max = 3600)
 }
 
 xvfb_program <- function() {

@@ -36,22 +36,24 @@ BEGIN_RCPP
 END_RCPP
 }
 // rglvtk_display_connect
-std::string rglvtk_display_connect(std::string name);
-RcppExport SEXP _rglvtk_rglvtk_display_connect(SEXP nameSEXP) {
+std::string rglvtk_display_connect(std::string name, double timeout);
+RcppExport SEXP _rglvtk_rglvtk_display_connect(SEXP nameSEXP, SEXP timeoutSEXP) {
 BEGIN_RCPP
     Rcpp::RObject rcpp_result_gen;
     Rcpp::traits::input_parameter< std::string >::type name(nameSEXP);
-    rcpp_result_gen = Rcpp::wrap(rglvtk_display_connect(name));
+    Rcpp::traits::input_parameter< double >::type timeout(timeoutSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_display_connect(name, timeout));
     return rcpp_result_gen;
 END_RCPP
 }
 // rglvtk_display_start_private
-void rglvtk_display_start_private(std::string program, std::string logFile);
-RcppExport SEXP _rglvtk_rglvtk_display_start_private(SEXP programSEXP, SEXP logFileSEXP) {
+void rglvtk_display_start_private(std::string program, std::string logFile, double timeout);
+RcppExport SEXP _rglvtk_rglvtk_display_start_private(SEXP programSEXP, SEXP logFileSEXP, SEXP timeoutSEXP) {
 BEGIN_RCPP
     Rcpp::traits::input_parameter< std::string >::type program(programSEXP);
     Rcpp::traits::input_parameter< std::string >::type logFile(logFileSEXP);
-    rglvtk_display_start_private(program, logFile);
+    Rcpp::traits::input_parameter< double >::type timeout(timeoutSEXP);
+    rglvtk_display_start_private(program, logFile, timeout);
     return R_NilValue;
 END_RCPP
 }
@@ -649,8 +651,8 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_init", (DL_FUNC) &_rglvtk_rglvtk_init, 0},
     {"_rglvtk_rglvtk_shutdown", (DL_FUNC) &_rglvtk_rglvtk_shutdown, 0},
     {"_rglvtk_rglvtk_messages", (DL_FUNC) &_rglvtk_rglvtk_messages, 0},
-    {"_rglvtk_rglvtk_display_connect", (DL_FUNC) &_rglvtk_rglvtk_display_connect, 1},
-    {"_rglvtk_rglvtk_display_start_private", (DL_FUNC) &_rglvtk_rglvtk_display_start_private, 2},
+    {"_rglvtk_rglvtk_display_connect", (DL_FUNC) &_rglvtk_rglvtk_display_connect, 2},
+    {"_rglvtk_rglvtk_display_start_private", (DL_FUNC) &_rglvtk_rglvtk_display_start_private, 3},
     {"_rglvtk_rglvtk_display_info", (DL_FUNC) &_rglvtk_rglvtk_display_info, 0},
     {"_rglvtk_rglvtk_device_open", (DL_FUNC) &_rglvtk_rglvtk_device_open, 4},
     {"_rglvtk_rglvtk_device_close", (DL_FUNC) &_rglvtk_rglvtk_device_close, 1},

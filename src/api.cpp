@@ -203,11 +203,13 @@ Rcpp::CharacterVector rglvtk_messages() {
 }
 
 // [[Rcpp::export(rng = false)]]
-std::string rglvtk_display_connect(std::string name) { return manager().connect(name); }
+std::string rglvtk_display_connect(std::string name, double timeout) {
+  return manager().connect(name, timeout);
+}
 
 // [[Rcpp::export(rng = false)]]
-void rglvtk_display_start_private(std::string program, std::string logFile) {
-  manager().connectPrivateServer(program, logFile);
+void rglvtk_display_start_private(std::string program, std::string logFile, double timeout) {
+  manager().connectPrivateServer(program, logFile, timeout);
 }
 
 // [[Rcpp::export(rng = false)]]

@@ -7,11 +7,14 @@
 #include <fcntl.h>
 #include <netdb.h>
 #include <poll.h>
+#include <signal.h>
+#include <sys/prctl.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <mutex>
 #include <set>
@@ -19,6 +22,7 @@
 #include <thread>
 
 #include "base/Messages.h"
+#include "device/ChildProcess.h"
 
 namespace rglvtk {
 namespace device {
@@ -138,6 +142,35 @@ void checkGlx(Display* d, const std::string& name) {
   }
 }
 
+// XOpenDisplay blocks for ever on a server that accepts the connection but
+// never answers (a stopped server, a stalled ssh tunnel); nothing interrupts
+// it, and it holds Xlib's global lock meanwhile, so no other connection of
+// the process could be opened while a thread waited on it. So a forked
+// child tries first: it connects and makes one round trip, and is killed if
+// it has not finished within `seconds`. False if it did not finish; a child
+// that failed quickly (a refused connection) leaves the verdict to the
+// connection attempts that follow.
+bool answersWithin(const std::string& name, double seconds) {
+  const char* display = name.c_str();
+  const pid_t pid = fork();
+  if (pid < 0) return true;  // no probe: connect directly
+  if (pid == 0) {
+    // Default dispositions: R's handlers would take the child back into R.
+    signal(SIGINT, SIG_DFL);
+    signal(SIGPIPE, SIG_DFL);
+    signal(SIGTERM, SIG_DFL);
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    XSetIOErrorHandler([](Display*) -> int { endChild(1); });
+    Display* d = XOpenDisplay(display);
+    if (d != nullptr) XSync(d, False);
+    endChild(d != nullptr ? 0 : 1);
+  }
+  if (reap(pid, seconds)) return true;
+  kill(pid, SIGKILL);
+  reap(pid, 2.0);
+  return false;
+}
+
 }  // namespace
 
 void installXErrorHandlers() {
@@ -148,10 +181,21 @@ void installXErrorHandlers() {
   });
 }
 
-std::unique_ptr<XDisplay> XDisplay::open(const std::string& name) {
+std::unique_ptr<XDisplay> XDisplay::open(const std::string& name, double timeoutSeconds) {
   installXErrorHandlers();
   if (name.empty()) throw std::runtime_error("DISPLAY is not set");
+  if (!(timeoutSeconds > 0)) {
+    throw std::invalid_argument(
+        "options(rglvtk.display.timeout) must be a positive number of seconds");
+  }
   checkTcpReachable(name);
+  if (!answersWithin(name, timeoutSeconds)) {
+    char shown[32];
+    std::snprintf(shown, sizeof(shown), "%g", timeoutSeconds);
+    throw std::runtime_error("the X display '" + name +
+                             "' accepted the connection but did not answer within " + shown +
+                             " s (options(rglvtk.display.timeout) sets the time)");
+  }
   Display* d = connectWithRetries(name);
   if (d == nullptr) throw std::runtime_error("cannot connect to the X display '" + name + "'");
 #ifdef HAVE_XSETIOERROREXITHANDLER
@@ -168,12 +212,15 @@ std::unique_ptr<XDisplay> XDisplay::open(const std::string& name) {
   return std::unique_ptr<XDisplay>(new XDisplay(d, name));
 }
 
-XDisplay::XDisplay(void* display, std::string name) : display_(display), name_(std::move(name)) {
+XDisplay::XDisplay(void* display, std::string name)
+    : display_(display), name_(std::move(name)), owner_(static_cast<int>(getpid())) {
   wmDeleteWindow_ = XInternAtom(static_cast<Display*>(display_), "WM_DELETE_WINDOW", False);
 }
 
 XDisplay::~XDisplay() {
   Display* d = static_cast<Display*>(display_);
+  // A forked child shares the parent's socket: it must never write to it.
+  if (owner_ != static_cast<int>(getpid())) return;
   // XCloseDisplay on a dead connection would only hit the I/O error path
   // again; release what we can without talking to the server.
   if (!isDead(d)) XCloseDisplay(d);
@@ -214,6 +261,14 @@ void XDisplay::raise(unsigned long window) {
 
 bool XDisplay::isCloseMessage(long datum) const {
   return static_cast<unsigned long>(datum) == wmDeleteWindow_;
+}
+
+void XDisplay::releaseCurrentContext() {
+  if (!alive() || owner_ != static_cast<int>(getpid())) return;
+  Display* d = static_cast<Display*>(display_);
+  if (glXGetCurrentContext() == nullptr || glXGetCurrentDisplay() != d) return;
+  glFinish();
+  glXMakeCurrent(d, None, nullptr);
 }
 
 }  // namespace device

@@ -15,9 +15,10 @@ namespace device {
 // percent of new connections, and one per window multiplied those failures.
 class XDisplay {
  public:
-  // Opens `name`, retrying refused connections, and checks GLX. Throws
+  // Opens `name`, retrying refused connections, and checks GLX, giving up
+  // after `timeoutSeconds` on a server that does not answer. Throws
   // std::runtime_error saying why the display cannot be used.
-  static std::unique_ptr<XDisplay> open(const std::string& name);
+  static std::unique_ptr<XDisplay> open(const std::string& name, double timeoutSeconds);
   ~XDisplay();
   XDisplay(const XDisplay&) = delete;
   XDisplay& operator=(const XDisplay&) = delete;
@@ -37,11 +38,17 @@ class XDisplay {
   void raise(unsigned long window);
   // Whether an X ClientMessage event's first datum is WM_DELETE_WINDOW.
   bool isCloseMessage(long datum) const;
+  // Finishes and releases the OpenGL context current on this thread if it
+  // is one of ours: before fork(), so that the child never inherits it as
+  // current (its first glXMakeCurrent would flush it into Mesa's threads,
+  // which the child does not have).
+  void releaseCurrentContext();
 
  private:
   XDisplay(void* display, std::string name);
   void* display_;
   std::string name_;
+  int owner_;  // the process that connected: only it may close the connection
   unsigned long wmDeleteWindow_ = 0;
 };
 

@@ -5,7 +5,6 @@
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
-#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -16,41 +15,11 @@
 #include <thread>
 #include <vector>
 
+#include "device/ChildProcess.h"
+
 namespace rglvtk {
 namespace device {
 namespace {
-
-// Ends the forked child without running R's (the parent's) atexit handlers or
-// flushing its stdio buffers; what _exit() does, spelled so that R CMD check
-// does not mistake it for code that could terminate R itself.
-[[noreturn]] void endChild(int status) {
-  for (;;) syscall(SYS_exit_group, status);
-}
-
-// Waits for the child to exit, up to `seconds`; true if it did (and is reaped).
-bool reap(int pid, double seconds, int* exitStatus = nullptr) {
-  const auto deadline = std::chrono::steady_clock::now() +
-                        std::chrono::duration<double>(seconds);
-  do {
-    int status = 0;
-    const pid_t r = waitpid(pid, &status, WNOHANG);
-    if (r == pid) {
-      if (exitStatus != nullptr) *exitStatus = status;
-      return true;
-    }
-    if (r < 0 && errno == ECHILD) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  } while (std::chrono::steady_clock::now() < deadline);
-  return false;
-}
-
-void terminate(int pid) {
-  kill(pid, SIGTERM);
-  if (!reap(pid, 3.0)) {
-    kill(pid, SIGKILL);
-    reap(pid, 3.0);
-  }
-}
 
 std::string describeExit(int pid) {
   int status = 0;
@@ -164,9 +133,15 @@ std::unique_ptr<Xvfb> Xvfb::start(const std::string& program, const std::string&
   return std::unique_ptr<Xvfb>(new Xvfb(pid, ":" + number));
 }
 
-Xvfb::~Xvfb() { terminate(pid_); }
+Xvfb::Xvfb(int pid, std::string display)
+    : pid_(pid), owner_(static_cast<int>(getpid())), display_(std::move(display)) {}
+
+Xvfb::~Xvfb() {
+  if (owner_ == static_cast<int>(getpid())) terminate(pid_);
+}
 
 bool Xvfb::running() {
+  if (owner_ != static_cast<int>(getpid())) return kill(pid_, 0) == 0;
   int status = 0;
   return waitpid(pid_, &status, WNOHANG) == 0;
 }

@@ -15,7 +15,7 @@ class Xvfb {
   // `logFile`. Throws std::runtime_error on failure, leaving nothing running.
   static std::unique_ptr<Xvfb> start(const std::string& program, const std::string& logFile,
                                      double timeoutSeconds);
-  ~Xvfb();  // stops the server
+  ~Xvfb();  // stops the server (only in the process that started it)
   Xvfb(const Xvfb&) = delete;
   Xvfb& operator=(const Xvfb&) = delete;
 
@@ -24,8 +24,9 @@ class Xvfb {
   bool running();
 
  private:
-  Xvfb(int pid, std::string display) : pid_(pid), display_(std::move(display)) {}
+  Xvfb(int pid, std::string display);
   int pid_;
+  int owner_;  // the process that started it (a forked child must not stop it)
   std::string display_;
 };
 

@@ -48,7 +48,7 @@ test_that("on-screen windows without any display are a clear error, R survives",
     "cat('cur', rgl.cur(), '\\n')"
   ), env = "DISPLAY=")
   expect_identical(res$status, 0L, info = res$output)
-  expect_match(res$output, "no X display for an on-screen window: DISPLAY is not set")
+  expect_match(res$output, "no X display for an on-screen window \\(offscreen = FALSE\\): DISPLAY is not set")
   expect_match(res$output, "cur 0")
 })
 
@@ -140,4 +140,102 @@ test_that("a display without GLX is detected before VTK could abort on it", {
   expect_match(res$output, "has no GLX extension")
   expect_match(res$output, "private TRUE")
   expect_identical(dim(png::readPNG(f)), c(20L, 30L, 3L))
+})
+
+test_that("a display that accepts connections but never answers is given up on in time", {
+  # A stopped X server: the kernel still accepts connections on its socket.
+  user <- local_user_display()
+  tools::pskill(user$pid, tools::SIGSTOP)
+  withr::defer(tools::pskill(user$pid, tools::SIGCONT))
+  f <- tempfile(fileext = ".png")
+  t0 <- Sys.time()
+  res <- run_r(c(
+    "options(rglvtk.display.timeout = 2)",
+    "t0 <- Sys.time()",
+    "withCallingHandlers(rgl.open(30, 20), warning = function(w) {",
+    "  cat('warning:', conditionMessage(w), '\\n'); invokeRestart('muffleWarning')",
+    "})",
+    "cat('open took', as.numeric(Sys.time() - t0, units = 'secs'), '\\n')",
+    sprintf("rgl.snapshot('%s')", f),
+    "cat('private', rglvtk:::rglvtk_display_info()$private, '\\n')"
+  ), env = paste0("DISPLAY=", user$display), timeout = 60)
+  expect_identical(res$status, 0L, info = res$output)
+  expect_match(res$output, sprintf(paste0(
+    "warning: rglvtk: DISPLAY=%s cannot be used: the X display '%s' accepted the connection ",
+    "but did not answer within 2 s \\(options\\(rglvtk.display.timeout\\) sets the time\\)"),
+    user$display, user$display))
+  expect_match(res$output, "private TRUE")
+  took <- as.numeric(sub(".*open took ([0-9.]+).*", "\\1", res$output))
+  expect_gt(took, 1.9)
+  expect_lt(took, 8)
+  expect_identical(dim(png::readPNG(f)), c(20L, 30L, 3L))
+})
+
+test_that("a display named by options(rglvtk.display) that does not answer is an error", {
+  user <- local_user_display()
+  tools::pskill(user$pid, tools::SIGSTOP)
+  withr::defer(tools::pskill(user$pid, tools::SIGCONT))
+  res <- run_r(c(
+    sprintf("options(rglvtk.display = '%s', rglvtk.display.timeout = 1)", user$display),
+    "r <- tryCatch(rgl.open(30, 20), error = conditionMessage)",
+    "cat('result:', r, '\\n')",
+    "cat('cur', rgl.cur(), 'connected', rglvtk:::rglvtk_display_info()$connected, '\\n')"
+  ), env = "DISPLAY=", timeout = 60)
+  expect_identical(res$status, 0L, info = res$output)
+  expect_match(res$output, sprintf(paste0(
+    "result: options\\(rglvtk.display = \"%s\"\\) names a display that cannot be used: ",
+    ".*did not answer within 1 s"), user$display))
+  expect_match(res$output, "cur 0 connected FALSE")
+})
+
+test_that("a TCP display whose server never answers falls back to a private Xvfb", {
+  # A listening socket that never accepts: the kernel completes the handshake.
+  for (n in sample(300:900, 10)) {
+    server <- tryCatch(serverSocket(6000 + n), error = function(e) NULL)
+    if (!is.null(server)) break
+  }
+  skip_if(is.null(server), "no free TCP port for the test")
+  withr::defer(close(server))
+  res <- run_r(c(
+    "options(rglvtk.display.timeout = 1)",
+    "t0 <- Sys.time()",
+    "rgl.open(30, 20)",
+    "cat('open took', as.numeric(Sys.time() - t0, units = 'secs'), '\\n')",
+    "cat('private', rglvtk:::rglvtk_display_info()$private, '\\n')"
+  ), env = sprintf("DISPLAY=127.0.0.1:%d", n), timeout = 60)
+  expect_identical(res$status, 0L, info = res$output)
+  expect_match(res$output, "did not answer within 1 s")
+  expect_match(res$output, "private TRUE")
+  expect_lt(as.numeric(sub(".*open took ([0-9.]+).*", "\\1", res$output)), 6)
+})
+
+test_that("a working display named by options(rglvtk.display) is used", {
+  user <- local_user_display()
+  res <- run_r(c(
+    sprintf("options(rglvtk.display = '%s')", user$display),
+    "rgl.open(30, 20)",
+    "info <- rglvtk:::rglvtk_display_info()",
+    "cat('name', info$name, 'private', info$private, '\\n')"
+  ), env = "DISPLAY=", timeout = 60)
+  expect_identical(res$status, 0L, info = res$output)
+  expect_match(res$output, sprintf("name %s private FALSE", user$display))
+})
+
+test_that("bad display options are errors that name the option", {
+  res <- run_r(c(
+    "for (o in list(list(rglvtk.display = 42), list(rglvtk.display = c('a', 'b')),",
+    "               list(rglvtk.display.timeout = 0), list(rglvtk.display.timeout = 'x'),",
+    "               list(rglvtk.display.timeout = NA))) {",
+    "  old <- options(o)",
+    "  cat('result:', tryCatch(rgl.open(30, 20), error = conditionMessage), '\\n')",
+    "  options(old)",
+    "}",
+    "cat('cur', rgl.cur(), '\\n')"
+  ), env = "DISPLAY=", timeout = 60)
+  expect_identical(res$status, 0L, info = res$output)
+  expect_match(res$output, "result: options\\(rglvtk.display = 42\\) must be \"private\" or the name")
+  expect_match(res$output, "result: options\\(rglvtk.display = c\\(\"a\", \"b\"\\)\\) must be")
+  expect_match(res$output, "result: 'rglvtk.display.timeout' must be between 0.01 and 3600, not 0")
+  expect_match(res$output, "result: 'rglvtk.display.timeout' must be a single finite number")
+  expect_match(res$output, "cur 0")
 })

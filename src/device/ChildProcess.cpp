@@ -1,0 +1,44 @@
+#include "device/ChildProcess.h"
+
+#include <signal.h>
+#include <sys/syscall.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <thread>
+
+namespace rglvtk {
+namespace device {
+
+[[noreturn]] void endChild(int status) {
+  for (;;) syscall(SYS_exit_group, status);
+}
+
+bool reap(int pid, double seconds, int* exitStatus) {
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration<double>(seconds);
+  do {
+    int status = 0;
+    const pid_t r = waitpid(pid, &status, WNOHANG);
+    if (r == pid) {
+      if (exitStatus != nullptr) *exitStatus = status;
+      return true;
+    }
+    if (r < 0 && errno == ECHILD) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  } while (std::chrono::steady_clock::now() < deadline);
+  return false;
+}
+
+void terminate(int pid) {
+  kill(pid, SIGTERM);
+  if (!reap(pid, 3.0)) {
+    kill(pid, SIGKILL);
+    reap(pid, 3.0);
+  }
+}
+
+}  // namespace device
+}  // namespace rglvtk
