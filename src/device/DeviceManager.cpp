@@ -1,5 +1,8 @@
 #include "device/DeviceManager.h"
 
+#include <pthread.h>
+#include <unistd.h>
+
 #include <stdexcept>
 
 #include "device/EventLoop.h"
@@ -7,15 +10,47 @@
 namespace rglvtk {
 namespace device {
 
-DeviceManager& DeviceManager::instance() {
-  static DeviceManager* manager = new DeviceManager();  // deliberately never deleted
-  return *manager;
+namespace {
+DeviceManager* theManager = nullptr;
+}  // namespace
+
+DeviceManager::DeviceManager() : owner_(static_cast<int>(getpid())) {
+  pthread_atfork(&DeviceManager::beforeFork, nullptr, nullptr);
 }
 
-std::string DeviceManager::connect(const std::string& name) {
+DeviceManager& DeviceManager::instance() {
+  if (theManager == nullptr) theManager = new DeviceManager();  // deliberately never deleted
+  if (theManager->owner_ != static_cast<int>(getpid())) theManager->forgetInherited();
+  return *theManager;
+}
+
+void DeviceManager::beforeFork() {
+  // Runs in the forking process; a child that never used rglvtk has only
+  // inherited state, which it must not touch.
+  DeviceManager* m = theManager;
+  if (m == nullptr || m->owner_ != static_cast<int>(getpid()) || !m->display_) return;
+  m->display_->releaseCurrentContext();
+}
+
+void DeviceManager::forgetInherited() {
+  owner_ = static_cast<int>(getpid());
+  EventLoop::detach();  // R's watch on the parent's socket (the child's copy of the list)
+  // Destroying a device would release its window and GL context through the
+  // parent's connection: leak them instead. The connection and the server
+  // refuse to act in a process that did not make them (XDisplay, Xvfb).
+  for (auto& entry : devices_) {
+    entry.second.release();  // NOLINT(bugprone-unused-return-value): deliberate leak
+  }
+  devices_.clear();
+  current_ = 0;
+  display_.reset();
+  xvfb_.reset();
+}
+
+std::string DeviceManager::connect(const std::string& name, double timeoutSeconds) {
   if (connected()) return "";
   try {
-    display_ = XDisplay::open(name);
+    display_ = XDisplay::open(name, timeoutSeconds);
   } catch (const std::exception& e) {
     return e.what();
   }
@@ -23,13 +58,14 @@ std::string DeviceManager::connect(const std::string& name) {
   return "";
 }
 
-void DeviceManager::connectPrivateServer(const std::string& program, const std::string& logFile) {
+void DeviceManager::connectPrivateServer(const std::string& program, const std::string& logFile,
+                                         double timeoutSeconds) {
   if (connected()) return;
   releaseDisplay();  // a dead connection or server from before
   std::unique_ptr<Xvfb> server = Xvfb::start(program, logFile, 15.0);
   std::unique_ptr<XDisplay> display;
   try {
-    display = XDisplay::open(server->display());
+    display = XDisplay::open(server->display(), timeoutSeconds);
   } catch (const std::exception& e) {
     throw std::runtime_error(std::string("the private Xvfb started but cannot be used: ") +
                              e.what() + "; its log is " + logFile);
