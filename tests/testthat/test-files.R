@@ -1,0 +1,205 @@
+# rgl.snapshot() and rgl.postscript() never damage the file they write:
+# src/device/AtomicFile.h says what happens to each kind of target.
+
+is_root <- function() identical(unname(Sys.info()[["effective_user"]]), "root")
+
+# stat(1) of a path without following a symbolic link: inode, links, mode,
+# owner and file type.
+stat_of <- function(path) {
+  out <- system2("stat", c("-c", shQuote("%i %h %a %U %F"), shQuote(path)), stdout = TRUE)
+  parts <- strsplit(out, " ", fixed = TRUE)[[1]]
+  list(inode = parts[1], links = as.integer(parts[2]), mode = parts[3], owner = parts[4],
+       type = paste(parts[-(1:4)], collapse = " "))
+}
+
+is_png <- function(path) {
+  identical(readBin(path, "raw", 8), as.raw(c(0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a)))
+}
+
+local_dir <- function(env = parent.frame()) {
+  dir <- tempfile("rglvtk-files-")
+  dir.create(dir)
+  withr::defer(unlink(dir, recursive = TRUE), envir = env)
+  dir
+}
+
+# Everything in `dir`, hidden files too.
+all_files <- function(dir) sort(list.files(dir, all.files = TRUE, no.. = TRUE))
+
+test_that("a regular file is replaced whole and keeps its mode and owner", {
+  close_all()
+  local_device(20, 20)
+  dir <- local_dir()
+  f <- file.path(dir, "private.png")
+  writeLines("old", f)
+  Sys.chmod(f, "0600", use_umask = FALSE)
+  if (is_root()) system2("chown", c("nobody", shQuote(f)))
+  before <- stat_of(f)
+  rgl.snapshot(f)
+  after <- stat_of(f)
+  expect_true(is_png(f))
+  expect_identical(after$mode, "600")
+  expect_identical(after$owner, before$owner)
+  expect_identical(after$type, "regular file")
+  expect_false(identical(after$inode, before$inode))  # replaced, not overwritten in place
+  expect_identical(all_files(dir), "private.png")
+})
+
+test_that("a hard-linked file is written in place: every name shows the new picture", {
+  close_all()
+  local_device(20, 20)
+  dir <- local_dir()
+  a <- file.path(dir, "a.png")
+  b <- file.path(dir, "b.png")
+  writeLines(strrep("old content that is longer than nothing ", 100), a)
+  file.link(a, b)
+  rgl.snapshot(a)
+  expect_identical(stat_of(a)$inode, stat_of(b)$inode)
+  expect_identical(stat_of(a)$links, 2L)
+  expect_identical(dim(png::readPNG(b)), c(20L, 20L, 3L))  # cut to the new length
+  rgl.postscript(b)
+  expect_identical(stat_of(a)$inode, stat_of(b)$inode)
+  expect_match(readLines(a, n = 1), "^%!PS")
+  expect_identical(all_files(dir), c("a.png", "b.png"))
+})
+
+test_that("a symbolic link is followed and its target written; a dangling one creates it", {
+  close_all()
+  local_device(20, 20)
+  dir <- local_dir()
+  target <- file.path(dir, "target.png")
+  writeLines("old", target)
+  link <- file.path(dir, "link.png")
+  file.symlink("target.png", link)
+  rgl.snapshot(link)
+  expect_identical(Sys.readlink(link), "target.png")
+  expect_true(is_png(target))
+  dangling <- file.path(dir, "dangling.png")
+  file.symlink("made.png", dangling)
+  rgl.snapshot(dangling)
+  expect_identical(Sys.readlink(dangling), "made.png")
+  expect_true(is_png(file.path(dir, "made.png")))
+  expect_identical(all_files(dir), c("dangling.png", "link.png", "made.png", "target.png"))
+})
+
+test_that("any legal basename works: the temporary name does not grow it", {
+  close_all()
+  local_device(20, 20)
+  dir <- local_dir()
+  longest <- file.path(dir, paste0(strrep("x", 251), ".png"))  # 255 bytes
+  rgl.snapshot(longest)
+  expect_true(is_png(longest))
+  rgl.snapshot(longest)  # and replaced
+  expect_true(is_png(longest))
+  rgl.postscript(sub("png$", "eps", longest))
+  too_long <- file.path(dir, paste0(strrep("x", 252), ".png"))
+  expect_error(rgl.snapshot(too_long), "argument 'filename'.*File name too long")
+  expect_length(all_files(dir), 2L)
+})
+
+test_that("FIFOs are written directly, and one without a reader is an error at once", {
+  dir <- local_dir()
+  fifo <- file.path(dir, "fifo")
+  expect_identical(system2("mkfifo", shQuote(fifo)), 0L)
+  out <- file.path(dir, "read.png")
+  res <- run_r(c(
+    "options(rglvtk.display = 'private')",
+    "rgl.open(30, 20, offscreen = TRUE)",
+    "t0 <- Sys.time()",
+    sprintf("r <- tryCatch(rgl.snapshot('%s'), error = conditionMessage)", fifo),
+    "cat('alone:', r, format(as.numeric(Sys.time() - t0, units = 'secs')), '\\n')",
+    sprintf("system('cat %s > %s &')", fifo, out),
+    "Sys.sleep(0.5)",
+    sprintf("rgl.snapshot('%s')", fifo),
+    "cat('done\\n')"
+  ), timeout = 60)
+  expect_identical(res$status, 0L, info = res$output)
+  expect_match(res$output, "alone: cannot write the snapshot to .*fifo' \\(argument 'filename'\\): it is a FIFO that no process reads")
+  seconds <- as.numeric(sub(".*reads ([0-9.e-]+).*", "\\1", res$output))
+  expect_lt(seconds, 2)
+  expect_true(wait_until(function() file.exists(out) && file.size(out) > 0, 5))
+  expect_identical(dim(png::readPNG(out)), c(20L, 30L, 3L))
+  expect_identical(stat_of(fifo)$type, "fifo")
+})
+
+test_that("a character device is written directly and stays one (as root: /dev/null)", {
+  skip_if_not(is_root(), "mknod needs root")
+  close_all()
+  local_device(20, 20)
+  dir <- local_dir()
+  null <- file.path(dir, "null")
+  expect_identical(system2("mknod", c(shQuote(null), "c", "1", "3")), 0L)  # /dev/null's numbers
+  rgl.snapshot(null)
+  rgl.postscript(null)
+  expect_identical(stat_of(null)$type, "character special file")
+  rgl.snapshot("/dev/null")
+  expect_identical(stat_of("/dev/null")$type, "character special file")
+  expect_identical(all_files(dir), "null")
+})
+
+test_that("block devices, sockets and directories are refused, naming the argument", {
+  close_all()
+  local_device(20, 20)
+  dir <- local_dir()
+  expect_error(rgl.snapshot(dir), "argument 'filename'.*is a directory")
+  if (is_root()) {
+    block <- file.path(dir, "block")
+    expect_identical(system2("mknod", c(shQuote(block), "b", "7", "200")), 0L)
+    expect_error(rgl.snapshot(block), "argument 'filename'.*it is a block device")
+    expect_identical(stat_of(block)$type, "block special file")
+  }
+  python <- Sys.which("python3")
+  if (nzchar(python)) {
+    sock <- file.path(dir, "sock")
+    system2(python, c("-c", shQuote(sprintf(
+      "import socket; socket.socket(socket.AF_UNIX).bind('%s')", sock))))
+    expect_error(rgl.snapshot(sock), "argument 'filename'.*it is a socket")
+    expect_error(rgl.postscript(sock), "argument 'filename'.*it is a socket")
+  }
+})
+
+test_that("a snapshot killed mid-write leaves nothing visible behind", {
+  dir <- local_dir()
+  frame <- file.path(dir, "frame.png")
+  # Big, slowly compressed frames: most of the time is spent writing.
+  script <- tempfile(fileext = ".R")
+  writeLines(c(
+    "library(rglvtk); options(rglvtk.display = 'private', rglvtk.png.compression = 9)",
+    "rgl.open(1500, 1500, offscreen = TRUE)",
+    "rgl.spheres(rnorm(200), rnorm(200), rnorm(200), radius = 0.2, color = rainbow(200))",
+    sprintf("repeat rgl.snapshot('%s')", frame)
+  ), script)
+  for (signal in c(tools::SIGKILL, tools::SIGTERM)) {
+    unlink(frame)
+    pid <- as.integer(system(sprintf("'%s' --vanilla '%s' >/dev/null 2>&1 & echo $!",
+                                     file.path(R.home("bin"), "Rscript"), script), intern = TRUE))
+    expect_true(wait_until(function() file.exists(frame), 60))
+    Sys.sleep(0.7)  # into the next frame's write
+    tools::pskill(pid, signal)
+    expect_true(wait_until(function() !process_exists(pid), 10))
+    expect_identical(all_files(dir), "frame.png")
+    expect_identical(dim(png::readPNG(frame)), c(1500L, 1500L, 3L))
+  }
+})
+
+test_that("without O_TMPFILE, stale temporaries of dead processes go with the next snapshot", {
+  dir <- local_dir()
+  dead <- as.integer(system("sh -c 'echo $$'", intern = TRUE))  # has exited
+  old <- Sys.time() - 3600
+  stale <- file.path(dir, sprintf(".rglvtk-%d-abcdef", dead))
+  fresh <- file.path(dir, sprintf(".rglvtk-%d-ghijkl", dead))  # might be a live writer's
+  alive <- file.path(dir, sprintf(".rglvtk-%d-mnopqr", Sys.getpid()))
+  other <- file.path(dir, ".rglvtk-notes")
+  for (f in c(stale, fresh, alive, other)) writeLines("partial", f)
+  Sys.setFileTime(c(stale, alive, other), old)
+  res <- run_r(c(
+    "options(rglvtk.display = 'private')",
+    "rgl.open(30, 20, offscreen = TRUE)",
+    sprintf("rgl.snapshot('%s')", file.path(dir, "new.png")),
+    sprintf("rgl.snapshot('%s')", file.path(dir, "new.png")),
+    sprintf("rgl.postscript('%s')", file.path(dir, "new.eps"))
+  ), env = "RGLVTK_NO_O_TMPFILE=1", timeout = 60)
+  expect_identical(res$status, 0L, info = res$output)
+  expect_identical(all_files(dir), sort(c(basename(c(fresh, alive, other)), "new.eps", "new.png")))
+  expect_true(is_png(file.path(dir, "new.png")))
+})
