@@ -184,8 +184,9 @@ check_coordinates <- function(x, y, z) {
 #' Writes the scene of the current device to `filename` through VTK's GL2PS
 #' exporter, as classic RGL's `rgl.postscript()` wrote it through GL2PS: the
 #' shapes' faces, lines and points as vector primitives sorted back to
-#' front, text as text. The file is written under a temporary name in the
-#' same directory and renamed when complete, like [rgl.snapshot()].
+#' front, text as text. The file is written the way [rgl.snapshot()] writes
+#' its PNG (see "The file written" there): complete or not at all, never
+#' replacing a link, device or FIFO.
 #'
 #' VTK 9's own exporter only writes text as vectors and puts every 3D shape
 #' into a raster image; rglvtk hands GL2PS the shapes' triangles, lines and

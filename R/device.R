@@ -22,9 +22,29 @@
 #' `Xvfb` (from the Debian package `xvfb`) on a free display number and
 #' renders offscreen on it, so [rgl.snapshot()] works on a headless server.
 #' The private server stops with `rgl.quit()`, when the package is unloaded and
-#' when R exits. `options(rglvtk.display = "private")` uses the private server
-#' even where a display exists (reproducible pictures); `options(rglvtk.xvfb =
-#' path)` names the `Xvfb` program.
+#' when R exits. `options(rglvtk.xvfb = path)` names the `Xvfb` program.
+#'
+#' `options(rglvtk.display = )` chooses the display: unset, `DISPLAY` is
+#' used and a display that cannot be used falls back to the private server
+#' with a warning that says why; `"private"` uses the private server even
+#' where a display exists (reproducible pictures); the name of a display
+#' (`":0"`) uses that one, and one that cannot be used is an error.
+#'
+#' An X server that accepts connections but never answers (a stopped server,
+#' a stalled `ssh -X` tunnel) would make the connection wait for ever, so
+#' rglvtk gives it `options(rglvtk.display.timeout = 5)` seconds to answer
+#' (a forked child process tries first and is stopped when the time is up);
+#' then it is a display that cannot be used.
+#'
+#' @section Forked processes:
+#' A child made by `fork()` -- [parallel::mclapply()], for one -- shares the
+#' parent's connection to the X server, so it must never draw on the parent's
+#' devices: in a child, the devices inherited from the parent are not there
+#' (`rgl.cur()` is 0, `rgl.quit()` and `rgl.close()` leave the parent's
+#' devices and server alone), and `rgl.open()` opens the child's own
+#' connection, with its own private `Xvfb` where one is needed (it stops when
+#' the child ends). Rendering frames in parallel with `mclapply()` works so,
+#' and the parent's devices keep working.
 #'
 #' @param width,height Window size in pixels (1 to 8192).
 #' @param offscreen `NA` (the default) shows a window where a display exists

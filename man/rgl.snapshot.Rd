@@ -23,9 +23,7 @@ the frame without raising anything, so it only needs to be `TRUE` or
 }
 \description{
 Renders the current device and writes the frame, at the window's size, to
-`filename`. The file is written under a temporary name in the same
-directory and renamed when complete, so a failed snapshot (an unwritable
-directory, a full disk) leaves no partial file behind.
+`filename`.
 }
 \details{
 PNGs are compressed with zlib level 1 by default: on an 800 x 800 render
@@ -33,6 +31,34 @@ that took 11 ms for a 120 KB file, against 50 ms for 85 KB with libpng's
 default settings. `rgl.quality(png = 0:9)` sets the level per device;
 `options(rglvtk.png.compression = 0:9)` overrides it for all devices.
 }
+\section{The file written}{
+
+A snapshot never damages the file it writes, and a failed one (an
+unwritable directory, a full disk, the R process killed) leaves nothing
+behind. A symbolic link is followed and the file it names is written, as
+R's own [grDevices::png()] does. Then, by what `filename` is:
+\itemize{
+\item a new file, or an existing regular file: the PNG is written into an
+  unnamed temporary file in the same directory (Linux's `O_TMPFILE`) and
+  linked into place, or renamed over the old file, only when complete, so
+  readers see the old picture or the new one. A replaced file keeps its
+  permissions and, where possible (always as root), its owner. On a file
+  system without `O_TMPFILE` (NFS, for one) the temporary file is named
+  `.rglvtk-<pid>-XXXXXX` -- short, so that any legal file name works --,
+  and the next snapshot in that directory removes such files left by
+  processes that died while writing them (once nobody has written them for
+  a minute).
+\item a file with several hard links, or one whose owner could not be kept:
+  written in place, as `png()` writes, so that every name shows the new
+  picture. The PNG is composed first, so only a failure while copying it
+  in (a full disk) can leave such a file partial.
+\item a character device (`/dev/null`) or a FIFO: the PNG is written into it
+  and it stays what it is. A FIFO that no process reads is an error at
+  once, a reader that stops reading one after 10 seconds.
+\item a directory, a socket or a block device: an error.
+}
+}
+
 \examples{
 rgl.open(width = 120, height = 80, offscreen = TRUE)
 f <- tempfile(fileext = ".png")
