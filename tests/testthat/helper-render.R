@@ -90,6 +90,16 @@ local_user_display <- function(args = "", env = parent.frame()) {
   testthat::fail("could not start a test X server")
 }
 
+# An X server that accepts connections but never answers: a stopped Xvfb
+# (the kernel still accepts connections on its socket). Continued and stopped
+# when the calling test ends.
+local_stopped_display <- function(env = parent.frame()) {
+  user <- local_user_display(env = env)
+  tools::pskill(user$pid, tools::SIGSTOP)
+  withr::defer(tools::pskill(user$pid, tools::SIGCONT), envir = env)  # runs before the stop
+  user
+}
+
 # Pixels of `img` within `tol` of `rgb`, as a logical matrix [row, column].
 colour_mask <- function(img, rgb, tol = 2) {
   abs(img[, , 1] - rgb[1]) <= tol & abs(img[, , 2] - rgb[2]) <= tol &

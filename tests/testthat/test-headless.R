@@ -143,10 +143,7 @@ test_that("a display without GLX is detected before VTK could abort on it", {
 })
 
 test_that("a display that accepts connections but never answers is given up on in time", {
-  # A stopped X server: the kernel still accepts connections on its socket.
-  user <- local_user_display()
-  tools::pskill(user$pid, tools::SIGSTOP)
-  withr::defer(tools::pskill(user$pid, tools::SIGCONT))
+  user <- local_stopped_display()
   f <- tempfile(fileext = ".png")
   t0 <- Sys.time()
   res <- run_r(c(
@@ -171,21 +168,25 @@ test_that("a display that accepts connections but never answers is given up on i
   expect_identical(dim(png::readPNG(f)), c(20L, 30L, 3L))
 })
 
-test_that("a display named by options(rglvtk.display) that does not answer is an error", {
-  user <- local_user_display()
-  tools::pskill(user$pid, tools::SIGSTOP)
-  withr::defer(tools::pskill(user$pid, tools::SIGCONT))
+test_that("a display named by options(rglvtk.display) is used; one that does not answer is an error", {
+  stopped <- local_stopped_display()
+  working <- local_user_display()
   res <- run_r(c(
-    sprintf("options(rglvtk.display = '%s', rglvtk.display.timeout = 1)", user$display),
+    sprintf("options(rglvtk.display = '%s', rglvtk.display.timeout = 1)", stopped$display),
     "r <- tryCatch(rgl.open(30, 20), error = conditionMessage)",
     "cat('result:', r, '\\n')",
-    "cat('cur', rgl.cur(), 'connected', rglvtk:::rglvtk_display_info()$connected, '\\n')"
+    "cat('cur', rgl.cur(), 'connected', rglvtk:::rglvtk_display_info()$connected, '\\n')",
+    sprintf("options(rglvtk.display = '%s')", working$display),
+    "rgl.open(30, 20)",
+    "info <- rglvtk:::rglvtk_display_info()",
+    "cat('name', info$name, 'private', info$private, '\\n')"
   ), env = "DISPLAY=", timeout = 60)
   expect_identical(res$status, 0L, info = res$output)
   expect_match(res$output, sprintf(paste0(
     "result: options\\(rglvtk.display = \"%s\"\\) names a display that cannot be used: ",
-    ".*did not answer within 1 s"), user$display))
+    ".*did not answer within 1 s"), stopped$display))
   expect_match(res$output, "cur 0 connected FALSE")
+  expect_match(res$output, sprintf("name %s private FALSE", working$display))
 })
 
 test_that("a TCP display whose server never answers falls back to a private Xvfb", {
@@ -207,18 +208,6 @@ test_that("a TCP display whose server never answers falls back to a private Xvfb
   expect_match(res$output, "did not answer within 1 s")
   expect_match(res$output, "private TRUE")
   expect_lt(as.numeric(sub(".*open took ([0-9.]+).*", "\\1", res$output)), 6)
-})
-
-test_that("a working display named by options(rglvtk.display) is used", {
-  user <- local_user_display()
-  res <- run_r(c(
-    sprintf("options(rglvtk.display = '%s')", user$display),
-    "rgl.open(30, 20)",
-    "info <- rglvtk:::rglvtk_display_info()",
-    "cat('name', info$name, 'private', info$private, '\\n')"
-  ), env = "DISPLAY=", timeout = 60)
-  expect_identical(res$status, 0L, info = res$output)
-  expect_match(res$output, sprintf("name %s private FALSE", user$display))
 })
 
 test_that("bad display options are errors that name the option", {
