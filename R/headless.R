@@ -47,8 +47,14 @@ ensure_display <- function(offscreen) {
                     display, reason), call. = FALSE)
   }
   # Our own server, just started: it gets at least the 15 s Xvfb had to start.
-  vtk_call(rglvtk_display_start_private, xvfb, file.path(tempdir(), "rglvtk-xvfb.log"),
-           max(timeout, 15))
+  tryCatch(
+    vtk_call(rglvtk_display_start_private, xvfb, file.path(tempdir(), "rglvtk-xvfb.log"),
+             max(timeout, 15)),
+    error = function(e) {
+      stop(sprintf("%s (the Xvfb %s)", conditionMessage(e),
+                   if (is.null(getOption("rglvtk.xvfb"))) "found on the PATH"
+                   else "named by options(rglvtk.xvfb)"), call. = FALSE)
+    })
   rglvtk_display_info()
 }
 

@@ -39,7 +39,9 @@ std::string directoryOf(const std::string& path) {
 
 std::string temporaryDirectory() {
   const char* dir = std::getenv("TMPDIR");
-  return dir != nullptr && *dir != '\0' ? dir : "/tmp";
+  struct stat st {};
+  if (dir != nullptr && *dir != '\0' && stat(dir, &st) == 0 && S_ISDIR(st.st_mode)) return dir;
+  return "/tmp";
 }
 
 // O_TMPFILE files are linked into place through /proc/self/fd. Tests set
@@ -235,6 +237,8 @@ void AtomicFile::openStaging(Staging staging, const std::string& suffix) {
     kind_ = Kind::InPlace;
     openStaging(staging, suffix);
   };
+  // Also what the instant between linkIntoPlace()'s link and rename left.
+  if (beside) removeStaleTemporaries(dir);
   if (staging == Staging::Stream && (!beside || unnamedFilesUsable())) {
     fd_ = open(dir.c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, 0600);
     if (fd_ >= 0) {
@@ -243,7 +247,6 @@ void AtomicFile::openStaging(Staging staging, const std::string& suffix) {
     }
     if (errno != EOPNOTSUPP && errno != EISDIR && errno != EINVAL) return refused(errno);
   }
-  if (beside) removeStaleTemporaries(dir);
   std::string name = dir + "/" + ownPrefix() + "XXXXXX" + suffix;
   const int fd = mkostemps(&name[0], static_cast<int>(suffix.size()), O_CLOEXEC);
   if (fd < 0) return refused(errno);

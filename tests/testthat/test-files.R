@@ -182,24 +182,26 @@ test_that("a snapshot killed mid-write leaves nothing visible behind", {
   }
 })
 
-test_that("without O_TMPFILE, stale temporaries of dead processes go with the next snapshot", {
-  dir <- local_dir()
-  dead <- as.integer(system("sh -c 'echo $$'", intern = TRUE))  # has exited
-  old <- Sys.time() - 3600
-  stale <- file.path(dir, sprintf(".rglvtk-%d-abcdef", dead))
-  fresh <- file.path(dir, sprintf(".rglvtk-%d-ghijkl", dead))  # might be a live writer's
-  alive <- file.path(dir, sprintf(".rglvtk-%d-mnopqr", Sys.getpid()))
-  other <- file.path(dir, ".rglvtk-notes")
-  for (f in c(stale, fresh, alive, other)) writeLines("partial", f)
-  Sys.setFileTime(c(stale, alive, other), old)
-  res <- run_r(c(
-    "options(rglvtk.display = 'private')",
-    "rgl.open(30, 20, offscreen = TRUE)",
-    sprintf("rgl.snapshot('%s')", file.path(dir, "new.png")),
-    sprintf("rgl.snapshot('%s')", file.path(dir, "new.png")),
-    sprintf("rgl.postscript('%s')", file.path(dir, "new.eps"))
-  ), env = "RGLVTK_NO_O_TMPFILE=1", timeout = 60)
-  expect_identical(res$status, 0L, info = res$output)
-  expect_identical(all_files(dir), sort(c(basename(c(fresh, alive, other)), "new.eps", "new.png")))
-  expect_true(is_png(file.path(dir, "new.png")))
+test_that("stale temporaries of dead processes go with the next snapshot, with or without O_TMPFILE", {
+  for (env in list("RGLVTK_NO_O_TMPFILE=1", character())) {
+    dir <- local_dir()
+    dead <- as.integer(system("sh -c 'echo $$'", intern = TRUE))  # has exited
+    stale <- file.path(dir, sprintf(".rglvtk-%d-abcdef", dead))
+    fresh <- file.path(dir, sprintf(".rglvtk-%d-ghijkl", dead))  # might be a live writer's
+    alive <- file.path(dir, sprintf(".rglvtk-%d-mnopqr", Sys.getpid()))
+    other <- file.path(dir, ".rglvtk-notes")
+    for (f in c(stale, fresh, alive, other)) writeLines("partial", f)
+    Sys.setFileTime(c(stale, alive, other), Sys.time() - 3600)
+    res <- run_r(c(
+      "options(rglvtk.display = 'private')",
+      "rgl.open(30, 20, offscreen = TRUE)",
+      sprintf("rgl.snapshot('%s')", file.path(dir, "new.png")),
+      sprintf("rgl.snapshot('%s')", file.path(dir, "new.png")),
+      sprintf("rgl.postscript('%s')", file.path(dir, "new.eps"))
+    ), env = env, timeout = 60)
+    expect_identical(res$status, 0L, info = res$output)
+    expect_identical(all_files(dir),
+                     sort(c(basename(c(fresh, alive, other)), "new.eps", "new.png")))
+    expect_true(is_png(file.path(dir, "new.png")))
+  }
 })

@@ -84,7 +84,8 @@ test_that("an Xvfb that fails to start is an error, not a dead R", {
     "cat('result:', r, '\\n')"
   ), env = "DISPLAY=")
   expect_identical(res$status, 0L, info = res$output)
-  expect_match(res$output, "result: Xvfb \\(/bin/false\\) exited with status 1")
+  expect_match(res$output, paste0("result: Xvfb \\(/bin/false\\) exited with status 1; ",
+                                 ".*\\(the Xvfb named by options\\(rglvtk.xvfb\\)\\)"))
   res <- run_r(c(
     "f <- tempfile(); writeLines('not a program', f); Sys.chmod(f, '0644')",
     "options(rglvtk.xvfb = f)",  # exists, but cannot be executed
