@@ -28,7 +28,11 @@ exporter, as classic RGL's `rgl.postscript()` wrote it through GL2PS: the
 shapes' faces, lines and points as vector primitives sorted back to
 front, text as text. The file is written the way [rgl.snapshot()] writes
 its PNG (see "The file written" there): complete or not at all, never
-replacing a link, device or FIFO.
+replacing a link, device or FIFO; except that GL2PS writes its file by
+name, so the temporary file is always a named one,
+`.rglvtk-<pid>-XXXXXX.<ext>`, which an export killed mid-write leaves
+behind until a later snapshot or export in that directory removes it (once
+nobody has written it for a minute).
 }
 \details{
 VTK 9's own exporter only writes text as vectors and puts every 3D shape
