@@ -85,8 +85,8 @@ rglvtk_clipplanes_add <- function(a, b, c, d) {
     .Call(`_rglvtk_rglvtk_clipplanes_add`, a, b, c, d)
 }
 
-rglvtk_surface_add <- function(x, z, y, rgb, alpha, material) {
-    .Call(`_rglvtk_rglvtk_surface_add`, x, z, y, rgb, alpha, material)
+rglvtk_surface_add <- function(x, z, y, rgb, alpha, material, zUp) {
+    .Call(`_rglvtk_rglvtk_surface_add`, x, z, y, rgb, alpha, material, zUp)
 }
 
 rglvtk_texts_add <- function(x, y, z, text, adj, rgb, alpha, material, fontFile, fontSize) {
@@ -99,6 +99,10 @@ rglvtk_light_add <- function(theta, phi, viewpointRelative, ambient, diffuse, sp
 
 rglvtk_viewpoint_set <- function(theta, phi, fov, zoom, interactive) {
     .Call(`_rglvtk_rglvtk_viewpoint_set`, theta, phi, fov, zoom, interactive)
+}
+
+rglvtk_viewpoint_modify <- function(changes, replace) {
+    .Call(`_rglvtk_rglvtk_viewpoint_modify`, changes, replace)
 }
 
 rglvtk_bg_set <- function(sphere, fogtype, rgb, alpha, material) {

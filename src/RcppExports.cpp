@@ -244,8 +244,8 @@ BEGIN_RCPP
 END_RCPP
 }
 // rglvtk_surface_add
-int rglvtk_surface_add(Rcpp::NumericVector x, Rcpp::NumericVector z, Rcpp::NumericVector y, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material);
-RcppExport SEXP _rglvtk_rglvtk_surface_add(SEXP xSEXP, SEXP zSEXP, SEXP ySEXP, SEXP rgbSEXP, SEXP alphaSEXP, SEXP materialSEXP) {
+int rglvtk_surface_add(Rcpp::NumericVector x, Rcpp::NumericVector z, Rcpp::NumericVector y, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material, bool zUp);
+RcppExport SEXP _rglvtk_rglvtk_surface_add(SEXP xSEXP, SEXP zSEXP, SEXP ySEXP, SEXP rgbSEXP, SEXP alphaSEXP, SEXP materialSEXP, SEXP zUpSEXP) {
 BEGIN_RCPP
     Rcpp::RObject rcpp_result_gen;
     Rcpp::traits::input_parameter< Rcpp::NumericVector >::type x(xSEXP);
@@ -254,7 +254,8 @@ BEGIN_RCPP
     Rcpp::traits::input_parameter< Rcpp::NumericMatrix >::type rgb(rgbSEXP);
     Rcpp::traits::input_parameter< Rcpp::NumericVector >::type alpha(alphaSEXP);
     Rcpp::traits::input_parameter< Rcpp::List >::type material(materialSEXP);
-    rcpp_result_gen = Rcpp::wrap(rglvtk_surface_add(x, z, y, rgb, alpha, material));
+    Rcpp::traits::input_parameter< bool >::type zUp(zUpSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_surface_add(x, z, y, rgb, alpha, material, zUp));
     return rcpp_result_gen;
 END_RCPP
 }
@@ -303,6 +304,17 @@ BEGIN_RCPP
     Rcpp::traits::input_parameter< double >::type zoom(zoomSEXP);
     Rcpp::traits::input_parameter< bool >::type interactive(interactiveSEXP);
     rcpp_result_gen = Rcpp::wrap(rglvtk_viewpoint_set(theta, phi, fov, zoom, interactive));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_viewpoint_modify
+int rglvtk_viewpoint_modify(Rcpp::List changes, bool replace);
+RcppExport SEXP _rglvtk_rglvtk_viewpoint_modify(SEXP changesSEXP, SEXP replaceSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< Rcpp::List >::type changes(changesSEXP);
+    Rcpp::traits::input_parameter< bool >::type replace(replaceSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_viewpoint_modify(changes, replace));
     return rcpp_result_gen;
 END_RCPP
 }
@@ -712,10 +724,11 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_abclines_add", (DL_FUNC) &_rglvtk_rglvtk_abclines_add, 9},
     {"_rglvtk_rglvtk_planes_add", (DL_FUNC) &_rglvtk_rglvtk_planes_add, 7},
     {"_rglvtk_rglvtk_clipplanes_add", (DL_FUNC) &_rglvtk_rglvtk_clipplanes_add, 4},
-    {"_rglvtk_rglvtk_surface_add", (DL_FUNC) &_rglvtk_rglvtk_surface_add, 6},
+    {"_rglvtk_rglvtk_surface_add", (DL_FUNC) &_rglvtk_rglvtk_surface_add, 7},
     {"_rglvtk_rglvtk_texts_add", (DL_FUNC) &_rglvtk_rglvtk_texts_add, 10},
     {"_rglvtk_rglvtk_light_add", (DL_FUNC) &_rglvtk_rglvtk_light_add, 6},
     {"_rglvtk_rglvtk_viewpoint_set", (DL_FUNC) &_rglvtk_rglvtk_viewpoint_set, 5},
+    {"_rglvtk_rglvtk_viewpoint_modify", (DL_FUNC) &_rglvtk_rglvtk_viewpoint_modify, 2},
     {"_rglvtk_rglvtk_bg_set", (DL_FUNC) &_rglvtk_rglvtk_bg_set, 5},
     {"_rglvtk_rglvtk_bbox_set", (DL_FUNC) &_rglvtk_rglvtk_bbox_set, 10},
     {"_rglvtk_rglvtk_bbox_edges", (DL_FUNC) &_rglvtk_rglvtk_bbox_edges, 3},

@@ -373,9 +373,12 @@ int rglvtk_clipplanes_add(Rcpp::NumericVector a, Rcpp::NumericVector b, Rcpp::Nu
                                                     d.begin(), static_cast<std::size_t>(d.size()))));
 }
 
+// zUp: rgl 1.x's surface3d(x, y, z), heights along z (`z` here is then the
+// grid's y axis and `y` the heights).
 // [[Rcpp::export(rng = false)]]
 int rglvtk_surface_add(Rcpp::NumericVector x, Rcpp::NumericVector z, Rcpp::NumericVector y,
-                       Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material) {
+                       Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material,
+                       bool zUp) {
   PendingEvents drain;
   if (static_cast<double>(y.size()) != static_cast<double>(x.size()) * z.size()) {
     throw std::invalid_argument("'y' must have length(x) * length(z) values");
@@ -384,7 +387,7 @@ int rglvtk_surface_add(Rcpp::NumericVector x, Rcpp::NumericVector z, Rcpp::Numer
   auto texture = textureOf(m);
   return addShape(std::make_shared<const rglvtk::model::Surface>(rglvtk::model::Surface::fromGrid(
       x.begin(), static_cast<std::size_t>(x.size()), z.begin(), static_cast<std::size_t>(z.size()),
-      y.begin(), toColorSpec(rgb, alpha), m, texture)));
+      y.begin(), toColorSpec(rgb, alpha), m, texture, zUp)));
 }
 
 // [[Rcpp::export(rng = false)]]
@@ -443,6 +446,56 @@ int rglvtk_viewpoint_set(double theta, double phi, double fov, double zoom, bool
   return replaceAndShow(
       device, [&](rglvtk::model::Scene& scene) { return scene.setViewpoint(vp); },
       [&](rglvtk::model::Scene& scene) { scene.setViewpoint(previous); });
+}
+
+// rgl 1.x's view3d() and par3d(): changes the named parts of the current
+// subscene's viewpoint (theta, phi, fov, zoom, zoomFactor, interactive,
+// userMatrix: 4 x 4, scale: 3 values), keeping the rest. `replace`: a new
+// viewpoint object (a new id, as rgl.viewpoint()); otherwise the same one.
+// [[Rcpp::export(rng = false)]]
+int rglvtk_viewpoint_modify(Rcpp::List changes, bool replace) {
+  PendingEvents drain;
+  rglvtk::device::Device& device = manager().currentDevice();
+  const rglvtk::model::Viewpoint previous = device.scene().viewpoint();
+  rglvtk::model::Viewpoint vp = previous;
+  auto number = [&](const char* name, double& field) {
+    if (changes.containsElementNamed(name)) field = Rcpp::as<double>(changes[name]);
+  };
+  number("theta", vp.theta);
+  number("phi", vp.phi);
+  number("fov", vp.fov);
+  number("zoom", vp.zoom);
+  number("zoomFactor", vp.zoomFactor);
+  if (changes.containsElementNamed("interactive")) {
+    vp.interactive = Rcpp::as<bool>(changes["interactive"]);
+  }
+  if (changes.containsElementNamed("userMatrix")) {
+    Rcpp::NumericMatrix m = changes["userMatrix"];
+    if (m.nrow() != 4 || m.ncol() != 4) throw std::invalid_argument("'userMatrix' must be 4 x 4");
+    for (int r = 0; r < 4; ++r) {
+      for (int c = 0; c < 4; ++c) vp.userMatrix.at(r, c) = m(r, c);
+    }
+  }
+  if (changes.containsElementNamed("scale")) {
+    Rcpp::NumericVector v = changes["scale"];
+    if (v.size() != 3) throw std::invalid_argument("'scale' must have 3 values");
+    vp.scale = {v[0], v[1], v[2]};
+  }
+  if (!(vp.zoomFactor > 0) || !std::isfinite(vp.zoomFactor)) {
+    throw std::invalid_argument("'zoom' must be a finite number > 0");
+  }
+  if (replace) {
+    return replaceAndShow(
+        device, [&](rglvtk::model::Scene& scene) { return scene.setViewpoint(vp); },
+        [&](rglvtk::model::Scene& scene) { scene.setViewpoint(previous); });
+  }
+  return replaceAndShow(
+      device,
+      [&](rglvtk::model::Scene& scene) {
+        scene.updateViewpoint(vp);
+        return 0;
+      },
+      [&](rglvtk::model::Scene& scene) { scene.updateViewpoint(previous); });
 }
 
 // [[Rcpp::export(rng = false)]]
@@ -642,6 +695,7 @@ Rcpp::List rglvtk_scene() {
       Rcpp::Named("viewpoint") = Rcpp::List::create(
           Rcpp::Named("id") = d.viewpointId, Rcpp::Named("theta") = vp.theta, Rcpp::Named("phi") = vp.phi,
           Rcpp::Named("fov") = vp.fov, Rcpp::Named("zoom") = vp.zoom,
+          Rcpp::Named("zoomFactor") = vp.zoomFactor,
           Rcpp::Named("interactive") = vp.interactive,
           Rcpp::Named("userMatrix") = matrixToR(vp.userMatrix.m),
           Rcpp::Named("scale") = vec(vp.scale)),

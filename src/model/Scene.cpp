@@ -145,6 +145,7 @@ Viewpoint Scene::viewpointOf(int id) const {
   }
   vp.fov = p.ownViewpoint().fov;
   vp.zoom = p.ownViewpoint().zoom;
+  vp.zoomFactor = p.ownViewpoint().zoomFactor;
   vp.interactive = s.ownViewpoint().interactive && m.ownViewpoint().interactive;
   return vp;
 }
@@ -206,9 +207,11 @@ void Scene::updateViewpoint(int id, const Viewpoint& vp) {
   if (&p != &m) {
     m.viewpoint_.fov = before.fov;
     m.viewpoint_.zoom = before.zoom;
+    m.viewpoint_.zoomFactor = before.zoomFactor;
   }
   p.viewpoint_.fov = vp.fov;
   p.viewpoint_.zoom = vp.zoom;
+  p.viewpoint_.zoomFactor = vp.zoomFactor;
   ++revision_;
 }
 

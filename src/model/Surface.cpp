@@ -15,7 +15,7 @@ namespace model {
 
 Surface Surface::fromGrid(const double* x, std::size_t nx, const double* z, std::size_t nz,
                           const double* y, const ColorSpec& colors, const Material& material,
-                          std::shared_ptr<const Image> texture) {
+                          std::shared_ptr<const Image> texture, bool zUp) {
   colors.check();
   if (nx < 2 || nz < 2) {
     throw std::invalid_argument("a surface needs at least 2 grid values in 'x' and in 'z'");
@@ -108,6 +108,15 @@ Surface Surface::fromGrid(const double* x, std::size_t nx, const double* z, std:
       for (std::uint32_t v : q) used[v] = 1;
     }
   }
+  if (zUp) {
+    // The mirror image in the plane y = z: heights along z, the grid's
+    // second axis along y; the mirror turns each quad over, so its corners
+    // go the other way round to keep the front up.
+    s.secondAxis_ = 1;
+    for (std::size_t k = 0; k < n; ++k) std::swap(positions[3 * k + 1], positions[3 * k + 2]);
+    for (std::size_t q = 0; q < quads.size(); q += 4) std::swap(quads[q + 1], quads[q + 3]);
+    for (Vec3& normal : quadNormals) std::swap(normal[1], normal[2]);
+  }
   for (std::size_t k = 0; k < n; ++k) {
     if (used[k]) s.bounds_.add(xyz + 3 * k);
   }
@@ -125,7 +134,8 @@ Surface Surface::fromGrid(const double* x, std::size_t nx, const double* z, std:
           }
         }
         const double len = norm(sum);
-        const Vec3 u = len > 0 && std::isfinite(len) ? scale(sum, 1.0 / len) : Vec3{0, 1, 0};
+        const Vec3 up = zUp ? Vec3{0, 0, 1} : Vec3{0, 1, 0};
+        const Vec3 u = len > 0 && std::isfinite(len) ? scale(sum, 1.0 / len) : up;
         const std::size_t k = node(i, j);
         for (int c = 0; c < 3; ++c) g->normals[3 * k + c] = static_cast<float>(u[c]);
       }
@@ -135,14 +145,15 @@ Surface Surface::fromGrid(const double* x, std::size_t nx, const double* z, std:
   if (g->texture) {
     const double xlo = std::min(xyz[0], xyz[3 * (nx - 1)]);
     const double xhi = std::max(xyz[0], xyz[3 * (nx - 1)]);
-    const double zlo = std::min(xyz[2], xyz[3 * node(0, nz - 1) + 2]);
-    const double zhi = std::max(xyz[2], xyz[3 * node(0, nz - 1) + 2]);
+    const std::size_t a = s.secondAxis_;
+    const double zlo = std::min(xyz[a], xyz[3 * node(0, nz - 1) + a]);
+    const double zhi = std::max(xyz[a], xyz[3 * node(0, nz - 1) + a]);
     const double dx = xhi > xlo ? xhi - xlo : 1.0;
     const double dz = zhi > zlo ? zhi - zlo : 1.0;
     g->tcoords.resize(2 * n);
     for (std::size_t k = 0; k < n; ++k) {
       g->tcoords[2 * k] = static_cast<float>((xyz[3 * k] - xlo) / dx);
-      g->tcoords[2 * k + 1] = static_cast<float>((zhi - xyz[3 * k + 2]) / dz);
+      g->tcoords[2 * k + 1] = static_cast<float>((zhi - xyz[3 * k + a]) / dz);
     }
   }
 

@@ -15,9 +15,12 @@ namespace model {
 // Every quad's front faces up (+y), whichever way x and z run.
 class Surface : public Shape {
  public:
+  // zUp: rgl 1.x's surface3d(x, y, z): the same grid with its second axis
+  // along y and the heights along z (y and z of every vertex swapped), every
+  // quad's front facing up (+z).
   static Surface fromGrid(const double* x, std::size_t nx, const double* z, std::size_t nz,
                           const double* y, const ColorSpec& colors, const Material& material,
-                          std::shared_ptr<const Image> texture);
+                          std::shared_ptr<const Image> texture, bool zUp = false);
 
   std::size_t vertexCount() const override { return geometry_->vertexCount(); }
   std::size_t primitiveCount() const override { return geometry_->primitiveCount(); }
@@ -43,11 +46,15 @@ class Surface : public Shape {
   // vertical line meets the surface twice and its triangles have a back-to-
   // front order for every eye (model/SurfaceOrder.h).
   bool heightField() const { return heightField_; }
+  // The coordinate (1: y, 2: z) that holds the grid's second axis (`z` of
+  // fromGrid); the heights are in the other one.
+  std::size_t secondAxis() const { return secondAxis_; }
 
  private:
   std::size_t nx_ = 0;
   std::size_t nz_ = 0;
   bool heightField_ = false;
+  std::size_t secondAxis_ = 2;
   std::shared_ptr<const DrawnGeometry> geometry_;
 };
 

@@ -31,7 +31,9 @@ void surfaceTrianglesFarToNear(const Surface& s, const Vec3& eye, const Vec3& to
   const std::vector<double>& xyz = s.xyz();
   std::vector<double> xs(nx), zs(nz);
   for (std::size_t i = 0; i < nx; ++i) xs[i] = xyz[3 * i];
-  for (std::size_t j = 0; j < nz; ++j) zs[j] = xyz[3 * nx * j + 2];
+  // The grid's second axis: z, or y for rgl 1.x's z-up surfaces.
+  const std::size_t k2 = s.secondAxis();
+  for (std::size_t j = 0; j < nz; ++j) zs[j] = xyz[3 * nx * j + k2];
 
   // The sort key of cell (i, j): larger is farther from the eye.
   const long range = static_cast<long>(nx + nz);
@@ -44,10 +46,10 @@ void surfaceTrianglesFarToNear(const Surface& s, const Vec3& eye, const Vec3& to
       return (d > 0) == increasing ? 1 : -1;
     };
     si = towards(xs, towardsEye[0]);
-    sj = towards(zs, towardsEye[2]);
+    sj = towards(zs, towardsEye[k2]);
   } else {
     fi = footprintCell(xs, eye[0]);
-    fj = footprintCell(zs, eye[2]);
+    fj = footprintCell(zs, eye[k2]);
   }
   auto key = [&](long i, long j) -> long {
     if (orthographic) return -(si * i + sj * j);  // in [-range, range]
@@ -84,11 +86,11 @@ void surfaceTrianglesFarToNear(const Surface& s, const Vec3& eye, const Vec3& to
     const double* a = &xyz[3 * v[0]];
     const double* c = &xyz[3 * v[2]];
     const double* b = &xyz[3 * v[1]];
-    const double dx = c[0] - a[0], dz = c[2] - a[2];
+    const double dx = c[0] - a[0], dz = c[k2] - a[k2];
     // Which side of the diagonal a-c the eye's footprint is on, and b.
-    const double eyeSide = orthographic ? cross2(dx, dz, towardsEye[0], towardsEye[2])
-                                        : cross2(dx, dz, eye[0] - a[0], eye[2] - a[2]);
-    const double bSide = cross2(dx, dz, b[0] - a[0], b[2] - a[2]);
+    const double eyeSide = orthographic ? cross2(dx, dz, towardsEye[0], towardsEye[k2])
+                                        : cross2(dx, dz, eye[0] - a[0], eye[k2] - a[k2]);
+    const double bSide = cross2(dx, dz, b[0] - a[0], b[k2] - a[k2]);
     const bool bTriangleNear = eyeSide * bSide > 0;
     const std::int32_t t1[3] = {static_cast<std::int32_t>(v[0]), static_cast<std::int32_t>(v[1]),
                                 static_cast<std::int32_t>(v[2])};

@@ -28,7 +28,9 @@ CameraFrame frameCamera(const Viewpoint& vp, const Bounds& bounds, int width, in
   double r = 1.0;
   if (!bounds.empty) {
     center = bounds.center();
-    r = bounds.radius();
+    // rgl frames the scaled box: half its diagonal after the scale.
+    const Vec3 half = scale(sub(bounds.hi, bounds.lo), 0.5);
+    r = norm(Vec3{half[0] * vp.scale[0], half[1] * vp.scale[1], half[2] * vp.scale[2]});
     if (!(r > 0) || !std::isfinite(r)) {
       // One point, or identical points: any radius shows them at the centre;
       // scale it with the coordinates so the camera stays distinct from the
@@ -38,7 +40,8 @@ CameraFrame frameCamera(const Viewpoint& vp, const Bounds& bounds, int width, in
       r = std::max(1.0, m * 1e-9);
     }
   }
-  const double magnify = 1.0 + 9.0 * std::clamp(vp.zoom, 0.0, 1.0);
+  const double factor = vp.zoomFactor > 0 && std::isfinite(vp.zoomFactor) ? vp.zoomFactor : 1.0;
+  const double magnify = (1.0 + 9.0 * std::clamp(vp.zoom, 0.0, 1.0)) / factor;
   const double fov = std::clamp(vp.fov, 0.0, 179.0);
   const double phi = std::clamp(vp.phi, -90.0, 90.0);
   const Vec3 dir = orbitDirection(vp.theta, phi);
@@ -77,7 +80,7 @@ Viewpoint viewpointForPose(const Viewpoint& vp, const Bounds& bounds, int width,
   const CameraFrame f = frameCamera(vp, bounds, width, height);
   Viewpoint out = vp;
   // The dolly: how much nearer (or, orthographic, how much smaller the
-  // view) the camera came, as a magnification.
+  // view) the camera came, as a magnification; zoomFactor is kept.
   const double modelDistance = norm(sub(f.position, f.focalPoint));
   const double poseDistance = norm(sub(pose.position, pose.focalPoint));
   if (!(poseDistance > 0) || !std::isfinite(poseDistance)) return out;

@@ -11,6 +11,10 @@ struct Viewpoint {
   double phi = 15.0;   // elevation, degrees, [-90, 90]
   double fov = 60.0;   // field of view, degrees, [0, 179]; 0 = orthographic
   double zoom = 0.0;   // [0, 1]; the frustum's extent is divided by 1 + 9 zoom
+  // rgl 1.x's zoom, a plain factor on the frustum's extent (smaller =
+  // bigger; > 0): par3d(zoom = ) sets it. The extent is multiplied by
+  // zoomFactor / (1 + 9 zoom), so rgl's zoom reads zoomFactor / (1 + 9 zoom).
+  double zoomFactor = 1.0;
   bool interactive = true;
   // rgl 1.x's user matrix and scale: the data is scaled, then transformed
   // by the matrix, about the centre of what the view frames.
@@ -37,12 +41,13 @@ struct CameraFrame {
   Matrix4 modelMatrix = Matrix4::identity();
 };
 
-// The frustum that encloses the bounding sphere of `bounds` (an empty scene
-// uses the unit sphere; zero extent a small positive radius): with
-// a = fov/2, d = r / sin a, near = d - r, far = near + 2r.
 // The viewpoint's data-to-world matrix about `center` (CameraFrame::modelMatrix).
 Matrix4 modelMatrixOf(const Viewpoint& viewpoint, const Vec3& center);
 
+// The frustum that encloses the bounding sphere of `bounds` (an empty scene
+// uses the unit sphere; zero extent a small positive radius): with
+// a = fov/2, d = r / sin a, near = d - r, far = near + 2r. As in rgl, r is
+// half the diagonal of the box scaled by the viewpoint's scale.
 CameraFrame frameCamera(const Viewpoint& viewpoint, const Bounds& bounds, int width, int height);
 
 // Where a camera is, as a renderer's own navigation left it.
