@@ -75,6 +75,13 @@ struct SubsceneRenderer::Impl {
   vtkNew<vtkCallbackCommand> beforeRender;
   vtkNew<vtkCallbackCommand> beforeBackground;
 
+  // Viewpoint-relative lights and their directions in eye coordinates. VTK
+  // turns a camera light by the camera's model transform too (it lights
+  // with the model-view matrix), so a user matrix would turn the headlight
+  // with the data: they are scene lights placed anew for every render.
+  std::vector<std::pair<vtkSmartPointer<vtkLight>, model::Vec3>> relativeLights;
+  void placeRelativeLights();
+
   void syncShapes(const model::Subscene& scene);
   void syncClipPlanes(const model::Subscene& scene);
   bool syncLights(const model::Subscene& scene);
@@ -110,7 +117,7 @@ SubsceneRenderer::SubsceneRenderer() : impl_(std::make_unique<Impl>()) {
   // Only the scene's lights: no automatic headlight when there are none.
   r->AutomaticLightCreationOff();
   r->TwoSidedLightingOn();
-  r->LightFollowCameraOn();  // moves viewpoint-relative (camera) lights
+  r->LightFollowCameraOn();  // no camera lights are left to move: see placeRelativeLights()
   // Every render, also those VTK's interactors start, first brings the
   // view-dependent parts of the scene up to date.
   impl_->beforeRender->SetClientData(impl_.get());
@@ -142,6 +149,7 @@ void SubsceneRenderer::Impl::updateForView() {
   const model::Vec3 up = model::sub(model::transformPoint(worldToData, {u[0], u[1], u[2]}),
                                     model::transformPoint(worldToData, {0, 0, 0}));
   const bool ortho = cam->GetParallelProjection() != 0;
+  placeRelativeLights();
   for (auto& entry : shapes) {
     if (entry.second->needsViewUpdates()) entry.second->updateForView(eye, towards, ortho, up);
     if (entry.second->fogged()) entry.second->setFogRange(range[0], range[1], ortho);
@@ -149,6 +157,23 @@ void SubsceneRenderer::Impl::updateForView() {
   if (bbox) {
     bbox->updateForView(eye, towards);
     bbox->setFogRange(range[0], range[1], ortho);
+  }
+}
+
+void SubsceneRenderer::Impl::placeRelativeLights() {
+  if (relativeLights.empty()) return;
+  // VTK takes a scene light's direction to eye coordinates as a normal, by
+  // the inverse transpose of the model-view matrix (3 x 3): the world
+  // direction is that matrix's transpose times the eye direction.
+  vtkMatrix4x4* mv = renderer->GetActiveCamera()->GetModelViewTransformMatrix();
+  model::Matrix4 transpose = model::Matrix4::identity();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) transpose.at(r, c) = mv->GetElement(c, r);
+  }
+  for (auto& entry : relativeLights) {
+    const model::Vec3 w = model::transformPoint(transpose, entry.second);
+    entry.first->SetPosition(w[0], w[1], w[2]);
+    entry.first->SetFocalPoint(0, 0, 0);
   }
 }
 
@@ -258,18 +283,17 @@ bool SubsceneRenderer::Impl::syncLights(const model::Subscene& scene) {
   if (ids == lightIds) return false;
   lightIds = ids;
   renderer->RemoveAllLights();
+  relativeLights.clear();
   lighting = ShapeActors::Lighting{};
   for (const auto& e : scene.lights()) {
     const model::Light& l = *e.object;
     const model::Vec3 dir = model::orbitDirection(l.theta, l.phi);
     vtkNew<vtkLight> light;
     light->SetPositional(false);
-    if (l.viewpointRelative) {
-      // Camera-light coordinates: the camera at (0, 0, 1) looking at 0.
-      light->SetLightTypeToCameraLight();
-    } else {
-      light->SetLightTypeToSceneLight();
-    }
+    // Viewpoint-relative lights: `dir` in eye coordinates (the camera at
+    // (0, 0, 1) looking at 0), placed for each render (placeRelativeLights).
+    light->SetLightTypeToSceneLight();
+    if (l.viewpointRelative) relativeLights.emplace_back(light.GetPointer(), dir);
     light->SetPosition(dir[0], dir[1], dir[2]);
     light->SetFocalPoint(0, 0, 0);
     light->SetIntensity(1.0);
