@@ -1,0 +1,151 @@
+#' The persistent material of the *3d functions
+#'
+#' rgl 1.x's `material3d()`: unlike [rgl.material()], whose defaults every
+#' `rgl.*` call starts from, the material set here persists on its device,
+#' and every `*3d` shape function ([points3d()], [spheres3d()], ...) starts
+#' from it, with the material arguments of its own `...` changing only that
+#' call. [open3d()] sets it from [r3dDefaults] (black, where [rgl.open()]'s
+#' device starts from rgl's white); `clear3d("material")` puts it back.
+#'
+#' Called without arguments, `material3d()` returns the whole material as a
+#' list; with names (`material3d("color")`, `material3d("color", "alpha")`)
+#' the value of one or a list of several; with named values it sets them,
+#' after checking all of them (a bad value is an error naming the argument,
+#' and nothing changes), and returns the previous values invisibly, so that
+#' `old <- material3d(color = "red"); ...; material3d(old)` restores them.
+#' A list of values as the only argument works as named arguments.
+#'
+#' @param ... Material arguments as in rgl: `color` (or `col`), `alpha`,
+#'   `lit`, `ambient`, `specular`, `emission`, `shininess`, `smooth`, `front`,
+#'   `back` (`"filled"`, `"lines"`, `"points"`, `"culled"`, or rglvtk's short
+#'   names), `size` (point size in pixels; rgl's default 3), `lwd` (line
+#'   width in pixels; default 1), `fog`, `texture`, `textype`, `texmipmap`,
+#'   `texminfilter`, `texmagfilter`. rgl's `point_antialias`,
+#'   `line_antialias`, `depth_mask`, `depth_test`, `polygon_offset`,
+#'   `texmode`, `texenvmap`, `margin`, `floating`, `tag` and `blend` are
+#'   accepted and stored, but rglvtk does not draw with them.
+#' @param id Must be `NULL`: rglvtk cannot read the material of an existing
+#'   object yet.
+#' @return See Description.
+#' @seealso [open3d()], [rgl.material()]
+#' @examples
+#' open3d(windowRect = c(0, 0, 200, 200))
+#' material3d("color")                   # "#000000" after open3d()
+#' old <- material3d(color = "red", size = 6)
+#' points3d(rnorm(20), rnorm(20), rnorm(20))   # red, 6 pixels
+#' points3d(rnorm(20), rnorm(20), rnorm(20), color = "blue")  # blue this once
+#' material3d(old)
+#' material3d("color")
+#' close3d()
+#' @export
+material3d <- function(..., id = NULL) {
+  if (!is.null(id)) stop_arg("id", "is not supported: rglvtk cannot read an object's material yet")
+  args <- list(...)
+  if (length(args) == 1L && is.null(names(args)) && (is.list(args[[1]]) || is.null(args[[1]]))) {
+    args <- as.list(args[[1]])
+  }
+  ensure_device3d()
+  current <- device_state()$material
+  if (!length(args)) return(current)
+  if (is.null(names(args)) && all(vapply(args, is.character, logical(1)))) {
+    wanted <- unlist(args, use.names = FALSE)
+    bad <- setdiff(wanted, names(current))
+    if (length(bad)) {
+      stop_arg(bad[1], sprintf("is not a material property; they are %s",
+                               paste(names(current), collapse = ", ")))
+    }
+    return(if (length(wanted) == 1L) current[[wanted]] else current[wanted])
+  }
+  updated <- merge_material3d(current, args)
+  set_device_state(material = updated)
+  invisible(current[material3d_names(names(args))])
+}
+
+# rgl's material names, rglvtk's defaults for them (rgl.material0's, with
+# rgl's white; open3d() makes it black).
+material3d_defaults <- function() {
+  list(color = "#FFFFFF", alpha = 1, lit = TRUE, ambient = "#000000", specular = "#FFFFFF",
+       emission = "#000000", shininess = 50, smooth = TRUE, texture = NULL, textype = "rgb",
+       texmipmap = FALSE, texminfilter = "linear", texmagfilter = "linear", texenvmap = FALSE,
+       front = "filled", back = "filled", size = 3, lwd = 1, fog = TRUE,
+       point_antialias = FALSE, line_antialias = FALSE, depth_mask = TRUE,
+       depth_test = "less", polygon_offset = c(0, 0), margin = "", floating = FALSE,
+       tag = "", blend = c("src_alpha", "one_minus_src_alpha"), texmode = "modulate",
+       isTransparent = FALSE)
+}
+
+# `material` with the named values of `args` (partial names, `col` for
+# `color`) put in, every value checked: a bad one is an error naming it.
+merge_material3d <- function(material, args) {
+  if (!length(args)) return(material)
+  full <- material3d_names(names(args))
+  for (i in seq_along(args)) {
+    value <- args[[i]]
+    name <- full[i]
+    if (name %in% c("color", "ambient", "specular", "emission")) {
+      value <- colour_strings(value, name, single = name != "color")
+    }
+    if (name == "lwd") {
+      if (!is.numeric(value) || length(value) != 1L || !is.finite(value) || value <= 0) {
+        stop_arg("lwd", "must be a single number greater than 0")
+      }
+    }
+    if (is.null(value)) material[name] <- list(NULL) else material[[name]] <- value
+  }
+  # The values rglvtk draws with are checked by rgl.material(), which names
+  # the argument.
+  material_for_points(material)
+  material$isTransparent <- any(material$alpha < 1)
+  material
+}
+
+# The full material names of the names of a call's arguments (partial
+# matching, `col` for `color`); unknown or repeated ones are errors.
+material3d_names <- function(given) {
+  if (is.null(given) || any(!nzchar(given))) {
+    stop("material arguments must be named (e.g. color = \"red\")", call. = FALSE)
+  }
+  known <- setdiff(names(material3d_defaults()), "isTransparent")
+  given[given == "col"] <- "color"
+  hit <- pmatch(given, known, duplicates.ok = TRUE)
+  if (anyNA(hit)) {
+    stop(sprintf("unknown material argument %s; material arguments are %s",
+                 paste0("'", given[is.na(hit)], "'", collapse = ", "),
+                 paste(known, collapse = ", ")), call. = FALSE)
+  }
+  full <- known[hit]
+  if (anyDuplicated(full)) {
+    stop(sprintf("material argument '%s' given more than once", full[duplicated(full)][1]),
+         call. = FALSE)
+  }
+  full
+}
+
+# Colours as "#RRGGBB" strings (rgl reports them so), checked.
+colour_strings <- function(x, name, single = FALSE) {
+  rgb <- check_colors(x, name, single = single)
+  grDevices::rgb(rgb[1, ], rgb[2, ], rgb[3, ])
+}
+
+# The arguments of rgl.material() for a shape drawn with `material`:
+# points and faces take `size` (point size), lines `lwd` as their width.
+material_for <- function(material, width = c("size", "lwd")) {
+  width <- match.arg(width)
+  rgl.material(color = material$color, lit = material$lit, ambient = material$ambient,
+               specular = material$specular, emission = material$emission,
+               shininess = material$shininess, alpha = material$alpha,
+               smooth = material$smooth, texture = material$texture,
+               front = material$front, back = material$back, size = material[[width]],
+               fog = material$fog, textype = material$textype,
+               texmipmap = material$texmipmap, texminfilter = material$texminfilter,
+               texmagfilter = material$texmagfilter)
+}
+
+material_for_points <- function(material) material_for(material, "size")
+
+# The checked rgl.material() list for one *3d call: the device's persistent
+# material with the call's `...` put in, for the point size or the line width.
+material3d_call <- function(..., width = "size") {
+  ensure_device3d()
+  material_for(merge_material3d(device_state()$material, list(...)), width)
+}

@@ -1,0 +1,465 @@
+#' Parameters of a device, the rgl 1.x way
+#'
+#' `par3d()` reads and sets the parameters of the current device and
+#' subscene as rgl 1.x's `par3d()` does: `par3d("userMatrix")` is one value,
+#' `par3d("FOV", "zoom")` a list, `par3d()` the list of all of them
+#' (`no.readonly = TRUE`: those that can be set, so that `old <- par3d(no.readonly
+#' = TRUE); ...; par3d(old)` restores them), and `par3d(userMatrix = m, FOV =
+#' 0)` sets them and returns their previous values invisibly. A list as the
+#' only argument works as named arguments. Every value is checked before
+#' anything changes: a bad one is an error naming it.
+#'
+#' @section The camera:
+#' rgl's camera looks at the centre of the scene's bounding box from the
+#' positive z axis of the *rotated* scene: the data is scaled by `scale` and
+#' turned by `userMatrix` about that centre, from a distance at which a field
+#' of view of `FOV` degrees encloses the bounding sphere (of the scaled box);
+#' `zoom` multiplies the extent of the view (smaller is bigger, 1 is the
+#' default). rglvtk's viewpoint ([rgl.viewpoint()]) is an orbit (theta, phi)
+#' around the same centre followed by the same user matrix and scale, so
+#' with the orbit at theta = phi = 0 (where [open3d()], [view3d()] and
+#' `par3d(userMatrix = )` put it) the two cameras are the same. The mouse and
+#' [rgl.viewpoint()] move the orbit; `par3d("userMatrix")` then reports the
+#' orbit's rotation times the user matrix, which is what rgl's user matrix
+#' would be for that picture. rgl's zoom is kept in the viewpoint as a plain
+#' factor (`rgl.scene()$viewpoint$zoomFactor`); the mouse's zoom, rglvtk's
+#' `zoom` in \[0, 1\], divides it further by `1 + 9 * zoom`: `par3d("zoom")`
+#' reports `zoomFactor / (1 + 9 * zoom)`, and setting it sets `zoomFactor`
+#' and the mouse's zoom back to 0. `FOV = 0` is an orthographic projection.
+#'
+#' @section Parameters:
+#' * `userMatrix` (4 x 4), `scale` (3 positive numbers), `zoom` (> 0), `FOV`
+#'   (0 to 179): the camera, see above.
+#' * `viewport`: the current subscene's viewport in pixels, `c(x, y, width,
+#'   height)` from the bottom-left corner.
+#' * `windowRect`: `c(left, top, right, bottom)` of the window. rglvtk sets
+#'   the window's size when it opens (`open3d(windowRect = )`); setting another
+#'   size later gives a warning and keeps the size (the position is stored).
+#' * `mouseMode`: stored as in rgl (`c(none, left, right, middle, wheel)`,
+#'   partly by name); rglvtk's mouse navigation is chosen by
+#'   [rgl.open()]'s `interactor` and does not follow it yet.
+#' * `skipRedraw`, `ignoreExtent`: stored; rglvtk does not act on them yet
+#'   (offscreen devices draw only when read anyway).
+#' * `cex`, `family`, `font`, `useFreeType`: the defaults of [text3d()];
+#'   `family` `"sans"`, `"serif"` or `"mono"` and `font` 1 (plain) to 4 (bold
+#'   italic) pick a DejaVu font, `cex` scales its 16-pixel size.
+#' * Read-only: `bbox` (the data's `c(xmin, xmax, ymin, ymax, zmin, zmax)`,
+#'   `Inf`s when empty), `modelMatrix` and `projMatrix` (as
+#'   [rgl.projection()]), `observer` (the camera in the rotated scene's
+#'   coordinates, `c(0, 0, distance)`), `antialias` (samples, 0 without
+#'   multisampling), `fontname`, `maxClipPlanes` (6), `glVersion` (`NA`) and
+#'   `activeSubscene`.
+#'
+#' @param ... Names of parameters to read, or named values to set.
+#' @param no.readonly With no other arguments: leave out the read-only ones.
+#' @param dev,subscene The device and subscene to act on.
+#' @return See Description.
+#' @seealso [view3d()], [open3d()], [rgl.scene()]
+#' @examples
+#' open3d(windowRect = c(0, 0, 200, 200))
+#' spheres3d(rnorm(10), rnorm(10), rnorm(10), radius = 0.2, color = "orange")
+#' par3d("FOV")
+#' round(par3d("userMatrix"), 3)       # r3dDefaults$userMatrix
+#' old <- par3d(zoom = 0.5, FOV = 45)  # magnify twice
+#' str(old)
+#' par3d(old)
+#' names(par3d(no.readonly = TRUE))
+#' close3d()
+#' @export
+par3d <- function(..., no.readonly = FALSE, dev = cur3d(), subscene = currentSubscene3d(dev)) {
+  args <- list(...)
+  check_flag(no.readonly, "no.readonly")
+  single <- FALSE
+  if (!length(args)) {
+    args <- as.list(if (no.readonly) setdiff(par3d_names, par3d_readonly) else par3d_names)
+  } else {
+    if (is.null(names(args)) && all(vapply(args, is.character, logical(1)))) {
+      args <- as.list(unlist(args))
+    }
+    if (length(args) == 1L) {
+      if (is.list(args[[1]]) || is.null(args[[1]])) {
+        args <- as.list(args[[1]])
+      } else if (is.null(names(args))) {
+        single <- TRUE
+      }
+    }
+  }
+  if (rglvtk_device_cur() == 0L) open3d()
+  if (missing(dev)) dev <- cur3d()
+  dev <- check_count(dev, "dev")
+  previous_dev <- cur3d()
+  if (dev != previous_dev) {
+    set3d(dev, silent = TRUE)
+    on.exit(set3d(previous_dev, silent = TRUE), add = TRUE)
+  }
+  current <- currentSubscene3d()
+  subscene <- if (missing(subscene)) current else existing_subscene(subscene, "subscene")
+  if (subscene != current) {
+    useSubscene3d(subscene)
+    on.exit(useSubscene3d(current), add = TRUE)
+  }
+  if (is.null(names(args))) {
+    wanted <- unlist(args, use.names = FALSE)
+    values <- read_par3d(wanted)
+    return(if (single) values[[1]] else values)
+  }
+  if (any(!nzchar(names(args)))) {
+    stop("par3d() takes names to read or named values to set, not both", call. = FALSE)
+  }
+  changes <- check_par3d_args(args)
+  old <- read_par3d(setdiff(names(changes), ".window"))
+  apply_par3d(changes)
+  invisible(old)
+}
+
+par3d_names <- c("antialias", "FOV", "ignoreExtent", "mouseMode", "observer", "modelMatrix",
+                 "projMatrix", "skipRedraw", "userMatrix", "scale", "viewport", "zoom", "bbox",
+                 "windowRect", "family", "font", "cex", "useFreeType", "fontname",
+                 "maxClipPlanes", "glVersion", "activeSubscene")
+par3d_readonly <- c("antialias", "observer", "modelMatrix", "projMatrix", "bbox", "fontname",
+                    "maxClipPlanes", "glVersion", "activeSubscene")
+mouse_modes <- c("none", "trackball", "xAxis", "yAxis", "zAxis", "polar", "selecting", "zoom",
+                 "fov", "user", "pull", "push")
+
+# The values of the parameters `names` of the current device and subscene.
+read_par3d <- function(names) {
+  bad <- setdiff(names, par3d_names)
+  if (length(bad)) {
+    stop_arg(bad[1], sprintf("is not a par3d() parameter; they are %s",
+                             paste(par3d_names, collapse = ", ")))
+  }
+  s <- vtk_call(rglvtk_scene)
+  state <- device_state()
+  vp <- s$viewpoint
+  projection <- if (any(names %in% c("modelMatrix", "projMatrix"))) vtk_call(rglvtk_projection)
+  one <- function(name) switch(name,
+    antialias = {
+      q <- vtk_call(rglvtk_quality_get)
+      if (identical(q$antialias, "msaa")) 4L else 0L
+    },
+    FOV = vp$fov,
+    ignoreExtent = state$ignoreExtent,
+    mouseMode = stats::setNames(state$mouseMode, c("none", "left", "right", "middle", "wheel")),
+    observer = c(0, 0, sqrt(sum((s$camera$position - s$camera$focal)^2))),
+    modelMatrix = projection$model,
+    projMatrix = projection$proj,
+    skipRedraw = state$skipRedraw,
+    userMatrix = orbit_matrix(vp$theta, vp$phi) %*% vp$userMatrix,
+    scale = vp$scale,
+    viewport = {
+      px <- vtk_call(rglvtk_subscene_info, s$subscene)$pixels
+      stats::setNames(as.integer(px), c("x", "y", "width", "height"))
+    },
+    zoom = vp$zoomFactor / (1 + 9 * vp$zoom),
+    bbox = if (is.null(s$bounds)) rep(c(Inf, -Inf), 3) else s$bounds,
+    windowRect = {
+      origin <- if (is.null(state$windowOrigin)) c(0L, 0L) else state$windowOrigin
+      as.integer(c(origin, origin + c(s$device$width, s$device$height)))
+    },
+    family = state$family,
+    font = state$font,
+    cex = state$cex,
+    useFreeType = state$useFreeType,
+    fontname = font_file_for(state$family[1], state$font[1]),
+    maxClipPlanes = 6L,
+    glVersion = NA_real_,
+    activeSubscene = s$subscene)
+  stats::setNames(lapply(names, one), names)
+}
+
+# Checks the named values of a par3d() call, before anything changes.
+# Returns them under their full names, normalised.
+check_par3d_args <- function(args) {
+  if (!length(args)) return(list())
+  given <- names(args)
+  if (is.null(given) || any(!nzchar(given))) stop("par3d() values must be named", call. = FALSE)
+  bad <- setdiff(given, par3d_names)
+  if (length(bad)) {
+    stop_arg(bad[1], sprintf("is not a par3d() parameter; they are %s",
+                             paste(par3d_names, collapse = ", ")))
+  }
+  ro <- intersect(given, par3d_readonly)
+  if (length(ro)) stop_arg(ro[1], "is read-only")
+  out <- list()
+  for (name in given) {
+    value <- args[[name]]
+    out[[name]] <- switch(name,
+      userMatrix = check_user_matrix(value, "userMatrix"),
+      scale = {
+        if (!is.numeric(value) || length(value) != 3L || any(!is.finite(value)) || any(value <= 0)) {
+          stop_arg("scale", "must be 3 finite numbers > 0")
+        }
+        as.double(value)
+      },
+      zoom = {
+        value <- check_number(value, "zoom")
+        if (value <= 0) stop_arg("zoom", "must be greater than 0")
+        value
+      },
+      FOV = clamp_with_warning(check_number(value, "FOV"), "FOV", 0, 179),
+      viewport = check_pixel_viewport(value, "viewport"),
+      windowRect = {
+        window_size(value, "windowRect")
+        as.integer(round(if (length(value) == 2L) c(0, 0, value) else value))
+      },
+      mouseMode = check_mouse_mode(value),
+      skipRedraw = check_flag(value, "skipRedraw"),
+      ignoreExtent = check_flag(value, "ignoreExtent"),
+      useFreeType = check_flag(value, "useFreeType"),
+      cex = {
+        if (!is.numeric(value) || !length(value) || any(!is.finite(value)) || any(value <= 0)) {
+          stop_arg("cex", "must be numbers > 0")
+        }
+        as.double(value)
+      },
+      family = {
+        if (!is.character(value) || !length(value) || anyNA(value)) {
+          stop_arg("family", "must be font family names such as \"sans\", \"serif\", \"mono\"")
+        }
+        value
+      },
+      font = check_fonts(value))
+  }
+  out
+}
+
+check_fonts <- function(value, name = "font") {
+  if (!is.numeric(value) || !length(value) || anyNA(value) || any(value != round(value)) ||
+      any(value < 1 | value > 5)) {
+    stop_arg(name, "must be whole numbers from 1 to 5 (plain, bold, italic, bold italic, symbol)")
+  }
+  as.integer(value)
+}
+
+check_user_matrix <- function(value, name) {
+  if (!is.numeric(value) || !is.matrix(value) || !all(dim(value) == 4L) || any(!is.finite(value))) {
+    stop_arg(name, "must be a 4 x 4 matrix of finite numbers")
+  }
+  m <- unname(value)
+  storage.mode(m) <- "double"
+  m
+}
+
+check_mouse_mode <- function(value) {
+  if (!is.character(value) || !length(value) || length(value) > 5L || anyNA(value)) {
+    stop_arg("mouseMode", "must be up to 5 mouse modes (none, left, right, middle, wheel)")
+  }
+  bad <- setdiff(value, mouse_modes)
+  if (length(bad)) {
+    stop_arg("mouseMode", sprintf("has an unknown mode \"%s\"; modes are %s", bad[1],
+                                  paste(mouse_modes, collapse = ", ")))
+  }
+  buttons <- c("none", "left", "right", "middle", "wheel")
+  if (!is.null(names(value))) {
+    unknown <- setdiff(names(value), buttons)
+    if (length(unknown)) stop_arg("mouseMode", sprintf("has an unknown button \"%s\"", unknown[1]))
+    return(value)
+  }
+  if (length(value) < 5L) value <- c("none", value)
+  value
+}
+
+# Applies checked par3d() changes to the current device and subscene.
+apply_par3d <- function(changes) {
+  if (!length(changes)) return(invisible())
+  camera <- list()
+  if (!is.null(changes$userMatrix)) {
+    camera$theta <- 0
+    camera$phi <- 0
+    camera$userMatrix <- changes$userMatrix
+  }
+  if (!is.null(changes$scale)) camera$scale <- changes$scale
+  if (!is.null(changes$FOV)) camera$fov <- changes$FOV
+  if (!is.null(changes$zoom)) {
+    camera$zoomFactor <- changes$zoom
+    camera$zoom <- 0
+  }
+  if (length(camera)) vtk_call(rglvtk_viewpoint_modify, camera, FALSE)
+  if (!is.null(changes$viewport)) {
+    vtk_call(rglvtk_subscene_set_viewport, currentSubscene3d(), changes$viewport)
+  }
+  if (!is.null(changes$windowRect)) {
+    rect <- changes$windowRect
+    window <- vtk_call(rglvtk_scene)$device
+    size <- rect[3:4] - rect[1:2]
+    if (any(size != c(window$width, window$height))) {
+      warning(sprintf(paste("'windowRect': rglvtk cannot resize an open device yet; it stays",
+                            "%d x %d (open3d(windowRect = ) sets the size)"),
+                      window$width, window$height), call. = FALSE)
+    }
+    set_device_state(windowOrigin = as.integer(rect[1:2]))
+  }
+  if (!is.null(changes$mouseMode)) {
+    mode <- changes$mouseMode
+    if (!is.null(names(mode))) {
+      all <- stats::setNames(device_state()$mouseMode, c("none", "left", "right", "middle", "wheel"))
+      all[names(mode)] <- mode
+      mode <- all
+    }
+    set_device_state(mouseMode = unname(mode))
+  }
+  for (name in c("skipRedraw", "ignoreExtent", "useFreeType", "cex", "family", "font")) {
+    if (!is.null(changes[[name]])) do.call(set_device_state, stats::setNames(list(changes[[name]]), name))
+  }
+  invisible()
+}
+
+# rgl's rotation of a view from (theta, phi): rot(phi, x) %*% rot(-theta, y).
+orbit_matrix <- function(theta, phi) {
+  rotation_matrix(phi * pi / 180, 1, 0, 0) %*% rotation_matrix(-theta * pi / 180, 0, 1, 0)
+}
+
+# A 4 x 4 rotation by `angle` (radians, counter-clockwise looking down the
+# axis towards the origin) about the axis (x, y, z).
+rotation_matrix <- function(angle, x, y, z) {
+  u <- c(x, y, z) / sqrt(x^2 + y^2 + z^2)
+  cs <- cos(angle)
+  sn <- sin(angle)
+  r <- cs * diag(3) + sn * rbind(c(0, -u[3], u[2]), c(u[3], 0, -u[1]), c(-u[2], u[1], 0)) +
+    (1 - cs) * outer(u, u)
+  out <- diag(4)
+  out[1:3, 1:3] <- r
+  out
+}
+
+#' Set the viewpoint, the rgl 1.x way
+#'
+#' rgl 1.x's `view3d()`: the scene seen from azimuth `theta` and elevation
+#' `phi` (degrees), which rgl (and rglvtk) turn into the user matrix
+#' `rot(phi, x) %*% rot(-theta, y)`; or, given `userMatrix`, that matrix. As in
+#' rgl, the defaults are those of a new call, not the current values: the
+#' field of view becomes 60 and the zoom 1 unless given. `type` says which
+#' half is set: `"userviewpoint"` (field of view and zoom) and/or
+#' `"modelviewpoint"` (user matrix and scale). See [par3d()] for how this
+#' camera is rglvtk's viewpoint.
+#'
+#' @param theta,phi Azimuth and elevation in degrees; `phi` is clamped to
+#'   \[-90, 90\] with a warning.
+#' @param fov Field of view in degrees, 0 (orthographic) to 179.
+#' @param zoom rgl's zoom, > 0: the extent of the view is multiplied by it.
+#' @param scale Scale of the x, y and z axes; by default the current one.
+#' @param interactive Whether the mouse may move the view.
+#' @param userMatrix A 4 x 4 matrix used instead of `theta` and `phi`.
+#' @param type `"userviewpoint"`, `"modelviewpoint"` or both.
+#' @return The id of the new viewpoint, invisibly.
+#' @seealso [par3d()], [rgl.viewpoint()]
+#' @examples
+#' open3d(windowRect = c(0, 0, 200, 200))
+#' quads3d(c(0, 1, 1, 0), c(0, 0, 1, 1), 0, color = "steelblue")
+#' view3d(theta = 30, phi = 20)
+#' round(par3d("userMatrix"), 3)
+#' view3d(userMatrix = diag(4), fov = 0, zoom = 0.8)  # straight down z, orthographic
+#' par3d("zoom")
+#' close3d()
+#' @export
+view3d <- function(theta = 0, phi = 15, fov = 60, zoom = 1, scale = par3d("scale"),
+                   interactive = TRUE, userMatrix, type = c("userviewpoint", "modelviewpoint")) {
+  theta <- check_number(theta, "theta")
+  phi <- clamp_with_warning(check_number(phi, "phi"), "phi", -90, 90)
+  fov <- clamp_with_warning(check_number(fov, "fov"), "fov", 0, 179)
+  zoom <- check_number(zoom, "zoom")
+  if (zoom <= 0) stop_arg("zoom", "must be greater than 0")
+  interactive <- check_flag(interactive, "interactive")
+  if (!is.character(type) || !length(type) || anyNA(type)) {
+    stop_arg("type", 'must be "userviewpoint" and/or "modelviewpoint"')
+  }
+  type <- vapply(type, check_choice, character(1), name = "type",
+                 choices = c("userviewpoint", "modelviewpoint"))
+  matrix <- if (missing(userMatrix)) orbit_matrix(theta, phi) else
+    check_user_matrix(userMatrix, "userMatrix")
+  ensure_device3d()
+  if (!missing(scale)) {
+    if (!is.numeric(scale) || length(scale) != 3L || any(!is.finite(scale)) || any(scale <= 0)) {
+      stop_arg("scale", "must be 3 finite numbers > 0")
+    }
+  }
+  changes <- list(interactive = interactive)
+  if ("userviewpoint" %in% type) {
+    changes$fov <- fov
+    changes$zoom <- 0
+    changes$zoomFactor <- zoom
+  }
+  if ("modelviewpoint" %in% type) {
+    changes$theta <- 0
+    changes$phi <- 0
+    changes$userMatrix <- matrix
+    changes$scale <- as.double(scale)
+  }
+  invisible(vtk_call(rglvtk_viewpoint_modify, changes, TRUE))
+}
+
+#' Set the background, the rgl 1.x way
+#'
+#' rgl 1.x's `bg3d()`: the background colour (by default
+#' `getr3dDefaults("bg", "color")`, white), optionally an environment sphere
+#' and fog, as [rgl.bg()] draws them. The sphere is drawn with the
+#' persistent material ([material3d()]) and the material arguments of `...`,
+#' unlit unless `lit = TRUE` is given. A `sphere` or `fogtype` not given
+#' keeps the current background's.
+#'
+#' @param color Background colour, and the sphere's (recycled).
+#' @param sphere Whether to draw the environment sphere.
+#' @param back How the sphere's inside is drawn, see [material3d()].
+#' @param fogtype `"none"`, `"linear"`, `"exp"` or `"exp2"`.
+#' @param fogScale rgl's fog density factor: must be a number > 0; rglvtk's
+#'   density is fixed (see [rgl.bg()]), so it has no effect.
+#' @param col rgl's alias of `color`.
+#' @param ... Further material arguments.
+#' @return The id of the new background, invisibly.
+#' @examples
+#' open3d(windowRect = c(0, 0, 160, 160))
+#' spheres3d(0, 0, 0, radius = 1, color = "orange")
+#' bg3d("lightblue")
+#' snapshot3d(tempfile(fileext = ".png"))
+#' close3d()
+#' @export
+bg3d <- function(color, sphere = FALSE, back = "lines", fogtype = "none", fogScale = 1, col,
+                 ...) {
+  if (missing(color)) {
+    color <- if (!missing(col)) col else getr3dDefaults("bg", "color")
+    if (is.null(color)) color <- "white"
+  }
+  fogScale <- check_number(fogScale, "fogScale")
+  if (fogScale <= 0) stop_arg("fogScale", "must be greater than 0")
+  ensure_device3d()
+  if (missing(sphere) || missing(fogtype)) {
+    current <- vtk_call(rglvtk_scene)$background
+    if (missing(sphere)) sphere <- isTRUE(current$sphere)
+    if (missing(fogtype)) fogtype <- current$fog
+  }
+  sphere <- check_flag(sphere, "sphere")
+  fogtype <- check_choice(fogtype, "fogtype", c("none", "linear", "exp", "exp2"))
+  dots <- list(...)
+  if (is.null(dots$lit)) dots$lit <- FALSE
+  material <- do.call(material3d_call, c(list(color = color, back = back), dots))
+  invisible(vtk_call(rglvtk_bg_set, sphere, fogtype, material$color, material$alpha, material))
+}
+
+#' Add a light, the rgl 1.x way
+#'
+#' rgl 1.x's `light3d()`: a directional light from azimuth `theta` and
+#' elevation `phi`, as [rgl.light()] adds it (the *3d default `phi` is 15
+#' degrees). A new device has one light (theta 0, phi 0, relative to the
+#' viewer), in rgl and in rglvtk.
+#'
+#' @inheritParams rgl.light
+#' @param x,y,z rgl's position of a point light. rglvtk's lights are
+#'   directional: giving them is an error.
+#' @return The id of the new light, invisibly.
+#' @examples
+#' open3d(windowRect = c(0, 0, 160, 160))
+#' clear3d("lights")
+#' light3d(theta = -45, phi = 30, diffuse = "gold")
+#' spheres3d(0, 0, 0, radius = 1, color = "white")
+#' snapshot3d(tempfile(fileext = ".png"))
+#' close3d()
+#' @export
+light3d <- function(theta = 0, phi = 15, x = NULL, y = NULL, z = NULL, viewpoint.rel = TRUE,
+                    ambient = "#FFFFFF", diffuse = "#FFFFFF", specular = "#FFFFFF") {
+  if (!is.null(x) || !is.null(y) || !is.null(z)) {
+    stop_arg("x", "is not supported: rglvtk's lights are directional (give theta and phi)")
+  }
+  ensure_device3d()
+  rgl.light(theta = theta, phi = phi, viewpoint.rel = viewpoint.rel, ambient = ambient,
+            diffuse = diffuse, specular = specular)
+}

@@ -1,0 +1,394 @@
+#' Points, lines, triangles and quads, the rgl 1.x way
+#'
+#' rgl 1.x's primitive shapes, drawn on the current device (one is opened
+#' with [open3d()] if none is): `points3d()` a point per vertex, `lines3d()`
+#' a line strip through the vertices in order, `segments3d()` a segment per
+#' pair of vertices, `triangles3d()` a triangle per three, `quads3d()` a
+#' quadrilateral per four. Unlike the `rgl.*` functions they start from the
+#' persistent material of [material3d()] (black after [open3d()]); the
+#' material arguments in `...` change it for this call only. Points are
+#' `size` pixels big (rgl's default 3), lines `lwd` pixels wide (default 1).
+#'
+#' A vertex with a missing or infinite coordinate drops only what uses it:
+#' in `lines3d()` it breaks the strip, as in rgl.
+#'
+#' @param x,y,z Coordinates, as [grDevices::xyz.coords()] takes them.
+#' @param ... Material arguments, see [material3d()].
+#' @return The id of the new shape, invisibly (`integer(0)` when there is
+#'   nothing to draw).
+#' @seealso [material3d()], [open3d()]
+#' @examples
+#' open3d(windowRect = c(0, 0, 256, 256))
+#' triangles3d(c(-1, 1, 0), c(-1, -1, 1), 0, color = c("red", "green", "blue"))
+#' quads3d(c(-1, 1, 1, -1), c(-1, -1, 1, 1), -0.5, color = "grey60", alpha = 0.5)
+#' lines3d(c(-1, 0, 1), c(1.2, 1.5, 1.2), 0, lwd = 3, color = "purple")
+#' segments3d(c(-1, 1, -1, 1), c(-1.3, -1.3, -1.5, -1.5), 0)
+#' points3d(rnorm(50, sd = 0.3), rnorm(50, sd = 0.3), 0.2, size = 5)
+#' snapshot3d(tempfile(fileext = ".png"))
+#' close3d()
+#' @name primitives3d
+NULL
+
+#' @rdname primitives3d
+#' @export
+points3d <- function(x, y = NULL, z = NULL, ...) {
+  add_primitive3d("points", x, y, z, ...)
+}
+
+#' @rdname primitives3d
+#' @export
+lines3d <- function(x, y = NULL, z = NULL, ...) {
+  xyz <- check_xyz(x, y, z, recycle = TRUE)
+  n <- length(xyz$x)
+  if (n < 2L) return(invisible(integer(0)))
+  # The strip as segments: vertex i to i + 1.
+  from <- seq_len(n - 1L)
+  pairs <- as.vector(rbind(from, from + 1L))
+  material <- material3d_call(..., width = "lwd")
+  # Colours and alphas recycle over the strip's vertices, then follow them.
+  per_vertex <- function(v) rep_len(seq_along(v), n)[pairs]
+  material$color <- material$color[, per_vertex(material$color[1, ]), drop = FALSE]
+  material$alpha <- material$alpha[per_vertex(material$alpha)]
+  invisible(vtk_call(rglvtk_shape_add, "lines", xyz$x[pairs], xyz$y[pairs], xyz$z[pairs],
+                     material$color, material$alpha, material))
+}
+
+#' @rdname primitives3d
+#' @export
+segments3d <- function(x, y = NULL, z = NULL, ...) {
+  add_primitive3d("lines", x, y, z, ..., width = "lwd")
+}
+
+#' @rdname primitives3d
+#' @export
+triangles3d <- function(x, y = NULL, z = NULL, ...) {
+  add_primitive3d("triangles", x, y, z, ...)
+}
+
+#' @rdname primitives3d
+#' @export
+quads3d <- function(x, y = NULL, z = NULL, ...) {
+  add_primitive3d("quads", x, y, z, ...)
+}
+
+add_primitive3d <- function(kind, x, y, z, ..., width = "size") {
+  # rgl recycles a scalar coordinate: quads3d(x, y, 0).
+  xyz <- check_xyz(x, y, z, recycle = TRUE)
+  per <- c(points = 1L, lines = 2L, triangles = 3L, quads = 4L)[[kind]]
+  n <- length(xyz$x)
+  name <- c(points = "points3d", lines = "segments3d", triangles = "triangles3d",
+            quads = "quads3d")[[kind]]
+  if (n %% per != 0L) {
+    stop(sprintf("%s needs a multiple of %d vertices, but 'x', 'y' and 'z' have %d",
+                 name, per, n), call. = FALSE)
+  }
+  material <- material3d_call(..., width = width)
+  if (n == 0L) return(invisible(integer(0)))
+  invisible(vtk_call(rglvtk_shape_add, kind, xyz$x, xyz$y, xyz$z, material$color,
+                     material$alpha, material))
+}
+
+#' Spheres and sprites, the rgl 1.x way
+#'
+#' `spheres3d()` draws spheres of the given radii around `x, y, z`, as
+#' [rgl.spheres()] does; `sprites3d()` squares facing the viewer, as
+#' [rgl.sprites()] (`radius` is their side, as in rgl). Both start from the
+#' persistent material of [material3d()].
+#'
+#' @inheritParams primitives3d
+#' @param radius Radii (sides, for sprites), recycled; finite and >= 0.
+#' @param fastTransparency rgl's choice of drawing for translucent spheres;
+#'   rglvtk sorts translucency itself, so it is only checked.
+#' @param shapes,userMatrix,fixedSize,adj,pos,offset,rotating rgl's 3D
+#'   sprites (other shapes drawn as sprites) and their placement are not
+#'   supported: giving `shapes` is an error; the others must keep their
+#'   defaults.
+#' @return The id of the new shape, invisibly.
+#' @examples
+#' open3d(windowRect = c(0, 0, 256, 256))
+#' spheres3d(rnorm(10), rnorm(10), rnorm(10), radius = runif(10, 0.1, 0.3),
+#'           color = rainbow(10))
+#' sprites3d(0, 0, 2, radius = 0.5, color = "grey50", lit = FALSE)
+#' snapshot3d(tempfile(fileext = ".png"))
+#' close3d()
+#' @name spheres3d
+NULL
+
+#' @rdname spheres3d
+#' @export
+spheres3d <- function(x, y = NULL, z = NULL, radius = 1, fastTransparency = TRUE, ...) {
+  xyz <- check_xyz(x, y, z, recycle = TRUE)
+  radius <- check_radius(radius)
+  check_flag(fastTransparency, "fastTransparency")
+  material <- material3d_call(...)
+  invisible(vtk_call(rglvtk_spheres_add, xyz$x, xyz$y, xyz$z, radius, material$color,
+                     material$alpha, material))
+}
+
+#' @rdname spheres3d
+#' @export
+sprites3d <- function(x, y = NULL, z = NULL, radius = 1, shapes = NULL, userMatrix,
+                      fixedSize = FALSE, adj = 0.5, pos = NULL, offset = 0.25,
+                      rotating = FALSE, ...) {
+  if (!is.null(shapes)) stop_arg("shapes", "is not supported yet: rglvtk's sprites are squares")
+  if (!identical(fixedSize, FALSE)) stop_arg("fixedSize", "is not supported yet")
+  if (!identical(rotating, FALSE)) stop_arg("rotating", "is not supported yet")
+  if (!is.null(pos)) stop_arg("pos", "is not supported yet")
+  if (!isTRUE(all.equal(adj, 0.5))) stop_arg("adj", "is not supported yet")
+  xyz <- check_xyz(x, y, z, recycle = TRUE)
+  radius <- check_radius(radius)
+  material <- material3d_call(...)
+  invisible(vtk_call(rglvtk_sprites_add, xyz$x, xyz$y, xyz$z, radius, material$color,
+                     material$alpha, material))
+}
+
+#' Text, the rgl 1.x way
+#'
+#' rgl 1.x's `text3d()` (also spelled `texts3d()`): labels that face the
+#' viewer, anchored at `x, y, z`, in the colour of the persistent material
+#' ([material3d()]: black after [open3d()]). `adj` places the text as in
+#' [graphics::text()] (0 starts it at the anchor, 1 ends it there; a second
+#' value does the same vertically). `pos` puts it below (1), left of (2),
+#' above (3) or right of (4) the anchor, `offset` character heights away
+#' (the horizontal offset is approximated from the label's length); `pos =
+#' 0` centres it. `cex` scales the 16-pixel font; `family` (`"sans"`,
+#' `"serif"`, `"mono"`) and `font` (1 plain, 2 bold, 3 italic, 4 bold italic)
+#' pick a DejaVu font (`options(rglvtk.font = path)` overrides both).
+#' Labels with different fonts or positions become one shape each.
+#'
+#' @inheritParams primitives3d
+#' @param texts,text The labels, recycled to the anchors.
+#' @param adj One or two adjustments, see Description; a third (rgl's depth
+#'   adjustment) is ignored.
+#' @param pos `NULL`, or positions 0 to 4 (recycled), see Description.
+#' @param offset Distance of `pos` placement, in character heights.
+#' @param usePlotmath Plotmath expressions are not supported: must be
+#'   `FALSE` (character labels).
+#' @param family,font,cex The font; by default [par3d()]'s.
+#' @param useFreeType Ignored: rglvtk always uses FreeType (VTK's).
+#' @return The id of the new shape (ids, with several fonts or positions),
+#'   invisibly.
+#' @examples
+#' open3d(windowRect = c(0, 0, 256, 256))
+#' points3d(1:3, 1:3, 1:3, size = 6, color = "red")
+#' text3d(1:3, 1:3, 1:3, c("one", "two", "three"), pos = 3, cex = 1.2)
+#' text3d(2, 1, 1, "bold", font = 2, color = "blue")
+#' snapshot3d(tempfile(fileext = ".png"))
+#' close3d()
+#' @export
+text3d <- function(x, y = NULL, z = NULL, texts, adj = 0.5, pos = NULL, offset = 0.5,
+                   usePlotmath = is.language(texts), family = par3d("family"),
+                   font = par3d("font"), cex = par3d("cex"), useFreeType = par3d("useFreeType"),
+                   ...) {
+  if (missing(texts)) stop_arg("texts", "must hold at least one label")
+  if (!identical(usePlotmath, FALSE)) {
+    stop_arg("usePlotmath", "is not supported: give character labels")
+  }
+  xyz <- check_xyz(x, y, z, recycle = TRUE)
+  n <- length(xyz$x)
+  if (!is.atomic(texts)) stop_arg("texts", "must be a character vector")
+  if (!length(texts)) {
+    if (n) warning("No text to plot", call. = FALSE)
+    return(invisible(integer(0)))
+  }
+  texts <- enc2utf8(as.character(texts))
+  bad <- which(!is.na(texts) & !validUTF8(texts))
+  if (length(bad)) stop_arg("texts", sprintf("holds invalid UTF-8 (label %d)", bad[1]))
+  if (!is.numeric(adj) || !length(adj) || anyNA(adj) || any(!is.finite(adj))) {
+    stop_arg("adj", "must be one to three finite numbers")
+  }
+  adj <- c(adj, 0.5, 0.5)[1:2]
+  offset <- check_number(offset, "offset")
+  if (!is.null(pos)) {
+    if (!is.numeric(pos) || !length(pos) || anyNA(pos) || any(!pos %in% 0:6)) {
+      stop_arg("pos", "must be positions 0 to 4 (0 centred, 1 below, 2 left, 3 above, 4 right)")
+    }
+  }
+  if (!is.character(family) || !length(family) || anyNA(family)) {
+    stop_arg("family", "must be font family names")
+  }
+  font <- check_fonts(font)
+  if (!is.numeric(cex) || !length(cex) || any(!is.finite(cex)) || any(cex <= 0)) {
+    stop_arg("cex", "must be numbers > 0")
+  }
+  check_flag(isTRUE(useFreeType) || isFALSE(useFreeType), "useFreeType")
+  material <- material3d_call(...)
+  if (n == 0L) return(invisible(integer(0)))
+  texts <- rep_len(texts, n)
+  nfonts <- max(length(family), length(font), length(cex))
+  label_font <- rep_len(seq_len(nfonts), n)
+  label_pos <- if (is.null(pos)) rep(-1L, n) else rep_len(as.integer(pos), n)
+  groups <- interaction(label_font, label_pos, drop = TRUE, lex.order = TRUE)
+  colour_of <- rep_len(seq_len(ncol(material$color)), n)
+  alpha_of <- rep_len(seq_along(material$alpha), n)
+  ids <- integer()
+  for (g in levels(groups)) {
+    i <- which(groups == g)
+    k <- label_font[i[1]]
+    p <- label_pos[i[1]]
+    a <- if (p < 0) adj else pos_adj(p, offset, texts[i])
+    size <- max(4L, min(512L, as.integer(round(16 * rep_len(cex, nfonts)[k]))))
+    file <- font_file_for(rep_len(family, nfonts)[k], rep_len(font, nfonts)[k])
+    ids <- c(ids, vtk_call(rglvtk_texts_add, xyz$x[i], xyz$y[i], xyz$z[i], texts[i], a,
+                           material$color[, colour_of[i], drop = FALSE],
+                           material$alpha[alpha_of[i]], material, file, size))
+  }
+  invisible(ids)
+}
+
+#' @rdname text3d
+#' @export
+texts3d <- function(x, y = NULL, z = NULL, text, ...) {
+  text3d(x, y, z, texts = text, ...)
+}
+
+# graphics::text()'s pos as an adjustment: `offset` character heights from
+# the anchor (horizontally, the label's length in characters stands in for
+# its width).
+pos_adj <- function(pos, offset, texts) {
+  chars <- max(1, stats::median(nchar(texts[!is.na(texts)], type = "width")), na.rm = TRUE)
+  switch(as.character(pos),
+    "1" = c(0.5, 1 + offset),
+    "2" = c(1 + offset / chars * 1.6, 0.5),
+    "3" = c(0.5, -offset),
+    "4" = c(-offset / chars * 1.6, 0.5),
+    c(0.5, 0.5))
+}
+
+# The TrueType file for rgl's family and font: DejaVu Sans, Serif and Sans
+# Mono, plain, bold, italic (oblique) and bold italic; options(rglvtk.font)
+# wins, and without DejaVu the default font.
+font_file_for <- function(family = "sans", font = 1L) {
+  chosen <- getOption("rglvtk.font")
+  if (is.character(chosen) && length(chosen) == 1L && file.exists(chosen)) return(chosen)
+  base <- switch(tolower(family), serif = "DejaVuSerif", mono = "DejaVuSansMono", "DejaVuSans")
+  italic <- if (base == "DejaVuSerif") "Italic" else "Oblique"
+  style <- switch(as.character(font), "2" = "-Bold", "3" = paste0("-", italic),
+                  "4" = paste0("-Bold", italic), "")
+  dirs <- c("/usr/share/fonts/truetype/dejavu", "/usr/share/fonts/TTF", "/usr/share/fonts/dejavu",
+            "/usr/local/share/fonts")
+  candidates <- file.path(dirs, paste0(base, style, ".ttf"))
+  hit <- candidates[file.exists(candidates)]
+  if (length(hit)) hit[1] else font_file()
+}
+
+#' Surfaces, the rgl 1.x way
+#'
+#' rgl 1.x's `surface3d(x, y, z)`: the surface over the grid `x` by `y` with
+#' heights `z` -- rgl's z-up convention, where [rgl.surface()] takes `(x, z,
+#' y)` with y up: `surface3d(x, y, z)` draws what `rgl.surface(x, y, z)`
+#' would with its second and third axes swapped, so the surface stands up
+#' in z and the default view of [open3d()] shows it from above the x-y
+#' plane. `terrain3d()` is the same function under rgl's other name. The
+#' persistent material ([material3d()]) applies, with `color` and `alpha`
+#' recycled over the grid nodes.
+#'
+#' @param x,y Grid vectors (at least 2 values each), increasing or
+#'   decreasing. rgl's matrices of x and y (parametric surfaces) are not
+#'   supported yet.
+#' @param z A `length(x)` by `length(y)` matrix of heights (or a vector of
+#'   that many, column by column).
+#' @param ... Material arguments, see [material3d()].
+#' @param normal_x,normal_y,normal_z,texture_s,texture_t rgl's given
+#'   normals and texture coordinates: not supported yet (must be `NULL`).
+#' @param flip rgl's flag to turn the surface's front and back: must be
+#'   `FALSE`; rglvtk's surfaces face up (+z) whichever way the grid runs.
+#' @return The id of the new shape, invisibly.
+#' @examples
+#' open3d(windowRect = c(0, 0, 256, 256))
+#' z <- 2 * datasets::volcano
+#' x <- 10 * seq_len(nrow(z))
+#' y <- 10 * seq_len(ncol(z))
+#' surface3d(x, y, z, color = grDevices::terrain.colors(64)[cut(z, 64)], back = "lines")
+#' snapshot3d(tempfile(fileext = ".png"))
+#' close3d()
+#' @export
+surface3d <- function(x, y = NULL, z = NULL, ..., normal_x = NULL, normal_y = NULL,
+                      normal_z = NULL, texture_s = NULL, texture_t = NULL, flip = FALSE) {
+  for (arg in c("normal_x", "normal_y", "normal_z", "texture_s", "texture_t")) {
+    if (!is.null(get(arg))) stop_arg(arg, "is not supported yet")
+  }
+  if (!identical(flip, FALSE)) stop_arg("flip", "is not supported yet: must be FALSE")
+  for (arg in list(list(x, "x"), list(y, "y"))) {
+    if (is.matrix(arg[[1]])) {
+      stop_arg(arg[[2]], "as a matrix (a parametric surface) is not supported yet: give grid vectors")
+    }
+    if (!is.numeric(arg[[1]]) || length(arg[[1]]) < 2L) {
+      stop_arg(arg[[2]], "must be a numeric vector of at least 2 grid values")
+    }
+  }
+  if (!is.numeric(z) && !(is.logical(z) && length(z) && all(is.na(z)))) {
+    stop_arg("z", "must be numeric heights")
+  }
+  nx <- length(x)
+  ny <- length(y)
+  fits <- if (is.matrix(z)) identical(as.integer(dim(z)), c(nx, ny)) else length(z) == nx * ny
+  if (!fits) {
+    stop_arg("z", sprintf("must be a %d x %d matrix (length(x) x length(y)), not %s", nx, ny,
+                          paste(if (is.matrix(z)) dim(z) else length(z), collapse = " x ")))
+  }
+  material <- material3d_call(...)
+  # The model's grid over x and its second axis (here y), heights along z.
+  invisible(vtk_call(rglvtk_surface_add, as.double(x), as.double(y), as.double(z),
+                     material$color, material$alpha, material, TRUE))
+}
+
+#' @rdname surface3d
+#' @export
+terrain3d <- surface3d
+
+#' Lines and planes through the scene, and clip planes, the rgl 1.x way
+#'
+#' rgl 1.x's `abclines3d()`, `planes3d()` and `clipplanes3d()`: the lines
+#' through `x, y, z` along `a, b, c`, the planes `a x + b y + c z + d = 0`,
+#' drawn where they cross the bounding box of the other shapes, and clip
+#' planes that keep what lies where `a x + b y + c z + d >= 0`, as
+#' [rgl.abclines()], [rgl.planes()] and [rgl.clipplanes()] draw them. Lines
+#' and planes start from the persistent material ([material3d()]); lines are
+#' `lwd` pixels wide.
+#'
+#' @inheritParams rgl.planes
+#' @return The id of the new object, invisibly.
+#' @examples
+#' open3d(windowRect = c(0, 0, 256, 256))
+#' x <- rnorm(100)
+#' y <- rnorm(100)
+#' z <- 0.2 * x - 0.3 * y + rnorm(100, sd = 0.3)
+#' spheres3d(x, y, z, radius = 0.1, color = "red")
+#' abclines3d(0, 0, 0, a = diag(3), color = "grey40")
+#' fit <- coef(lm(z ~ x + y))
+#' planes3d(fit[["x"]], fit[["y"]], -1, fit[["(Intercept)"]], alpha = 0.5, color = "steelblue")
+#' clipplanes3d(1, 0, 0, 0)
+#' snapshot3d(tempfile(fileext = ".png"))
+#' close3d()
+#' @name planes3d
+NULL
+
+#' @rdname planes3d
+#' @export
+abclines3d <- function(x, y = NULL, z = NULL, a, b = NULL, c = NULL, ...) {
+  base <- check_xyz(x, y, z, recycle = TRUE)
+  dir <- check_xyz(a, b, c, names = c("a", "b", "c"), recycle = TRUE)
+  if (length(base$x) == 0L) stop_arg("x", "must hold at least one point")
+  if (length(dir$x) == 0L) stop_arg("a", "must hold at least one direction")
+  material <- material3d_call(..., width = "lwd")
+  invisible(vtk_call(rglvtk_abclines_add, base$x, base$y, base$z, dir$x, dir$y, dir$z,
+                     material$color, material$alpha, material))
+}
+
+#' @rdname planes3d
+#' @export
+planes3d <- function(a, b = NULL, c = NULL, d = 0, ...) {
+  normal <- check_plane_args(a, b, c, d)
+  material <- material3d_call(...)
+  invisible(vtk_call(rglvtk_planes_add, normal$x, normal$y, normal$z, normal$d,
+                     material$color, material$alpha, material))
+}
+
+#' @rdname planes3d
+#' @export
+clipplanes3d <- function(a, b = NULL, c = NULL, d = 0) {
+  normal <- check_plane_args(a, b, c, d)
+  ensure_device3d()
+  invisible(vtk_call(rglvtk_clipplanes_add, normal$x, normal$y, normal$z, normal$d))
+}
