@@ -1,0 +1,76 @@
+# Renders the reference pictures of the *3d scripts (tests/testthat/threed/) with the real
+# rgl (1.0.1, the Debian package r-cran-rgl) for tests/testthat/test-3d-pictures.R.
+#
+# Usage, from the top of the checkout:
+#   Rscript tools/3d-references.R [--only=points,view3d] [--out=DIR]
+#
+# Each script runs in a fresh Rscript process under xvfb-run, after open3d() on a 256 x 256
+# rgl window; its snapshot goes to DIR/<name>.png (DIR: tests/testthat/ref/3d). Each is
+# rendered twice and kept only when both agree pixel for pixel. rgl and rglvtk never share
+# a process: this tool loads only rgl, the test suite only rglvtk.
+
+args <- commandArgs(trailingOnly = TRUE)
+arg_value <- function(name, default = NULL) {
+  hit <- grep(sprintf("^--%s=", name), args, value = TRUE)
+  if (length(hit) == 0) default else sub(sprintf("^--%s=", name), "", hit[length(hit)])
+}
+only <- arg_value("only")
+only <- if (is.null(only)) NULL else strsplit(only, ",")[[1]]
+out_dir <- arg_value("out", file.path("tests", "testthat", "ref", "3d"))
+script_dir <- file.path("tests", "testthat", "threed")
+scripts <- sort(list.files(script_dir, pattern = "\\.R$", full.names = TRUE))
+names(scripts) <- sub("\\.R$", "", basename(scripts))
+
+if (!nzchar(Sys.which("xvfb-run"))) stop("xvfb-run is needed (Debian: xvfb)")
+if (!nzchar(system.file(package = "rgl"))) stop("rgl is not installed")
+dir.create(out_dir, recursive = TRUE, showWarnings = FALSE)
+
+driver_code <- function(script, png_file) {
+  c("options(rgl.useNULL = FALSE, warn = 1)",
+    "suppressPackageStartupMessages(library(rgl))",
+    "open3d()",
+    "par3d(windowRect = c(0, 0, 256, 256))",
+    # The window manager may take a moment to resize the window.
+    "for (i in 1:50) if (all(par3d('viewport')[3:4] == 256)) break else Sys.sleep(0.1)",
+    sprintf("sys.source(%s, envir = new.env(parent = globalenv()), keep.source = FALSE)",
+            deparse(normalizePath(script))),
+    "stopifnot(all(par3d('viewport')[3:4] == 256))",
+    sprintf("rgl.snapshot(%s)", deparse(png_file)),
+    sprintf("size <- dim(png::readPNG(%s))[1:2]", deparse(png_file)),
+    "cat('rendered', size[2], 'x', size[1], '\\n')")
+}
+
+render_once <- function(script, png_file) {
+  driver <- tempfile(fileext = ".R")
+  writeLines(driver_code(script, normalizePath(png_file, mustWork = FALSE)), driver)
+  unlink(png_file)
+  output <- suppressWarnings(system2(
+    "xvfb-run", c("-a", "-s", shQuote("-screen 0 1024x768x24"),
+                  file.path(R.home("bin"), "Rscript"), "--vanilla", shQuote(driver)),
+    stdout = TRUE, stderr = TRUE, timeout = 300))
+  ok <- file.exists(png_file) && any(grepl("^rendered 256 x 256", output))
+  if (!ok) cat(paste0("    ", utils::tail(output, 15)), sep = "\n")
+  ok
+}
+
+render <- function(label, script, png_file) {
+  second <- tempfile(fileext = ".png")
+  ok <- FALSE
+  for (attempt in 1:3) {
+    if (!render_once(script, png_file) || !render_once(script, second)) break
+    ok <- identical(png::readPNG(png_file), png::readPNG(second))
+    if (ok) break
+    cat(sprintf("    %s: two renderings differ, again\n", label))
+  }
+  if (!ok) unlink(png_file)
+  cat(sprintf("%-20s %-6s %s\n", label, if (ok) "ok" else "FAILED", if (ok) png_file else ""))
+  ok
+}
+
+results <- c()
+for (name in names(scripts)) {
+  if (!is.null(only) && !name %in% only) next
+  results[name] <- render(name, scripts[[name]], file.path(out_dir, paste0(name, ".png")))
+}
+cat(sprintf("%d rendered, %d failed\n", sum(results), sum(!results)))
+quit(status = if (all(results)) 0 else 1)
