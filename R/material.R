@@ -114,9 +114,14 @@ check_size <- function(size) {
 # are not material arguments.
 material_from_dots <- function(...) {
   args <- list(...)
-  known <- names(formals(rgl.material))
-  given <- names(args)
-  if (length(args) && (is.null(given) || any(!nzchar(given)))) {
+  if (length(args)) names(args) <- material_names(names(args), names(formals(rgl.material)))
+  do.call(rgl.material, args)
+}
+
+# The full names of a call's material arguments `given` among `known`
+# (partial matching); unnamed, unknown or repeated ones are errors.
+material_names <- function(given, known) {
+  if (is.null(given) || any(!nzchar(given))) {
     stop("material arguments must be named (e.g. color = \"red\")", call. = FALSE)
   }
   hit <- pmatch(given, known, duplicates.ok = TRUE)
@@ -130,6 +135,5 @@ material_from_dots <- function(...) {
                  paste0("'", given[is.na(hit)], "'", collapse = ", "),
                  paste(known, collapse = ", ")), call. = FALSE)
   }
-  names(args) <- known[hit]
-  do.call(rgl.material, args)
+  known[hit]
 }

@@ -102,23 +102,8 @@ merge_material3d <- function(material, args) {
 # The full material names of the names of a call's arguments (partial
 # matching, `col` for `color`); unknown or repeated ones are errors.
 material3d_names <- function(given) {
-  if (is.null(given) || any(!nzchar(given))) {
-    stop("material arguments must be named (e.g. color = \"red\")", call. = FALSE)
-  }
-  known <- setdiff(names(material3d_defaults()), "isTransparent")
-  given[given == "col"] <- "color"
-  hit <- pmatch(given, known, duplicates.ok = TRUE)
-  if (anyNA(hit)) {
-    stop(sprintf("unknown material argument %s; material arguments are %s",
-                 paste0("'", given[is.na(hit)], "'", collapse = ", "),
-                 paste(known, collapse = ", ")), call. = FALSE)
-  }
-  full <- known[hit]
-  if (anyDuplicated(full)) {
-    stop(sprintf("material argument '%s' given more than once", full[duplicated(full)][1]),
-         call. = FALSE)
-  }
-  full
+  if (!is.null(given)) given[given == "col"] <- "color"
+  material_names(given, setdiff(names(material3d_defaults()), "isTransparent"))
 }
 
 # Colours as "#RRGGBB" strings (rgl reports them so), checked.

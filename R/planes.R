@@ -61,12 +61,21 @@ NULL
 #' @rdname rgl.planes
 #' @export
 rgl.abclines <- function(x, y = NULL, z = NULL, a, b = NULL, c = NULL, ...) {
+  add_abclines(x, y, z, a, b, c, function() {
+    material <- material_from_dots(...)
+    ensure_device()
+    material
+  })
+}
+
+# The lines of rgl.abclines() and abclines3d(); `material()` checks the
+# material (and opens a device) once the coordinates are checked.
+add_abclines <- function(x, y, z, a, b, c, material) {
   base <- check_xyz(x, y, z, recycle = TRUE)
   dir <- check_xyz(a, b, c, names = c("a", "b", "c"), recycle = TRUE)
   if (length(base$x) == 0L) stop_arg("x", "must hold at least one point")
   if (length(dir$x) == 0L) stop_arg("a", "must hold at least one direction")
-  material <- material_from_dots(...)
-  ensure_device()
+  material <- material()
   invisible(vtk_call(rglvtk_abclines_add, base$x, base$y, base$z, dir$x, dir$y, dir$z,
                      material$color, material$alpha, material))
 }

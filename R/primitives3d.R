@@ -367,13 +367,7 @@ NULL
 #' @rdname planes3d
 #' @export
 abclines3d <- function(x, y = NULL, z = NULL, a, b = NULL, c = NULL, ...) {
-  base <- check_xyz(x, y, z, recycle = TRUE)
-  dir <- check_xyz(a, b, c, names = c("a", "b", "c"), recycle = TRUE)
-  if (length(base$x) == 0L) stop_arg("x", "must hold at least one point")
-  if (length(dir$x) == 0L) stop_arg("a", "must hold at least one direction")
-  material <- material3d_call(..., width = "lwd")
-  invisible(vtk_call(rglvtk_abclines_add, base$x, base$y, base$z, dir$x, dir$y, dir$z,
-                     material$color, material$alpha, material))
+  add_abclines(x, y, z, a, b, c, function() material3d_call(..., width = "lwd"))
 }
 
 #' @rdname planes3d

@@ -1,0 +1,228 @@
+# The rgl 1.x *3d layer: devices, r3dDefaults, material3d() persistence, par3d() round
+# trips, view3d(), clear3d(), and errors that name the argument and leave the scene alone.
+
+local_device3d <- function(env = parent.frame()) {
+  id <- open3d(windowRect = c(0, 0, 64, 64), offscreen = TRUE)
+  withr::defer(if (id %in% rglvtk:::rglvtk_device_ids()) close3d(id), envir = env)
+  id
+}
+
+test_that("open3d() applies r3dDefaults", {
+  local_device3d()
+  s <- rgl.scene()
+  expect_equal(s$background$color, c(1, 1, 1))
+  expect_equal(s$viewpoint$fov, 30)
+  expect_equal(c(s$viewpoint$theta, s$viewpoint$phi), c(0, 0))
+  expect_equal(par3d("userMatrix"), r3dDefaults$userMatrix)
+  expect_equal(material3d("color"), "#000000")
+  expect_equal(material3d("size"), 3)
+  expect_equal(material3d("lwd"), 1)
+  expect_equal(par3d("zoom"), 1)
+  expect_equal(par3d("FOV"), 30)
+  expect_equal(par3d("windowRect"), c(0L, 0L, 64L, 64L))
+  expect_equal(unname(par3d("viewport")), c(0L, 0L, 64L, 64L))
+  expect_equal(unname(par3d("mouseMode")), r3dDefaults$mouseMode)
+  expect_equal(nrow(rgl.scene()$lights), 1L)
+})
+
+test_that("open3d() takes entries of params by name and checks them first", {
+  n <- length(rglvtk:::rglvtk_device_ids())
+  expect_error(open3d(FOV = "wide", offscreen = TRUE), "'FOV'")
+  expect_error(open3d(nonsense = 1, offscreen = TRUE), "'nonsense'")
+  expect_equal(length(rglvtk:::rglvtk_device_ids()), n)
+  id <- open3d(FOV = 0, bg = list(color = "black"), material = list(color = "red"),
+               windowRect = c(10, 10, 74, 42), offscreen = TRUE)
+  on.exit(close3d(id))
+  expect_equal(par3d("FOV"), 0)
+  expect_equal(rgl.scene()$background$color, c(0, 0, 0))
+  expect_equal(material3d("color"), "#FF0000")
+  expect_equal(rgl.scene()$device[c("width", "height")], list(width = 64L, height = 32L))
+})
+
+test_that("cur3d(), set3d() and close3d() manage the devices", {
+  a <- local_device3d()
+  b <- local_device3d()
+  expect_equal(cur3d(), b)
+  expect_equal(set3d(a), b)
+  expect_equal(cur3d(), a)
+  expect_error(set3d(99999), "'which'")
+  expect_error(close3d(99999), "'dev'")
+  close3d(c(a, b))
+  expect_false(any(c(a, b) %in% rglvtk:::rglvtk_device_ids()))
+})
+
+test_that("material3d() persists per device; a call's own arguments do not", {
+  local_device3d()
+  old <- material3d(color = "red", alpha = 0.5)
+  expect_equal(old, list(color = "#000000", alpha = 1))
+  expect_equal(material3d("color"), "#FF0000")
+  expect_equal(material3d("color", "alpha"), list(color = "#FF0000", alpha = 0.5))
+  id <- points3d(1:3, 1:3, 1:3, color = "blue")
+  expect_equal(material3d("color"), "#FF0000")
+  expect_true(rgl.scene()$shapes$translucent[rgl.scene()$shapes$id == id])
+  material3d(old)
+  expect_equal(material3d()[c("color", "alpha")], list(color = "#000000", alpha = 1))
+  expect_error(material3d(color = "nocolour"), "'color'")
+  expect_error(material3d(shininess = 500), "'shininess'")
+  expect_error(material3d(sparkle = TRUE), "'sparkle'")
+  expect_equal(material3d("color"), "#000000")
+  expect_error(points3d(1, 1, 1, sparkle = TRUE), "'sparkle'")
+  expect_equal(nrow(ids3d()), 1L)
+  # col is rgl's alias, and partial names work.
+  material3d(col = "green", shin = 10)
+  expect_equal(material3d("color"), "#00FF00")
+  expect_equal(material3d("shininess"), 10)
+})
+
+test_that("the *3d primitives add one shape each and return its id", {
+  local_device3d()
+  ids <- c(points3d(1:4, 1:4, 0), lines3d(1:4, c(1, 2, 1, 2), 0),
+           segments3d(1:4, 1:4, 0), triangles3d(c(0, 1, 0), c(0, 0, 1), 0),
+           quads3d(c(0, 1, 1, 0), c(0, 0, 1, 1), 1), spheres3d(0, 0, 0, radius = 0.5),
+           sprites3d(1, 1, 1), text3d(0, 0, 2, "label"), texts3d(0, 0, 3, text = "t"),
+           surface3d(1:3, 1:4, matrix(1:12, 3, 4)), abclines3d(0, 0, 0, 1, 0, 0),
+           planes3d(0, 0, 1, 0), clipplanes3d(0, 0, 1, 5))
+  s <- rgl.scene()$shapes
+  expect_equal(s$id, ids)
+  expect_equal(s$kind, c("points", "lines", "lines", "triangles", "quads", "spheres",
+                         "sprites", "texts", "texts", "surface", "abclines", "planes",
+                         "clipplanes"))
+  # lines3d is a strip: 3 segments through 4 vertices.
+  expect_equal(s$primitives[2], 3)
+  expect_equal(s$primitives[3], 2)
+  expect_error(segments3d(1:3, 1:3, 1:3), "segments3d needs a multiple of 2")
+  expect_error(spheres3d(0, 0, 0, radius = -1), "'radius'")
+  expect_equal(nrow(rgl.scene()$shapes), length(ids))
+})
+
+test_that("surface3d() takes z as heights: the surface stands up in z", {
+  local_device3d()
+  surface3d(c(0, 10), c(0, 20), matrix(c(0, 0, 0, 3), 2, 2))
+  expect_equal(rgl.scene()$bounds, c(0, 10, 0, 20, 0, 3))
+  expect_error(surface3d(1:3, 1:4, matrix(1:6, 3, 2)), "'z'")
+  expect_error(surface3d(matrix(1:4, 2), 1:2, matrix(1:4, 2)), "'x'")
+})
+
+test_that("par3d() reads everything and round-trips what it sets", {
+  local_device3d()
+  spheres3d(0, 0, 0, radius = 1)
+  all <- par3d()
+  expect_setequal(names(all), rglvtk:::par3d_names)
+  settable <- par3d(no.readonly = TRUE)
+  expect_false("modelMatrix" %in% names(settable))
+  m <- orbit <- rglvtk:::orbit_matrix(30, 20)
+  old <- par3d(userMatrix = m, scale = c(1, 2, 3), zoom = 0.5, FOV = 45, cex = 2,
+               family = "serif", font = 2L, mouseMode = c(left = "zoom"), skipRedraw = TRUE)
+  expect_equal(old$FOV, 30)
+  expect_equal(par3d("userMatrix"), m)
+  expect_equal(par3d("scale"), c(1, 2, 3))
+  expect_equal(par3d("zoom"), 0.5)
+  expect_equal(par3d("FOV"), 45)
+  expect_equal(par3d("cex"), 2)
+  expect_equal(par3d("mouseMode")[["left"]], "zoom")
+  expect_true(par3d("skipRedraw"))
+  expect_match(par3d("fontname"), "Serif-Bold")
+  expect_equal(rgl.scene()$viewpoint$zoomFactor, 0.5)
+  par3d(old)
+  expect_equal(par3d("FOV"), 30)
+  expect_equal(par3d("zoom"), 1)
+  expect_equal(par3d("scale"), c(1, 1, 1))
+  expect_equal(par3d("userMatrix"), r3dDefaults$userMatrix)
+  # modelMatrix and projMatrix are rgl.projection()'s.
+  expect_equal(par3d("modelMatrix"), rgl.projection()$model)
+  expect_equal(par3d("projMatrix"), rgl.projection()$proj)
+  expect_equal(par3d("bbox"), c(-1, 1, -1, 1, -1, 1))
+  expect_equal(par3d("activeSubscene"), currentSubscene3d())
+})
+
+test_that("par3d() errors name the parameter and change nothing", {
+  local_device3d()
+  before <- rgl.scene()$viewpoint
+  expect_error(par3d(FOV = 45, zoom = -1), "'zoom'")
+  expect_error(par3d(userMatrix = diag(3)), "'userMatrix'")
+  expect_error(par3d(scale = c(1, 0, 1)), "'scale'")
+  expect_error(par3d(bbox = 1:6), "'bbox' is read-only")
+  expect_error(par3d(sparkle = 1), "'sparkle'")
+  expect_error(par3d(mouseMode = "wiggle"), "'mouseMode'")
+  expect_equal(rgl.scene()$viewpoint, before)
+  expect_warning(par3d(windowRect = c(0, 0, 100, 100)), "'windowRect'")
+})
+
+test_that("view3d(theta, phi) is rgl's user matrix and gives rgl.viewpoint()'s camera", {
+  local_device3d()
+  triangles3d(c(0, 1, 0), c(0, 0, 1), c(0, 0, 0))
+  view3d(theta = 40, phi = 25, fov = 50)
+  expect_equal(par3d("userMatrix"), rglvtk:::orbit_matrix(40, 25))
+  expect_equal(par3d("FOV"), 50)
+  expect_equal(par3d("zoom"), 1)
+  p3d <- rgl.projection()
+  rgl.viewpoint(theta = 40, phi = 25, fov = 50)
+  expect_equal(par3d("userMatrix"), rglvtk:::orbit_matrix(40, 25))
+  expect_equal(rgl.projection()$proj, p3d$proj)
+  expect_equal(rgl.projection()$model %*% c(0.3, 0.2, 0.1, 1),
+               p3d$model %*% c(0.3, 0.2, 0.1, 1))
+  view3d(userMatrix = diag(4), zoom = 0.25)
+  expect_equal(par3d("userMatrix"), diag(4))
+  expect_equal(par3d("zoom"), 0.25)
+  expect_warning(view3d(phi = 120), "'phi'")
+  expect_error(view3d(zoom = 0), "'zoom'")
+})
+
+test_that("clear3d() clears shapes, puts the material back, and the viewpoint on request", {
+  local_device3d()
+  points3d(1, 1, 1)
+  material3d(color = "red")
+  par3d(FOV = 10, userMatrix = diag(4))
+  clear3d()
+  expect_equal(nrow(ids3d()), 0L)
+  expect_equal(material3d("color"), "#000000")
+  expect_equal(par3d("FOV"), 10)
+  clear3d("viewpoint")
+  expect_equal(par3d("FOV"), 30)
+  expect_equal(par3d("userMatrix"), r3dDefaults$userMatrix)
+  clear3d("lights")
+  expect_equal(nrow(rgl.scene()$lights), 0L)
+  light3d()
+  expect_equal(rgl.scene()$lights$phi, 15)
+  bg3d("black")
+  clear3d("background")
+  expect_equal(rgl.scene()$background$color, c(1, 1, 1))
+  expect_error(clear3d("everything"), "'type'")
+})
+
+test_that("getr3dDefaults() merges a global r3dDefaults", {
+  expect_equal(getr3dDefaults("FOV"), 30)
+  assign("r3dDefaults", list(FOV = 10, material = list(lit = FALSE)), envir = globalenv())
+  on.exit(rm("r3dDefaults", envir = globalenv()))
+  expect_equal(getr3dDefaults("FOV"), 10)
+  expect_equal(getr3dDefaults("material"), list(color = "black", fog = TRUE, lit = FALSE))
+})
+
+test_that("snapshot3d() writes a PNG; webshot and a new size are notes, not failures", {
+  local_device3d()
+  spheres3d(0, 0, 0)
+  f <- tempfile(fileext = ".png")
+  expect_equal(snapshot3d(f), f)
+  expect_equal(dim(png::readPNG(f))[1:2], c(64L, 64L))
+  expect_message(snapshot3d(f, webshot = TRUE), "WebGL")
+  expect_warning(snapshot3d(f, width = 100), "'width'")
+})
+
+test_that("the *3d functions open a device the rgl 1.x way when none is open", {
+  close_all()
+  id <- points3d(0, 0, 0)
+  on.exit(close_all())
+  expect_equal(rgl.scene()$background$color, c(1, 1, 1))
+  expect_equal(material3d("color"), "#000000")
+})
+
+test_that("the rgl.* and *3d layers share one scene", {
+  local_device3d()
+  a <- rgl.points(0, 0, 0)
+  b <- points3d(1, 1, 1)
+  expect_equal(ids3d()$id, c(a, b))
+  rgl.viewpoint(theta = 10, phi = 5)
+  expect_equal(par3d("userMatrix"), rglvtk:::orbit_matrix(10, 5))
+  rgl.clear()
+  expect_equal(nrow(ids3d()), 0L)
+})
