@@ -35,7 +35,13 @@ changed in a peel (0 to 0.5; 0 is exact).}
 `ssaa` times larger, point sizes, line widths and text with them, and
 averaged down; shown windows draw without it).}
 
-\item{ssaa}{Supersampling factor, 2 to 4.}
+\item{ssaa}{Supersampling factor, 2 to 4. A snapshot uses less when the
+large frame would exceed what the GL renders (`GL_MAX_RENDERBUFFER_SIZE`,
+`GL_MAX_VIEWPORT_DIMS`, `GL_MAX_TEXTURE_SIZE`: 16384 pixels a side under
+llvmpipe, so 3x stops at 5461 x 5461) or the memory available (about 32
+bytes a pixel of the large frame), with a warning naming `ssaa` at
+`rgl.open()`, `rgl.quality()` or the snapshot; the large frame is read
+back in bands, and the GL's buffers shrink back after the snapshot.}
 
 \item{spheres}{`"imposter"` (exact, ray-cast per pixel) or `"mesh"`.}
 

@@ -1,12 +1,16 @@
 #include "device/Device.h"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <sys/stat.h>
 
+#include "base/Memory.h"
+#include "base/Messages.h"
 #include "device/AtomicFile.h"
 #include "device/Png.h"
+#include "device/Supersampling.h"
 #include "vtk/CameraMatrices.h"
 
 namespace rglvtk {
@@ -57,6 +61,8 @@ Device::Device(int id, std::shared_ptr<XDisplay> display, int width, int height,
 }
 
 Device::~Device() = default;
+
+Device::ReleaseOnClose::~ReleaseOnClose() { releaseFreeMemory(); }
 
 void Device::requireAlive() const {
   if (!display_->alive()) {
@@ -130,44 +136,82 @@ void Device::setQuality(const model::Quality& quality) {
   quality_ = quality;
   renderer_.setQuality(quality);
   changed();
+  // Said now (rgl.open(), rgl.quality()) rather than at the first snapshot.
+  ssaaWarning_.clear();
+  if (quality_.antialias == model::Quality::AntiAlias::Ssaa && window_.offscreen()) {
+    supersamplingFactor();
+  }
+}
+
+int Device::supersamplingFactor() {
+  int width = 0, height = 0;
+  window_.size(width, height);
+  std::string why;
+  const int factor = device::supersamplingFactor(quality_.ssaaFactor, width, height,
+                                                 window_.maxFrameSize(), availableMemory(), why);
+  if (!why.empty() && why != ssaaWarning_) pushMessage(why);
+  ssaaWarning_ = why;
+  return factor;
 }
 
 std::vector<unsigned char> Device::supersampled(int factor, int& width, int& height) {
   // Render k times larger (offscreen, so the window does not change on
-  // screen), with pixel sizes scaled to match, and average k x k blocks.
+  // screen), with pixel sizes scaled to match, and average k x k blocks,
+  // reading the large frame back in bands: only the result is held whole.
   frameCurrent_ = false;  // the framebuffer is about to hold the large frame
   window_.size(width, height);
+  std::vector<unsigned char> rgb(static_cast<std::size_t>(width) * height * 3);
   struct Restore {
     Device& d;
     int w, h;
     ~Restore() {
       d.renderer_.setPixelScale(1.0);
-      d.window_.setSize(w, h);
+      d.window_.setFrameSize(w, h);
       d.sync();
+      // Rendering at the window's size shrinks the GL's buffers back to it
+      // now (they follow the size only when next drawn); the frame is then
+      // the current scene's.
+      d.window_.render();
+      d.frameCurrent_ = true;
+      releaseFreeMemory();
     }
   } restore{*this, width, height};
-  window_.setSize(width * factor, height * factor);
+  window_.setFrameSize(width * factor, height * factor);
   renderer_.setPixelScale(factor);
   sync();
   window_.render();
   int bigW = 0, bigH = 0;
-  const std::vector<unsigned char> big = window_.readPixels(bigW, bigH);
+  window_.size(bigW, bigH);
   if (bigW != width * factor || bigH != height * factor) {
     throw std::runtime_error("the supersampled frame has the wrong size");
   }
-  std::vector<unsigned char> rgb(static_cast<std::size_t>(width) * height * 3);
+  // Bands of whole output rows, about 16 MB of the large frame each.
+  const std::size_t bigRow = static_cast<std::size_t>(bigW) * 3;
+  const int bandRows = static_cast<int>(
+      std::max<std::size_t>(1, (std::size_t{16} << 20) / (bigRow * factor)));
+  std::vector<unsigned char> band(bigRow * factor * static_cast<std::size_t>(bandRows));
+  std::vector<int> sums(static_cast<std::size_t>(width) * 3);
   const int n = factor * factor;
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      for (int c = 0; c < 3; ++c) {
-        int sum = 0;
-        for (int dy = 0; dy < factor; ++dy) {
-          const unsigned char* row =
-              big.data() + (static_cast<std::size_t>(y * factor + dy) * bigW + x * factor) * 3;
-          for (int dx = 0; dx < factor; ++dx) sum += row[dx * 3 + c];
+  for (int y0 = 0; y0 < height; y0 += bandRows) {
+    const int rows = std::min(bandRows, height - y0);
+    window_.readRows(y0 * factor, rows * factor, band.data());
+    for (int y = 0; y < rows; ++y) {
+      std::fill(sums.begin(), sums.end(), 0);
+      for (int dy = 0; dy < factor; ++dy) {
+        const unsigned char* row = band.data() + static_cast<std::size_t>(y * factor + dy) * bigRow;
+        for (int x = 0; x < width; ++x) {
+          for (int dx = 0; dx < factor; ++dx) {
+            const unsigned char* p = row + static_cast<std::size_t>(x * factor + dx) * 3;
+            int* s = &sums[static_cast<std::size_t>(x) * 3];
+            s[0] += p[0];
+            s[1] += p[1];
+            s[2] += p[2];
+          }
         }
-        rgb[(static_cast<std::size_t>(y) * width + x) * 3 + c] =
-            static_cast<unsigned char>((sum + n / 2) / n);
+      }
+      unsigned char* out = rgb.data() + static_cast<std::size_t>(y0 + y) * width * 3;
+      for (std::size_t i = 0; i < sums.size(); ++i) {
+        out[i] = static_cast<unsigned char>((sums[i] + n / 2) / n);
       }
     }
   }
@@ -178,8 +222,11 @@ void Device::snapshot(const std::string& path, int compression) {
   requireAlive();
   int width = 0, height = 0;
   std::vector<unsigned char> rgb;
-  if (quality_.antialias == model::Quality::AntiAlias::Ssaa && window_.offscreen()) {
-    rgb = supersampled(quality_.ssaaFactor, width, height);
+  const int factor = quality_.antialias == model::Quality::AntiAlias::Ssaa && window_.offscreen()
+                         ? supersamplingFactor()
+                         : 1;
+  if (factor > 1) {
+    rgb = supersampled(factor, width, height);
   } else {
     currentFrame();
     rgb = window_.readPixels(width, height);

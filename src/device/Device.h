@@ -91,7 +91,15 @@ class Device {
   // Renders unless the offscreen frame already shows the current scene.
   void currentFrame();
   std::vector<unsigned char> supersampled(int factor, int& width, int& height);
+  // The supersampling factor snapshots can use now (1: none); warns once
+  // for each reduced factor and size.
+  int supersamplingFactor();
 
+  // Destroyed last, after the window and its GL buffers: gives the freed
+  // heap back to the system when a device closes.
+  struct ReleaseOnClose {
+    ~ReleaseOnClose();
+  } releaseOnClose_;
   int id_;
   std::shared_ptr<XDisplay> display_;  // first member: outlives the window
   model::Scene scene_;
@@ -102,6 +110,8 @@ class Device {
   // The offscreen framebuffer holds the current scene as last rendered:
   // a snapshot need not render it again.
   bool frameCurrent_ = false;
+  // The last warning about a reduced supersampling factor, not repeated.
+  std::string ssaaWarning_;
 };
 
 }  // namespace device

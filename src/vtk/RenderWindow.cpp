@@ -5,6 +5,8 @@
 
 #include <vtkFloatArray.h>
 #include <vtkNew.h>
+#include <vtkOpenGLState.h>
+#include <vtk_glew.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
 #include <vtkSmartPointer.h>
@@ -19,6 +21,7 @@ namespace vtk {
 struct RenderWindow::Impl {
   vtkSmartPointer<vtkXOpenGLRenderWindow> window;
   bool offscreen = false;
+  int maxFrameSize = -1;  // not yet queried
 };
 
 RenderWindow::RenderWindow(void* xDisplay, int width, int height, bool offscreen,
@@ -85,6 +88,46 @@ std::vector<unsigned char> RenderWindow::readPixels(int& width, int& height) {
   return rgb;
 }
 
+void RenderWindow::readRows(int y, int rows, unsigned char* out) {
+  const int* size = impl_->window->GetSize();
+  const int width = size[0];
+  if (width <= 0 || y < 0 || rows <= 0 || y + rows > size[1]) {
+    throw std::invalid_argument("the rows lie outside the window");
+  }
+  const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(rows) * 3u;
+  vtkNew<vtkUnsignedCharArray> data;
+  data->SetNumberOfComponents(3);
+  data->SetArray(out, static_cast<vtkIdType>(n), 1);
+  if (impl_->window->GetPixelData(0, y, width - 1, y + rows - 1, 0, data, 0) == VTK_ERROR) {
+    throw std::runtime_error("reading the rendered pixels back failed");
+  }
+  if (data->GetPointer(0) != out) {
+    if (static_cast<std::size_t>(data->GetNumberOfValues()) < n) {
+      throw std::runtime_error("the pixel read-back returned too few values");
+    }
+    std::copy(data->GetPointer(0), data->GetPointer(0) + n, out);
+  }
+}
+
+int RenderWindow::maxFrameSize() {
+  if (impl_->maxFrameSize >= 0) return impl_->maxFrameSize;
+  vtkXOpenGLRenderWindow* w = impl_->window;
+  w->MakeCurrent();
+  vtkOpenGLState* state = w->GetState();
+  if (state == nullptr) return 0;
+  GLint renderbuffer = 0, texture = 0;
+  GLint viewport[2] = {0, 0};
+  state->vtkglGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &renderbuffer);
+  state->vtkglGetIntegerv(GL_MAX_TEXTURE_SIZE, &texture);
+  state->vtkglGetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport);
+  int limit = 0;
+  for (GLint v : {renderbuffer, texture, viewport[0], viewport[1]}) {
+    if (v > 0) limit = limit == 0 ? v : std::min(limit, static_cast<int>(v));
+  }
+  impl_->maxFrameSize = limit;
+  return limit;
+}
+
 namespace {
 
 void checkBlock(vtkRenderWindow* w, int x, int y, int width, int height) {
@@ -124,6 +167,14 @@ std::vector<float> RenderWindow::readDepth(int x, int y, int width, int height) 
 }
 
 void RenderWindow::setSize(int width, int height) { impl_->window->SetSize(width, height); }
+
+void RenderWindow::setFrameSize(int width, int height) {
+  if (impl_->offscreen) {
+    impl_->window->SetSizeNoXResize(width, height);
+  } else {
+    impl_->window->SetSize(width, height);
+  }
+}
 
 void RenderWindow::size(int& width, int& height) const {
   const int* s = impl_->window->GetSize();

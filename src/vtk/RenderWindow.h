@@ -29,6 +29,14 @@ class RenderWindow {
 
   // The rendered frame as tightly packed RGB rows, bottom row first.
   std::vector<unsigned char> readPixels(int& width, int& height);
+  // `rows` whole rows of the rendered frame from row `y` (bottom first) into
+  // `out` (width * rows * 3 bytes), tightly packed RGB: a band of a frame too
+  // large to hold twice.
+  void readRows(int y, int rows, unsigned char* out);
+  // The largest frame side the GL can render offscreen: the least of
+  // GL_MAX_RENDERBUFFER_SIZE, GL_MAX_VIEWPORT_DIMS and GL_MAX_TEXTURE_SIZE
+  // (queried once; 0 if the GL would not say).
+  int maxFrameSize();
   // A block of the rendered frame, `width` x `height` pixels from (x, y)
   // (bottom-left origin), inside the window: RGBA bytes, or depth values in
   // [0, 1] (1 where nothing was drawn); rows bottom first.
@@ -36,6 +44,10 @@ class RenderWindow {
   std::vector<float> readDepth(int x, int y, int width, int height);
 
   void setSize(int width, int height);
+  // The size of the frame VTK renders offscreen, leaving the (hidden) X
+  // window as it is: a supersampled frame then costs no X drawable of its
+  // size. Offscreen windows only; setSize() for the others.
+  void setFrameSize(int width, int height);
   void size(int& width, int& height) const;
   // The X server already resized the window; only tell VTK.
   void noteResized(int width, int height);
