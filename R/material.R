@@ -24,6 +24,10 @@
 #'   vertex, as RGL shipped it; the thesis prints the first).
 #' @param texture Path of a PNG file (a regular file), or `NULL`. Spheres, surfaces, sprites and the
 #'   background sphere take it; points, lines, triangles and quads ignore it.
+#'   A file is decoded once for every shape that uses it (again only when the
+#'   file changes), and shapes with the same file, textype and filters share
+#'   one texture in the GL. The size the file declares is checked against the
+#'   memory available before it is decoded.
 #' @param front,back How the front (counter-clockwise) and back sides of faces
 #'   are drawn: `"fill"`, `"line"`, `"point"` or `"cull"` (not drawn); the
 #'   longer `"filled"`, `"lines"`, `"points"`, `"culled"` and any unique

@@ -44,7 +44,11 @@ fills each face with its last vertex's colour (OpenGL's provoking
 vertex, as RGL shipped it; the thesis prints the first).}
 
 \item{texture}{Path of a PNG file (a regular file), or `NULL`. Spheres, surfaces, sprites and the
-background sphere take it; points, lines, triangles and quads ignore it.}
+background sphere take it; points, lines, triangles and quads ignore it.
+A file is decoded once for every shape that uses it (again only when the
+file changes), and shapes with the same file, textype and filters share
+one texture in the GL. The size the file declares is checked against the
+memory available before it is decoded.}
 
 \item{front, back}{How the front (counter-clockwise) and back sides of faces
 are drawn: `"fill"`, `"line"`, `"point"` or `"cull"` (not drawn); the

@@ -10,6 +10,7 @@
 
 #include <sys/stat.h>
 
+#include "base/Memory.h"
 #include "device/AtomicFile.h"
 
 namespace rglvtk {
@@ -142,6 +143,17 @@ std::shared_ptr<const model::Image> readPng(const std::string& path) {
   if (image.width == 0 || image.height == 0 || image.width > 16384 || image.height > 16384) {
     png_image_free(&image);
     throw std::invalid_argument("the texture '" + path + "' must be between 1 and 16384 pixels wide and high");
+  }
+  // The size the file declares, checked before decoding: a small file may
+  // declare a huge image. Per pixel: the decoded RGBA, its conversion for
+  // the textype and the GL driver's copy with its mipmap levels.
+  try {
+    requireMemory(14.0 * image.width * image.height,
+                  "the texture '" + path + "' (" + std::to_string(image.width) + " x " +
+                      std::to_string(image.height) + " pixels) and its copies");
+  } catch (...) {
+    png_image_free(&image);
+    throw;
   }
   auto out = std::make_shared<model::Image>();
   out->width = static_cast<int>(image.width);

@@ -2,15 +2,63 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <map>
+#include <mutex>
+#include <utility>
 
 namespace rglvtk {
 namespace model {
 
+namespace {
+
+std::shared_ptr<Image> convert(const Image& in, TexType type);
+
+// Conversions already made, by source image and textype, so that every
+// shape textured from one file with one textype shares one image. Weak
+// references: the cache keeps nothing alive; an entry counts only while its
+// source is the image it was made from (an address may be reused).
+struct Converted {
+  std::weak_ptr<const Image> source;
+  std::weak_ptr<const Image> image;
+};
+std::mutex convertedMutex;
+std::map<std::pair<const Image*, TexType>, Converted> converted;
+
+}  // namespace
+
 std::shared_ptr<const Image> textureImage(const std::shared_ptr<const Image>& file,
                                           TexType type) {
   if (!file) return nullptr;
-  const Image& in = *file;
-  if (type == TexType::Rgba && in.channels == 4) return file;  // as it is
+  if (type == TexType::Rgba && file->channels == 4) return file;  // as it is
+  const auto key = std::make_pair(file.get(), type);
+  {
+    std::lock_guard<std::mutex> lock(convertedMutex);
+    auto it = converted.find(key);
+    if (it != converted.end() && it->second.source.lock() == file) {
+      if (auto image = it->second.image.lock()) return image;
+    }
+  }
+  // The conversion keeps its source alive (an aliasing pointer): while a
+  // shape uses it, the file's decoded image stays cached too
+  // (device/TextureCache.h), and the next shape finds both.
+  struct Held {
+    std::shared_ptr<const Image> source;
+    std::shared_ptr<Image> image;
+  };
+  auto held = std::make_shared<Held>(Held{file, convert(*file, type)});
+  std::shared_ptr<const Image> out(held, held->image.get());
+  std::lock_guard<std::mutex> lock(convertedMutex);
+  for (auto it = converted.begin(); it != converted.end();) {
+    it = it->second.image.expired() || it->second.source.expired() ? converted.erase(it)
+                                                                   : std::next(it);
+  }
+  converted[key] = Converted{file, out};
+  return out;
+}
+
+namespace {
+
+std::shared_ptr<Image> convert(const Image& in, TexType type) {
   auto out = std::make_shared<Image>();
   out->width = in.width;
   out->height = in.height;
@@ -36,6 +84,8 @@ std::shared_ptr<const Image> textureImage(const std::shared_ptr<const Image>& fi
   }
   return out;
 }
+
+}  // namespace
 
 bool translucentTexels(const Image& image) {
   const std::size_t n = image.rgba.size();

@@ -1,5 +1,8 @@
 #include "vtk/Texture.h"
 
+#include <map>
+#include <tuple>
+
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
@@ -7,6 +10,7 @@
 #include <vtkPointData.h>
 #include <vtkTextureObject.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtkWeakPointer.h>
 
 #include "model/TextureImage.h"
 
@@ -63,11 +67,44 @@ class FilteredTexture : public vtkOpenGLTexture {
 
 vtkStandardNewMacro(FilteredTexture);
 
+// Textures already made, by image and filters: shapes textured with one
+// image share one VTK texture, and with it one copy in the GL. Weak
+// references: the actors keep a texture alive, the shapes its image; an
+// entry counts only while its image is the one it was made from.
+using TextureKey = std::tuple<const model::Image*, int, int, bool>;
+struct SharedTexture {
+  std::weak_ptr<const model::Image> image;
+  vtkWeakPointer<vtkTexture> texture;
+};
+std::map<TextureKey, SharedTexture> sharedTextures;
+
+vtkSmartPointer<vtkTexture> newTexture(const std::shared_ptr<const model::Image>& image,
+                                       const model::Material& material);
+
 }  // namespace
 
 vtkSmartPointer<vtkTexture> makeTexture(const std::shared_ptr<const model::Image>& image,
                                         const model::Material& material) {
   if (!image || image->width <= 0 || image->height <= 0) return nullptr;
+  // Rendering is single-threaded (R's thread): no lock.
+  const TextureKey key{image.get(), toVtkFilter(model::effectiveMinFilter(material)),
+                       toVtkFilter(material.texmagfilter), model::usesMipmaps(material)};
+  auto it = sharedTextures.find(key);
+  if (it != sharedTextures.end() && it->second.image.lock() == image && it->second.texture) {
+    return vtkSmartPointer<vtkTexture>(it->second.texture.GetPointer());
+  }
+  vtkSmartPointer<vtkTexture> texture = newTexture(image, material);
+  for (auto e = sharedTextures.begin(); e != sharedTextures.end();) {
+    e = e->second.image.expired() || !e->second.texture ? sharedTextures.erase(e) : std::next(e);
+  }
+  sharedTextures[key] = SharedTexture{image, vtkWeakPointer<vtkTexture>(texture.GetPointer())};
+  return texture;
+}
+
+namespace {
+
+vtkSmartPointer<vtkTexture> newTexture(const std::shared_ptr<const model::Image>& image,
+                                       const model::Material& material) {
   vtkNew<vtkImageData> pixels;
   pixels->SetDimensions(image->width, image->height, 1);
   vtkNew<vtkUnsignedCharArray> rgba;
@@ -89,6 +126,8 @@ vtkSmartPointer<vtkTexture> makeTexture(const std::shared_ptr<const model::Image
   texture->setFilters(toVtkFilter(minFilter), toVtkFilter(material.texmagfilter));
   return texture;
 }
+
+}  // namespace
 
 }  // namespace vtk
 }  // namespace rglvtk
