@@ -3,11 +3,15 @@
 #' Adds spheres with centres `x, y, z` to the current device's scene (a
 #' device is opened if none is). `radius`, `color` and `alpha` are recycled,
 #' one value per sphere. A sphere with a missing or infinite centre or radius
-#' is dropped. The scene's bounds, which the view frames, include the radii.
+#' is dropped; so, with a warning, is one whose centre or radius lies beyond
+#' +-1e35 (see [rgl.points()]). The scene's bounds, which the view frames,
+#' include the radii. About 270 bytes a sphere are needed (420 a sprite):
+#' more than the memory available is an error saying how much.
 #'
 #' Spheres are drawn as exact imposters (each ray-cast per pixel on the GPU:
-#' round at any size, and fast for many spheres). Textured spheres, and
-#' spheres whose front is not `"fill"`, are drawn as meshes of 16 rings and
+#' round at any size, and fast for many spheres). Textured spheres, spheres
+#' whose front is not `"fill"`, and sets reaching beyond +-1e18 (too far for
+#' the imposters' single precision) are drawn as meshes of 16 rings and
 #' 32 segments instead; textures are mapped spherically (the image's width
 #' around the equator, its height from pole to pole).
 #'
@@ -42,7 +46,9 @@ rgl.spheres <- function(x, y = NULL, z = NULL, radius = 1, ...) {
 #' height leaves a hole and nothing else: normals are computed from the quads
 #' that remain. The front of every quad faces up, whichever way `x` and `z`
 #' run. With `smooth = FALSE` each quad takes the colour of its `(i, j)`
-#' corner.
+#' corner. A value beyond +-1e35 counts as missing, with a warning (see
+#' [rgl.points()]). About 190 bytes a grid node are needed: more than the
+#' memory available is an error saying how much.
 #'
 #' A `texture` is mapped onto the x-z plane so that it spans the grid, its
 #' top row at the smallest `z` (far away in the default view).

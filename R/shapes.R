@@ -8,7 +8,16 @@
 #'
 #' A vertex with a missing or infinite coordinate drops only the point,
 #' segment, triangle or quad that uses it; `rgl.scene()` counts what was
-#' dropped.
+#' dropped. So does a coordinate beyond +-1e35, with a warning: the GL
+#' draws in single precision (at most 3.4e38), and such a vertex would take
+#' the view, and the other shapes, with it.
+#'
+#' Before a large shape is built the memory it needs is estimated (about
+#' 160 bytes a vertex, with VTK's and the GL's copies) and compared with the
+#' memory available (MemAvailable, `ulimit -v`, the cgroup's `memory.max`):
+#' a request that cannot fit is an error that says how much it needs
+#' ("5e7 points ('x', 'y', 'z') need about 8.0 GB of memory, ...") and
+#' changes nothing.
 #'
 #' @param x,y,z Coordinates, as [grDevices::xyz.coords()] takes them: three
 #'   vectors, or a matrix, list or data frame in `x`.

@@ -25,7 +25,9 @@ recycled over the nodes in the order of `y`. A quad touching a missing
 height leaves a hole and nothing else: normals are computed from the quads
 that remain. The front of every quad faces up, whichever way `x` and `z`
 run. With `smooth = FALSE` each quad takes the colour of its `(i, j)`
-corner.
+corner. A value beyond +-1e35 counts as missing, with a warning (see
+[rgl.points()]). About 190 bytes a grid node are needed: more than the
+memory available is an error saying how much.
 }
 \details{
 A `texture` is mapped onto the x-z plane so that it spans the grid, its

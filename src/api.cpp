@@ -14,6 +14,7 @@
 #include "device/DeviceManager.h"
 #include "device/EventLoop.h"
 #include "device/Png.h"
+#include "device/TextureCache.h"
 #include "device/XDisplay.h"
 #include "model/AbcLines.h"
 #include "model/Describe.h"
@@ -70,6 +71,19 @@ void requireSameLength(std::initializer_list<R_xlen_t> sizes, const char* names)
     if (n != *sizes.begin()) {
       throw std::invalid_argument(std::string(names) + " must have the same length");
     }
+  }
+}
+
+// std::bad_alloc says only "std::bad_alloc": say what ran out. (Large
+// requests are refused before they start, base/Memory.h; this is for what
+// the estimate missed.)
+template <typename F>
+auto sayingOutOfMemory(const char* what, F f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const std::bad_alloc&) {
+    throw std::runtime_error(std::string("not enough memory for ") + what +
+                             ": an allocation failed (std::bad_alloc)");
   }
 }
 
@@ -281,7 +295,8 @@ void rglvtk_snapshot(std::string filename, int compression) {
   if (compression < -1 || compression > 9) {
     throw std::invalid_argument("'compression' must be an integer from 0 to 9");
   }
-  manager().currentDevice().snapshot(filename, compression);
+  sayingOutOfMemory("the snapshot",
+                    [&] { manager().currentDevice().snapshot(filename, compression); });
 }
 
 // [[Rcpp::export(rng = false)]]
@@ -290,17 +305,19 @@ int rglvtk_shape_add(std::string kind, Rcpp::NumericVector x, Rcpp::NumericVecto
                      Rcpp::List material) {
   PendingEvents drain;
   requireSameLength({x.size(), y.size(), z.size()}, "'x', 'y' and 'z'");
-  return addShape(std::make_shared<const rglvtk::model::PrimitiveShape>(
-      rglvtk::model::PrimitiveShape::fromCoordinates(
-      parse<ShapeKind>(kind, "kind", {ShapeKind::Points, ShapeKind::Lines, ShapeKind::Triangles,
-                           ShapeKind::Quads}),
-      x.begin(), y.begin(), z.begin(), static_cast<std::size_t>(x.size()),
-      toColorSpec(rgb, alpha), toMaterial(material))));
+  const ShapeKind k = parse<ShapeKind>(
+      kind, "kind", {ShapeKind::Points, ShapeKind::Lines, ShapeKind::Triangles, ShapeKind::Quads});
+  return sayingOutOfMemory("the shape", [&] {
+    return addShape(std::make_shared<const rglvtk::model::PrimitiveShape>(
+        rglvtk::model::PrimitiveShape::fromCoordinates(
+            k, x.begin(), y.begin(), z.begin(), static_cast<std::size_t>(x.size()),
+            toColorSpec(rgb, alpha), toMaterial(material))));
+  });
 }
 
 static std::shared_ptr<const rglvtk::model::Image> textureOf(const rglvtk::model::Material& m) {
   if (m.texture.empty()) return nullptr;
-  return rglvtk::device::readPng(m.texture);
+  return rglvtk::device::loadTexture(m.texture);
 }
 
 // Spheres and sprites: centres with a radius, colour and alpha each.
@@ -311,10 +328,12 @@ int addCentredShape(const Rcpp::NumericVector& x, const Rcpp::NumericVector& y,
                     const Rcpp::List& material) {
   requireSameLength({x.size(), y.size(), z.size()}, "'x', 'y' and 'z'");
   const rglvtk::model::Material m = toMaterial(material);
-  auto texture = textureOf(m);  // before the device: a bad file changes nothing
-  return addShape(std::make_shared<const Set>(Set::fromCoordinates(
-      x.begin(), y.begin(), z.begin(), static_cast<std::size_t>(x.size()),
-      std::vector<double>(radius.begin(), radius.end()), toColorSpec(rgb, alpha), m, texture)));
+  return sayingOutOfMemory("the shape", [&] {
+    auto texture = textureOf(m);  // before the device: a bad file changes nothing
+    return addShape(std::make_shared<const Set>(Set::fromCoordinates(
+        x.begin(), y.begin(), z.begin(), static_cast<std::size_t>(x.size()),
+        std::vector<double>(radius.begin(), radius.end()), toColorSpec(rgb, alpha), m, texture)));
+  });
 }
 
 // [[Rcpp::export(rng = false)]]
@@ -381,10 +400,12 @@ int rglvtk_surface_add(Rcpp::NumericVector x, Rcpp::NumericVector z, Rcpp::Numer
     throw std::invalid_argument("'y' must have length(x) * length(z) values");
   }
   const rglvtk::model::Material m = toMaterial(material);
-  auto texture = textureOf(m);
-  return addShape(std::make_shared<const rglvtk::model::Surface>(rglvtk::model::Surface::fromGrid(
-      x.begin(), static_cast<std::size_t>(x.size()), z.begin(), static_cast<std::size_t>(z.size()),
-      y.begin(), toColorSpec(rgb, alpha), m, texture)));
+  return sayingOutOfMemory("the surface", [&] {
+    auto texture = textureOf(m);
+    return addShape(std::make_shared<const rglvtk::model::Surface>(rglvtk::model::Surface::fromGrid(
+        x.begin(), static_cast<std::size_t>(x.size()), z.begin(),
+        static_cast<std::size_t>(z.size()), y.begin(), toColorSpec(rgb, alpha), m, texture)));
+  });
 }
 
 // [[Rcpp::export(rng = false)]]

@@ -5,6 +5,7 @@
 #include <utility>
 #include <stdexcept>
 
+#include "base/Memory.h"
 #include "model/Names.h"
 
 namespace rglvtk {
@@ -33,6 +34,12 @@ void addFaceNormals(DrawnGeometry& g) {
   }
 }
 
+// What one vertex costs once drawn, at its peak during the first render:
+// the model's copy, VTK's cells and arrays, its vertex and index buffers
+// and the GL driver's copies of them (measured with 3e6 vertices: 125 B
+// for points, 139 for lines, 146 for coloured points, 152 for triangles).
+constexpr double kBytesPerVertex = 160;
+
 }  // namespace
 
 std::size_t verticesPerPrimitive(ShapeKind kind) {
@@ -54,6 +61,9 @@ PrimitiveShape PrimitiveShape::fromCoordinates(ShapeKind kind, const double* x, 
                                 name(kind));
   }
   colors.check();
+  requireMemory(kBytesPerVertex * static_cast<double>(n),
+                formatCount(static_cast<double>(n)) +
+                    (kind == ShapeKind::Points ? " points" : " vertices") + " ('x', 'y', 'z')");
   PrimitiveShape s;
   s.kind_ = kind;
   s.material_ = material;
@@ -81,7 +91,7 @@ PrimitiveShape PrimitiveShape::fromCoordinates(ShapeKind kind, const double* x, 
       mx = c[v] > mx ? c[v] : mx;
       sum += c[v] * 0.0;  // NaN if any value is NaN or infinite
     }
-    allFinite = sum == 0 && std::isfinite(mn) && std::isfinite(mx);
+    allFinite = sum == 0 && drawable(mn) && drawable(mx);
     lo[k] = mn;
     hi[k] = mx;
   }
@@ -102,16 +112,21 @@ PrimitiveShape PrimitiveShape::fromCoordinates(ShapeKind kind, const double* x, 
     s.bounds_.hi = {hi[0], hi[1], hi[2]};
     s.bounds_.empty = false;
   } else {
-    // A primitive is kept only if all its vertices are finite.
+    // A primitive is kept only if all its vertices are finite and within
+    // +-kMaxCoordinate (model/geom.h).
     auto finitePrimitive = [&](std::size_t p) {
       for (std::size_t v = p; v < p + per; ++v) {
-        if (!(std::isfinite(x[v]) && std::isfinite(y[v]) && std::isfinite(z[v]))) return false;
+        if (!(drawable(x[v]) && drawable(y[v]) && drawable(z[v]))) return false;
       }
       return true;
     };
     // Count first, so the one allocation is exact.
-    std::size_t kept = 0;
+    std::size_t kept = 0, beyond = 0;
     for (std::size_t p = 0; p < n; p += per) kept += finitePrimitive(p) ? per : 0;
+    for (std::size_t v = 0; v < n; ++v) {
+      beyond += beyondRange(x[v]) || beyondRange(y[v]) || beyondRange(z[v]) ? 1 : 0;
+    }
+    warnBeyondRange(beyond, beyond == 1 ? "vertex" : "vertices", "'x', 'y', 'z'");
     s.dropped_ = (n - kept) / per;
     xyz.reserve(3 * kept);
     if (!uniform) rgba.reserve(4 * kept);

@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "base/Memory.h"
 #include "model/TextureImage.h"
 
 namespace rglvtk {
@@ -23,6 +24,14 @@ Surface Surface::fromGrid(const double* x, std::size_t nx, const double* z, std:
   if (nx * nz > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
     throw std::invalid_argument("the surface grid has too many nodes");
   }
+  // What one grid node costs once drawn, at its peak during the first
+  // render: positions, normals, quads, the model's work arrays and VTK's
+  // and the GL driver's buffers (measured on a 1732 x 1732 grid: 172 B,
+  // 180 B with colours).
+  constexpr double kBytesPerNode = 190;
+  const double nodes = static_cast<double>(nx) * static_cast<double>(nz);
+  requireMemory(kBytesPerNode * nodes, "a " + std::to_string(nx) + " x " + std::to_string(nz) +
+                                           " surface's " + formatCount(nodes) + " nodes ('y')");
   Surface s;
   s.kind_ = ShapeKind::Surface;
   s.material_ = material;
@@ -40,7 +49,7 @@ Surface Surface::fromGrid(const double* x, std::size_t nx, const double* z, std:
   auto strictlyMonotone = [](const double* v, std::size_t n) {
     bool up = true, down = true;
     for (std::size_t k = 0; k < n; ++k) {
-      if (!std::isfinite(v[k])) return false;
+      if (!drawable(v[k])) return false;
       if (k > 0) {
         up = up && v[k] > v[k - 1];
         down = down && v[k] < v[k - 1];
@@ -56,33 +65,38 @@ Surface Surface::fromGrid(const double* x, std::size_t nx, const double* z, std:
   double fill = 0.0;
   bool anyFinite = false;
   for (std::size_t k = 0; k < n; ++k) {
-    if (std::isfinite(y[k]) && (!anyFinite || y[k] < fill)) {
+    if (drawable(y[k]) && (!anyFinite || y[k] < fill)) {
       fill = y[k];
       anyFinite = true;
     }
   }
   double xFill = 0.0, zFill = 0.0;
-  for (std::size_t i = 0; i < nx; ++i) if (std::isfinite(x[i])) { xFill = x[i]; break; }
-  for (std::size_t j = 0; j < nz; ++j) if (std::isfinite(z[j])) { zFill = z[j]; break; }
+  for (std::size_t i = 0; i < nx; ++i) if (drawable(x[i])) { xFill = x[i]; break; }
+  for (std::size_t j = 0; j < nz; ++j) if (drawable(z[j])) { zFill = z[j]; break; }
 
   positions.resize(3 * n);
   for (std::size_t j = 0; j < nz; ++j) {
     for (std::size_t i = 0; i < nx; ++i) {
       const std::size_t k = node(i, j);
-      positions[3 * k] = std::isfinite(x[i]) ? x[i] : xFill;
-      positions[3 * k + 1] = std::isfinite(y[k]) ? y[k] : fill;
-      positions[3 * k + 2] = std::isfinite(z[j]) ? z[j] : zFill;
+      positions[3 * k] = drawable(x[i]) ? x[i] : xFill;
+      positions[3 * k + 1] = drawable(y[k]) ? y[k] : fill;
+      positions[3 * k + 2] = drawable(z[j]) ? z[j] : zFill;
     }
   }
 
-  // Quads with four finite corners, turned to face up. Node tests and the
-  // bounds are done once per node, not once per quad corner.
+  // Quads with four finite corners within +-kMaxCoordinate (model/geom.h),
+  // turned to face up. Node tests and the bounds are done once per node, not
+  // once per quad corner.
   std::vector<unsigned char> finite(n), used(n, 0);
+  std::size_t beyond = 0;
   for (std::size_t j = 0; j < nz; ++j) {
     for (std::size_t i = 0; i < nx; ++i) {
-      finite[node(i, j)] = std::isfinite(x[i]) && std::isfinite(z[j]) && std::isfinite(y[node(i, j)]);
+      const std::size_t k = node(i, j);
+      finite[k] = drawable(x[i]) && drawable(z[j]) && drawable(y[k]);
+      beyond += beyondRange(x[i]) || beyondRange(z[j]) || beyondRange(y[k]) ? 1 : 0;
     }
   }
+  warnBeyondRange(beyond, beyond == 1 ? "grid node" : "grid nodes", "'x', 'y', 'z'");
   // Quad (i, j)'s unit normal at i + (nx - 1) * j; zero where dropped.
   const std::size_t cellsX = nx - 1;
   std::vector<Vec3> quadNormals(cellsX * (nz - 1), Vec3{0, 0, 0});

@@ -4,8 +4,17 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "base/Messages.h"
+
 namespace rglvtk {
 namespace model {
+
+void warnBeyondRange(std::size_t count, const std::string& items, const std::string& arguments) {
+  if (count == 0) return;
+  pushMessage(std::to_string(count) + " " + items + " beyond +-1e35 in " + arguments +
+              " dropped (the GL draws in single precision)");
+}
+
 namespace {
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
 

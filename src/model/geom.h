@@ -2,6 +2,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <string>
 
 // Small geometry helpers of the model: bounds, vectors, rotations, normals.
 
@@ -9,6 +10,23 @@ namespace rglvtk {
 namespace model {
 
 using Vec3 = std::array<double, 3>;
+
+// The largest |coordinate| (and size: radius, sprite size) the model draws.
+// Far beyond it the squares of distances, and with them the camera's
+// frustum and the bounds' radius, overflow a double: a point at 1e308 took
+// the camera, and every shape, with it. Before that the GL, which draws in
+// single precision (at most 3.4e38), draws nothing: a scene 1e37 across
+// still renders, a mesh sphere of radius 1e100 rendered black. Such
+// vertices and items are dropped like non-finite ones, with a warning.
+constexpr double kMaxCoordinate = 1e35;
+// Finite and within +-kMaxCoordinate.
+inline bool drawable(double v) { return std::fabs(v) <= kMaxCoordinate; }
+// Finite but beyond +-kMaxCoordinate: dropped with a warning (non-finite
+// values, R's NA, are dropped silently, as in RGL).
+inline bool beyondRange(double v) { return std::isfinite(v) && !drawable(v); }
+// Queues the warning "<count> <items> beyond +-1e35 in <arguments> dropped"
+// (raised in R after the call) when count > 0.
+void warnBeyondRange(std::size_t count, const std::string& items, const std::string& arguments);
 
 inline Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 inline Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }

@@ -1,5 +1,8 @@
 #include "vtk/SphereGeometry.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <cmath>
 
 #include <vtkCellArray.h>
@@ -82,8 +85,16 @@ ShapeDrawing imposters(const model::SphereSet& s) {
 
 ShapeDrawing sphereDrawing(const model::SphereSet& spheres, const model::Quality& quality,
                            const model::DrawContext& context) {
+  // The imposters' shaders square radii and distances in single precision
+  // (at most 3.4e38): spheres farther out than 1e18 are drawn as meshes,
+  // which the GL draws up to the model's limit (model::kMaxCoordinate).
+  const model::Bounds& b = spheres.bounds();
+  const bool nearEnough = b.empty || (std::max({std::fabs(b.lo[0]), std::fabs(b.lo[1]),
+                                                std::fabs(b.lo[2]), std::fabs(b.hi[0]),
+                                                std::fabs(b.hi[1]), std::fabs(b.hi[2])}) <= 1e18);
   const bool imposterOk = quality.spheres == model::Quality::Spheres::Imposter &&
-                          !spheres.texture() && spheres.material().front == model::FaceStyle::Fill;
+                          !spheres.texture() && spheres.material().front == model::FaceStyle::Fill &&
+                          nearEnough;
   return imposterOk ? imposters(spheres) : geometryDrawing(spheres.drawn(context));
 }
 
