@@ -140,12 +140,14 @@ rgl.bg <- function(sphere = FALSE, fogtype = "none", color = c("black", "white")
 #' Per axis, ticks are at the values `at` (labelled `lab`, or the values), or
 #' at the multiples of `unit` > 0, or `len` ticks evenly over the extent;
 #' values outside the box, `NA` and duplicates are dropped, and a unit that
-#' would make more than 100 ticks falls back to `len` with a warning. Tick
+#' would make more than 100 ticks falls back to `len` with a warning. `at`
+#' holds at most 1000 values per axis (more is an error naming `xat`, `yat`
+#' or `zat`). Tick
 #' length: the radius of the box's bounding sphere divided by `marklen` when
 #' `marklen.rel`, else `marklen` in data units. The view frames the box with
 #' room for its ticks and labels.
 #'
-#' @param xat,yat,zat Tick values, or `NULL`.
+#' @param xat,yat,zat Tick values (at most 1000 per axis), or `NULL`.
 #' @param xlab,ylab,zlab Labels for `at`, or `NULL` for the values.
 #' @param xunit,yunit,zunit Tick spacing; 0 for none.
 #' @param xlen,ylen,zlen Number of evenly spaced ticks (0 to 100).
@@ -175,10 +177,18 @@ rgl.bbox <- function(xat = NULL, xlab = NULL, xunit = 0, xlen = 5,
                      material$color, material$alpha, material, font_file(), text_size()))
 }
 
+# Tick values per axis: each is drawn and labelled (as rgl.texts() would),
+# so far more than fit on an axis only cost time.
+max_tick_values <- 1000L
+
 bbox_axis <- function(at, lab, unit, len, axis) {
   name <- function(what) paste0(axis, what)
   if (!is.null(at) && (!is.numeric(at) || length(at) == 0L)) {
     stop_arg(name("at"), "must be numeric tick values or NULL")
+  }
+  if (length(at) > max_tick_values) {
+    stop_arg(name("at"), sprintf("must have at most %d tick values, not %d", max_tick_values,
+                                 length(at)))
   }
   if (!is.null(lab)) {
     if (is.null(at)) stop_arg(name("lab"), sprintf("needs '%s'", name("at")))

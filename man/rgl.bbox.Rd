@@ -23,7 +23,7 @@ rgl.bbox(
 )
 }
 \arguments{
-\item{xat, yat, zat}{Tick values, or `NULL`.}
+\item{xat, yat, zat}{Tick values (at most 1000 per axis), or `NULL`.}
 
 \item{xlab, ylab, zlab}{Labels for `at`, or `NULL` for the values.}
 
@@ -49,7 +49,9 @@ nearest the viewer -- chosen again whenever the view turns (thesis section
 Per axis, ticks are at the values `at` (labelled `lab`, or the values), or
 at the multiples of `unit` > 0, or `len` ticks evenly over the extent;
 values outside the box, `NA` and duplicates are dropped, and a unit that
-would make more than 100 ticks falls back to `len` with a warning. Tick
+would make more than 100 ticks falls back to `len` with a warning. `at`
+holds at most 1000 values per axis (more is an error naming `xat`, `yat`
+or `zat`). Tick
 length: the radius of the box's bounding sphere divided by `marklen` when
 `marklen.rel`, else `marklen` in data units. The view frames the box with
 room for its ticks and labels.
