@@ -1,10 +1,10 @@
 #include "vtk/BBoxActor.h"
 
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include <vtkActor.h>
-#include <vtkBillboardTextActor3D.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkFloatArray.h>
@@ -16,7 +16,6 @@
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
-#include <vtkTextProperty.h>
 
 #include "model/Primitive.h"
 #include "base/Messages.h"
@@ -40,7 +39,8 @@ struct BBoxActor::Impl {
   model::Color fogColor{0, 0, 0, 1};
   vtkSmartPointer<vtkActor> ticks;
   vtkSmartPointer<vtkPolyData> tickData;
-  std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> labels;
+  // The tick labels, one prop for all (vtk/TextLabels.h).
+  vtkSmartPointer<LabelProp> labels = vtkSmartPointer<LabelProp>::New();
   vtkRenderer* renderer = nullptr;
   std::array<std::vector<model::Tick>, 3> axisTicks;
   std::array<std::array<int, 2>, 3> edges{};
@@ -83,13 +83,13 @@ void BBoxActor::addTo(vtkRenderer* renderer) {
   impl_->renderer = renderer;
   if (impl_->faces) impl_->faces->addTo(renderer);
   renderer->AddActor(impl_->ticks);
-  for (auto& l : impl_->labels) renderer->AddViewProp(l);
+  renderer->AddViewProp(impl_->labels);
 }
 
 void BBoxActor::removeFrom(vtkRenderer* renderer) {
   if (impl_->faces) impl_->faces->removeFrom(renderer);
   renderer->RemoveActor(impl_->ticks);
-  for (auto& l : impl_->labels) renderer->RemoveViewProp(l);
+  renderer->RemoveViewProp(impl_->labels);
   impl_->renderer = nullptr;
 }
 
@@ -168,29 +168,34 @@ void BBoxActor::setBox(const model::Bounds& box) {
 }
 
 void BBoxActor::Impl::setLabels(const std::vector<std::pair<model::Vec3, std::string>>& wanted) {
-  while (labels.size() > wanted.size()) {
-    if (renderer) renderer->RemoveViewProp(labels.back());
-    labels.pop_back();
+  // The label prop reads the arrays in place: they live as long as it uses them.
+  struct Arrays {
+    std::vector<double> anchors;
+    std::vector<std::string> texts;
+    std::vector<model::Color> colors;
+  };
+  auto arrays = std::make_shared<Arrays>();
+  arrays->anchors.reserve(3 * wanted.size());
+  arrays->texts.reserve(wanted.size());
+  for (const auto& w : wanted) {
+    arrays->anchors.insert(arrays->anchors.end(), {w.first[0], w.first[1], w.first[2]});
+    arrays->texts.push_back(w.second);
   }
-  while (labels.size() < wanted.size()) {
-    auto label = newLabel();
-    vtkTextProperty* p = label->GetTextProperty();
-    if (!fontFile.empty()) {
-      p->SetFontFamily(VTK_FONT_FILE);
-      p->SetFontFile(fontFile.c_str());
-    }
-    p->SetFontSize(fontSize);
-    p->SetColor(deco.tickColor.r, deco.tickColor.g, deco.tickColor.b);
-    p->SetJustificationToCentered();
-    p->SetVerticalJustificationToCentered();
-    if (renderer) renderer->AddViewProp(label);
-    labels.push_back(label);
-  }
-  for (std::size_t i = 0; i < wanted.size(); ++i) {
-    const model::Vec3& at = wanted[i].first;
-    labels[i]->SetPosition(at[0], at[1], at[2]);
-    labels[i]->SetInput(wanted[i].second.c_str());
-  }
+  // Opaque whatever the ticks' alpha, as the labels have always been drawn.
+  model::Color color = deco.tickColor;
+  color.a = 1.0;
+  arrays->colors.assign(wanted.size(), color);
+  LabelSource source;
+  source.anchors = arrays->anchors.data();
+  source.texts = arrays->texts.data();
+  source.colors = arrays->colors.data();
+  source.count = wanted.size();
+  source.owner = arrays;
+  LabelStyle style;
+  style.fontFile = fontFile;
+  style.pixels = fontSize;
+  style.adj = {0.5, 0.5};  // centred on the point beyond the tick
+  labels->setLabels(source, style);
 }
 
 void BBoxActor::Impl::buildTicks() {
@@ -246,9 +251,7 @@ void BBoxActor::updateForView(const model::Vec3& eye, const model::Vec3& towards
 void BBoxActor::setPixelScale(double scale) {
   Impl& s = *impl_;
   s.ticks->GetProperty()->SetLineWidth(static_cast<float>(s.deco.material.size * scale));
-  for (auto& l : s.labels) {
-    l->GetTextProperty()->SetFontSize(static_cast<int>(s.fontSize * scale + 0.5));
-  }
+  s.labels->setPixelScale(scale);
 }
 
 

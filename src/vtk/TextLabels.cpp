@@ -1,21 +1,59 @@
 #include "vtk/TextLabels.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <utility>
 
 #include <vtkActor.h>
 #include <vtkBillboardTextActor3D.h>
+#include <vtkCellArray.h>
+#include <vtkDataObject.h>
+#include <vtkDoubleArray.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLPolyDataMapper.h>
+#include <vtkOpenGLVertexBufferObject.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
 #include <vtkPropCollection.h>
 #include <vtkProperty.h>
-#include <vtkSmartPointer.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkShaderProperty.h>
+#include <vtkStdString.h>
 #include <vtkTextProperty.h>
 #include <vtkTextRenderer.h>
+#include <vtkTexture.h>
+#include <vtkTypeInt32Array.h>
+#include <vtkUniforms.h>
+#include <vtkUnsignedCharArray.h>
+
+#include "base/Messages.h"
 
 namespace rglvtk {
 namespace vtk {
 
 namespace {
+
+// Atlas pages: 2048² one-byte texels (4 MB) fit every GL's texture limit and
+// keep the last, partly filled page small.
+constexpr int kPageSize = 2048;
+// An empty texel right and above each piece: a sample that strays past a
+// piece's edge reads nothing rather than its neighbour.
+constexpr int kPad = 1;
+// A label that would cover more pixels than this (a 10,000-character label
+// at a few hundred pixels) is left out with a warning rather than making
+// VTK's text renderer allocate gigabytes.
+constexpr double kMaxLabelPixels = 1 << 24;
 
 // VTK's own justification where adj says left, centre or right (bottom,
 // centre, top): exact, whatever the text's metrics.
@@ -31,73 +69,503 @@ bool justifyByVtk(vtkTextProperty* p, model::Adjust adj) {
   return true;
 }
 
-}  // namespace
+// Any other adj: anchored at the bottom left and moved by the fraction of
+// the text's extent that adj asks for (huge values stay representable: a
+// label far off screen).
+std::array<int, 2> adjOffset(model::Adjust adj, int width, int height) {
+  auto toPixels = [](double v) { return static_cast<int>(std::lround(std::clamp(v, -1e6, 1e6))); };
+  return {toPixels(-adj.x * width), toPixels(-adj.y * height)};
+}
 
-vtkSmartPointer<vtkBillboardTextActor3D> newLabel() {
+// The text property every label of a style is rendered with. White: the
+// atlas holds coverage only, and each label's colour comes from its quad.
+// Returns whether VTK justifies (else adjOffset() places the text).
+bool configure(vtkTextProperty* p, const LabelStyle& style, int pixels) {
+  if (!style.fontFile.empty()) {
+    p->SetFontFamily(VTK_FONT_FILE);
+    p->SetFontFile(style.fontFile.c_str());
+  }
+  p->SetFontSize(pixels);
+  p->SetColor(1.0, 1.0, 1.0);
+  p->SetOpacity(1.0);
+  if (justifyByVtk(p, style.adj)) return true;
+  p->SetJustificationToLeft();
+  p->SetVerticalJustificationToBottom();
+  return false;
+}
+
+// The next double towards zero (away from it at zero): never overflows.
+double beside(double v) { return std::nextafter(v, v == 0.0 ? 1.0 : 0.0); }
+
+std::uint8_t toByte(double v) {
+  return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0));
+}
+
+// VTK's billboards round the anchor's display position down to a pixel and
+// put the text's bottom-left corner at a whole-pixel offset from it
+// (vtkBillboardTextActor3D::GenerateQuad); this does the same on the GPU,
+// after VTK has computed gl_Position of the anchor. rglCorner is the
+// corner's offset in pixels; the uniforms are the renderer's size and
+// its display origin as VTK's coordinate conversion uses them.
+const char* kCornerDeclaration =
+    "//VTK::Camera::Dec\n"
+    "in vec2 rglCorner;\n";
+const char* kCornerCode =
+    "//VTK::PositionVC::Impl\n"
+    "  {\n"
+    "    vec2 rglScale = max(rglViewportSize - 1.0, vec2(1.0));\n"
+    "    vec2 rglAnchor = floor((gl_Position.xy / gl_Position.w + 1.0) * 0.5 * rglScale\n"
+    "                           + rglDisplayOffset);\n"
+    "    vec2 rglAt = (rglAnchor + rglCorner - rglDisplayOffset) / rglScale * 2.0 - 1.0;\n"
+    "    gl_Position.xy = rglAt * gl_Position.w;\n"
+    "  }\n";
+// The atlas holds coverage in its one channel: it becomes the alpha of the
+// label's colour (VTK would take a one-channel texture for luminance).
+const char* kCoverageCode =
+    "  gl_FragData[0] = gl_FragData[0] *\n"
+    "      vec4(1.0, 1.0, 1.0, texture(actortexture, tcoordVCVSOutput).r);\n";
+
+// One rectangle of a rendered string in the atlas: the whole string, or a
+// tile of one wider or taller than a page.
+struct Piece {
+  int dx = 0, dy = 0;  // bottom-left corner, pixels from the rounded anchor
+  int w = 0, h = 0;
+  int page = 0, u = 0, v = 0;  // its texels' bottom-left in the page
+};
+
+struct Page {
+  std::vector<std::uint8_t> texels;  // kPageSize wide, row 0 at the bottom
+  int shelfX = 0, shelfY = 0, shelfH = 0;
+  int height = 0;  // rows in use
+  vtkSmartPointer<vtkImageData> image;
+  vtkSmartPointer<vtkTexture> texture;
+  vtkSmartPointer<vtkActor> actor;
+};
+
+vtkSmartPointer<vtkBillboardTextActor3D> newTextActor(const LabelStyle& style, int pixels,
+                                                      const std::string& text,
+                                                      const double* at, const model::Color& c) {
   auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+  // VTK draws it as a textured quad whose actor is lit like any other: a
+  // light away from the viewer would grey white text.
   vtkNew<vtkPropCollection> parts;
   label->GetActors(parts);
   parts->InitTraversal();
   while (vtkProp* part = parts->GetNextProp()) {
     if (auto* actor = vtkActor::SafeDownCast(part)) actor->GetProperty()->LightingOff();
   }
+  label->SetInput(text.c_str());
+  label->SetPosition(at[0], at[1], at[2]);
+  vtkTextProperty* p = label->GetTextProperty();
+  const bool justified = configure(p, style, pixels);
+  p->SetColor(c.r, c.g, c.b);
+  p->SetOpacity(c.a);
+  if (!justified) {
+    int box[4] = {0, 0, 0, 0};
+    vtkTextRenderer* renderer = vtkTextRenderer::GetInstance();
+    if (renderer != nullptr && !text.empty() &&
+        renderer->GetBoundingBox(p, vtkStdString(text), box, 72)) {
+      std::array<int, 2> offset = adjOffset(style.adj, box[1] - box[0] + 1, box[3] - box[2] + 1);
+      label->SetDisplayOffset(offset.data());
+    }
+  }
   return label;
 }
 
-void sizeLabel(vtkBillboardTextActor3D* label, int pixels, model::Adjust adj) {
-  vtkTextProperty* p = label->GetTextProperty();
-  p->SetFontSize(pixels);
-  if (justifyByVtk(p, adj)) return;
-  // Any other adj: anchored at the bottom left and moved by the fraction of
-  // the text's extent that adj asks for.
-  p->SetJustificationToLeft();
-  p->SetVerticalJustificationToBottom();
-  int box[4] = {0, 0, 0, 0};
-  vtkTextRenderer* text = vtkTextRenderer::GetInstance();
-  if (text == nullptr || label->GetInput() == nullptr ||
-      !text->GetBoundingBox(p, label->GetInput(), box, 72)) {
+}  // namespace
+
+struct LabelProp::Impl {
+  LabelSource source;
+  LabelStyle style;
+  double scale = 1.0;
+  int builtPixels = 0;  // the pixel size the atlas was rendered at (0: none)
+  // Each distinct string's pieces: [first, first + count) of `pieces`.
+  std::unordered_map<std::string, std::pair<std::uint32_t, std::uint32_t>> strings;
+  std::vector<Piece> pieces;
+  std::vector<Page> pages;
+  double bounds[6] = {0, 0, 0, 0, 0, 0};
+
+  int pixels() const { return std::max(1, static_cast<int>(style.pixels * scale + 0.5)); }
+  void render();
+  void renderString(vtkTextRenderer* renderer, vtkTextProperty* p, bool justified,
+                    const std::string& text, vtkImageData* image, std::size_t& skipped);
+  Piece& place(int w, int h);
+  void buildMeshes();
+  void rebuild();
+};
+
+Piece& LabelProp::Impl::place(int w, int h) {
+  // Shelves: pieces left to right in rows as high as their tallest.
+  if (pages.empty()) pages.emplace_back();
+  Page* pg = &pages.back();
+  if (pg->shelfX + w + kPad > kPageSize) {
+    pg->shelfY += pg->shelfH;
+    pg->shelfX = 0;
+    pg->shelfH = 0;
+  }
+  if (pg->shelfY + h + kPad > kPageSize) {
+    pages.emplace_back();
+    pg = &pages.back();
+  }
+  if (pg->texels.empty()) pg->texels.assign(static_cast<std::size_t>(kPageSize) * kPageSize, 0);
+  Piece piece;
+  piece.w = w;
+  piece.h = h;
+  piece.page = static_cast<int>(pages.size() - 1);
+  piece.u = pg->shelfX;
+  piece.v = pg->shelfY;
+  pg->shelfX += w + kPad;
+  pg->shelfH = std::max(pg->shelfH, h + kPad);
+  pg->height = std::max(pg->height, pg->shelfY + pg->shelfH);
+  pieces.push_back(piece);
+  return pieces.back();
+}
+
+void LabelProp::Impl::renderString(vtkTextRenderer* renderer, vtkTextProperty* p, bool justified,
+                                   const std::string& text, vtkImageData* image,
+                                   std::size_t& skipped) {
+  const vtkStdString str(text);
+  // A long string is measured first: rendering it would allocate its whole
+  // image (rounded up to powers of two), four bytes a pixel.
+  if (static_cast<double>(text.size()) * pixels() > 65536.0) {
+    int box[4] = {0, 0, 0, 0};
+    if (!renderer->GetBoundingBox(p, str, box, 72)) {
+      ++skipped;
+      return;
+    }
+    const double area = (box[1] - box[0] + 1.0) * (box[3] - box[2] + 1.0);
+    if (area > kMaxLabelPixels) {
+      pushMessage("a label of " + std::to_string(text.size()) + " bytes would cover " +
+                  std::to_string(static_cast<long long>(area)) +
+                  " pixels at this text size; it is left out");
+      return;
+    }
+  }
+  int dims[2] = {0, 0};
+  if (!renderer->RenderString(p, str, image, dims, 72)) {
+    ++skipped;
     return;
   }
-  const double w = box[1] - box[0] + 1;
-  const double h = box[3] - box[2] + 1;
-  // Huge adj values stay representable (a label far off screen).
-  auto toPixels = [](double v) {
-    return static_cast<int>(std::lround(std::clamp(v, -1e6, 1e6)));
+  if (dims[0] <= 0 || dims[1] <= 0) return;
+  int extent[6];
+  image->GetExtent(extent);
+  const int rowLength = extent[1] - extent[0] + 1;
+  std::array<int, 2> offset{0, 0};
+  if (!justified) offset = adjOffset(style.adj, dims[0], dims[1]);
+  const auto* rgba = static_cast<const std::uint8_t*>(image->GetScalarPointer());
+  const int tile = kPageSize - kPad;
+  for (int y0 = 0; y0 < dims[1]; y0 += tile) {
+    const int h = std::min(tile, dims[1] - y0);
+    for (int x0 = 0; x0 < dims[0]; x0 += tile) {
+      const int w = std::min(tile, dims[0] - x0);
+      Piece& piece = place(w, h);
+      // The image starts at the text's bounding box, relative to the
+      // anchor (its extent), as VTK's billboards place it.
+      piece.dx = extent[0] + offset[0] + x0;
+      piece.dy = extent[2] + offset[1] + y0;
+      std::uint8_t* out = pages[static_cast<std::size_t>(piece.page)].texels.data();
+      for (int y = 0; y < h; ++y) {
+        const std::uint8_t* in = rgba + (static_cast<std::size_t>(y0 + y) * rowLength + x0) * 4 + 3;
+        std::uint8_t* row = out + static_cast<std::size_t>(piece.v + y) * kPageSize + piece.u;
+        for (int x = 0; x < w; ++x) row[x] = in[4 * x];
+      }
+    }
+  }
+}
+
+void LabelProp::Impl::render() {
+  strings.clear();
+  pieces.clear();
+  pages.clear();
+  builtPixels = pixels();
+  vtkTextRenderer* renderer = vtkTextRenderer::GetInstance();
+  if (renderer == nullptr) throw std::runtime_error("VTK's text renderer is not available");
+  vtkNew<vtkTextProperty> p;
+  const bool justified = configure(p, style, builtPixels);
+  vtkNew<vtkImageData> image;
+  std::size_t skipped = 0;
+  for (std::size_t i = 0; i < source.count; ++i) {
+    const std::string& text = source.texts[i];
+    auto hit = strings.try_emplace(text, static_cast<std::uint32_t>(pieces.size()), 0);
+    if (!hit.second) continue;  // rendered once for every label showing it
+    // An empty label draws nothing (as VTK's text actors).
+    if (!text.empty()) renderString(renderer, p, justified, text, image, skipped);
+    hit.first->second.second = static_cast<std::uint32_t>(pieces.size()) - hit.first->second.first;
+  }
+  if (skipped > 0) {
+    pushMessage("VTK's text renderer could not render " + std::to_string(skipped) +
+                " label" + (skipped == 1 ? "" : "s"));
+  }
+  // The last page only as high as its rows in use.
+  for (Page& pg : pages) {
+    pg.texels.resize(static_cast<std::size_t>(kPageSize) * std::max(1, pg.height));
+    pg.texels.shrink_to_fit();
+  }
+}
+
+void LabelProp::Impl::buildMeshes() {
+  std::vector<std::size_t> quads(pages.size(), 0);
+  const std::pair<std::uint32_t, std::uint32_t> none{0, 0};
+  std::vector<const std::pair<std::uint32_t, std::uint32_t>*> ranges(source.count, &none);
+  for (std::size_t i = 0; i < source.count; ++i) {
+    auto it = strings.find(source.texts[i]);
+    if (it == strings.end()) continue;
+    ranges[i] = &it->second;
+    for (std::uint32_t k = 0; k < it->second.second; ++k) {
+      ++quads[static_cast<std::size_t>(pieces[it->second.first + k].page)];
+    }
+  }
+  struct Arrays {
+    double* xyz;
+    std::uint8_t* rgba;
+    float* st;
+    float* corner;
+    std::int32_t* cells;
+    std::int32_t next = 0;
   };
-  int offset[2] = {toPixels(-adj.x * w), toPixels(-adj.y * h)};
-  label->SetDisplayOffset(offset);
+  std::vector<Arrays> arrays(pages.size());
+  for (std::size_t pgi = 0; pgi < pages.size(); ++pgi) {
+    Page& pg = pages[pgi];
+    const vtkIdType vertices = static_cast<vtkIdType>(4 * quads[pgi]);
+    vtkNew<vtkDoubleArray> xyz;
+    xyz->SetNumberOfComponents(3);
+    xyz->SetNumberOfTuples(vertices);
+    vtkNew<vtkPoints> points;
+    points->SetData(xyz);
+    vtkNew<vtkUnsignedCharArray> rgba;
+    rgba->SetName("rglColors");
+    rgba->SetNumberOfComponents(4);
+    rgba->SetNumberOfTuples(vertices);
+    vtkNew<vtkFloatArray> st;
+    st->SetName("rglTCoords");
+    st->SetNumberOfComponents(2);
+    st->SetNumberOfTuples(vertices);
+    vtkNew<vtkFloatArray> corner;
+    corner->SetName("rglCorner");
+    corner->SetNumberOfComponents(2);
+    corner->SetNumberOfTuples(vertices);
+    vtkNew<vtkTypeInt32Array> connectivity;
+    connectivity->SetNumberOfValues(vertices);
+    vtkNew<vtkCellArray> cells;
+    vtkNew<vtkPolyData> data;
+    data->SetPoints(points);
+    data->GetPointData()->SetScalars(rgba);
+    data->GetPointData()->SetTCoords(st);
+    data->GetPointData()->AddArray(corner);
+    arrays[pgi] = {xyz->GetPointer(0), rgba->GetPointer(0), st->GetPointer(0),
+                   corner->GetPointer(0), connectivity->GetPointer(0)};
+    for (vtkIdType k = 0; k < vertices; ++k) connectivity->SetValue(k, static_cast<std::int32_t>(k));
+    cells->SetData(4, connectivity);
+    data->SetPolys(cells);
+
+    // The page's texels as VTK's image, without a copy: the page keeps them.
+    pg.image = vtkSmartPointer<vtkImageData>::New();
+    pg.image->SetExtent(0, kPageSize - 1, 0, std::max(1, pg.height) - 1, 0, 0);
+    vtkNew<vtkUnsignedCharArray> texels;
+    texels->SetNumberOfComponents(1);
+    texels->SetArray(pg.texels.data(), static_cast<vtkIdType>(pg.texels.size()), 1);
+    pg.image->GetPointData()->SetScalars(texels);
+    pg.texture = vtkSmartPointer<vtkTexture>::New();
+    pg.texture->SetInputData(pg.image);
+    pg.texture->InterpolateOff();  // texel for pixel, as VTK's text actors
+    pg.texture->RepeatOff();
+    pg.texture->EdgeClampOn();
+
+    vtkNew<vtkOpenGLPolyDataMapper> mapper;
+    mapper->SetInputData(data);
+    mapper->SetColorModeToDirectScalars();
+    mapper->ScalarVisibilityOn();
+    mapper->SetScalarModeToUsePointData();
+    // Shifted to the data's centre for float precision, but never scaled:
+    // the corners' one-ulp spread (below) would be scaled up to the whole
+    // range of a float when all labels share an anchor.
+    mapper->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::AUTO_SHIFT);
+    mapper->MapDataArrayToVertexAttribute("rglCorner", "rglCorner",
+                                          vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+    pg.actor = vtkSmartPointer<vtkActor>::New();
+    pg.actor->SetMapper(mapper);
+    pg.actor->SetTexture(pg.texture);
+    vtkProperty* property = pg.actor->GetProperty();
+    property->LightingOff();  // labels are unlit, as RGL's were
+    property->SetAmbient(0.0);
+    property->SetDiffuse(1.0);
+    // Coverage makes every label partly transparent: drawn with the
+    // translucent geometry, blended, as VTK's text actors are.
+    pg.actor->ForceTranslucentOn();
+    vtkShaderProperty* sp = pg.actor->GetShaderProperty();
+    sp->AddVertexShaderReplacement("//VTK::Camera::Dec", true, kCornerDeclaration, false);
+    sp->AddVertexShaderReplacement("//VTK::PositionVC::Impl", true, kCornerCode, false);
+    sp->AddFragmentShaderReplacement("//VTK::TCoord::Impl", true, kCoverageCode, false);
+    const float zero[2] = {0.0f, 0.0f};
+    sp->GetVertexCustomUniforms()->SetUniform2f("rglViewportSize", zero);
+    sp->GetVertexCustomUniforms()->SetUniform2f("rglDisplayOffset", zero);
+  }
+
+  for (std::size_t i = 0; i < source.count; ++i) {
+    const double* at = source.anchors + 3 * i;
+    const model::Color& c = source.colors[i];
+    const std::uint8_t rgba[4] = {toByte(c.r), toByte(c.g), toByte(c.b), toByte(c.a)};
+    const auto& range = *ranges[i];
+    for (std::uint32_t k = 0; k < range.second; ++k) {
+      const Piece& piece = pieces[range.first + k];
+      Arrays& a = arrays[static_cast<std::size_t>(piece.page)];
+      const float height = static_cast<float>(std::max(1, pages[static_cast<std::size_t>(piece.page)].height));
+      const float u0 = static_cast<float>(piece.u) / kPageSize;
+      const float u1 = static_cast<float>(piece.u + piece.w) / kPageSize;
+      const float v0 = static_cast<float>(piece.v) / height;
+      const float v1 = static_cast<float>(piece.v + piece.h) / height;
+      // VTK's corner order: bottom left, top left, top right, bottom right.
+      const float corners[4][4] = {{0, 0, u0, v0}, {0, 1, u0, v1}, {1, 1, u1, v1}, {1, 0, u1, v0}};
+      for (const auto& q : corners) {
+        const std::size_t n = static_cast<std::size_t>(a.next++);
+        // Every corner at the anchor, but VTK drops triangles whose corners
+        // coincide (vtkOpenGLIndexBufferObject): the corners differ by one
+        // ulp of x or y, far below what the GPU's floats can tell apart
+        // (unless VTK scales the coordinates up: see the mapper).
+        a.xyz[3 * n] = q[0] != 0 ? beside(at[0]) : at[0];
+        a.xyz[3 * n + 1] = q[1] != 0 ? beside(at[1]) : at[1];
+        a.xyz[3 * n + 2] = at[2];
+        std::copy(rgba, rgba + 4, a.rgba + 4 * n);
+        a.st[2 * n] = q[2];
+        a.st[2 * n + 1] = q[3];
+        a.corner[2 * n] = static_cast<float>(piece.dx + q[0] * piece.w);
+        a.corner[2 * n + 1] = static_cast<float>(piece.dy + q[1] * piece.h);
+      }
+    }
+  }
+}
+
+void LabelProp::Impl::rebuild() {
+  render();
+  buildMeshes();
+}
+
+vtkStandardNewMacro(LabelProp);
+
+LabelProp::LabelProp() : impl_(std::make_unique<Impl>()) {}
+
+LabelProp::~LabelProp() = default;
+
+void LabelProp::setLabels(const LabelSource& labels, const LabelStyle& style) {
+  Impl& s = *impl_;
+  const bool sameStyle = style.fontFile == s.style.fontFile && style.pixels == s.style.pixels &&
+                         style.adj.x == s.style.adj.x && style.adj.y == s.style.adj.y;
+  bool rendered = sameStyle && s.builtPixels == s.pixels();
+  for (std::size_t i = 0; rendered && i < labels.count; ++i) {
+    rendered = s.strings.count(labels.texts[i]) != 0;
+  }
+  s.source = labels;
+  s.style = style;
+  // Labels moved (the bbox's, as the view turns) reuse the strings drawn.
+  if (rendered) {
+    s.buildMeshes();
+  } else {
+    s.rebuild();
+  }
+  double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < labels.count; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      const double v = labels.anchors[3 * i + static_cast<std::size_t>(k)];
+      lo[k] = i == 0 ? v : std::min(lo[k], v);
+      hi[k] = i == 0 ? v : std::max(hi[k], v);
+    }
+  }
+  for (int k = 0; k < 3; ++k) {
+    s.bounds[2 * k] = lo[k];
+    s.bounds[2 * k + 1] = hi[k];
+  }
+  Modified();
+}
+
+void LabelProp::setPixelScale(double scale) {
+  Impl& s = *impl_;
+  s.scale = scale;
+  if (s.builtPixels == s.pixels()) return;
+  s.rebuild();
+  Modified();
+}
+
+std::size_t LabelProp::labelCount() const { return impl_->source.count; }
+
+std::size_t LabelProp::pageCount() const { return impl_->pages.size(); }
+
+std::vector<vtkSmartPointer<vtkProp>> LabelProp::textActors() const {
+  const Impl& s = *impl_;
+  std::vector<vtkSmartPointer<vtkProp>> actors;
+  actors.reserve(s.source.count);
+  for (std::size_t i = 0; i < s.source.count; ++i) {
+    if (s.source.texts[i].empty()) continue;
+    actors.push_back(newTextActor(s.style, s.pixels(), s.source.texts[i],
+                                  s.source.anchors + 3 * i, s.source.colors[i]));
+  }
+  return actors;
+}
+
+int LabelProp::RenderOpaqueGeometry(vtkViewport*) { return 0; }
+
+vtkTypeBool LabelProp::HasTranslucentPolygonalGeometry() {
+  return !impl_->pages.empty() && GetVisibility() ? 1 : 0;
+}
+
+int LabelProp::RenderTranslucentPolygonalGeometry(vtkViewport* viewport) {
+  // Called by VTK's render: nothing may escape.
+  try {
+    vtkRenderer* renderer = vtkRenderer::SafeDownCast(viewport);
+    if (renderer == nullptr || renderer->GetRenderWindow() == nullptr) return 0;
+    // The renderer's size and display origin as VTK's billboards convert
+    // world to display coordinates (their FastDepthAwareCoordinateConverter).
+    const int* size = renderer->GetSize();
+    const int* window = renderer->GetRenderWindow()->GetSize();
+    const double* vp = renderer->GetViewport();
+    const float viewportSize[2] = {static_cast<float>(size[0]), static_cast<float>(size[1])};
+    const float displayOffset[2] = {static_cast<float>(vp[0] * window[0] + 0.5),
+                                    static_cast<float>(vp[1] * window[1] + 0.5)};
+    int drawn = 0;
+    for (Page& pg : impl_->pages) {
+      vtkUniforms* u = pg.actor->GetShaderProperty()->GetVertexCustomUniforms();
+      u->SetUniform2f("rglViewportSize", viewportSize);
+      u->SetUniform2f("rglDisplayOffset", displayOffset);
+      // The passes' keys (depth peeling's among them) reach the page actors.
+      pg.actor->SetPropertyKeys(GetPropertyKeys());
+      drawn += pg.actor->RenderTranslucentPolygonalGeometry(viewport);
+    }
+    return drawn;
+  } catch (const std::exception& e) {
+    pushMessage(std::string("drawing text labels failed: ") + e.what());
+  } catch (...) {
+    pushMessage("drawing text labels failed");
+  }
+  return 0;
+}
+
+void LabelProp::ReleaseGraphicsResources(vtkWindow* window) {
+  for (Page& pg : impl_->pages) {
+    pg.actor->ReleaseGraphicsResources(window);
+    pg.texture->ReleaseGraphicsResources(window);
+  }
+}
+
+double* LabelProp::GetBounds() {
+  if (impl_->source.count == 0) return nullptr;
+  return impl_->bounds;
 }
 
 ShapeDrawing textDrawing(const model::TextSet& texts) {
-  const std::string& fontFile = texts.fontFile();
-  const int pixels = texts.fontSize();
   ShapeDrawing d;
-  const std::vector<double>& at = texts.anchors();
-  for (std::size_t i = 0; i < texts.texts().size(); ++i) {
-    auto label = newLabel();
-    label->SetInput(texts.texts()[i].c_str());
-    label->SetPosition(at[3 * i], at[3 * i + 1], at[3 * i + 2]);
-    vtkTextProperty* p = label->GetTextProperty();
-    if (!fontFile.empty()) {
-      p->SetFontFamily(VTK_FONT_FILE);
-      p->SetFontFile(fontFile.c_str());
-    }
-    const model::Color& c = texts.colors()[i];
-    p->SetColor(c.r, c.g, c.b);
-    p->SetOpacity(c.a);
-    sizeLabel(label, pixels, texts.adj());
-    d.props.push_back(label);
-  }
-  // The labels outlive neither the drawing nor the texts.
-  std::vector<vtkSmartPointer<vtkProp>> labels = d.props;
-  const model::Adjust adj = texts.adj();
-  d.scaleProps = [labels, pixels, adj](double scale) {
-    for (const auto& prop : labels) {
-      if (auto* label = vtkBillboardTextActor3D::SafeDownCast(prop)) {
-        sizeLabel(label, static_cast<int>(pixels * scale + 0.5), adj);
-      }
-    }
-  };
+  auto labels = vtkSmartPointer<LabelProp>::New();
+  LabelSource source;
+  // The shape outlives its actors' drawing (ShapeActors keeps it).
+  source.anchors = texts.anchors().data();
+  source.texts = texts.texts().data();
+  source.colors = texts.colors().data();
+  source.count = texts.texts().size();
+  LabelStyle style;
+  style.fontFile = texts.fontFile();
+  style.pixels = texts.fontSize();
+  style.adj = texts.adj();
+  labels->setLabels(source, style);
+  d.props.push_back(labels);
+  d.scaleProps = [labels](double scale) { labels->setPixelScale(scale); };
   return d;
 }
 

@@ -38,6 +38,7 @@
 #include "model/geom.h"
 #include "vtk/RenderWindow.h"
 #include "vtk/SceneRenderer.h"
+#include "vtk/TextLabels.h"
 
 namespace rglvtk {
 namespace vtk {
@@ -398,6 +399,15 @@ void exportVector(RenderWindow& window, const SceneRenderer& scene, const std::s
   // frame as last rendered.
   std::vector<std::unique_ptr<Vectorizer>> subscenes;
   std::vector<vtkActor*> hidden;
+  // Batched labels (vtk/TextLabels.h) are drawn as textured quads, which
+  // GL2PS cannot write as text: for the export they are VTK's text actors,
+  // which it can.
+  struct TextProps {
+    vtkRenderer* renderer;
+    LabelProp* labels;
+    std::vector<vtkSmartPointer<vtkProp>> actors;
+  };
+  std::vector<TextProps> textProps;
   for (vtkRenderer* r : scene.shapeRenderers()) {
     subscenes.push_back(std::make_unique<Vectorizer>(r, width, height));
     Vectorizer& shapes = *subscenes.back();
@@ -410,6 +420,10 @@ void exportVector(RenderWindow& window, const SceneRenderer& scene, const std::s
     vtkPropCollection* props = r->GetViewProps();
     props->InitTraversal();
     while (vtkProp* prop = props->GetNextProp()) {
+      if (auto* labels = LabelProp::SafeDownCast(prop)) {
+        if (labels->GetVisibility()) textProps.push_back({r, labels, {}});
+        continue;
+      }
       vtkActor* actor = vtkActor::SafeDownCast(prop);
       if (actor == nullptr || !actor->GetVisibility()) continue;
       shapes.add(actor);
@@ -424,6 +438,20 @@ void exportVector(RenderWindow& window, const SceneRenderer& scene, const std::s
     }
   } show{hidden};
   for (vtkActor* a : hidden) a->VisibilityOff();
+  struct Restore {
+    std::vector<TextProps>& props;
+    ~Restore() {
+      for (TextProps& t : props) {
+        for (auto& a : t.actors) t.renderer->RemoveViewProp(a);
+        t.labels->VisibilityOn();
+      }
+    }
+  } restore{textProps};
+  for (TextProps& t : textProps) {
+    t.labels->VisibilityOff();
+    t.actors = t.labels->textActors();
+    for (auto& a : t.actors) t.renderer->AddViewProp(a);
+  }
 
   // Into the page while VTK's exporter captures its vector props (text).
   vtkNew<vtkCallbackCommand> inject;
