@@ -32,7 +32,9 @@
 #include <vtkStdString.h>
 #include <vtkTextProperty.h>
 #include <vtkTextRenderer.h>
-#include <vtkTexture.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLTexture.h>
+#include <vtkTextureObject.h>
 #include <vtkTypeInt32Array.h>
 #include <vtkUniforms.h>
 #include <vtkUnsignedCharArray.h>
@@ -134,11 +136,14 @@ struct Piece {
 };
 
 struct Page {
-  std::vector<std::uint8_t> texels;  // kPageSize wide, row 0 at the bottom
+  // kPageSize wide, row 0 at the bottom; freed once on the GPU.
+  std::vector<std::uint8_t> texels;
   int shelfX = 0, shelfY = 0, shelfH = 0;
   int height = 0;  // rows in use
-  vtkSmartPointer<vtkImageData> image;
-  vtkSmartPointer<vtkTexture> texture;
+  // One channel on the GPU too: vtkTexture would expand it to RGBA and keep
+  // that copy as well (vtkOpenGLTexture::Load), 8 bytes for each texel.
+  vtkSmartPointer<vtkTextureObject> onGpu;
+  vtkSmartPointer<vtkOpenGLTexture> texture = vtkSmartPointer<vtkOpenGLTexture>::New();
   vtkSmartPointer<vtkActor> actor;
 };
 
@@ -184,6 +189,9 @@ struct LabelProp::Impl {
   std::vector<Piece> pieces;
   std::vector<Page> pages;
   double bounds[6] = {0, 0, 0, 0, 0, 0};
+  // The GPU's copies were released (the prop left a renderer) after the
+  // texels were freed: the strings are rendered again before they are drawn.
+  bool lost = false;
 
   int pixels() const { return std::max(1, static_cast<int>(style.pixels * scale + 0.5)); }
   void render();
@@ -192,6 +200,7 @@ struct LabelProp::Impl {
   Piece& place(int w, int h);
   void buildMeshes();
   void rebuild();
+  void upload(vtkOpenGLRenderWindow* window);
 };
 
 Piece& LabelProp::Impl::place(int w, int h) {
@@ -358,19 +367,6 @@ void LabelProp::Impl::buildMeshes() {
     cells->SetData(4, connectivity);
     data->SetPolys(cells);
 
-    // The page's texels as VTK's image, without a copy: the page keeps them.
-    pg.image = vtkSmartPointer<vtkImageData>::New();
-    pg.image->SetExtent(0, kPageSize - 1, 0, std::max(1, pg.height) - 1, 0, 0);
-    vtkNew<vtkUnsignedCharArray> texels;
-    texels->SetNumberOfComponents(1);
-    texels->SetArray(pg.texels.data(), static_cast<vtkIdType>(pg.texels.size()), 1);
-    pg.image->GetPointData()->SetScalars(texels);
-    pg.texture = vtkSmartPointer<vtkTexture>::New();
-    pg.texture->SetInputData(pg.image);
-    pg.texture->InterpolateOff();  // texel for pixel, as VTK's text actors
-    pg.texture->RepeatOff();
-    pg.texture->EdgeClampOn();
-
     vtkNew<vtkOpenGLPolyDataMapper> mapper;
     mapper->SetInputData(data);
     mapper->SetColorModeToDirectScalars();
@@ -409,7 +405,8 @@ void LabelProp::Impl::buildMeshes() {
     for (std::uint32_t k = 0; k < range.second; ++k) {
       const Piece& piece = pieces[range.first + k];
       Arrays& a = arrays[static_cast<std::size_t>(piece.page)];
-      const float height = static_cast<float>(std::max(1, pages[static_cast<std::size_t>(piece.page)].height));
+      const Page& pg = pages[static_cast<std::size_t>(piece.page)];
+      const float height = static_cast<float>(std::max(1, pg.height));
       const float u0 = static_cast<float>(piece.u) / kPageSize;
       const float u1 = static_cast<float>(piece.u + piece.w) / kPageSize;
       const float v0 = static_cast<float>(piece.v) / height;
@@ -438,6 +435,31 @@ void LabelProp::Impl::buildMeshes() {
 void LabelProp::Impl::rebuild() {
   render();
   buildMeshes();
+  lost = false;
+}
+
+void LabelProp::Impl::upload(vtkOpenGLRenderWindow* window) {
+  for (Page& pg : pages) {
+    if (pg.onGpu) continue;
+    if (pg.texels.empty()) {
+      lost = true;  // released by VTK, and no copy left here
+      continue;
+    }
+    auto texture = vtkSmartPointer<vtkTextureObject>::New();
+    texture->SetContext(window);
+    if (!texture->Create2DFromRaw(kPageSize, std::max(1, pg.height), 1, VTK_UNSIGNED_CHAR,
+                                  pg.texels.data())) {
+      throw std::runtime_error("the labels' texture could not be made");
+    }
+    // Texel for pixel, as VTK's text actors sample theirs.
+    texture->SetMinificationFilter(vtkTextureObject::Nearest);
+    texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+    texture->SetWrapS(vtkTextureObject::ClampToEdge);
+    texture->SetWrapT(vtkTextureObject::ClampToEdge);
+    pg.onGpu = texture;
+    pg.texture->SetTextureObject(texture);
+    std::vector<std::uint8_t>().swap(pg.texels);
+  }
 }
 
 vtkStandardNewMacro(LabelProp);
@@ -450,7 +472,7 @@ void LabelProp::setLabels(const LabelSource& labels, const LabelStyle& style) {
   Impl& s = *impl_;
   const bool sameStyle = style.fontFile == s.style.fontFile && style.pixels == s.style.pixels &&
                          style.adj.x == s.style.adj.x && style.adj.y == s.style.adj.y;
-  bool rendered = sameStyle && s.builtPixels == s.pixels();
+  bool rendered = sameStyle && s.builtPixels == s.pixels() && !s.lost;
   for (std::size_t i = 0; rendered && i < labels.count; ++i) {
     rendered = s.strings.count(labels.texts[i]) != 0;
   }
@@ -511,17 +533,27 @@ int LabelProp::RenderTranslucentPolygonalGeometry(vtkViewport* viewport) {
   // Called by VTK's render: nothing may escape.
   try {
     vtkRenderer* renderer = vtkRenderer::SafeDownCast(viewport);
-    if (renderer == nullptr || renderer->GetRenderWindow() == nullptr) return 0;
+    auto* window = renderer != nullptr
+                       ? vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow())
+                       : nullptr;
+    if (window == nullptr) return 0;
     // The renderer's size and display origin as VTK's billboards convert
     // world to display coordinates (their FastDepthAwareCoordinateConverter).
     const int* size = renderer->GetSize();
-    const int* window = renderer->GetRenderWindow()->GetSize();
+    const int* windowSize = window->GetSize();
     const double* vp = renderer->GetViewport();
     const float viewportSize[2] = {static_cast<float>(size[0]), static_cast<float>(size[1])};
-    const float displayOffset[2] = {static_cast<float>(vp[0] * window[0] + 0.5),
-                                    static_cast<float>(vp[1] * window[1] + 0.5)};
+    const float displayOffset[2] = {static_cast<float>(vp[0] * windowSize[0] + 0.5),
+                                    static_cast<float>(vp[1] * windowSize[1] + 0.5)};
+    Impl& s = *impl_;
+    s.upload(window);
+    if (s.lost) {
+      // A page the GPU released, and whose texels are gone: all again.
+      s.rebuild();
+      s.upload(window);
+    }
     int drawn = 0;
-    for (Page& pg : impl_->pages) {
+    for (Page& pg : s.pages) {
       vtkUniforms* u = pg.actor->GetShaderProperty()->GetVertexCustomUniforms();
       u->SetUniform2f("rglViewportSize", viewportSize);
       u->SetUniform2f("rglDisplayOffset", displayOffset);
@@ -540,8 +572,12 @@ int LabelProp::RenderTranslucentPolygonalGeometry(vtkViewport* viewport) {
 
 void LabelProp::ReleaseGraphicsResources(vtkWindow* window) {
   for (Page& pg : impl_->pages) {
-    pg.actor->ReleaseGraphicsResources(window);
-    pg.texture->ReleaseGraphicsResources(window);
+    if (pg.actor) pg.actor->ReleaseGraphicsResources(window);
+    if (pg.onGpu) {
+      pg.onGpu->ReleaseGraphicsResources(window);
+      pg.texture->SetTextureObject(nullptr);
+      pg.onGpu = nullptr;
+    }
   }
 }
 
