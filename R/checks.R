@@ -127,6 +127,20 @@ check_xyz <- function(x, y, z, names = c("x", "y", "z"), recycle = FALSE) {
   xyz[c("x", "y", "z")]
 }
 
+# The longest label drawn, in characters (?rgl.texts): every distinct label is
+# rendered to an image, and one of 1e7 characters took minutes and gigabytes.
+max_label_chars <- 10000L
+
+check_label_length <- function(text, name) {
+  n <- nchar(text, type = "chars", allowNA = TRUE)
+  long <- which(!is.na(n) & n > max_label_chars)
+  if (length(long)) {
+    stop_arg(name, sprintf("has a label of %d characters (label %d); at most %d are allowed",
+                           n[long[1]], long[1], max_label_chars))
+  }
+  invisible(text)
+}
+
 # Text adjustment as graphics::text() takes it: one value (horizontal) or
 # two; the vertical one defaults to the centre.
 check_adj <- function(adj) {

@@ -185,6 +185,7 @@ bbox_axis <- function(at, lab, unit, len, axis) {
     if (!is.atomic(lab) || length(lab) != length(at)) {
       stop_arg(name("lab"), sprintf("must have one label per value of '%s'", name("at")))
     }
+    check_label_length(enc2utf8(as.character(lab)), name("lab"))
   }
   unit <- check_number(unit, name("unit"))
   if (unit < 0) stop_arg(name("unit"), "must be >= 0")

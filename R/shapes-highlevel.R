@@ -104,11 +104,15 @@ rgl.surface <- function(x, z, y, ...) {
 #' other scripts the font covers); the font is DejaVu Sans where it is
 #' installed (`options(rglvtk.font = path)` names another TrueType file, and
 #' `options(rglvtk.text.size = 16)` sets the size in pixels). A label whose
-#' text is `NA` or whose anchor is not finite is skipped.
+#' text is `NA` or whose anchor is not finite is skipped. A label may hold at
+#' most 10,000 characters (a longer one is an error naming `text`; the bounding
+#' box's `xlab`, `ylab`, `zlab` likewise). All labels of a call are drawn
+#' together: each distinct string is rendered once, and the labels of a call are
+#' one mesh (`inst/bench/labels.R` measures them).
 #'
 #' @inheritParams rgl.primitives
 #' @param text Labels, recycled to the number of anchors; UTF-8 (invalid UTF-8
-#'   is an error).
+#'   is an error), each at most 10,000 characters.
 #' @param adj Horizontal adjustment, or horizontal and vertical (classic
 #'   RGL's argument; the vertical one defaults to 0.5).
 #' @param justify The thesis's `"left"`, `"center"` (or `"centre"`) or
@@ -131,6 +135,7 @@ rgl.texts <- function(x, y = NULL, z = NULL, text, adj = 0.5, justify, ...) {
   if (length(bad)) {
     stop_arg("text", sprintf("holds invalid UTF-8 (label %s)", paste(utils::head(bad, 3), collapse = ", ")))
   }
+  check_label_length(text, "text")
   n <- length(xyz$x)
   if (n %% length(text) != 0L && n > 0) {
     stop_arg("text", sprintf("has %d labels, which do not recycle to %d anchors",

@@ -11,7 +11,7 @@ rgl.texts(x, y = NULL, z = NULL, text, adj = 0.5, justify, ...)
 vectors, or a matrix, list or data frame in `x`.}
 
 \item{text}{Labels, recycled to the number of anchors; UTF-8 (invalid UTF-8
-is an error).}
+is an error), each at most 10,000 characters.}
 
 \item{adj}{Horizontal adjustment, or horizontal and vertical (classic
 RGL's argument; the vertical one defaults to 0.5).}
@@ -36,7 +36,11 @@ colour and alpha per label, recycled. Text is UTF-8 (Greek, accents and
 other scripts the font covers); the font is DejaVu Sans where it is
 installed (`options(rglvtk.font = path)` names another TrueType file, and
 `options(rglvtk.text.size = 16)` sets the size in pixels). A label whose
-text is `NA` or whose anchor is not finite is skipped.
+text is `NA` or whose anchor is not finite is skipped. A label may hold at
+most 10,000 characters (a longer one is an error naming `text`; the bounding
+box's `xlab`, `ylab`, `zlab` likewise). All labels of a call are drawn
+together: each distinct string is rendered once, and the labels of a call are
+one mesh (`inst/bench/labels.R` measures them).
 }
 \examples{
 rgl.open(width = 200, height = 120, offscreen = TRUE)

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace rglvtk {
 namespace model {
@@ -26,6 +27,17 @@ TextSet TextSet::fromCoordinates(const double* x, const double* y, const double*
   s.fontSize_ = fontSize;
   s.translucent_ = colors.translucent();
   for (std::size_t i = 0; i < n; ++i) {
+    if (present[i]) {
+      // Code points: every byte but UTF-8's continuation bytes.
+      std::size_t characters = 0;
+      for (unsigned char c : texts[i]) characters += (c & 0xC0) != 0x80 ? 1 : 0;
+      if (characters > kMaxLabelCharacters) {
+        throw std::invalid_argument("'text' has a label of " + std::to_string(characters) +
+                                    " characters (label " + std::to_string(i + 1) +
+                                    "); at most " + std::to_string(kMaxLabelCharacters) +
+                                    " are allowed");
+      }
+    }
     if (!present[i] || !std::isfinite(x[i]) || !std::isfinite(y[i]) || !std::isfinite(z[i])) {
       ++s.dropped_;
       continue;

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,6 +16,11 @@ struct Adjust {
   double x = 0.5;
   double y = 0.5;
 };
+
+// The longest label, in characters (UTF-8 code points): each distinct label
+// is rendered to an image, so one of 1e7 characters took minutes and
+// gigabytes. R checks it first (R/checks.R); this keeps the model whole.
+constexpr std::size_t kMaxLabelCharacters = 10000;
 
 // Screen-aligned text labels at 3D anchors (thesis 4.3.3), one colour per
 // label. A label with an NA text or a non-finite anchor is skipped.
@@ -40,7 +46,7 @@ class TextSet : public Shape {
 
   // The anchors as points in the labels' colours. The glyphs themselves are
   // drawn by the renderer's font engine, facing the screen at a fixed pixel
-  // size, so they are not part of the model's geometry.
+  // size (vtk/TextLabels.h), so they are not part of the model's geometry.
   std::shared_ptr<const DrawnGeometry> drawn(const DrawContext& context) const override;
   void accept(ShapeVisitor& visitor) const override { visitor.visit(*this); }
 
