@@ -9,20 +9,13 @@
 # rendered twice and kept only when both agree pixel for pixel. rgl and rglvtk never share
 # a process: this tool loads only rgl, the test suite only rglvtk.
 
-args <- commandArgs(trailingOnly = TRUE)
-arg_value <- function(name, default = NULL) {
-  hit <- grep(sprintf("^--%s=", name), args, value = TRUE)
-  if (length(hit) == 0) default else sub(sprintf("^--%s=", name), "", hit[length(hit)])
-}
-only <- arg_value("only")
-only <- if (is.null(only)) NULL else strsplit(only, ",")[[1]]
+source(file.path("tools", "reference-args.R"))
 out_dir <- arg_value("out", file.path("tests", "testthat", "ref", "3d"))
 script_dir <- file.path("tests", "testthat", "threed")
 scripts <- sort(list.files(script_dir, pattern = "\\.R$", full.names = TRUE))
 names(scripts) <- sub("\\.R$", "", basename(scripts))
 
-if (!nzchar(Sys.which("xvfb-run"))) stop("xvfb-run is needed (Debian: xvfb)")
-if (!nzchar(system.file(package = "rgl"))) stop("rgl is not installed")
+require_reference_tools()
 dir.create(out_dir, recursive = TRUE, showWarnings = FALSE)
 
 driver_code <- function(script, png_file) {

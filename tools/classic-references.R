@@ -10,13 +10,7 @@
 # variants of classic_variants() go to DIR/variants/<variant>.png. rgl and rglvtk never
 # share a process: this tool loads only rgl, the test suite only rglvtk.
 
-args <- commandArgs(trailingOnly = TRUE)
-arg_value <- function(name, default = NULL) {
-  hit <- grep(sprintf("^--%s=", name), args, value = TRUE)
-  if (length(hit) == 0) default else sub(sprintf("^--%s=", name), "", hit[length(hit)])
-}
-only <- arg_value("only")
-only <- if (is.null(only)) NULL else strsplit(only, ",")[[1]]
+source(file.path("tools", "reference-args.R"))
 out_dir <- arg_value("out", file.path("tests", "testthat", "ref", "classic"))
 with_variants <- !"--no-variants" %in% args
 
@@ -25,8 +19,7 @@ source(helper)
 scripts <- classic_scripts(file.path("tests", "testthat", "classic"))
 variants <- classic_variants()
 
-if (!nzchar(Sys.which("xvfb-run"))) stop("xvfb-run is needed (Debian: xvfb)")
-if (!nzchar(system.file(package = "rgl"))) stop("rgl is not installed")
+require_reference_tools()
 dir.create(file.path(out_dir, "variants"), recursive = TRUE, showWarnings = FALSE)
 
 # The R code of one rendering process. `variant` is NULL or a name in classic_variants().

@@ -142,3 +142,23 @@ half_brightness <- function(img) {
   r <- img[, , 1]
   c(left = mean(r[, seq_len(w %/% 2)]), right = mean(r[, (w %/% 2 + 1):w]))
 }
+
+# R code (for run_r()) that defines drag(button, from, to): an xdotool drag
+# in the current device's window, pixel positions from its top left.
+xdotool_drag_code <- function() {
+  c("win <- format(rglvtk:::rglvtk_device_info()$window, scientific = FALSE)",
+    "drag <- function(button, from, to) {",
+    "  system(sprintf(paste('xdotool mousemove --window %1$s %2$d %3$d mousedown %6$d',",
+    "                       'mousemove --window %1$s %4$d %5$d mouseup %6$d &'),",
+    "                 win, from[1], from[2], to[1], to[2], button))",
+    "}")
+}
+
+# A PDF rasterised by pdftoppm at one point per pixel, without
+# anti-aliasing, as an array [row, column, channel] in 0..255.
+rasterise_pdf <- function(pdf) {
+  stem <- tempfile()
+  system2("pdftoppm", c("-png", "-r", "72", "-aa", "no", "-aaVector", "no", "-singlefile",
+                        shQuote(pdf), shQuote(stem)))
+  png::readPNG(paste0(stem, ".png")) * 255
+}

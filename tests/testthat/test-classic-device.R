@@ -258,11 +258,7 @@ test_that("the rasterised PDF and EPS show the shapes of the snapshot", {
   snap <- snapshot_pixels("postscript-snapshot")
   pdf <- tempfile(fileext = ".pdf")
   rgl.postscript(pdf, fmt = "pdf")
-  stem <- tempfile()
-  # One point per pixel, without anti-aliasing.
-  system2("pdftoppm", c("-png", "-r", "72", "-aa", "no", "-aaVector", "no", "-singlefile",
-                        shQuote(pdf), shQuote(stem)))
-  img <- png::readPNG(paste0(stem, ".png")) * 255
+  img <- rasterise_pdf(pdf)
   expect_identical(dim(img)[1:2], c(150L, 200L))
   # The same shapes, up to the edges of the pixels.
   a <- foreground(snap)

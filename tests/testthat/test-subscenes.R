@@ -163,15 +163,8 @@ test_that("a child without a background draws over its parent; with one it clear
 test_that("drags go to the subscene under the pointer; VTK's styles write back", {
   skip_if_not(nzchar(Sys.which("xdotool")), "xdotool is not installed")
   user <- local_user_display()
-  drag_code <- c(
-    "win <- format(rglvtk:::rglvtk_device_info()$window, scientific = FALSE)",
-    "drag <- function(button, from, to) {",
-    "  system(sprintf(paste('xdotool mousemove --window %1$s %2$d %3$d mousedown %6$d',",
-    "                       'mousemove --window %1$s %4$d %5$d mouseup %6$d &'),",
-    "                 win, from[1], from[2], to[1], to[2], button))",
-    "}",
-    "wait <- function() for (i in 1:30) { Sys.sleep(0.05); rgl.cur() }"
-  )
+  drag_code <- c(xdotool_drag_code(),
+                 "wait <- function() for (i in 1:30) { Sys.sleep(0.05); rgl.cur() }")
   res <- run_r(c(
     "rgl.open(400, 200, offscreen = FALSE)",
     "cells <- mfrow3d(1, 2)",
@@ -214,10 +207,7 @@ test_that("rgl.postscript() draws every subscene in its viewport", {
   rgl.quads(c(-1, 1, 1, -1), c(-1, -1, 1, 1), rep(0, 4), color = "blue", lit = FALSE)
   pdf <- tempfile(fileext = ".pdf")
   rgl.postscript(pdf, fmt = "pdf")
-  stem <- tempfile()
-  system2("pdftoppm", c("-png", "-r", "72", "-aa", "no", "-aaVector", "no", "-singlefile",
-                        shQuote(pdf), shQuote(stem)))
-  img <- png::readPNG(paste0(stem, ".png")) * 255
+  img <- rasterise_pdf(pdf)
   half <- ncol(img) / 2
   is_red <- img[, , 1] > 200 & img[, , 2] < 60 & img[, , 3] < 60
   is_blue <- img[, , 3] > 200 & img[, , 1] < 60 & img[, , 2] < 60

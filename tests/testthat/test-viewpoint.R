@@ -164,12 +164,7 @@ test_that("mouse drags in a window change the viewpoint while R keeps answering"
     "rgl.open(300, 300, offscreen = FALSE)",
     "rgl.viewpoint()",  # from fov 60, not the new device's 90
     "rgl.points(rnorm(50), rnorm(50), rnorm(50), lit = FALSE)",
-    "win <- format(rglvtk:::rglvtk_device_info()$window, scientific = FALSE)",
-    "drag <- function(button, from, to) {",
-    "  system(sprintf(paste('xdotool mousemove --window %1$s %2$d %3$d mousedown %6$d',",
-    "                       'mousemove --window %1$s %4$d %5$d mouseup %6$d &'),",
-    "                 win, from[1], from[2], to[1], to[2], button))",
-    "}",
+    xdotool_drag_code(),
     "wait <- function() { n <- 0; for (i in 1:30) { Sys.sleep(0.05); n <- n + (rgl.cur() == 1) }; n }",
     "drag(1, c(100, 150), c(160, 150)); answered <- wait()",
     "v <- rgl.scene()$viewpoint",
