@@ -5,6 +5,10 @@
 
 # Runs R code in a fresh process under `ulimit -v` (KB; NULL for none).
 run_r_limited <- function(code, limit_kb = NULL, timeout = 120) {
+  # Under tools/sanitize.sh R runs with AddressSanitizer preloaded, whose
+  # shadow memory needs terabytes of address space: no ulimit -v leaves room.
+  skip_if(!is.null(limit_kb) && grepl("asan", Sys.getenv("LD_PRELOAD")),
+          "AddressSanitizer cannot run under ulimit -v")
   script <- tempfile(fileext = ".R")
   writeLines(c("library(rglvtk)", "options(rglvtk.display = 'private')", code), script)
   out <- tempfile(fileext = ".txt")
