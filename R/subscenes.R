@@ -133,7 +133,8 @@ addToSubscene3d <- function(ids, tags, subscene = currentSubscene3d()) {
   if (length(dups)) {
     stop_arg("ids", sprintf("%s already in subscene %d", paste(dups, collapse = ", "), subscene))
   }
-  vtk_call(rglvtk_subscene_add, subscene, ids)
+  tryCatch(vtk_call(rglvtk_subscene_add, subscene, ids),
+           error = function(e) stop_arg("ids", paste("cannot be added:", conditionMessage(e))))
   invisible(subscene)
 }
 

@@ -934,13 +934,15 @@ const char* objectTypeName(rglvtk::model::ObjectType type) {
   return "unknown";
 }
 
-// Changes the current device's scene; shows it, or puts it back and rethrows.
+// Changes the current device's scene and shows it. A change that fails
+// part way (the third of five ids) or cannot be shown puts the whole scene
+// back, so a failed call leaves it as it was.
 template <typename Change>
 void changeScene(Change change) {
   rglvtk::device::Device& device = manager().currentDevice();
-  rglvtk::model::Scene before = device.scene();
-  change(device.scene());
+  const rglvtk::model::Scene before = device.scene();
   try {
+    change(device.scene());
     device.changed();
   } catch (...) {
     device.scene() = before;
