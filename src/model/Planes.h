@@ -54,6 +54,7 @@ class ClipPlaneSet : public Shape {
   std::size_t vertexCount() const override { return 0; }
   std::size_t primitiveCount() const override { return planes_.size(); }
   const std::vector<Plane>& planes() const { return planes_; }
+  const std::vector<Plane>& clipPlanes() const override { return planes_; }
   // Nothing: the renderer clips the other shapes.
   std::shared_ptr<const DrawnGeometry> drawn(const DrawContext& context) const override;
 

@@ -5,20 +5,8 @@
 #include <string>
 #include <unordered_set>
 
-#include "model/Planes.h"
-
 namespace rglvtk {
 namespace model {
-
-namespace {
-
-std::size_t clipPlaneCount(const Shape& shape) {
-  return shape.kind() == ShapeKind::ClipPlanes
-             ? static_cast<const ClipPlaneSet&>(shape).planes().size()
-             : 0;
-}
-
-}  // namespace
 
 Scene::Scene() {
   rootId_ = nextId_++;
@@ -52,6 +40,16 @@ Subscene& Scene::mutableSubscene(int id) {
   return const_cast<Subscene&>(subscene(id));
 }
 
+void Scene::checkEmbeddings(const Embeddings& e, bool root) {
+  if (e.mouse == Embedding::Modify) {
+    throw std::invalid_argument("the mouse embedding cannot be 'modify'");
+  }
+  if (root && (e.viewport != Embedding::Replace || e.projection != Embedding::Replace ||
+               e.model != Embedding::Replace)) {
+    throw std::invalid_argument("the root subscene has no parent to inherit from");
+  }
+}
+
 void Scene::setCurrent(int id) {
   subscene(id);
   currentId_ = id;
@@ -70,9 +68,7 @@ std::vector<int> Scene::subsceneIds() const {
 
 int Scene::addSubscene(int parent, const Embeddings& embeddings, bool ignoreExtent) {
   Subscene& p = mutableSubscene(parent);
-  if (embeddings.mouse == Embedding::Modify) {
-    throw std::invalid_argument("the mouse embedding cannot be 'modify'");
-  }
+  checkEmbeddings(embeddings, false);
   Subscene s;
   s.id_ = nextId_++;
   s.parent_ = parent;
@@ -98,14 +94,7 @@ void Scene::setViewport(int id, const Viewport& viewport) {
 
 void Scene::setEmbeddings(int id, const Embeddings& embeddings) {
   Subscene& s = mutableSubscene(id);
-  if (embeddings.mouse == Embedding::Modify) {
-    throw std::invalid_argument("the mouse embedding cannot be 'modify'");
-  }
-  if (id == rootId_ && (embeddings.viewport != Embedding::Replace ||
-                        embeddings.projection != Embedding::Replace ||
-                        embeddings.model != Embedding::Replace)) {
-    throw std::invalid_argument("the root subscene has no parent to inherit from");
-  }
+  checkEmbeddings(embeddings, id == rootId_);
   s.embeddings_ = embeddings;
   ++revision_;
 }
@@ -115,21 +104,17 @@ void Scene::setListeners(int id, const std::vector<int>& listeners) {
   mutableSubscene(id).listeners_ = listeners;
 }
 
-int Scene::modelSource(int id) const {
+int Scene::sourceOf(int id, Embedding Embeddings::*property) const {
   const Subscene* s = &subscene(id);
-  while (s->parent() != 0 && s->embeddings().model == Embedding::Inherit) {
+  while (s->parent() != 0 && s->embeddings().*property == Embedding::Inherit) {
     s = &subscene(s->parent());
   }
   return s->id();
 }
 
-int Scene::projectionSource(int id) const {
-  const Subscene* s = &subscene(id);
-  while (s->parent() != 0 && s->embeddings().projection == Embedding::Inherit) {
-    s = &subscene(s->parent());
-  }
-  return s->id();
-}
+int Scene::modelSource(int id) const { return sourceOf(id, &Embeddings::model); }
+
+int Scene::projectionSource(int id) const { return sourceOf(id, &Embeddings::projection); }
 
 Viewpoint Scene::viewpointOf(int id) const {
   const Subscene& s = subscene(id);
@@ -227,7 +212,7 @@ std::optional<ObjectType> Scene::typeOf(int id) const {
 void Scene::place(Subscene& s, int id, const Object& object) {
   switch (object.type) {
     case ObjectType::Shape: {
-      const std::size_t planes = clipPlaneCount(*object.shape);
+      const std::size_t planes = object.shape->clipPlanes().size();
       if (planes > 0 && s.clipPlanes_.size() + planes > kMaxClipPlanes) {
         throw std::length_error("a scene holds at most " + std::to_string(kMaxClipPlanes) +
                                 " clip planes; it has " + std::to_string(s.clipPlanes_.size()) +
@@ -292,11 +277,7 @@ bool Scene::unplace(Subscene& s, int id) {
 std::unordered_set<int> Scene::idsInUse() const {
   std::unordered_set<int> used;
   for (const auto& entry : subscenes_) {
-    const Subscene& s = entry.second;
-    for (const auto& e : s.shapes()) used.insert(e.id);
-    for (const auto& e : s.lights()) used.insert(e.id);
-    if (s.bboxId() != 0) used.insert(s.bboxId());
-    if (s.backgroundId() != 0) used.insert(s.backgroundId());
+    for (int id : entry.second.objectIds()) used.insert(id);
   }
   return used;
 }
@@ -351,11 +332,8 @@ bool Scene::removeId(int id) {
     p.children_.erase(std::remove(p.children_.begin(), p.children_.end(), id), p.children_.end());
     std::vector<int> held;
     for (int g : gone) {
-      const Subscene& s = subscene(g);
-      for (const auto& e : s.shapes()) held.push_back(e.id);
-      for (const auto& e : s.lights()) held.push_back(e.id);
-      if (s.bboxId() != 0) held.push_back(s.bboxId());
-      if (s.backgroundId() != 0) held.push_back(s.backgroundId());
+      const std::vector<int> ids = subscene(g).objectIds();
+      held.insert(held.end(), ids.begin(), ids.end());
       if (g == currentId_) currentId_ = parent;
     }
     for (int g : gone) subscenes_.erase(g);
@@ -395,27 +373,26 @@ std::size_t Scene::collectGarbage(const std::vector<int>& protect) {
 // --- the current subscene ------------------------------------------------------
 
 int Scene::setBackground(const Background& bg) {
-  const int id = nextId_++;
-  Object o{ObjectType::Background, nullptr, nullptr, std::make_shared<const Background>(bg),
-           nullptr};
-  objects_.emplace(id, o);
-  Subscene& s = mutableSubscene(currentId_);
-  const int old = s.backgroundId_;
-  place(s, id, o);
-  forgetUnused({old});
-  ++revision_;
-  return id;
+  return addToCurrent({ObjectType::Background, nullptr, nullptr,
+                       std::make_shared<const Background>(bg), nullptr});
 }
 
 int Scene::setBBox(const BBoxDecoration& bbox) {
-  const int id = nextId_++;
-  Object o{ObjectType::BBox, nullptr, nullptr, nullptr,
-           std::make_shared<const BBoxDecoration>(bbox)};
-  objects_.emplace(id, o);
+  return addToCurrent({ObjectType::BBox, nullptr, nullptr, nullptr,
+                       std::make_shared<const BBoxDecoration>(bbox)});
+}
+
+int Scene::addToCurrent(Object object) {
   Subscene& s = mutableSubscene(currentId_);
-  const int old = s.bboxId_;
-  place(s, id, o);
-  if (old != 0) forgetUnused({old});
+  // A new bbox or background replaces the subscene's old one.
+  const int replaced = object.type == ObjectType::BBox         ? s.bboxId_
+                       : object.type == ObjectType::Background ? s.backgroundId_
+                                                               : 0;
+  const int id = nextId_;
+  place(s, id, object);  // throws (the limits) before anything changed
+  ++nextId_;
+  objects_.emplace(id, std::move(object));
+  if (replaced != 0) forgetUnused({replaced});
   ++revision_;
   return id;
 }
@@ -430,23 +407,12 @@ int Scene::setViewpoint(const Viewpoint& vp) {
 
 int Scene::pushShape(std::shared_ptr<const Shape> shape) {
   if (!shape) throw std::invalid_argument("no shape to push");
-  Object o{ObjectType::Shape, std::move(shape), nullptr, nullptr, nullptr};
-  const int id = nextId_;
-  place(mutableSubscene(currentId_), id, o);  // throws before anything changed
-  ++nextId_;
-  objects_.emplace(id, std::move(o));
-  ++revision_;
-  return id;
+  return addToCurrent({ObjectType::Shape, std::move(shape), nullptr, nullptr, nullptr});
 }
 
 int Scene::pushLight(const Light& light) {
-  Object o{ObjectType::Light, nullptr, std::make_shared<const Light>(light), nullptr, nullptr};
-  const int id = nextId_;
-  place(mutableSubscene(currentId_), id, o);
-  ++nextId_;
-  objects_.emplace(id, std::move(o));
-  ++revision_;
-  return id;
+  return addToCurrent(
+      {ObjectType::Light, nullptr, std::make_shared<const Light>(light), nullptr, nullptr});
 }
 
 bool Scene::pop(StackType type) { return remove(type, false); }

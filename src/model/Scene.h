@@ -144,6 +144,13 @@ class Scene {
   };
 
   Subscene& mutableSubscene(int id);
+  // Throws std::invalid_argument for a mouse embedding "modify", and for
+  // the root anything but "replace" (it has no parent).
+  static void checkEmbeddings(const Embeddings& embeddings, bool root);
+  // The subscene whose own viewpoint `id` takes `property` from.
+  int sourceOf(int id, Embedding Embeddings::*property) const;
+  // Registers a new object in the current subscene; returns its id.
+  int addToCurrent(Object object);
   // Puts a registered object into a subscene, checking the limits first.
   void place(Subscene& s, int id, const Object& object);
   // Takes `id` out of `s`; true if it was there.

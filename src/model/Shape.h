@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "model/Clipping.h"
 #include "model/Color.h"
 #include "model/DrawnGeometry.h"
 #include "model/Material.h"
@@ -98,6 +99,12 @@ class Shape {
   virtual std::size_t vertexCount() const = 0;
   virtual std::size_t primitiveCount() const = 0;
   std::size_t droppedPrimitives() const { return dropped_; }
+  // The planes that cut the other shapes of its subscene (rgl.clipplanes());
+  // none for every kind but clip planes.
+  virtual const std::vector<Plane>& clipPlanes() const {
+    static const std::vector<Plane> none;
+    return none;
+  }
 
  protected:
   // What every kind's factory starts with: checks the colours (throws

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 
-#include "model/Planes.h"
-
 namespace rglvtk {
 namespace model {
 
@@ -12,6 +10,15 @@ bool Subscene::contains(int id) const {
   return std::any_of(shapes_.begin(), shapes_.end(), byId) ||
          std::any_of(lights_.begin(), lights_.end(), byId) || bboxId_ == id ||
          backgroundId_ == id;
+}
+
+std::vector<int> Subscene::objectIds() const {
+  std::vector<int> ids;
+  for (const auto& e : shapes_) ids.push_back(e.id);
+  for (const auto& e : lights_) ids.push_back(e.id);
+  if (bboxId_ != 0) ids.push_back(bboxId_);
+  if (backgroundId_ != 0) ids.push_back(backgroundId_);
+  return ids;
 }
 
 bool Subscene::hasTranslucentShapes() const {
@@ -24,10 +31,8 @@ void Subscene::recomputeBounds() {
   clipPlanes_.clear();
   for (const auto& e : shapes_) {
     unclippedBounds_.add(e.object->bounds());
-    if (e.object->kind() == ShapeKind::ClipPlanes) {
-      const auto& planes = static_cast<const ClipPlaneSet&>(*e.object).planes();
-      clipPlanes_.insert(clipPlanes_.end(), planes.begin(), planes.end());
-    }
+    const std::vector<Plane>& planes = e.object->clipPlanes();
+    clipPlanes_.insert(clipPlanes_.end(), planes.begin(), planes.end());
   }
   dataBounds_ = clipBounds(unclippedBounds_, clipPlanes_);
 }

@@ -88,6 +88,8 @@ class Subscene {
   const std::vector<Entry<Shape>>& shapes() const { return shapes_; }
   const std::vector<Entry<Light>>& lights() const { return lights_; }
   bool contains(int id) const;
+  // The ids of its shapes, lights, bbox and background.
+  std::vector<int> objectIds() const;
 
   // Bounds of this subscene's own shapes; with clip planes, of the part of
   // them that is kept (as rgl does).
