@@ -61,21 +61,21 @@ newSubscene3d <- function(viewport = "replace", projection = "replace", model = 
                           mouseMode = "inherit", parent = currentSubscene3d(),
                           copyLights = TRUE, copyShapes = FALSE, copyBBoxDeco = copyShapes,
                           copyBackground = FALSE, newviewport, ignoreExtent) {
-  codes <- c(
+  embeddings <- c(
     viewport = check_embedding(viewport, "viewport"),
     projection = check_embedding(projection, "projection"),
     model = check_embedding(model, "model"),
     mouse = check_embedding(mouseMode, "mouseMode")
   )
-  if (codes[["mouse"]] == 2L) stop_arg("mouseMode", "cannot be \"modify\"")
+  if (embeddings[["mouse"]] == "modify") stop_arg("mouseMode", "cannot be \"modify\"")
   for (flag in c("copyLights", "copyShapes", "copyBBoxDeco", "copyBackground")) {
     check_flag(get(flag), flag)
   }
-  if (missing(ignoreExtent)) ignoreExtent <- codes[["model"]] != 1L
+  if (missing(ignoreExtent)) ignoreExtent <- embeddings[["model"]] != "inherit"
   check_flag(ignoreExtent, "ignoreExtent")
   if (!missing(newviewport)) newviewport <- check_pixel_viewport(newviewport, "newviewport")
   parent <- if (missing(parent)) current_or_open() else existing_subscene(parent, "parent")
-  id <- vtk_call(rglvtk_subscene_new, parent, as.integer(codes), ignoreExtent)
+  id <- vtk_call(rglvtk_subscene_new, parent, unname(embeddings), ignoreExtent)
   done <- FALSE
   on.exit(if (!done) vtk_call(rglvtk_pop_id, id), add = TRUE)
   # What the new subscene shows of its parent's: the same objects.
@@ -86,7 +86,7 @@ newSubscene3d <- function(viewport = "replace", projection = "replace", model = 
     shared <- held$id[subscene_id_kind(held$type) %in% names(copies)[copies]]
     if (length(shared)) vtk_call(rglvtk_subscene_add, id, as.integer(shared))
   }
-  if (!missing(newviewport) && codes[["viewport"]] != 1L) {
+  if (!missing(newviewport) && embeddings[["viewport"]] != "inherit") {
     vtk_call(rglvtk_subscene_set_viewport, id, newviewport)
   }
   vtk_call(rglvtk_subscene_use, id)
@@ -190,13 +190,14 @@ subsceneInfo <- function(id = NA, embeddings, recursive = FALSE) {
     if (!is.character(embeddings) || length(embeddings) != 4L) {
       stop_arg("embeddings", "must be 4 names for viewport, projection, model and mouse")
     }
-    codes <- vapply(embeddings, check_embedding, integer(1), name = "embeddings")
-    if (codes[4] == 2L) stop_arg("embeddings", "cannot make the mouse embedding \"modify\"")
-    vtk_call(rglvtk_subscene_set_embeddings, id, as.integer(codes))
+    embeddings <- vapply(embeddings, check_embedding, character(1), name = "embeddings",
+                         USE.NAMES = FALSE)
+    if (embeddings[4] == "modify") {
+      stop_arg("embeddings", "cannot make the mouse embedding \"modify\"")
+    }
+    vtk_call(rglvtk_subscene_set_embeddings, id, embeddings)
   }
   info <- vtk_call(rglvtk_subscene_info, id)
-  embedding_names <- c("inherit", "modify", "replace")[info$embeddings]
-  names(embedding_names) <- c("viewport", "projection", "model", "mouse")
   out <- list(id = info$id, parent = if (info$parent == 0L) NULL else info$parent)
   if (length(info$children)) {
     out$children <- if (recursive) {
@@ -205,7 +206,7 @@ subsceneInfo <- function(id = NA, embeddings, recursive = FALSE) {
       info$children
     }
   }
-  out$embeddings <- embedding_names
+  out$embeddings <- stats::setNames(info$embeddings, c("viewport", "projection", "model", "mouse"))
   out$viewport <- stats::setNames(info$viewport, c("x", "y", "width", "height"))
   out$pixels <- stats::setNames(info$pixels, c("x", "y", "width", "height"))
   out
@@ -513,10 +514,7 @@ current_or_open <- function() {
   vtk_call(rglvtk_subscene_current, FALSE)
 }
 
-check_embedding <- function(x, name) {
-  match(check_choice(x, name, c("inherit", "modify", "replace")),
-        c("inherit", "modify", "replace"))
-}
+check_embedding <- function(x, name) check_choice(x, name, c("inherit", "modify", "replace"))
 
 check_subscene_id <- function(x, name, zero_ok = FALSE) {
   if (!is.numeric(x) || length(x) != 1L || is.na(x) || x != round(x) ||

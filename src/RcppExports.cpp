@@ -536,12 +536,12 @@ BEGIN_RCPP
 END_RCPP
 }
 // rglvtk_subscene_new
-int rglvtk_subscene_new(int parent, Rcpp::IntegerVector embeddings, bool ignoreExtent);
+int rglvtk_subscene_new(int parent, Rcpp::CharacterVector embeddings, bool ignoreExtent);
 RcppExport SEXP _rglvtk_rglvtk_subscene_new(SEXP parentSEXP, SEXP embeddingsSEXP, SEXP ignoreExtentSEXP) {
 BEGIN_RCPP
     Rcpp::RObject rcpp_result_gen;
     Rcpp::traits::input_parameter< int >::type parent(parentSEXP);
-    Rcpp::traits::input_parameter< Rcpp::IntegerVector >::type embeddings(embeddingsSEXP);
+    Rcpp::traits::input_parameter< Rcpp::CharacterVector >::type embeddings(embeddingsSEXP);
     Rcpp::traits::input_parameter< bool >::type ignoreExtent(ignoreExtentSEXP);
     rcpp_result_gen = Rcpp::wrap(rglvtk_subscene_new(parent, embeddings, ignoreExtent));
     return rcpp_result_gen;
@@ -577,11 +577,11 @@ BEGIN_RCPP
 END_RCPP
 }
 // rglvtk_subscene_set_embeddings
-void rglvtk_subscene_set_embeddings(int id, Rcpp::IntegerVector embeddings);
+void rglvtk_subscene_set_embeddings(int id, Rcpp::CharacterVector embeddings);
 RcppExport SEXP _rglvtk_rglvtk_subscene_set_embeddings(SEXP idSEXP, SEXP embeddingsSEXP) {
 BEGIN_RCPP
     Rcpp::traits::input_parameter< int >::type id(idSEXP);
-    Rcpp::traits::input_parameter< Rcpp::IntegerVector >::type embeddings(embeddingsSEXP);
+    Rcpp::traits::input_parameter< Rcpp::CharacterVector >::type embeddings(embeddingsSEXP);
     rglvtk_subscene_set_embeddings(id, embeddings);
     return R_NilValue;
 END_RCPP

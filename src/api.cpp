@@ -802,6 +802,8 @@ auto withNameTable(const std::string& table, F f) {
   if (table == "AntiAlias") return f(m::Quality::AntiAlias{});
   if (table == "Spheres") return f(m::Quality::Spheres{});
   if (table == "VectorFormat") return f(m::VectorFormat{});
+  if (table == "Embedding") return f(m::Embedding{});
+  if (table == "ObjectType") return f(m::ObjectType{});
   throw std::invalid_argument("unknown table '" + table + "'");
 }
 
@@ -841,10 +843,6 @@ void rglvtk_test_send_close(int id) {
 }
 
 // --- classic RGL's device-level functions (R/classic-device.R) -------------
-
-namespace {
-
-}  // namespace
 
 // RGBA bytes (4 per pixel) and depth values of a block of the current frame,
 // rows bottom first; either is empty when not asked for.
@@ -899,39 +897,18 @@ Rcpp::List rglvtk_test_vtk_camera() {
 namespace {
 
 using rglvtk::model::Embedding;
+using rglvtk::model::ObjectType;
 
-Embedding toEmbedding(int code) {
-  // R passes rgl's codes: 1 inherit, 2 modify, 3 replace.
-  if (code == 1) return Embedding::Inherit;
-  if (code == 2) return Embedding::Modify;
-  if (code == 3) return Embedding::Replace;
-  throw std::invalid_argument("unknown embedding code " + std::to_string(code));
-}
-
-int embeddingCode(Embedding e) {
-  return e == Embedding::Inherit ? 1 : e == Embedding::Modify ? 2 : 3;
-}
-
-rglvtk::model::Embeddings toEmbeddings(const Rcpp::IntegerVector& codes) {
-  if (codes.size() != 4) throw std::invalid_argument("four embeddings are needed");
+// Viewport, projection, model and mouse, as R names them.
+rglvtk::model::Embeddings toEmbeddings(const Rcpp::CharacterVector& names) {
+  if (names.size() != 4) throw std::invalid_argument("four embeddings are needed");
+  auto one = [&](int i) { return parse<Embedding>(Rcpp::as<std::string>(names[i]), "embeddings"); };
   rglvtk::model::Embeddings e;
-  e.viewport = toEmbedding(codes[0]);
-  e.projection = toEmbedding(codes[1]);
-  e.model = toEmbedding(codes[2]);
-  e.mouse = toEmbedding(codes[3]);
+  e.viewport = one(0);
+  e.projection = one(1);
+  e.model = one(2);
+  e.mouse = one(3);
   return e;
-}
-
-const char* objectTypeName(rglvtk::model::ObjectType type) {
-  using rglvtk::model::ObjectType;
-  switch (type) {
-    case ObjectType::Shape: return "shape";
-    case ObjectType::Light: return "light";
-    case ObjectType::BBox: return "bboxdeco";
-    case ObjectType::Background: return "background";
-    case ObjectType::Subscene: return "subscene";
-  }
-  return "unknown";
 }
 
 // Changes the current device's scene and shows it. A change that fails
@@ -953,7 +930,7 @@ void changeScene(Change change) {
 }  // namespace
 
 // [[Rcpp::export(rng = false)]]
-int rglvtk_subscene_new(int parent, Rcpp::IntegerVector embeddings, bool ignoreExtent) {
+int rglvtk_subscene_new(int parent, Rcpp::CharacterVector embeddings, bool ignoreExtent) {
   PendingEvents drain;
   const rglvtk::model::Embeddings e = toEmbeddings(embeddings);
   int id = 0;
@@ -988,9 +965,9 @@ Rcpp::List rglvtk_subscene_info(int id) {
   return Rcpp::List::create(
       Rcpp::Named("id") = s.id(), Rcpp::Named("parent") = s.parent(),
       Rcpp::Named("children") = Rcpp::IntegerVector(s.children().begin(), s.children().end()),
-      Rcpp::Named("embeddings") = Rcpp::IntegerVector::create(
-          embeddingCode(e.viewport), embeddingCode(e.projection), embeddingCode(e.model),
-          embeddingCode(e.mouse)),
+      Rcpp::Named("embeddings") = Rcpp::CharacterVector::create(
+          rglvtk::model::name(e.viewport), rglvtk::model::name(e.projection),
+          rglvtk::model::name(e.model), rglvtk::model::name(e.mouse)),
       Rcpp::Named("viewport") = Rcpp::NumericVector::create(v.x, v.y, v.width, v.height),
       Rcpp::Named("pixels") = Rcpp::IntegerVector::create(r.x, r.y, r.width, r.height),
       Rcpp::Named("listeners") =
@@ -999,7 +976,7 @@ Rcpp::List rglvtk_subscene_info(int id) {
 }
 
 // [[Rcpp::export(rng = false)]]
-void rglvtk_subscene_set_embeddings(int id, Rcpp::IntegerVector embeddings) {
+void rglvtk_subscene_set_embeddings(int id, Rcpp::CharacterVector embeddings) {
   PendingEvents drain;
   const rglvtk::model::Embeddings e = toEmbeddings(embeddings);
   changeScene([&](rglvtk::model::Scene& scene) { scene.setEmbeddings(id, e); });
@@ -1078,39 +1055,27 @@ Rcpp::List rglvtk_subscene_ids(int id) {
   const rglvtk::model::Scene& scene = manager().currentDevice().scene();
   std::vector<int> ids;
   std::vector<std::string> types;
-  auto addSubscene = [&](const rglvtk::model::Subscene& s) {
-    for (const auto& e : s.shapes()) {
-      ids.push_back(e.id);
-      types.push_back(rglvtk::model::name(e.object->kind()));
+  auto addObjects = [&](const rglvtk::model::Subscene& s) {
+    const std::vector<int> held = s.objectIds();  // its shapes first, in order
+    for (std::size_t i = 0; i < held.size(); ++i) {
+      ids.push_back(held[i]);
+      types.push_back(i < s.shapes().size() ? rglvtk::model::name(s.shapes()[i].object->kind())
+                                            : rglvtk::model::name(*scene.typeOf(held[i])));
     }
-    for (const auto& e : s.lights()) {
-      ids.push_back(e.id);
-      types.push_back("light");
-    }
-    if (s.bboxId() != 0) {
-      ids.push_back(s.bboxId());
-      types.push_back("bboxdeco");
-    }
-    if (s.backgroundId() != 0) {
-      ids.push_back(s.backgroundId());
-      types.push_back("background");
-    }
+  };
+  auto addSubscene = [&](int sub) {
+    ids.push_back(sub);
+    types.push_back(rglvtk::model::name(ObjectType::Subscene));
   };
   if (id == 0) {
     for (int sub : scene.subsceneIds()) {
-      addSubscene(scene.subscene(sub));
-      if (sub != scene.rootId()) {
-        ids.push_back(sub);
-        types.push_back(objectTypeName(rglvtk::model::ObjectType::Subscene));
-      }
+      addObjects(scene.subscene(sub));
+      if (sub != scene.rootId()) addSubscene(sub);
     }
   } else {
     const rglvtk::model::Subscene& s = scene.subscene(id);
-    addSubscene(s);
-    for (int child : s.children()) {
-      ids.push_back(child);
-      types.push_back(objectTypeName(rglvtk::model::ObjectType::Subscene));
-    }
+    addObjects(s);
+    for (int child : s.children()) addSubscene(child);
   }
   return Rcpp::List::create(Rcpp::Named("id") = Rcpp::IntegerVector(ids.begin(), ids.end()),
                             Rcpp::Named("type") = Rcpp::CharacterVector(types.begin(), types.end()));

@@ -129,6 +129,27 @@ struct NameTable<VectorFormat> {
   }};
 };
 
+template <>
+struct NameTable<Embedding> {
+  static constexpr std::array<std::pair<Embedding, const char*>, 3> entries{{
+      {Embedding::Inherit, "inherit"},
+      {Embedding::Modify, "modify"},
+      {Embedding::Replace, "replace"},
+  }};
+};
+
+// ids3d()'s type column for what is not a shape (a shape shows its kind).
+template <>
+struct NameTable<ObjectType> {
+  static constexpr std::array<std::pair<ObjectType, const char*>, 5> entries{{
+      {ObjectType::Shape, "shape"},
+      {ObjectType::Light, "light"},
+      {ObjectType::BBox, "bboxdeco"},
+      {ObjectType::Background, "background"},
+      {ObjectType::Subscene, "subscene"},
+  }};
+};
+
 namespace detail {
 // Throws std::invalid_argument "unknown <argument> '<name>'; one of a, b, c".
 [[noreturn]] void unknownName(const std::string& name, const char* argument,

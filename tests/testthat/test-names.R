@@ -13,7 +13,9 @@ tables <- list(
   Transparency = c("peel", "fifo"),
   AntiAlias = c("none", "fxaa", "ssaa"),
   Spheres = c("imposter", "mesh"),
-  VectorFormat = c("ps", "eps", "pdf", "tex", "svg")
+  VectorFormat = c("ps", "eps", "pdf", "tex", "svg"),
+  Embedding = c("inherit", "modify", "replace"),
+  ObjectType = c("shape", "light", "bboxdeco", "background", "subscene")
 )
 
 test_that("every name table round-trips and holds R's names", {
