@@ -181,7 +181,7 @@ subsceneInfo <- function(id = NA, embeddings, recursive = FALSE) {
   check_flag(recursive, "recursive")
   id <- if (identical(id, "root")) {
     rootSubscene()
-  } else if (length(id) == 1L && is.atomic(id) && is.na(id)) {
+  } else if (is_na_scalar(id)) {
     current_or_open()
   } else {
     existing_subscene(id, "id")
@@ -237,7 +237,7 @@ subsceneInfo <- function(id = NA, embeddings, recursive = FALSE) {
 ids3d <- function(type = "shapes", subscene = NA, tags = FALSE) {
   kinds <- check_id_types(type)
   if (!identical(tags, FALSE)) stop_arg("tags", "are not supported: rglvtk's objects carry no tags")
-  sub <- if (length(subscene) == 1L && is.atomic(subscene) && is.na(subscene)) {
+  sub <- if (is_na_scalar(subscene)) {
     current_or_open()
   } else if (identical(check_subscene_id(subscene, "subscene", zero_ok = TRUE), 0L)) {
     ensure_device()
@@ -347,7 +347,7 @@ layout3d <- function(mat, widths = rep.int(1, ncol(mat)), heights = rep.int(1, n
 next3d <- function(current = NA, clear = TRUE, reuse = TRUE) {
   check_flag(clear, "clear")
   check_flag(reuse, "reuse")
-  current <- if (length(current) == 1L && is.atomic(current) && is.na(current)) {
+  current <- if (is_na_scalar(current)) {
     current_or_open()
   } else {
     existing_subscene(current, "current")
@@ -414,16 +414,15 @@ layout_cells <- function(mat, widths, heights, parent, default_parent, sharedMou
     stop_arg("mat", sprintf("asks for %d cells; a layout has at most %d", max(mat),
                             max_layout_cells))
   }
-  if (!(length(parent) == 1L && is.atomic(parent) && is.na(parent))) {
-    parent <- existing_subscene(parent, "parent")
-  }
+  choose_parent <- is_na_scalar(parent)
+  if (!choose_parent) parent <- existing_subscene(parent, "parent")
   ensure_device()
   old <- subsceneList()
   alive <- all_subscenes()
   current <- currentSubscene3d()
   # rgl: a new layout made from inside the last one replaces it.
   replacing <- default_parent && current %in% old
-  if (length(parent) == 1L && is.na(parent)) {
+  if (choose_parent) {
     parent <- if (replacing) {
       first <- old[old %in% alive][1]
       subsceneInfo(first)$parent %||% rootSubscene()
@@ -497,6 +496,9 @@ check_id_types <- function(type) {
   if ("all" %in% out) out <- choices[-length(choices)]
   unique(out)
 }
+
+# NA, the "current one" of the subscene arguments.
+is_na_scalar <- function(x) length(x) == 1L && is.atomic(x) && is.na(x)
 
 # A subscene id the current device has; never opens a device (with none
 # open, no id names a subscene).
