@@ -118,6 +118,14 @@ Vec3 transformPoint(const Matrix4& a, const Vec3& p) {
   return out;
 }
 
+Vec3 transformDirection(const Matrix4& a, const Vec3& v) {
+  Vec3 out{};
+  for (int r = 0; r < 3; ++r) {
+    out[static_cast<std::size_t>(r)] = a.at(r, 0) * v[0] + a.at(r, 1) * v[1] + a.at(r, 2) * v[2];
+  }
+  return out;
+}
+
 Matrix4 inverseAffine(const Matrix4& a) {
   // The 3 x 3 part by its adjugate, then the translation through it.
   const double m00 = a.at(0, 0), m01 = a.at(0, 1), m02 = a.at(0, 2);

@@ -49,6 +49,8 @@ Matrix4 multiply(const Matrix4& a, const Matrix4& b);
 
 // a * (x, y, z, 1), without the division by w.
 Vec3 transformPoint(const Matrix4& a, const Vec3& p);
+// a's 3 x 3 part times v: a direction, which a translation does not move.
+Vec3 transformDirection(const Matrix4& a, const Vec3& v);
 // The inverse of a rigid or scaling transform (any invertible affine one);
 // throws std::invalid_argument when it is singular.
 Matrix4 inverseAffine(const Matrix4& a);

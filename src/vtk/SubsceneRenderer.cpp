@@ -44,9 +44,8 @@ struct SubsceneRenderer::Impl {
   bool ownBackground = false;
   int viewportWidth = 1;
   int viewportHeight = 1;
-  // The camera's model transform and its inverse (view updates need the
-  // eye in data coordinates).
-  model::Matrix4 dataToWorld = model::Matrix4::identity();
+  // The inverse of the camera's model transform: view updates need the eye
+  // in data coordinates.
   model::Matrix4 worldToData = model::Matrix4::identity();
   model::Background background;
   vtkSmartPointer<vtkRenderer> sphereRenderer;
@@ -145,9 +144,9 @@ void SubsceneRenderer::Impl::updateForView() {
   // The shapes live in data coordinates, under the camera's model
   // transform (the user matrix): so must the eye they face.
   const model::Vec3 eye = model::transformPoint(worldToData, {p[0], p[1], p[2]});
-  const model::Vec3 towards = model::sub(eye, model::transformPoint(worldToData, {f[0], f[1], f[2]}));
-  const model::Vec3 up = model::sub(model::transformPoint(worldToData, {u[0], u[1], u[2]}),
-                                    model::transformPoint(worldToData, {0, 0, 0}));
+  const model::Vec3 towards =
+      model::transformDirection(worldToData, {p[0] - f[0], p[1] - f[1], p[2] - f[2]});
+  const model::Vec3 up = model::transformDirection(worldToData, {u[0], u[1], u[2]});
   const bool ortho = cam->GetParallelProjection() != 0;
   placeRelativeLights();
   for (auto& entry : shapes) {
@@ -171,7 +170,7 @@ void SubsceneRenderer::Impl::placeRelativeLights() {
     for (int c = 0; c < 3; ++c) transpose.at(r, c) = mv->GetElement(c, r);
   }
   for (auto& entry : relativeLights) {
-    const model::Vec3 w = model::transformPoint(transpose, entry.second);
+    const model::Vec3 w = model::transformDirection(transpose, entry.second);
     entry.first->SetPosition(w[0], w[1], w[2]);
     entry.first->SetFocalPoint(0, 0, 0);
   }
@@ -187,11 +186,10 @@ void SubsceneRenderer::Impl::updateBackgroundCamera() {
   // At the sphere's centre, looking the way the scene's camera looks: the
   // sphere turns with the view but never moves with it.
   // In data directions: the sphere turns with the user matrix too.
-  const model::Vec3 o = model::transformPoint(worldToData, {0, 0, 0});
   const model::Vec3 look =
-      model::sub(model::transformPoint(worldToData, {f[0] - p[0], f[1] - p[1], f[2] - p[2]}), o);
+      model::transformDirection(worldToData, {f[0] - p[0], f[1] - p[1], f[2] - p[2]});
   const double* wu = main->GetViewUp();
-  const model::Vec3 up = model::sub(model::transformPoint(worldToData, {wu[0], wu[1], wu[2]}), o);
+  const model::Vec3 up = model::transformDirection(worldToData, {wu[0], wu[1], wu[2]});
   cam->SetPosition(0, 0, 0);
   cam->SetFocalPoint(look[0], look[1], look[2]);
   cam->SetViewUp(up[0], up[1], up[2]);
@@ -428,7 +426,6 @@ void SubsceneRenderer::Impl::syncCamera(const model::Scene& scene, int id, int w
     for (int c = 0; c < 4; ++c) m->SetElement(r, c, f.modelMatrix.at(r, c));
   }
   cam->SetModelTransformMatrix(m);
-  dataToWorld = f.modelMatrix;
   worldToData = model::inverseAffine(f.modelMatrix);
 }
 
