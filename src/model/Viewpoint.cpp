@@ -14,13 +14,9 @@ constexpr double kDegree = 3.14159265358979323846 / 180.0;
 Matrix4 modelMatrixOf(const Viewpoint& vp, const Vec3& center) {
   // T(c) U S T(-c): scale and transform about the centre, so that the
   // identity leaves the thesis's orbit exactly as it was.
-  Matrix4 toOrigin = Matrix4::identity(), back = Matrix4::identity(), s = Matrix4::identity();
-  for (int i = 0; i < 3; ++i) {
-    toOrigin.at(i, 3) = -center[static_cast<std::size_t>(i)];
-    back.at(i, 3) = center[static_cast<std::size_t>(i)];
-    s.at(i, i) = vp.scale[static_cast<std::size_t>(i)];
-  }
-  return multiply(back, multiply(vp.userMatrix, multiply(s, toOrigin)));
+  const Matrix4 toOrigin = translation(scale(center, -1.0));
+  return multiply(translation(center),
+                  multiply(vp.userMatrix, multiply(scaling(vp.scale), toOrigin)));
 }
 
 CameraFrame frameCamera(const Viewpoint& vp, const Bounds& bounds, int width, int height) {
@@ -107,15 +103,10 @@ Viewpoint viewpointForPose(const Viewpoint& vp, const Bounds& bounds, int width,
   const Matrix4 v = lookAt(f.position, f.focalPoint, f.viewUp);
   const Matrix4 vPose = lookAt(eye, pose.focalPoint, pose.viewUp);
   const Matrix4 m = multiply(inverseAffine(v), multiply(vPose, f.modelMatrix));
-  Matrix4 toOrigin = Matrix4::identity(), toCentre = Matrix4::identity();
-  Matrix4 unscale = Matrix4::identity();
-  for (int i = 0; i < 3; ++i) {
-    const std::size_t k = static_cast<std::size_t>(i);
-    toOrigin.at(i, 3) = -f.focalPoint[k];
-    toCentre.at(i, 3) = f.focalPoint[k];
-    unscale.at(i, i) = vp.scale[k] != 0 ? 1.0 / vp.scale[k] : 1.0;
-  }
-  out.userMatrix = multiply(toOrigin, multiply(m, multiply(toCentre, unscale)));
+  Vec3 unscale{};
+  for (std::size_t k = 0; k < 3; ++k) unscale[k] = vp.scale[k] != 0 ? 1.0 / vp.scale[k] : 1.0;
+  out.userMatrix = multiply(translation(scale(f.focalPoint, -1.0)),
+                            multiply(m, multiply(translation(f.focalPoint), scaling(unscale))));
   return out;
 }
 

@@ -109,6 +109,18 @@ Matrix4 multiply(const Matrix4& a, const Matrix4& b) {
   return out;
 }
 
+Matrix4 translation(const Vec3& v) {
+  Matrix4 out = Matrix4::identity();
+  for (int i = 0; i < 3; ++i) out.at(i, 3) = v[static_cast<std::size_t>(i)];
+  return out;
+}
+
+Matrix4 scaling(const Vec3& v) {
+  Matrix4 out = Matrix4::identity();
+  for (int i = 0; i < 3; ++i) out.at(i, i) = v[static_cast<std::size_t>(i)];
+  return out;
+}
+
 Vec3 transformPoint(const Matrix4& a, const Vec3& p) {
   Vec3 out{};
   for (int r = 0; r < 3; ++r) {

@@ -46,6 +46,9 @@ struct Matrix4 {
 };
 
 Matrix4 multiply(const Matrix4& a, const Matrix4& b);
+// The translation by v, and the scaling by v's components.
+Matrix4 translation(const Vec3& v);
+Matrix4 scaling(const Vec3& v);
 
 // a * (x, y, z, 1), without the division by w.
 Vec3 transformPoint(const Matrix4& a, const Vec3& p);
