@@ -1087,12 +1087,8 @@ Rcpp::List rglvtk_subscene_ids(int id) {
 bool rglvtk_subscene_clear(int id, std::string type) {
   PendingEvents drain;
   bool removed = false;
-  changeScene([&](rglvtk::model::Scene& scene) {
-    const int current = scene.currentId();
-    scene.setCurrent(id);
-    removed = scene.clear(parse<StackType>(type, "type"));
-    scene.setCurrent(current);
-  });
+  const StackType stack = parse<StackType>(type, "type");
+  changeScene([&](rglvtk::model::Scene& scene) { removed = scene.clearIn(id, stack); });
   return removed;
 }
 

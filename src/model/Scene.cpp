@@ -415,12 +415,14 @@ int Scene::pushLight(const Light& light) {
       {ObjectType::Light, nullptr, std::make_shared<const Light>(light), nullptr, nullptr});
 }
 
-bool Scene::pop(StackType type) { return remove(type, false); }
+bool Scene::pop(StackType type) { return remove(currentId_, type, false); }
 
-bool Scene::clear(StackType type) { return remove(type, true); }
+bool Scene::clear(StackType type) { return remove(currentId_, type, true); }
 
-bool Scene::remove(StackType type, bool all) {
-  Subscene& s = mutableSubscene(currentId_);
+bool Scene::clearIn(int id, StackType type) { return remove(id, type, true); }
+
+bool Scene::remove(int id, StackType type, bool all) {
+  Subscene& s = mutableSubscene(id);
   std::vector<int> gone;
   switch (type) {
     case StackType::Shapes:

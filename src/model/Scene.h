@@ -122,6 +122,8 @@ class Scene {
   bool pop(StackType type);
   // Empties the stack; false when it was empty already.
   bool clear(StackType type);
+  // The same in subscene `id`, current or not.
+  bool clearIn(int id, StackType type);
 
   const std::vector<Entry<Shape>>& shapes() const { return current().shapes(); }
   const std::vector<Entry<Light>>& lights() const { return current().lights(); }
@@ -158,7 +160,9 @@ class Scene {
   // Objects no subscene shows any more leave the registry.
   void forgetUnused(const std::vector<int>& ids);
   std::unordered_set<int> idsInUse() const;
-  bool remove(StackType type, bool all);
+  // The top object (all: every object) of a stack of subscene `id`; false
+  // if it was empty.
+  bool remove(int id, StackType type, bool all);
   void collectSubtree(int id, std::vector<int>& out) const;
 
   std::map<int, Object> objects_;
