@@ -9,7 +9,7 @@
 # rendered twice and kept only when both agree pixel for pixel. rgl and rglvtk never share
 # a process: this tool loads only rgl, the test suite only rglvtk.
 
-source(file.path("tools", "reference-args.R"))
+source(file.path("tools", "reference-tools.R"))
 out_dir <- arg_value("out", file.path("tests", "testthat", "ref", "3d"))
 script_dir <- file.path("tests", "testthat", "threed")
 scripts <- sort(list.files(script_dir, pattern = "\\.R$", full.names = TRUE))
@@ -33,37 +33,11 @@ driver_code <- function(script, png_file) {
     "cat('rendered', size[2], 'x', size[1], '\\n')")
 }
 
-render_once <- function(script, png_file) {
-  driver <- tempfile(fileext = ".R")
-  writeLines(driver_code(script, normalizePath(png_file, mustWork = FALSE)), driver)
-  unlink(png_file)
-  output <- suppressWarnings(system2(
-    "xvfb-run", c("-a", "-s", shQuote("-screen 0 1024x768x24"),
-                  file.path(R.home("bin"), "Rscript"), "--vanilla", shQuote(driver)),
-    stdout = TRUE, stderr = TRUE, timeout = 300))
-  ok <- file.exists(png_file) && any(grepl("^rendered 256 x 256", output))
-  if (!ok) cat(paste0("    ", utils::tail(output, 15)), sep = "\n")
-  ok
-}
-
-render <- function(label, script, png_file) {
-  second <- tempfile(fileext = ".png")
-  ok <- FALSE
-  for (attempt in 1:3) {
-    if (!render_once(script, png_file) || !render_once(script, second)) break
-    ok <- identical(png::readPNG(png_file), png::readPNG(second))
-    if (ok) break
-    cat(sprintf("    %s: two renderings differ, again\n", label))
-  }
-  if (!ok) unlink(png_file)
-  cat(sprintf("%-20s %-6s %s\n", label, if (ok) "ok" else "FAILED", if (ok) png_file else ""))
-  ok
-}
-
 results <- c()
 for (name in names(scripts)) {
   if (!is.null(only) && !name %in% only) next
-  results[name] <- render(name, scripts[[name]], file.path(out_dir, paste0(name, ".png")))
+  results[name] <- render(name, function(png) driver_code(scripts[[name]], png),
+                          file.path(out_dir, paste0(name, ".png")))
 }
 cat(sprintf("%d rendered, %d failed\n", sum(results), sum(!results)))
 quit(status = if (all(results)) 0 else 1)

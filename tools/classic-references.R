@@ -10,7 +10,7 @@
 # variants of classic_variants() go to DIR/variants/<variant>.png. rgl and rglvtk never
 # share a process: this tool loads only rgl, the test suite only rglvtk.
 
-source(file.path("tools", "reference-args.R"))
+source(file.path("tools", "reference-tools.R"))
 out_dir <- arg_value("out", file.path("tests", "testthat", "ref", "classic"))
 with_variants <- !"--no-variants" %in% args
 
@@ -59,49 +59,17 @@ driver_code <- function(script, png_file, variant = NULL) {
     "cat('rendered', size[2], 'x', size[1], '\\n')")
 }
 
-# One rendering process; TRUE when it wrote a 256 x 256 PNG.
-render_once <- function(script, png_file, variant) {
-  driver <- tempfile(fileext = ".R")
-  writeLines(driver_code(script, normalizePath(png_file, mustWork = FALSE), variant), driver)
-  unlink(png_file)
-  output <- suppressWarnings(system2(
-    "xvfb-run", c("-a", "-s", shQuote("-screen 0 1024x768x24"),
-                  file.path(R.home("bin"), "Rscript"), "--vanilla", shQuote(driver)),
-    stdout = TRUE, stderr = TRUE, timeout = 300))
-  ok <- file.exists(png_file) && any(grepl("^rendered 256 x 256", output))
-  if (!ok) cat(paste0("    ", utils::tail(output, 15)), sep = "\n")
-  ok
-}
-
-# Renders twice in separate processes and keeps the picture only when both agree pixel
-# for pixel, so that a reference never records a transient state of the window.
-render <- function(label, script, png_file, variant = NULL) {
-  started <- Sys.time()
-  second <- tempfile(fileext = ".png")
-  ok <- FALSE
-  for (attempt in 1:3) {
-    if (!render_once(script, png_file, variant) || !render_once(script, second, variant)) break
-    ok <- identical(png::readPNG(png_file), png::readPNG(second))
-    if (ok) break
-    cat(sprintf("    %s: two renderings differ, again\n", label))
-  }
-  if (!ok) unlink(png_file)
-  cat(sprintf("%-32s %-6s %5.1f s  %s\n", label, if (ok) "ok" else "FAILED",
-              as.numeric(Sys.time() - started, units = "secs"),
-              if (ok) png_file else ""))
-  ok
-}
-
 results <- c()
 for (name in names(scripts)) {
   if (!is.null(only) && !name %in% only) next
-  results[name] <- render(name, scripts[[name]], file.path(out_dir, paste0(name, ".png")))
+  results[name] <- render(name, function(png) driver_code(scripts[[name]], png),
+                          file.path(out_dir, paste0(name, ".png")))
 }
 if (with_variants) {
   for (v in names(variants)) {
     if (!is.null(only) && !variants[[v]]$script %in% only && !v %in% only) next
-    results[v] <- render(v, scripts[[variants[[v]]$script]],
-                         file.path(out_dir, "variants", paste0(v, ".png")), variant = v)
+    results[v] <- render(v, function(png) driver_code(scripts[[variants[[v]]$script]], png, v),
+                         file.path(out_dir, "variants", paste0(v, ".png")))
   }
 }
 cat(sprintf("%d rendered, %d failed\n", sum(results), sum(!results)))
