@@ -324,6 +324,10 @@ layout3d <- function(mat, widths = rep.int(1, ncol(mat)), heights = rep.int(1, n
   }
   mat <- as.matrix(mat)
   n <- max(mat)
+  # Before seq_len(n): layout3d(matrix(2e9)) would ask for gigabytes.
+  if (n > max_layout_cells) {
+    stop_arg("mat", sprintf("asks for %.0f cells; a layout has at most %d", n, max_layout_cells))
+  }
   if (n < 1 || !all(seq_len(n) %in% mat)) {
     stop_arg("mat", sprintf("must hold every number from 1 to %d", max(n, 1)))
   }
@@ -410,10 +414,6 @@ subscene_lists <- new.env(parent = emptyenv())
 # the previous layout goes only once the new one stands.
 layout_cells <- function(mat, widths, heights, parent, default_parent, sharedMouse, ...) {
   check_flag(sharedMouse, "sharedMouse")
-  if (max(mat) > max_layout_cells) {
-    stop_arg("mat", sprintf("asks for %d cells; a layout has at most %d", max(mat),
-                            max_layout_cells))
-  }
   choose_parent <- is_na_scalar(parent)
   if (!choose_parent) parent <- existing_subscene(parent, "parent")
   ensure_device()

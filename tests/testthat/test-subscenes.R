@@ -132,6 +132,8 @@ test_that("bad subscene calls are clear errors that change nothing", {
   expect_error(ids3d(tags = TRUE), "'tags'")
   expect_error(mfrow3d(0, 2), "'nr'")
   expect_error(layout3d(matrix(c(1, 3), 1)), "'mat'")
+  expect_error(layout3d(matrix(2e9)), "'mat' asks for 2000000000 cells")
+  expect_error(mfrow3d(1e5, 1e5), "'nr'")
   expect_error(pop3d(type = "subscene"), "root")
   expect_identical(ids3d("all", subscene = 0), before)
   expect_identical(currentSubscene3d(), rootSubscene())
