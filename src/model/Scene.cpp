@@ -23,6 +23,10 @@ Scene::Scene() {
   pushLight(Light{});
 }
 
+namespace {
+constexpr double kMaxPixels = 1 << 29;  // x + width stays an int too
+}  // namespace
+
 // --- the tree ----------------------------------------------------------------
 
 const Subscene* Scene::findSubscene(int id) const {
@@ -165,11 +169,16 @@ PixelRect Scene::pixelViewport(int id, int windowWidth, int windowHeight) const 
   const Viewport& v = s.parent() != 0 && s.embeddings().viewport == Embedding::Inherit
                           ? Viewport{}
                           : s.viewport();
+  // Viewports far outside the window stay representable: a double beyond
+  // int's range has no int conversion (undefined behaviour).
+  auto pixels = [](double p) {
+    return static_cast<int>(std::clamp(p, -kMaxPixels, kMaxPixels));
+  };
   PixelRect r;
-  r.x = outer.x + static_cast<int>(v.x * outer.width);
-  r.y = outer.y + static_cast<int>(v.y * outer.height);
-  r.width = std::max(1, static_cast<int>(v.width * outer.width));
-  r.height = std::max(1, static_cast<int>(v.height * outer.height));
+  r.x = pixels(outer.x + v.x * outer.width);
+  r.y = pixels(outer.y + v.y * outer.height);
+  r.width = std::max(1, pixels(v.width * outer.width));
+  r.height = std::max(1, pixels(v.height * outer.height));
   return r;
 }
 

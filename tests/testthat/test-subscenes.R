@@ -139,6 +139,18 @@ test_that("bad subscene calls are clear errors that change nothing", {
   expect_identical(currentSubscene3d(), rootSubscene())
 })
 
+test_that("a viewport far outside the window stays representable and renders", {
+  close_all()
+  local_device(64, 64)
+  newSubscene3d(newviewport = c(-1e308, 1e300, 1e308, 1e308))
+  rgl.points(0, 0, 0)
+  px <- subsceneInfo()$pixels
+  expect_false(anyNA(px))
+  expect_true(all(abs(px) <= 2^29))
+  img <- snapshot_pixels("huge-viewport")
+  expect_identical(dim(img)[1:2], c(64L, 64L))
+})
+
 test_that("an inherited viewpoint is the parent's: changing it in the child turns both", {
   close_all()
   local_device(64, 64)
