@@ -29,15 +29,9 @@ driver_code <- function(script, png_file) {
             deparse(normalizePath(script))),
     "stopifnot(all(par3d('viewport')[3:4] == 256))",
     sprintf("rgl.snapshot(%s)", deparse(png_file)),
-    sprintf("size <- dim(png::readPNG(%s))[1:2]", deparse(png_file)),
-    "cat('rendered', size[2], 'x', size[1], '\\n')")
+    size_report_code(png_file))
 }
 
-results <- c()
-for (name in names(scripts)) {
-  if (!is.null(only) && !name %in% only) next
-  results[name] <- render(name, function(png) driver_code(scripts[[name]], png),
-                          file.path(out_dir, paste0(name, ".png")))
-}
+results <- render_scripts(scripts, driver_code, out_dir)
 cat(sprintf("%d rendered, %d failed\n", sum(results), sum(!results)))
 quit(status = if (all(results)) 0 else 1)

@@ -54,17 +54,10 @@ driver_code <- function(script, png_file, variant = NULL) {
       sprintf("k <- %d; small <- array(0, c(256, 256, 3))", factor),
       "for (i in 1:k) for (j in 1:k) small <- small + big[seq(i, 256 * k, k), seq(j, 256 * k, k), 1:3] / k^2",
       sprintf("png::writePNG(small, %s)", deparse(png_file))),
-    sprintf("size <- dim(png::readPNG(%s))[1:2]", deparse(png_file)),
-    "if (!identical(size, c(256L, 256L))) stop('the snapshot is ', size[2], ' x ', size[1])",
-    "cat('rendered', size[2], 'x', size[1], '\\n')")
+    size_report_code(png_file))
 }
 
-results <- c()
-for (name in names(scripts)) {
-  if (!is.null(only) && !name %in% only) next
-  results[name] <- render(name, function(png) driver_code(scripts[[name]], png),
-                          file.path(out_dir, paste0(name, ".png")))
-}
+results <- render_scripts(scripts, driver_code, out_dir)
 if (with_variants) {
   for (v in names(variants)) {
     if (!is.null(only) && !variants[[v]]$script %in% only && !v %in% only) next

@@ -49,3 +49,22 @@ render <- function(label, driver_code, png_file) {
               if (ok) png_file else ""))
   ok
 }
+
+# The lines that end a driver: the PNG's size, which render_once() checks.
+size_report_code <- function(png_file) {
+  c(sprintf("size <- dim(png::readPNG(%s))[1:2]", deparse(png_file)),
+    "if (!identical(size, c(256L, 256L))) stop('the snapshot is ', size[2], ' x ', size[1])",
+    "cat('rendered', size[2], 'x', size[1], '\\n')")
+}
+
+# Renders each of `scripts` (named paths, those in `only` if given) into
+# out_dir/<name>.png with `driver_code(script, png)`; TRUE per success.
+render_scripts <- function(scripts, driver_code, out_dir) {
+  results <- c()
+  for (name in names(scripts)) {
+    if (!is.null(only) && !name %in% only) next
+    results[name] <- render(name, function(png) driver_code(scripts[[name]], png),
+                            file.path(out_dir, paste0(name, ".png")))
+  }
+  results
+}
