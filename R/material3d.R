@@ -14,6 +14,9 @@
 #' and nothing changes), and returns the previous values invisibly, so that
 #' `old <- material3d(color = "red"); ...; material3d(old)` restores them.
 #' A list of values as the only argument works as named arguments.
+#' With no device open, `material3d()` reads and sets a material kept for
+#' no device and opens none (as rgl does); [open3d()] starts a new device
+#' from [r3dDefaults]' material.
 #'
 #' @param ... Material arguments as in rgl: `color` (or `col`), `alpha`,
 #'   `lit`, `ambient`, `specular`, `emission`, `shininess`, `smooth`, `front`,
@@ -44,7 +47,8 @@ material3d <- function(..., id = NULL) {
   if (length(args) == 1L && is.null(names(args)) && (is.list(args[[1]]) || is.null(args[[1]]))) {
     args <- as.list(args[[1]])
   }
-  ensure_device3d()
+  # With no device open this is the material kept for no device (device 0), as rgl's
+  # material3d() reads and sets its material without opening a window.
   current <- device_state()$material
   if (!length(args)) return(current)
   if (is.null(names(args)) && all(vapply(args, is.character, logical(1)))) {

@@ -50,3 +50,30 @@ rgl.sprites <- function(x, y = NULL, z = NULL, radius = 1, ...) {
                      material$alpha, material))
 }
 
+
+#' Particles
+#'
+#' rgl 1.x's `particles3d()`: [sprites3d()] with the soft round particle
+#' texture rglvtk ships (`system.file("textures", "particle.png", package =
+#' "rglvtk")`) as alpha, unlit, at alpha 0.2 -- a cloud of glowing dots.
+#' Any of those can be changed through `...`.
+#'
+#' @inheritParams sprites3d
+#' @param ... Further arguments of [sprites3d()] and material arguments.
+#' @return The id of the new shape, invisibly.
+#' @examples
+#' open3d(windowRect = c(0, 0, 200, 200))
+#' bg3d("black")
+#' particles3d(rnorm(300), rnorm(300), rnorm(300), color = rainbow(300))
+#' snapshot3d(tempfile(fileext = ".png"))
+#' close3d()
+#' @export
+particles3d <- function(x, y = NULL, z = NULL, radius = 1, ...) {
+  args <- list(...)
+  defaults <- list(lit = FALSE, alpha = 0.2, textype = "alpha",
+                   texture = system.file("textures", "particle.png", package = "rglvtk"))
+  given <- names(args)
+  if (!is.null(given) && "col" %in% given) given[given == "col"] <- "color"
+  args <- c(args, defaults[setdiff(names(defaults), given)])
+  do.call(sprites3d, c(list(x, y, z, radius = radius), args))
+}

@@ -39,6 +39,9 @@ after checking all of them (a bad value is an error naming the argument,
 and nothing changes), and returns the previous values invisibly, so that
 `old <- material3d(color = "red"); ...; material3d(old)` restores them.
 A list of values as the only argument works as named arguments.
+With no device open, `material3d()` reads and sets a material kept for
+no device and opens none (as rgl does); [open3d()] starts a new device
+from [r3dDefaults]' material.
 }
 \examples{
 open3d(windowRect = c(0, 0, 200, 200))

@@ -1,0 +1,95 @@
+# rgl 1.0.1's own help-page examples for the *3d API (tests/testthat/examples/, see
+# helper-examples.R) run unchanged under rglvtk and look like the pictures rgl drew of
+# them (tests/testthat/ref/examples/<topic>-<k>.png, one per device the example leaves
+# open, made by tools/rgl-examples.R), by the comparison of helper-compare.R.
+
+example_dir <- test_path("examples")
+example_texture_dir <- file.path(example_dir, "textures")
+example_ref_dir <- test_path("ref", "examples")
+example_scripts <- sort(list.files(example_dir, pattern = "\\.R$", full.names = TRUE))
+names(example_scripts) <- sub("\\.R$", "", basename(example_scripts))
+
+# Examples that stop with an error under rglvtk, and why. Each must still stop (strict,
+# so that a fix shows here); its pictures are not compared.
+examples_not_running <- c(
+  abclines = "plot3d.default is not built yet",
+  arrow3d = "plot3d.default and arrow3d are not built yet",
+  aspect3d = "plot3d.default is not built yet",
+  axes3d = "axes3d is not built yet",
+  bbox = "bbox3d is not built yet",
+  bgplot3d = "plot3d.default and bgplot3d are not built yet",
+  cylinder3d = "cylinder3d is not built yet",
+  decorate3d = "shade3d and meshes are not built yet",
+  ellipse3d = "plot3d.default and ellipse3d are not built yet",
+  grid3d = "persp3d.default is not built yet",
+  material = "translate3d is not built yet",
+  observer3d = "observer3d is not built yet",
+  open3d = "shade3d and meshes are not built yet",
+  par3d = "shade3d and meshes are not built yet",
+  persp3d.function = "persp3d.function is not built yet",
+  persp3d = "persp3d.default is not built yet",
+  planes = "plot3d.default is not built yet",
+  plot3d = "plot3d.default is not built yet",
+  polygon3d = "polygon3d is not built yet",
+  scene = "plot3d.default is not built yet",
+  sprites = "sprites3d(shapes = ) (3D sprites of shapes) is not supported",
+  triangulate = "triangulate is not built yet"
+)
+
+# Pictures that differ from rgl's for a known reason ("<topic>-<k>"). Each must still
+# differ.
+example_pictures_differ <- c(
+  "bg-1" = "the background sphere's texture is mapped differently from rgl's",
+  "bg-2" = "a flat textured background is not drawn yet",
+  "texts-1" = paste("rgl 1.0.1 (under xvfb-run here) draws every family and font in one",
+                    "font, without bold or italic; rglvtk draws DejaVu Sans, Serif and Mono",
+                    "with bold and italic, so the labels' shapes and widths differ")
+)
+
+render_example <- function(topic) {
+  close_all()
+  assign("r3dDefaults", list(windowRect = example_window), envir = globalenv())
+  on.exit({
+    rm("r3dDefaults", envir = globalenv())
+    close_all()
+  })
+  error <- run_example(example_scripts[[topic]], normalizePath(example_texture_dir))
+  dir <- file.path(tempdir(), "rglvtk-examples")
+  dir.create(dir, showWarnings = FALSE)
+  pngs <- character()
+  for (dev in sort(rgl.dev.list())) {
+    rgl.set(dev)
+    file <- tempfile(sprintf("%s-%d-", topic, length(pngs) + 1L), tmpdir = dir,
+                     fileext = ".png")
+    rgl.snapshot(file)
+    pngs <- c(pngs, file)
+  }
+  list(error = error, pngs = pngs)
+}
+
+for (topic in names(example_scripts)) {
+  test_that(sprintf("rgl's example for %s runs and looks like rgl's picture", topic), {
+    refs <- sort(Sys.glob(file.path(example_ref_dir, paste0(topic, "-*.png"))))
+    result <- render_example(topic)
+    if (topic %in% names(examples_not_running)) {
+      expect(!is.null(result$error), sprintf(
+        "rgl's example %s now runs: take it off examples_not_running", topic))
+      return(invisible())
+    }
+    expect(is.null(result$error), sprintf("rgl's example %s stopped with an error: %s",
+                                          topic, paste(result$error, collapse = " ")))
+    expect_equal(length(result$pngs), length(refs),
+                 label = sprintf("the number of devices example %s leaves open", topic))
+    for (k in seq_len(min(length(refs), length(result$pngs)))) {
+      key <- sprintf("%s-%d", topic, k)
+      if (key %in% names(example_pictures_differ)) {
+        cmp <- compare_with_reference(result$pngs[k], refs[k])
+        expect(cmp$verdict == "differ", sprintf(
+          "%s now looks like rgl's picture (%s): take it off example_pictures_differ",
+          key, format_comparison(cmp)))
+      } else {
+        expect_like_reference(result$pngs[k], refs[k], paste0("example-", key, ".png"))
+      }
+    }
+  })
+}

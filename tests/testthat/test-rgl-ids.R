@@ -1,0 +1,53 @@
+# The small rgl 1.x helpers scripts call (R/rgl-ids.R), and material3d() with no device.
+
+test_that("lowlevel() and highlevel() mark ids and print nothing", {
+  lo <- lowlevel(c(3, 4))
+  hi <- highlevel(7)
+  expect_s3_class(lo, c("rglLowlevel", "rglId"), exact = FALSE)
+  expect_s3_class(hi, c("rglHighlevel", "rglId"), exact = FALSE)
+  expect_equal(unclass(lo), c(3, 4))
+  expect_silent(print(hi))
+  expect_identical(print(hi), hi)
+  expect_length(highlevel(), 0)
+})
+
+test_that("rgl.dev.list() lists the open devices in id order", {
+  close_all()
+  expect_length(rgl.dev.list(), 0)
+  a <- open3d(windowRect = c(0, 0, 64, 64), offscreen = TRUE)
+  b <- open3d(windowRect = c(0, 0, 64, 64), offscreen = TRUE)
+  on.exit(close_all())
+  devs <- rgl.dev.list()
+  expect_identical(unname(devs), as.integer(c(a, b)))
+  expect_identical(names(devs), c("vtk", "vtk"))
+  rgl.set(a)
+  expect_identical(unname(rgl.dev.list()), as.integer(c(a, b)))
+})
+
+test_that("rgl.useNULL() follows the option and the environment variable", {
+  withr::local_options(rgl.useNULL = TRUE)
+  expect_true(rgl.useNULL())
+  withr::local_options(rgl.useNULL = FALSE)
+  expect_false(rgl.useNULL())
+  withr::local_options(rgl.useNULL = NULL)
+  withr::local_envvar(RGL_USE_NULL = "TRUE")
+  expect_true(rgl.useNULL())
+  withr::local_envvar(RGL_USE_NULL = "")
+  expect_false(rgl.useNULL())
+  expect_false(in_pkgdown_example())
+})
+
+test_that("material3d() with no device opens none, and open3d() starts from r3dDefaults", {
+  close_all()
+  old <- material3d(color = "red", alpha = 0.5)
+  expect_equal(rgl.cur(), 0L)
+  expect_identical(material3d("color"), "#FF0000")
+  expect_equal(material3d("alpha"), 0.5)
+  material3d(old)
+  expect_equal(material3d("alpha"), 1)
+  expect_error(material3d(color = "no such colour"), "color")
+  expect_equal(rgl.cur(), 0L)
+  open3d(windowRect = c(0, 0, 64, 64), offscreen = TRUE)
+  on.exit(close_all())
+  expect_identical(material3d("color"), "#000000")
+})
