@@ -1,0 +1,88 @@
+# The rgl 1.x *3d layer under random calls with valid and invalid arguments, in a
+# subprocess: R must never die, no call may take long, and every call that fails must
+# leave the scene -- the objects, the subscenes, the persistent material and the
+# par3d() values -- as it was. The functions are those of `fuzz3d_functions` that the
+# package has, so the fuzzer grows with the *3d layer. RGLVTK_FUZZ_CALLS sets the number
+# of calls (default 900).
+
+# Functions that block for a person (select3d, identify3d, play3d with its default
+# infinite duration) or write movies are left out.
+fuzz3d_functions <- c(
+  "open3d", "close3d", "set3d", "clear3d", "pop3d", "ids3d", "points3d", "lines3d",
+  "segments3d", "triangles3d", "quads3d", "spheres3d", "text3d", "texts3d", "sprites3d",
+  "particles3d", "surface3d", "terrain3d", "abclines3d", "planes3d", "clipplanes3d",
+  "bg3d", "material3d", "light3d", "view3d", "par3d", "snapshot3d", "observer3d",
+  "plot3d", "persp3d", "decorate3d", "aspect3d", "axes3d", "axis3d", "box3d", "bbox3d",
+  "title3d", "mtext3d", "grid3d", "legend3d", "bgplot3d", "arrow3d", "polygon3d",
+  "triangulate", "cylinder3d", "ellipse3d", "shade3d", "wire3d", "dot3d", "mesh3d",
+  "tmesh3d", "qmesh3d", "as.mesh3d", "cube3d", "translate3d", "rotate3d", "scale3d",
+  "transform3d", "addNormals", "mergeVertices", "subdivision3d", "shapelist3d",
+  "rotationMatrix", "par3dinterp", "spin3d", "readOBJ", "readSTL", "writeOBJ",
+  "writePLY", "writeSTL", "newSubscene3d", "useSubscene3d", "mfrow3d", "next3d")
+
+fuzz3d_script <- function(calls, seed, dir) {
+  c(sprintf("set.seed(%d); calls <- %d; dir <- '%s'", seed, calls, dir),
+    "setwd(dir)",
+    "options(rglvtk.display = 'private', warn = 1)",
+    sprintf("wanted <- %s", paste(deparse(fuzz3d_functions), collapse = "")),
+    "have <- intersect(wanted, getNamespaceExports('rglvtk'))",
+    "funs <- mget(have, envir = asNamespace('rglvtk'))",
+    "funs$open3d <- function(...) open3d(..., offscreen = TRUE)",
+    "funs$snapshot3d <- function(...) snapshot3d(file.path(dir, 'snap.png'), ...)",
+    "texture_ok <- file.path(dir, 'ok.png'); png::writePNG(array(0.5, c(4, 4, 3)), texture_ok)",
+    "writeLines('not a mesh', file.path(dir, 'bad.obj'))",
+    "cube <- if ('cube3d' %in% have) cube3d() else NULL",
+    "vals <- list(NULL, NA, NaN, Inf, -Inf, 1e308, 0, -1, 0.5, 1:3, numeric(0), 'a',",
+    "  c('a', NA), list(1, 2), matrix(1:6, 2), matrix(rnorm(12), 4), diag(4), TRUE,",
+    "  c(TRUE, NA), '\\u03b1\\u00e9', factor('a'), 1e6, rnorm(7), rnorm(12), 'red',",
+    "  c('red', 'blue'), '#12345', texture_ok, file.path(dir, 'bad.obj'), '/no/such/file',",
+    "  'x', 'y+-', 'lines', 'shapes', 'lights', 'bbox', 'all', 99L, 1L, 2L,",
+    "  function(x, y) x + y, y ~ x, cube, volcano[1:5, 1:6], data.frame(a = 1:3, b = 3:1))",
+    "mat <- c('color', 'alpha', 'size', 'lwd', 'front', 'back', 'lit', 'texture', 'add',",
+    "  'type', 'radius', 'xlim', 'aspect', 'col')",
+    "scene <- function() if (rgl.cur() > 0) list(rgl.scene(), ids3d('all', subscene = 0),",
+    "  currentSubscene3d(), material3d(), par3d(no.readonly = TRUE)) else NULL",
+    "failures <- 0; unchanged <- 0; changed_on_error <- character(); slow <- character()",
+    "for (i in seq_len(calls)) {",
+    "  f <- sample(names(funs), 1)",
+    "  args <- sample(vals, sample(0:4, 1), replace = TRUE)",
+    "  if (runif(1) < 0.4) args[sample(mat, 1)] <- sample(vals, 1)",
+    "  before <- scene()",
+    "  started <- Sys.time()",
+    "  r <- tryCatch({",
+    "    setTimeLimit(elapsed = 30, transient = TRUE)",
+    "    suppressWarnings(utils::capture.output(out <- do.call(funs[[f]], args)))",
+    "  }, error = function(e) e)",
+    "  setTimeLimit(elapsed = Inf)",
+    "  took <- as.numeric(Sys.time() - started, units = 'secs')",
+    "  if (took > 20) slow <- c(slow, sprintf('%s (%.0f s)', f, took))",
+    "  if (inherits(r, 'error') && !f %in% c('open3d', 'close3d', 'set3d')) {",
+    "    failures <- failures + 1",
+    "    if (identical(before, scene())) unchanged <- unchanged + 1 else",
+    "      changed_on_error <- c(changed_on_error, paste(f, conditionMessage(r)))",
+    "  }",
+    "  if (rgl.cur() == 0 && runif(1) < 0.5) open3d(offscreen = TRUE, windowRect = c(0, 0, 64, 64))",
+    "  if (i %% 50 == 0 && rgl.cur() > 0) rgl.snapshot(file.path(dir, 'check.png'))",
+    "}",
+    "cat('functions', length(funs), 'calls', calls, 'failures', failures, 'unchanged', unchanged, '\\n')",
+    "if (length(changed_on_error)) cat('CHANGED:', head(changed_on_error, 5), sep = '\\n')",
+    "if (length(slow)) cat('SLOW:', slow, sep = '\\n')",
+    "cat('alive\\n')")
+}
+
+test_that("random *3d calls never kill R or hang, and failed calls leave the scene unchanged", {
+  calls <- as.integer(Sys.getenv("RGLVTK_FUZZ_CALLS", "900"))
+  dir <- tempfile("fuzz3d")
+  dir.create(dir)
+  withr::defer(unlink(dir, recursive = TRUE))
+  res <- run_r(fuzz3d_script(calls, 20261217, dir), env = "DISPLAY=", timeout = 900)
+  tail_of <- function(s) substr(s, max(1, nchar(s) - 3000), nchar(s))
+  expect_identical(res$status, 0L, info = tail_of(res$output))
+  expect_match(res$output, "alive")
+  m <- regmatches(res$output, regexec("failures (\\d+) unchanged (\\d+)", res$output))[[1]]
+  expect_length(m, 3)
+  expect_gt(as.integer(m[2]), 100)
+  expect_identical(m[2], m[3], info = tail_of(res$output))
+  expect_false(grepl("CHANGED:", res$output), info = tail_of(res$output))
+  expect_false(grepl("SLOW:", res$output), info = tail_of(res$output))
+})
