@@ -162,3 +162,18 @@ rasterise_pdf <- function(pdf) {
                         shQuote(pdf), shQuote(stem)))
   png::readPNG(paste0(stem, ".png")) * 255
 }
+
+# What a fuzzing subprocess (test-fuzz.R, test-fuzz3d.R) must have printed: it lived,
+# reached the error paths (over 100 failed calls), every failed call left the scene as
+# it was, and no call was slow.
+expect_fuzz_survived <- function(res) {
+  tail_of <- function(s) substr(s, max(1, nchar(s) - 3000), nchar(s))
+  expect_identical(res$status, 0L, info = tail_of(res$output))
+  expect_match(res$output, "alive")
+  m <- regmatches(res$output, regexec("failures (\\d+) unchanged (\\d+)", res$output))[[1]]
+  expect_length(m, 3)
+  expect_gt(as.integer(m[2]), 100)
+  expect_identical(m[2], m[3], info = tail_of(res$output))
+  expect_false(grepl("CHANGED:", res$output), info = tail_of(res$output))
+  expect_false(grepl("SLOW:", res$output), info = tail_of(res$output))
+}

@@ -63,11 +63,6 @@ test_that("1000+ random calls never kill R and failed calls leave the scene unch
   dir.create(dir)
   withr::defer(unlink(dir, recursive = TRUE))
   res <- run_r(fuzz_script(calls, 20261213, dir), env = "DISPLAY=", timeout = 600)
-  expect_identical(res$status, 0L, info = substr(res$output, nchar(res$output) - 2000, nchar(res$output)))
-  expect_match(res$output, "alive")
-  m <- regmatches(res$output, regexec("failures (\\d+) unchanged (\\d+)", res$output))[[1]]
-  expect_length(m, 3)
-  expect_gt(as.integer(m[2]), 100)          # the fuzzer does reach the error paths
-  expect_identical(m[2], m[3], info = res$output)  # every failure left the scene alone
-  expect_false(grepl("CHANGED:", res$output), info = res$output)
+  expect_fuzz_survived(res)
 })
+
