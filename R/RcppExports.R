@@ -49,6 +49,14 @@ rglvtk_device_info <- function() {
     .Call(`_rglvtk_rglvtk_device_info`)
 }
 
+rglvtk_device_resize <- function(width, height, argument) {
+    invisible(.Call(`_rglvtk_rglvtk_device_resize`, width, height, argument))
+}
+
+rglvtk_device_flags <- function(skipRedraw, ignoreExtent) {
+    .Call(`_rglvtk_rglvtk_device_flags`, skipRedraw, ignoreExtent)
+}
+
 rglvtk_quit <- function() {
     invisible(.Call(`_rglvtk_rglvtk_quit`))
 }

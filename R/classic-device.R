@@ -100,7 +100,11 @@ check_components <- function(x, name = "component") {
 #' the viewport: x from the left to the right edge, y from the bottom to the
 #' top, and z, the depth, from 0 at the near plane to 1 at the far plane --
 #' the values [rgl.pixels()]`("depth")` reads. Points inside the view have
-#' all three in \[0, 1\].
+#' all three in \[0, 1\]. As in rgl, x and y are then moved by the
+#' viewport's offset in viewport widths and heights (`view["x"] /
+#' view["width"]`, `view["y"] / view["height"]`): nothing for a viewport at
+#' the window's bottom-left corner, as the root subscene's. They use
+#' [par3d()]'s `modelMatrix`, `projMatrix` and `viewport`.
 #'
 #' @param x,y,z Coordinates, in any form [grDevices::xyz.coords()] accepts
 #'   (recycled to a common length).
@@ -142,6 +146,7 @@ rgl.user2window <- function(x, y = NULL, z = NULL, projection = rgl.projection()
   clip <- projection$proj %*% projection$model %*% points
   ndc <- clip[1:3, , drop = FALSE] / rep(clip[4, ], each = 3)
   out <- t((ndc + 1) / 2)
+  out[, 1:2] <- out[, 1:2] + rep(viewport_shift(projection), each = nrow(out))
   dimnames(out) <- NULL
   out
 }
@@ -152,11 +157,19 @@ rgl.window2user <- function(x, y = NULL, z = 0, projection = rgl.projection()) {
   xyz <- check_coordinates(x, y, z)
   projection <- check_projection(projection)
   if (length(xyz$x) == 0L) return(matrix(numeric(), 0L, 3L))
-  ndc <- rbind(2 * xyz$x - 1, 2 * xyz$y - 1, 2 * xyz$z - 1, 1)
+  shift <- viewport_shift(projection)
+  ndc <- rbind(2 * (xyz$x - shift[1]) - 1, 2 * (xyz$y - shift[2]) - 1, 2 * xyz$z - 1, 1)
   homogeneous <- solve(projection$proj %*% projection$model, ndc)
   out <- t(homogeneous[1:3, , drop = FALSE] / rep(homogeneous[4, ], each = 3))
   dimnames(out) <- NULL
   out
+}
+
+# rgl adds the viewport's offset, in viewport widths and heights, to the
+# window coordinates (0 for a viewport at the window's corner).
+viewport_shift <- function(projection) {
+  v <- as.numeric(projection$view)
+  c(v[1] / v[3], v[2] / v[4])
 }
 
 # Coordinates for the conversions: numeric, through xyz.coords(), recycled.

@@ -227,16 +227,20 @@ r3dDefaults <- list(
 #' Save the current device's picture as a PNG file, the rgl 1.x way
 #'
 #' rgl 1.x's `snapshot3d()`: writes the current device's frame to
-#' `filename` as [rgl.snapshot()] does.
+#' `filename` as [rgl.snapshot()] does. With `width` and/or `height`, as rgl
+#' 1.0.1 does without webshot, the window is resized to that size
+#' (`par3d(windowRect = )`: the subscenes' viewports follow as fractions),
+#' the snapshot taken, and the window's size put back, also when the
+#' snapshot fails.
 #'
 #' @param filename Path of the PNG file; by default a temporary file.
 #' @param fmt Only `"png"`.
 #' @param top As in [rgl.snapshot()].
 #' @param ... Ignored (rgl passes them to `webshot2::webshot()`).
 #' @param scene Not supported: rglvtk snapshots the current device.
-#' @param width,height rgl resizes the window for the snapshot; rglvtk
-#'   cannot resize an open device yet, so a size other than the window's
-#'   gives a warning and the snapshot has the window's size.
+#' @param width,height The snapshot's size in pixels (1 to 8192; the GL's
+#'   and the memory's limits apply as for `par3d(windowRect = )`, with an
+#'   error naming the argument); `NULL` keeps the window's.
 #' @param webshot rgl's WebGL snapshot through webshot2. rglvtk has no
 #'   WebGL export yet: `TRUE` gives a note (a message) and the picture is
 #'   the device's frame.
@@ -246,26 +250,40 @@ r3dDefaults <- list(
 #' spheres3d(0, 0, 0, radius = 1, color = "red")
 #' f <- snapshot3d(tempfile(fileext = ".png"))
 #' dim(png::readPNG(f))
+#' g <- snapshot3d(tempfile(fileext = ".png"), width = 300, height = 200)
+#' dim(png::readPNG(g))              # 200 x 300
+#' par3d("windowRect")               # 160 x 160 again
 #' close3d()
 #' @export
 snapshot3d <- function(filename = tempfile(fileext = ".png"), fmt = "png", top = TRUE, ...,
                        scene, width = NULL, height = NULL, webshot = FALSE) {
+  force(filename)
   check_flag(webshot, "webshot")
   if (!missing(scene)) stop_arg("scene", "is not supported: rglvtk snapshots the current device")
+  if (!is.null(width)) width <- check_count(width, "width", max = 8192)
+  if (!is.null(height)) height <- check_count(height, "height", max = 8192)
   ensure_device3d()
-  window <- vtk_call(rglvtk_scene)$device
-  size <- c(window$width, window$height)
-  for (arg in list(list(width, "width", 1L), list(height, "height", 2L))) {
-    if (is.null(arg[[1]])) next
-    value <- check_count(arg[[1]], arg[[2]], max = 8192)
-    if (value != size[arg[[3]]]) {
-      warning(sprintf(paste("'%s' = %d: rglvtk cannot resize an open device yet; the",
-                            "snapshot is %d x %d"), arg[[2]], value, size[1], size[2]),
-              call. = FALSE)
-    }
-  }
   if (webshot) {
     message("snapshot3d(webshot = TRUE): rglvtk has no WebGL export; using rgl.snapshot()")
+  }
+  if (!is.null(width) || !is.null(height)) {
+    window <- vtk_call(rglvtk_scene)$device
+    size <- c(window$width, window$height)
+    wanted <- c(if (is.null(width)) size[1] else width, if (is.null(height)) size[2] else height)
+    if (any(wanted != size)) {
+      dev <- cur3d()
+      # Put back on the device resized, whichever is current by then.
+      on.exit({
+        now <- cur3d()
+        if (dev %in% rglvtk_device_ids()) {
+          vtk_call(rglvtk_device_set, dev)
+          vtk_call(rglvtk_device_resize, size[1], size[2], "windowRect")
+          if (now != dev && now %in% rglvtk_device_ids()) vtk_call(rglvtk_device_set, now)
+        }
+      }, add = TRUE)
+      arg <- if (!is.null(width) && wanted[1] != size[1]) "width" else "height"
+      vtk_call(rglvtk_device_resize, wanted[1], wanted[2], arg)
+    }
   }
   rgl.snapshot(filename, fmt = fmt, top = top)
 }
@@ -278,7 +296,7 @@ device_states <- new.env(parent = emptyenv())
 
 par3d_state_defaults <- function() {
   list(material = material3d_defaults(), mouseMode = r3dDefaults$mouseMode,
-       skipRedraw = FALSE, ignoreExtent = FALSE, cex = 1, family = "sans", font = 1L,
+       cex = 1, family = "sans", font = 1L,
        useFreeType = TRUE)
 }
 

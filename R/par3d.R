@@ -32,23 +32,37 @@
 #'   (0 to 179): the camera, see above.
 #' * `viewport`: the current subscene's viewport in pixels, `c(x, y, width,
 #'   height)` from the bottom-left corner.
-#' * `windowRect`: `c(left, top, right, bottom)` of the window. rglvtk sets
-#'   the window's size when it opens (`open3d(windowRect = )`); setting another
-#'   size later gives a warning and keeps the size (the position is stored).
+#' * `windowRect`: `c(left, top, right, bottom)` of the window. Setting it
+#'   resizes the window, shown or offscreen, and draws it again; the
+#'   subscenes' viewports are fractions of the window (or of their parent's
+#'   viewport) and follow, so `par3d("viewport")` reports the new pixels. The
+#'   position is stored (rglvtk does not move windows). A size larger than
+#'   the GL renders (its largest frame side, 8192 at most) or than the memory
+#'   can hold (about 32 bytes a pixel) is an error naming `windowRect`, and the
+#'   window keeps its size.
+#' * `listeners`: the subscenes a mouse drag in this one moves too (by
+#'   default just this one), as [mfrow3d()]'s `sharedMouse` sets them.
 #' * `mouseMode`: stored as in rgl (`c(none, left, right, middle, wheel)`,
 #'   partly by name); rglvtk's mouse navigation is chosen by
 #'   [rgl.open()]'s `interactor` and does not follow it yet.
-#' * `skipRedraw`, `ignoreExtent`: stored; rglvtk does not act on them yet
-#'   (offscreen devices draw only when read anyway).
+#' * `skipRedraw`: while `TRUE`, a shown window is not drawn again as the
+#'   scene changes (snapshots and [rgl.pixels()] still render); setting it
+#'   back to `FALSE` draws it. For the whole device.
+#' * `ignoreExtent`: while `TRUE`, the shapes added do not count in the
+#'   bounding box (`par3d("bbox")`) that the camera frames, as in rgl; the
+#'   flag stays with each shape (also when it is added to another subscene).
+#'   For the whole device.
 #' * `cex`, `family`, `font`, `useFreeType`: the defaults of [text3d()];
 #'   `family` `"sans"`, `"serif"` or `"mono"` and `font` 1 (plain) to 4 (bold
 #'   italic) pick a DejaVu font, `cex` scales its 16-pixel size.
-#' * Read-only: `bbox` (the data's `c(xmin, xmax, ymin, ymax, zmin, zmax)`,
-#'   `Inf`s when empty), `modelMatrix` and `projMatrix` (as
-#'   [rgl.projection()]), `observer` (the camera in the rotated scene's
-#'   coordinates, `c(0, 0, distance)`), `antialias` (samples, 0 without
-#'   multisampling), `fontname`, `maxClipPlanes` (6), `glVersion` (`NA`) and
-#'   `activeSubscene`.
+#' * Read-only (setting one is a warning, as in rgl, and the other values
+#'   are set): `bbox` (the data's `c(xmin, xmax, ymin, ymax, zmin, zmax)`,
+#'   without the shapes added under `ignoreExtent`; `Inf`s when empty),
+#'   `modelMatrix` and `projMatrix` (as [rgl.projection()]: rgl's matrices
+#'   for the same scene), `observer` (the camera in the rotated scene's
+#'   coordinates: `c(0, 0, distance)` unless [observer3d()] moved it),
+#'   `antialias` (samples, 0 without multisampling), `fontname`,
+#'   `maxClipPlanes` (6), `glVersion` (`NA`) and `activeSubscene`.
 #'
 #' @param ... Names of parameters to read, or named values to set.
 #' @param no.readonly With no other arguments: leave out the read-only ones.
@@ -112,7 +126,8 @@ par3d <- function(..., no.readonly = FALSE, dev = cur3d(), subscene = currentSub
   invisible(old)
 }
 
-par3d_names <- c("antialias", "FOV", "ignoreExtent", "mouseMode", "observer", "modelMatrix",
+par3d_names <- c("antialias", "FOV", "ignoreExtent", "listeners", "mouseMode", "observer",
+                 "modelMatrix",
                  "projMatrix", "skipRedraw", "userMatrix", "scale", "viewport", "zoom", "bbox",
                  "windowRect", "family", "font", "cex", "useFreeType", "fontname",
                  "maxClipPlanes", "glVersion", "activeSubscene")
@@ -138,12 +153,16 @@ read_par3d <- function(names) {
       if (identical(q$antialias, "msaa")) 4L else 0L
     },
     FOV = vp$fov,
-    ignoreExtent = state$ignoreExtent,
+    ignoreExtent = vtk_call(rglvtk_device_flags, NA, NA)$ignoreExtent,
+    listeners = {
+      l <- vtk_call(rglvtk_subscene_info, s$subscene)$listeners
+      if (length(l)) l else s$subscene
+    },
     mouseMode = stats::setNames(state$mouseMode, c("none", "left", "right", "middle", "wheel")),
-    observer = c(0, 0, sqrt(sum((s$camera$position - s$camera$focal)^2))),
+    observer = s$camera$observer,
     modelMatrix = projection$model,
     projMatrix = projection$proj,
-    skipRedraw = state$skipRedraw,
+    skipRedraw = vtk_call(rglvtk_device_flags, NA, NA)$skipRedraw,
     userMatrix = orbit_matrix(vp$theta, vp$phi) %*% vp$userMatrix,
     scale = vp$scale,
     viewport = {
@@ -178,10 +197,12 @@ check_par3d_args <- function(args) {
     stop_arg(bad[1], sprintf("is not a par3d() parameter; they are %s",
                              paste(par3d_names, collapse = ", ")))
   }
-  ro <- intersect(given, par3d_readonly)
-  if (length(ro)) stop_arg(ro[1], "is read-only")
+  # As rgl: a read-only parameter is a warning, and the others are set.
+  for (name in intersect(given, par3d_readonly)) {
+    warning(sprintf('parameter "%s" cannot be set', name), call. = FALSE)
+  }
   out <- list()
-  for (name in given) {
+  for (name in setdiff(given, par3d_readonly)) {
     value <- args[[name]]
     out[[name]] <- switch(name,
       userMatrix = check_user_matrix(value, "userMatrix"),
@@ -198,6 +219,10 @@ check_par3d_args <- function(args) {
       },
       FOV = clamp_with_warning(check_number(value, "FOV"), "FOV", 0, 179),
       viewport = check_pixel_viewport(value, "viewport"),
+      listeners = {
+        if (!is.numeric(value) || !length(value)) stop_arg("listeners", "must be subscene ids")
+        vapply(value, existing_subscene, integer(1), name = "listeners")
+      },
       windowRect = {
         window_size(value, "windowRect")
         as.integer(round(if (length(value) == 2L) c(0, 0, value) else value))
@@ -262,6 +287,23 @@ check_mouse_mode <- function(value) {
 # Applies checked par3d() changes to the current device and subscene.
 apply_par3d <- function(changes) {
   if (!length(changes)) return(invisible())
+  # First: the one change the GL or the memory can refuse, before any other.
+  if (!is.null(changes$windowRect)) {
+    rect <- changes$windowRect
+    size <- rect[3:4] - rect[1:2]
+    sub <- currentSubscene3d()
+    info <- vtk_call(rglvtk_subscene_info, sub)
+    window <- vtk_call(rglvtk_scene)$device
+    # The subscenes' viewports are fractions of the window (or of their
+    # parent's): they follow the new size. As rgl, the current subscene's
+    # is then set to its old pixels scaled and rounded.
+    vtk_call(rglvtk_device_resize, size[1], size[2], "windowRect")
+    set_device_state(windowOrigin = as.integer(rect[1:2]))
+    if (is.null(changes$viewport) && info$parent != 0L) {
+      scaled <- round(info$pixels * rep(size / c(window$width, window$height), 2))
+      vtk_call(rglvtk_subscene_set_viewport, sub, pmax(scaled, c(-Inf, -Inf, 1, 1)))
+    }
+  }
   camera <- list()
   if (!is.null(changes$userMatrix)) {
     camera$theta <- 0
@@ -278,16 +320,13 @@ apply_par3d <- function(changes) {
   if (!is.null(changes$viewport)) {
     vtk_call(rglvtk_subscene_set_viewport, currentSubscene3d(), changes$viewport)
   }
-  if (!is.null(changes$windowRect)) {
-    rect <- changes$windowRect
-    window <- vtk_call(rglvtk_scene)$device
-    size <- rect[3:4] - rect[1:2]
-    if (any(size != c(window$width, window$height))) {
-      warning(sprintf(paste("'windowRect': rglvtk cannot resize an open device yet; it stays",
-                            "%d x %d (open3d(windowRect = ) sets the size)"),
-                      window$width, window$height), call. = FALSE)
-    }
-    set_device_state(windowOrigin = as.integer(rect[1:2]))
+  if (!is.null(changes$listeners)) {
+    vtk_call(rglvtk_subscene_set_listeners, currentSubscene3d(), changes$listeners)
+  }
+  if (!is.null(changes$ignoreExtent) || !is.null(changes$skipRedraw)) {
+    vtk_call(rglvtk_device_flags,
+             if (is.null(changes$skipRedraw)) NA else changes$skipRedraw,
+             if (is.null(changes$ignoreExtent)) NA else changes$ignoreExtent)
   }
   if (!is.null(changes$mouseMode)) {
     mode <- changes$mouseMode
@@ -298,7 +337,7 @@ apply_par3d <- function(changes) {
     }
     set_device_state(mouseMode = unname(mode))
   }
-  for (name in c("skipRedraw", "ignoreExtent", "useFreeType", "cex", "family", "font")) {
+  for (name in c("useFreeType", "cex", "family", "font")) {
     if (!is.null(changes[[name]])) do.call(set_device_state, stats::setNames(list(changes[[name]]), name))
   }
   invisible()
@@ -462,4 +501,49 @@ light3d <- function(theta = 0, phi = 15, x = NULL, y = NULL, z = NULL, viewpoint
   ensure_device3d()
   rgl.light(theta = theta, phi = phi, viewpoint.rel = viewpoint.rel, ambient = ambient,
             diffuse = diffuse, specular = specular)
+}
+
+#' Place the observer, the rgl 1.x way
+#'
+#' rgl 1.x's `observer3d()`: puts the camera at `(x, y, z)` in the
+#' coordinates of the rotated scene (the data after [par3d()]'s
+#' `modelMatrix` without its last translation: the origin at the centre of
+#' the bounding box, z pointing at the viewer), looking down the negative
+#' z axis. As in rgl, the near and far planes move with it, the field of view
+#' keeps its angle, and the view window shifts with the observer's x and
+#' y, so that moving the observer sideways moves the picture. With `auto =
+#' TRUE` the observer goes back to rgl's automatic place, `c(0, 0, d)` at the
+#' distance `d` at which the field of view encloses the scene's bounding
+#' sphere (it then follows the scene as it grows); with no coordinates and
+#' `auto = FALSE` it stays where it is now and no longer follows.
+#' `par3d("observer")` reads it.
+#'
+#' @param x,y,z The observer's position, in any form
+#'   [grDevices::xyz.coords()] accepts: one point.
+#' @param auto Whether the observer is placed automatically.
+#' @return The previous position, invisibly.
+#' @seealso [par3d()], [view3d()]
+#' @examples
+#' open3d(windowRect = c(0, 0, 200, 200))
+#' spheres3d(0, 0, 0, radius = 1, color = "red")
+#' par3d("observer")             # c(0, 0, distance)
+#' observer3d(0, 0, 4)           # nearer: the sphere looks bigger
+#' observer3d(1, 0, 4)           # moved right: the sphere moves left
+#' observer3d(auto = TRUE)
+#' par3d("observer")
+#' close3d()
+#' @export
+observer3d <- function(x, y = NULL, z = NULL, auto = FALSE) {
+  auto <- check_flag(auto, "auto")
+  location <- if (missing(x)) rep(NA_real_, 3) else {
+    xyz <- check_coordinates(x, y, z)
+    p <- c(xyz$x, xyz$y, xyz$z)
+    if (length(p) != 3L) stop_arg("x", "must give a single point for the observer")
+    if (any(!is.finite(p))) stop_arg("x", "must give a finite point for the observer")
+    as.double(p)
+  }
+  ensure_device3d()
+  previous <- par3d("observer")
+  vtk_call(rglvtk_viewpoint_modify, list(observer = if (auto) NULL else location), FALSE)
+  invisible(previous)
 }

@@ -146,11 +146,13 @@ sprites3d <- function(x, y = NULL, z = NULL, radius = 1, shapes = NULL, userMatr
 #'
 #' rgl 1.x's `text3d()` (also spelled `texts3d()`): labels that face the
 #' viewer, anchored at `x, y, z`, in the colour of the persistent material
-#' ([material3d()]: black after [open3d()]). `adj` places the text as in
-#' [graphics::text()] (0 starts it at the anchor, 1 ends it there; a second
-#' value does the same vertically). `pos` puts it below (1), left of (2),
-#' above (3) or right of (4) the anchor, `offset` character heights away
-#' (the horizontal offset is approximated from the label's length); `pos =
+#' ([material3d()]: black after [open3d()]). `adj` places the text as rgl
+#' places FreeType text: 0 starts it at the anchor, 1 ends it there; a
+#' second value moves its baseline down by that fraction of the font's
+#' ascender (0: the baseline at the anchor, 0.5: the anchor half way up the
+#' capitals, 1: the anchor at the top of the line). `pos` puts it below (1),
+#' left of (2), above (3) or right of (4) the anchor, `offset` away (in
+#' ascenders vertically, in widths of an "m" horizontally, as rgl); `pos =
 #' 0` centres it. `cex` scales the 16-pixel font; `family` (`"sans"`,
 #' `"serif"`, `"mono"`) and `font` (1 plain, 2 bold, 3 italic, 4 bold italic)
 #' pick a DejaVu font (`options(rglvtk.font = path)` overrides both).
@@ -161,7 +163,8 @@ sprites3d <- function(x, y = NULL, z = NULL, radius = 1, shapes = NULL, userMatr
 #' @param adj One or two adjustments, see Description; a third (rgl's depth
 #'   adjustment) is ignored.
 #' @param pos `NULL`, or positions 0 to 4 (recycled), see Description.
-#' @param offset Distance of `pos` placement, in character heights.
+#' @param offset Distance of `pos` placement: in the font's ascenders
+#'   (above, below) or widths of an "m" (left, right).
 #' @param usePlotmath Plotmath expressions are not supported: must be
 #'   `FALSE` (character labels).
 #' @param family,font,cex The font; by default [par3d()]'s.
@@ -242,17 +245,16 @@ texts3d <- function(x, y = NULL, z = NULL, text, ...) {
   text3d(x, y, z, texts = text, ...)
 }
 
-# graphics::text()'s pos as an adjustment: `offset` character heights from
-# the anchor (horizontally, the label's length in characters stands in for
-# its width).
+# rgl's pos as an adjustment (x, y, and a shift in widths of an "m"):
+# below and above, `offset` ascenders from the anchor; left and right,
+# `offset` widths of an "m" (as rgl's FreeType labels).
 pos_adj <- function(pos, offset, texts) {
-  chars <- max(1, stats::median(nchar(texts[!is.na(texts)], type = "width")), na.rm = TRUE)
   switch(as.character(pos),
-    "1" = c(0.5, 1 + offset),
-    "2" = c(1 + offset / chars * 1.6, 0.5),
-    "3" = c(0.5, -offset),
-    "4" = c(-offset / chars * 1.6, 0.5),
-    c(0.5, 0.5))
+    "1" = c(0.5, 1 + offset, 0),
+    "2" = c(1, 0.5, -offset),
+    "3" = c(0.5, -offset, 0),
+    "4" = c(0, 0.5, offset),
+    c(0.5, 0.5, 0))
 }
 
 # The TrueType file for rgl's family and font: DejaVu Sans, Serif and Sans

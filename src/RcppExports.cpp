@@ -124,6 +124,28 @@ BEGIN_RCPP
     return rcpp_result_gen;
 END_RCPP
 }
+// rglvtk_device_resize
+void rglvtk_device_resize(int width, int height, std::string argument);
+RcppExport SEXP _rglvtk_rglvtk_device_resize(SEXP widthSEXP, SEXP heightSEXP, SEXP argumentSEXP) {
+BEGIN_RCPP
+    Rcpp::traits::input_parameter< int >::type width(widthSEXP);
+    Rcpp::traits::input_parameter< int >::type height(heightSEXP);
+    Rcpp::traits::input_parameter< std::string >::type argument(argumentSEXP);
+    rglvtk_device_resize(width, height, argument);
+    return R_NilValue;
+END_RCPP
+}
+// rglvtk_device_flags
+Rcpp::List rglvtk_device_flags(Rcpp::LogicalVector skipRedraw, Rcpp::LogicalVector ignoreExtent);
+RcppExport SEXP _rglvtk_rglvtk_device_flags(SEXP skipRedrawSEXP, SEXP ignoreExtentSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< Rcpp::LogicalVector >::type skipRedraw(skipRedrawSEXP);
+    Rcpp::traits::input_parameter< Rcpp::LogicalVector >::type ignoreExtent(ignoreExtentSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_device_flags(skipRedraw, ignoreExtent));
+    return rcpp_result_gen;
+END_RCPP
+}
 // rglvtk_quit
 void rglvtk_quit();
 RcppExport SEXP _rglvtk_rglvtk_quit() {
@@ -717,6 +739,8 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_device_set", (DL_FUNC) &_rglvtk_rglvtk_device_set, 1},
     {"_rglvtk_rglvtk_device_ids", (DL_FUNC) &_rglvtk_rglvtk_device_ids, 0},
     {"_rglvtk_rglvtk_device_info", (DL_FUNC) &_rglvtk_rglvtk_device_info, 0},
+    {"_rglvtk_rglvtk_device_resize", (DL_FUNC) &_rglvtk_rglvtk_device_resize, 3},
+    {"_rglvtk_rglvtk_device_flags", (DL_FUNC) &_rglvtk_rglvtk_device_flags, 2},
     {"_rglvtk_rglvtk_quit", (DL_FUNC) &_rglvtk_rglvtk_quit, 0},
     {"_rglvtk_rglvtk_render_now", (DL_FUNC) &_rglvtk_rglvtk_render_now, 0},
     {"_rglvtk_rglvtk_snapshot", (DL_FUNC) &_rglvtk_rglvtk_snapshot, 2},

@@ -277,6 +277,32 @@ Rcpp::List rglvtk_device_info() {
                             Rcpp::Named("window") = static_cast<double>(d.xWindow()));
 }
 
+// par3d(windowRect = ) and snapshot3d(width, height): the current
+// device's new size; `argument` is what an error names.
+// [[Rcpp::export(rng = false)]]
+void rglvtk_device_resize(int width, int height, std::string argument) {
+  PendingEvents drain;
+  sayingOutOfMemory("the resized window",
+                    [&] { manager().currentDevice().resize(width, height, argument); });
+}
+
+// The device-wide par3d() flags: skipRedraw and ignoreExtent (NA: keep),
+// returned as they are afterwards, with how often the window was drawn.
+// [[Rcpp::export(rng = false)]]
+Rcpp::List rglvtk_device_flags(Rcpp::LogicalVector skipRedraw, Rcpp::LogicalVector ignoreExtent) {
+  PendingEvents drain;
+  rglvtk::device::Device& d = manager().currentDevice();
+  if (ignoreExtent.size() == 1 && !Rcpp::LogicalVector::is_na(ignoreExtent[0])) {
+    d.scene().setIgnoreExtent(ignoreExtent[0] != 0);
+  }
+  if (skipRedraw.size() == 1 && !Rcpp::LogicalVector::is_na(skipRedraw[0])) {
+    d.setSkipRedraw(skipRedraw[0] != 0);
+  }
+  return Rcpp::List::create(Rcpp::Named("skipRedraw") = d.skipRedraw(),
+                            Rcpp::Named("ignoreExtent") = d.scene().ignoreExtent(),
+                            Rcpp::Named("renders") = static_cast<double>(d.renderCount()));
+}
+
 // [[Rcpp::export(rng = false)]]
 void rglvtk_quit() {
   PendingEvents drain;
@@ -430,8 +456,8 @@ int rglvtk_texts_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::Numeric
       texts[static_cast<std::size_t>(i)] = Rcpp::as<std::string>(text[i]);
     }
   }
-  if (adj.size() != 2) throw std::invalid_argument("'adj' must have 2 values");
-  const rglvtk::model::Adjust j{adj[0], adj[1]};
+  if (adj.size() != 2 && adj.size() != 3) throw std::invalid_argument("'adj' must have 2 or 3 values");
+  const rglvtk::model::Adjust j{adj[0], adj[1], adj.size() == 3 ? adj[2] : 0.0};
   return addShape(std::make_shared<const rglvtk::model::TextSet>(
       rglvtk::model::TextSet::fromCoordinates(x.begin(), y.begin(), z.begin(),
                                               static_cast<std::size_t>(x.size()), texts, present,
@@ -471,6 +497,17 @@ int rglvtk_viewpoint_set(double theta, double phi, double fov, double zoom, bool
       [&](rglvtk::model::Scene& scene) { scene.setViewpoint(previous); });
 }
 
+// Where the current subscene's camera is, in the rotated scene's
+// coordinates (rgl's par3d("observer")).
+static rglvtk::model::Vec3 observerOf(rglvtk::device::Device& device) {
+  int width = 0, height = 0;
+  device.size(width, height);
+  const rglvtk::model::Scene& scene = device.scene();
+  const rglvtk::model::PixelRect r = scene.pixelViewport(scene.currentId(), width, height);
+  return rglvtk::model::frameCamera(scene.viewpoint(), scene.framingBounds(), r.width, r.height)
+      .observer;
+}
+
 // rgl 1.x's view3d() and par3d(): changes the named parts of the current
 // subscene's viewpoint (theta, phi, fov, zoom, zoomFactor, interactive,
 // userMatrix: 4 x 4, scale: 3 values), keeping the rest. `replace`: a new
@@ -503,6 +540,23 @@ int rglvtk_viewpoint_modify(Rcpp::List changes, bool replace) {
     Rcpp::NumericVector v = changes["scale"];
     if (v.size() != 3) throw std::invalid_argument("'scale' must have 3 values");
     vp.scale = {v[0], v[1], v[2]};
+  }
+  if (changes.containsElementNamed("observer")) {
+    // NULL: automatic again (observer3d(auto = TRUE)); else 3 coordinates,
+    // NA ones keeping the current value.
+    SEXP o = changes["observer"];
+    if (Rf_isNull(o)) {
+      vp.observerAuto = true;
+    } else {
+      Rcpp::NumericVector v(o);
+      if (v.size() != 3) throw std::invalid_argument("'observer' must have 3 values");
+      const rglvtk::model::Vec3 current = vp.observerAuto ? observerOf(device) : vp.observer;
+      for (std::size_t k = 0; k < 3; ++k) {
+        const double value = v[static_cast<R_xlen_t>(k)];
+        vp.observer[k] = std::isnan(value) ? current[k] : value;
+      }
+      vp.observerAuto = false;
+    }
   }
   if (!(vp.zoomFactor > 0) || !std::isfinite(vp.zoomFactor)) {
     throw std::invalid_argument("'zoom' must be a finite number > 0");
@@ -728,7 +782,9 @@ Rcpp::List rglvtk_scene() {
           Rcpp::Named("focal") = vec(cam.focalPoint), Rcpp::Named("up") = vec(cam.viewUp),
           Rcpp::Named("near") = cam.nearPlane, Rcpp::Named("far") = cam.farPlane,
           Rcpp::Named("orthographic") = cam.orthographic,
-          Rcpp::Named("angle") = cam.viewAngle, Rcpp::Named("scale") = cam.parallelScale),
+          Rcpp::Named("angle") = cam.viewAngle, Rcpp::Named("scale") = cam.parallelScale,
+          Rcpp::Named("observer") = vec(cam.observer),
+          Rcpp::Named("observerAuto") = vp.observerAuto),
       Rcpp::Named("background") = Rcpp::List::create(
           Rcpp::Named("id") = d.background.id,
           Rcpp::Named("color") = colorToR(d.background.color),

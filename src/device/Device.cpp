@@ -82,19 +82,70 @@ void Device::changed() {
   frameCurrent_ = false;
   requireAlive();
   sync();
-  if (!window_.offscreen()) window_.render();
+  if (!window_.offscreen() && !skipRedraw_) {
+    window_.render();
+    ++renderCount_;
+  }
 }
 
 void Device::redraw() {
-  if (window_.offscreen() || !alive()) return;
+  if (window_.offscreen() || !alive() || skipRedraw_) return;
   sync();
   window_.render();
+  ++renderCount_;
+}
+
+void Device::setSkipRedraw(bool skip) {
+  skipRedraw_ = skip;
+  if (!skip) redraw();
 }
 
 void Device::renderFrame() {
   sync();
   window_.render();
+  ++renderCount_;
   frameCurrent_ = window_.offscreen();
+}
+
+void Device::resize(int width, int height, const std::string& argument) {
+  requireAlive();
+  const std::string size = std::to_string(width) + " x " + std::to_string(height);
+  if (width < 1 || height < 1) {
+    throw std::invalid_argument("'" + argument + "' must give a window of at least 1 x 1 pixels");
+  }
+  const int limit = window_.maxFrameSize();
+  if (limit > 0 && (width > limit || height > limit)) {
+    throw std::runtime_error("'" + argument + "' asks for a " + size +
+                             " window, larger than the GL renders (at most " +
+                             std::to_string(limit) + " pixels a side)");
+  }
+  int oldWidth = 0, oldHeight = 0;
+  window_.size(oldWidth, oldHeight);
+  if (width == oldWidth && height == oldHeight) return;
+  // The GL's buffers of the new frame, as a supersampled frame of that size
+  // costs (device/Supersampling.h).
+  requireMemory(kBytesPerSupersampledPixel * width * static_cast<double>(height),
+                "a " + size + " window ('" + argument + "')");
+  frameCurrent_ = false;
+  try {
+    window_.setFrameSize(width, height);
+    sync();
+    // Rendering now makes the GL's buffers follow the size (and says so
+    // here if they cannot).
+    window_.render();
+    ++renderCount_;
+    frameCurrent_ = window_.offscreen();
+  } catch (...) {
+    frameCurrent_ = false;
+    window_.setFrameSize(oldWidth, oldHeight);
+    try {
+      sync();
+    } catch (...) {
+      // The next change or render syncs again.
+    }
+    throw;
+  }
+  releaseFreeMemory();
 }
 
 void Device::currentFrame() {

@@ -56,6 +56,19 @@ class Device {
   void dispatchInput(void* xEvent);
   // The window manager gave the shown window a new size.
   void resized(int width, int height);
+  // par3d(windowRect = ): gives the window (shown or offscreen) a new size,
+  // over which the subscenes' viewports (fractions) are laid out again, and
+  // draws it. Sizes the GL cannot render or the memory cannot hold throw
+  // std::runtime_error naming `argument`, before anything changed; a size
+  // that fails to render puts the old one back.
+  void resize(int width, int height, const std::string& argument);
+  // rgl's par3d("skipRedraw"): while true a shown window is not drawn
+  // again as the scene changes (snapshots and read-backs still render);
+  // false draws it now.
+  void setSkipRedraw(bool skip);
+  bool skipRedraw() const { return skipRedraw_; }
+  // How often the window was drawn (for the tests of skipRedraw).
+  unsigned long renderCount() const { return renderCount_; }
   const model::Quality& quality() const { return quality_; }
   void setQuality(const model::Quality& quality);
   // Render now and write the frame to `path` as PNG.
@@ -112,6 +125,8 @@ class Device {
   bool frameCurrent_ = false;
   // The last warning about a reduced supersampling factor, not repeated.
   std::string ssaaWarning_;
+  bool skipRedraw_ = false;
+  unsigned long renderCount_ = 0;
 };
 
 }  // namespace device

@@ -70,6 +70,15 @@ Projection projectionOf(const CameraFrame& camera, int width, int height) {
   p.proj = camera.orthographic
                ? ortho(halfWidth, halfHeight, camera.nearPlane, camera.farPlane)
                : frustum(halfWidth, halfHeight, camera.nearPlane, camera.farPlane);
+  // An observer off the axis: the view window shifted (glFrustum's and
+  // glOrtho's off-centre terms).
+  if (camera.orthographic) {
+    p.proj.at(0, 3) = -camera.windowCenterX;
+    p.proj.at(1, 3) = -camera.windowCenterY;
+  } else {
+    p.proj.at(0, 2) = camera.windowCenterX;
+    p.proj.at(1, 2) = camera.windowCenterY;
+  }
   return p;
 }
 

@@ -135,6 +135,8 @@ Viewpoint Scene::viewpointOf(int id) const {
   vp.fov = p.ownViewpoint().fov;
   vp.zoom = p.ownViewpoint().zoom;
   vp.zoomFactor = p.ownViewpoint().zoomFactor;
+  vp.observerAuto = p.ownViewpoint().observerAuto;
+  vp.observer = p.ownViewpoint().observer;
   vp.interactive = s.ownViewpoint().interactive && m.ownViewpoint().interactive;
   return vp;
 }
@@ -202,10 +204,14 @@ void Scene::updateViewpoint(int id, const Viewpoint& vp) {
     m.viewpoint_.fov = before.fov;
     m.viewpoint_.zoom = before.zoom;
     m.viewpoint_.zoomFactor = before.zoomFactor;
+    m.viewpoint_.observerAuto = before.observerAuto;
+    m.viewpoint_.observer = before.observer;
   }
   p.viewpoint_.fov = vp.fov;
   p.viewpoint_.zoom = vp.zoom;
   p.viewpoint_.zoomFactor = vp.zoomFactor;
+  p.viewpoint_.observerAuto = vp.observerAuto;
+  p.viewpoint_.observer = vp.observer;
   ++revision_;
 }
 
@@ -227,8 +233,8 @@ void Scene::place(Subscene& s, int id, const Object& object) {
                                 " clip planes; it has " + std::to_string(s.clipPlanes_.size()) +
                                 " and " + std::to_string(planes) + " more were given");
       }
-      s.shapes_.push_back({id, object.shape});
-      s.unclippedBounds_.add(object.shape->bounds());
+      s.shapes_.push_back({id, object.shape, !object.ignoreExtent});
+      if (!object.ignoreExtent) s.unclippedBounds_.add(object.shape->bounds());
       if (planes > 0) {
         s.recomputeBounds();
       } else {
@@ -383,12 +389,12 @@ std::size_t Scene::collectGarbage(const std::vector<int>& protect) {
 
 int Scene::setBackground(const Background& bg) {
   return addToCurrent({ObjectType::Background, nullptr, nullptr,
-                       std::make_shared<const Background>(bg), nullptr});
+                       std::make_shared<const Background>(bg), nullptr, false});
 }
 
 int Scene::setBBox(const BBoxDecoration& bbox) {
   return addToCurrent({ObjectType::BBox, nullptr, nullptr, nullptr,
-                       std::make_shared<const BBoxDecoration>(bbox)});
+                       std::make_shared<const BBoxDecoration>(bbox), false});
 }
 
 int Scene::addToCurrent(Object object) {
@@ -416,12 +422,13 @@ int Scene::setViewpoint(const Viewpoint& vp) {
 
 int Scene::pushShape(std::shared_ptr<const Shape> shape) {
   if (!shape) throw std::invalid_argument("no shape to push");
-  return addToCurrent({ObjectType::Shape, std::move(shape), nullptr, nullptr, nullptr});
+  return addToCurrent(
+      {ObjectType::Shape, std::move(shape), nullptr, nullptr, nullptr, ignoreExtent_});
 }
 
 int Scene::pushLight(const Light& light) {
   return addToCurrent(
-      {ObjectType::Light, nullptr, std::make_shared<const Light>(light), nullptr, nullptr});
+      {ObjectType::Light, nullptr, std::make_shared<const Light>(light), nullptr, nullptr, false});
 }
 
 bool Scene::pop(StackType type) { return remove(currentId_, type, false); }

@@ -112,6 +112,12 @@ class Scene {
   void updateViewpoint(const Viewpoint& vp) { updateViewpoint(currentId_, vp); }
   int viewpointId() const { return subscene(modelSource(currentId_)).viewpointId(); }
 
+  // rgl's par3d("ignoreExtent"), for the whole device: shapes pushed or
+  // added to a subscene while it is true do not count in the bounds (the
+  // flag stays with the shape).
+  bool ignoreExtent() const { return ignoreExtent_; }
+  void setIgnoreExtent(bool ignore) { ignoreExtent_ = ignore; }
+
   // Returns the new object's id. Throws std::length_error, changing
   // nothing, when a clip-plane shape would bring more than kMaxClipPlanes.
   int pushShape(std::shared_ptr<const Shape> shape);
@@ -143,6 +149,7 @@ class Scene {
     std::shared_ptr<const Light> light;
     std::shared_ptr<const Background> background;
     std::shared_ptr<const BBoxDecoration> bbox;
+    bool ignoreExtent = false;  // a shape pushed under par3d(ignoreExtent = TRUE)
   };
 
   Subscene& mutableSubscene(int id);
@@ -171,6 +178,7 @@ class Scene {
   int currentId_ = 0;
   int nextId_ = 1;
   std::uint64_t revision_ = 1;
+  bool ignoreExtent_ = false;
 };
 
 }  // namespace model

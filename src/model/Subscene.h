@@ -20,6 +20,9 @@ template <typename T>
 struct Entry {
   int id;
   std::shared_ptr<const T> object;
+  // False for a shape added while par3d(ignoreExtent = TRUE): it is drawn
+  // but its subscene's bounds leave it out (rgl).
+  bool countsInExtent = true;
 };
 
 // How a subscene takes a property from its parent (rgl 1.x): "inherit"

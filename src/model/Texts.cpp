@@ -19,7 +19,7 @@ TextSet TextSet::fromCoordinates(const double* x, const double* y, const double*
   TextSet s;
   s.kind_ = ShapeKind::Texts;
   s.material_ = material;
-  if (!std::isfinite(adj.x) || !std::isfinite(adj.y)) {
+  if (!std::isfinite(adj.x) || !std::isfinite(adj.y) || !std::isfinite(adj.em)) {
     throw std::invalid_argument("'adj' must be finite");
   }
   s.adj_ = adj;

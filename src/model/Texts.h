@@ -15,6 +15,9 @@ namespace model {
 struct Adjust {
   double x = 0.5;
   double y = 0.5;
+  // Then this many widths of an "m" to the right: rgl's pos = 2 and 4
+  // offsets (adj says where the text's own extent goes).
+  double em = 0.0;
 };
 
 // The longest label, in characters (UTF-8 code points): each distinct label

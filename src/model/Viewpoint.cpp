@@ -11,6 +11,50 @@ namespace {
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
 }
 
+namespace {
+
+// rgl's observer moved by observer3d(): the camera at `vp.observer` in the
+// rotated scene (origin at the framed centre, z towards the automatic
+// observer at distance `d`), looking down -z. As rgl, the near and far
+// planes move with it (near kept at least far / 100), the view keeps its
+// angle, and the view window is shifted by the observer's x and y:
+// `halfExtent` is the automatic frustum's half of the smaller side on its
+// near plane (orthographic: of the box).
+void placeObserver(const Viewpoint& vp, const Vec3& center, const Vec3& dir, double d,
+                   double halfExtent, int width, int height, CameraFrame& f) {
+  if (vp.observerAuto) {
+    f.observer = {0.0, 0.0, d};
+    return;
+  }
+  const Vec3& e = vp.observer;
+  const Vec3 right = cross(f.viewUp, dir);
+  const double shift = d - e[2];
+  const double oldNear = f.nearPlane;
+  double nearPlane = f.nearPlane - shift;
+  double farPlane = f.farPlane - shift;
+  if (farPlane < 0) farPlane = 1.0;
+  if (nearPlane < farPlane / 100.0) nearPlane = farPlane / 100.0;
+  const double ratio = oldNear > 0 ? nearPlane / oldNear : 1.0;
+  const Vec3 lateral = add(scale(right, e[0]), scale(f.viewUp, e[1]));
+  f.position = add(center, add(lateral, scale(dir, e[2])));
+  // Only the direction matters: the focal point at the automatic distance.
+  f.focalPoint = sub(f.position, scale(dir, d));
+  f.nearPlane = nearPlane;
+  f.farPlane = farPlane;
+  f.observer = e;
+  const double w = width > 0 ? static_cast<double>(width) : 1.0;
+  const double h = height > 0 ? static_cast<double>(height) : 1.0;
+  const double halfWidth = w >= h ? halfExtent * w / h : halfExtent;
+  const double halfHeight = w >= h ? halfExtent : halfExtent * h / w;
+  if (halfWidth > 0 && ratio > 0) {
+    f.windowCenterX = e[0] / (halfWidth * ratio);
+    f.windowCenterY = e[1] / (halfHeight * ratio);
+  }
+  if (f.orthographic) f.parallelScale *= ratio;
+}
+
+}  // namespace
+
 Matrix4 modelMatrixOf(const Viewpoint& vp, const Vec3& center) {
   // T(c) U S T(-c): scale and transform about the centre, so that the
   // identity leaves the thesis's orbit exactly as it was.
@@ -56,6 +100,7 @@ CameraFrame frameCamera(const Viewpoint& vp, const Bounds& bounds, int width, in
     f.nearPlane = d - r;
     f.farPlane = f.nearPlane + 2.0 * r;
     f.parallelScale = r / magnify;
+    placeObserver(vp, center, dir, d, r, width, height, f);
     return f;
   }
   const double half = fov / 2.0 * kDegree;
@@ -68,6 +113,7 @@ CameraFrame frameCamera(const Viewpoint& vp, const Bounds& bounds, int width, in
   f.viewAngle = 2.0 * std::atan(std::tan(half) / magnify) / kDegree;
   // A near plane at 0 (fov near 180) would break the depth buffer.
   f.nearPlane = std::max(f.nearPlane, f.farPlane * 1e-6);
+  placeObserver(vp, center, dir, d, std::tan(half) * f.nearPlane, width, height, f);
   return f;
 }
 

@@ -20,6 +20,13 @@ struct Viewpoint {
   // by the matrix, about the centre of what the view frames.
   Matrix4 userMatrix = Matrix4::identity();
   Vec3 scale{1.0, 1.0, 1.0};
+  // rgl's observer (observer3d()), part of the projection like fov and
+  // zoom: the camera's place in the rotated scene's coordinates, whose
+  // origin is the framed centre. Automatic: (0, 0, the distance at which
+  // the field of view encloses the bounding sphere), recomputed as the
+  // bounds change; otherwise `observer`, kept as the bounds change.
+  bool observerAuto = true;
+  Vec3 observer{0.0, 0.0, 0.0};
 };
 
 // Where the camera is and what it sees, ready for any renderer.
@@ -39,6 +46,14 @@ struct CameraFrame {
   // Data coordinates to the world the camera above looks at: the
   // viewpoint's scale and user matrix about the framed centre.
   Matrix4 modelMatrix = Matrix4::identity();
+  // The observer, in the rotated scene's coordinates (Viewpoint::observer;
+  // automatic: (0, 0, distance)).
+  Vec3 observer{0.0, 0.0, 1.0};
+  // Where the centre of the view window lies, in normalised device
+  // coordinates (VTK's window centre): (0, 0) but for an observer moved off
+  // the axis, whose frustum rgl shifts by the observer's x and y.
+  double windowCenterX = 0.0;
+  double windowCenterY = 0.0;
 };
 
 // The viewpoint's data-to-world matrix about `center` (CameraFrame::modelMatrix).

@@ -419,6 +419,7 @@ void SubsceneRenderer::Impl::syncCamera(const model::Scene& scene, int id, int w
     cam->SetViewAngle(f.viewAngle);
   }
   cam->SetClippingRange(f.nearPlane, f.farPlane);
+  cam->SetWindowCenter(f.windowCenterX, f.windowCenterY);
   // The user matrix and scale move the data, not the camera: VTK applies
   // a camera's model transform to every actor it sees.
   vtkNew<vtkMatrix4x4> m;

@@ -57,32 +57,35 @@ constexpr int kPad = 1;
 // VTK's text renderer allocate gigabytes.
 constexpr double kMaxLabelPixels = 1 << 24;
 
-// VTK's own justification where adj says left, centre or right (bottom,
-// centre, top): exact, whatever the text's metrics.
-bool justifyByVtk(vtkTextProperty* p, model::Adjust adj) {
-  auto one = [](double a) { return a == 0.0 || a == 0.5 || a == 1.0; };
-  if (!one(adj.x) || !one(adj.y)) return false;
-  if (adj.x == 0.0) p->SetJustificationToLeft();
-  if (adj.x == 0.5) p->SetJustificationToCentered();
-  if (adj.x == 1.0) p->SetJustificationToRight();
-  if (adj.y == 0.0) p->SetVerticalJustificationToBottom();
-  if (adj.y == 0.5) p->SetVerticalJustificationToCentered();
-  if (adj.y == 1.0) p->SetVerticalJustificationToTop();
-  return true;
-}
-
-// Any other adj: anchored at the bottom left and moved by the fraction of
-// the text's extent that adj asks for (huge values stay representable: a
-// label far off screen).
-std::array<int, 2> adjOffset(model::Adjust adj, int width, int height) {
+// Where a label's text goes, as rgl places FreeType text: its baseline's
+// start `adj.x` of its width left of the anchor and `adj.y` of the font's
+// ascender below it, then `adj.em` widths of an "m" to the right (pos 2
+// and 4). VTK renders each label justified left and bottom, its text box's
+// bottom (the font's descent line) at the anchor; the returned offset moves
+// it from there, in pixels. Huge adjustments stay representable (a label
+// far off screen).
+std::array<int, 2> rglOffset(vtkTextRenderer* renderer, vtkTextProperty* p,
+                             const std::string& text, model::Adjust adj) {
   auto toPixels = [](double v) { return static_cast<int>(std::lround(std::clamp(v, -1e6, 1e6))); };
-  return {toPixels(-adj.x * width), toPixels(-adj.y * height)};
+  vtkTextRenderer::Metrics m;
+  if (renderer == nullptr || text.empty() || !renderer->GetMetrics(p, vtkStdString(text), m, 72)) {
+    return {0, 0};
+  }
+  const double width = m.TopRight[0] - m.TopLeft[0];
+  const double baseline = m.BottomLeft[1] - m.Descent[1];
+  double em = 0.0;
+  if (adj.em != 0.0) {
+    vtkTextRenderer::Metrics mm;
+    if (renderer->GetMetrics(p, vtkStdString("m"), mm, 72)) em = mm.TopRight[0] - mm.TopLeft[0];
+  }
+  return {toPixels(-adj.x * width - m.BottomLeft[0] + adj.em * em),
+          toPixels(-adj.y * m.Ascent[1] - baseline)};
 }
 
 // The text property every label of a style is rendered with. White: the
 // atlas holds coverage only, and each label's colour comes from its quad.
-// Returns whether VTK justifies (else adjOffset() places the text).
-bool configure(vtkTextProperty* p, const LabelStyle& style, int pixels) {
+// Justified left and bottom: rglOffset() places the text.
+void configure(vtkTextProperty* p, const LabelStyle& style, int pixels) {
   if (!style.fontFile.empty()) {
     p->SetFontFamily(VTK_FONT_FILE);
     p->SetFontFile(style.fontFile.c_str());
@@ -90,10 +93,8 @@ bool configure(vtkTextProperty* p, const LabelStyle& style, int pixels) {
   p->SetFontSize(pixels);
   p->SetColor(1.0, 1.0, 1.0);
   p->SetOpacity(1.0);
-  if (justifyByVtk(p, style.adj)) return true;
   p->SetJustificationToLeft();
   p->SetVerticalJustificationToBottom();
-  return false;
 }
 
 // The next double towards zero (away from it at zero): never overflows.
@@ -162,18 +163,11 @@ vtkSmartPointer<vtkBillboardTextActor3D> newTextActor(const LabelStyle& style, i
   label->SetInput(text.c_str());
   label->SetPosition(at[0], at[1], at[2]);
   vtkTextProperty* p = label->GetTextProperty();
-  const bool justified = configure(p, style, pixels);
+  configure(p, style, pixels);
   p->SetColor(c.r, c.g, c.b);
   p->SetOpacity(c.a);
-  if (!justified) {
-    int box[4] = {0, 0, 0, 0};
-    vtkTextRenderer* renderer = vtkTextRenderer::GetInstance();
-    if (renderer != nullptr && !text.empty() &&
-        renderer->GetBoundingBox(p, vtkStdString(text), box, 72)) {
-      std::array<int, 2> offset = adjOffset(style.adj, box[1] - box[0] + 1, box[3] - box[2] + 1);
-      label->SetDisplayOffset(offset.data());
-    }
-  }
+  std::array<int, 2> offset = rglOffset(vtkTextRenderer::GetInstance(), p, text, style.adj);
+  label->SetDisplayOffset(offset.data());
   return label;
 }
 
@@ -195,8 +189,7 @@ struct LabelProp::Impl {
 
   int pixels() const { return std::max(1, static_cast<int>(style.pixels * scale + 0.5)); }
   void render();
-  void renderString(vtkTextRenderer* renderer, vtkTextProperty* p, bool justified,
-                    const std::string& text, vtkImageData* image, std::size_t& skipped);
+  void renderString(vtkTextRenderer* renderer, vtkTextProperty* p, const std::string& text, vtkImageData* image, std::size_t& skipped);
   Piece& place(int w, int h);
   void buildMeshes();
   void rebuild();
@@ -230,7 +223,7 @@ Piece& LabelProp::Impl::place(int w, int h) {
   return pieces.back();
 }
 
-void LabelProp::Impl::renderString(vtkTextRenderer* renderer, vtkTextProperty* p, bool justified,
+void LabelProp::Impl::renderString(vtkTextRenderer* renderer, vtkTextProperty* p,
                                    const std::string& text, vtkImageData* image,
                                    std::size_t& skipped) {
   const vtkStdString str(text);
@@ -259,8 +252,7 @@ void LabelProp::Impl::renderString(vtkTextRenderer* renderer, vtkTextProperty* p
   int extent[6];
   image->GetExtent(extent);
   const int rowLength = extent[1] - extent[0] + 1;
-  std::array<int, 2> offset{0, 0};
-  if (!justified) offset = adjOffset(style.adj, dims[0], dims[1]);
+  const std::array<int, 2> offset = rglOffset(renderer, p, text, style.adj);
   const auto* rgba = static_cast<const std::uint8_t*>(image->GetScalarPointer());
   const int tile = kPageSize - kPad;
   for (int y0 = 0; y0 < dims[1]; y0 += tile) {
@@ -290,7 +282,7 @@ void LabelProp::Impl::render() {
   vtkTextRenderer* renderer = vtkTextRenderer::GetInstance();
   if (renderer == nullptr) throw std::runtime_error("VTK's text renderer is not available");
   vtkNew<vtkTextProperty> p;
-  const bool justified = configure(p, style, builtPixels);
+  configure(p, style, builtPixels);
   vtkNew<vtkImageData> image;
   std::size_t skipped = 0;
   for (std::size_t i = 0; i < source.count; ++i) {
@@ -298,7 +290,7 @@ void LabelProp::Impl::render() {
     auto hit = strings.try_emplace(text, static_cast<std::uint32_t>(pieces.size()), 0);
     if (!hit.second) continue;  // rendered once for every label showing it
     // An empty label draws nothing (as VTK's text actors).
-    if (!text.empty()) renderString(renderer, p, justified, text, image, skipped);
+    if (!text.empty()) renderString(renderer, p, text, image, skipped);
     hit.first->second.second = static_cast<std::uint32_t>(pieces.size()) - hit.first->second.first;
   }
   if (skipped > 0) {
@@ -471,7 +463,8 @@ LabelProp::~LabelProp() = default;
 void LabelProp::setLabels(const LabelSource& labels, const LabelStyle& style) {
   Impl& s = *impl_;
   const bool sameStyle = style.fontFile == s.style.fontFile && style.pixels == s.style.pixels &&
-                         style.adj.x == s.style.adj.x && style.adj.y == s.style.adj.y;
+                         style.adj.x == s.style.adj.x && style.adj.y == s.style.adj.y &&
+                         style.adj.em == s.style.adj.em;
   bool rendered = sameStyle && s.builtPixels == s.pixels() && !s.lost;
   for (std::size_t i = 0; rendered && i < labels.count; ++i) {
     rendered = s.strings.count(labels.texts[i]) != 0;
