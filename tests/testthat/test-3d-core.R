@@ -141,11 +141,12 @@ test_that("par3d() errors name the parameter and change nothing", {
   expect_error(par3d(FOV = 45, zoom = -1), "'zoom'")
   expect_error(par3d(userMatrix = diag(3)), "'userMatrix'")
   expect_error(par3d(scale = c(1, 0, 1)), "'scale'")
-  expect_error(par3d(bbox = 1:6), "'bbox' is read-only")
+  # As rgl: a read-only parameter is a warning, not an error (test-par3d.R).
+  expect_warning(par3d(bbox = 1:6), 'parameter "bbox" cannot be set')
   expect_error(par3d(sparkle = 1), "'sparkle'")
   expect_error(par3d(mouseMode = "wiggle"), "'mouseMode'")
   expect_equal(rgl.scene()$viewpoint, before)
-  expect_warning(par3d(windowRect = c(0, 0, 100, 100)), "'windowRect'")
+  expect_error(par3d(windowRect = c(0, 0, 100, -100)), "'windowRect'")
 })
 
 test_that("view3d(theta, phi) is rgl's user matrix and gives rgl.viewpoint()'s camera", {
@@ -198,14 +199,15 @@ test_that("getr3dDefaults() merges a global r3dDefaults", {
   expect_equal(getr3dDefaults("material"), list(color = "black", fog = TRUE, lit = FALSE))
 })
 
-test_that("snapshot3d() writes a PNG; webshot and a new size are notes, not failures", {
+test_that("snapshot3d() writes a PNG; webshot is a note, a new size is the snapshot's", {
   local_device3d()
   spheres3d(0, 0, 0)
   f <- tempfile(fileext = ".png")
   expect_equal(snapshot3d(f), f)
   expect_equal(dim(png::readPNG(f))[1:2], c(64L, 64L))
   expect_message(snapshot3d(f, webshot = TRUE), "WebGL")
-  expect_warning(snapshot3d(f, width = 100), "'width'")
+  expect_equal(dim(png::readPNG(snapshot3d(f, width = 100)))[1:2], c(64L, 100L))
+  expect_equal(par3d("windowRect"), c(0L, 0L, 64L, 64L))
 })
 
 test_that("the *3d functions open a device the rgl 1.x way when none is open", {

@@ -10,10 +10,9 @@ names(threed_scripts) <- sub("\\.R$", "", basename(threed_scripts))
 
 # Where rglvtk's picture differs from rgl 1.0.1's for a known reason: the script must
 # still run; its comparison must still say "differ" (strict, so that a fix shows here).
+# (text left it when labels were placed on the font's baseline and ascender, as rgl's.)
 threed_known_differences <- c(
-  text = paste("labels sit higher than rgl's: rgl centres a label vertically on the font's",
-               "line, rglvtk's labels on their text box, so pos = 3 and adj = 0.5 place",
-               "them a few pixels apart (fonts differ too)")
+  # name = "reason"
 )
 
 render_threed <- function(name) {
