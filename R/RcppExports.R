@@ -189,6 +189,10 @@ rglvtk_bringtotop <- function() {
     invisible(.Call(`_rglvtk_rglvtk_bringtotop`))
 }
 
+rglvtk_test_label_glyphs <- function(viaFreeType) {
+    invisible(.Call(`_rglvtk_rglvtk_test_label_glyphs`, viaFreeType))
+}
+
 rglvtk_test_vtk_camera <- function() {
     .Call(`_rglvtk_rglvtk_test_vtk_camera`)
 }

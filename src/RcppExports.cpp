@@ -548,6 +548,15 @@ BEGIN_RCPP
     return R_NilValue;
 END_RCPP
 }
+// rglvtk_test_label_glyphs
+void rglvtk_test_label_glyphs(bool viaFreeType);
+RcppExport SEXP _rglvtk_rglvtk_test_label_glyphs(SEXP viaFreeTypeSEXP) {
+BEGIN_RCPP
+    Rcpp::traits::input_parameter< bool >::type viaFreeType(viaFreeTypeSEXP);
+    rglvtk_test_label_glyphs(viaFreeType);
+    return R_NilValue;
+END_RCPP
+}
 // rglvtk_test_vtk_camera
 Rcpp::List rglvtk_test_vtk_camera();
 RcppExport SEXP _rglvtk_rglvtk_test_vtk_camera() {
@@ -774,6 +783,7 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_projection", (DL_FUNC) &_rglvtk_rglvtk_projection, 0},
     {"_rglvtk_rglvtk_postscript", (DL_FUNC) &_rglvtk_rglvtk_postscript, 3},
     {"_rglvtk_rglvtk_bringtotop", (DL_FUNC) &_rglvtk_rglvtk_bringtotop, 0},
+    {"_rglvtk_rglvtk_test_label_glyphs", (DL_FUNC) &_rglvtk_rglvtk_test_label_glyphs, 1},
     {"_rglvtk_rglvtk_test_vtk_camera", (DL_FUNC) &_rglvtk_rglvtk_test_vtk_camera, 0},
     {"_rglvtk_rglvtk_subscene_new", (DL_FUNC) &_rglvtk_rglvtk_subscene_new, 3},
     {"_rglvtk_rglvtk_subscene_current", (DL_FUNC) &_rglvtk_rglvtk_subscene_current, 1},

@@ -28,6 +28,7 @@
 #include "model/Sprites.h"
 #include "model/Surface.h"
 #include "model/Texts.h"
+#include "vtk/GlyphLayout.h"
 #include "vtk/VtkMessageSink.h"
 
 using rglvtk::device::DeviceManager;
@@ -935,6 +936,13 @@ void rglvtk_postscript(std::string filename, std::string format, bool text) {
 void rglvtk_bringtotop() {
   PendingEvents drain;
   manager().currentDevice().bringToTop();
+}
+
+// Labels composed from FreeType's glyphs (TRUE, the default) or rendered
+// string by string by VTK; for the tests, which compare the two.
+// [[Rcpp::export(rng = false)]]
+void rglvtk_test_label_glyphs(bool viaFreeType) {
+  rglvtk::vtk::setLabelGlyphsViaFreeType(viaFreeType);
 }
 
 // VTK's own camera matrices of the current device, for the tests of

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
@@ -40,9 +41,16 @@
 #include <vtkUnsignedCharArray.h>
 
 #include "base/Messages.h"
+#include "vtk/GlyphLayout.h"
 
 namespace rglvtk {
 namespace vtk {
+
+// Labels from cached glyphs (GlyphLayout) where they can be; false: every
+// string through VTK's text renderer (the tests compare the two).
+bool glyphsViaFreeType = true;
+
+void setLabelGlyphsViaFreeType(bool on) { glyphsViaFreeType = on; }
 
 namespace {
 
@@ -64,9 +72,10 @@ constexpr double kMaxLabelPixels = 1 << 24;
 // bottom (the font's descent line) at the anchor; the returned offset moves
 // it from there, in pixels. Huge adjustments stay representable (a label
 // far off screen).
+int toPixels(double v) { return static_cast<int>(std::lround(std::clamp(v, -1e6, 1e6))); }
+
 std::array<int, 2> rglOffset(vtkTextRenderer* renderer, vtkTextProperty* p,
                              const std::string& text, model::Adjust adj) {
-  auto toPixels = [](double v) { return static_cast<int>(std::lround(std::clamp(v, -1e6, 1e6))); };
   vtkTextRenderer::Metrics m;
   if (renderer == nullptr || text.empty() || !renderer->GetMetrics(p, vtkStdString(text), m, 72)) {
     return {0, 0};
@@ -189,7 +198,23 @@ struct LabelProp::Impl {
 
   int pixels() const { return std::max(1, static_cast<int>(style.pixels * scale + 0.5)); }
   void render();
-  void renderString(vtkTextRenderer* renderer, vtkTextProperty* p, const std::string& text, vtkImageData* image, std::size_t& skipped);
+  // Renders one distinct string into the atlas: from cached glyphs where
+  // `glyphs` can lay it out, else by VTK's text renderer.
+  void renderString(vtkTextRenderer* renderer, vtkTextProperty* p, GlyphLayout& glyphs,
+                    const std::string& text, vtkImageData* image, std::size_t& skipped);
+  // Copies coverage (`w` x `h`, row 0 at the bottom; byte (x, y) at
+  // data[y * rowStride + x * pixelStride]) into atlas pieces whose
+  // bottom-left is (dx, dy) pixels from the anchor.
+  void placeCoverage(const std::uint8_t* data, int w, int h, std::size_t rowStride,
+                     int pixelStride, int dx, int dy);
+  bool tooLarge(double area, const std::string& text) const;
+  // Where composed labels go, to agree with VTK's: see calibrate().
+  void calibrate(vtkTextRenderer* renderer, vtkTextProperty* p, GlyphLayout& glyphs,
+                 vtkImageData* image);
+  int emWidth = -1;  // of the atlas's font and size; -1: not measured yet
+  int ascent = 0;    // VTK's ascent of the font (its Metrics), pixels
+  std::array<int, 2> glyphShift{0, 0};
+  bool useGlyphs = false;
   Piece& place(int w, int h);
   void buildMeshes();
   void rebuild();
@@ -223,9 +248,115 @@ Piece& LabelProp::Impl::place(int w, int h) {
   return pieces.back();
 }
 
+bool LabelProp::Impl::tooLarge(double area, const std::string& text) const {
+  if (area <= kMaxLabelPixels) return false;
+  pushMessage("a label of " + std::to_string(text.size()) + " bytes would cover " +
+              std::to_string(static_cast<long long>(area)) +
+              " pixels at this text size; it is left out");
+  return true;
+}
+
+void LabelProp::Impl::placeCoverage(const std::uint8_t* data, int w, int h,
+                                    std::size_t rowStride, int pixelStride, int dx, int dy) {
+  const int tile = kPageSize - kPad;
+  for (int y0 = 0; y0 < h; y0 += tile) {
+    const int th = std::min(tile, h - y0);
+    for (int x0 = 0; x0 < w; x0 += tile) {
+      const int tw = std::min(tile, w - x0);
+      Piece& piece = place(tw, th);
+      piece.dx = dx + x0;
+      piece.dy = dy + y0;
+      std::uint8_t* out = pages[static_cast<std::size_t>(piece.page)].texels.data();
+      for (int y = 0; y < th; ++y) {
+        const std::uint8_t* in = data + static_cast<std::size_t>(y0 + y) * rowStride +
+                                 static_cast<std::size_t>(x0) * pixelStride;
+        std::uint8_t* row = out + static_cast<std::size_t>(piece.v + y) * kPageSize + piece.u;
+        for (int x = 0; x < tw; ++x) row[x] = in[static_cast<std::size_t>(pixelStride) * x];
+      }
+    }
+  }
+}
+
+// The ink's bottom-left corner of coverage data (as placeCoverage() reads
+// it), relative to its own bottom-left; false if it is all empty.
+bool inkCorner(const std::uint8_t* data, int w, int h, std::size_t rowStride, int pixelStride,
+               std::array<int, 2>& corner) {
+  int minX = w, minY = h;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      if (data[static_cast<std::size_t>(y) * rowStride + static_cast<std::size_t>(x) * pixelStride] == 0) {
+        continue;
+      }
+      minX = std::min(minX, x);
+      minY = std::min(minY, y);
+    }
+  }
+  corner = {minX, minY};
+  return minX < w;
+}
+
+// VTK's metrics place a string from its text box (the font's ascent and
+// descent as VTK measures them, not FreeType's size metrics), so one string
+// is drawn both ways and the composed labels are moved by the difference of
+// their ink: they then land where VTK's rendering of the same string would.
+// Should the two disagree on that string's shape, every string goes to VTK.
+void LabelProp::Impl::calibrate(vtkTextRenderer* renderer, vtkTextProperty* p,
+                                GlyphLayout& glyphs, vtkImageData* image) {
+  useGlyphs = false;
+  if (!glyphs.ok()) return;
+  const std::string probe = "Hg|";
+  vtkTextRenderer::Metrics m;
+  int dims[2] = {0, 0};
+  GlyphLayout::Text laid;
+  if (!renderer->GetMetrics(p, vtkStdString(probe), m, 72) ||
+      !renderer->RenderString(p, vtkStdString(probe), image, dims, 72) || dims[0] <= 0 ||
+      dims[1] <= 0 || !glyphs.layout(probe, laid) || laid.width <= 0) {
+    return;
+  }
+  int extent[6];
+  image->GetExtent(extent);
+  const auto* rgba = static_cast<const std::uint8_t*>(image->GetScalarPointer());
+  std::array<int, 2> vtkInk, glyphInk;
+  if (!inkCorner(rgba + 3, dims[0], dims[1],
+                 static_cast<std::size_t>(extent[1] - extent[0] + 1) * 4, 4, vtkInk) ||
+      !inkCorner(laid.coverage.data(), laid.width, laid.height,
+                 static_cast<std::size_t>(laid.width), 1, glyphInk)) {
+    return;
+  }
+  // Both with adj = 0: VTK's box bottom-left at the anchor moved up to the
+  // baseline (rglOffset()), the composed text's pen start at the anchor.
+  const int vtkX = extent[0] + vtkInk[0] - static_cast<int>(m.BottomLeft[0]);
+  const int vtkY = extent[2] + vtkInk[1] - static_cast<int>(m.BottomLeft[1] - m.Descent[1]);
+  glyphShift = {vtkX - (laid.left + glyphInk[0]), vtkY - (laid.bottom + glyphInk[1])};
+  ascent = m.Ascent[1];
+  useGlyphs = std::abs(glyphShift[0]) <= 2 && std::abs(glyphShift[1]) <= laid.height;
+}
+
 void LabelProp::Impl::renderString(vtkTextRenderer* renderer, vtkTextProperty* p,
-                                   const std::string& text, vtkImageData* image,
-                                   std::size_t& skipped) {
+                                   GlyphLayout& glyphs, const std::string& text,
+                                   vtkImageData* image, std::size_t& skipped) {
+  GlyphLayout::Text laid;
+  if (useGlyphs && glyphs.layout(text, laid, true)) {
+    if (laid.width == 0 || laid.height == 0) return;  // only spaces: nothing to draw
+    if (tooLarge((laid.width + 1.0) * (laid.height + 1.0), text)) return;
+    glyphs.layout(text, laid);
+    // rgl's placement (see rglOffset()): the baseline's start adj.x of the
+    // box's width left of the anchor, adj.y of the ascender below it.
+    const model::Adjust adj = style.adj;
+    if (adj.em != 0.0 && emWidth < 0) {
+      GlyphLayout::Text m;
+      emWidth = glyphs.layout("m", m, true) ? std::max(m.advance - 1, 0) : 0;
+    }
+    // VTK's metrics give a box's width as its last pixel column, one less
+    // than the pen's travel.
+    const int width = std::max(laid.advance - 1, 0);
+    const int x = toPixels(-adj.x * width + adj.em * std::max(emWidth, 0));
+    const int y = toPixels(-adj.y * ascent);
+    placeCoverage(laid.coverage.data(), laid.width, laid.height,
+                  static_cast<std::size_t>(laid.width), 1, laid.left + x + glyphShift[0],
+                  laid.bottom + y + glyphShift[1]);
+    return;
+  }
   const vtkStdString str(text);
   // A long string is measured first: rendering it would allocate its whole
   // image (rounded up to powers of two), four bytes a pixel.
@@ -235,13 +366,7 @@ void LabelProp::Impl::renderString(vtkTextRenderer* renderer, vtkTextProperty* p
       ++skipped;
       return;
     }
-    const double area = (box[1] - box[0] + 1.0) * (box[3] - box[2] + 1.0);
-    if (area > kMaxLabelPixels) {
-      pushMessage("a label of " + std::to_string(text.size()) + " bytes would cover " +
-                  std::to_string(static_cast<long long>(area)) +
-                  " pixels at this text size; it is left out");
-      return;
-    }
+    if (tooLarge((box[1] - box[0] + 1.0) * (box[3] - box[2] + 1.0), text)) return;
   }
   int dims[2] = {0, 0};
   if (!renderer->RenderString(p, str, image, dims, 72)) {
@@ -254,24 +379,10 @@ void LabelProp::Impl::renderString(vtkTextRenderer* renderer, vtkTextProperty* p
   const int rowLength = extent[1] - extent[0] + 1;
   const std::array<int, 2> offset = rglOffset(renderer, p, text, style.adj);
   const auto* rgba = static_cast<const std::uint8_t*>(image->GetScalarPointer());
-  const int tile = kPageSize - kPad;
-  for (int y0 = 0; y0 < dims[1]; y0 += tile) {
-    const int h = std::min(tile, dims[1] - y0);
-    for (int x0 = 0; x0 < dims[0]; x0 += tile) {
-      const int w = std::min(tile, dims[0] - x0);
-      Piece& piece = place(w, h);
-      // The image starts at the text's bounding box, relative to the
-      // anchor (its extent), as VTK's billboards place it.
-      piece.dx = extent[0] + offset[0] + x0;
-      piece.dy = extent[2] + offset[1] + y0;
-      std::uint8_t* out = pages[static_cast<std::size_t>(piece.page)].texels.data();
-      for (int y = 0; y < h; ++y) {
-        const std::uint8_t* in = rgba + (static_cast<std::size_t>(y0 + y) * rowLength + x0) * 4 + 3;
-        std::uint8_t* row = out + static_cast<std::size_t>(piece.v + y) * kPageSize + piece.u;
-        for (int x = 0; x < w; ++x) row[x] = in[4 * x];
-      }
-    }
-  }
+  // The image starts at the text's bounding box, relative to the anchor (its
+  // extent), as VTK's billboards place it; coverage is its alpha.
+  placeCoverage(rgba + 3, dims[0], dims[1], static_cast<std::size_t>(rowLength) * 4, 4,
+                extent[0] + offset[0], extent[2] + offset[1]);
 }
 
 void LabelProp::Impl::render() {
@@ -284,13 +395,16 @@ void LabelProp::Impl::render() {
   vtkNew<vtkTextProperty> p;
   configure(p, style, builtPixels);
   vtkNew<vtkImageData> image;
+  GlyphLayout glyphs(glyphsViaFreeType ? style.fontFile : std::string(), builtPixels);
+  emWidth = -1;
+  calibrate(renderer, p, glyphs, image);
   std::size_t skipped = 0;
   for (std::size_t i = 0; i < source.count; ++i) {
     const std::string& text = source.texts[i];
     auto hit = strings.try_emplace(text, static_cast<std::uint32_t>(pieces.size()), 0);
     if (!hit.second) continue;  // rendered once for every label showing it
     // An empty label draws nothing (as VTK's text actors).
-    if (!text.empty()) renderString(renderer, p, text, image, skipped);
+    if (!text.empty()) renderString(renderer, p, glyphs, text, image, skipped);
     hit.first->second.second = static_cast<std::uint32_t>(pieces.size()) - hit.first->second.first;
   }
   if (skipped > 0) {

@@ -79,3 +79,29 @@ test_that("bbox labels move with the view and keep their text", {
   expect_gt(sum(side[, , 1] > 120), 20)
   expect_false(identical(front, side))
 })
+
+test_that("labels composed from cached glyphs look as VTK's text renderer draws them", {
+  # The same labels both ways: rglvtk composes them from glyphs FreeType
+  # renders once (vtk/GlyphLayout), VTK renders each string whole.
+  draw <- function(via_freetype) {
+    rglvtk:::rglvtk_test_label_glyphs(via_freetype)
+    withr::defer(rglvtk:::rglvtk_test_label_glyphs(TRUE))
+    local_device(200, 200)
+    rgl.bg(color = "white")
+    text3d(0, 0, 0, "Hello, World! AVAWAY", color = "black")
+    text3d(0, 1, 0, "\u03b1\u03b2\u03b3 \u00e9t\u00e9 ffi 1234567890", family = "serif",
+           adj = c(0, 0), color = "black")
+    text3d(0, -1, 0, "mono 123", family = "mono", font = 2, adj = c(1, 1), color = "black")
+    text3d(1, 0.5, 0, "italic Tg", font = 3, pos = 4, cex = 1.5, color = "black")
+    text3d(-1, -0.5, 0, "  two  spaces", pos = 2, color = "black")
+    snapshot_pixels(if (via_freetype) "glyphs" else "vtk")[, , 1] / 255
+  }
+  glyphs <- draw(TRUE)
+  vtk <- draw(FALSE)
+  ink <- vtk < 0.5
+  expect_gt(sum(ink), 500)
+  # The same ink in the same places, to within antialiasing: no shift of a
+  # pixel (a shift moves thousands of edge pixels), few pixels differing.
+  expect_lt(mean(abs(glyphs - vtk)), 0.002)
+  expect_lt(sum(abs(glyphs - vtk) > 0.5) / sum(ink), 0.01)
+})
