@@ -335,8 +335,8 @@ BEGIN_RCPP
 END_RCPP
 }
 // rglvtk_bbox_set
-int rglvtk_bbox_set(Rcpp::List x, Rcpp::List y, Rcpp::List z, double marklen, bool relative, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material, std::string fontFile, int fontSize);
-RcppExport SEXP _rglvtk_rglvtk_bbox_set(SEXP xSEXP, SEXP ySEXP, SEXP zSEXP, SEXP marklenSEXP, SEXP relativeSEXP, SEXP rgbSEXP, SEXP alphaSEXP, SEXP materialSEXP, SEXP fontFileSEXP, SEXP fontSizeSEXP) {
+int rglvtk_bbox_set(Rcpp::List x, Rcpp::List y, Rcpp::List z, double marklen, bool relative, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material, std::string fontFile, int fontSize, bool rglStyle, double expand, bool drawFront);
+RcppExport SEXP _rglvtk_rglvtk_bbox_set(SEXP xSEXP, SEXP ySEXP, SEXP zSEXP, SEXP marklenSEXP, SEXP relativeSEXP, SEXP rgbSEXP, SEXP alphaSEXP, SEXP materialSEXP, SEXP fontFileSEXP, SEXP fontSizeSEXP, SEXP rglStyleSEXP, SEXP expandSEXP, SEXP drawFrontSEXP) {
 BEGIN_RCPP
     Rcpp::RObject rcpp_result_gen;
     Rcpp::traits::input_parameter< Rcpp::List >::type x(xSEXP);
@@ -349,7 +349,10 @@ BEGIN_RCPP
     Rcpp::traits::input_parameter< Rcpp::List >::type material(materialSEXP);
     Rcpp::traits::input_parameter< std::string >::type fontFile(fontFileSEXP);
     Rcpp::traits::input_parameter< int >::type fontSize(fontSizeSEXP);
-    rcpp_result_gen = Rcpp::wrap(rglvtk_bbox_set(x, y, z, marklen, relative, rgb, alpha, material, fontFile, fontSize));
+    Rcpp::traits::input_parameter< bool >::type rglStyle(rglStyleSEXP);
+    Rcpp::traits::input_parameter< double >::type expand(expandSEXP);
+    Rcpp::traits::input_parameter< bool >::type drawFront(drawFrontSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_bbox_set(x, y, z, marklen, relative, rgb, alpha, material, fontFile, fontSize, rglStyle, expand, drawFront));
     return rcpp_result_gen;
 END_RCPP
 }
@@ -732,7 +735,7 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_viewpoint_set", (DL_FUNC) &_rglvtk_rglvtk_viewpoint_set, 5},
     {"_rglvtk_rglvtk_viewpoint_modify", (DL_FUNC) &_rglvtk_rglvtk_viewpoint_modify, 2},
     {"_rglvtk_rglvtk_bg_set", (DL_FUNC) &_rglvtk_rglvtk_bg_set, 5},
-    {"_rglvtk_rglvtk_bbox_set", (DL_FUNC) &_rglvtk_rglvtk_bbox_set, 10},
+    {"_rglvtk_rglvtk_bbox_set", (DL_FUNC) &_rglvtk_rglvtk_bbox_set, 13},
     {"_rglvtk_rglvtk_bbox_edges", (DL_FUNC) &_rglvtk_rglvtk_bbox_edges, 3},
     {"_rglvtk_rglvtk_bbox_ticks", (DL_FUNC) &_rglvtk_rglvtk_bbox_ticks, 3},
     {"_rglvtk_rglvtk_pop", (DL_FUNC) &_rglvtk_rglvtk_pop, 1},

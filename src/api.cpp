@@ -7,6 +7,7 @@
 #include <R_ext/eventloop.h>
 
 #include <array>
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -117,6 +118,7 @@ rglvtk::model::Material toMaterial(const Rcpp::List& m) {
       parse<rglvtk::model::TexFilter>(Rcpp::as<std::string>(m["texminfilter"]), "texminfilter");
   out.texmagfilter =
       parse<rglvtk::model::TexFilter>(Rcpp::as<std::string>(m["texmagfilter"]), "texmagfilter");
+  if (m.containsElementNamed("ignoreExtent")) out.ignoreExtent = Rcpp::as<bool>(m["ignoreExtent"]);
   return out;
 }
 
@@ -550,15 +552,23 @@ rglvtk::model::AxisTicks toAxis(const Rcpp::List& axis) {
   for (R_xlen_t i = 0; i < lab.size(); ++i) a.labels.push_back(Rcpp::as<std::string>(lab[i]));
   a.unit = Rcpp::as<double>(axis["unit"]);
   a.len = Rcpp::as<int>(axis["len"]);
+  if (axis.containsElementNamed("pretty")) a.pretty = Rcpp::as<bool>(axis["pretty"]);
   return a;
 }
 
 // [[Rcpp::export(rng = false)]]
 int rglvtk_bbox_set(Rcpp::List x, Rcpp::List y, Rcpp::List z, double marklen, bool relative,
                     Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material,
-                    std::string fontFile, int fontSize) {
+                    std::string fontFile, int fontSize, bool rglStyle = false,
+                    double expand = 1.0, bool drawFront = false) {
   PendingEvents drain;
+  if (!std::isfinite(expand) || expand <= 0) {
+    throw std::invalid_argument("'expand' must be a finite number greater than 0");
+  }
   rglvtk::model::BBoxDecoration deco;
+  deco.rglStyle = rglStyle;
+  deco.expand = expand;
+  deco.drawFront = drawFront;
   deco.axes = {toAxis(x), toAxis(y), toAxis(z)};
   deco.marklen = marklen;
   deco.marklenRelative = relative;
@@ -703,6 +713,14 @@ Rcpp::List rglvtk_scene() {
     bboxList = Rcpp::List::create(Rcpp::Named("id") = d.bbox->id,
                                   Rcpp::Named("edges") = axisEdgesToR(d.bbox->edges),
                                   Rcpp::Named("ticks") = ticks);
+    if (d.bbox->rglStyle) {
+      const auto& t = d.bbox->tickDirection;
+      const auto& m = d.bbox->markLength;
+      bboxList["tickdir"] = Rcpp::IntegerVector::create(t[0], t[1], t[2]);
+      bboxList["marklen"] = Rcpp::NumericVector::create(m[0], m[1], m[2]);
+      bboxList["expand"] = d.bbox->expand;
+      bboxList["draw_front"] = d.bbox->drawFront;
+    }
     bboxInfo = bboxList;
   } else if (d.bbox) {
     bboxList = Rcpp::List::create(Rcpp::Named("id") = d.bbox->id);

@@ -18,6 +18,9 @@ struct AxisTicks {
   std::vector<std::string> labels;  // for `at`; empty: formatted values
   double unit = 0.0;
   int len = 5;
+  // rgl 1.x's unit = "pretty": about `len` ticks at R's pretty() values
+  // (prettyTicks()), when there are no `at` values.
+  bool pretty = false;
 };
 
 struct Tick {
@@ -34,6 +37,11 @@ constexpr std::size_t kMaxTicks = 100;
 // kMaxTicks.
 std::vector<Tick> ticksFor(const AxisTicks& axis, double lo, double hi, bool* capped);
 
+// R's pretty() as rgl's bbox uses it (min.n = 3, shrink.sml = 0.75,
+// high.u.bias = 1.5, u5.bias = 2.75): the multiples of the pretty unit for
+// about `n` intervals over [lo, hi], those inside [lo, hi].
+std::vector<double> prettyTicks(double lo, double hi, int n);
+
 // Labels for computed ticks: shortest decimal form that tells neighbours apart.
 std::string formatTick(double value, double step);
 
@@ -49,7 +57,48 @@ struct BBoxDecoration {
   Material material;
   std::string fontFile;  // TrueType file for the labels; empty: built-in
   int fontSize = 14;
+  // rgl 1.x's bbox3d(): the edges of rgl's oriented contour rule
+  // (chooseRglEdges()), ticks along one axis, tick length per axis, the
+  // faces in the material's face styles, pretty labels as "%.4g".
+  bool rglStyle = false;
+  // bbox3d(expand): the box the edges are chosen on, about its centre.
+  double expand = 1.0;
+  // bbox3d(draw_front): the faces towards the viewer are drawn too.
+  bool drawFront = false;
 };
+
+// rgl 1.x's tick length of each axis: the box's extent along it divided by
+// marklen when relative, else marklen.
+Vec3 markLengths(const BBoxDecoration& deco, const Bounds& box);
+
+// One of rgl's axis edges: corners from and to, the axis the ticks point
+// along (0, 1, 2) with its sign, and the edge's side of the other two axes
+// (+1 hi, -1 lo; 0 for the edge's own axis).
+struct RglEdge {
+  int from;
+  int to;
+  int tickAxis;
+  int tickSign;
+  std::array<int, 3> code;
+};
+
+// rgl 1.x's bbox edge rule (rgl's BBoxDeco): faces whose outward normal
+// points away from the viewer (`depth` is the eye-space z axis as a
+// covector in data coordinates: eye z = dot(depth, p) + const) are the back
+// faces, drawn (with drawFront, all faces); an axis edge qualifies when a
+// back face runs along it in the edge's orientation and none the other way,
+// and of those the one nearest the viewer on the box expanded by `expand`
+// is chosen: an index into rglAxisEdges(axis), or -1.
+struct RglEdgeChoice {
+  std::array<bool, 6> drawnFaces{};  // face 2a + s, as boxFace()
+  std::array<int, 3> edge{{-1, -1, -1}};
+};
+// A face exactly edge-on (its normal across the view, as axis-aligned views
+// make them) is a back face when its normal points left on the screen
+// (`right`: the eye-space x axis as a covector), as in rgl.
+RglEdgeChoice chooseRglEdges(const Bounds& box, const Vec3& depth, const Vec3& right,
+                             double expand, bool drawFront);
+const std::vector<RglEdge>& rglAxisEdges(int axis);
 
 // Tick length in data units: the bounding sphere radius of `box` divided by
 // marklen when relative, else marklen.

@@ -13,6 +13,40 @@ SceneDescription::BBoxPart describeBBox(const Scene& scene, const BBoxDecoration
   const Bounds& box = scene.dataBounds();
   if (box.empty) return part;
   part.drawn = true;
+  if (deco.rglStyle) {
+    // As the renderer chooses them (vtk/BBoxActor, vtk/SubsceneRenderer):
+    // the eye's z axis pulled back to data coordinates.
+    Vec3 z = sub(camera.position, camera.focalPoint);
+    const double n = norm(z);
+    if (n > 0) z = scale(z, 1 / n);
+    Vec3 y = camera.viewUp;
+    const double yn = norm(y);
+    if (yn > 0) y = scale(y, 1 / yn);
+    const Vec3 x = cross(y, z);
+    Vec3 depth{0, 0, 0}, right{0, 0, 0};
+    for (int k = 0; k < 3; ++k) {
+      for (int r = 0; r < 3; ++r) {
+        depth[k] += camera.modelMatrix.at(r, k) * z[r];
+        right[k] += camera.modelMatrix.at(r, k) * x[r];
+      }
+    }
+    const RglEdgeChoice rgl = chooseRglEdges(box, depth, right, deco.expand, deco.drawFront);
+    part.rglStyle = true;
+    part.expand = deco.expand;
+    part.drawFront = deco.drawFront;
+    part.markLength = markLengths(deco, box);
+    for (int a = 0; a < 3; ++a) {
+      part.edges[a] = {-1, -1};
+      const std::size_t i = static_cast<std::size_t>(a);
+      if (rgl.edge[i] >= 0) {
+        const RglEdge& e = rglAxisEdges(a)[static_cast<std::size_t>(rgl.edge[i])];
+        part.edges[i] = {e.from, e.to};
+        part.tickDirection[i] = e.tickSign * (e.tickAxis + 1);
+      }
+      part.ticks[i] = ticksFor(deco.axes[i], box.lo[i], box.hi[i], nullptr).size();
+    }
+    return part;
+  }
   // By the view direction as the renderer chooses it (vtk/BBoxActor).
   const EdgeChoice choice =
       chooseEdges(box, camera.position, true, sub(camera.position, camera.focalPoint));

@@ -48,6 +48,14 @@ struct SceneDescription {
     // {-1, -1} for none (as EdgeChoice::axisEdge).
     std::array<std::array<int, 2>, 3> edges{};
     std::array<std::size_t, 3> ticks{};
+    // rgl 1.x's style (bbox3d()): per axis, the tick direction as a signed
+    // axis number (+-1 x, +-2 y, +-3 z; 0 without an edge), the tick
+    // lengths per axis, and the settings.
+    bool rglStyle = false;
+    std::array<int, 3> tickDirection{};
+    Vec3 markLength{0, 0, 0};
+    double expand = 1.0;
+    bool drawFront = false;
   };
 
   int subscene = 0;  // the current subscene, which the rest describes

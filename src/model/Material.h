@@ -43,6 +43,9 @@ struct Material {
   bool texmipmap = false;
   TexFilter texminfilter = TexFilter::Linear;
   TexFilter texmagfilter = TexFilter::Linear;
+  // rgl 1.x's par3d(ignoreExtent = TRUE) when the shape was made: its bounds
+  // do not count in the subscene's (decorations drawn outside the data).
+  bool ignoreExtent = false;
 };
 
 }  // namespace model

@@ -228,7 +228,7 @@ void Scene::place(Subscene& s, int id, const Object& object) {
                                 " and " + std::to_string(planes) + " more were given");
       }
       s.shapes_.push_back({id, object.shape});
-      s.unclippedBounds_.add(object.shape->bounds());
+      if (!object.shape->material().ignoreExtent) s.unclippedBounds_.add(object.shape->bounds());
       if (planes > 0) {
         s.recomputeBounds();
       } else {

@@ -30,7 +30,7 @@ void Subscene::recomputeBounds() {
   unclippedBounds_ = Bounds{};
   clipPlanes_.clear();
   for (const auto& e : shapes_) {
-    unclippedBounds_.add(e.object->bounds());
+    if (!e.object->material().ignoreExtent) unclippedBounds_.add(e.object->bounds());
     const std::vector<Plane>& planes = e.object->clipPlanes();
     clipPlanes_.insert(clipPlanes_.end(), planes.begin(), planes.end());
   }

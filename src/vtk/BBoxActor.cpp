@@ -39,8 +39,14 @@ struct BBoxActor::Impl {
   model::Color fogColor{0, 0, 0, 1};
   vtkSmartPointer<vtkActor> ticks;
   vtkSmartPointer<vtkPolyData> tickData;
-  // The tick labels, one prop for all (vtk/TextLabels.h).
+  // The tick labels, one prop for all (vtk/TextLabels.h); rgl's style
+  // adjusts each axis's labels by the direction of its ticks on the screen,
+  // so it has one prop per axis (labels is the x axis's).
   vtkSmartPointer<LabelProp> labels = vtkSmartPointer<LabelProp>::New();
+  std::array<vtkSmartPointer<LabelProp>, 2> moreLabels{
+      {vtkSmartPointer<LabelProp>::New(), vtkSmartPointer<LabelProp>::New()}};
+  std::array<model::Adjust, 3> labelAdj{};
+  model::RglEdgeChoice rglChoice;
   vtkRenderer* renderer = nullptr;
   std::array<std::vector<model::Tick>, 3> axisTicks;
   std::array<std::array<int, 2>, 3> edges{};
@@ -51,7 +57,10 @@ struct BBoxActor::Impl {
 
   void buildFaces();
   void buildTicks();
+  void buildRglTicks();
   void setLabels(const std::vector<std::pair<model::Vec3, std::string>>& wanted);
+  void setLabelsOf(LabelProp* prop, const std::vector<std::pair<model::Vec3, std::string>>& wanted,
+                   model::Adjust adj);
 };
 
 BBoxActor::BBoxActor(const model::BBoxDecoration& decoration, const std::string& fontFile,
@@ -84,12 +93,14 @@ void BBoxActor::addTo(vtkRenderer* renderer) {
   if (impl_->faces) impl_->faces->addTo(renderer);
   renderer->AddActor(impl_->ticks);
   renderer->AddViewProp(impl_->labels);
+  for (auto& p : impl_->moreLabels) renderer->AddViewProp(p);
 }
 
 void BBoxActor::removeFrom(vtkRenderer* renderer) {
   if (impl_->faces) impl_->faces->removeFrom(renderer);
   renderer->RemoveActor(impl_->ticks);
   renderer->RemoveViewProp(impl_->labels);
+  for (auto& p : impl_->moreLabels) renderer->RemoveViewProp(p);
   impl_->renderer = nullptr;
 }
 
@@ -116,8 +127,10 @@ void BBoxActor::Impl::buildFaces() {
   colors.alphas = {deco.boxColor.a};
   if (x.empty()) return;
   model::Material m = deco.material;
-  m.front = model::FaceStyle::Fill;
-  m.back = model::FaceStyle::Fill;
+  if (!deco.rglStyle) {
+    m.front = model::FaceStyle::Fill;
+    m.back = model::FaceStyle::Fill;
+  }
   auto shape = std::make_shared<const model::PrimitiveShape>(model::PrimitiveShape::fromCoordinates(
       model::ShapeKind::Quads, x.data(), y.data(), z.data(), x.size(), colors, m));
   faces = makeShapeActors(shape, model::Quality{});
@@ -154,6 +167,7 @@ void BBoxActor::setBox(const model::Bounds& box) {
   s.buildFaces();
   if (box.empty) {
     s.setLabels({});
+    for (auto& p : s.moreLabels) s.setLabelsOf(p, {}, {0.5, 0.5});
     return;
   }
   for (int a = 0; a < 3; ++a) {
@@ -168,6 +182,12 @@ void BBoxActor::setBox(const model::Bounds& box) {
 }
 
 void BBoxActor::Impl::setLabels(const std::vector<std::pair<model::Vec3, std::string>>& wanted) {
+  setLabelsOf(labels, wanted, {0.5, 0.5});  // centred on the point beyond the tick
+}
+
+void BBoxActor::Impl::setLabelsOf(LabelProp* prop,
+                                  const std::vector<std::pair<model::Vec3, std::string>>& wanted,
+                                  model::Adjust adj) {
   // The label prop reads the arrays in place: they live as long as it uses them.
   struct Arrays {
     std::vector<double> anchors;
@@ -194,8 +214,65 @@ void BBoxActor::Impl::setLabels(const std::vector<std::pair<model::Vec3, std::st
   LabelStyle style;
   style.fontFile = fontFile;
   style.pixels = fontSize;
-  style.adj = {0.5, 0.5};  // centred on the point beyond the tick
-  labels->setLabels(source, style);
+  style.adj = adj;
+  prop->setLabels(source, style);
+}
+
+namespace {
+
+// rgl's horizontal adjustment of an axis's labels: 0.5 when its ticks point
+// mostly up or down the screen, towards 0 (or 1) as they point right (left).
+model::Adjust rglLabelAdjust(const model::RglEdgeChoice& choice, int axis,
+                             const BBoxActor::EyeAxes& eye) {
+  model::Adjust adj{0.5, 0.5};
+  const int j = choice.edge[axis];
+  if (j < 0) return adj;
+  const model::RglEdge& e = model::rglAxisEdges(axis)[static_cast<std::size_t>(j)];
+  const double sx = e.tickSign * eye.right[e.tickAxis];
+  const double sy = e.tickSign * eye.up[e.tickAxis];
+  if (std::fabs(sx) > std::fabs(sy)) {
+    adj.x = std::fabs(sy) / std::fabs(sx) / 2;
+    if (sx < 0) adj.x = 1 - adj.x;
+  }
+  return adj;
+}
+
+}  // namespace
+
+void BBoxActor::Impl::buildRglTicks() {
+  // As rgl 1.x's bbox draws them: from the chosen edge's first corner, a
+  // tick of the axis's mark length along the edge's tick direction, the
+  // label twice as far out, adjusted by where that direction points on the
+  // screen (mostly sideways: away from the box; mostly up or down: centred).
+  const model::Vec3 marks = model::markLengths(deco, box);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  LabelProp* props[3] = {labels, moreLabels[0], moreLabels[1]};
+  for (int a = 0; a < 3; ++a) {
+    std::vector<std::pair<model::Vec3, std::string>> wanted;
+    const model::Adjust adj = labelAdj[a];
+    const int j = rglChoice.edge[a];
+    if (j >= 0) {
+      const model::RglEdge& e = model::rglAxisEdges(a)[static_cast<std::size_t>(j)];
+      model::Vec3 dir{0, 0, 0};
+      dir[e.tickAxis] = e.tickSign * marks[e.tickAxis];
+      const model::Vec3 base = model::boxCorner(box, e.from);
+      for (const model::Tick& t : axisTicks[a]) {
+        model::Vec3 p = base;
+        p[a] = t.value;
+        const model::Vec3 q = model::add(p, dir);
+        const vtkIdType ids[2] = {points->InsertNextPoint(p[0], p[1], p[2]),
+                                  points->InsertNextPoint(q[0], q[1], q[2])};
+        lines->InsertNextCell(2, ids);
+        wanted.push_back({model::add(p, model::scale(dir, 2)), t.label});
+      }
+    }
+    setLabelsOf(props[a], wanted, adj);
+  }
+  tickData->SetPoints(points);
+  tickData->SetLines(lines);
+  tickData->Modified();
 }
 
 void BBoxActor::Impl::buildTicks() {
@@ -230,9 +307,34 @@ void BBoxActor::Impl::buildTicks() {
   setLabels(wanted);
 }
 
-void BBoxActor::updateForView(const model::Vec3& eye, const model::Vec3& towardsEye) {
+void BBoxActor::updateForView(const model::Vec3& eye, const model::Vec3& towardsEye,
+                              const EyeAxes& axes) {
   Impl& s = *impl_;
   if (s.box.empty) return;
+  if (s.deco.rglStyle) {
+    const model::RglEdgeChoice choice =
+        model::chooseRglEdges(s.box, axes.depth, axes.right, s.deco.expand,
+                              s.deco.drawFront);
+    if (!s.facesValid || choice.drawnFaces != s.faceSet) {
+      s.faceSet = choice.drawnFaces;
+      s.facesValid = true;
+      s.buildFaces();
+    }
+    // The labels' adjustment follows the view even when the edges do not;
+    // the ticks are built again only when either changes.
+    std::array<model::Adjust, 3> adj{};
+    for (int a = 0; a < 3; ++a) adj[a] = rglLabelAdjust(choice, a, axes);
+    bool same = s.edgesValid && choice.edge == s.rglChoice.edge;
+    for (int a = 0; a < 3 && same; ++a) {
+      same = std::fabs(adj[a].x - s.labelAdj[a].x) < 1e-3;
+    }
+    if (same) return;
+    s.rglChoice = choice;
+    s.labelAdj = adj;
+    s.edgesValid = true;
+    s.buildRglTicks();
+    return;
+  }
   // As RGL draws it, in perspective too: the faces and edges the view
   // direction sees (with the eye inside the box's slab along an axis, both
   // faces of that axis would be far faces for the eye point; RGL draws one).
@@ -252,6 +354,7 @@ void BBoxActor::setPixelScale(double scale) {
   Impl& s = *impl_;
   s.ticks->GetProperty()->SetLineWidth(static_cast<float>(s.deco.material.size * scale));
   s.labels->setPixelScale(scale);
+  for (auto& p : s.moreLabels) p->setPixelScale(scale);
 }
 
 

@@ -28,10 +28,16 @@ class BBoxActor {
   void removeFrom(vtkRenderer* renderer);
   // After every change of the shapes: the box to decorate (the data bounds).
   void setBox(const model::Bounds& box);
-  // Before each render.
+  // The eye's axes as covectors in data coordinates (eye x = dot(right, p)
+  // + const, and so on): what rgl's bbox3d() rule reads.
+  struct EyeAxes {
+    model::Vec3 right{1, 0, 0};
+    model::Vec3 up{0, 1, 0};
+    model::Vec3 depth{0, 0, 1};
+  };
   // Before each render: the faces and edges follow the view direction, in
   // perspective too, as RGL's do.
-  void updateForView(const model::Vec3& eye, const model::Vec3& towardsEye);
+  void updateForView(const model::Vec3& eye, const model::Vec3& towardsEye, const EyeAxes& axes);
   // Line width and label size times `scale` (supersampling).
   void setPixelScale(double scale);
   // The box's faces are lit and fogged like shapes (ShapeActors).

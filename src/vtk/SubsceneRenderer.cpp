@@ -18,12 +18,14 @@
 #include <vtkPlaneCollection.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkTexture.h>
 
 #include "model/Spheres.h"
 #include "model/Viewpoint.h"
 #include "vtk/BBoxActor.h"
 #include "base/Messages.h"
 #include "vtk/ShapeActors.h"
+#include "vtk/Texture.h"
 
 namespace rglvtk {
 namespace vtk {
@@ -47,9 +49,11 @@ struct SubsceneRenderer::Impl {
   // The inverse of the camera's model transform: view updates need the eye
   // in data coordinates.
   model::Matrix4 worldToData = model::Matrix4::identity();
+  model::Matrix4 dataToWorld = model::Matrix4::identity();
   model::Background background;
   vtkSmartPointer<vtkRenderer> sphereRenderer;
   std::unique_ptr<ShapeActors> sphere;
+  vtkSmartPointer<vtkTexture> flatTexture;
 
   int bboxId = 0;
   std::unique_ptr<BBoxActor> bbox;
@@ -154,7 +158,28 @@ void SubsceneRenderer::Impl::updateForView() {
     if (entry.second->fogged()) entry.second->setFogRange(range[0], range[1], ortho);
   }
   if (bbox) {
-    bbox->updateForView(eye, towards);
+    // The eye's axes in world coordinates (z from the focal point to the
+    // eye, y the view-up, x = y cross z), pulled back to data coordinates
+    // through the model transform's linear part (its transpose).
+    model::Vec3 z = model::sub({p[0], p[1], p[2]}, {f[0], f[1], f[2]});
+    const double zn = model::norm(z);
+    if (zn > 0) z = model::scale(z, 1 / zn);
+    model::Vec3 y{u[0], u[1], u[2]};
+    const double yn = model::norm(y);
+    if (yn > 0) y = model::scale(y, 1 / yn);
+    const model::Vec3 x = model::cross(y, z);
+    auto pull = [this](const model::Vec3& w) {
+      model::Vec3 out{0, 0, 0};
+      for (int k = 0; k < 3; ++k) {
+        for (int r = 0; r < 3; ++r) out[k] += dataToWorld.at(r, k) * w[r];
+      }
+      return out;
+    };
+    BBoxActor::EyeAxes axes;
+    axes.right = pull(x);
+    axes.up = pull(y);
+    axes.depth = pull(z);
+    bbox->updateForView(eye, towards, axes);
     bbox->setFogRange(range[0], range[1], ortho);
   }
 }
@@ -348,6 +373,16 @@ void SubsceneRenderer::Impl::syncBackground(const model::Scene& scene, int id) {
     sphereRenderer->RemoveObserver(beforeBackground);
     sphereRenderer = nullptr;
   }
+  // rgl's flat background image (bg3d(texture = ), sphere = FALSE, as
+  // bgplot3d() makes): the texture fills the viewport, under everything.
+  renderer->TexturedBackgroundOff();
+  renderer->SetBackgroundTexture(nullptr);
+  flatTexture = nullptr;
+  if (own && !background.sphere && background.texture) {
+    flatTexture = makeTexture(background.texture, background.material);
+    renderer->SetBackgroundTexture(flatTexture);
+    renderer->TexturedBackgroundOn();
+  }
   if (!own || !background.sphere) return;
   // A renderer of its own, drawn just before the subscene's in the same
   // viewport (SceneRenderer orders them), clears to the colour and draws the
@@ -427,6 +462,7 @@ void SubsceneRenderer::Impl::syncCamera(const model::Scene& scene, int id, int w
   }
   cam->SetModelTransformMatrix(m);
   worldToData = model::inverseAffine(f.modelMatrix);
+  dataToWorld = f.modelMatrix;
 }
 
 void SubsceneRenderer::setQuality(const model::Quality& quality) {
