@@ -109,8 +109,8 @@ rglvtk_bg_set <- function(sphere, fogtype, rgb, alpha, material) {
     .Call(`_rglvtk_rglvtk_bg_set`, sphere, fogtype, rgb, alpha, material)
 }
 
-rglvtk_bbox_set <- function(x, y, z, marklen, relative, rgb, alpha, material, fontFile, fontSize) {
-    .Call(`_rglvtk_rglvtk_bbox_set`, x, y, z, marklen, relative, rgb, alpha, material, fontFile, fontSize)
+rglvtk_bbox_set <- function(x, y, z, marklen, relative, rgb, alpha, material, fontFile, fontSize, rglStyle = FALSE, expand = 1.0, drawFront = FALSE) {
+    .Call(`_rglvtk_rglvtk_bbox_set`, x, y, z, marklen, relative, rgb, alpha, material, fontFile, fontSize, rglStyle, expand, drawFront)
 }
 
 rglvtk_bbox_edges <- function(lo, hi, eye) {

@@ -132,5 +132,9 @@ material_for_points <- function(material) material_for(material, "size")
 # material with the call's `...` put in, for the point size or the line width.
 material3d_call <- function(..., width = "size") {
   ensure_device3d()
-  material_for(merge_material3d(device_state()$material, list(...)), width)
+  material <- material_for(merge_material3d(device_state()$material, list(...)), width)
+  # par3d(ignoreExtent = TRUE): the shape stays out of the bounds (the
+  # decorations of axes3d(), title3d(), ... are drawn so).
+  material$ignoreExtent <- isTRUE(device_state()$ignoreExtent)
+  material
 }
