@@ -76,6 +76,9 @@ plot3d.default <- function(x, y = NULL, z = NULL, xlab = NULL, ylab = NULL, zlab
                  z = if (!missing(z)) deparse1(substitute(z)))
   if (missing(x)) stop_arg("x", "must hold coordinates")
   xyz <- plot_coords(x, y, z, labels)
+  if (!is.null(xlab)) xyz$xlab <- xlab
+  if (!is.null(ylab)) xyz$ylab <- ylab
+  if (!is.null(zlab)) xyz$zlab <- zlab
   for (lim in list(list(xlim, "xlim"), list(ylim, "ylim"), list(zlim, "zlim"))) {
     check_limits(lim[[1]], lim[[2]])
   }
