@@ -8,7 +8,8 @@
 #' under every shape). Errors in `expression` are reported (as [try()]
 #' reports them) and the background is set all the same. As in rgl, the
 #' picture is a bitmap made once: it does not follow later changes of the
-#' window's size. A viewport without pixels gets the plain colour.
+#' window's size. A viewport without pixels, or an expression that draws
+#' nothing, gets the plain colour `bg.color`.
 #'
 #' `legend3d()` draws a [graphics::legend()] that way: its arguments go to
 #' `legend()` on a plot region that fills the picture, with coordinates
@@ -50,9 +51,12 @@ bgplot3d <- function(expression, bg.color = getr3dDefaults("bg", "color"), magni
       grDevices::devAskNewPage(FALSE)
       try(expression)
     }, finally = if (device %in% grDevices::dev.list()) grDevices::dev.off(device))
+  }
+  if (width > 0 && height > 0 && file.exists(file)) {
     result <- do.call(bg3d, c(list(texture = file, col = "white", lit = FALSE), args))
   } else {
-    value <- NULL
+    # No pixels, or an expression that drew nothing (png() then writes no file).
+    if (!exists("value", inherits = FALSE)) value <- NULL
     result <- do.call(bg3d, c(list(col = bg.color), args))
   }
   invisible(structure(result, value = value))
