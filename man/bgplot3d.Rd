@@ -37,7 +37,8 @@ picture as its `texture` and no sphere: the image fills the viewport,
 under every shape). Errors in `expression` are reported (as [try()]
 reports them) and the background is set all the same. As in rgl, the
 picture is a bitmap made once: it does not follow later changes of the
-window's size. A viewport without pixels gets the plain colour.
+window's size. A viewport without pixels, or an expression that draws
+nothing, gets the plain colour `bg.color`.
 }
 \details{
 `legend3d()` draws a [graphics::legend()] that way: its arguments go to

@@ -63,8 +63,10 @@ and the mouse's zoom back to 0. `FOV = 0` is an orthographic projection.
 * `mouseMode`: stored as in rgl (`c(none, left, right, middle, wheel)`,
   partly by name); rglvtk's mouse navigation is chosen by
   [rgl.open()]'s `interactor` and does not follow it yet.
-* `skipRedraw`, `ignoreExtent`: stored; rglvtk does not act on them yet
-  (offscreen devices draw only when read anyway).
+* `ignoreExtent`: while `TRUE`, the `*3d` shapes made stay out of the
+  bounding box (as rgl's decorations are drawn).
+* `skipRedraw`: stored; rglvtk does not act on it yet (offscreen devices
+  draw only when read anyway).
 * `cex`, `family`, `font`, `useFreeType`: the defaults of [text3d()];
   `family` `"sans"`, `"serif"` or `"mono"` and `font` 1 (plain) to 4 (bold
   italic) pick a DejaVu font, `cex` scales its 16-pixel size.
