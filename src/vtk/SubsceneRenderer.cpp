@@ -21,6 +21,7 @@
 #include <vtkTexture.h>
 
 #include "model/Spheres.h"
+#include "model/TextureImage.h"
 #include "model/Viewpoint.h"
 #include "vtk/BBoxActor.h"
 #include "base/Messages.h"
@@ -54,6 +55,7 @@ struct SubsceneRenderer::Impl {
   vtkSmartPointer<vtkRenderer> sphereRenderer;
   std::unique_ptr<ShapeActors> sphere;
   vtkSmartPointer<vtkTexture> flatTexture;
+  std::shared_ptr<const model::Image> flatImage;
 
   int bboxId = 0;
   std::unique_ptr<BBoxActor> bbox;
@@ -378,8 +380,12 @@ void SubsceneRenderer::Impl::syncBackground(const model::Scene& scene, int id) {
   renderer->TexturedBackgroundOff();
   renderer->SetBackgroundTexture(nullptr);
   flatTexture = nullptr;
+  flatImage.reset();
   if (own && !background.sphere && background.texture) {
-    flatTexture = makeTexture(background.texture, background.material);
+    // In the form a texture multiplies the colour by (textype), kept as long
+    // as the VTK texture reads it.
+    flatImage = model::textureImage(background.texture, background.material.textype);
+    flatTexture = makeTexture(flatImage, background.material);
     renderer->SetBackgroundTexture(flatTexture);
     renderer->TexturedBackgroundOn();
   }
