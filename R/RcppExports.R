@@ -89,6 +89,10 @@ rglvtk_surface_add <- function(x, z, y, rgb, alpha, material, zUp) {
     .Call(`_rglvtk_rglvtk_surface_add`, x, z, y, rgb, alpha, material, zUp)
 }
 
+rglvtk_surface_nodes_add <- function(x, y, z, nx, ny, rgb, alpha, material) {
+    .Call(`_rglvtk_rglvtk_surface_nodes_add`, x, y, z, nx, ny, rgb, alpha, material)
+}
+
 rglvtk_texts_add <- function(x, y, z, text, adj, rgb, alpha, material, fontFile, fontSize) {
     .Call(`_rglvtk_rglvtk_texts_add`, x, y, z, text, adj, rgb, alpha, material, fontFile, fontSize)
 }

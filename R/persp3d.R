@@ -10,9 +10,10 @@
 #' `length(x)` by `length(y)` matrix; or `x`, `y` and `z` matrices of one
 #' shape (a parametric surface, each node at `(x[i, j], y[i, j], z[i,
 #' j])`); or a list `x` with components `x`, `y`, `z` (an explicit `z`
-#' wins); or `z` alone (`x` and `y` then run over \[0, 1\]). rglvtk's
-#' [surface3d()] takes only grid vectors so far: a parametric surface is
-#' drawn as quads ([quads3d()]), shaded per quad.
+#' wins); or `z` alone (`x` and `y` then run over \[0, 1\]). A parametric
+#' surface has a node per matrix cell, quads between neighbouring nodes and
+#' smooth normals, as rgl's [surface3d()] draws matrices (rglvtk's
+#' [surface3d()] itself takes grid vectors only so far).
 #'
 #' Limits and `forceClipregion` clip the surface as in [plot3d()].
 #'
@@ -74,7 +75,7 @@ persp3d.default <- function(x = seq(0, 1, length.out = nrow(z)),
   saved <- currentSubscene3d()
   result <- clip_region(xlim, ylim, zlim, forceClipregion)
   surface <- if (grid$parametric) {
-    do.call(parametric_quads3d, c(list(x, y, z), split$material))
+    do.call(parametric_surface3d, c(list(x, y, z), split$material))
   } else {
     do.call(surface3d, c(list(x, y, z), split$material))
   }
@@ -226,18 +227,11 @@ check_persp_grid <- function(x, y, z) {
   list(parametric = parametric)
 }
 
-# A parametric surface as quads (one per grid cell) with the material's
-# colours per node, until surface3d() takes matrices.
-parametric_quads3d <- function(x, y, z, ..., color = NULL, col = NULL, alpha = NULL) {
-  nr <- nrow(z)
-  nc <- ncol(z)
-  i <- rep(seq_len(nr - 1L), nc - 1L)
-  j <- rep(seq_len(nc - 1L), each = nr - 1L)
-  corners <- rbind(i + nr * (j - 1L), i + 1L + nr * (j - 1L), i + 1L + nr * j, i + nr * j)
-  k <- as.vector(corners)
-  colours <- if (!is.null(color)) color else col
-  args <- list(as.vector(x)[k], as.vector(y)[k], as.vector(z)[k], ...)
-  if (!is.null(colours)) args$color <- rep_len(as.vector(colours), nr * nc)[k]
-  if (!is.null(alpha)) args$alpha <- rep_len(alpha, nr * nc)[k]
-  do.call(quads3d, args)
+# A parametric surface: a node per matrix cell, quads between neighbours,
+# smooth normals (rgl's surface3d() with matrices; rglvtk's surface3d() takes
+# grid vectors only so far).
+parametric_surface3d <- function(x, y, z, ...) {
+  material <- material3d_call(...)
+  invisible(vtk_call(rglvtk_surface_nodes_add, as.double(x), as.double(y), as.double(z),
+                     nrow(z), ncol(z), material$color, material$alpha, material))
 }

@@ -53,9 +53,10 @@ The grid is given as in rgl: `x` and `y` increasing vectors with `z` a
 `length(x)` by `length(y)` matrix; or `x`, `y` and `z` matrices of one
 shape (a parametric surface, each node at `(x[i, j], y[i, j], z[i,
 j])`); or a list `x` with components `x`, `y`, `z` (an explicit `z`
-wins); or `z` alone (`x` and `y` then run over \[0, 1\]). rglvtk's
-[surface3d()] takes only grid vectors so far: a parametric surface is
-drawn as quads ([quads3d()]), shaded per quad.
+wins); or `z` alone (`x` and `y` then run over \[0, 1\]). A parametric
+surface has a node per matrix cell, quads between neighbouring nodes and
+smooth normals, as rgl's [surface3d()] draws matrices (rglvtk's
+[surface3d()] itself takes grid vectors only so far).
 
 Limits and `forceClipregion` clip the surface as in [plot3d()].
 }

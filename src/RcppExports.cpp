@@ -261,6 +261,23 @@ BEGIN_RCPP
     return rcpp_result_gen;
 END_RCPP
 }
+// rglvtk_surface_nodes_add
+int rglvtk_surface_nodes_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z, int nx, int ny, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material);
+RcppExport SEXP _rglvtk_rglvtk_surface_nodes_add(SEXP xSEXP, SEXP ySEXP, SEXP zSEXP, SEXP nxSEXP, SEXP nySEXP, SEXP rgbSEXP, SEXP alphaSEXP, SEXP materialSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type x(xSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type y(ySEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type z(zSEXP);
+    Rcpp::traits::input_parameter< int >::type nx(nxSEXP);
+    Rcpp::traits::input_parameter< int >::type ny(nySEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericMatrix >::type rgb(rgbSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type alpha(alphaSEXP);
+    Rcpp::traits::input_parameter< Rcpp::List >::type material(materialSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_surface_nodes_add(x, y, z, nx, ny, rgb, alpha, material));
+    return rcpp_result_gen;
+END_RCPP
+}
 // rglvtk_texts_add
 int rglvtk_texts_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z, Rcpp::CharacterVector text, Rcpp::NumericVector adj, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material, std::string fontFile, int fontSize);
 RcppExport SEXP _rglvtk_rglvtk_texts_add(SEXP xSEXP, SEXP ySEXP, SEXP zSEXP, SEXP textSEXP, SEXP adjSEXP, SEXP rgbSEXP, SEXP alphaSEXP, SEXP materialSEXP, SEXP fontFileSEXP, SEXP fontSizeSEXP) {
@@ -730,6 +747,7 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_planes_add", (DL_FUNC) &_rglvtk_rglvtk_planes_add, 7},
     {"_rglvtk_rglvtk_clipplanes_add", (DL_FUNC) &_rglvtk_rglvtk_clipplanes_add, 4},
     {"_rglvtk_rglvtk_surface_add", (DL_FUNC) &_rglvtk_rglvtk_surface_add, 7},
+    {"_rglvtk_rglvtk_surface_nodes_add", (DL_FUNC) &_rglvtk_rglvtk_surface_nodes_add, 8},
     {"_rglvtk_rglvtk_texts_add", (DL_FUNC) &_rglvtk_rglvtk_texts_add, 10},
     {"_rglvtk_rglvtk_light_add", (DL_FUNC) &_rglvtk_rglvtk_light_add, 6},
     {"_rglvtk_rglvtk_viewpoint_set", (DL_FUNC) &_rglvtk_rglvtk_viewpoint_set, 5},

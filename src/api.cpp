@@ -415,6 +415,26 @@ int rglvtk_surface_add(Rcpp::NumericVector x, Rcpp::NumericVector z, Rcpp::Numer
   });
 }
 
+// A surface through nodes given by matrices (rgl's parametric surface3d()).
+// [[Rcpp::export(rng = false)]]
+int rglvtk_surface_nodes_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z,
+                             int nx, int ny, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha,
+                             Rcpp::List material) {
+  PendingEvents drain;
+  if (nx < 2 || ny < 2 || static_cast<double>(x.size()) != static_cast<double>(nx) * ny ||
+      x.size() != y.size() || x.size() != z.size()) {
+    throw std::invalid_argument("'x', 'y' and 'z' must each hold nx * ny >= 4 nodes");
+  }
+  const rglvtk::model::Material m = toMaterial(material);
+  return sayingOutOfMemory("the surface", [&] {
+    return addShape(std::make_shared<const rglvtk::model::Surface>(
+        rglvtk::model::Surface::fromNodes(x.begin(), y.begin(), z.begin(),
+                                          static_cast<std::size_t>(nx),
+                                          static_cast<std::size_t>(ny), toColorSpec(rgb, alpha),
+                                          m)));
+  });
+}
+
 // [[Rcpp::export(rng = false)]]
 int rglvtk_texts_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z,
                      Rcpp::CharacterVector text, Rcpp::NumericVector adj, Rcpp::NumericMatrix rgb,

@@ -180,5 +180,91 @@ Surface Surface::fromGrid(const double* x, std::size_t nx, const double* z, std:
   return s;
 }
 
+Surface Surface::fromNodes(const double* x, const double* y, const double* z, std::size_t nx,
+                           std::size_t nz, const ColorSpec& colors, const Material& material) {
+  colors.check();
+  if (nx < 2 || nz < 2) throw std::invalid_argument("a surface needs at least 2 x 2 nodes");
+  if (nx * nz > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
+    throw std::invalid_argument("the surface grid has too many nodes");
+  }
+  constexpr double kBytesPerNode = 190;  // as fromGrid()
+  const double nodes = static_cast<double>(nx) * static_cast<double>(nz);
+  requireMemory(kBytesPerNode * nodes, "a " + std::to_string(nx) + " x " + std::to_string(nz) +
+                                           " surface's " + formatCount(nodes) + " nodes");
+  Surface s;
+  s.kind_ = ShapeKind::Surface;
+  s.material_ = material;
+  s.nx_ = nx;
+  s.nz_ = nz;
+  s.heightField_ = false;
+  auto g = std::make_shared<DrawnGeometry>();
+  g->primitive = DrawnGeometry::Primitive::Quads;
+  g->material = material;
+  g->provokingVertex = 0;
+  g->indexed = true;
+  s.translucent_ = colors.translucent();
+  const std::size_t n = nx * nz;
+  std::vector<unsigned char> finite(n), used(n, 0);
+  std::size_t beyond = 0;
+  g->positions.resize(3 * n);
+  for (std::size_t k = 0; k < n; ++k) {
+    finite[k] = drawable(x[k]) && drawable(y[k]) && drawable(z[k]);
+    beyond += beyondRange(x[k]) || beyondRange(y[k]) || beyondRange(z[k]) ? 1 : 0;
+    // Missing nodes get a finite stand-in that no quad uses.
+    g->positions[3 * k] = finite[k] ? x[k] : 0.0;
+    g->positions[3 * k + 1] = finite[k] ? y[k] : 0.0;
+    g->positions[3 * k + 2] = finite[k] ? z[k] : 0.0;
+  }
+  warnBeyondRange(beyond, beyond == 1 ? "grid node" : "grid nodes", "'x', 'y', 'z'");
+  auto node = [nx](std::size_t i, std::size_t j) { return i + nx * j; };
+  const std::size_t cellsX = nx - 1;
+  std::vector<Vec3> quadNormals(cellsX * (nz - 1), Vec3{0, 0, 0});
+  const double* xyz = g->positions.data();
+  for (std::size_t j = 0; j + 1 < nz; ++j) {
+    for (std::size_t i = 0; i + 1 < nx; ++i) {
+      const std::array<std::uint32_t, 4> q = {static_cast<std::uint32_t>(node(i, j)),
+                                              static_cast<std::uint32_t>(node(i + 1, j)),
+                                              static_cast<std::uint32_t>(node(i + 1, j + 1)),
+                                              static_cast<std::uint32_t>(node(i, j + 1))};
+      if (!(finite[q[0]] && finite[q[1]] && finite[q[2]] && finite[q[3]])) {
+        ++s.dropped_;
+        continue;
+      }
+      const Vec3 normal = quadNormal(xyz + 3 * q[0], xyz + 3 * q[1], xyz + 3 * q[2], xyz + 3 * q[3]);
+      g->indices.insert(g->indices.end(), q.begin(), q.end());
+      const double len = norm(normal);
+      quadNormals[i + cellsX * j] = len > 0 ? scale(normal, 1.0 / len) : Vec3{0, 0, 0};
+      for (std::uint32_t v : q) used[v] = 1;
+    }
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    if (used[k]) s.bounds_.add(xyz + 3 * k);
+  }
+  if (material.lit) {
+    g->normals.resize(3 * n);
+    for (std::size_t j = 0; j < nz; ++j) {
+      for (std::size_t i = 0; i < nx; ++i) {
+        Vec3 sum{0, 0, 0};
+        for (std::size_t qj = (j > 0 ? j - 1 : 0); qj <= j && qj + 1 < nz; ++qj) {
+          for (std::size_t qi = (i > 0 ? i - 1 : 0); qi <= i && qi + 1 < nx; ++qi) {
+            sum = add(sum, quadNormals[qi + cellsX * qj]);
+          }
+        }
+        const double len = norm(sum);
+        const Vec3 u = len > 0 && std::isfinite(len) ? scale(sum, 1.0 / len) : Vec3{0, 0, 1};
+        const std::size_t k = node(i, j);
+        for (int c = 0; c < 3; ++c) g->normals[3 * k + c] = static_cast<float>(u[c]);
+      }
+    }
+  }
+  if (!colors.uniform()) {
+    g->rgba.reserve(4 * n);
+    for (std::size_t k = 0; k < n; ++k) colors.appendBytes(k, g->rgba);
+  }
+  g->uniformColor = colors.at(0);
+  s.geometry_ = std::move(g);
+  return s;
+}
+
 }  // namespace model
 }  // namespace rglvtk

@@ -22,6 +22,14 @@ class Surface : public Shape {
                           const double* y, const ColorSpec& colors, const Material& material,
                           std::shared_ptr<const Image> texture, bool zUp = false);
 
+  // rgl 1.x's surface3d(x, y, z) with matrices (a parametric surface, as
+  // persp3d() draws one): node (i, j) at (x, y, z)[i + nx * j], the quads
+  // between grid neighbours, normals per node the mean of the kept quads'
+  // (oriented by the grid: (i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)),
+  // colours per node. Not a height field; no texture coordinates.
+  static Surface fromNodes(const double* x, const double* y, const double* z, std::size_t nx,
+                           std::size_t nz, const ColorSpec& colors, const Material& material);
+
   std::size_t vertexCount() const override { return geometry_->vertexCount(); }
   std::size_t primitiveCount() const override { return geometry_->primitiveCount(); }
 

@@ -143,7 +143,7 @@ test_that("persp3d() draws a parametric surface from matrices", {
                  axes = FALSE, box = FALSE)
   row <- rgl.scene()$shapes
   row <- row[row$id == ids[["surface"]], ]
-  expect_equal(row$kind, "quads")
+  expect_equal(row$kind, "surface")
   expect_equal(row$primitives, 4 * 3)
   # No axes: the axis labels float on rgl's invisible decoration, without ticks.
   expect_equal(rgl.scene()$bbox$ticks, c(0L, 0L, 0L))
