@@ -145,6 +145,14 @@ test_that("persp3d() draws a parametric surface from matrices", {
   row <- row[row$id == ids[["surface"]], ]
   expect_equal(row$kind, "surface")
   expect_equal(row$primitives, 4 * 3)
+  expect_equal(row$vertices, 5 * 4)
+  # A missing node drops only the quads around it.
+  zz <- s
+  zz[3, 2] <- NA
+  ids2 <- persp3d(cos(2 * pi * t) * (1 + s), sin(2 * pi * t) * (1 + s), zz, add = TRUE)
+  row2 <- rgl.scene()$shapes
+  row2 <- row2[row2$id == ids2[["surface"]], ]
+  expect_equal(c(row2$primitives, row2$dropped), c(12 - 4, 4))
   # No axes: the axis labels float on rgl's invisible decoration, without ticks.
   expect_equal(rgl.scene()$bbox$ticks, c(0L, 0L, 0L))
 })
