@@ -97,6 +97,10 @@ rglvtk_surface_add <- function(x, z, y, rgb, alpha, material, zUp) {
     .Call(`_rglvtk_rglvtk_surface_add`, x, z, y, rgb, alpha, material, zUp)
 }
 
+rglvtk_surface_nodes_add <- function(x, y, z, nx, ny, rgb, alpha, material) {
+    .Call(`_rglvtk_rglvtk_surface_nodes_add`, x, y, z, nx, ny, rgb, alpha, material)
+}
+
 rglvtk_texts_add <- function(x, y, z, text, adj, rgb, alpha, material, fontFile, fontSize) {
     .Call(`_rglvtk_rglvtk_texts_add`, x, y, z, text, adj, rgb, alpha, material, fontFile, fontSize)
 }
@@ -117,8 +121,8 @@ rglvtk_bg_set <- function(sphere, fogtype, rgb, alpha, material) {
     .Call(`_rglvtk_rglvtk_bg_set`, sphere, fogtype, rgb, alpha, material)
 }
 
-rglvtk_bbox_set <- function(x, y, z, marklen, relative, rgb, alpha, material, fontFile, fontSize) {
-    .Call(`_rglvtk_rglvtk_bbox_set`, x, y, z, marklen, relative, rgb, alpha, material, fontFile, fontSize)
+rglvtk_bbox_set <- function(x, y, z, marklen, relative, rgb, alpha, material, fontFile, fontSize, rglStyle = FALSE, expand = 1.0, drawFront = FALSE) {
+    .Call(`_rglvtk_rglvtk_bbox_set`, x, y, z, marklen, relative, rgb, alpha, material, fontFile, fontSize, rglStyle, expand, drawFront)
 }
 
 rglvtk_bbox_edges <- function(lo, hi, eye) {
