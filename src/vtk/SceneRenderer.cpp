@@ -1,5 +1,7 @@
 #include "vtk/SceneRenderer.h"
 
+#include "vtk/Texture.h"
+
 #include <algorithm>
 #include <iterator>
 #include <set>
@@ -18,6 +20,7 @@ SceneRenderer::~SceneRenderer() = default;
 void SceneRenderer::attach(vtkRenderWindow* window) { window_ = window; }
 
 void SceneRenderer::sync(const model::Scene& scene, int width, int height) {
+  const TextureSharingScope textures(this);
   order_ = scene.subsceneIds();
   rootId_ = scene.rootId();
   const std::set<int> present(order_.begin(), order_.end());

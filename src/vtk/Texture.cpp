@@ -71,7 +71,9 @@ vtkStandardNewMacro(FilteredTexture);
 // image share one VTK texture, and with it one copy in the GL. Weak
 // references: the actors keep a texture alive, the shapes its image; an
 // entry counts only while its image is the one it was made from.
-using TextureKey = std::tuple<const model::Image*, int, int, bool>;
+using TextureKey = std::tuple<const void*, const model::Image*, int, int, bool>;
+// The GL context textures are made for now (TextureSharingScope).
+const void* textureContext = nullptr;
 struct SharedTexture {
   std::weak_ptr<const model::Image> image;
   vtkWeakPointer<vtkTexture> texture;
@@ -83,11 +85,17 @@ vtkSmartPointer<vtkTexture> newTexture(const std::shared_ptr<const model::Image>
 
 }  // namespace
 
+TextureSharingScope::TextureSharingScope(const void* context) : previous_(textureContext) {
+  textureContext = context;
+}
+
+TextureSharingScope::~TextureSharingScope() { textureContext = previous_; }
+
 vtkSmartPointer<vtkTexture> makeTexture(const std::shared_ptr<const model::Image>& image,
                                         const model::Material& material) {
   if (!image || image->width <= 0 || image->height <= 0) return nullptr;
   // Rendering is single-threaded (R's thread): no lock.
-  const TextureKey key{image.get(), toVtkFilter(model::effectiveMinFilter(material)),
+  const TextureKey key{textureContext, image.get(), toVtkFilter(model::effectiveMinFilter(material)),
                        toVtkFilter(material.texmagfilter), model::usesMipmaps(material)};
   auto it = sharedTextures.find(key);
   if (it != sharedTextures.end() && it->second.image.lock() == image && it->second.texture) {

@@ -19,5 +19,21 @@ namespace vtk {
 vtkSmartPointer<vtkTexture> makeTexture(const std::shared_ptr<const model::Image>& image,
                                         const model::Material& material);
 
+// Textures are shared only within one GL context: a vtkTexture holds its
+// texels in the context it was first drawn in, and drawn in another
+// device's window it shows black (two devices textured with one file did).
+// While a scope lives, makeTexture() shares textures among the shapes of
+// `context` (a device's scene renderer) only.
+class TextureSharingScope {
+ public:
+  explicit TextureSharingScope(const void* context);
+  ~TextureSharingScope();
+  TextureSharingScope(const TextureSharingScope&) = delete;
+  TextureSharingScope& operator=(const TextureSharingScope&) = delete;
+
+ private:
+  const void* previous_;
+};
+
 }  // namespace vtk
 }  // namespace rglvtk

@@ -176,3 +176,21 @@ test_that("textypes reach surfaces, spheres and the background sphere", {
   rgl.bg(sphere = TRUE, color = c("black", "white"), lit = FALSE, texture = rgba)
   expect_equal(centre_colour(snapshot_pixels("bg-rgb")), c(255, 128, 0), tolerance = 0.02)
 })
+
+test_that("two devices textured from one file both show it, whichever draws first", {
+  # Textures are shared within a device only: a VTK texture drawn in one
+  # window's GL context showed black in the other's.
+  close_all()
+  on.exit(close_all())
+  red <- write_texture(array(rep(c(1, 0, 0), each = 16), c(4, 4, 3)))
+  a <- rgl.open(64, 64, offscreen = TRUE)
+  rgl.viewpoint(fov = 0, zoom = 1 / 9)
+  rgl.sprites(0, 0, 0, radius = 2, lit = FALSE, texture = red)
+  b <- rgl.open(64, 64, offscreen = TRUE)
+  rgl.bg(color = "white", texture = red)
+  for (dev in c(a, b, a)) {
+    rgl.set(dev)
+    img <- snapshot_pixels("shared-texture")
+    expect_equal(as.numeric(img[32, 32, ]), c(255, 0, 0), tolerance = 2, info = dev)
+  }
+})
