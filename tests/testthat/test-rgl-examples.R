@@ -12,35 +12,32 @@ names(example_scripts) <- sub("\\.R$", "", basename(example_scripts))
 # Examples that stop with an error under rglvtk, and why. Each must still stop (strict,
 # so that a fix shows here); its pictures are not compared.
 examples_not_running <- c(
-  abclines = "plot3d.default is not built yet",
-  arrow3d = "plot3d.default and arrow3d are not built yet",
-  aspect3d = "plot3d.default is not built yet",
-  axes3d = "axes3d is not built yet",
-  bbox = "bbox3d is not built yet",
-  bgplot3d = "plot3d.default and bgplot3d are not built yet",
+  arrow3d = "arrow3d is not built yet",
   cylinder3d = "cylinder3d is not built yet",
   decorate3d = "shade3d and meshes are not built yet",
-  ellipse3d = "plot3d.default and ellipse3d are not built yet",
-  grid3d = "persp3d.default is not built yet",
+  ellipse3d = "ellipse3d is not built yet",
   material = "translate3d is not built yet",
-  observer3d = "observer3d is not built yet",
   open3d = "shade3d and meshes are not built yet",
   par3d = "shade3d and meshes are not built yet",
-  persp3d.function = "persp3d.function is not built yet",
-  persp3d = "persp3d.default is not built yet",
-  planes = "plot3d.default is not built yet",
-  plot3d = "plot3d.default is not built yet",
+  persp3d = "persp3d() does not pass normal_x, normal_y, normal_z on to the surface",
   polygon3d = "polygon3d is not built yet",
-  scene = "plot3d.default is not built yet",
-  sprites = "sprites3d(shapes = ) (3D sprites of shapes) is not supported",
+  scene = "plot3d(tag = ) is refused: rglvtk's objects carry no tags",
+  sprites = "shade3d and meshes are not built yet",
   triangulate = "triangulate is not built yet"
 )
 
 # Pictures that differ from rgl's for a known reason ("<topic>-<k>"). Each must still
 # differ.
 example_pictures_differ <- c(
-  "bg-1" = "the background sphere's texture is mapped differently from rgl's",
-  "bg-2" = "a flat textured background is not drawn yet",
+  "bg-1" = paste("the background sphere: rgl 1.0.1 draws it as a sphere around the data",
+                 "with the texture seen from outside, rglvtk (SPEC 6, classic RGL) from",
+                 "inside, so another part of the texture fills the view"),
+  "axes3d-2" = paste("rglvtk's tick labels of the four x axes are a few pixels wider apart",
+                     "than rgl's (fonts), just past the comparison's limit"),
+  "observer3d-1" = paste("example(surface3d) runs the example of the package that is loaded:",
+                         "rglvtk's own surface3d example, not rgl's volcano"),
+  "planes-2" = paste("clip planes in a child subscene shrink rglvtk's bounding box of the",
+                     "parent; rgl frames the unclipped data"),
   "texts-1" = paste("rgl 1.0.1 (under xvfb-run here) draws every family and font in one",
                     "font, without bold or italic; rglvtk draws DejaVu Sans, Serif and Mono",
                     "with bold and italic, so the labels' shapes and widths differ")
