@@ -36,8 +36,9 @@ example_pictures_differ <- c(
                      "than rgl's (fonts), just past the comparison's limit"),
   "observer3d-1" = paste("example(surface3d) runs the example of the package that is loaded:",
                          "rglvtk's own surface3d example, not rgl's volcano"),
-  "planes-2" = paste("clip planes in a child subscene shrink rglvtk's bounding box of the",
-                     "parent; rgl frames the unclipped data"),
+  "planes-2" = paste("rgl 1.0.1 keeps the bounding box it had when a clip plane is added",
+                     "(until the data change); rglvtk clips the bounds at once, so the",
+                     "box and the view shrink to the points left"),
   "texts-1" = paste("rgl 1.0.1 (under xvfb-run here) draws every family and font in one",
                     "font, without bold or italic; rglvtk draws DejaVu Sans, Serif and Mono",
                     "with bold and italic, so the labels' shapes and widths differ")
