@@ -245,3 +245,7 @@ rglvtk_test_light_vertex <- function(normal, towardsViewer, base, ambient, specu
     .Call(`_rglvtk_rglvtk_test_light_vertex`, normal, towardsViewer, base, ambient, specular, shininess, lights)
 }
 
+rglvtk_read_ply <- function(bytes) {
+    .Call(`_rglvtk_rglvtk_read_ply`, bytes)
+}
+

@@ -703,6 +703,16 @@ BEGIN_RCPP
     return rcpp_result_gen;
 END_RCPP
 }
+// rglvtk_read_ply
+Rcpp::List rglvtk_read_ply(Rcpp::RawVector bytes);
+RcppExport SEXP _rglvtk_rglvtk_read_ply(SEXP bytesSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< Rcpp::RawVector >::type bytes(bytesSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_read_ply(bytes));
+    return rcpp_result_gen;
+END_RCPP
+}
 
 static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_init", (DL_FUNC) &_rglvtk_rglvtk_init, 0},
@@ -766,6 +776,7 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_test_drawn_geometry", (DL_FUNC) &_rglvtk_rglvtk_test_drawn_geometry, 7},
     {"_rglvtk_rglvtk_test_fog_factor", (DL_FUNC) &_rglvtk_rglvtk_test_fog_factor, 4},
     {"_rglvtk_rglvtk_test_light_vertex", (DL_FUNC) &_rglvtk_rglvtk_test_light_vertex, 7},
+    {"_rglvtk_rglvtk_read_ply", (DL_FUNC) &_rglvtk_rglvtk_read_ply, 1},
     {NULL, NULL, 0}
 };
 

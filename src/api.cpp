@@ -28,6 +28,7 @@
 #include "model/Sprites.h"
 #include "model/Surface.h"
 #include "model/Texts.h"
+#include "vtk/PlyReader.h"
 #include "vtk/VtkMessageSink.h"
 
 using rglvtk::device::DeviceManager;
@@ -1181,4 +1182,37 @@ Rcpp::NumericVector rglvtk_test_light_vertex(Rcpp::NumericVector normal,
                                     {towardsViewer[0], towardsViewer[1], towardsViewer[2]},
                                     {base[0], base[1], base[2], base[3]}, material, eyeLights);
   return Rcpp::NumericVector::create(c.r, c.g, c.b, c.a);
+}
+
+// ---- reading meshes ------------------------------------------------------------
+
+// A PLY file's bytes (R read them from a file or connection) as a list of
+// 3 x n vertices, 0-based triangle and quad indices, and per-vertex
+// normals, texture coordinates and colours when the file has them.
+// [[Rcpp::export(rng = false)]]
+Rcpp::List rglvtk_read_ply(Rcpp::RawVector bytes) {
+  const std::string data(reinterpret_cast<const char*>(bytes.begin()), bytes.size());
+  const rglvtk::vtk::PlyMesh m = sayingOutOfMemory("the PLY file", [&] { return rglvtk::vtk::readPly(data); });
+  auto matrix = [](const auto& v, int rows) {
+    Rcpp::NumericMatrix out(rows, static_cast<int>(v.size() / rows));
+    std::copy(v.begin(), v.end(), out.begin());
+    return out;
+  };
+  auto indices = [](const std::vector<int>& v, int rows) {
+    Rcpp::IntegerMatrix out(rows, static_cast<int>(v.size() / rows));
+    std::copy(v.begin(), v.end(), out.begin());
+    return out;
+  };
+  Rcpp::List out = Rcpp::List::create(
+      Rcpp::Named("vertices") = matrix(m.points, 3),
+      Rcpp::Named("triangles") = indices(m.triangles, 3),
+      Rcpp::Named("quads") = indices(m.quads, 4));
+  if (!m.normals.empty()) out["normals"] = matrix(m.normals, 3);
+  if (!m.texcoords.empty()) out["texcoords"] = matrix(m.texcoords, 2);
+  if (!m.colors.empty()) {
+    Rcpp::IntegerMatrix colors(m.colorComponents, static_cast<int>(m.colors.size() / m.colorComponents));
+    std::copy(m.colors.begin(), m.colors.end(), colors.begin());
+    out["colors"] = colors;
+  }
+  return out;
 }
