@@ -246,3 +246,39 @@ test_that("movie3d checks its arguments and what it needs before the first frame
   expect_identical(calls, 0)
   expect_length(list.files(dir), 0)
 })
+
+test_that("play3d plays live in a shown window until Ctrl-C, and the prompt returns", {
+  user <- local_user_display()
+  dir <- withr::local_tempdir()
+  ready <- file.path(dir, "ready")
+  script <- file.path(dir, "play.R")
+  writeLines(c(
+    "library(rglvtk)",
+    "open3d(windowRect = c(0, 0, 120, 120), offscreen = FALSE)",
+    "spheres3d(c(-1, 1), 0, 0, radius = 0.6, color = c('red', 'blue'))",
+    "cat('shown', !rglvtk:::rglvtk_device_info()$offscreen, '\\n')",
+    "frames <- 0",
+    "spin <- spin3d(rpm = 30)",
+    sprintf("f <- function(t) { frames <<- frames + 1; if (frames == 5) file.create('%s'); spin(t) }",
+            ready),
+    "got <- tryCatch({ play3d(f); 'finished' }, interrupt = function(e) 'interrupted')",
+    "cat(got, 'after', frames, 'frames\\n')",
+    "m <- par3d('userMatrix')",
+    "cat('turned', !isTRUE(all.equal(m, spin(0)$userMatrix)), '\\n')",
+    "close3d()"), script)
+  out <- file.path(dir, "out.txt")
+  pid <- as.integer(system(sprintf("DISPLAY=%s %s --vanilla %s > %s 2>&1 & echo $!", user$display,
+                                   file.path(R.home("bin"), "Rscript"), shQuote(script), shQuote(out)),
+                           intern = TRUE))
+  withr::defer(if (process_exists(pid)) tools::pskill(pid, tools::SIGKILL))
+  expect_true(wait_until(function() file.exists(ready), 60))
+  Sys.sleep(1)
+  tools::pskill(pid, tools::SIGINT)   # what Ctrl-C sends
+  expect_true(wait_until(function() !process_exists(pid), 20))
+  text <- paste(readLines(out), collapse = "\n")
+  expect_match(text, "shown TRUE")
+  expect_match(text, "interrupted after [0-9]+ frames")
+  frames <- as.integer(sub(".*interrupted after ([0-9]+) frames.*", "\\1", text))
+  expect_gt(frames, 15)   # a second of live frames, at up to 60 a second
+  expect_match(text, "turned TRUE")
+})
