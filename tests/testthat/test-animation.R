@@ -282,3 +282,42 @@ test_that("play3d plays live in a shown window until Ctrl-C, and the prompt retu
   expect_gt(frames, 15)   # a second of live frames, at up to 60 a second
   expect_match(text, "turned TRUE")
 })
+
+test_that("movie3d uses the magick package when it is installed (a stand-in here)", {
+  # magick is not a Debian package on the test machine: a package of that name with its
+  # three functions, which record their calls and write the GIF through ImageMagick.
+  lib <- withr::local_tempdir()
+  src <- file.path(withr::local_tempdir(), "magick")
+  dir.create(file.path(src, "R"), recursive = TRUE)
+  writeLines(c("Package: magick", "Version: 0.0.1", "Title: Stand-in", "Description: Stand-in.",
+               "License: GPL-2", "Author: test", "Maintainer: test <t@example.org>"),
+             file.path(src, "DESCRIPTION"))
+  writeLines("export(image_read, image_animate, image_write)", file.path(src, "NAMESPACE"))
+  writeLines(c(
+    "image_read <- function(path) structure(list(files = normalizePath(path)), class = 'stub')",
+    "image_animate <- function(image, fps, loop, dispose) {",
+    "  options(stub.animate = list(fps = fps, loop = loop, dispose = dispose)); image$fps <- fps; image }",
+    "image_write <- function(image, path) {",
+    "  options(stub.write = path)",
+    "  system2('convert', c('-delay', paste0('1x', image$fps), shQuote(image$files), shQuote(path)))",
+    "  invisible(image) }"), file.path(src, "R", "stub.R"))
+  install <- system2(file.path(R.home("bin"), "R"), c("CMD", "INSTALL", "-l", shQuote(lib), shQuote(src)),
+                     stdout = TRUE, stderr = TRUE)
+  expect_true(file.exists(file.path(lib, "magick", "DESCRIPTION")), info = paste(install, collapse = "\n"))
+  withr::local_libpaths(lib, action = "prefix")
+  withr::defer(if ("magick" %in% loadedNamespaces()) unloadNamespace("magick"))
+  local_anim_device(32)
+  spheres3d(0, 0, 0, radius = 1, color = "red")
+  dir <- withr::local_tempdir()
+  image <- movie3d(spin3d(), duration = 0.4, fps = 10, dir = dir, verbose = FALSE)
+  expect_s3_class(image, "stub")
+  expect_identical(basename(image$files), sprintf("movie%03d.png", 0:4))
+  expect_identical(getOption("stub.animate"), list(fps = 10, loop = 1, dispose = "previous"))
+  expect_match(getOption("stub.write"), "^\\.movie-partial-[0-9]+\\.gif$")   # then renamed
+  expect_identical(list.files(dir, all.files = TRUE, no.. = TRUE), "movie.gif")
+  expect_identical(identify_frames(file.path(dir, "movie.gif")), 5L)
+  # convert = TRUE skips magick for the ImageMagick program.
+  cmd <- movie3d(spin3d(), duration = 0.1, fps = 10, dir = dir, movie = "im", convert = TRUE,
+                 verbose = FALSE)
+  expect_match(cmd, "^(convert|magick) -delay 1x10 im000.png im001.png im.gif$")
+})
