@@ -44,16 +44,16 @@ readOBJ <- function(con, ...) {
   label <- con_label(con)
   extra <- mesh_dots(...)
   lines <- read_mesh_lines(con, label)
-  lines <- sub("^[[:space:]]+", "", lines)
-  keyword <- sub("[[:space:]].*$", "", lines)
+  lines <- sub("^[[:space:]]+", "", lines, perl = TRUE)
+  keyword <- sub("[[:space:]].*$", "", lines, perl = TRUE)
   keyword[startsWith(keyword, "#")] <- "#"
-  rest <- sub("^[^[:space:]]*[[:space:]]*", "", lines)
-  rest <- sub("[[:space:]]*#.*$", "", rest)
+  rest <- sub("^[^[:space:]]*[[:space:]]*", "", lines, perl = TRUE)
+  rest <- sub("[[:space:]]*#.*$", "", rest, perl = TRUE)
 
   numbers <- function(key, min, max, what) {
     at <- which(keyword == key)
     if (!length(at)) return(matrix(numeric(), max, 0))
-    f <- strsplit(rest[at], "[[:space:]]+")
+    f <- strsplit(rest[at], "[[:space:]]+", perl = TRUE)
     n <- lengths(f)
     bad <- which(n < min)
     if (length(bad)) {
@@ -69,14 +69,14 @@ readOBJ <- function(con, ...) {
   }
   v <- numbers("v", 3, 4, "x y z [w]")
   # "v x y z r g b" (a common extension) has colours, not w, after xyz.
-  nfields <- lengths(strsplit(rest[keyword == "v"], "[[:space:]]+"))
+  nfields <- lengths(strsplit(rest[keyword == "v"], "[[:space:]]+", perl = TRUE))
   w <- ifelse(nfields == 4L & !is.na(v[4, ]), v[4, ], 1)
   vt <- numbers("vt", 1, 2, "u [v]")
   if (ncol(vt)) vt[2, is.na(vt[2, ])] <- 0
   vn <- numbers("vn", 3, 3, "x y z")
 
   faces <- which(keyword == "f")
-  tokens <- strsplit(rest[faces], "[[:space:]]+")
+  tokens <- strsplit(rest[faces], "[[:space:]]+", perl = TRUE)
   corners <- lengths(tokens)
   short <- which(corners < 3L)
   if (length(short)) {
@@ -88,12 +88,13 @@ readOBJ <- function(con, ...) {
   }
   tok <- unlist(tokens, use.names = FALSE)
   line_of <- rep(faces, corners)
-  rest_vt <- ifelse(grepl("/", tok, fixed = TRUE), sub("^[^/]*/", "", tok), "")
-  rest_vn <- ifelse(grepl("/", rest_vt, fixed = TRUE), sub("^[^/]*/", "", rest_vt), "")
+  # What follows the first and the second "/": "" when there is none.
+  rest_vt <- sub("^[^/]*(/|$)", "", tok, perl = TRUE)
+  rest_vn <- sub("^[^/]*(/|$)", "", rest_vt, perl = TRUE)
   # Negative indices count back from the last one defined before the face.
   defined <- function(key) cumsum(keyword == key)[line_of]
   resolve <- function(text, key, total, optional) {
-    text <- sub("/.*$", "", text)
+    text <- sub("/.*$", "", text, perl = TRUE)
     empty <- !nzchar(text)
     if (!optional && any(empty)) obj_error(label, line_of[which(empty)[1]], "a face corner has no vertex index")
     idx <- suppressWarnings(as.integer(text))
@@ -121,7 +122,14 @@ readOBJ <- function(con, ...) {
   if (any(!is.na(ti)) || any(!is.na(ni))) {
     # One vertex per distinct (v, vt, vn): the first combination of a
     # vertex keeps its column, the others are appended.
-    key <- paste(vi, ti, ni)
+    # A number per (v, vt, vn) while it is exact in a double, else text.
+    t0 <- ifelse(is.na(ti), 0, ti)
+    n0 <- ifelse(is.na(ni), 0, ni)
+    key <- if ((nv + 1) * (ncol(vt) + 1) * (ncol(vn) + 1) < 2^52) {
+      vi + (nv + 1) * (t0 + (ncol(vt) + 1) * n0)
+    } else {
+      paste(vi, t0, n0)
+    }
     first <- !duplicated(key)
     uv <- vi[first]
     keeps <- !duplicated(uv)
@@ -391,7 +399,7 @@ stl_ascii <- function(bytes, label) {
   text <- tryCatch(rawToChar(bytes), error = function(e) {
     stop(label, ": holds binary data, not an ASCII STL (use ascii = FALSE)", call. = FALSE)
   })
-  lines <- sub("^[[:space:]]+", "", strsplit(text, "\r?\n")[[1]])
+  lines <- sub("^[[:space:]]+", "", strsplit(text, "\r?\n", perl = TRUE)[[1]], perl = TRUE)
   first <- which(nzchar(lines))[1]
   if (is.na(first) || !grepl("^solid", lines[first])) {
     stop(label, ": an ASCII STL file starts with \"solid\"; this one does not", call. = FALSE)
