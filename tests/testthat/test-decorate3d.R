@@ -131,7 +131,8 @@ test_that("axis3d() puts ticks and labels on the named edge of the widened box",
   expect_error(axes3d(c("x", "q")), "'edges'")
   expect_error(axis3d("x", at = "a"), "'at'")
   ids <- box3d(color = "grey")
-  expect_equal(s <- rgl.scene()$shapes$primitives[rgl.scene()$shapes$id == ids[["lines"]]], 12)
+  s <- rgl.scene()$shapes
+  expect_equal(s$primitives[s$id == ids[["lines"]]], 12)
 })
 
 test_that("mtext3d() and title3d() place text by rgl's margin rule", {
