@@ -93,12 +93,12 @@ rglvtk_clipplanes_add <- function(a, b, c, d) {
     .Call(`_rglvtk_rglvtk_clipplanes_add`, a, b, c, d)
 }
 
-rglvtk_surface_add <- function(x, z, y, rgb, alpha, material, zUp) {
-    .Call(`_rglvtk_rglvtk_surface_add`, x, z, y, rgb, alpha, material, zUp)
+rglvtk_surface_add <- function(x, z, y, rgb, alpha, material, zUp, given) {
+    .Call(`_rglvtk_rglvtk_surface_add`, x, z, y, rgb, alpha, material, zUp, given)
 }
 
-rglvtk_surface_nodes_add <- function(x, y, z, nx, ny, rgb, alpha, material) {
-    .Call(`_rglvtk_rglvtk_surface_nodes_add`, x, y, z, nx, ny, rgb, alpha, material)
+rglvtk_surface_nodes_add <- function(x, y, z, nx, ny, rgb, alpha, material, given) {
+    .Call(`_rglvtk_rglvtk_surface_nodes_add`, x, y, z, nx, ny, rgb, alpha, material, given)
 }
 
 rglvtk_texts_add <- function(x, y, z, text, adj, rgb, alpha, material, fontFile, fontSize) {

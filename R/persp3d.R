@@ -68,17 +68,17 @@ persp3d.default <- function(x = seq(0, 1, length.out = nrow(z)),
     check_limits(lim[[1]], lim[[2]])
   }
   if (!is.logical(aspect)) check_aspect(aspect) else check_flag(aspect, "aspect")
-  split <- split_plot_dots(list(...))
+  dots <- list(...)
+  # rgl's normals and texture coordinates go to surface3d(), not the material.
+  surface_args <- c("normal_x", "normal_y", "normal_z", "texture_s", "texture_t")
+  given <- dots[intersect(names(dots), surface_args)]
+  split <- split_plot_dots(dots[setdiff(names(dots), surface_args)])
   ensure_device3d()
   material_for(merge_material3d(device_state()$material, split$material))
   if (!add) next3d()
   saved <- currentSubscene3d()
   result <- clip_region(xlim, ylim, zlim, forceClipregion)
-  surface <- if (grid$parametric) {
-    do.call(parametric_surface3d, c(list(x, y, z), split$material))
-  } else {
-    do.call(surface3d, c(list(x, y, z), split$material))
-  }
+  surface <- do.call(surface3d, c(list(x, y, z), given, split$material))
   result <- c(result, surface = surface)
   useSubscene3d(saved)
   if (!add) {
@@ -225,13 +225,4 @@ check_persp_grid <- function(x, y, z) {
     }
   }
   list(parametric = parametric)
-}
-
-# A parametric surface: a node per matrix cell, quads between neighbours,
-# smooth normals (rgl's surface3d() with matrices; rglvtk's surface3d() takes
-# grid vectors only so far).
-parametric_surface3d <- function(x, y, z, ...) {
-  material <- material3d_call(...)
-  invisible(vtk_call(rglvtk_surface_nodes_add, as.double(x), as.double(y), as.double(z),
-                     nrow(z), ncol(z), material$color, material$alpha, material))
 }

@@ -286,13 +286,17 @@ font_file_for <- function(family = "sans", font = 1L) {
 #' recycled over the grid nodes.
 #'
 #' @param x,y Grid vectors (at least 2 values each), increasing or
-#'   decreasing. rgl's matrices of x and y (parametric surfaces) are not
-#'   supported yet.
+#'   decreasing; or, as in rgl, matrices of the nodes' x and y (a parametric
+#'   surface through the nodes, `z` a matrix of the same size; a vector
+#'   stands for a matrix whose rows (x) or columns (y) it runs along).
 #' @param z A `length(x)` by `length(y)` matrix of heights (or a vector of
 #'   that many, column by column).
 #' @param ... Material arguments, see [material3d()].
-#' @param normal_x,normal_y,normal_z,texture_s,texture_t rgl's given
-#'   normals and texture coordinates: not supported yet (must be `NULL`).
+#' @param normal_x,normal_y,normal_z Normals at the nodes (matrices or
+#'   vectors, one value per node), all three or none; by default each node's
+#'   normal is the mean of its quads'.
+#' @param texture_s,texture_t Texture coordinates at the nodes, both or
+#'   neither; by default the texture spans the grid once.
 #' @param flip rgl's flag to turn the surface's front and back: must be
 #'   `FALSE`; rglvtk's surfaces face up (+z) whichever way the grid runs.
 #' @return The id of the new shape, invisibly.
@@ -307,32 +311,86 @@ font_file_for <- function(family = "sans", font = 1L) {
 #' @export
 surface3d <- function(x, y = NULL, z = NULL, ..., normal_x = NULL, normal_y = NULL,
                       normal_z = NULL, texture_s = NULL, texture_t = NULL, flip = FALSE) {
-  for (arg in c("normal_x", "normal_y", "normal_z", "texture_s", "texture_t")) {
-    if (!is.null(get(arg))) stop_arg(arg, "is not supported yet")
-  }
   if (!identical(flip, FALSE)) stop_arg("flip", "is not supported yet: must be FALSE")
-  for (arg in list(list(x, "x"), list(y, "y"))) {
-    if (is.matrix(arg[[1]])) {
-      stop_arg(arg[[2]], "as a matrix (a parametric surface) is not supported yet: give grid vectors")
-    }
-    if (!is.numeric(arg[[1]]) || length(arg[[1]]) < 2L) {
-      stop_arg(arg[[2]], "must be a numeric vector of at least 2 grid values")
-    }
-  }
   if (!is.numeric(z) && !(is.logical(z) && length(z) && all(is.na(z)))) {
     stop_arg("z", "must be numeric heights")
   }
-  nx <- length(x)
-  ny <- length(y)
-  fits <- if (is.matrix(z)) identical(as.integer(dim(z)), c(nx, ny)) else length(z) == nx * ny
-  if (!fits) {
-    stop_arg("z", sprintf("must be a %d x %d matrix (length(x) x length(y)), not %s", nx, ny,
-                          paste(if (is.matrix(z)) dim(z) else length(z), collapse = " x ")))
+  parametric <- is.matrix(x) || is.matrix(y)
+  if (parametric) {
+    if (!is.matrix(z) || any(dim(z) < 2L)) {
+      stop_arg("z", "must be a matrix of at least 2 x 2 nodes when 'x' or 'y' is a matrix")
+    }
+    nx <- nrow(z)
+    ny <- ncol(z)
+    x <- surface_nodes(x, "x", nx, ny, along = 1L)
+    y <- surface_nodes(y, "y", nx, ny, along = 2L)
+  } else {
+    for (arg in list(list(x, "x"), list(y, "y"))) {
+      if (!is.numeric(arg[[1]]) || length(arg[[1]]) < 2L) {
+        stop_arg(arg[[2]], "must be a numeric vector of at least 2 grid values, or a matrix")
+      }
+    }
+    nx <- length(x)
+    ny <- length(y)
+    fits <- if (is.matrix(z)) identical(as.integer(dim(z)), c(nx, ny)) else length(z) == nx * ny
+    if (!fits) {
+      stop_arg("z", sprintf("must be a %d x %d matrix (length(x) x length(y)), not %s", nx, ny,
+                            paste(if (is.matrix(z)) dim(z) else length(z), collapse = " x ")))
+    }
   }
+  given <- surface_given(list(normal_x = normal_x, normal_y = normal_y, normal_z = normal_z,
+                              texture_s = texture_s, texture_t = texture_t), nx * ny)
   material <- material3d_call(...)
+  if (parametric) {
+    return(invisible(vtk_call(rglvtk_surface_nodes_add, as.double(x), as.double(y),
+                              as.double(z), nx, ny, material$color, material$alpha, material,
+                              given)))
+  }
   # The model's grid over x and its second axis (here y), heights along z.
   invisible(vtk_call(rglvtk_surface_add, as.double(x), as.double(y), as.double(z),
-                     material$color, material$alpha, material, TRUE))
+                     material$color, material$alpha, material, TRUE, given))
+}
+
+# x or y of a parametric surface as an nx x ny matrix: the matrix itself, or a
+# vector along its rows (x, length nx) or columns (y, length ny), as rgl takes them.
+surface_nodes <- function(v, name, nx, ny, along) {
+  if (!is.numeric(v) && !(is.logical(v) && length(v) && all(is.na(v)))) {
+    stop_arg(name, "must be numeric")
+  }
+  if (is.matrix(v)) {
+    if (!identical(as.integer(dim(v)), c(nx, ny))) {
+      stop_arg(name, sprintf("must be a %d x %d matrix, as 'z' is, not %s", nx, ny,
+                             paste(dim(v), collapse = " x ")))
+    }
+    return(v)
+  }
+  n <- if (along == 1L) nx else ny
+  if (length(v) != n) {
+    stop_arg(name, sprintf("must be a %d x %d matrix or a vector of %d values", nx, ny, n))
+  }
+  if (along == 1L) matrix(v, nx, ny) else matrix(v, nx, ny, byrow = TRUE)
+}
+
+# surface3d()'s normals and texture coordinates, checked: all three normals or
+# none, both texture coordinates or none, one finite number (or NA) per node.
+surface_given <- function(given, n) {
+  groups <- list(c("normal_x", "normal_y", "normal_z"), c("texture_s", "texture_t"))
+  for (group in groups) {
+    have <- !vapply(given[group], is.null, logical(1))
+    if (any(have) && !all(have)) {
+      stop_arg(group[!have][1], sprintf("must be given with '%s'",
+                                        paste(group[have], collapse = "', '")))
+    }
+  }
+  for (name in names(given)) {
+    v <- given[[name]]
+    if (is.null(v)) next
+    if (!is.numeric(v) || length(v) != n) {
+      stop_arg(name, sprintf("must hold one number per node (%d), not %d", n, length(v)))
+    }
+    given[[name]] <- as.double(v)
+  }
+  given
 }
 
 #' @rdname surface3d

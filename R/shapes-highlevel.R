@@ -95,7 +95,7 @@ rgl.surface <- function(x, z, y, ...) {
   material <- material_from_dots(...)
   ensure_device()
   invisible(vtk_call(rglvtk_surface_add, as.double(x), as.double(z), as.double(y),
-                     material$color, material$alpha, material, FALSE))
+                     material$color, material$alpha, material, FALSE, list()))
 }
 
 #' Text labels

@@ -33,16 +33,21 @@ terrain3d(
 }
 \arguments{
 \item{x, y}{Grid vectors (at least 2 values each), increasing or
-decreasing. rgl's matrices of x and y (parametric surfaces) are not
-supported yet.}
+decreasing; or, as in rgl, matrices of the nodes' x and y (a parametric
+surface through the nodes, `z` a matrix of the same size; a vector
+stands for a matrix whose rows (x) or columns (y) it runs along).}
 
 \item{z}{A `length(x)` by `length(y)` matrix of heights (or a vector of
 that many, column by column).}
 
 \item{...}{Material arguments, see [material3d()].}
 
-\item{normal_x, normal_y, normal_z, texture_s, texture_t}{rgl's given
-normals and texture coordinates: not supported yet (must be `NULL`).}
+\item{normal_x, normal_y, normal_z}{Normals at the nodes (matrices or
+vectors, one value per node), all three or none; by default each node's
+normal is the mean of its quads'.}
+
+\item{texture_s, texture_t}{Texture coordinates at the nodes, both or
+neither; by default the texture spans the grid once.}
 
 \item{flip}{rgl's flag to turn the surface's front and back: must be
 `FALSE`; rglvtk's surfaces face up (+z) whichever way the grid runs.}

@@ -268,8 +268,8 @@ BEGIN_RCPP
 END_RCPP
 }
 // rglvtk_surface_add
-int rglvtk_surface_add(Rcpp::NumericVector x, Rcpp::NumericVector z, Rcpp::NumericVector y, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material, bool zUp);
-RcppExport SEXP _rglvtk_rglvtk_surface_add(SEXP xSEXP, SEXP zSEXP, SEXP ySEXP, SEXP rgbSEXP, SEXP alphaSEXP, SEXP materialSEXP, SEXP zUpSEXP) {
+int rglvtk_surface_add(Rcpp::NumericVector x, Rcpp::NumericVector z, Rcpp::NumericVector y, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material, bool zUp, Rcpp::List given);
+RcppExport SEXP _rglvtk_rglvtk_surface_add(SEXP xSEXP, SEXP zSEXP, SEXP ySEXP, SEXP rgbSEXP, SEXP alphaSEXP, SEXP materialSEXP, SEXP zUpSEXP, SEXP givenSEXP) {
 BEGIN_RCPP
     Rcpp::RObject rcpp_result_gen;
     Rcpp::traits::input_parameter< Rcpp::NumericVector >::type x(xSEXP);
@@ -279,13 +279,14 @@ BEGIN_RCPP
     Rcpp::traits::input_parameter< Rcpp::NumericVector >::type alpha(alphaSEXP);
     Rcpp::traits::input_parameter< Rcpp::List >::type material(materialSEXP);
     Rcpp::traits::input_parameter< bool >::type zUp(zUpSEXP);
-    rcpp_result_gen = Rcpp::wrap(rglvtk_surface_add(x, z, y, rgb, alpha, material, zUp));
+    Rcpp::traits::input_parameter< Rcpp::List >::type given(givenSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_surface_add(x, z, y, rgb, alpha, material, zUp, given));
     return rcpp_result_gen;
 END_RCPP
 }
 // rglvtk_surface_nodes_add
-int rglvtk_surface_nodes_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z, int nx, int ny, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material);
-RcppExport SEXP _rglvtk_rglvtk_surface_nodes_add(SEXP xSEXP, SEXP ySEXP, SEXP zSEXP, SEXP nxSEXP, SEXP nySEXP, SEXP rgbSEXP, SEXP alphaSEXP, SEXP materialSEXP) {
+int rglvtk_surface_nodes_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z, int nx, int ny, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material, Rcpp::List given);
+RcppExport SEXP _rglvtk_rglvtk_surface_nodes_add(SEXP xSEXP, SEXP ySEXP, SEXP zSEXP, SEXP nxSEXP, SEXP nySEXP, SEXP rgbSEXP, SEXP alphaSEXP, SEXP materialSEXP, SEXP givenSEXP) {
 BEGIN_RCPP
     Rcpp::RObject rcpp_result_gen;
     Rcpp::traits::input_parameter< Rcpp::NumericVector >::type x(xSEXP);
@@ -296,7 +297,8 @@ BEGIN_RCPP
     Rcpp::traits::input_parameter< Rcpp::NumericMatrix >::type rgb(rgbSEXP);
     Rcpp::traits::input_parameter< Rcpp::NumericVector >::type alpha(alphaSEXP);
     Rcpp::traits::input_parameter< Rcpp::List >::type material(materialSEXP);
-    rcpp_result_gen = Rcpp::wrap(rglvtk_surface_nodes_add(x, y, z, nx, ny, rgb, alpha, material));
+    Rcpp::traits::input_parameter< Rcpp::List >::type given(givenSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_surface_nodes_add(x, y, z, nx, ny, rgb, alpha, material, given));
     return rcpp_result_gen;
 END_RCPP
 }
@@ -789,8 +791,8 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_abclines_add", (DL_FUNC) &_rglvtk_rglvtk_abclines_add, 9},
     {"_rglvtk_rglvtk_planes_add", (DL_FUNC) &_rglvtk_rglvtk_planes_add, 7},
     {"_rglvtk_rglvtk_clipplanes_add", (DL_FUNC) &_rglvtk_rglvtk_clipplanes_add, 4},
-    {"_rglvtk_rglvtk_surface_add", (DL_FUNC) &_rglvtk_rglvtk_surface_add, 7},
-    {"_rglvtk_rglvtk_surface_nodes_add", (DL_FUNC) &_rglvtk_rglvtk_surface_nodes_add, 8},
+    {"_rglvtk_rglvtk_surface_add", (DL_FUNC) &_rglvtk_rglvtk_surface_add, 8},
+    {"_rglvtk_rglvtk_surface_nodes_add", (DL_FUNC) &_rglvtk_rglvtk_surface_nodes_add, 9},
     {"_rglvtk_rglvtk_texts_add", (DL_FUNC) &_rglvtk_rglvtk_texts_add, 10},
     {"_rglvtk_rglvtk_light_add", (DL_FUNC) &_rglvtk_rglvtk_light_add, 6},
     {"_rglvtk_rglvtk_viewpoint_set", (DL_FUNC) &_rglvtk_rglvtk_viewpoint_set, 5},

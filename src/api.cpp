@@ -425,20 +425,43 @@ int rglvtk_clipplanes_add(Rcpp::NumericVector a, Rcpp::NumericVector b, Rcpp::Nu
 
 // zUp: rgl 1.x's surface3d(x, y, z), heights along z (`z` here is then the
 // grid's y axis and `y` the heights).
+// surface3d()'s given normals and texture coordinates: a list with
+// normal_x, normal_y, normal_z, texture_s, texture_t, each NULL or `n`
+// numbers (R checked them). The vectors stay alive in `given`.
+static rglvtk::model::SurfaceGiven surfaceGiven(const Rcpp::List& given, std::size_t n) {
+  rglvtk::model::SurfaceGiven out;
+  auto field = [&](const char* name) -> const double* {
+    if (!given.containsElementNamed(name) || Rf_isNull(given[name])) return nullptr;
+    SEXP v = given[name];
+    if (TYPEOF(v) != REALSXP || static_cast<std::size_t>(Rf_xlength(v)) != n) {
+      throw std::invalid_argument(std::string("'") + name + "' must have one number per node");
+    }
+    return REAL(v);
+  };
+  out.normalX = field("normal_x");
+  out.normalY = field("normal_y");
+  out.normalZ = field("normal_z");
+  out.textureS = field("texture_s");
+  out.textureT = field("texture_t");
+  return out;
+}
+
 // [[Rcpp::export(rng = false)]]
 int rglvtk_surface_add(Rcpp::NumericVector x, Rcpp::NumericVector z, Rcpp::NumericVector y,
                        Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material,
-                       bool zUp) {
+                       bool zUp, Rcpp::List given) {
   PendingEvents drain;
   if (static_cast<double>(y.size()) != static_cast<double>(x.size()) * z.size()) {
     throw std::invalid_argument("'y' must have length(x) * length(z) values");
   }
   const rglvtk::model::Material m = toMaterial(material);
+  const rglvtk::model::SurfaceGiven g = surfaceGiven(given, static_cast<std::size_t>(y.size()));
   return sayingOutOfMemory("the surface", [&] {
     auto texture = textureOf(m);
     return addShape(std::make_shared<const rglvtk::model::Surface>(rglvtk::model::Surface::fromGrid(
         x.begin(), static_cast<std::size_t>(x.size()), z.begin(),
-        static_cast<std::size_t>(z.size()), y.begin(), toColorSpec(rgb, alpha), m, texture, zUp)));
+        static_cast<std::size_t>(z.size()), y.begin(), toColorSpec(rgb, alpha), m, texture, zUp,
+        g)));
   });
 }
 
@@ -446,19 +469,21 @@ int rglvtk_surface_add(Rcpp::NumericVector x, Rcpp::NumericVector z, Rcpp::Numer
 // [[Rcpp::export(rng = false)]]
 int rglvtk_surface_nodes_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z,
                              int nx, int ny, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha,
-                             Rcpp::List material) {
+                             Rcpp::List material, Rcpp::List given) {
   PendingEvents drain;
   if (nx < 2 || ny < 2 || static_cast<double>(x.size()) != static_cast<double>(nx) * ny ||
       x.size() != y.size() || x.size() != z.size()) {
     throw std::invalid_argument("'x', 'y' and 'z' must each hold nx * ny >= 4 nodes");
   }
   const rglvtk::model::Material m = toMaterial(material);
+  const rglvtk::model::SurfaceGiven g = surfaceGiven(given, static_cast<std::size_t>(x.size()));
   return sayingOutOfMemory("the surface", [&] {
+    auto texture = textureOf(m);
     return addShape(std::make_shared<const rglvtk::model::Surface>(
         rglvtk::model::Surface::fromNodes(x.begin(), y.begin(), z.begin(),
                                           static_cast<std::size_t>(nx),
                                           static_cast<std::size_t>(ny), toColorSpec(rgb, alpha),
-                                          m)));
+                                          m, texture, g)));
   });
 }
 

@@ -14,9 +14,39 @@
 namespace rglvtk {
 namespace model {
 
+namespace {
+
+// Puts rgl's given normals (normalised; a zero or non-finite one keeps the
+// computed normal) and texture coordinates into the geometry of n nodes.
+void applyGiven(DrawnGeometry& g, std::size_t n, const SurfaceGiven& given, bool zUp) {
+  if (given.normalX != nullptr && given.normalY != nullptr && given.normalZ != nullptr &&
+      !g.normals.empty()) {
+    for (std::size_t k = 0; k < n; ++k) {
+      // surface3d()'s normals are in its own (x, y, z); the grid's second
+      // axis is y there (zUp), as the positions are.
+      Vec3 v{given.normalX[k], given.normalY[k], given.normalZ[k]};
+      if (!zUp) v = Vec3{v[0], v[2], v[1]};
+      const double len = norm(v);
+      if (!(len > 0) || !std::isfinite(len)) continue;
+      for (int c = 0; c < 3; ++c) g.normals[3 * k + c] = static_cast<float>(v[c] / len);
+    }
+  }
+  if (given.textureS != nullptr && given.textureT != nullptr && g.texture) {
+    g.tcoords.resize(2 * n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const double s = given.textureS[k], t = given.textureT[k];
+      g.tcoords[2 * k] = static_cast<float>(std::isfinite(s) ? s : 0.0);
+      g.tcoords[2 * k + 1] = static_cast<float>(std::isfinite(t) ? t : 0.0);
+    }
+  }
+}
+
+}  // namespace
+
 Surface Surface::fromGrid(const double* x, std::size_t nx, const double* z, std::size_t nz,
                           const double* y, const ColorSpec& colors, const Material& material,
-                          std::shared_ptr<const Image> texture, bool zUp) {
+                          std::shared_ptr<const Image> texture, bool zUp,
+                          const SurfaceGiven& given) {
   colors.check();
   if (nx < 2 || nz < 2) {
     throw std::invalid_argument("a surface needs at least 2 grid values in 'x' and in 'z'");
@@ -170,6 +200,7 @@ Surface Surface::fromGrid(const double* x, std::size_t nx, const double* z, std:
       g->tcoords[2 * k + 1] = static_cast<float>((zhi - xyz[3 * k + a]) / dz);
     }
   }
+  applyGiven(*g, n, given, zUp);
 
   if (!colors.uniform()) {
     g->rgba.reserve(4 * n);
@@ -181,7 +212,8 @@ Surface Surface::fromGrid(const double* x, std::size_t nx, const double* z, std:
 }
 
 Surface Surface::fromNodes(const double* x, const double* y, const double* z, std::size_t nx,
-                           std::size_t nz, const ColorSpec& colors, const Material& material) {
+                           std::size_t nz, const ColorSpec& colors, const Material& material,
+                           std::shared_ptr<const Image> texture, const SurfaceGiven& given) {
   colors.check();
   if (nx < 2 || nz < 2) throw std::invalid_argument("a surface needs at least 2 x 2 nodes");
   if (nx * nz > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
@@ -202,7 +234,8 @@ Surface Surface::fromNodes(const double* x, const double* y, const double* z, st
   g->material = material;
   g->provokingVertex = 0;
   g->indexed = true;
-  s.translucent_ = colors.translucent();
+  g->texture = textureImage(texture, material.textype);
+  s.translucent_ = colors.translucent() || (g->texture && translucentTexels(*g->texture));
   const std::size_t n = nx * nz;
   std::vector<unsigned char> finite(n), used(n, 0);
   std::size_t beyond = 0;
@@ -222,10 +255,13 @@ Surface Surface::fromNodes(const double* x, const double* y, const double* z, st
   const double* xyz = g->positions.data();
   for (std::size_t j = 0; j + 1 < nz; ++j) {
     for (std::size_t i = 0; i + 1 < nx; ++i) {
+      // rgl's order: it builds the surface in its y-up space (y and z
+      // swapped), a mirror, so its fronts are this order's backs. Given
+      // normals (a globe's outward ones) light the fronts as in rgl.
       const std::array<std::uint32_t, 4> q = {static_cast<std::uint32_t>(node(i, j)),
-                                              static_cast<std::uint32_t>(node(i + 1, j)),
+                                              static_cast<std::uint32_t>(node(i, j + 1)),
                                               static_cast<std::uint32_t>(node(i + 1, j + 1)),
-                                              static_cast<std::uint32_t>(node(i, j + 1))};
+                                              static_cast<std::uint32_t>(node(i + 1, j))};
       if (!(finite[q[0]] && finite[q[1]] && finite[q[2]] && finite[q[3]])) {
         ++s.dropped_;
         continue;
@@ -257,6 +293,18 @@ Surface Surface::fromNodes(const double* x, const double* y, const double* z, st
       }
     }
   }
+  if (g->texture) {
+    g->tcoords.resize(2 * n);
+    for (std::size_t j = 0; j < nz; ++j) {
+      for (std::size_t i = 0; i < nx; ++i) {
+        const std::size_t k = node(i, j);
+        g->tcoords[2 * k] = static_cast<float>(static_cast<double>(i) / static_cast<double>(nx - 1));
+        g->tcoords[2 * k + 1] =
+            static_cast<float>(1.0 - static_cast<double>(j) / static_cast<double>(nz - 1));
+      }
+    }
+  }
+  applyGiven(*g, n, given, true);
   if (!colors.uniform()) {
     g->rgba.reserve(4 * n);
     for (std::size_t k = 0; k < n; ++k) colors.appendBytes(k, g->rgba);

@@ -13,6 +13,16 @@ namespace model {
 // around it; a quad touching a non-finite height or grid value is dropped
 // before the normals are computed, so a missing value makes only a hole.
 // Every quad's front faces up (+y), whichever way x and z run.
+// rgl's given normals and texture coordinates of surface3d(), per node in
+// the grid's order (i + nx * j); null: computed.
+struct SurfaceGiven {
+  const double* normalX = nullptr;
+  const double* normalY = nullptr;
+  const double* normalZ = nullptr;
+  const double* textureS = nullptr;
+  const double* textureT = nullptr;
+};
+
 class Surface : public Shape {
  public:
   // zUp: rgl 1.x's surface3d(x, y, z): the same grid with its second axis
@@ -20,15 +30,19 @@ class Surface : public Shape {
   // quad's front facing up (+z).
   static Surface fromGrid(const double* x, std::size_t nx, const double* z, std::size_t nz,
                           const double* y, const ColorSpec& colors, const Material& material,
-                          std::shared_ptr<const Image> texture, bool zUp = false);
+                          std::shared_ptr<const Image> texture, bool zUp = false,
+                          const SurfaceGiven& given = SurfaceGiven());
 
   // rgl 1.x's surface3d(x, y, z) with matrices (a parametric surface, as
   // persp3d() draws one): node (i, j) at (x, y, z)[i + nx * j], the quads
   // between grid neighbours, normals per node the mean of the kept quads'
-  // (oriented by the grid: (i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)),
-  // colours per node. Not a height field; no texture coordinates.
+  // (oriented as rgl's: (i, j), (i, j + 1), (i + 1, j + 1), (i + 1, j)),
+  // colours per node. Not a height field. A texture spans the grid once, as
+  // rgl's: s = i / (nx - 1), t = 1 - j / (nz - 1).
   static Surface fromNodes(const double* x, const double* y, const double* z, std::size_t nx,
-                           std::size_t nz, const ColorSpec& colors, const Material& material);
+                           std::size_t nz, const ColorSpec& colors, const Material& material,
+                           std::shared_ptr<const Image> texture = nullptr,
+                           const SurfaceGiven& given = SurfaceGiven());
 
   std::size_t vertexCount() const override { return geometry_->vertexCount(); }
   std::size_t primitiveCount() const override { return geometry_->primitiveCount(); }

@@ -1,8 +1,8 @@
 # The rgl 1.x *3d layer: devices, r3dDefaults, material3d() persistence, par3d() round
 # trips, view3d(), clear3d(), and errors that name the argument and leave the scene alone.
 
-local_device3d <- function(env = parent.frame()) {
-  id <- open3d(windowRect = c(0, 0, 64, 64), offscreen = TRUE)
+local_device3d <- function(width = 64, height = 64, env = parent.frame()) {
+  id <- open3d(windowRect = c(0, 0, width, height), offscreen = TRUE)
   withr::defer(if (id %in% rglvtk:::rglvtk_device_ids()) close3d(id), envir = env)
   id
 }
@@ -100,7 +100,36 @@ test_that("surface3d() takes z as heights: the surface stands up in z", {
   surface3d(c(0, 10), c(0, 20), matrix(c(0, 0, 0, 3), 2, 2))
   expect_equal(rgl.scene()$bounds, c(0, 10, 0, 20, 0, 3))
   expect_error(surface3d(1:3, 1:4, matrix(1:6, 3, 2)), "'z'")
-  expect_error(surface3d(matrix(1:4, 2), 1:2, matrix(1:4, 2)), "'x'")
+  expect_error(surface3d(matrix(1:6, 3), 1:2, matrix(1:4, 2)), "'x'")
+  expect_error(surface3d(1:2, 1:2, matrix(1:4, 2), normal_x = 1:4), "'normal_y'")
+  expect_error(surface3d(1:2, 1:2, matrix(1:4, 2), texture_s = 1:4, texture_t = 1:3),
+               "'texture_t'")
+  expect_equal(nrow(rgl.scene()$shapes), 1)
+})
+
+test_that("surface3d() draws rgl's parametric surfaces with given normals and a texture", {
+  # rgl's globe (its persp3d example): matrices of nodes, outward normals, a
+  # map as texture; the side facing the viewer is lit and textured.
+  local_device3d(96, 96)
+  lat <- matrix(seq(90, -90, length.out = 30) * pi / 180, 30, 30, byrow = TRUE)
+  long <- matrix(seq(-180, 180, length.out = 30) * pi / 180, 30, 30)
+  x <- cos(lat) * cos(long)
+  y <- cos(lat) * sin(long)
+  z <- sin(lat)
+  map <- tempfile(fileext = ".png")
+  png::writePNG(array(rep(c(0.1, 0.8, 0.2), each = 64), c(8, 8, 3)), map)
+  surface3d(x, y, z, color = "white", specular = "black", texture = map,
+            normal_x = x, normal_y = y, normal_z = z)
+  expect_equal(rgl.scene()$bounds, c(-1, 1, -1, 1, -1, 1), tolerance = 0.01)
+  centre <- snapshot_pixels("globe")[48, 48, ]
+  expect_gt(centre[2], 150)                    # green: textured, lit from the front
+  expect_lt(centre[1], 60)
+  # The same nodes with inward normals: the front is dark (one-sided lighting of
+  # the given normals, as rgl draws them).
+  clear3d()
+  surface3d(x, y, z, color = "white", specular = "black", normal_x = -x, normal_y = -y,
+            normal_z = -z)
+  expect_lt(max(snapshot_pixels("globe-inward")[48, 48, ]), 60)
 })
 
 test_that("par3d() reads everything and round-trips what it sets", {

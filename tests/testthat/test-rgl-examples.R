@@ -19,7 +19,6 @@ examples_not_running <- c(
   material = "translate3d is not built yet",
   open3d = "shade3d and meshes are not built yet",
   par3d = "shade3d and meshes are not built yet",
-  persp3d = "persp3d() does not pass normal_x, normal_y, normal_z on to the surface",
   polygon3d = "polygon3d is not built yet",
   scene = "plot3d(tag = ) is refused: rglvtk's objects carry no tags",
   sprites = "shade3d and meshes are not built yet",
