@@ -49,6 +49,8 @@ par3dinterp <- function(times = NULL, userMatrix, scale, zoom, FOV,
                         method = c("spline", "linear"),
                         extrapolate = c("oscillate", "cycle", "constant", "natural"),
                         dev = cur3d(), subscene = par3d_listeners(dev)) {
+  # As par3d() would: with no device, open one first, so that `dev` names it.
+  if (rglvtk_device_cur() == 0L) open3d()
   method <- check_choice(method[1], "method", c("spline", "linear"))
   extrapolate <- check_choice(extrapolate[1], "extrapolate",
                               c("oscillate", "cycle", "constant", "natural"))
@@ -242,6 +244,7 @@ par3d_listeners <- function(dev = cur3d()) {
 #' close3d()
 #' @export
 spin3d <- function(axis = c(0, 0, 1), rpm = 5, dev = cur3d(), subscene = par3d_listeners(dev)) {
+  if (rglvtk_device_cur() == 0L) open3d()
   if (!is.numeric(axis) || length(axis) != 3L || any(!is.finite(axis)) || all(axis == 0)) {
     stop_arg("axis", "must be 3 finite numbers, not all 0")
   }
@@ -262,7 +265,7 @@ spin3d <- function(axis = c(0, 0, 1), rpm = 5, dev = cur3d(), subscene = par3d_l
 #' and again with the seconds since it started (plus `startTime`) and sets
 #' `par3d()` from the list it returns (for each of its `subscene`s, on its
 #' `dev`), until `duration` has passed. On a window the animation plays
-#' live; press Ctrl-C (Esc in some consoles) to stop it early, and the R
+#' live; press Ctrl-C (Esc in R's GUIs) to stop it early, and the R
 #' prompt returns. On an offscreen device it still calls `f` and sets the
 #' view each frame. Between frames it gives R's event loop a millisecond or
 #' so (at most about 60 frames a second), so the window stays responsive.
@@ -526,7 +529,7 @@ apply_frame <- function(values) {
   subscenes <- values$subscene
   values$dev <- NULL
   values$subscene <- NULL
-  if (!is.null(dev) && dev != cur3d()) set3d(dev, silent = TRUE)
+  if (!is.null(dev) && dev != 0 && dev != cur3d()) set3d(dev, silent = TRUE)
   if (is.null(subscenes)) subscenes <- currentSubscene3d()
   if (!length(values)) return(invisible())
   for (s in subscenes) par3d(values, subscene = s)

@@ -70,7 +70,7 @@ rgl's `play3d()` and `movie3d()`. `play3d()` calls `f(time, ...)` again
 and again with the seconds since it started (plus `startTime`) and sets
 `par3d()` from the list it returns (for each of its `subscene`s, on its
 `dev`), until `duration` has passed. On a window the animation plays
-live; press Ctrl-C (Esc in some consoles) to stop it early, and the R
+live; press Ctrl-C (Esc in R's GUIs) to stop it early, and the R
 prompt returns. On an offscreen device it still calls `f` and sets the
 view each frame. Between frames it gives R's event loop a millisecond or
 so (at most about 60 frames a second), so the window stays responsive.

@@ -70,6 +70,19 @@ test_that("par3dinterp: rgl's example, list input, dev and subscene, errors", {
   expect_error(f("a"), "'time' must be one number")
 })
 
+test_that("par3dinterp and spin3d with no device open one, as rgl's par3d() would", {
+  close_all()
+  on.exit(close_all())
+  f <- par3dinterp(zoom = c(1, 2, 3, 1))
+  expect_identical(cur3d(), f(0)$dev)
+  expect_gt(f(0)$dev, 0L)
+  close_all()
+  s <- spin3d()
+  expect_identical(s(1)$dev, cur3d())
+  play3d(s, duration = 0.05)
+  expect_equal(par3d("userMatrix")[4, 4], 1)
+})
+
 test_that("spin3d turns the user matrix at rpm turns a minute, as rgl does", {
   local_anim_device()
   M <- key_matrices()[[3]]
