@@ -270,17 +270,17 @@ spin3d <- function(axis = c(0, 0, 1), rpm = 5, dev = cur3d(), subscene = par3d_l
 #' view each frame. Between frames it gives R's event loop a millisecond or
 #' so (at most about 60 frames a second), so the window stays responsive.
 #'
-#' `movie3d()` renders frame `i` at time `i / fps` for `i` from `startTime *
-#' fps` to `duration * fps` into `dir` as `frames` + `sprintf("%03d", i)` +
-#' `".png"`, then joins them into `movie.type` in `dir`:
-#' * `convert = NULL`: with the magick package if it is installed,
-#'   otherwise as `convert = TRUE`.
-#' * `convert = TRUE`: ImageMagick's `magick` program, or its `convert`.
-#' * Video types (`"mp4"`, `"webm"`, `"mkv"`, `"mov"`, `"avi"`) are made by
-#'   `ffmpeg` (ImageMagick would call it too).
-#' * `convert = FALSE`: no movie; the frames stay.
-#' * A string: a shell command, `sprintf(convert, fps, frames, movie, type,
-#'   duration, dir)`, run in `dir`.
+#' `movie3d()` renders frame `i` at time `i / fps`, for `i` from `startTime *
+#' fps` to `duration * fps`, into `dir` as `frames` followed by `i` in three
+#' digits and `.png` (`movie000.png`, `movie001.png`, ...), then joins them
+#' into `movie.type` in `dir`. With `convert = NULL` (the default) the magick
+#' package does it if it is installed, otherwise ImageMagick as with `convert
+#' = TRUE`, which runs ImageMagick's `magick` program or its `convert`. Video
+#' types (`"mp4"`, `"webm"`, `"mkv"`, `"mov"`, `"avi"`) are made by `ffmpeg`
+#' (ImageMagick would call it too). `convert = FALSE` makes no movie and
+#' keeps the frames. A string is a shell command template, turned into the
+#' command by `sprintf(convert, fps, frames, movie, type, duration, dir)` and
+#' run in `dir`.
 #'
 #' What is needed and missing is checked before the first frame, and the
 #' error names it. The movie is written under a temporary name and renamed

@@ -225,7 +225,7 @@ readSTL <- function(con, ascii = NA, plot = TRUE, ...) {
 #'
 #' Reads a PLY (Stanford polygon) file, ASCII or binary of either byte
 #' order, into a `"mesh3d"` object, through VTK's `vtkPLYReader`. rgl 1.0.1
-#' writes PLY files ([rgl's `writePLY()`]) but has no reader; this one is
+#' writes PLY files (its `writePLY()`) but has no reader; this one is
 #' named as rgl names its others and takes the same arguments as
 #' [readOBJ()]. Faces of three corners become `it` columns, of four `ib`
 #' columns, larger ones triangle fans. Per-vertex normals (`nx ny nz`),
