@@ -75,6 +75,9 @@ readOBJ <- function(con, ...) {
   if (ncol(vt)) vt[2, is.na(vt[2, ])] <- 0
   vn <- numbers("vn", 3, 3, "x y z")
 
+  if (!ncol(v)) {
+    stop(label, ": has no vertices ('v' lines): is it an OBJ file?", call. = FALSE)
+  }
   faces <- which(keyword == "f")
   tokens <- strsplit(rest[faces], "[[:space:]]+", perl = TRUE)
   corners <- lengths(tokens)
@@ -164,8 +167,9 @@ readOBJ <- function(con, ...) {
 
   ignored <- setdiff(unique(keyword), c("v", "vn", "vt", "f", "", "#"))
   if (length(ignored)) {
-    warning(sprintf("Instructions %s ignored", paste0('"', ignored, '"', collapse = ", ")),
-            call. = FALSE)
+    shown <- paste0('"', utils::head(ignored, 10), '"', collapse = ", ")
+    if (length(ignored) > 10) shown <- sprintf("%s and %d more", shown, length(ignored) - 10)
+    warning(sprintf("Instructions %s ignored", shown), call. = FALSE)
   }
   new_mesh(vb, it, ib, normals, texcoords, extra$material, extra$meshColor)
 }
