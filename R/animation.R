@@ -49,6 +49,8 @@ par3dinterp <- function(times = NULL, userMatrix, scale, zoom, FOV,
                         method = c("spline", "linear"),
                         extrapolate = c("oscillate", "cycle", "constant", "natural"),
                         dev = cur3d(), subscene = par3d_listeners(dev)) {
+  # As par3d() would: with no device, open one first, so that `dev` names it.
+  if (rglvtk_device_cur() == 0L) open3d()
   method <- check_choice(method[1], "method", c("spline", "linear"))
   extrapolate <- check_choice(extrapolate[1], "extrapolate",
                               c("oscillate", "cycle", "constant", "natural"))
@@ -242,6 +244,7 @@ par3d_listeners <- function(dev = cur3d()) {
 #' close3d()
 #' @export
 spin3d <- function(axis = c(0, 0, 1), rpm = 5, dev = cur3d(), subscene = par3d_listeners(dev)) {
+  if (rglvtk_device_cur() == 0L) open3d()
   if (!is.numeric(axis) || length(axis) != 3L || any(!is.finite(axis)) || all(axis == 0)) {
     stop_arg("axis", "must be 3 finite numbers, not all 0")
   }
@@ -262,22 +265,22 @@ spin3d <- function(axis = c(0, 0, 1), rpm = 5, dev = cur3d(), subscene = par3d_l
 #' and again with the seconds since it started (plus `startTime`) and sets
 #' `par3d()` from the list it returns (for each of its `subscene`s, on its
 #' `dev`), until `duration` has passed. On a window the animation plays
-#' live; press Ctrl-C (Esc in some consoles) to stop it early, and the R
+#' live; press Ctrl-C (Esc in R's GUIs) to stop it early, and the R
 #' prompt returns. On an offscreen device it still calls `f` and sets the
 #' view each frame. Between frames it gives R's event loop a millisecond or
 #' so (at most about 60 frames a second), so the window stays responsive.
 #'
-#' `movie3d()` renders frame `i` at time `i / fps` for `i` from `startTime *
-#' fps` to `duration * fps` into `dir` as `frames` + `sprintf("%03d", i)` +
-#' `".png"`, then joins them into `movie.type` in `dir`:
-#' * `convert = NULL`: with the magick package if it is installed,
-#'   otherwise as `convert = TRUE`.
-#' * `convert = TRUE`: ImageMagick's `magick` program, or its `convert`.
-#' * Video types (`"mp4"`, `"webm"`, `"mkv"`, `"mov"`, `"avi"`) are made by
-#'   `ffmpeg` (ImageMagick would call it too).
-#' * `convert = FALSE`: no movie; the frames stay.
-#' * A string: a shell command, `sprintf(convert, fps, frames, movie, type,
-#'   duration, dir)`, run in `dir`.
+#' `movie3d()` renders frame `i` at time `i / fps`, for `i` from `startTime *
+#' fps` to `duration * fps`, into `dir` as `frames` followed by `i` in three
+#' digits and `.png` (`movie000.png`, `movie001.png`, ...), then joins them
+#' into `movie.type` in `dir`. With `convert = NULL` (the default) the magick
+#' package does it if it is installed, otherwise ImageMagick as with `convert
+#' = TRUE`, which runs ImageMagick's `magick` program or its `convert`. Video
+#' types (`"mp4"`, `"webm"`, `"mkv"`, `"mov"`, `"avi"`) are made by `ffmpeg`
+#' (ImageMagick would call it too). `convert = FALSE` makes no movie and
+#' keeps the frames. A string is a shell command template, turned into the
+#' command by `sprintf(convert, fps, frames, movie, type, duration, dir)` and
+#' run in `dir`.
 #'
 #' What is needed and missing is checked before the first frame, and the
 #' error names it. The movie is written under a temporary name and renamed
@@ -526,7 +529,7 @@ apply_frame <- function(values) {
   subscenes <- values$subscene
   values$dev <- NULL
   values$subscene <- NULL
-  if (!is.null(dev) && dev != cur3d()) set3d(dev, silent = TRUE)
+  if (!is.null(dev) && dev != 0 && dev != cur3d()) set3d(dev, silent = TRUE)
   if (is.null(subscenes)) subscenes <- currentSubscene3d()
   if (!length(values)) return(invisible())
   for (s in subscenes) par3d(values, subscene = s)
