@@ -245,3 +245,39 @@ rglvtk_test_light_vertex <- function(normal, towardsViewer, base, ambient, specu
     .Call(`_rglvtk_rglvtk_test_light_vertex`, normal, towardsViewer, base, ambient, specular, shininess, lights)
 }
 
+rglvtk_mouse_modes <- function(subscene, raw) {
+    .Call(`_rglvtk_rglvtk_mouse_modes`, subscene, raw)
+}
+
+rglvtk_mouse_set_mode <- function(subscene, button, mode) {
+    invisible(.Call(`_rglvtk_rglvtk_mouse_set_mode`, subscene, button, mode))
+}
+
+rglvtk_mouse_master <- function(subscene) {
+    .Call(`_rglvtk_rglvtk_mouse_master`, subscene)
+}
+
+rglvtk_mouse_take <- function() {
+    .Call(`_rglvtk_rglvtk_mouse_take`)
+}
+
+rglvtk_select_state <- function() {
+    .Call(`_rglvtk_rglvtk_select_state`)
+}
+
+rglvtk_select_set_state <- function(state) {
+    invisible(.Call(`_rglvtk_rglvtk_select_set_state`, state))
+}
+
+rglvtk_shape_vertices <- function(id) {
+    .Call(`_rglvtk_rglvtk_shape_vertices`, id)
+}
+
+rglvtk_points_in_window <- function(m, x, y, z, lo, hi) {
+    .Call(`_rglvtk_rglvtk_points_in_window`, m, x, y, z, lo, hi)
+}
+
+rglvtk_window_distances <- function(m, x, y, z, lo, hi) {
+    .Call(`_rglvtk_rglvtk_window_distances`, m, x, y, z, lo, hi)
+}
+

@@ -35,9 +35,9 @@
 #' * `windowRect`: `c(left, top, right, bottom)` of the window. rglvtk sets
 #'   the window's size when it opens (`open3d(windowRect = )`); setting another
 #'   size later gives a warning and keeps the size (the position is stored).
-#' * `mouseMode`: stored as in rgl (`c(none, left, right, middle, wheel)`,
-#'   partly by name); rglvtk's mouse navigation is chosen by
-#'   [rgl.open()]'s `interactor` and does not follow it yet.
+#' * `mouseMode`: what the mouse does in the current subscene, as in rgl:
+#'   `c(none, left, right, middle, wheel)`, set whole or partly by name
+#'   (`par3d(mouseMode = c(left = "zoom"))`); see [mouseMode].
 #' * `skipRedraw`, `ignoreExtent`: stored; rglvtk does not act on them yet
 #'   (offscreen devices draw only when read anyway).
 #' * `cex`, `family`, `font`, `useFreeType`: the defaults of [text3d()];
@@ -139,7 +139,7 @@ read_par3d <- function(names) {
     },
     FOV = vp$fov,
     ignoreExtent = state$ignoreExtent,
-    mouseMode = stats::setNames(state$mouseMode, c("none", "left", "right", "middle", "wheel")),
+    mouseMode = mouse_mode_read(),
     observer = c(0, 0, sqrt(sum((s$camera$position - s$camera$focal)^2))),
     modelMatrix = projection$model,
     projMatrix = projection$proj,
@@ -289,15 +289,7 @@ apply_par3d <- function(changes) {
     }
     set_device_state(windowOrigin = as.integer(rect[1:2]))
   }
-  if (!is.null(changes$mouseMode)) {
-    mode <- changes$mouseMode
-    if (!is.null(names(mode))) {
-      all <- stats::setNames(device_state()$mouseMode, c("none", "left", "right", "middle", "wheel"))
-      all[names(mode)] <- mode
-      mode <- all
-    }
-    set_device_state(mouseMode = unname(mode))
-  }
+  if (!is.null(changes$mouseMode)) mouse_mode_apply(changes$mouseMode)
   for (name in c("skipRedraw", "ignoreExtent", "useFreeType", "cex", "family", "font")) {
     if (!is.null(changes[[name]])) do.call(set_device_state, stats::setNames(list(changes[[name]]), name))
   }

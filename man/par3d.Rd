@@ -60,9 +60,9 @@ and the mouse's zoom back to 0. `FOV = 0` is an orthographic projection.
 * `windowRect`: `c(left, top, right, bottom)` of the window. rglvtk sets
   the window's size when it opens (`open3d(windowRect = )`); setting another
   size later gives a warning and keeps the size (the position is stored).
-* `mouseMode`: stored as in rgl (`c(none, left, right, middle, wheel)`,
-  partly by name); rglvtk's mouse navigation is chosen by
-  [rgl.open()]'s `interactor` and does not follow it yet.
+* `mouseMode`: what the mouse does in the current subscene, as in rgl:
+  `c(none, left, right, middle, wheel)`, set whole or partly by name
+  (`par3d(mouseMode = c(left = "zoom"))`); see [mouseMode].
 * `skipRedraw`, `ignoreExtent`: stored; rglvtk does not act on them yet
   (offscreen devices draw only when read anyway).
 * `cex`, `family`, `font`, `useFreeType`: the defaults of [text3d()];

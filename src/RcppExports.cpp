@@ -703,6 +703,105 @@ BEGIN_RCPP
     return rcpp_result_gen;
 END_RCPP
 }
+// rglvtk_mouse_modes
+Rcpp::CharacterVector rglvtk_mouse_modes(int subscene, bool raw);
+RcppExport SEXP _rglvtk_rglvtk_mouse_modes(SEXP subsceneSEXP, SEXP rawSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< int >::type subscene(subsceneSEXP);
+    Rcpp::traits::input_parameter< bool >::type raw(rawSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_mouse_modes(subscene, raw));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_mouse_set_mode
+void rglvtk_mouse_set_mode(int subscene, int button, std::string mode);
+RcppExport SEXP _rglvtk_rglvtk_mouse_set_mode(SEXP subsceneSEXP, SEXP buttonSEXP, SEXP modeSEXP) {
+BEGIN_RCPP
+    Rcpp::traits::input_parameter< int >::type subscene(subsceneSEXP);
+    Rcpp::traits::input_parameter< int >::type button(buttonSEXP);
+    Rcpp::traits::input_parameter< std::string >::type mode(modeSEXP);
+    rglvtk_mouse_set_mode(subscene, button, mode);
+    return R_NilValue;
+END_RCPP
+}
+// rglvtk_mouse_master
+int rglvtk_mouse_master(int subscene);
+RcppExport SEXP _rglvtk_rglvtk_mouse_master(SEXP subsceneSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< int >::type subscene(subsceneSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_mouse_master(subscene));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_mouse_take
+Rcpp::List rglvtk_mouse_take();
+RcppExport SEXP _rglvtk_rglvtk_mouse_take() {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    rcpp_result_gen = Rcpp::wrap(rglvtk_mouse_take());
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_select_state
+Rcpp::List rglvtk_select_state();
+RcppExport SEXP _rglvtk_rglvtk_select_state() {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    rcpp_result_gen = Rcpp::wrap(rglvtk_select_state());
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_select_set_state
+void rglvtk_select_set_state(int state);
+RcppExport SEXP _rglvtk_rglvtk_select_set_state(SEXP stateSEXP) {
+BEGIN_RCPP
+    Rcpp::traits::input_parameter< int >::type state(stateSEXP);
+    rglvtk_select_set_state(state);
+    return R_NilValue;
+END_RCPP
+}
+// rglvtk_shape_vertices
+Rcpp::NumericMatrix rglvtk_shape_vertices(int id);
+RcppExport SEXP _rglvtk_rglvtk_shape_vertices(SEXP idSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< int >::type id(idSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_shape_vertices(id));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_points_in_window
+Rcpp::LogicalVector rglvtk_points_in_window(Rcpp::NumericMatrix m, Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z, Rcpp::NumericVector lo, Rcpp::NumericVector hi);
+RcppExport SEXP _rglvtk_rglvtk_points_in_window(SEXP mSEXP, SEXP xSEXP, SEXP ySEXP, SEXP zSEXP, SEXP loSEXP, SEXP hiSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< Rcpp::NumericMatrix >::type m(mSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type x(xSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type y(ySEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type z(zSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type lo(loSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type hi(hiSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_points_in_window(m, x, y, z, lo, hi));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_window_distances
+Rcpp::NumericVector rglvtk_window_distances(Rcpp::NumericMatrix m, Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z, Rcpp::NumericVector lo, Rcpp::NumericVector hi);
+RcppExport SEXP _rglvtk_rglvtk_window_distances(SEXP mSEXP, SEXP xSEXP, SEXP ySEXP, SEXP zSEXP, SEXP loSEXP, SEXP hiSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< Rcpp::NumericMatrix >::type m(mSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type x(xSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type y(ySEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type z(zSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type lo(loSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type hi(hiSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_window_distances(m, x, y, z, lo, hi));
+    return rcpp_result_gen;
+END_RCPP
+}
 
 static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_init", (DL_FUNC) &_rglvtk_rglvtk_init, 0},
@@ -766,6 +865,15 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_test_drawn_geometry", (DL_FUNC) &_rglvtk_rglvtk_test_drawn_geometry, 7},
     {"_rglvtk_rglvtk_test_fog_factor", (DL_FUNC) &_rglvtk_rglvtk_test_fog_factor, 4},
     {"_rglvtk_rglvtk_test_light_vertex", (DL_FUNC) &_rglvtk_rglvtk_test_light_vertex, 7},
+    {"_rglvtk_rglvtk_mouse_modes", (DL_FUNC) &_rglvtk_rglvtk_mouse_modes, 2},
+    {"_rglvtk_rglvtk_mouse_set_mode", (DL_FUNC) &_rglvtk_rglvtk_mouse_set_mode, 3},
+    {"_rglvtk_rglvtk_mouse_master", (DL_FUNC) &_rglvtk_rglvtk_mouse_master, 1},
+    {"_rglvtk_rglvtk_mouse_take", (DL_FUNC) &_rglvtk_rglvtk_mouse_take, 0},
+    {"_rglvtk_rglvtk_select_state", (DL_FUNC) &_rglvtk_rglvtk_select_state, 0},
+    {"_rglvtk_rglvtk_select_set_state", (DL_FUNC) &_rglvtk_rglvtk_select_set_state, 1},
+    {"_rglvtk_rglvtk_shape_vertices", (DL_FUNC) &_rglvtk_rglvtk_shape_vertices, 1},
+    {"_rglvtk_rglvtk_points_in_window", (DL_FUNC) &_rglvtk_rglvtk_points_in_window, 6},
+    {"_rglvtk_rglvtk_window_distances", (DL_FUNC) &_rglvtk_rglvtk_window_distances, 6},
     {NULL, NULL, 0}
 };
 

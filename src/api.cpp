@@ -13,6 +13,7 @@
 #include "base/Messages.h"
 #include "device/DeviceManager.h"
 #include "device/EventLoop.h"
+#include "device/MouseEvents.h"
 #include "device/Png.h"
 #include "device/TextureCache.h"
 #include "device/XDisplay.h"
@@ -23,7 +24,10 @@
 #include "model/Names.h"
 #include "model/Planes.h"
 #include "model/Primitive.h"
+#include "model/MouseModes.h"
+#include "model/Picking.h"
 #include "model/Scene.h"
+#include "model/ShapeVertices.h"
 #include "model/Spheres.h"
 #include "model/Sprites.h"
 #include "model/Surface.h"
@@ -181,7 +185,30 @@ Rcpp::List pipelineToR(const rglvtk::device::Device::PipelineInfo& p) {
 constexpr int kActivity = 0x52474C;  // "RGL": tags our handler in R's list
 InputHandler* inputHandler = nullptr;
 
-void onInput(void*) { EventLoop::processPending(); }
+// R callbacks of the mouse's "user" mode: the events VTK's processing
+// queued, handed to R's run_mouse_callbacks() once that processing has
+// returned. Evaluated so that no error can jump out of R's input handler;
+// run_mouse_callbacks() turns a callback's error into a warning itself. A
+// callback that handles events (any rglvtk call does) queues more, which
+// the running loop takes: it never re-enters.
+bool runningCallbacks = false;
+
+void runMouseCallbacks() {
+  if (runningCallbacks || !rglvtk::device::MouseEvents::pending()) return;
+  runningCallbacks = true;
+  SEXP name = PROTECT(Rf_mkString("rglvtk"));
+  SEXP ns = PROTECT(R_FindNamespace(name));
+  SEXP call = PROTECT(Rf_lang1(Rf_install("run_mouse_callbacks")));
+  int failed = 0;
+  R_tryEvalSilent(call, ns, &failed);
+  UNPROTECT(3);
+  runningCallbacks = false;
+}
+
+void onInput(void*) {
+  EventLoop::processPending();
+  runMouseCallbacks();
+}
 
 void unwatchFd() {
   if (inputHandler != nullptr) {
@@ -1181,4 +1208,140 @@ Rcpp::NumericVector rglvtk_test_light_vertex(Rcpp::NumericVector normal,
                                     {towardsViewer[0], towardsViewer[1], towardsViewer[2]},
                                     {base[0], base[1], base[2], base[3]}, material, eyeLights);
   return Rcpp::NumericVector::create(c.r, c.g, c.b, c.a);
+}
+
+// --- mouse modes, callbacks and selection (R/mouse.R, R/picking.R) ---------
+
+// [[Rcpp::export(rng = false)]]
+Rcpp::CharacterVector rglvtk_mouse_modes(int subscene, bool raw) {
+  PendingEvents drain;
+  rglvtk::device::Device& d = manager().currentDevice();
+  if (d.scene().findSubscene(subscene) == nullptr) {
+    throw std::invalid_argument("'subscene' " + std::to_string(subscene) + " is not a subscene");
+  }
+  const rglvtk::model::MouseModes modes = d.mouseModes(subscene);
+  Rcpp::CharacterVector out(rglvtk::model::kMouseButtons);
+  for (int b = 0; b < rglvtk::model::kMouseButtons; ++b) {
+    const rglvtk::model::MouseMode m = modes[static_cast<std::size_t>(b)];
+    out[b] = raw && m == rglvtk::model::MouseMode::Navigate
+                 ? std::string("navigate")
+                 : rglvtk::model::mouseModeName(m, b);
+  }
+  return out;
+}
+
+// `mode` "navigate" gives the button back to the device's own navigation.
+// [[Rcpp::export(rng = false)]]
+void rglvtk_mouse_set_mode(int subscene, int button, std::string mode) {
+  PendingEvents drain;
+  const rglvtk::model::MouseMode m = mode == "navigate" ? rglvtk::model::MouseMode::Navigate
+                                                        : rglvtk::model::parseMouseMode(mode);
+  manager().currentDevice().setMouseMode(subscene, button, m);
+}
+
+// [[Rcpp::export(rng = false)]]
+int rglvtk_mouse_master(int subscene) {
+  PendingEvents drain;
+  return manager().currentDevice().mouseMaster(subscene);
+}
+
+// Handles the queued X events and returns the "user" mode events they
+// produced (the R loops of rgl.select() and identify3d() run them).
+// [[Rcpp::export(rng = false)]]
+Rcpp::List rglvtk_mouse_take() {
+  EventLoop::processPending();
+  const std::vector<rglvtk::device::MouseEvent> events = rglvtk::device::MouseEvents::take();
+  const R_xlen_t n = static_cast<R_xlen_t>(events.size());
+  Rcpp::IntegerVector dev(n), sub(n), button(n), x(n), y(n), dir(n);
+  Rcpp::CharacterVector kind(n);
+  static const char* kinds[] = {"begin", "update", "end", "wheel"};
+  for (R_xlen_t i = 0; i < n; ++i) {
+    const rglvtk::device::MouseEvent& e = events[static_cast<std::size_t>(i)];
+    dev[i] = e.device;
+    sub[i] = e.subscene;
+    button[i] = e.button;
+    kind[i] = kinds[static_cast<int>(e.kind)];
+    x[i] = e.x;
+    y[i] = e.y;
+    dir[i] = e.direction;
+  }
+  return Rcpp::List::create(Rcpp::Named("dev") = dev, Rcpp::Named("subscene") = sub,
+                            Rcpp::Named("button") = button, Rcpp::Named("kind") = kind,
+                            Rcpp::Named("x") = x, Rcpp::Named("y") = y,
+                            Rcpp::Named("direction") = dir);
+}
+
+// [[Rcpp::export(rng = false)]]
+Rcpp::List rglvtk_select_state() {
+  EventLoop::processPending();
+  const rglvtk::device::Device::Selection& s = manager().currentDevice().selection();
+  return Rcpp::List::create(
+      Rcpp::Named("state") = s.state, Rcpp::Named("subscene") = s.subscene,
+      Rcpp::Named("rect") = Rcpp::NumericVector(s.rect.begin(), s.rect.end()));
+}
+
+// [[Rcpp::export(rng = false)]]
+void rglvtk_select_set_state(int state) {
+  PendingEvents drain;
+  if (state < 1 || state > 4) throw std::invalid_argument("a selection state is 1 to 4");
+  manager().currentDevice().setSelectionState(state);
+}
+
+// The points picking tests for shape `id` (model/ShapeVertices.h), n x 3.
+// [[Rcpp::export(rng = false)]]
+Rcpp::NumericMatrix rglvtk_shape_vertices(int id) {
+  PendingEvents drain;
+  const rglvtk::model::Shape* shape = rglvtk::model::findShape(manager().currentDevice().scene(), id);
+  if (shape == nullptr) throw std::invalid_argument("'id' " + std::to_string(id) + " is not a shape");
+  const std::vector<double> xyz = rglvtk::model::shapeVertices(*shape);
+  const int n = static_cast<int>(xyz.size() / 3);
+  Rcpp::NumericMatrix out(n, 3);
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < 3; ++k) out(i, k) = xyz[static_cast<std::size_t>(3 * i + k)];
+  }
+  return out;
+}
+
+namespace {
+
+rglvtk::model::Matrix4 toMatrix4(const Rcpp::NumericMatrix& m) {
+  if (m.nrow() != 4 || m.ncol() != 4) throw std::invalid_argument("a projection is 4 x 4");
+  rglvtk::model::Matrix4 out;
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) out.at(r, c) = m(r, c);
+  }
+  return out;
+}
+
+void requireWindowArgs(const Rcpp::NumericVector& x, const Rcpp::NumericVector& y,
+                       const Rcpp::NumericVector& z, const Rcpp::NumericVector& lo,
+                       const Rcpp::NumericVector& hi) {
+  requireSameLength({x.size(), y.size(), z.size()}, "x, y and z");
+  if (lo.size() != 2 || hi.size() != 2) throw std::invalid_argument("lo and hi are 2 numbers");
+}
+
+}  // namespace
+
+// [[Rcpp::export(rng = false)]]
+Rcpp::LogicalVector rglvtk_points_in_window(Rcpp::NumericMatrix m, Rcpp::NumericVector x,
+                                            Rcpp::NumericVector y, Rcpp::NumericVector z,
+                                            Rcpp::NumericVector lo, Rcpp::NumericVector hi) {
+  requireWindowArgs(x, y, z, lo, hi);
+  Rcpp::LogicalVector out(x.size());
+  rglvtk::model::pointsInWindow(toMatrix4(m), x.begin(), y.begin(), z.begin(),
+                                static_cast<std::size_t>(x.size()), lo.begin(), hi.begin(),
+                                out.begin());
+  return out;
+}
+
+// [[Rcpp::export(rng = false)]]
+Rcpp::NumericVector rglvtk_window_distances(Rcpp::NumericMatrix m, Rcpp::NumericVector x,
+                                            Rcpp::NumericVector y, Rcpp::NumericVector z,
+                                            Rcpp::NumericVector lo, Rcpp::NumericVector hi) {
+  requireWindowArgs(x, y, z, lo, hi);
+  Rcpp::NumericVector out(x.size());
+  rglvtk::model::windowDistances(toMatrix4(m), x.begin(), y.begin(), z.begin(),
+                                 static_cast<std::size_t>(x.size()), lo.begin(), hi.begin(),
+                                 out.begin());
+  return out;
 }

@@ -9,6 +9,7 @@
 #include "base/Memory.h"
 #include "base/Messages.h"
 #include "device/AtomicFile.h"
+#include "device/MouseEvents.h"
 #include "device/Png.h"
 #include "device/Supersampling.h"
 #include "vtk/CameraMatrices.h"
@@ -53,6 +54,43 @@ Device::Device(int id, std::shared_ptr<XDisplay> display, int width, int height,
       navigated(id, model::viewpointForPose(vp, scene_.framingBoundsOf(id), r.width, r.height,
                                             pose));
     };
+    nav.modeOf = [this](int id, int button) {
+      return mouseModes(id)[static_cast<std::size_t>(button)];
+    };
+    nav.pixelViewport = [this](int id) {
+      int w = 0, h = 0;
+      window_.size(w, h);
+      if (scene_.findSubscene(id) == nullptr) return model::PixelRect{0, 0, std::max(w, 1), std::max(h, 1)};
+      return scene_.pixelViewport(id, w, h);
+    };
+    nav.userEvent = [this](int id, int button, int kind, int x, int y, int direction) {
+      MouseEvent e;
+      e.device = id_;
+      e.subscene = id;
+      e.button = button;
+      e.kind = static_cast<MouseEvent::Kind>(kind);
+      e.x = x;
+      e.y = y;
+      e.direction = direction;
+      MouseEvents::push(e);
+    };
+    nav.selection = [this](int id, int kind, double x, double y) {
+      if (kind == 3) {
+        selection_.state = 4;  // Escape
+        return;
+      }
+      if (selection_.state == 4) return;  // aborted until rgl.select() resets it
+      if (kind == 0) {
+        selection_.subscene = id;
+        selection_.rect = {x, y, x, y};
+        selection_.state = 2;
+      } else if (kind == 1 && selection_.state == 2) {
+        selection_.rect[2] = x;
+        selection_.rect[3] = y;
+      } else if (kind == 2 && selection_.state == 2) {
+        selection_.state = 3;
+      }
+    };
     interactor_ = std::make_unique<vtk::WindowInteractor>(window_, interactor, renderer_,
                                                           std::move(nav));
     display_->requestCloseMessages(window_.xWindow());
@@ -60,7 +98,39 @@ Device::Device(int id, std::shared_ptr<XDisplay> display, int width, int height,
   changed();
 }
 
-Device::~Device() = default;
+Device::~Device() { MouseEvents::dropDevice(id_); }
+
+int Device::mouseMaster(int id) const {
+  const model::Subscene* s = scene_.findSubscene(id);
+  while (s != nullptr && s->parent() != 0 &&
+         s->embeddings().mouse == model::Embedding::Inherit) {
+    s = scene_.findSubscene(s->parent());
+  }
+  return s == nullptr ? 0 : s->id();
+}
+
+model::MouseModes Device::mouseModes(int id) const {
+  auto found = mouseModes_.find(mouseMaster(id));
+  if (found == mouseModes_.end()) found = mouseModes_.find(scene_.rootId());
+  if (found != mouseModes_.end()) return found->second;
+  model::MouseModes navigate;
+  navigate.fill(model::MouseMode::Navigate);
+  return navigate;
+}
+
+void Device::setMouseMode(int id, int button, model::MouseMode mode) {
+  if (scene_.findSubscene(id) == nullptr) {
+    throw std::invalid_argument("subscene " + std::to_string(id) + " is not in device " +
+                                std::to_string(id_));
+  }
+  if (button < 0 || button >= model::kMouseButtons) {
+    throw std::invalid_argument("'button' must be 0 to 4");
+  }
+  const int master = mouseMaster(id);
+  model::MouseModes modes = mouseModes(master);
+  modes[static_cast<std::size_t>(button)] = mode;
+  mouseModes_[master] = modes;
+}
 
 Device::ReleaseOnClose::~ReleaseOnClose() { releaseFreeMemory(); }
 

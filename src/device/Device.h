@@ -1,10 +1,12 @@
 #pragma once
 #include <array>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "device/XDisplay.h"
+#include "model/MouseModes.h"
 #include "model/Projection.h"
 #include "model/Quality.h"
 #include "model/Scene.h"
@@ -79,6 +81,24 @@ class Device {
   void postscript(const std::string& path, vtk::VectorFormat format, bool text);
   // Raises a shown window above the others; nothing for offscreen devices.
   void bringToTop();
+  // --- rgl's mouse modes and selection (par3d("mouseMode"), rgl.select()) --
+  // The subscene whose mouse handlers `id` uses: up its "inherit" mouse
+  // embeddings, as rgl does.
+  int mouseMaster(int id) const;
+  // The modes subscene `id` uses: its master's, else the root's, else the
+  // device's own navigation for every button.
+  model::MouseModes mouseModes(int id) const;
+  // Sets the master's mode of one button (0 to 4). Throws for an unknown id.
+  void setMouseMode(int id, int button, model::MouseMode mode);
+  // rgl's selection states: 1 none, 2 dragging, 3 done, 4 aborted.
+  struct Selection {
+    int state = 1;
+    int subscene = 0;
+    std::array<double, 4> rect{0, 0, 0, 0};  // x0, y0, x1, y1: viewport fractions
+  };
+  const Selection& selection() const { return selection_; }
+  void setSelectionState(int state) { selection_.state = state; }
+
   // VTK's camera matrices, row-major (for tests against projection()).
   void vtkCameraMatrices(std::array<double, 16>& model, std::array<double, 16>& proj);
 
@@ -112,6 +132,9 @@ class Device {
   bool frameCurrent_ = false;
   // The last warning about a reduced supersampling factor, not repeated.
   std::string ssaaWarning_;
+  // Mouse modes by master subscene id; a subscene without an entry uses the root's.
+  std::map<int, model::MouseModes> mouseModes_;
+  Selection selection_;
 };
 
 }  // namespace device

@@ -1,6 +1,7 @@
 #include "vtk/WindowInteractor.h"
 
 #include <stdexcept>
+#include <string>
 
 #include <X11/Xlib.h>  // before VTK's X interactor header, which uses XEvent
 
@@ -16,6 +17,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkXRenderWindowInteractor.h>
 
+#include "vtk/MouseModeHandler.h"
 #include "vtk/NavigationStyle.h"
 #include "base/Messages.h"
 #include "vtk/RenderWindow.h"
@@ -29,8 +31,34 @@ struct WindowInteractor::Impl {
   vtkSmartPointer<vtkInteractorStyle> style;
   vtkNew<vtkCallbackCommand> ignoreExit;
   vtkNew<vtkCallbackCommand> cameraMoved;
+  vtkNew<vtkCallbackCommand> mouseModes;
   const SceneRenderer* renderers = nullptr;
   Navigation navigation;
+  std::unique_ptr<MouseModeHandler> handler;
+
+  // An input event, for rgl's mouse modes first: true when they took it.
+  bool modeEvent(unsigned long event) {
+    const int* p = interactor->GetEventPosition();
+    const int x = p[0], y = p[1];
+    switch (event) {
+      case vtkCommand::LeftButtonPressEvent: return handler->press(1, x, y);
+      case vtkCommand::RightButtonPressEvent: return handler->press(2, x, y);
+      case vtkCommand::MiddleButtonPressEvent: return handler->press(3, x, y);
+      case vtkCommand::LeftButtonReleaseEvent: return handler->release(1, x, y);
+      case vtkCommand::RightButtonReleaseEvent: return handler->release(2, x, y);
+      case vtkCommand::MiddleButtonReleaseEvent: return handler->release(3, x, y);
+      case vtkCommand::MouseMoveEvent: return handler->move(x, y);
+      case vtkCommand::MouseWheelForwardEvent: return handler->wheel(true, x, y);
+      case vtkCommand::MouseWheelBackwardEvent: return handler->wheel(false, x, y);
+      case vtkCommand::KeyPressEvent: {
+        const char* key = interactor->GetKeySym();
+        if (key != nullptr && std::string(key) == "Escape") handler->escape();
+        return false;
+      }
+      default:
+        return false;
+    }
+  }
 
   // After a step of one of VTK's styles: its camera back into the model.
   void writeBack() {
@@ -88,6 +116,32 @@ WindowInteractor::WindowInteractor(RenderWindow& window, const std::string& styl
   impl_->interactor = vtkSmartPointer<vtkXRenderWindowInteractor>::New();
   impl_->interactor->SetRenderWindow(window.vtkWindow());
   impl_->interactor->SetInteractorStyle(impl_->style);
+  // rgl's mouse modes observe the interactor before the style does (a
+  // higher priority) and abort the events they take.
+  impl_->handler = std::make_unique<MouseModeHandler>(impl_->navigation);
+  impl_->mouseModes->SetClientData(impl_.get());
+  impl_->mouseModes->SetCallback([](vtkObject*, unsigned long event, void* self, void*) {
+    Impl* impl = static_cast<Impl*>(self);
+    impl->mouseModes->SetAbortFlag(0);
+    // Inside VTK's event dispatch: nothing may escape.
+    try {
+      if (impl->modeEvent(event)) impl->mouseModes->SetAbortFlag(1);
+    } catch (const std::exception& e) {
+      pushMessage(std::string("mouse mode failed: ") + e.what());
+      impl->mouseModes->SetAbortFlag(1);
+    } catch (...) {
+      pushMessage("mouse mode failed");
+      impl->mouseModes->SetAbortFlag(1);
+    }
+  });
+  for (unsigned long event :
+       {vtkCommand::LeftButtonPressEvent, vtkCommand::RightButtonPressEvent,
+        vtkCommand::MiddleButtonPressEvent, vtkCommand::LeftButtonReleaseEvent,
+        vtkCommand::RightButtonReleaseEvent, vtkCommand::MiddleButtonReleaseEvent,
+        vtkCommand::MouseMoveEvent, vtkCommand::MouseWheelForwardEvent,
+        vtkCommand::MouseWheelBackwardEvent, vtkCommand::KeyPressEvent}) {
+    impl_->interactor->AddObserver(event, impl_->mouseModes, 10.0f);
+  }
   // 'q' and 'e' in VTK's styles ask the interactor to end the application;
   // a device ends only through rgl.close() or the window's close button.
   impl_->interactor->AddObserver(vtkCommand::ExitEvent, impl_->ignoreExit);
@@ -96,6 +150,7 @@ WindowInteractor::WindowInteractor(RenderWindow& window, const std::string& styl
 
 WindowInteractor::~WindowInteractor() {
   if (impl_ && impl_->interactor) {
+    impl_->interactor->RemoveObserver(impl_->mouseModes);
     impl_->interactor->SetInteractorStyle(nullptr);
     impl_->interactor->SetRenderWindow(nullptr);
   }
