@@ -78,10 +78,10 @@ void MouseModeHandler::begin(int id, int button, MouseMode mode, int x, int y) {
     drag_.startY = drag_.lastY = p.y;
     drag_.start = nav_.viewpoint(id);
   } else if (mode == MouseMode::Selecting) {
-    if (nav_.selection) {
-      nav_.selection(id, 0, static_cast<double>(p.x) / p.width,
-                     static_cast<double>(p.y) / p.height);
-    }
+    bandX_ = static_cast<double>(p.x) / p.width;
+    bandY_ = static_cast<double>(p.y) / p.height;
+    if (nav_.selection) nav_.selection(id, 0, bandX_, bandY_);
+    if (band) band(id, true, bandX_, bandY_, bandX_, bandY_);
   } else if (mode == MouseMode::User) {
     if (nav_.userEvent) nav_.userEvent(id, button, kUserBegin, p.x, p.height - p.y, 0);
   }
@@ -92,10 +92,10 @@ void MouseModeHandler::update(int x, int y) {
   if (movesCamera(mode_)) {
     apply(target_, model::dragTo(drag_, nav_.viewpoint(target_), p.x, p.y));
   } else if (mode_ == MouseMode::Selecting) {
-    if (nav_.selection) {
-      nav_.selection(target_, 1, static_cast<double>(p.x) / p.width,
-                     static_cast<double>(p.y) / p.height);
-    }
+    const double fx = static_cast<double>(p.x) / p.width;
+    const double fy = static_cast<double>(p.y) / p.height;
+    if (nav_.selection) nav_.selection(target_, 1, fx, fy);
+    if (band) band(target_, true, bandX_, bandY_, fx, fy);
   } else if (mode_ == MouseMode::User) {
     if (nav_.userEvent) nav_.userEvent(target_, button_, kUserUpdate, p.x, p.height - p.y, 0);
   }
@@ -104,6 +104,7 @@ void MouseModeHandler::update(int x, int y) {
 void MouseModeHandler::end() {
   if (mode_ == MouseMode::Selecting) {
     if (nav_.selection) nav_.selection(target_, 2, 0.0, 0.0);
+    if (band) band(target_, false, 0, 0, 0, 0);
   } else if (mode_ == MouseMode::User) {
     if (nav_.userEvent) nav_.userEvent(target_, button_, kUserEnd, 0, 0, 0);
   }
@@ -173,6 +174,7 @@ bool MouseModeHandler::wheel(bool away, int x, int y) {
 void MouseModeHandler::escape() {
   if (nav_.selection) nav_.selection(target_, 3, 0.0, 0.0);
   if (mode_ == MouseMode::Selecting) {
+    if (band) band(target_, false, 0, 0, 0, 0);
     button_ = 0;
     target_ = 0;
     mode_ = MouseMode::Nothing;

@@ -1,4 +1,6 @@
 #pragma once
+#include <functional>
+
 #include "model/MouseModes.h"
 #include "vtk/WindowInteractor.h"
 
@@ -13,6 +15,10 @@ namespace vtk {
 class MouseModeHandler {
  public:
   explicit MouseModeHandler(const Navigation& navigation) : nav_(navigation) {}
+
+  // Draws (show) or removes the selection rectangle of subscene `id`, in
+  // fractions of its viewport; set by the interactor.
+  std::function<void(int id, bool show, double x0, double y0, double x1, double y1)> band;
 
   bool press(int button, int x, int y);
   bool release(int button, int x, int y);
@@ -41,6 +47,9 @@ class MouseModeHandler {
   int target_ = 0;
   model::MouseMode mode_ = model::MouseMode::Nothing;
   model::CameraDrag drag_;
+  // Where the selection rectangle began (viewport fractions).
+  double bandX_ = 0.0;
+  double bandY_ = 0.0;
   // The subscene whose no-button "user" callbacks have begun.
   int hover_ = 0;
 };

@@ -19,6 +19,7 @@
 
 #include "vtk/MouseModeHandler.h"
 #include "vtk/NavigationStyle.h"
+#include "vtk/SelectionBand.h"
 #include "base/Messages.h"
 #include "vtk/RenderWindow.h"
 #include "vtk/SceneRenderer.h"
@@ -35,6 +36,7 @@ struct WindowInteractor::Impl {
   const SceneRenderer* renderers = nullptr;
   Navigation navigation;
   std::unique_ptr<MouseModeHandler> handler;
+  SelectionBand band;
 
   // An input event, for rgl's mouse modes first: true when they took it.
   bool modeEvent(unsigned long event) {
@@ -119,6 +121,16 @@ WindowInteractor::WindowInteractor(RenderWindow& window, const std::string& styl
   // rgl's mouse modes observe the interactor before the style does (a
   // higher priority) and abort the events they take.
   impl_->handler = std::make_unique<MouseModeHandler>(impl_->navigation);
+  Impl* self = impl_.get();
+  impl_->handler->band = [self](int id, bool show, double x0, double y0, double x1, double y1) {
+    if (show) {
+      self->band.show(self->renderers->rendererOf(id), x0, y0, x1, y1);
+    } else {
+      self->band.hide();
+    }
+    // Nothing in the scene changed: the window is drawn again as it is.
+    self->interactor->Render();
+  };
   impl_->mouseModes->SetClientData(impl_.get());
   impl_->mouseModes->SetCallback([](vtkObject*, unsigned long event, void* self, void*) {
     Impl* impl = static_cast<Impl*>(self);

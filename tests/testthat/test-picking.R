@@ -124,6 +124,14 @@ test_that("dragging a rectangle selects exactly the points in it; identify3d() p
     "cat('none near', length(identify3d(x, y, z, tolerance = 1)), '\\n')",
     "system(sprintf('(sleep 0.5; xdotool mousemove --window %s 100 100 mousedown 1 key Escape mouseup 1) &', win))",
     "cat('escape', is.null(select3d()), '\\n')",
+    # While a selection is dragged, rgl's grey rectangle outlines it.
+    "system(sprintf(paste('(sleep 0.6; xdotool mousemove --window %1$s 50 60 mousedown 1',",
+    "  'mousemove --window %1$s 150 150 mousemove --window %1$s 250 240; sleep 1.5; xdotool mouseup 1) &'), win))",
+    "clear3d(); par3d(mouseMode = c(left = 'selecting')); for (i in 1:30) { Sys.sleep(0.05); rgl.cur() }",
+    "grey <- which(abs(rgl.pixels('red') - 0.5) < 0.05, arr.ind = TRUE)",
+    "cat('band', range(grey[, 1]), range(grey[, 2]), nrow(grey) > 600, '\\n')",
+    "Sys.sleep(1.5); for (i in 1:10) { Sys.sleep(0.05); rgl.cur() }",
+    "cat('band gone', sum(abs(rgl.pixels('red') - 0.5) < 0.05), '\\n')",
     "cat('alive\\n')"
   ), env = paste0("DISPLAY=", user$display))
   expect_identical(res$status, 0L, info = res$output)
@@ -135,5 +143,7 @@ test_that("dragging a rectangle selects exactly the points in it; identify3d() p
   expect_match(out, "identify3d 7 labels 2", info = out)
   expect_match(out, "none near 0", info = out)
   expect_match(out, "escape TRUE", info = out)
+  expect_match(out, "band 50 250 60 240 TRUE", info = out)
+  expect_match(out, "band gone 0", info = out)
   expect_match(out, "alive", info = out)
 })
