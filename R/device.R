@@ -57,6 +57,7 @@
 #'   reports it), or one of VTK's camera styles `"trackball"`, `"joystick"`,
 #'   `"terrain"` (these move the camera directly, and the next change of the
 #'   scene frames it from the viewpoint again). Offscreen devices have none.
+#'   `par3d(mouseMode = )` gives buttons rgl's modes instead ([mouseMode]).
 #' @param quality A preset of [rgl.quality()] (`"draft"`, `"default"`,
 #'   `"best"`) or a list of settings.
 #' @param which Id of an open device.

@@ -37,7 +37,8 @@ default, the thesis's: left drag turns the viewpoint -- horizontally
 right drag and the wheel zoom; it edits the viewpoint, so [rgl.scene()]
 reports it), or one of VTK's camera styles `"trackball"`, `"joystick"`,
 `"terrain"` (these move the camera directly, and the next change of the
-scene frames it from the viewpoint again). Offscreen devices have none.}
+scene frames it from the viewpoint again). Offscreen devices have none.
+`par3d(mouseMode = )` gives buttons rgl's modes instead ([mouseMode]).}
 
 \item{quality}{A preset of [rgl.quality()] (`"draft"`, `"default"`,
 `"best"`) or a list of settings.}
