@@ -164,3 +164,41 @@ test_that("callbacks see begin, update, end from R's event loop; errors become w
   expect_match(out, "after error begin 100 120", info = out)
   expect_match(out, "alive", info = out)
 })
+
+test_that("rgl modes and the device's own navigation share a window, per button", {
+  skip_if_not(nzchar(Sys.which("xdotool")), "xdotool is not installed")
+  user <- local_user_display()
+  res <- run_r(c(window_code("rgl.open(300, 300, offscreen = FALSE)"),
+    "rgl.viewpoint(fov = 60); points3d(rnorm(50), rnorm(50), rnorm(50))",
+    # the thesis's left drag: 60 of 300 px turns theta by 36 degrees
+    "drag(1, c(100, 150), c(160, 150)); show('thesis', rgl.scene()$viewpoint$theta)",
+    # an rgl mode on the middle button only; the left keeps the thesis's drag
+    "par3d(mouseMode = c(middle = 'fov')); drag(2, c(150, 150), c(150, 120))",
+    "drag(1, c(100, 150), c(160, 150))",
+    "show('mixed', rgl.scene()$viewpoint$fov, rgl.scene()$viewpoint$theta)",
+    # subscenes sharing the mouse move together
+    "rgl.close(); open3d(windowRect = c(0, 0, 300, 300), offscreen = FALSE)",
+    "win <- format(rglvtk:::rglvtk_device_info()$window, scientific = FALSE)",
+    "cells <- mfrow3d(1, 2, sharedMouse = TRUE)",
+    "points3d(rnorm(9), rnorm(9), rnorm(9)); next3d(); points3d(rnorm(9), rnorm(9), rnorm(9))",
+    "drag(3, c(225, 150), c(225, 120))",
+    "z <- sapply(cells, function(i) par3d('zoom', subscene = i)); show('shared', round(z, 3))",
+    # a VTK style keeps its own buttons; a 'user' button is taken from it
+    "close3d(); rgl.open(300, 300, offscreen = FALSE, interactor = 'trackball')",
+    "win <- format(rglvtk:::rglvtk_device_info()$window, scientific = FALSE)",
+    "points3d(rnorm(50), rnorm(50), rnorm(50)); cam <- function() unlist(rgl.projection()[1:2])",
+    "before <- cam()",
+    "hits <- 0; rgl.setMouseCallbacks(1, begin = function(x, y) hits <<- hits + 1)",
+    "drag(1, c(100, 150), c(180, 150))",
+    "show('vtk user', hits, max(abs(cam() - before)) < 1e-12)",
+    "drag(3, c(150, 150), c(150, 100))",
+    "show('vtk right', max(abs(cam() - before)) > 1e-6)"
+  ), env = paste0("DISPLAY=", user$display))
+  expect_identical(res$status, 0L, info = res$output)
+  out <- res$output
+  expect_match(out, "thesis -36", info = out)
+  expect_match(out, "mixed 42 -72", info = out)  # 60 - 18 (rgl's fov); the thesis's turn again
+  expect_match(out, "shared 1.822 1.822", info = out)
+  expect_match(out, "vtk user 1 TRUE", info = out)
+  expect_match(out, "vtk right TRUE", info = out)
+})
