@@ -17,8 +17,10 @@ it (`mfrow3d(sharedMouse = TRUE)`) follow:
 * `"trackball"`: turns the scene like a ball under the pointer.
 * `"xAxis"`, `"yAxis"`, `"zAxis"`: turn it about that axis of the data,
   by horizontal motion.
-* `"polar"`: moves the viewer in azimuth and elevation (rgl's polar
-  coordinates; like rgl, it replaces the user matrix by that view).
+* `"polar"`: turns the scene in azimuth and elevation about the data's
+  own axes, as rgl 1.0.1 does: each subscene keeps a polar position
+  (from 0, 0) that drags move on, and the user matrix is the one without
+  it times `rot(phi, x) %*% rot(-theta, y)` of that position.
 * `"zoom"`: dragging up zooms out, down zooms in (`par3d("zoom")`
   changes by a factor `exp(0.02)` a pixel).
 * `"fov"`: dragging up narrows the field of view, 180 degrees for the

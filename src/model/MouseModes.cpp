@@ -156,15 +156,20 @@ Viewpoint dragTo(CameraDrag& drag, const Viewpoint& current, int x, int y) {
       break;
     }
     case MouseMode::Polar: {
-      // rgl's polar mode places the viewer at polar coordinates and drops
-      // the user matrix: the scene is seen from (theta, phi) alone.
+      // rgl 1.0.1 (as measured under xdotool): the rotation is the one
+      // without the polar part, times the polar rotation orbit(theta, phi)
+      // on the right -- in the data's frame -- with the polar position moved
+      // by the pointer's polar angles (azimuth against the drag, elevation
+      // with it).
       double t0 = 0, p0 = 0, t1 = 0, p1 = 0;
       polarOf(w, h, drag.startX, drag.startY, t0, p0);
       polarOf(w, h, x, y, t1, p1);
+      drag.polarThetaNow = drag.polarTheta - (t1 - t0);
+      drag.polarPhiNow = std::clamp(drag.polarPhi + (p1 - p0), -90.0, 90.0);
       vp = drag.start;
-      vp.theta = drag.start.theta - (t1 - t0);
-      vp.phi = std::clamp(drag.start.phi - (p1 - p0), -90.0, 90.0);
-      vp.userMatrix = Matrix4::identity();
+      const Matrix4 base =
+          multiply(fullRotation(vp), transposed3(orbit(drag.polarTheta, drag.polarPhi)));
+      setFullRotation(vp, multiply(base, orbit(drag.polarThetaNow, drag.polarPhiNow)));
       break;
     }
     case MouseMode::Zoom: {

@@ -50,6 +50,12 @@ struct CameraDrag {
   int lastX = 0;
   int lastY = 0;
   Viewpoint start;
+  // "polar": rgl keeps a polar position per subscene (from (0, 0)), which
+  // each drag moves on from; the handler passes it in and keeps the result.
+  double polarTheta = 0.0;
+  double polarPhi = 0.0;
+  double polarThetaNow = 0.0;
+  double polarPhiNow = 0.0;
 };
 
 // The viewpoint `current` after the pointer of `drag` moved to (x, y);

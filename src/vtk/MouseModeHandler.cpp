@@ -77,6 +77,9 @@ void MouseModeHandler::begin(int id, int button, MouseMode mode, int x, int y) {
     drag_.startX = drag_.lastX = p.x;
     drag_.startY = drag_.lastY = p.y;
     drag_.start = nav_.viewpoint(id);
+    const auto& pos = polar_[id];
+    drag_.polarTheta = drag_.polarThetaNow = pos.first;
+    drag_.polarPhi = drag_.polarPhiNow = pos.second;
   } else if (mode == MouseMode::Selecting) {
     bandX_ = static_cast<double>(p.x) / p.width;
     bandY_ = static_cast<double>(p.y) / p.height;
@@ -102,6 +105,7 @@ void MouseModeHandler::update(int x, int y) {
 }
 
 void MouseModeHandler::end() {
+  if (mode_ == MouseMode::Polar) polar_[target_] = {drag_.polarThetaNow, drag_.polarPhiNow};
   if (mode_ == MouseMode::Selecting) {
     if (nav_.selection) nav_.selection(target_, 2, 0.0, 0.0);
     if (band) band(target_, false, 0, 0, 0, 0);

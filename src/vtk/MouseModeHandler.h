@@ -1,5 +1,7 @@
 #pragma once
 #include <functional>
+#include <map>
+#include <utility>
 
 #include "model/MouseModes.h"
 #include "vtk/WindowInteractor.h"
@@ -50,6 +52,8 @@ class MouseModeHandler {
   // Where the selection rectangle began (viewport fractions).
   double bandX_ = 0.0;
   double bandY_ = 0.0;
+  // rgl's polar position (theta, phi) of each subscene, from (0, 0).
+  std::map<int, std::pair<double, double>> polar_;
   // The subscene whose no-button "user" callbacks have begun.
   int hover_ = 0;
 };

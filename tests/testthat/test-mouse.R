@@ -95,10 +95,13 @@ test_that("each mouse mode changes the camera as rgl's does", {
     "m <- par3d('userMatrix'); show('zAxis', round(c(m[2, 1], m[3, 3]), 3))",
     "par3d(userMatrix = diag(4), mouseMode = c(left = 'xAxis')); drag(1, c(150, 150), c(200, 150))",
     "m <- par3d('userMatrix'); show('xAxis', round(c(m[3, 2], m[1, 1]), 3))",
-    # polar: 50 px right is asin(1/3) of azimuth; rgl drops the user matrix.
-    "par3d(userMatrix = r3dDefaults$userMatrix, mouseMode = c(left = 'polar'))",
-    "drag(1, c(150, 150), c(200, 150)); v <- rgl.scene()$viewpoint",
-    "show('polar', round(v$theta, 2), round(v$phi, 2), isTRUE(all.equal(v$userMatrix, diag(4))))",
+    # polar: 50 px right is asin(1/3) of azimuth, then 50 px up as much of
+    # elevation, each on the right of the user matrix (measured in rgl 1.0.1).
+    "U <- r3dDefaults$userMatrix; a <- asin(1/3) * 180 / pi; orbit <- rglvtk:::orbit_matrix",
+    "par3d(userMatrix = U, mouseMode = c(left = 'polar'))",
+    "drag(1, c(150, 150), c(200, 150)); m1 <- par3d('userMatrix')",
+    "drag(1, c(150, 150), c(150, 100)); m2 <- par3d('userMatrix')",
+    "show('polar', max(abs(m1 - U %*% orbit(-a, 0))) < 1e-6, max(abs(m2 - U %*% orbit(-a, a))) < 1e-6)",
     # none: nothing moves; a non-interactive view takes no input.
     "par3d(mouseMode = c(left = 'none')); u <- par3d('userMatrix'); drag(1, c(100, 100), c(250, 200))",
     "show('none', isTRUE(all.equal(u, par3d('userMatrix'))))",
@@ -116,7 +119,7 @@ test_that("each mouse mode changes the camera as rgl's does", {
   expect_match(out, "push 0.9524", info = out)
   expect_match(out, "zAxis 0.354 1", info = out)
   expect_match(out, "xAxis 0.354 1", info = out)
-  expect_match(out, "polar -19.47 0 TRUE", info = out)
+  expect_match(out, "polar TRUE TRUE", info = out)
   expect_match(out, "none TRUE", info = out)
   expect_match(out, "fixed TRUE", info = out)
   expect_match(out, "alive", info = out)

@@ -108,6 +108,8 @@ test_that("dragging a rectangle selects exactly the points in it; identify3d() p
     "id <- points3d(x, y, z)",
     "w <- rgl.user2window(x, y, z); px <- w[, 1] * 300; py <- (1 - w[, 2]) * 300",
     "inside <- which(px > 60 & px < 190 & py > 80 & py < 220)",
+    "later(3, c(20, 20), c(200, 180)); r <- rgl.select('right')",
+    "cat('rect', round(r * 300, 3), '\\n')",
     "later(1, c(60, 80), c(190, 220)); f <- select3d()",
     "cat('select3d', identical(which(f(x, y, z)), inside), length(inside), '\\n')",
     "view3d(theta = 30, phi = 10)",
@@ -136,6 +138,8 @@ test_that("dragging a rectangle selects exactly the points in it; identify3d() p
   ), env = paste0("DISPLAY=", user$display))
   expect_identical(res$status, 0L, info = res$output)
   out <- res$output
+  # rgl 1.0.1 gives the same corners for this drag: from the bottom left, in fractions.
+  expect_match(out, "rect 20 280 200 120", info = out)
   expect_match(out, "select3d TRUE [1-9]", info = out)
   expect_match(out, "fixed region TRUE", info = out)
   expect_match(out, "selectpoints3d TRUE TRUE", info = out)
