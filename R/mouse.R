@@ -97,9 +97,10 @@ get_callbacks <- function(dev, subscene, button) {
 #' `rotate` run `begin`, `update`, `end` for each click.
 #'
 #' The functions run from R's event loop -- while R waits at the prompt, in
-#' [Sys.sleep()], or in the waiting loops of [select3d()] and [identify3d()]
-#' -- never from inside VTK's event processing, so they may call any rglvtk
-#' function. Updates arrive at the pace R takes them: when a callback is
+#' [Sys.sleep()], at R's checks for interrupts during a long computation (as
+#' tcltk's callbacks do), or in the waiting loops of [select3d()] and
+#' [identify3d()] -- never from inside VTK's event processing, so they may
+#' call any rglvtk function. Updates arrive at the pace R takes them: when a callback is
 #' slower than the mouse, it sees the latest position rather than each one.
 #' An error in a callback becomes a warning; the window keeps working.
 #'

@@ -210,6 +210,34 @@ void onInput(void*) {
   runMouseCallbacks();
 }
 
+// Events queued while an API call drained the X connection (rgl.cur(), say)
+// leave nothing readable on the socket for onInput(): R's polled-events hook,
+// which R calls every R_wait_usec while it waits (the prompt, Sys.sleep()),
+// runs them. The hook that was there before is kept and called first.
+void (*previousPolledEvents)(void) = nullptr;
+bool polling = false;
+constexpr int kPollMicroseconds = 100000;
+
+void onPoll() {
+  if (previousPolledEvents != nullptr) previousPolledEvents();
+  runMouseCallbacks();
+}
+
+void startPolling() {
+  if (polling) return;
+  previousPolledEvents = R_PolledEvents;
+  R_PolledEvents = onPoll;
+  if (R_wait_usec <= 0 || R_wait_usec > kPollMicroseconds) R_wait_usec = kPollMicroseconds;
+  polling = true;
+}
+
+void stopPolling() {
+  if (!polling) return;
+  if (R_PolledEvents == onPoll) R_PolledEvents = previousPolledEvents;
+  previousPolledEvents = nullptr;
+  polling = false;
+}
+
 void unwatchFd() {
   if (inputHandler != nullptr) {
     removeInputHandler(&R_InputHandlers, inputHandler);
@@ -229,12 +257,14 @@ void rglvtk_init() {
   rglvtk::vtk::installMessageSink();
   rglvtk::device::installXErrorHandlers();
   EventLoop::setHooks(watchFd, unwatchFd);
+  startPolling();
 }
 
 // [[Rcpp::export(rng = false)]]
 void rglvtk_shutdown() {
   manager().quit();
   EventLoop::setHooks(nullptr, nullptr);
+  stopPolling();
   rglvtk::vtk::removeMessageSink();
 }
 

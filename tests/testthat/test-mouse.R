@@ -153,6 +153,12 @@ test_that("callbacks see begin, update, end from R's event loop; errors become w
     "drag(2, c(150, 150), c(160, 160))",
     "seen <- character(); drag(1, c(100, 120), c(110, 130))",
     "show('after error', seen[1])",
+    # events that an API call took off the X connection (rgl.cur() here) run
+    # too, from R's polled-events hook: nothing is left readable on the socket
+    "seen <- character(); xdo('mousemove --window %s 100 120 click 1', win)",
+    "system(sprintf('xdotool mousemove --window %s 101 121 click 1', win))",
+    "t0 <- Sys.time(); while (Sys.time() - t0 < 0.2) invisible(rgl.cur()); Sys.sleep(0.3)",
+    "show('drained', sum(grepl('^begin', seen)))",
     "show('alive')"
   ), env = paste0("DISPLAY=", user$display))
   expect_identical(res$status, 0L, info = res$output)
@@ -165,6 +171,7 @@ test_that("callbacks see begin, update, end from R's event loop; errors become w
   expect_match(out, "hover hover-begin hover 60 70 1", info = out)
   expect_match(out, "the mouse begin callback of device 1 failed: boom", info = out)
   expect_match(out, "after error begin 100 120", info = out)
+  expect_match(out, "drained 2", info = out)
   expect_match(out, "alive", info = out)
 })
 
