@@ -42,9 +42,9 @@
 #'   window keeps its size.
 #' * `listeners`: the subscenes a mouse drag in this one moves too (by
 #'   default just this one), as [mfrow3d()]'s `sharedMouse` sets them.
-#' * `mouseMode`: stored as in rgl (`c(none, left, right, middle, wheel)`,
-#'   partly by name); rglvtk's mouse navigation is chosen by
-#'   [rgl.open()]'s `interactor` and does not follow it yet.
+#' * `mouseMode`: what the mouse does in the current subscene, as in rgl:
+#'   `c(none, left, right, middle, wheel)`, set whole or partly by name
+#'   (`par3d(mouseMode = c(left = "zoom"))`); see [mouseMode].
 #' * `skipRedraw`: while `TRUE`, a shown window is not drawn again as the
 #'   scene changes (snapshots and [rgl.pixels()] still render); setting it
 #'   back to `FALSE` draws it. For the whole device.
@@ -158,7 +158,7 @@ read_par3d <- function(names) {
       l <- vtk_call(rglvtk_subscene_info, s$subscene)$listeners
       if (length(l)) l else s$subscene
     },
-    mouseMode = stats::setNames(state$mouseMode, c("none", "left", "right", "middle", "wheel")),
+    mouseMode = mouse_mode_read(),
     observer = s$camera$observer,
     modelMatrix = projection$model,
     projMatrix = projection$proj,
@@ -328,15 +328,7 @@ apply_par3d <- function(changes) {
              if (is.null(changes$skipRedraw)) NA else changes$skipRedraw,
              if (is.null(changes$ignoreExtent)) NA else changes$ignoreExtent)
   }
-  if (!is.null(changes$mouseMode)) {
-    mode <- changes$mouseMode
-    if (!is.null(names(mode))) {
-      all <- stats::setNames(device_state()$mouseMode, c("none", "left", "right", "middle", "wheel"))
-      all[names(mode)] <- mode
-      mode <- all
-    }
-    set_device_state(mouseMode = unname(mode))
-  }
+  if (!is.null(changes$mouseMode)) mouse_mode_apply(changes$mouseMode)
   for (name in c("useFreeType", "cex", "family", "font")) {
     if (!is.null(changes[[name]])) do.call(set_device_state, stats::setNames(list(changes[[name]]), name))
   }

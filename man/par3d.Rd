@@ -67,9 +67,9 @@ and the mouse's zoom back to 0. `FOV = 0` is an orthographic projection.
   window keeps its size.
 * `listeners`: the subscenes a mouse drag in this one moves too (by
   default just this one), as [mfrow3d()]'s `sharedMouse` sets them.
-* `mouseMode`: stored as in rgl (`c(none, left, right, middle, wheel)`,
-  partly by name); rglvtk's mouse navigation is chosen by
-  [rgl.open()]'s `interactor` and does not follow it yet.
+* `mouseMode`: what the mouse does in the current subscene, as in rgl:
+  `c(none, left, right, middle, wheel)`, set whole or partly by name
+  (`par3d(mouseMode = c(left = "zoom"))`); see [mouseMode].
 * `skipRedraw`: while `TRUE`, a shown window is not drawn again as the
   scene changes (snapshots and [rgl.pixels()] still render); setting it
   back to `FALSE` draws it. For the whole device.
