@@ -85,6 +85,10 @@ rglvtk_clipplanes_add <- function(a, b, c, d) {
     .Call(`_rglvtk_rglvtk_clipplanes_add`, a, b, c, d)
 }
 
+rglvtk_mesh_add <- function(kind, vb, faces, normals, texcoords, colorMode, rgb, alpha, material) {
+    .Call(`_rglvtk_rglvtk_mesh_add`, kind, vb, faces, normals, texcoords, colorMode, rgb, alpha, material)
+}
+
 rglvtk_surface_add <- function(x, z, y, rgb, alpha, material, zUp) {
     .Call(`_rglvtk_rglvtk_surface_add`, x, z, y, rgb, alpha, material, zUp)
 }

@@ -245,6 +245,24 @@ BEGIN_RCPP
     return rcpp_result_gen;
 END_RCPP
 }
+// rglvtk_mesh_add
+int rglvtk_mesh_add(std::string kind, Rcpp::NumericMatrix vb, Rcpp::IntegerMatrix faces, Rcpp::Nullable<Rcpp::NumericMatrix> normals, Rcpp::Nullable<Rcpp::NumericMatrix> texcoords, std::string colorMode, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material);
+RcppExport SEXP _rglvtk_rglvtk_mesh_add(SEXP kindSEXP, SEXP vbSEXP, SEXP facesSEXP, SEXP normalsSEXP, SEXP texcoordsSEXP, SEXP colorModeSEXP, SEXP rgbSEXP, SEXP alphaSEXP, SEXP materialSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< std::string >::type kind(kindSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericMatrix >::type vb(vbSEXP);
+    Rcpp::traits::input_parameter< Rcpp::IntegerMatrix >::type faces(facesSEXP);
+    Rcpp::traits::input_parameter< Rcpp::Nullable<Rcpp::NumericMatrix> >::type normals(normalsSEXP);
+    Rcpp::traits::input_parameter< Rcpp::Nullable<Rcpp::NumericMatrix> >::type texcoords(texcoordsSEXP);
+    Rcpp::traits::input_parameter< std::string >::type colorMode(colorModeSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericMatrix >::type rgb(rgbSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type alpha(alphaSEXP);
+    Rcpp::traits::input_parameter< Rcpp::List >::type material(materialSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_mesh_add(kind, vb, faces, normals, texcoords, colorMode, rgb, alpha, material));
+    return rcpp_result_gen;
+END_RCPP
+}
 // rglvtk_surface_add
 int rglvtk_surface_add(Rcpp::NumericVector x, Rcpp::NumericVector z, Rcpp::NumericVector y, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material, bool zUp);
 RcppExport SEXP _rglvtk_rglvtk_surface_add(SEXP xSEXP, SEXP zSEXP, SEXP ySEXP, SEXP rgbSEXP, SEXP alphaSEXP, SEXP materialSEXP, SEXP zUpSEXP) {
@@ -726,6 +744,7 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_abclines_add", (DL_FUNC) &_rglvtk_rglvtk_abclines_add, 9},
     {"_rglvtk_rglvtk_planes_add", (DL_FUNC) &_rglvtk_rglvtk_planes_add, 7},
     {"_rglvtk_rglvtk_clipplanes_add", (DL_FUNC) &_rglvtk_rglvtk_clipplanes_add, 4},
+    {"_rglvtk_rglvtk_mesh_add", (DL_FUNC) &_rglvtk_rglvtk_mesh_add, 9},
     {"_rglvtk_rglvtk_surface_add", (DL_FUNC) &_rglvtk_rglvtk_surface_add, 7},
     {"_rglvtk_rglvtk_texts_add", (DL_FUNC) &_rglvtk_rglvtk_texts_add, 10},
     {"_rglvtk_rglvtk_light_add", (DL_FUNC) &_rglvtk_rglvtk_light_add, 6},

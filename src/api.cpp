@@ -20,6 +20,7 @@
 #include "model/Describe.h"
 #include "model/DrawnGeometry.h"
 #include "model/Lighting.h"
+#include "model/Mesh.h"
 #include "model/Names.h"
 #include "model/Planes.h"
 #include "model/Primitive.h"
@@ -392,6 +393,61 @@ int rglvtk_clipplanes_add(Rcpp::NumericVector a, Rcpp::NumericVector b, Rcpp::Nu
       rglvtk::model::ClipPlaneSet::fromCoefficients(a.begin(), b.begin(), c.begin(),
                                                     static_cast<std::size_t>(a.size()),
                                                     d.begin(), static_cast<std::size_t>(d.size()))));
+}
+
+// The triangles or quads of a mesh3d over its shared vertices: `vb` a 3 or 4
+// row matrix, `faces` a 3 or 4 row integer matrix of 1-based vertex numbers,
+// `normals` (3 or 4 rows) and `texcoords` (2 rows) per vertex or NULL;
+// colorMode "vertices", "faces" or "corners" (rgl's "legacy").
+// [[Rcpp::export(rng = false)]]
+int rglvtk_mesh_add(std::string kind, Rcpp::NumericMatrix vb, Rcpp::IntegerMatrix faces,
+                    Rcpp::Nullable<Rcpp::NumericMatrix> normals,
+                    Rcpp::Nullable<Rcpp::NumericMatrix> texcoords, std::string colorMode,
+                    Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material) {
+  PendingEvents drain;
+  using rglvtk::model::MeshShape;
+  MeshShape::Input in;
+  in.kind = parse<ShapeKind>(kind, "kind", {ShapeKind::Triangles, ShapeKind::Quads});
+  in.vb = vb.begin();
+  in.vbRows = static_cast<std::size_t>(vb.nrow());
+  in.vertices = static_cast<std::size_t>(vb.ncol());
+  const std::size_t per = in.kind == ShapeKind::Triangles ? 3 : 4;
+  if (static_cast<std::size_t>(faces.nrow()) != per) {
+    throw std::invalid_argument("the faces must have " + std::to_string(per) + " rows");
+  }
+  in.faces = faces.begin();
+  in.faceCount = static_cast<std::size_t>(faces.ncol());
+  Rcpp::NumericMatrix n, t;
+  if (normals.isNotNull()) {
+    n = Rcpp::NumericMatrix(normals.get());
+    if ((n.nrow() != 3 && n.nrow() != 4) || static_cast<std::size_t>(n.ncol()) != in.vertices) {
+      throw std::invalid_argument("'normals' must have 3 or 4 rows and a column per vertex");
+    }
+    in.normals = n.begin();
+    in.normalRows = static_cast<std::size_t>(n.nrow());
+  }
+  if (texcoords.isNotNull()) {
+    t = Rcpp::NumericMatrix(texcoords.get());
+    if (t.nrow() != 2 || static_cast<std::size_t>(t.ncol()) != in.vertices) {
+      throw std::invalid_argument("'texcoords' must have 2 rows and a column per vertex");
+    }
+    in.texcoords = t.begin();
+  }
+  if (colorMode == "vertices") {
+    in.colorMode = MeshShape::ColorMode::Vertices;
+  } else if (colorMode == "faces") {
+    in.colorMode = MeshShape::ColorMode::Faces;
+  } else if (colorMode == "corners") {
+    in.colorMode = MeshShape::ColorMode::Corners;
+  } else {
+    throw std::invalid_argument("'colorMode' must be \"vertices\", \"faces\" or \"corners\"");
+  }
+  const rglvtk::model::Material m = toMaterial(material);
+  return sayingOutOfMemory("the mesh", [&] {
+    auto texture = textureOf(m);
+    return addShape(std::make_shared<const MeshShape>(
+        MeshShape::fromIndexed(in, toColorSpec(rgb, alpha), m, texture)));
+  });
 }
 
 // zUp: rgl 1.x's surface3d(x, y, z), heights along z (`z` here is then the

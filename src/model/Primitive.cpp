@@ -25,12 +25,18 @@ DrawnGeometry::Primitive drawnPrimitive(ShapeKind kind) {
 void addFaceNormals(DrawnGeometry& g) {
   const std::size_t per = g.verticesPer();
   const std::size_t n = g.primitiveCount();
-  g.normalsPerFace = true;
-  g.normals.resize(3 * n);
+  // VTK cannot draw faces as points with normals per face (it crashes):
+  // then every vertex carries its face's normal.
+  const bool points = g.material.front == FaceStyle::Point || g.material.back == FaceStyle::Point;
+  const std::size_t copies = points ? per : 1;
+  g.normalsPerFace = !points;
+  g.normals.resize(3 * n * copies);
   const double* xyz = g.positions.data();
   for (std::size_t c = 0; c < n; ++c) {
     const Vec3 nrm = polygonNormal(xyz + 3 * per * c, per);
-    for (int k = 0; k < 3; ++k) g.normals[3 * c + k] = static_cast<float>(nrm[k]);
+    for (std::size_t v = 0; v < copies; ++v) {
+      for (int k = 0; k < 3; ++k) g.normals[3 * (copies * c + v) + k] = static_cast<float>(nrm[k]);
+    }
   }
 }
 
