@@ -191,11 +191,13 @@ draw_mesh3d <- function(x, override, meshColor, default_color, texcoords, front,
   ids <- integer()
   ok <- FALSE
   on.exit(if (!ok) undraw(ids))
-  xyz <- vb[1:3, , drop = FALSE] / rep(vb[4, ], each = 3)
+  # Euclidean vertices only for what is drawn vertex by vertex (points,
+  # segments, edges); faces go to C++ with the homogeneous vb as it is.
   expanded <- function(kind, idx, m, mode) {
     idx <- as.vector(idx)
+    xyz <- vb[1:3, idx, drop = FALSE] / rep(vb[4, idx], each = 3)
     cols <- spread_colors(m, idx, mode, n)
-    vtk_call(rglvtk_shape_add, kind, xyz[1, idx], xyz[2, idx], xyz[3, idx], cols$color,
+    vtk_call(rglvtk_shape_add, kind, xyz[1, ], xyz[2, ], xyz[3, ], cols$color,
              cols$alpha, m)
   }
   if (length(x$ip)) ids <- c(ids, points = expanded("points", x$ip, pts_material, meshColor))

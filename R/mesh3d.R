@@ -64,7 +64,14 @@ mesh3d <- function(x, y = NULL, z = NULL, vertices, material = NULL, normals = N
   material$texcoords <- NULL
   n <- ncol(vb)
   if (!is.null(normals)) {
-    nrm <- check_xyz(normals, names = rep("normals", 3), recycle = TRUE)
+    if (is.numeric(normals) && is.matrix(normals) && nrow(normals) %in% 3:4 && ncol(normals) == n) {
+      nrm <- list(x = normals[1, ], y = normals[2, ], z = normals[3, ])
+    } else if (is.numeric(normals) && !is.matrix(normals) && length(normals) %% 3L == 0L) {
+      nrm <- split(as.double(normals), rep_len(1:3, length(normals)))
+      names(nrm) <- c("x", "y", "z")
+    } else {
+      nrm <- check_xyz(normals, NULL, NULL, names = rep("normals", 3), recycle = TRUE)
+    }
     normals <- rbind(rep_len(nrm$x, n), rep_len(nrm$y, n), rep_len(nrm$z, n))
   }
   if (!is.null(texcoords)) {

@@ -1,0 +1,204 @@
+# Mesh objects (structure against values rgl 1.0.1 computed, stored in
+# ref/mesh3d-rgl.rds by tools/mesh3d-rgl-values.R) and their drawing over shared vertices.
+
+rgl_values <- readRDS(test_path("ref", "mesh3d-rgl.rds"))
+
+expect_mesh_like_rgl <- function(mesh, name, parts = c("vb", "it", "ib", "normals")) {
+  expected <- rgl_values[[name]]
+  expect_s3_class(mesh, "mesh3d")
+  for (part in parts) {
+    if (is.null(expected[[part]])) {
+      expect_null(mesh[[part]], label = paste(name, part))
+    } else {
+      expect_equal(unname(mesh[[part]]), unname(expected[[part]]), label = paste(name, part),
+                   ignore_attr = TRUE, tolerance = 1e-12)
+    }
+  }
+}
+
+local_device3d <- function(env = parent.frame()) {
+  id <- open3d(windowRect = c(0, 0, 64, 64), offscreen = TRUE)
+  withr::defer(if (id %in% rglvtk:::rglvtk_device_ids()) close3d(id), envir = env)
+  id
+}
+
+test_that("the solids have rgl's vertices and faces", {
+  for (f in c("cube3d", "tetrahedron3d", "octahedron3d", "icosahedron3d", "dodecahedron3d",
+              "cuboctahedron3d", "oh3d")) {
+    m <- get(f)()
+    expect_equal(class(m), c("mesh3d", "shape3d"))
+    expect_mesh_like_rgl(m, f, c("vb", "it", "ib"))
+    expect_equal(m$meshColor, "vertices")
+  }
+  expect_equal(cube3d(col = "red", alpha = 0.5)$material, list(color = "red", alpha = 0.5))
+  expect_equal(cube3d(trans = scaleMatrix(2, 3, 4))$vb[1:3, 8], c(2, 3, 4))
+})
+
+test_that("mesh3d(), tmesh3d() and qmesh3d() build rgl's lists", {
+  expect_mesh_like_rgl(tmesh3d(c(0, 1, 0, 1, 0, 0, 0, 0, 1), c(1, 2, 3), homogeneous = FALSE),
+                       "tmesh")
+  expect_mesh_like_rgl(qmesh3d(c(0, 0, 0, 1, 1, 0, 0, 1, 1, 1, 0, 1, 0, 1, 0, 1), 1:4), "qmesh")
+  m <- mesh3d(x = c(0, 1, 0, 1), y = c(0, 0, 1, 1), z = 0, triangles = c(1, 2, 3, 2, 4, 3))
+  expect_mesh_like_rgl(m, "mesh3d_xyz")
+  m <- mesh3d(vertices = matrix(1:9, 3), points = 1:3, segments = c(1, 2, 2, 3),
+              normals = c(0, 0, 1), texcoords = cbind(1:3, 3:1), meshColor = "face")
+  expect_equal(m$ip, matrix(1:3, 1))
+  expect_equal(dim(m$is), c(2L, 2L))
+  expect_equal(m$normals, matrix(c(0, 0, 1), 3, 3))
+  expect_equal(m$texcoords, rbind(1:3, 3:1))
+  expect_equal(m$meshColor, "faces")
+  expect_output(print(cuboctahedron3d()), "mesh3d object with 12 vertices, 8 triangles, 6 quads")
+})
+
+test_that("mesh constructors name the argument they reject", {
+  expect_error(mesh3d(vertices = matrix(1:10, 5)), "'vertices'")
+  expect_error(mesh3d(vertices = matrix(1:9, 3), triangles = c(1, 2, 4)), "'triangles'.*1 to 3")
+  expect_error(mesh3d(vertices = matrix(1:9, 3), quads = 1:3), "'quads'")
+  expect_error(mesh3d(1:3, 1:3, 1:3, meshColor = "corners"), "'meshColor'")
+  expect_error(mesh3d(1:3, 1:3, 1:3, material = "red"), "'material'")
+  expect_error(tmesh3d(1:7, 1:3, homogeneous = FALSE), "'vertices'")
+  expect_error(subdivision3d(cube3d(), depth = -1), "'depth'")
+  expect_error(addNormals(cube3d(), angleWeighted = "yes"), "'angleWeighted'")
+  expect_error(mergeVertices(list(vb = 1)), "'mesh'")
+  expect_error(mergeVertices(cube3d(), attribute = "size"), "'attribute'")
+  expect_error(cube3d(trans = diag(2)), "'trans'")
+})
+
+test_that("as.mesh3d(), mergeVertices(), addNormals() and subdivision3d() agree with rgl", {
+  xyz <- rbind(c(0, 0, 0), c(1, 0, 0), c(0, 1, 0), c(1, 0, 0), c(0, 1, 0), c(1, 1, 0))
+  expect_mesh_like_rgl(as.mesh3d(xyz), "asmesh_tri", c("vb", "it"))
+  expect_mesh_like_rgl(mergeVertices(as.mesh3d(xyz, merge = FALSE)), "merge", c("vb", "it"))
+  expect_equal(ncol(as.mesh3d(xyz, merge = FALSE)$vb), 6L)
+  expect_error(as.mesh3d(xyz, type = "quads"), "'x' has 6 vertices")
+  expect_equal(ncol(as.mesh3d(xyz, type = c("quads", "triangles"), merge = FALSE)$it), 2L)
+  expect_true(is.null(as.mesh3d(xyz, type = "segments")$it))
+  expect_identical(as.mesh3d(cube3d()), cube3d())
+  expect_mesh_like_rgl(addNormals(cube3d()), "addNormals_cube")
+  expect_mesh_like_rgl(addNormals(icosahedron3d()), "addNormals_ico")
+  expect_mesh_like_rgl(subdivision3d(cube3d()), "subdiv_cube", c("vb", "ib"))
+  expect_mesh_like_rgl(subdivision3d(tetrahedron3d(), depth = 2), "subdiv_tet2", c("vb", "it"))
+  expect_mesh_like_rgl(subdivision3d(cube3d(), deform = FALSE, normalize = TRUE),
+                       "subdiv_cube_nodeform", c("vb", "ib"))
+  # Vertices with differing normals stay apart when normals are compared.
+  m <- as.mesh3d(xyz, merge = FALSE)
+  m$normals <- rbind(0, 0, c(1, 1, 1, -1, -1, 1))
+  expect_equal(ncol(mergeVertices(m, attribute = c("vertices", "normals"))$vb), 6L)
+  expect_equal(ncol(mergeVertices(m)$vb), 4L)
+  # Normals that only repeat the faces' are dropped, as in rgl.
+  m$normals <- rbind(0, 0, c(1, 1, 1, -1, -1, -1))
+  expect_null(mergeVertices(m, attribute = c("vertices", "normals"))$normals)
+  expect_error(mergeVertices(m, notEqual = matrix(TRUE, 2, 2)), "'notEqual'")
+  apart <- matrix(FALSE, 6, 6)
+  apart[2, 4] <- TRUE
+  expect_equal(ncol(mergeVertices(as.mesh3d(xyz, merge = FALSE), notEqual = apart)$vb), 5L)
+})
+
+test_that("shade3d() draws a mesh over its shared vertices, per kind of face", {
+  local_device3d()
+  ids <- shade3d(cube3d(col = "red"))
+  expect_named(ids, "quads")
+  s <- rgl.scene()$shapes
+  expect_equal(s$kind, "quads")
+  expect_equal(s$vertices, 8)
+  expect_equal(s$primitives, 6)
+  clear3d()
+  ids <- shade3d(cuboctahedron3d())
+  expect_named(ids, c("triangles", "quads"))
+  s <- rgl.scene()$shapes
+  expect_equal(s$vertices, c(12, 12))
+  expect_equal(s$primitives, c(8, 6))
+  clear3d()
+  # Colours that differ per face need a vertex per corner; per vertex they do not.
+  shade3d(cube3d(), col = rainbow(6), meshColor = "faces")
+  shade3d(cube3d(), col = rainbow(8), meshColor = "vertices")
+  shade3d(cube3d(), col = rainbow(3), meshColor = "legacy")
+  shade3d(cube3d(), col = "red", meshColor = "faces")
+  expect_equal(rgl.scene()$shapes$vertices, c(24, 8, 24, 8))
+  clear3d()
+  # A vertex that cannot be drawn drops only the faces using it.
+  m <- cube3d()
+  m$vb[1, 1] <- NA
+  shade3d(m)
+  expect_equal(rgl.scene()$shapes$primitives, 3)
+  expect_equal(rgl.scene()$shapes$dropped, 3)
+})
+
+test_that("wire3d(), dot3d(), points and segments, meshColor = \"edges\"", {
+  local_device3d()
+  wire3d(cube3d())
+  dot3d(cube3d())
+  m <- mesh3d(vertices = matrix(c(0, 0, 0, 1, 0, 0, 1, 1, 0), 3), points = 1:3,
+              segments = c(1, 2, 2, 3))
+  ids <- shade3d(m, col = c("red", "green", "blue"))
+  expect_named(ids, c("points", "segments"))
+  ids <- wire3d(icosahedron3d(), col = rainbow(30), meshColor = "edges")
+  s <- rgl.scene()$shapes
+  expect_equal(s$kind, c("quads", "quads", "points", "lines", "lines"))
+  expect_equal(s$primitives[5], 60)
+  expect_error(shade3d(icosahedron3d(), meshColor = "edges"), "'meshColor'")
+  expect_error(shade3d(m, meshColor = "faces"), "'meshColor'")
+})
+
+test_that("shade3d() checks everything before drawing anything", {
+  local_device3d()
+  shade3d(tetrahedron3d())
+  before <- rgl.scene()$shapes
+  expect_error(shade3d(cuboctahedron3d(), front = "solid"), "'front'")
+  expect_error(shade3d(cuboctahedron3d(), color = "nocolour"), "'color'")
+  expect_error(shade3d(cuboctahedron3d(), alpha = 2), "'alpha'")
+  expect_error(shade3d(cube3d(), texcoords = matrix(0, 3, 2)), "'texcoords'")
+  expect_error(shade3d(cube3d(), override = NA), "'override'")
+  bad <- cube3d()
+  bad$ib[1, 1] <- 99
+  expect_error(shade3d(bad), "outside 1 to 8")
+  expect_error(shade3d(structure(list(vb = "a"), class = c("mesh3d", "shape3d"))), "'x'")
+  expect_equal(rgl.scene()$shapes, before)
+})
+
+test_that("override and the mesh's own material and front/back", {
+  local_device3d()
+  m <- cube3d(col = "red", front = "lines")
+  shade3d(m, col = "blue", override = FALSE, lit = FALSE)
+  img <- snapshot_pixels("override")
+  expect_gt(share_of_colour(img, c(255, 0, 0)), 0)
+  expect_equal(share_of_colour(img, c(0, 0, 255)), 0)
+  clear3d()
+  shade3d(cube3d(col = "red"), col = "blue", lit = FALSE)
+  img <- snapshot_pixels("override2")
+  expect_gt(share_of_colour(img, c(0, 0, 255)), 0.2)
+  expect_equal(share_of_colour(img, c(255, 0, 0)), 0)
+})
+
+test_that("shapelist3d() places copies and plot3d() draws a mesh", {
+  local_device3d()
+  sl <- shapelist3d(cube3d(), x = 1:3, y = 0, z = 0, size = 0.25, color = c("red", "blue"),
+                    plot = FALSE)
+  expect_s3_class(sl, "shapelist3d")
+  expect_length(sl, 3)
+  expect_equal(sl[[3]]$vb[1, 1], 3 - 0.25)
+  expect_equal(sl[[3]]$material$color, "red")
+  ids <- shade3d(sl)
+  expect_length(ids, 3)
+  expect_equal(lengths(lapply(addNormals(sl), `[[`, "normals")), rep(32L, 3))
+  expect_error(shapelist3d("cube"), "'shapes'")
+  ids <- plot3d(cube3d(), type = "wire", decorate = FALSE)
+  expect_equal(nrow(rgl.scene()$shapes), 1L)  # plot3d() started a fresh scene
+  plot3d(octahedron3d(), type = "dots", add = TRUE, decorate = FALSE)
+  expect_equal(nrow(rgl.scene()$shapes), 2L)
+  expect_error(plot3d(cube3d(), type = "solid"), "'type'")
+})
+
+test_that("a mesh of a million triangles is drawn over its shared vertices", {
+  local_device3d()
+  k <- 708
+  g <- expand.grid(i = seq_len(k), j = seq_len(k))
+  vb <- rbind(g$i / k, g$j / k, 0, 1)
+  ij <- expand.grid(i = seq_len(k - 1), j = seq_len(k - 1))
+  a <- ij$i + k * (ij$j - 1)
+  it <- matrix(rbind(a, a + 1, a + 1 + k, a, a + 1 + k, a + k), nrow = 3)
+  shade3d(tmesh3d(vb, it), color = "orange")
+  s <- rgl.scene()$shapes
+  expect_equal(s$vertices, k * k)
+  expect_equal(s$primitives, ncol(it))
+  expect_gt(ncol(it), 999000)
+})
