@@ -1,5 +1,6 @@
 #include "model/Mesh.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -106,6 +107,20 @@ MeshShape MeshShape::fromIndexed(const Input& in, const ColorSpec& colors,
     if (expand) faceOf.push_back(f);
   }
   for (std::uint32_t v : kept) s.bounds_.add(&xyz[3 * static_cast<std::size_t>(v)]);
+  if (material.front == FaceStyle::Line || material.front == FaceStyle::Point ||
+      material.back == FaceStyle::Line || material.back == FaceStyle::Point) {
+    // Neighbouring faces draw their shared edges (and corners) at the same
+    // depth. rgl's depth test "less" keeps the first face's line or point,
+    // VTK's "less or equal" the last one's: in reverse order VTK keeps the
+    // line rgl keeps, lit as that face lights it.
+    const std::size_t kf = kept.size() / per;
+    for (std::size_t a = 0, b = kf; a + 1 < b; ++a, --b) {
+      std::swap_ranges(kept.begin() + static_cast<std::ptrdiff_t>(per * a),
+                       kept.begin() + static_cast<std::ptrdiff_t>(per * (a + 1)),
+                       kept.begin() + static_cast<std::ptrdiff_t>(per * (b - 1)));
+    }
+    std::reverse(faceOf.begin(), faceOf.end());
+  }
 
   auto unitNormal = [&](std::size_t v, float* out) {
     const double* n = in.normals + in.normalRows * v;
@@ -173,13 +188,14 @@ MeshShape MeshShape::fromIndexed(const Input& in, const ColorSpec& colors,
     }
     if (material.front == FaceStyle::Point || material.back == FaceStyle::Point) {
       // VTK cannot draw faces as points with normals per face (it crashes),
-      // so each vertex takes the normal of the first face that uses it: rgl
-      // draws a point per face corner, and with its depth test "less" the
-      // first face's point is the one seen.
+      // so each vertex takes the normal of the face whose point rgl shows:
+      // rgl draws a point per face corner, and its depth test "less" keeps
+      // the first face's, which is drawn last here (the faces are reversed
+      // above).
       const std::size_t nv = g->vertexCount();
       g->normals.assign(3 * nv, 0.0f);
       std::vector<unsigned char> seen(nv, 0);
-      for (std::size_t f = 0; f < nf; ++f) {
+      for (std::size_t f = nf; f-- > 0;) {
         for (std::size_t k = 0; k < per; ++k) {
           const std::size_t v = g->vertex(f, k);
           if (seen[v]) continue;

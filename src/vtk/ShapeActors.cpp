@@ -70,6 +70,11 @@ struct SideActor {
   bool cullOnCpu = false;
   bool wantFront = true;
   vtkSmartPointer<vtkPolyData> visible;  // the faces drawn, when cullOnCpu
+  // The back faces' outlines or points of a lit shape, lit as OpenGL's
+  // two-sided lighting lights the back of a face: with its normal turned
+  // round. (VTK draws outlines and points as line and point primitives, which
+  // have no back, so it cannot tell them apart itself.)
+  bool flipNormals = false;
   std::vector<vtkIdType> visibleIds;
   bool visibleValid = false;
 };
@@ -186,8 +191,17 @@ ShapeActors::ShapeActors(std::shared_ptr<const model::Shape> shape, ShapeDrawing
     bool cullBack;
   };
   std::vector<Side> sides;
+  const bool outlines = m.front == FaceStyle::Line || m.front == FaceStyle::Point;
+  const bool hasNormals = d.data->GetPointData()->GetNormals() != nullptr ||
+                          d.data->GetCellData()->GetNormals() != nullptr;
   if (!d.faces) {
     sides.push_back({FaceStyle::Fill, false, false});
+  } else if (m.front == m.back && outlines && m.lit && hasNormals) {
+    // Lit outlines or points of both sides: the back faces' first, with
+    // their normals turned (SideActor::flipNormals), then the front faces',
+    // which win where an edge of each meets.
+    sides.push_back({m.back, true, false});
+    sides.push_back({m.front, false, true});
   } else if (m.front == m.back) {
     if (m.front != FaceStyle::Cull) sides.push_back({m.front, false, false});
   } else {
@@ -205,6 +219,18 @@ ShapeActors::ShapeActors(std::shared_ptr<const model::Shape> shape, ShapeDrawing
       sa.visible->SetPoints(d.data->GetPoints());
       sa.visible->GetPointData()->ShallowCopy(d.data->GetPointData());
       sa.visible->SetPolys(vtkSmartPointer<vtkCellArray>::New());
+      sa.flipNormals = m.lit && side.cullFront && !side.cullBack;
+      vtkDataArray* normals = d.data->GetPointData()->GetNormals();
+      if (sa.flipNormals && normals != nullptr) {
+        vtkSmartPointer<vtkDataArray> turned;
+        turned.TakeReference(normals->NewInstance());
+        turned->DeepCopy(normals);
+        turned->SetName(normals->GetName());
+        for (vtkIdType t = 0; t < turned->GetNumberOfTuples(); ++t) {
+          for (int c = 0; c < 3; ++c) turned->SetComponent(t, c, -turned->GetComponent(t, c));
+        }
+        sa.visible->GetPointData()->SetNormals(turned);
+      }
       input = sa.visible;
     }
     vtkSmartPointer<vtkOpenGLPolyDataMapper> mapper =
@@ -375,6 +401,11 @@ void ShapeActors::Impl::updateVisibleFaces(SideActor& side, const std::vector<vt
     subset->SetNumberOfTuples(static_cast<vtkIdType>(ids.size()));  // GetTuples needs the room
     subset->SetName(source->GetName());
     source->GetTuples(idList, subset);
+    if (side.flipNormals && source == allData->GetNormals()) {
+      for (vtkIdType t = 0; t < subset->GetNumberOfTuples(); ++t) {
+        for (int c = 0; c < 3; ++c) subset->SetComponent(t, c, -subset->GetComponent(t, c));
+      }
+    }
     kept->AddArray(subset);
   }
   if (allData->GetScalars() != nullptr) kept->SetActiveScalars(allData->GetScalars()->GetName());
