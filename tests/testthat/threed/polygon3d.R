@@ -1,4 +1,5 @@
 # Filled polygons: a star, a square with a square hole (NA separates them), an outline.
+set.seed(1)  # rgl triangulates at random
 theta <- seq(0, 2 * pi, length.out = 11)[-11]
 r <- rep(c(2, 1), 5)
 polygon3d(r * cos(theta), r * sin(theta), 0, col = "gold")
