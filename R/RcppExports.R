@@ -89,6 +89,10 @@ rglvtk_mesh_add <- function(kind, vb, faces, normals, texcoords, colorMode, rgb,
     .Call(`_rglvtk_rglvtk_mesh_add`, kind, vb, faces, normals, texcoords, colorMode, rgb, alpha, material)
 }
 
+rglvtk_shape_geometry <- function(id) {
+    .Call(`_rglvtk_rglvtk_shape_geometry`, id)
+}
+
 rglvtk_surface_add <- function(x, z, y, rgb, alpha, material, zUp) {
     .Call(`_rglvtk_rglvtk_surface_add`, x, z, y, rgb, alpha, material, zUp)
 }

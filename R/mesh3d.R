@@ -229,12 +229,107 @@ as.mesh3d <- function(x, ...) UseMethod("as.mesh3d")
 as.mesh3d.mesh3d <- function(x, ...) x
 
 #' @rdname as.mesh3d
+#' @param subscene Must be `NA`: the current subscene's shapes are read.
+#' @details `as.mesh3d()` of shape ids (as [shade3d()] and the other drawing
+#'   functions return them; `as.mesh3d()` alone takes every shape of the
+#'   current subscene) reads back what those shapes draw: points, segments
+#'   and triangles (quads, surfaces and spheres become triangles), each with
+#'   vertices of its own and the colours it is drawn in (per face, with
+#'   `meshColor = "faces"`, when each triangle has one colour), as rgl's
+#'   `as.mesh3d.rglId()` does; [mergeVertices()] joins them. `type` keeps
+#'   only shapes of those kinds (`"points"`, `"lines"`, `"triangles"`,
+#'   `"quads"`, `"surface"`, `"spheres"`, ...).
+#' @export
+as.mesh3d.rglId <- function(x, type = NA, subscene = NA, ...) {
+  if (!identical(subscene, NA)) stop_arg("subscene", "must be NA (the current subscene)")
+  ensure_device3d()
+  shapes <- rgl.scene()$shapes
+  if (!is.numeric(x) || anyNA(x)) stop_arg("x", "must be shape ids")
+  if (!identical(type, NA)) {
+    if (!is.character(type)) stop_arg("type", "must be NA or names of kinds of shapes")
+    x <- x[x %in% shapes$id[shapes$kind %in% type]]
+  }
+  unknown <- setdiff(x, shapes$id)
+  if (length(unknown)) stop_arg("x", sprintf("holds %d, which is not a shape of the current subscene", unknown[1]))
+  vb <- matrix(numeric(), 4, 0)
+  parts <- list(ip = integer(), is = integer(), it = integer())
+  colours <- list()
+  normals <- list()
+  for (id in x) {
+    g <- vtk_call(rglvtk_shape_geometry, as.integer(id))
+    if (is.null(g) || !nrow(g$positions)) next
+    per <- g$per
+    n <- nrow(g$positions)
+    order <- if (is.null(g$indices)) seq_len(n) else g$indices + 1L
+    # Each primitive's corners, in order; a quad's four make two triangles.
+    corners <- seq_along(order)
+    if (per == 4L) {
+      corners <- as.vector(matrix(corners, nrow = 4)[c(1, 2, 3, 1, 3, 4), , drop = FALSE])
+      per <- 3L
+    }
+    rgba <- if (is.null(g$rgba)) {
+      matrix(round(g$color * 255), 4, n)
+    } else {
+      matrix(g$rgba, nrow = 4)
+    }
+    first <- ncol(vb)
+    vb <- cbind(vb, rbind(t(g$positions[order, , drop = FALSE]), 1))
+    colours[[length(colours) + 1L]] <- rgba[, order, drop = FALSE]
+    normals[[length(normals) + 1L]] <- if (is.null(g$normals)) NULL else t(g$normals[order, , drop = FALSE])
+    slot <- c("ip", "is", "it")[per]
+    parts[[slot]] <- c(parts[[slot]], first + corners)
+  }
+  rgba <- do.call(cbind, colours)
+  material <- list()
+  mesh_color <- "vertices"
+  faces <- parts$it
+  if (length(rgba) && length(faces) && !length(parts$ip) && !length(parts$is)) {
+    # One colour per triangle (all three corners alike): rgl's "faces".
+    corners <- matrix(faces, nrow = 3)
+    key <- function(k) colSums(rgba[, corners[k, ], drop = FALSE] * c(1, 256, 65536, 16777216))
+    if (all(key(1) == key(2) & key(1) == key(3))) {
+      rgba <- rgba[, corners[1, ], drop = FALSE]
+      mesh_color <- "faces"
+    }
+  }
+  if (length(rgba)) {
+    material$color <- grDevices::rgb(rgba[1, ], rgba[2, ], rgba[3, ], maxColorValue = 255)
+    material$alpha <- rgba[4, ] / 255
+    if (length(unique(material$color)) == 1L) material$color <- material$color[1]
+    if (length(unique(material$alpha)) == 1L) material$alpha <- material$alpha[1]
+  }
+  all_normals <- length(normals) && all(!vapply(normals, is.null, logical(1)))
+  mesh3d(vertices = vb, material = material,
+         normals = if (all_normals) do.call(cbind, normals),
+         points = if (length(parts$ip)) parts$ip,
+         segments = if (length(parts$is)) matrix(parts$is, nrow = 2),
+         triangles = if (length(parts$it)) matrix(parts$it, nrow = 3),
+         meshColor = mesh_color)
+}
+
+# Whether `x` looks like shape ids of the current device rather than
+# coordinates: whole numbers, all of them shapes on the scene.
+looks_like_ids <- function(x, y, z) {
+  if (!is.numeric(x) || !is.null(dim(x)) || !is.null(y) || !is.null(z) || !length(x) ||
+      anyNA(x) || any(x != round(x)) || rgl.cur() == 0) {
+    return(FALSE)
+  }
+  all(x %in% rgl.scene()$shapes$id)
+}
+
+#' @rdname as.mesh3d
 #' @export
 as.mesh3d.default <- function(x, y = NULL, z = NULL,
                               type = c("triangles", "quads", "segments", "points"),
                               smooth = FALSE, tolerance = sqrt(.Machine$double.eps),
                               notEqual = NULL, merge = TRUE, ..., triangles) {
-  if (missing(x)) stop_arg("x", "must hold vertex coordinates (rglvtk cannot read back the scene's shapes)")
+  if (missing(x)) {
+    ensure_device3d()
+    return(as.mesh3d.rglId(rgl.scene()$shapes$id, ...))
+  }
+  if (inherits(x, "rglId") || looks_like_ids(x, y, z)) {
+    return(as.mesh3d.rglId(x, type = if (missing(type)) NA else type, ...))
+  }
   if (!missing(triangles)) {
     warning("Argument 'triangles' is deprecated; please use 'type' instead.", call. = FALSE)
     if (missing(type)) type <- if (isTRUE(triangles)) "triangles" else "quads"

@@ -147,6 +147,7 @@ cylinder3d <- function(center, radius = 1, twist = 0, e1 = NULL, e2 = NULL, e3 =
   n <- nrow(center)
   if (n < 2L) stop_arg("center", "must hold at least 2 points")
   if (any(!is.finite(center))) stop_arg("center", "must be finite")
+  if (is.logical(closed) && length(closed) == 1L && !is.na(closed)) closed <- as.numeric(closed)
   closed <- check_count(closed, "closed", min = -2, max = n - 2)
   check_flag(rotationMinimizing, "rotationMinimizing")
   check_flag(debug, "debug")

@@ -3,12 +3,15 @@
 \name{as.mesh3d}
 \alias{as.mesh3d}
 \alias{as.mesh3d.mesh3d}
+\alias{as.mesh3d.rglId}
 \alias{as.mesh3d.default}
 \title{Convert to a mesh}
 \usage{
 as.mesh3d(x, ...)
 
 \method{as.mesh3d}{mesh3d}(x, ...)
+
+\method{as.mesh3d}{rglId}(x, type = NA, subscene = NA, ...)
 
 \method{as.mesh3d}{default}(
   x,
@@ -28,10 +31,12 @@ as.mesh3d(x, ...)
 
 \item{...}{Material properties for the mesh.}
 
-\item{y, z}{Coordinates.}
-
 \item{type}{What the vertices make: the first of `"triangles"`,
 `"quads"`, `"segments"`, `"points"` whose size divides their number.}
+
+\item{subscene}{Must be `NA`: the current subscene's shapes are read.}
+
+\item{y, z}{Coordinates.}
 
 \item{smooth}{Whether to add normals ([addNormals()]).}
 
@@ -51,6 +56,16 @@ method takes triangle (or quad, segment, point) vertices in order, as
 triangle -- and by default merges vertices that are equal within
 `tolerance`, so that the triangles share them (and [addNormals()] can
 smooth the mesh). A mesh is returned as it is.
+}
+\details{
+`as.mesh3d()` of shape ids (as [shade3d()] and the other drawing
+  functions return them; `as.mesh3d()` alone takes every shape of the
+  current subscene) reads back what those shapes draw: points, segments
+  and triangles (quads, surfaces and spheres become triangles), each with
+  vertices of its own and the colours it is drawn in, as rgl's
+  `as.mesh3d.rglId()` does; [mergeVertices()] joins them. `type` keeps
+  only shapes of those kinds (`"points"`, `"lines"`, `"triangles"`,
+  `"quads"`, `"surface"`, `"spheres"`, ...).
 }
 \examples{
 xyz <- rbind(c(0, 0, 0), c(1, 0, 0), c(0, 1, 0),

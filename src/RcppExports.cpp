@@ -263,6 +263,16 @@ BEGIN_RCPP
     return rcpp_result_gen;
 END_RCPP
 }
+// rglvtk_shape_geometry
+SEXP rglvtk_shape_geometry(int id);
+RcppExport SEXP _rglvtk_rglvtk_shape_geometry(SEXP idSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< int >::type id(idSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_shape_geometry(id));
+    return rcpp_result_gen;
+END_RCPP
+}
 // rglvtk_surface_add
 int rglvtk_surface_add(Rcpp::NumericVector x, Rcpp::NumericVector z, Rcpp::NumericVector y, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material, bool zUp);
 RcppExport SEXP _rglvtk_rglvtk_surface_add(SEXP xSEXP, SEXP zSEXP, SEXP ySEXP, SEXP rgbSEXP, SEXP alphaSEXP, SEXP materialSEXP, SEXP zUpSEXP) {
@@ -745,6 +755,7 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_planes_add", (DL_FUNC) &_rglvtk_rglvtk_planes_add, 7},
     {"_rglvtk_rglvtk_clipplanes_add", (DL_FUNC) &_rglvtk_rglvtk_clipplanes_add, 4},
     {"_rglvtk_rglvtk_mesh_add", (DL_FUNC) &_rglvtk_rglvtk_mesh_add, 9},
+    {"_rglvtk_rglvtk_shape_geometry", (DL_FUNC) &_rglvtk_rglvtk_shape_geometry, 1},
     {"_rglvtk_rglvtk_surface_add", (DL_FUNC) &_rglvtk_rglvtk_surface_add, 7},
     {"_rglvtk_rglvtk_texts_add", (DL_FUNC) &_rglvtk_rglvtk_texts_add, 10},
     {"_rglvtk_rglvtk_light_add", (DL_FUNC) &_rglvtk_rglvtk_light_add, 6},

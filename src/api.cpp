@@ -450,6 +450,56 @@ int rglvtk_mesh_add(std::string kind, Rcpp::NumericMatrix vb, Rcpp::IntegerMatri
   });
 }
 
+static Rcpp::NumericMatrix rowsOf(const double* values, std::size_t rows, int columns) {
+  Rcpp::NumericMatrix m(static_cast<int>(rows), columns);
+  for (std::size_t r = 0; r < rows; ++r) {
+    for (int c = 0; c < columns; ++c) m(static_cast<int>(r), c) = values[columns * r + c];
+  }
+  return m;
+}
+
+// The drawn geometry of shape `id` of the current subscene, for
+// as.mesh3d(ids): its vertices (n x 3), faces or segments as 0-based vertex
+// indices (NULL when the vertices are in order), per-vertex normals (NULL
+// unless there is one per vertex), RGBA bytes per vertex (NULL: every vertex
+// has `color`), and the vertices of one primitive. NULL for an unknown id.
+// [[Rcpp::export(rng = false)]]
+SEXP rglvtk_shape_geometry(int id) {
+  PendingEvents drain;
+  rglvtk::device::Device& device = manager().currentDevice();
+  for (const auto& entry : device.scene().shapes()) {
+    if (entry.id != id) continue;
+    rglvtk::model::DrawContext context;
+    const std::shared_ptr<const rglvtk::model::DrawnGeometry> g = entry.object->drawn(context);
+    const std::size_t n = g->vertexCount();
+    SEXP indices = R_NilValue, normals = R_NilValue, rgba = R_NilValue;
+    Rcpp::IntegerVector idx;
+    Rcpp::NumericMatrix nrm;
+    Rcpp::IntegerVector col;
+    if (g->indexed) {
+      idx = Rcpp::IntegerVector(g->indices.begin(), g->indices.end());
+      indices = idx;
+    }
+    if (!g->normals.empty() && !g->normalsPerFace && g->normals.size() == 3 * n) {
+      std::vector<double> values(g->normals.begin(), g->normals.end());
+      nrm = rowsOf(values.data(), n, 3);
+      normals = nrm;
+    }
+    if (!g->rgba.empty()) {
+      col = Rcpp::IntegerVector(g->rgba.begin(), g->rgba.end());
+      rgba = col;
+    }
+    const Color& c = g->uniformColor;
+    return Rcpp::List::create(
+        Rcpp::Named("per") = static_cast<int>(g->verticesPer()),
+        Rcpp::Named("positions") = rowsOf(g->positions.data(), n, 3),
+        Rcpp::Named("indices") = indices, Rcpp::Named("normals") = normals,
+        Rcpp::Named("rgba") = rgba,
+        Rcpp::Named("color") = Rcpp::NumericVector::create(c.r, c.g, c.b, c.a));
+  }
+  return R_NilValue;
+}
+
 // zUp: rgl 1.x's surface3d(x, y, z), heights along z (`z` here is then the
 // grid's y axis and `y` the heights).
 // [[Rcpp::export(rng = false)]]
@@ -1155,13 +1205,6 @@ bool rglvtk_subscene_clear(int id, std::string type) {
 
 namespace {
 
-Rcpp::NumericMatrix rowsOf(const double* values, std::size_t rows, int columns) {
-  Rcpp::NumericMatrix m(static_cast<int>(rows), columns);
-  for (std::size_t r = 0; r < rows; ++r) {
-    for (int c = 0; c < columns; ++c) m(static_cast<int>(r), c) = values[columns * r + c];
-  }
-  return m;
-}
 
 }  // namespace
 

@@ -13,7 +13,12 @@ names(threed_scripts) <- sub("\\.R$", "", basename(threed_scripts))
 threed_known_differences <- c(
   text = paste("labels sit higher than rgl's: rgl centres a label vertically on the font's",
                "line, rglvtk's labels on their text box, so pos = 3 and adj = 0.5 place",
-               "them a few pixels apart (fonts differ too)")
+               "them a few pixels apart (fonts differ too)"),
+  `shade3d-oh3d` = paste("the first two shapes face the viewer squarely: rgl 1.0.1 lights",
+                         "each vertex (a local viewer, then interpolated), so their faces",
+                         "take a specular gradient (207 of 255 in red mid-face); rglvtk",
+                         "lights each pixel with an infinite viewer, and they saturate to",
+                         "white. The same for quads3d(); the subdivided shapes match")
 )
 
 render_threed <- function(name) {

@@ -202,3 +202,25 @@ test_that("a mesh of a million triangles is drawn over its shared vertices", {
   expect_equal(s$primitives, ncol(it))
   expect_gt(ncol(it), 999000)
 })
+
+test_that("as.mesh3d() reads shapes back from the scene, as rgl's rglId method", {
+  local_device3d()
+  id <- shade3d(cuboctahedron3d(col = rainbow(14), meshColor = "faces"))
+  m <- as.mesh3d(id)
+  expect_output(print(m), "48 vertices, 20 triangles")
+  expect_equal(m$meshColor, "faces")
+  # A triangle each, then the quads' two triangles each; like rgl, the
+  # quads' colours start again from the first.
+  expect_equal(m$material$color[c(1, 8, 9, 10)], grDevices::rgb(t(grDevices::col2rgb(rainbow(14)[c(1, 8, 1, 1)])), maxColorValue = 255))
+  merged <- mergeVertices(m)
+  expect_equal(ncol(merged$vb), 12L)
+  expect_equal(sort(unique(as.vector(merged$it))), 1:12)
+  points3d(1:3, 1:3, 1:3, color = c("red", "green", "blue"))
+  all <- as.mesh3d()
+  expect_equal(length(all$ip), 3L)
+  expect_equal(all$meshColor, "vertices")
+  expect_equal(tail(all$material$color, 3), c("#FF0000", "#00FF00", "#0000FF"))
+  only <- as.mesh3d(rgl.scene()$shapes$id, type = "points")
+  expect_null(only$it)
+  expect_error(as.mesh3d(structure(999L, class = "rglId")), "'x'")
+})

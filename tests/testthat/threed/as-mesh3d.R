@@ -1,0 +1,7 @@
+# rgl's mergeVertices example: a mesh drawn, read back from the scene, and merged.
+mesh1 <- cuboctahedron3d(col = rainbow(14), meshColor = "face")
+id <- shade3d(mesh1)
+mesh2 <- as.mesh3d(id)
+shade3d(translate3d(mesh2, 3, 0, 0))
+mesh3 <- mergeVertices(mesh2)
+shade3d(translate3d(mesh3, 6, 0, 0))

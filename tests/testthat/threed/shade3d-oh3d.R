@@ -1,0 +1,10 @@
+# rgl's shade3d example: four "oh"s, subdivided further each time, in the current view.
+bg3d("gray")
+l0 <- oh3d(tran = par3d("userMatrix"), color = "green")
+shade3d(translate3d(l0, -6, 0, 0))
+l1 <- subdivision3d(l0)
+shade3d(translate3d(l1, -2, 0, 0), color = "red", override = FALSE)
+l2 <- subdivision3d(l1)
+shade3d(translate3d(l2, 2, 0, 0), color = "red", override = TRUE)
+l3 <- subdivision3d(l2)
+shade3d(translate3d(l3, 6, 0, 0), color = "red")
