@@ -270,6 +270,7 @@ plot3d.mesh3d <- function(x, xlab = "x", ylab = "y", zlab = "z",
   if (missing(zlab) && !is.null(x$zlab)) zlab <- x$zlab
   ns <- asNamespace("rglvtk")
   if (!add) {
+    ensure_device3d()
     next_scene <- get0("next3d", envir = ns, inherits = FALSE)
     if (is.function(next_scene)) next_scene() else clear3d()
   }

@@ -21,8 +21,9 @@
 #'   `qmesh3d()`, a vector of them); takes precedence over `x, y, z`.
 #' @param material A list of material properties for drawing, as
 #'   [material3d()] takes them.
-#' @param normals Normals per vertex (anything `xyz.coords()` takes),
-#'   recycled to the vertices.
+#' @param normals Normals per vertex: a row per vertex (anything
+#'   `xyz.coords()` takes), a 3 or 4 x n matrix of columns as a mesh holds
+#'   them, or one normal `c(x, y, z)`; recycled to the vertices.
 #' @param texcoords Texture coordinates per vertex (anything
 #'   [grDevices::xy.coords()] takes), recycled to the vertices.
 #' @param points,segments,triangles,quads Vertex numbers (1-based) of the
@@ -64,7 +65,12 @@ mesh3d <- function(x, y = NULL, z = NULL, vertices, material = NULL, normals = N
   material$texcoords <- NULL
   n <- ncol(vb)
   if (!is.null(normals)) {
-    if (is.numeric(normals) && is.matrix(normals) && nrow(normals) %in% 3:4 && ncol(normals) == n) {
+    if (is.numeric(normals) && is.matrix(normals) && ncol(normals) %in% 3:4 && nrow(normals) == n) {
+      # A row per vertex, as xyz.coords() reads a matrix (rgl).
+      nrm <- list(x = normals[, 1], y = normals[, 2], z = normals[, 3])
+    } else if (is.numeric(normals) && is.matrix(normals) && nrow(normals) %in% 3:4 &&
+               ncol(normals) == n) {
+      # A column per vertex, as a mesh holds them.
       nrm <- list(x = normals[1, ], y = normals[2, ], z = normals[3, ])
     } else if (is.numeric(normals) && !is.matrix(normals) && length(normals) %% 3L == 0L) {
       nrm <- split(as.double(normals), rep_len(1:3, length(normals)))
@@ -413,7 +419,22 @@ mergeVertices <- function(mesh, notEqual = NULL, attribute = "vertices",
   # vertex that comes first in the sort (the lowest number, for exact ties).
   o <- do.call(order, unname(as.data.frame(keys)))
   into <- seq_len(n)
-  for (k in seq_len(n)[-1L]) {
+  if (is.null(notEqual) && !anyNA(keys)) {
+    # all.equal()'s test for each sorted neighbour pair at once: the mean
+    # absolute difference, relative to the mean size when that exceeds the
+    # tolerance.
+    a <- keys[o[-n], , drop = FALSE]
+    b <- keys[o[-1L], , drop = FALSE]
+    diff <- rowMeans(abs(a - b))
+    size <- rowMeans(abs(a))
+    same <- ifelse(is.finite(size) & size > tolerance, diff / size, diff) <= tolerance
+    run <- cumsum(c(TRUE, !same))
+    into[o] <- o[match(run, run)]
+    n_loop <- 1L
+  } else {
+    n_loop <- n
+  }
+  for (k in seq_len(n_loop)[-1L]) {
     a <- o[k - 1L]
     b <- o[k]
     same <- isTRUE(all.equal(keys[a, ], keys[b, ], tolerance = tolerance, check.attributes = FALSE))

@@ -224,3 +224,21 @@ test_that("as.mesh3d() reads shapes back from the scene, as rgl's rglId method",
   expect_null(only$it)
   expect_error(as.mesh3d(structure(999L, class = "rglId")), "'x'")
 })
+
+test_that("a mesh's texture coordinates map its texture", {
+  local_device3d()
+  view3d(0, 0, fov = 0)
+  # Left half red, right half blue; the square's texcoords put it across x.
+  pixels <- array(0, c(4, 4, 3))
+  pixels[, 1:2, 1] <- 1
+  pixels[, 3:4, 3] <- 1
+  file <- tempfile(fileext = ".png")
+  png::writePNG(pixels, file)
+  sq <- mesh3d(x = c(-1, 1, 1, -1), y = c(-1, -1, 1, 1), z = 0, quads = 1:4,
+               texcoords = cbind(c(0, 1, 1, 0), c(0, 0, 1, 1)))
+  shade3d(sq, texture = file, lit = FALSE, color = "white", texminfilter = "nearest",
+          texmagfilter = "nearest")
+  img <- snapshot_pixels("mesh-texture")
+  expect_equal(round(img[32, 20, 1:3]), c(255, 0, 0))
+  expect_equal(round(img[32, 44, 1:3]), c(0, 0, 255))
+})
