@@ -655,8 +655,9 @@ divide.mesh3d <- function(mesh, vb = mesh$vb, ib = mesh$ib, it = mesh$it) {
   corner_sets <- list()
   if (nq) corner_sets$q <- list(f = ib, per = 4L)
   if (nt) corner_sets$t <- list(f = it, per = 3L)
-  edge_key <- function(a, b) paste(pmin(a, b), pmax(a, b))
-  met <- character()
+  # An edge's key: its two vertex numbers in one (exact) double.
+  edge_key <- function(a, b) pmin(a, b) * (nv + 1) + pmax(a, b)
+  met <- numeric()
   for (cs in corner_sets) {
     f <- cs$f
     per <- cs$per
