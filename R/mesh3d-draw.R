@@ -161,7 +161,10 @@ draw_mesh3d <- function(x, override, meshColor, default_color, texcoords, front,
   n <- ncol(vb)
   for (part in c("ip", "is", "it", "ib")) {
     idx <- x[[part]]
-    if (length(idx) && (!is.numeric(idx) || anyNA(idx) || any(idx < 1 | idx > n))) {
+    if (!length(idx)) next
+    # range() in one pass, without vectors of the index's length.
+    r <- if (is.numeric(idx)) suppressWarnings(range(idx)) else c(NA, NA)
+    if (anyNA(r) || r[1] < 1 || r[2] > n) {
       stop_arg("x", sprintf("has vertex numbers in '%s' outside 1 to %d", part, n))
     }
   }
@@ -206,7 +209,7 @@ draw_mesh3d <- function(x, override, meshColor, default_color, texcoords, front,
     idx <- x[[part]]
     if (!length(idx)) next
     per <- if (part == "it") 3L else 4L
-    idx <- matrix(idx, nrow = per)
+    if (!is.matrix(idx) || nrow(idx) != per) idx <- matrix(idx, nrow = per)
     kind <- if (part == "it") "triangles" else "quads"
     if (meshColor == "edges") {
       edges <- idx[as.vector(rbind(seq_len(per), c(2:per, 1L))), , drop = FALSE]
@@ -214,7 +217,7 @@ draw_mesh3d <- function(x, override, meshColor, default_color, texcoords, front,
       next
     }
     mode <- switch(meshColor, vertices = "vertices", faces = "faces", legacy = "corners")
-    storage.mode(idx) <- "integer"
+    if (!is.integer(idx)) storage.mode(idx) <- "integer"
     ids <- c(ids, stats::setNames(vtk_call(rglvtk_mesh_add, kind, vb, idx, normals, texcoords,
                                            mode, faces_material$color, faces_material$alpha,
                                            faces_material), kind))
