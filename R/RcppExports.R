@@ -93,6 +93,14 @@ rglvtk_clipplanes_add <- function(a, b, c, d) {
     .Call(`_rglvtk_rglvtk_clipplanes_add`, a, b, c, d)
 }
 
+rglvtk_mesh_add <- function(kind, vb, faces, normals, texcoords, colorMode, rgb, alpha, material) {
+    .Call(`_rglvtk_rglvtk_mesh_add`, kind, vb, faces, normals, texcoords, colorMode, rgb, alpha, material)
+}
+
+rglvtk_shape_geometry <- function(id) {
+    .Call(`_rglvtk_rglvtk_shape_geometry`, id)
+}
+
 rglvtk_surface_add <- function(x, z, y, rgb, alpha, material, zUp, given) {
     .Call(`_rglvtk_rglvtk_surface_add`, x, z, y, rgb, alpha, material, zUp, given)
 }

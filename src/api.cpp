@@ -22,6 +22,7 @@
 #include "model/Describe.h"
 #include "model/DrawnGeometry.h"
 #include "model/Lighting.h"
+#include "model/Mesh.h"
 #include "model/Names.h"
 #include "model/Planes.h"
 #include "model/Primitive.h"
@@ -478,6 +479,111 @@ int rglvtk_clipplanes_add(Rcpp::NumericVector a, Rcpp::NumericVector b, Rcpp::Nu
       rglvtk::model::ClipPlaneSet::fromCoefficients(a.begin(), b.begin(), c.begin(),
                                                     static_cast<std::size_t>(a.size()),
                                                     d.begin(), static_cast<std::size_t>(d.size()))));
+}
+
+// The triangles or quads of a mesh3d over its shared vertices: `vb` a 3 or 4
+// row matrix, `faces` a 3 or 4 row integer matrix of 1-based vertex numbers,
+// `normals` (3 or 4 rows) and `texcoords` (2 rows) per vertex or NULL;
+// colorMode "vertices", "faces" or "corners" (rgl's "legacy").
+// [[Rcpp::export(rng = false)]]
+int rglvtk_mesh_add(std::string kind, Rcpp::NumericMatrix vb, Rcpp::IntegerMatrix faces,
+                    Rcpp::Nullable<Rcpp::NumericMatrix> normals,
+                    Rcpp::Nullable<Rcpp::NumericMatrix> texcoords, std::string colorMode,
+                    Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material) {
+  PendingEvents drain;
+  using rglvtk::model::MeshShape;
+  MeshShape::Input in;
+  in.kind = parse<ShapeKind>(kind, "kind", {ShapeKind::Triangles, ShapeKind::Quads});
+  in.vb = vb.begin();
+  in.vbRows = static_cast<std::size_t>(vb.nrow());
+  in.vertices = static_cast<std::size_t>(vb.ncol());
+  const std::size_t per = in.kind == ShapeKind::Triangles ? 3 : 4;
+  if (static_cast<std::size_t>(faces.nrow()) != per) {
+    throw std::invalid_argument("the faces must have " + std::to_string(per) + " rows");
+  }
+  in.faces = faces.begin();
+  in.faceCount = static_cast<std::size_t>(faces.ncol());
+  Rcpp::NumericMatrix n, t;
+  if (normals.isNotNull()) {
+    n = Rcpp::NumericMatrix(normals.get());
+    if ((n.nrow() != 3 && n.nrow() != 4) || static_cast<std::size_t>(n.ncol()) != in.vertices) {
+      throw std::invalid_argument("'normals' must have 3 or 4 rows and a column per vertex");
+    }
+    in.normals = n.begin();
+    in.normalRows = static_cast<std::size_t>(n.nrow());
+  }
+  if (texcoords.isNotNull()) {
+    t = Rcpp::NumericMatrix(texcoords.get());
+    if (t.nrow() != 2 || static_cast<std::size_t>(t.ncol()) != in.vertices) {
+      throw std::invalid_argument("'texcoords' must have 2 rows and a column per vertex");
+    }
+    in.texcoords = t.begin();
+  }
+  if (colorMode == "vertices") {
+    in.colorMode = MeshShape::ColorMode::Vertices;
+  } else if (colorMode == "faces") {
+    in.colorMode = MeshShape::ColorMode::Faces;
+  } else if (colorMode == "corners") {
+    in.colorMode = MeshShape::ColorMode::Corners;
+  } else {
+    throw std::invalid_argument("'colorMode' must be \"vertices\", \"faces\" or \"corners\"");
+  }
+  const rglvtk::model::Material m = toMaterial(material);
+  return sayingOutOfMemory("the mesh", [&] {
+    auto texture = textureOf(m);
+    return addShape(std::make_shared<const MeshShape>(
+        MeshShape::fromIndexed(in, toColorSpec(rgb, alpha), m, texture)));
+  });
+}
+
+static Rcpp::NumericMatrix rowsOf(const double* values, std::size_t rows, int columns) {
+  Rcpp::NumericMatrix m(static_cast<int>(rows), columns);
+  for (std::size_t r = 0; r < rows; ++r) {
+    for (int c = 0; c < columns; ++c) m(static_cast<int>(r), c) = values[columns * r + c];
+  }
+  return m;
+}
+
+// The drawn geometry of shape `id` of the current subscene, for
+// as.mesh3d(ids): its vertices (n x 3), faces or segments as 0-based vertex
+// indices (NULL when the vertices are in order), per-vertex normals (NULL
+// unless there is one per vertex), RGBA bytes per vertex (NULL: every vertex
+// has `color`), and the vertices of one primitive. NULL for an unknown id.
+// [[Rcpp::export(rng = false)]]
+SEXP rglvtk_shape_geometry(int id) {
+  PendingEvents drain;
+  rglvtk::device::Device& device = manager().currentDevice();
+  for (const auto& entry : device.scene().shapes()) {
+    if (entry.id != id) continue;
+    rglvtk::model::DrawContext context;
+    const std::shared_ptr<const rglvtk::model::DrawnGeometry> g = entry.object->drawn(context);
+    const std::size_t n = g->vertexCount();
+    SEXP indices = R_NilValue, normals = R_NilValue, rgba = R_NilValue;
+    Rcpp::IntegerVector idx;
+    Rcpp::NumericMatrix nrm;
+    Rcpp::IntegerVector col;
+    if (g->indexed) {
+      idx = Rcpp::IntegerVector(g->indices.begin(), g->indices.end());
+      indices = idx;
+    }
+    if (!g->normals.empty() && !g->normalsPerFace && g->normals.size() == 3 * n) {
+      std::vector<double> values(g->normals.begin(), g->normals.end());
+      nrm = rowsOf(values.data(), n, 3);
+      normals = nrm;
+    }
+    if (!g->rgba.empty()) {
+      col = Rcpp::IntegerVector(g->rgba.begin(), g->rgba.end());
+      rgba = col;
+    }
+    const Color& c = g->uniformColor;
+    return Rcpp::List::create(
+        Rcpp::Named("per") = static_cast<int>(g->verticesPer()),
+        Rcpp::Named("positions") = rowsOf(g->positions.data(), n, 3),
+        Rcpp::Named("indices") = indices, Rcpp::Named("normals") = normals,
+        Rcpp::Named("rgba") = rgba,
+        Rcpp::Named("color") = Rcpp::NumericVector::create(c.r, c.g, c.b, c.a));
+  }
+  return R_NilValue;
 }
 
 // zUp: rgl 1.x's surface3d(x, y, z), heights along z (`z` here is then the
@@ -1283,13 +1389,6 @@ bool rglvtk_subscene_clear(int id, std::string type) {
 
 namespace {
 
-Rcpp::NumericMatrix rowsOf(const double* values, std::size_t rows, int columns) {
-  Rcpp::NumericMatrix m(static_cast<int>(rows), columns);
-  for (std::size_t r = 0; r < rows; ++r) {
-    for (int c = 0; c < columns; ++c) m(static_cast<int>(r), c) = values[columns * r + c];
-  }
-  return m;
-}
 
 }  // namespace
 
