@@ -30,6 +30,11 @@
 #' @section Parameters:
 #' * `userMatrix` (4 x 4), `scale` (3 positive numbers), `zoom` (> 0), `FOV`
 #'   (0 to 179): the camera, see above.
+#' * `userProjection` (4 x 4, the identity at first): a change of the
+#'   projection, as rgl's. rgl applies it in its row-vector convention (the
+#'   one of its `translationMatrix()` and `scaleMatrix()`, with the shift in
+#'   the last row), so `projMatrix` is `t(userProjection) %*%` the frustum's
+#'   matrix; rglvtk does the same, and draws it so.
 #' * `viewport`: the current subscene's viewport in pixels, `c(x, y, width,
 #'   height)` from the bottom-left corner.
 #' * `windowRect`: `c(left, top, right, bottom)` of the window. Setting it
@@ -127,10 +132,9 @@ par3d <- function(..., no.readonly = FALSE, dev = cur3d(), subscene = currentSub
 }
 
 par3d_names <- c("antialias", "FOV", "ignoreExtent", "listeners", "mouseMode", "observer",
-                 "modelMatrix",
-                 "projMatrix", "skipRedraw", "userMatrix", "scale", "viewport", "zoom", "bbox",
-                 "windowRect", "family", "font", "cex", "useFreeType", "fontname",
-                 "maxClipPlanes", "glVersion", "activeSubscene")
+                 "modelMatrix", "projMatrix", "skipRedraw", "userMatrix", "userProjection",
+                 "scale", "viewport", "zoom", "bbox", "windowRect", "family", "font", "cex",
+                 "useFreeType", "fontname", "maxClipPlanes", "glVersion", "activeSubscene")
 par3d_readonly <- c("antialias", "observer", "modelMatrix", "projMatrix", "bbox", "fontname",
                     "maxClipPlanes", "glVersion", "activeSubscene")
 mouse_modes <- c("none", "trackball", "xAxis", "yAxis", "zAxis", "polar", "selecting", "zoom",
@@ -164,6 +168,7 @@ read_par3d <- function(names) {
     projMatrix = projection$proj,
     skipRedraw = vtk_call(rglvtk_device_flags, NA, NA)$skipRedraw,
     userMatrix = orbit_matrix(vp$theta, vp$phi) %*% vp$userMatrix,
+    userProjection = vp$userProjection,
     scale = vp$scale,
     viewport = {
       px <- vtk_call(rglvtk_subscene_info, s$subscene)$pixels
@@ -206,6 +211,7 @@ check_par3d_args <- function(args) {
     value <- args[[name]]
     out[[name]] <- switch(name,
       userMatrix = check_user_matrix(value, "userMatrix"),
+      userProjection = check_user_matrix(value, "userProjection"),
       scale = {
         if (!is.numeric(value) || length(value) != 3L || any(!is.finite(value)) || any(value <= 0)) {
           stop_arg("scale", "must be 3 finite numbers > 0")
@@ -310,6 +316,7 @@ apply_par3d <- function(changes) {
     camera$phi <- 0
     camera$userMatrix <- changes$userMatrix
   }
+  if (!is.null(changes$userProjection)) camera$userProjection <- changes$userProjection
   if (!is.null(changes$scale)) camera$scale <- changes$scale
   if (!is.null(changes$FOV)) camera$fov <- changes$FOV
   if (!is.null(changes$zoom)) {

@@ -55,25 +55,44 @@ and the mouse's zoom back to 0. `FOV = 0` is an orthographic projection.
 
 * `userMatrix` (4 x 4), `scale` (3 positive numbers), `zoom` (> 0), `FOV`
   (0 to 179): the camera, see above.
+* `userProjection` (4 x 4, the identity at first): a change of the
+  projection, as rgl's. rgl applies it in its row-vector convention (the
+  one of its `translationMatrix()` and `scaleMatrix()`, with the shift in
+  the last row), so `projMatrix` is `t(userProjection) %*%` the frustum's
+  matrix; rglvtk does the same, and draws it so.
 * `viewport`: the current subscene's viewport in pixels, `c(x, y, width,
   height)` from the bottom-left corner.
-* `windowRect`: `c(left, top, right, bottom)` of the window. rglvtk sets
-  the window's size when it opens (`open3d(windowRect = )`); setting another
-  size later gives a warning and keeps the size (the position is stored).
+* `windowRect`: `c(left, top, right, bottom)` of the window. Setting it
+  resizes the window, shown or offscreen, and draws it again; the
+  subscenes' viewports are fractions of the window (or of their parent's
+  viewport) and follow, so `par3d("viewport")` reports the new pixels. The
+  position is stored (rglvtk does not move windows). A size larger than
+  the GL renders (its largest frame side, 8192 at most) or than the memory
+  can hold (about 32 bytes a pixel) is an error naming `windowRect`, and the
+  window keeps its size.
+* `listeners`: the subscenes a mouse drag in this one moves too (by
+  default just this one), as [mfrow3d()]'s `sharedMouse` sets them.
 * `mouseMode`: stored as in rgl (`c(none, left, right, middle, wheel)`,
   partly by name); rglvtk's mouse navigation is chosen by
   [rgl.open()]'s `interactor` and does not follow it yet.
-* `skipRedraw`, `ignoreExtent`: stored; rglvtk does not act on them yet
-  (offscreen devices draw only when read anyway).
+* `skipRedraw`: while `TRUE`, a shown window is not drawn again as the
+  scene changes (snapshots and [rgl.pixels()] still render); setting it
+  back to `FALSE` draws it. For the whole device.
+* `ignoreExtent`: while `TRUE`, the shapes added do not count in the
+  bounding box (`par3d("bbox")`) that the camera frames, as in rgl; the
+  flag stays with each shape (also when it is added to another subscene).
+  For the whole device.
 * `cex`, `family`, `font`, `useFreeType`: the defaults of [text3d()];
   `family` `"sans"`, `"serif"` or `"mono"` and `font` 1 (plain) to 4 (bold
   italic) pick a DejaVu font, `cex` scales its 16-pixel size.
-* Read-only: `bbox` (the data's `c(xmin, xmax, ymin, ymax, zmin, zmax)`,
-  `Inf`s when empty), `modelMatrix` and `projMatrix` (as
-  [rgl.projection()]), `observer` (the camera in the rotated scene's
-  coordinates, `c(0, 0, distance)`), `antialias` (samples, 0 without
-  multisampling), `fontname`, `maxClipPlanes` (6), `glVersion` (`NA`) and
-  `activeSubscene`.
+* Read-only (setting one is a warning, as in rgl, and the other values
+  are set): `bbox` (the data's `c(xmin, xmax, ymin, ymax, zmin, zmax)`,
+  without the shapes added under `ignoreExtent`; `Inf`s when empty),
+  `modelMatrix` and `projMatrix` (as [rgl.projection()]: rgl's matrices
+  for the same scene), `observer` (the camera in the rotated scene's
+  coordinates: `c(0, 0, distance)` unless [observer3d()] moved it),
+  `antialias` (samples, 0 without multisampling), `fontname`,
+  `maxClipPlanes` (6), `glVersion` (`NA`) and `activeSubscene`.
 }
 
 \examples{

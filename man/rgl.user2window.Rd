@@ -41,7 +41,11 @@ viewpoint, until the next change of the scene).
 the viewport: x from the left to the right edge, y from the bottom to the
 top, and z, the depth, from 0 at the near plane to 1 at the far plane --
 the values [rgl.pixels()]`("depth")` reads. Points inside the view have
-all three in \[0, 1\].
+all three in \[0, 1\]. As in rgl, x and y are then moved by the
+viewport's offset in viewport widths and heights (`view["x"] /
+view["width"]`, `view["y"] / view["height"]`): nothing for a viewport at
+the window's bottom-left corner, as the root subscene's. They use
+[par3d()]'s `modelMatrix`, `projMatrix` and `viewport`.
 }
 \examples{
 rgl.open(width = 100, height = 80, offscreen = TRUE)

@@ -26,9 +26,9 @@ snapshot3d(
 
 \item{scene}{Not supported: rglvtk snapshots the current device.}
 
-\item{width, height}{rgl resizes the window for the snapshot; rglvtk
-cannot resize an open device yet, so a size other than the window's
-gives a warning and the snapshot has the window's size.}
+\item{width, height}{The snapshot's size in pixels (1 to 8192; the GL's
+and the memory's limits apply as for `par3d(windowRect = )`, with an
+error naming the argument); `NULL` keeps the window's.}
 
 \item{webshot}{rgl's WebGL snapshot through webshot2. rglvtk has no
 WebGL export yet: `TRUE` gives a note (a message) and the picture is
@@ -39,12 +39,19 @@ the device's frame.}
 }
 \description{
 rgl 1.x's `snapshot3d()`: writes the current device's frame to
-`filename` as [rgl.snapshot()] does.
+`filename` as [rgl.snapshot()] does. With `width` and/or `height`, as rgl
+1.0.1 does without webshot, the window is resized to that size
+(`par3d(windowRect = )`: the subscenes' viewports follow as fractions),
+the snapshot taken, and the window's size put back, also when the
+snapshot fails.
 }
 \examples{
 open3d(windowRect = c(0, 0, 160, 160))
 spheres3d(0, 0, 0, radius = 1, color = "red")
 f <- snapshot3d(tempfile(fileext = ".png"))
 dim(png::readPNG(f))
+g <- snapshot3d(tempfile(fileext = ".png"), width = 300, height = 200)
+dim(png::readPNG(g))              # 200 x 300
+par3d("windowRect")               # 160 x 160 again
 close3d()
 }

@@ -33,7 +33,8 @@ adjustment) is ignored.}
 
 \item{pos}{`NULL`, or positions 0 to 4 (recycled), see Description.}
 
-\item{offset}{Distance of `pos` placement, in character heights.}
+\item{offset}{Distance of `pos` placement: in the font's ascenders
+(above, below) or widths of an "m" (left, right).}
 
 \item{usePlotmath}{Plotmath expressions are not supported: must be
 `FALSE` (character labels).}
@@ -51,11 +52,13 @@ The id of the new shape (ids, with several fonts or positions),
 \description{
 rgl 1.x's `text3d()` (also spelled `texts3d()`): labels that face the
 viewer, anchored at `x, y, z`, in the colour of the persistent material
-([material3d()]: black after [open3d()]). `adj` places the text as in
-[graphics::text()] (0 starts it at the anchor, 1 ends it there; a second
-value does the same vertically). `pos` puts it below (1), left of (2),
-above (3) or right of (4) the anchor, `offset` character heights away
-(the horizontal offset is approximated from the label's length); `pos =
+([material3d()]: black after [open3d()]). `adj` places the text as rgl
+places FreeType text: 0 starts it at the anchor, 1 ends it there; a
+second value moves its baseline down by that fraction of the font's
+ascender (0: the baseline at the anchor, 0.5: the anchor half way up the
+capitals, 1: the anchor at the top of the line). `pos` puts it below (1),
+left of (2), above (3) or right of (4) the anchor, `offset` away (in
+ascenders vertically, in widths of an "m" horizontally, as rgl); `pos =
 0` centres it. `cex` scales the 16-pixel font; `family` (`"sans"`,
 `"serif"`, `"mono"`) and `font` (1 plain, 2 bold, 3 italic, 4 bold italic)
 pick a DejaVu font (`options(rglvtk.font = path)` overrides both).

@@ -536,6 +536,15 @@ int rglvtk_viewpoint_modify(Rcpp::List changes, bool replace) {
       for (int c = 0; c < 4; ++c) vp.userMatrix.at(r, c) = m(r, c);
     }
   }
+  if (changes.containsElementNamed("userProjection")) {
+    Rcpp::NumericMatrix m = changes["userProjection"];
+    if (m.nrow() != 4 || m.ncol() != 4) {
+      throw std::invalid_argument("'userProjection' must be 4 x 4");
+    }
+    for (int r = 0; r < 4; ++r) {
+      for (int c = 0; c < 4; ++c) vp.userProjection.at(r, c) = m(r, c);
+    }
+  }
   if (changes.containsElementNamed("scale")) {
     Rcpp::NumericVector v = changes["scale"];
     if (v.size() != 3) throw std::invalid_argument("'scale' must have 3 values");
@@ -775,6 +784,7 @@ Rcpp::List rglvtk_scene() {
           Rcpp::Named("zoomFactor") = vp.zoomFactor,
           Rcpp::Named("interactive") = vp.interactive,
           Rcpp::Named("userMatrix") = matrixToR(vp.userMatrix.m),
+          Rcpp::Named("userProjection") = matrixToR(vp.userProjection.m),
           Rcpp::Named("scale") = vec(vp.scale)),
       Rcpp::Named("subscene") = d.subscene,
       Rcpp::Named("camera") = Rcpp::List::create(

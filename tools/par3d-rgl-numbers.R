@@ -27,3 +27,10 @@ par3d(windowRect=c(0,0,400,400)); cat("after resize subvp:", par3d("viewport", s
 par3d(viewport = c(10, 20, 100, 50), subscene = s); cat("set subvp:", par3d("viewport", subscene=s), "\n")
 useSubscene3d(s); points3d(1:3,1:3,1:3); cat("u2w sub:", rgl.user2window(2,2,2), "\n")
 f <- tempfile(fileext=".png"); snapshot3d(f, width=150, height=100, webshot=FALSE); cat("snapdim:", dim(png::readPNG(f)), " wr after:", par3d("windowRect"), "\n")
+close3d()
+# userProjection (test "userProjection changes the projection as rgl's does").
+open3d(); par3d(windowRect=c(0,0,256,256))
+points3d(c(0,1,2), c(0,2,1), c(0,1,3))
+up <- diag(4); up[1,1] <- 0.5; up[1,4] <- 0.25; up[2,4] <- -0.1
+par3d(userProjection = up)
+dput(list(up = par3d("userProjection"), proj = par3d("projMatrix"), u2w = rgl.user2window(c(0,1,2), c(0,2,1), c(0,1,3))))

@@ -79,6 +79,7 @@ Projection projectionOf(const CameraFrame& camera, int width, int height) {
     p.proj.at(0, 2) = camera.windowCenterX;
     p.proj.at(1, 2) = camera.windowCenterY;
   }
+  p.proj = multiply(camera.projectionChange, p.proj);
   return p;
 }
 

@@ -137,6 +137,7 @@ Viewpoint Scene::viewpointOf(int id) const {
   vp.zoomFactor = p.ownViewpoint().zoomFactor;
   vp.observerAuto = p.ownViewpoint().observerAuto;
   vp.observer = p.ownViewpoint().observer;
+  vp.userProjection = p.ownViewpoint().userProjection;
   vp.interactive = s.ownViewpoint().interactive && m.ownViewpoint().interactive;
   return vp;
 }
@@ -206,12 +207,14 @@ void Scene::updateViewpoint(int id, const Viewpoint& vp) {
     m.viewpoint_.zoomFactor = before.zoomFactor;
     m.viewpoint_.observerAuto = before.observerAuto;
     m.viewpoint_.observer = before.observer;
+    m.viewpoint_.userProjection = before.userProjection;
   }
   p.viewpoint_.fov = vp.fov;
   p.viewpoint_.zoom = vp.zoom;
   p.viewpoint_.zoomFactor = vp.zoomFactor;
   p.viewpoint_.observerAuto = vp.observerAuto;
   p.viewpoint_.observer = vp.observer;
+  p.viewpoint_.userProjection = vp.userProjection;
   ++revision_;
 }
 

@@ -89,6 +89,9 @@ CameraFrame frameCamera(const Viewpoint& vp, const Bounds& bounds, int width, in
   CameraFrame f;
   f.focalPoint = center;
   f.modelMatrix = modelMatrixOf(vp, center);
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) f.projectionChange.at(r, c) = vp.userProjection.at(c, r);
+  }
   f.viewUp = orbitUp(vp.theta, phi);
   f.horizontalAngle = width < height;
   if (fov <= 0.0) {

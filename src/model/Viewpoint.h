@@ -27,6 +27,10 @@ struct Viewpoint {
   // bounds change; otherwise `observer`, kept as the bounds change.
   bool observerAuto = true;
   Vec3 observer{0.0, 0.0, 0.0};
+  // rgl's par3d("userProjection"), also part of the projection, as given.
+  // rgl applies it in its row-vector convention (its translationMatrix()
+  // puts the shift in the last row): the projection is t(U) %*% frustum.
+  Matrix4 userProjection = Matrix4::identity();
 };
 
 // Where the camera is and what it sees, ready for any renderer.
@@ -54,6 +58,9 @@ struct CameraFrame {
   // the axis, whose frustum rgl shifts by the observer's x and y.
   double windowCenterX = 0.0;
   double windowCenterY = 0.0;
+  // What multiplies the frustum's matrix from the left: the transpose of
+  // Viewpoint::userProjection.
+  Matrix4 projectionChange = Matrix4::identity();
 };
 
 // The viewpoint's data-to-world matrix about `center` (CameraFrame::modelMatrix).

@@ -7,6 +7,7 @@
 
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
+#include <vtkTransform.h>
 #include <vtkOpenGLFXAAPass.h>
 #include <vtkRenderStepsPass.h>
 #include <vtkCommand.h>
@@ -420,6 +421,25 @@ void SubsceneRenderer::Impl::syncCamera(const model::Scene& scene, int id, int w
   }
   cam->SetClippingRange(f.nearPlane, f.farPlane);
   cam->SetWindowCenter(f.windowCenterX, f.windowCenterY);
+  // par3d("userProjection"): VTK multiplies a camera's user transform onto
+  // the frustum's matrix from the left, as rgl does.
+  bool identity = true;
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) {
+      identity = identity && f.projectionChange.at(r, c) == (r == c ? 1.0 : 0.0);
+    }
+  }
+  if (identity) {
+    if (cam->GetUserTransform() != nullptr) cam->SetUserTransform(nullptr);
+  } else {
+    vtkNew<vtkTransform> change;
+    vtkNew<vtkMatrix4x4> pm;
+    for (int r = 0; r < 4; ++r) {
+      for (int c = 0; c < 4; ++c) pm->SetElement(r, c, f.projectionChange.at(r, c));
+    }
+    change->SetMatrix(pm);
+    cam->SetUserTransform(change);
+  }
   // The user matrix and scale move the data, not the camera: VTK applies
   // a camera's model transform to every actor it sees.
   vtkNew<vtkMatrix4x4> m;

@@ -72,14 +72,20 @@ std::array<int, 2> rglOffset(vtkTextRenderer* renderer, vtkTextProperty* p,
     return {0, 0};
   }
   const double width = m.TopRight[0] - m.TopLeft[0];
-  const double baseline = m.BottomLeft[1] - m.Descent[1];
+  // VTK's box spans the font's line: from the descent line (Descent below
+  // the baseline) to the ascent line. Its own Ascent is smaller than the
+  // font's ascender, so that is taken from the box. The baseline sits one
+  // pixel lower than the box says: VTK rounds the anchor down where rgl's
+  // raster position does not (measured against rgl's pictures).
+  const double baseline = m.BottomLeft[1] - m.Descent[1] + 1.0;
+  const double ascender = (m.TopLeft[1] - m.BottomLeft[1] + 1.0) + m.Descent[1];
   double em = 0.0;
   if (adj.em != 0.0) {
     vtkTextRenderer::Metrics mm;
     if (renderer->GetMetrics(p, vtkStdString("m"), mm, 72)) em = mm.TopRight[0] - mm.TopLeft[0];
   }
   return {toPixels(-adj.x * width - m.BottomLeft[0] + adj.em * em),
-          toPixels(-adj.y * m.Ascent[1] - baseline)};
+          toPixels(-adj.y * ascender - baseline)};
 }
 
 // The text property every label of a style is rendered with. White: the

@@ -291,3 +291,39 @@ test_that("an observer moved sideways moves the picture the other way", {
   w <- rgl.user2window(0, 0, 0)
   expect_equal(w[1] * 128 + 0.5, moved[1], tolerance = 0.02)
 })
+
+test_that("userProjection changes the projection as rgl's does (its row-vector convention)", {
+  local_device3d()
+  do.call(points3d, rgl_points)
+  expect_equal(par3d("userProjection"), diag(4))
+  up <- diag(4)
+  up[1, 1] <- 0.5
+  up[1, 4] <- 0.25
+  up[2, 4] <- -0.1
+  par3d(userProjection = up)
+  expect_equal(par3d("userProjection"), up)
+  # rgl 1.0.1's numbers: projMatrix is t(up) %*% the frustum's matrix.
+  expect_equal(par3d("projMatrix"), matrix(c(
+    1.86602544784546, 0, 0, 0.933012723922729, 0, 3.73205089569092, 0, -0.373205095529556,
+    0, 0, -3.86370277404785, -1, 0, 0, -28.7137222290039, 0), 4, 4), tolerance = tol)
+  expect_equal(do.call(rgl.user2window, rgl_points), matrix(c(
+    0.371472461658033, 0.5, 0.618716544395208, 0.0497528313883552, 0.473856150653917,
+    0.834671166508318, 0.528450259185004, 0.848160337294458, 0.50504856822678), 3, 3),
+    tolerance = tol)
+  # VTK draws with it.
+  vtk <- rglvtk:::rglvtk_test_vtk_camera()
+  expect_equal(vtk$proj, par3d("projMatrix"), tolerance = 1e-9)
+  expect_error(par3d(userProjection = diag(3)), "'userProjection'")
+  par3d(userProjection = diag(4))
+  expect_equal(par3d("projMatrix"), rgl_proj, tolerance = tol)
+})
+
+test_that("listeners are the subscene itself by default and can be set", {
+  local_device3d()
+  root <- currentSubscene3d()
+  expect_equal(par3d("listeners"), root)
+  s <- newSubscene3d()
+  par3d(listeners = c(root, s))
+  expect_equal(par3d("listeners"), c(root, s))
+  expect_error(par3d(listeners = 999), "'listeners'")
+})
