@@ -175,7 +175,9 @@ read_par3d <- function(names) {
       stats::setNames(as.integer(px), c("x", "y", "width", "height"))
     },
     zoom = vp$zoomFactor / (1 + 9 * vp$zoom),
-    bbox = if (is.null(s$bounds)) rep(c(Inf, -Inf), 3) else s$bounds,
+    # As rgl: the subscene's shapes and those of the children that count in
+    # its extent, without the shapes added under ignoreExtent.
+    bbox = vtk_call(rglvtk_subscene_info, s$subscene)$extent,
     windowRect = {
       origin <- if (is.null(state$windowOrigin)) c(0L, 0L) else state$windowOrigin
       as.integer(c(origin, origin + c(s$device$width, s$device$height)))

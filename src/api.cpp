@@ -1017,6 +1017,13 @@ void rglvtk_subscene_use(int id) {
   manager().currentDevice().scene().setCurrent(id);
 }
 
+// rgl's par3d("bbox"): c(xmin, xmax, ymin, ymax, zmin, zmax), Infs when empty.
+static Rcpp::NumericVector extentToR(const rglvtk::model::Bounds& b) {
+  if (b.empty) return Rcpp::NumericVector::create(R_PosInf, R_NegInf, R_PosInf, R_NegInf,
+                                                  R_PosInf, R_NegInf);
+  return Rcpp::NumericVector::create(b.lo[0], b.hi[0], b.lo[1], b.hi[1], b.lo[2], b.hi[2]);
+}
+
 // [[Rcpp::export(rng = false)]]
 Rcpp::List rglvtk_subscene_info(int id) {
   PendingEvents drain;
@@ -1038,7 +1045,8 @@ Rcpp::List rglvtk_subscene_info(int id) {
       Rcpp::Named("pixels") = Rcpp::IntegerVector::create(r.x, r.y, r.width, r.height),
       Rcpp::Named("listeners") =
           Rcpp::IntegerVector(s.listeners().begin(), s.listeners().end()),
-      Rcpp::Named("has.objects") = !s.shapes().empty() || s.bbox() != nullptr);
+      Rcpp::Named("has.objects") = !s.shapes().empty() || s.bbox() != nullptr,
+      Rcpp::Named("extent") = extentToR(scene.extentOf(id)));
 }
 
 // [[Rcpp::export(rng = false)]]
