@@ -146,6 +146,8 @@ clear3d <- function(type = c("shapes", "bboxdeco", "material"), defaults = getr3
   }
   if ("viewpoint" %in% types) {
     view3d()
+    # As rgl's new viewpoint: the observer automatic, no user projection.
+    vtk_call(rglvtk_viewpoint_modify, list(observer = NULL, userProjection = diag(4)), FALSE)
     changes <- list()
     if (!is.null(defaults$FOV)) changes$FOV <- defaults$FOV
     if (!is.null(defaults$userMatrix)) changes$userMatrix <- defaults$userMatrix

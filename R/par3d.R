@@ -61,7 +61,8 @@
 #'   `family` `"sans"`, `"serif"` or `"mono"` and `font` 1 (plain) to 4 (bold
 #'   italic) pick a DejaVu font, `cex` scales its 16-pixel size.
 #' * Read-only (setting one is a warning, as in rgl, and the other values
-#'   are set): `bbox` (the data's `c(xmin, xmax, ymin, ymax, zmin, zmax)`,
+#'   are set): `bbox` (the data's `c(xmin, xmax, ymin, ymax, zmin, zmax)`:
+#'   the subscene's shapes and its children's that count in its extent,
 #'   without the shapes added under `ignoreExtent`; `Inf`s when empty),
 #'   `modelMatrix` and `projMatrix` (as [rgl.projection()]: rgl's matrices
 #'   for the same scene), `observer` (the camera in the rotated scene's

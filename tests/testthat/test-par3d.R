@@ -327,3 +327,14 @@ test_that("listeners are the subscene itself by default and can be set", {
   expect_equal(par3d("listeners"), c(root, s))
   expect_error(par3d(listeners = 999), "'listeners'")
 })
+
+test_that("clear3d('viewpoint') makes the observer automatic and drops the user projection", {
+  local_device3d()
+  do.call(points3d, rgl_points)
+  observer3d(1, 1, 10)
+  par3d(userProjection = diag(c(0.5, 0.5, 1, 1)))
+  clear3d("viewpoint")
+  expect_equal(par3d("userProjection"), diag(4))
+  expect_equal(par3d("observer"), rgl_observer, tolerance = tol)
+  expect_equal(par3d("projMatrix"), rgl_proj, tolerance = tol)
+})
