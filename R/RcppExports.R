@@ -53,6 +53,10 @@ rglvtk_device_resize <- function(width, height, argument) {
     invisible(.Call(`_rglvtk_rglvtk_device_resize`, width, height, argument))
 }
 
+rglvtk_device_move <- function(x, y) {
+    invisible(.Call(`_rglvtk_rglvtk_device_move`, x, y))
+}
+
 rglvtk_device_flags <- function(skipRedraw, ignoreExtent) {
     .Call(`_rglvtk_rglvtk_device_flags`, skipRedraw, ignoreExtent)
 }

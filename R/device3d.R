@@ -70,8 +70,10 @@ open3d <- function(..., params = getr3dDefaults(), useNULL = FALSE, silent = FAL
   params$silent <- NULL
   # What rgl.open() takes; the window's size from windowRect.
   size <- c(256L, 256L)
+  origin <- c(0L, 0L)
   if (!is.null(params$windowRect)) {
     size <- window_size(params$windowRect, "windowRect")
+    if (length(params$windowRect) == 4L) origin <- as.integer(round(params$windowRect[1:2]))
     params$windowRect <- NULL
   }
   open_args <- list(width = size[1], height = size[2],
@@ -89,7 +91,8 @@ open3d <- function(..., params = getr3dDefaults(), useNULL = FALSE, silent = FAL
   id <- do.call(rgl.open, open_args)
   done <- FALSE
   on.exit(if (!done) rgl.close(), add = TRUE)
-  set_device_state(material = material)
+  set_device_state(material = material, windowOrigin = origin)
+  if (any(origin != 0L)) vtk_call(rglvtk_device_move, origin[1], origin[2])
   # rgl's camera: the viewer on the z axis, everything else in the user matrix.
   vtk_call(rglvtk_viewpoint_modify, list(theta = 0, phi = 0, zoom = 0, zoomFactor = 1,
                                          fov = 30), TRUE)

@@ -40,8 +40,10 @@
 #' * `windowRect`: `c(left, top, right, bottom)` of the window. Setting it
 #'   resizes the window, shown or offscreen, and draws it again; the
 #'   subscenes' viewports are fractions of the window (or of their parent's
-#'   viewport) and follow, so `par3d("viewport")` reports the new pixels. The
-#'   position is stored (rglvtk does not move windows). A size larger than
+#'   viewport) and follow, so `par3d("viewport")` reports the new pixels. A
+#'   shown window is also moved to the left and top given (a window manager
+#'   may put it elsewhere: `par3d("windowRect")` reports the position last
+#'   set, not where the window manager put it). A size larger than
 #'   the GL renders (its largest frame side, 8192 at most) or than the memory
 #'   can hold (about 32 bytes a pixel) is an error naming `windowRect`, and the
 #'   window keeps its size.
@@ -180,7 +182,7 @@ read_par3d <- function(names) {
     # its extent, without the shapes added under ignoreExtent.
     bbox = vtk_call(rglvtk_subscene_info, s$subscene)$extent,
     windowRect = {
-      origin <- if (is.null(state$windowOrigin)) c(0L, 0L) else state$windowOrigin
+      origin <- par3d_window_origin()
       as.integer(c(origin, origin + c(s$device$width, s$device$height)))
     },
     family = state$family,
@@ -192,6 +194,12 @@ read_par3d <- function(names) {
     glVersion = NA_real_,
     activeSubscene = s$subscene)
   stats::setNames(lapply(names, one), names)
+}
+
+# The left and top of the current device's window as par3d() last set them.
+par3d_window_origin <- function() {
+  origin <- device_state()$windowOrigin
+  if (is.null(origin)) c(0L, 0L) else origin
 }
 
 # Checks the named values of a par3d() call, before anything changes.
@@ -307,6 +315,7 @@ apply_par3d <- function(changes) {
     # parent's): they follow the new size. As rgl, the current subscene's
     # is then set to its old pixels scaled and rounded.
     vtk_call(rglvtk_device_resize, size[1], size[2], "windowRect")
+    if (any(rect[1:2] != par3d_window_origin())) vtk_call(rglvtk_device_move, rect[1], rect[2])
     set_device_state(windowOrigin = as.integer(rect[1:2]))
     if (is.null(changes$viewport) && info$parent != 0L) {
       scaled <- round(info$pixels * rep(size / c(window$width, window$height), 2))

@@ -65,8 +65,10 @@ and the mouse's zoom back to 0. `FOV = 0` is an orthographic projection.
 * `windowRect`: `c(left, top, right, bottom)` of the window. Setting it
   resizes the window, shown or offscreen, and draws it again; the
   subscenes' viewports are fractions of the window (or of their parent's
-  viewport) and follow, so `par3d("viewport")` reports the new pixels. The
-  position is stored (rglvtk does not move windows). A size larger than
+  viewport) and follow, so `par3d("viewport")` reports the new pixels. A
+  shown window is also moved to the left and top given (a window manager
+  may put it elsewhere: `par3d("windowRect")` reports the position last
+  set, not where the window manager put it). A size larger than
   the GL renders (its largest frame side, 8192 at most) or than the memory
   can hold (about 32 bytes a pixel) is an error naming `windowRect`, and the
   window keeps its size.

@@ -135,6 +135,16 @@ BEGIN_RCPP
     return R_NilValue;
 END_RCPP
 }
+// rglvtk_device_move
+void rglvtk_device_move(int x, int y);
+RcppExport SEXP _rglvtk_rglvtk_device_move(SEXP xSEXP, SEXP ySEXP) {
+BEGIN_RCPP
+    Rcpp::traits::input_parameter< int >::type x(xSEXP);
+    Rcpp::traits::input_parameter< int >::type y(ySEXP);
+    rglvtk_device_move(x, y);
+    return R_NilValue;
+END_RCPP
+}
 // rglvtk_device_flags
 Rcpp::List rglvtk_device_flags(Rcpp::LogicalVector skipRedraw, Rcpp::LogicalVector ignoreExtent);
 RcppExport SEXP _rglvtk_rglvtk_device_flags(SEXP skipRedrawSEXP, SEXP ignoreExtentSEXP) {
@@ -740,6 +750,7 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_device_ids", (DL_FUNC) &_rglvtk_rglvtk_device_ids, 0},
     {"_rglvtk_rglvtk_device_info", (DL_FUNC) &_rglvtk_rglvtk_device_info, 0},
     {"_rglvtk_rglvtk_device_resize", (DL_FUNC) &_rglvtk_rglvtk_device_resize, 3},
+    {"_rglvtk_rglvtk_device_move", (DL_FUNC) &_rglvtk_rglvtk_device_move, 2},
     {"_rglvtk_rglvtk_device_flags", (DL_FUNC) &_rglvtk_rglvtk_device_flags, 2},
     {"_rglvtk_rglvtk_quit", (DL_FUNC) &_rglvtk_rglvtk_quit, 0},
     {"_rglvtk_rglvtk_render_now", (DL_FUNC) &_rglvtk_rglvtk_render_now, 0},

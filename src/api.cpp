@@ -286,6 +286,13 @@ void rglvtk_device_resize(int width, int height, std::string argument) {
                     [&] { manager().currentDevice().resize(width, height, argument); });
 }
 
+// par3d(windowRect = )'s left and top: where a shown window goes.
+// [[Rcpp::export(rng = false)]]
+void rglvtk_device_move(int x, int y) {
+  PendingEvents drain;
+  manager().currentDevice().move(x, y);
+}
+
 // The device-wide par3d() flags: skipRedraw and ignoreExtent (NA: keep),
 // returned as they are afterwards, with how often the window was drawn.
 // [[Rcpp::export(rng = false)]]

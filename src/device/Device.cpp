@@ -107,6 +107,11 @@ void Device::renderFrame() {
   frameCurrent_ = window_.offscreen();
 }
 
+void Device::move(int x, int y) {
+  requireAlive();
+  window_.setPosition(x, y);
+}
+
 void Device::resize(int width, int height, const std::string& argument) {
   requireAlive();
   const std::string size = std::to_string(width) + " x " + std::to_string(height);

@@ -62,6 +62,9 @@ class Device {
   // std::runtime_error naming `argument`, before anything changed; a size
   // that fails to render puts the old one back.
   void resize(int width, int height, const std::string& argument);
+  // par3d(windowRect = )'s left and top: moves a shown window there (the
+  // window manager may not); nothing for offscreen devices.
+  void move(int x, int y);
   // rgl's par3d("skipRedraw"): while true a shown window is not drawn
   // again as the scene changes (snapshots and read-backs still render);
   // false draws it now.

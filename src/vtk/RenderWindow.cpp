@@ -182,6 +182,10 @@ void RenderWindow::size(int& width, int& height) const {
   height = s[1];
 }
 
+void RenderWindow::setPosition(int x, int y) {
+  if (!impl_->offscreen) impl_->window->SetPosition(x, y);
+}
+
 void RenderWindow::noteResized(int width, int height) {
   if (width > 0 && height > 0) impl_->window->SetSizeNoXResize(width, height);
 }

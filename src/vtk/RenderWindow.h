@@ -49,6 +49,9 @@ class RenderWindow {
   // size. Offscreen windows only; setSize() for the others.
   void setFrameSize(int width, int height);
   void size(int& width, int& height) const;
+  // Moves a shown window's top-left corner to (x, y) on the screen; the
+  // window manager may place it elsewhere. Nothing for offscreen windows.
+  void setPosition(int x, int y);
   // The X server already resized the window; only tell VTK.
   void noteResized(int width, int height);
   bool offscreen() const;

@@ -37,6 +37,7 @@ test_that("open3d() takes entries of params by name and checks them first", {
   expect_equal(rgl.scene()$background$color, c(0, 0, 0))
   expect_equal(material3d("color"), "#FF0000")
   expect_equal(rgl.scene()$device[c("width", "height")], list(width = 64L, height = 32L))
+  expect_equal(par3d("windowRect"), c(10L, 10L, 74L, 42L))
 })
 
 test_that("cur3d(), set3d() and close3d() manage the devices", {

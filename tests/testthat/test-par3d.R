@@ -223,7 +223,12 @@ test_that("a shown window resizes, and skipRedraw stops it drawing until it is F
     "par3d(skipRedraw = FALSE); cat('AFTER:', renders() - n1, '\\n')",
     "par3d(skipRedraw = TRUE); bg3d('green')",
     "img <- png::readPNG(snapshot3d()) * 255",
-    "cat('CORNER:', img[2, 2, ], '\\n')"),
+    "cat('CORNER:', img[2, 2, ], '\\n')",
+    "par3d(skipRedraw = FALSE, windowRect = c(30, 40, 250, 180))",
+    "win <- format(rglvtk:::rglvtk_device_info()$window, scientific = FALSE)",
+    "for (i in 1:10) Sys.sleep(0.05)",
+    "cat(system(sprintf('xdotool getwindowgeometry %s', win), intern = TRUE), sep = '\\n')",
+    "cat('MOVED:', par3d('windowRect'), '\\n')"),
     env = paste0("DISPLAY=", user$display))
   expect_identical(res$status, 0L, info = res$output)
   expect_match(res$output, "SHOWN: TRUE")
@@ -235,6 +240,10 @@ test_that("a shown window resizes, and skipRedraw stops it drawing until it is F
   expect_match(res$output, "AFTER: 1")
   # A snapshot renders the current scene whatever skipRedraw says.
   expect_match(res$output, "CORNER: 0 255 0")
+  # Moved there too (no window manager on the test server to say otherwise).
+  expect_match(res$output, "Position: 30,40")
+  expect_match(res$output, "Geometry: 220x140")
+  expect_match(res$output, "MOVED: 30 40 250 180")
 })
 
 test_that("observer3d() moves the camera as rgl's, and auto = TRUE puts it back", {
