@@ -30,13 +30,20 @@
 #' @section Parameters:
 #' * `userMatrix` (4 x 4), `scale` (3 positive numbers), `zoom` (> 0), `FOV`
 #'   (0 to 179): the camera, see above.
+#' * `userProjection` (4 x 4, the identity at first): a change of the
+#'   projection, as rgl's. rgl applies it in its row-vector convention (the
+#'   one of its `translationMatrix()` and `scaleMatrix()`, with the shift in
+#'   the last row), so `projMatrix` is `t(userProjection) %*%` the frustum's
+#'   matrix; rglvtk does the same, and draws it so.
 #' * `viewport`: the current subscene's viewport in pixels, `c(x, y, width,
 #'   height)` from the bottom-left corner.
 #' * `windowRect`: `c(left, top, right, bottom)` of the window. Setting it
 #'   resizes the window, shown or offscreen, and draws it again; the
 #'   subscenes' viewports are fractions of the window (or of their parent's
-#'   viewport) and follow, so `par3d("viewport")` reports the new pixels. The
-#'   position is stored (rglvtk does not move windows). A size larger than
+#'   viewport) and follow, so `par3d("viewport")` reports the new pixels. A
+#'   shown window is also moved to the left and top given (a window manager
+#'   may put it elsewhere: `par3d("windowRect")` reports the position last
+#'   set, not where the window manager put it). A size larger than
 #'   the GL renders (its largest frame side, 8192 at most) or than the memory
 #'   can hold (about 32 bytes a pixel) is an error naming `windowRect`, and the
 #'   window keeps its size.
@@ -56,7 +63,8 @@
 #'   `family` `"sans"`, `"serif"` or `"mono"` and `font` 1 (plain) to 4 (bold
 #'   italic) pick a DejaVu font, `cex` scales its 16-pixel size.
 #' * Read-only (setting one is a warning, as in rgl, and the other values
-#'   are set): `bbox` (the data's `c(xmin, xmax, ymin, ymax, zmin, zmax)`,
+#'   are set): `bbox` (the data's `c(xmin, xmax, ymin, ymax, zmin, zmax)`:
+#'   the subscene's shapes and its children's that count in its extent,
 #'   without the shapes added under `ignoreExtent`; `Inf`s when empty),
 #'   `modelMatrix` and `projMatrix` (as [rgl.projection()]: rgl's matrices
 #'   for the same scene), `observer` (the camera in the rotated scene's
@@ -127,10 +135,9 @@ par3d <- function(..., no.readonly = FALSE, dev = cur3d(), subscene = currentSub
 }
 
 par3d_names <- c("antialias", "FOV", "ignoreExtent", "listeners", "mouseMode", "observer",
-                 "modelMatrix",
-                 "projMatrix", "skipRedraw", "userMatrix", "scale", "viewport", "zoom", "bbox",
-                 "windowRect", "family", "font", "cex", "useFreeType", "fontname",
-                 "maxClipPlanes", "glVersion", "activeSubscene")
+                 "modelMatrix", "projMatrix", "skipRedraw", "userMatrix", "userProjection",
+                 "scale", "viewport", "zoom", "bbox", "windowRect", "family", "font", "cex",
+                 "useFreeType", "fontname", "maxClipPlanes", "glVersion", "activeSubscene")
 par3d_readonly <- c("antialias", "observer", "modelMatrix", "projMatrix", "bbox", "fontname",
                     "maxClipPlanes", "glVersion", "activeSubscene")
 mouse_modes <- c("none", "trackball", "xAxis", "yAxis", "zAxis", "polar", "selecting", "zoom",
@@ -164,15 +171,18 @@ read_par3d <- function(names) {
     projMatrix = projection$proj,
     skipRedraw = vtk_call(rglvtk_device_flags, NA, NA)$skipRedraw,
     userMatrix = orbit_matrix(vp$theta, vp$phi) %*% vp$userMatrix,
+    userProjection = vp$userProjection,
     scale = vp$scale,
     viewport = {
       px <- vtk_call(rglvtk_subscene_info, s$subscene)$pixels
       stats::setNames(as.integer(px), c("x", "y", "width", "height"))
     },
     zoom = vp$zoomFactor / (1 + 9 * vp$zoom),
-    bbox = if (is.null(s$bounds)) rep(c(Inf, -Inf), 3) else s$bounds,
+    # As rgl: the subscene's shapes and those of the children that count in
+    # its extent, without the shapes added under ignoreExtent.
+    bbox = vtk_call(rglvtk_subscene_info, s$subscene)$extent,
     windowRect = {
-      origin <- if (is.null(state$windowOrigin)) c(0L, 0L) else state$windowOrigin
+      origin <- par3d_window_origin()
       as.integer(c(origin, origin + c(s$device$width, s$device$height)))
     },
     family = state$family,
@@ -184,6 +194,12 @@ read_par3d <- function(names) {
     glVersion = NA_real_,
     activeSubscene = s$subscene)
   stats::setNames(lapply(names, one), names)
+}
+
+# The left and top of the current device's window as par3d() last set them.
+par3d_window_origin <- function() {
+  origin <- device_state()$windowOrigin
+  if (is.null(origin)) c(0L, 0L) else origin
 }
 
 # Checks the named values of a par3d() call, before anything changes.
@@ -206,6 +222,7 @@ check_par3d_args <- function(args) {
     value <- args[[name]]
     out[[name]] <- switch(name,
       userMatrix = check_user_matrix(value, "userMatrix"),
+      userProjection = check_user_matrix(value, "userProjection"),
       scale = {
         if (!is.numeric(value) || length(value) != 3L || any(!is.finite(value)) || any(value <= 0)) {
           stop_arg("scale", "must be 3 finite numbers > 0")
@@ -298,6 +315,7 @@ apply_par3d <- function(changes) {
     # parent's): they follow the new size. As rgl, the current subscene's
     # is then set to its old pixels scaled and rounded.
     vtk_call(rglvtk_device_resize, size[1], size[2], "windowRect")
+    if (any(rect[1:2] != par3d_window_origin())) vtk_call(rglvtk_device_move, rect[1], rect[2])
     set_device_state(windowOrigin = as.integer(rect[1:2]))
     if (is.null(changes$viewport) && info$parent != 0L) {
       scaled <- round(info$pixels * rep(size / c(window$width, window$height), 2))
@@ -310,6 +328,7 @@ apply_par3d <- function(changes) {
     camera$phi <- 0
     camera$userMatrix <- changes$userMatrix
   }
+  if (!is.null(changes$userProjection)) camera$userProjection <- changes$userProjection
   if (!is.null(changes$scale)) camera$scale <- changes$scale
   if (!is.null(changes$FOV)) camera$fov <- changes$FOV
   if (!is.null(changes$zoom)) {

@@ -55,13 +55,20 @@ and the mouse's zoom back to 0. `FOV = 0` is an orthographic projection.
 
 * `userMatrix` (4 x 4), `scale` (3 positive numbers), `zoom` (> 0), `FOV`
   (0 to 179): the camera, see above.
+* `userProjection` (4 x 4, the identity at first): a change of the
+  projection, as rgl's. rgl applies it in its row-vector convention (the
+  one of its `translationMatrix()` and `scaleMatrix()`, with the shift in
+  the last row), so `projMatrix` is `t(userProjection) %*%` the frustum's
+  matrix; rglvtk does the same, and draws it so.
 * `viewport`: the current subscene's viewport in pixels, `c(x, y, width,
   height)` from the bottom-left corner.
 * `windowRect`: `c(left, top, right, bottom)` of the window. Setting it
   resizes the window, shown or offscreen, and draws it again; the
   subscenes' viewports are fractions of the window (or of their parent's
-  viewport) and follow, so `par3d("viewport")` reports the new pixels. The
-  position is stored (rglvtk does not move windows). A size larger than
+  viewport) and follow, so `par3d("viewport")` reports the new pixels. A
+  shown window is also moved to the left and top given (a window manager
+  may put it elsewhere: `par3d("windowRect")` reports the position last
+  set, not where the window manager put it). A size larger than
   the GL renders (its largest frame side, 8192 at most) or than the memory
   can hold (about 32 bytes a pixel) is an error naming `windowRect`, and the
   window keeps its size.
@@ -81,7 +88,8 @@ and the mouse's zoom back to 0. `FOV = 0` is an orthographic projection.
   `family` `"sans"`, `"serif"` or `"mono"` and `font` 1 (plain) to 4 (bold
   italic) pick a DejaVu font, `cex` scales its 16-pixel size.
 * Read-only (setting one is a warning, as in rgl, and the other values
-  are set): `bbox` (the data's `c(xmin, xmax, ymin, ymax, zmin, zmax)`,
+  are set): `bbox` (the data's `c(xmin, xmax, ymin, ymax, zmin, zmax)`:
+  the subscene's shapes and its children's that count in its extent,
   without the shapes added under `ignoreExtent`; `Inf`s when empty),
   `modelMatrix` and `projMatrix` (as [rgl.projection()]: rgl's matrices
   for the same scene), `observer` (the camera in the rotated scene's

@@ -347,6 +347,13 @@ void rglvtk_device_resize(int width, int height, std::string argument) {
                     [&] { manager().currentDevice().resize(width, height, argument); });
 }
 
+// par3d(windowRect = )'s left and top: where a shown window goes.
+// [[Rcpp::export(rng = false)]]
+void rglvtk_device_move(int x, int y) {
+  PendingEvents drain;
+  manager().currentDevice().move(x, y);
+}
+
 // The device-wide par3d() flags: skipRedraw and ignoreExtent (NA: keep),
 // returned as they are afterwards, with how often the window was drawn.
 // [[Rcpp::export(rng = false)]]
@@ -747,6 +754,15 @@ int rglvtk_viewpoint_modify(Rcpp::List changes, bool replace) {
       for (int c = 0; c < 4; ++c) vp.userMatrix.at(r, c) = m(r, c);
     }
   }
+  if (changes.containsElementNamed("userProjection")) {
+    Rcpp::NumericMatrix m = changes["userProjection"];
+    if (m.nrow() != 4 || m.ncol() != 4) {
+      throw std::invalid_argument("'userProjection' must be 4 x 4");
+    }
+    for (int r = 0; r < 4; ++r) {
+      for (int c = 0; c < 4; ++c) vp.userProjection.at(r, c) = m(r, c);
+    }
+  }
   if (changes.containsElementNamed("scale")) {
     Rcpp::NumericVector v = changes["scale"];
     if (v.size() != 3) throw std::invalid_argument("'scale' must have 3 values");
@@ -1002,6 +1018,7 @@ Rcpp::List rglvtk_scene() {
           Rcpp::Named("zoomFactor") = vp.zoomFactor,
           Rcpp::Named("interactive") = vp.interactive,
           Rcpp::Named("userMatrix") = matrixToR(vp.userMatrix.m),
+          Rcpp::Named("userProjection") = matrixToR(vp.userProjection.m),
           Rcpp::Named("scale") = vec(vp.scale)),
       Rcpp::Named("subscene") = d.subscene,
       Rcpp::Named("camera") = Rcpp::List::create(
@@ -1241,6 +1258,13 @@ void rglvtk_subscene_use(int id) {
   manager().currentDevice().scene().setCurrent(id);
 }
 
+// rgl's par3d("bbox"): c(xmin, xmax, ymin, ymax, zmin, zmax), Infs when empty.
+static Rcpp::NumericVector extentToR(const rglvtk::model::Bounds& b) {
+  if (b.empty) return Rcpp::NumericVector::create(R_PosInf, R_NegInf, R_PosInf, R_NegInf,
+                                                  R_PosInf, R_NegInf);
+  return Rcpp::NumericVector::create(b.lo[0], b.hi[0], b.lo[1], b.hi[1], b.lo[2], b.hi[2]);
+}
+
 // [[Rcpp::export(rng = false)]]
 Rcpp::List rglvtk_subscene_info(int id) {
   PendingEvents drain;
@@ -1262,7 +1286,8 @@ Rcpp::List rglvtk_subscene_info(int id) {
       Rcpp::Named("pixels") = Rcpp::IntegerVector::create(r.x, r.y, r.width, r.height),
       Rcpp::Named("listeners") =
           Rcpp::IntegerVector(s.listeners().begin(), s.listeners().end()),
-      Rcpp::Named("has.objects") = !s.shapes().empty() || s.bbox() != nullptr);
+      Rcpp::Named("has.objects") = !s.shapes().empty() || s.bbox() != nullptr,
+      Rcpp::Named("extent") = extentToR(scene.extentOf(id)));
 }
 
 // [[Rcpp::export(rng = false)]]

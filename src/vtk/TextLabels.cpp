@@ -74,6 +74,20 @@ constexpr double kMaxLabelPixels = 1 << 24;
 // far off screen).
 int toPixels(double v) { return static_cast<int>(std::lround(std::clamp(v, -1e6, 1e6))); }
 
+// VTK's box spans the font's line: from the descent line (Descent below the
+// baseline) to the ascent line. Its own Ascent is smaller than the font's
+// ascender, so that is taken from the box. The baseline sits one pixel lower
+// than the box says: VTK rounds the anchor down where rgl's raster position
+// does not (measured against rgl's pictures).
+struct LineMetrics {
+  double baseline;  // above the box's bottom
+  double ascender;
+};
+LineMetrics lineMetrics(const vtkTextRenderer::Metrics& m) {
+  return {m.BottomLeft[1] - m.Descent[1] + 1.0,
+          (m.TopLeft[1] - m.BottomLeft[1] + 1.0) + m.Descent[1]};
+}
+
 std::array<int, 2> rglOffset(vtkTextRenderer* renderer, vtkTextProperty* p,
                              const std::string& text, model::Adjust adj) {
   vtkTextRenderer::Metrics m;
@@ -81,14 +95,14 @@ std::array<int, 2> rglOffset(vtkTextRenderer* renderer, vtkTextProperty* p,
     return {0, 0};
   }
   const double width = m.TopRight[0] - m.TopLeft[0];
-  const double baseline = m.BottomLeft[1] - m.Descent[1];
+  const LineMetrics line = lineMetrics(m);
   double em = 0.0;
   if (adj.em != 0.0) {
     vtkTextRenderer::Metrics mm;
     if (renderer->GetMetrics(p, vtkStdString("m"), mm, 72)) em = mm.TopRight[0] - mm.TopLeft[0];
   }
   return {toPixels(-adj.x * width - m.BottomLeft[0] + adj.em * em),
-          toPixels(-adj.y * m.Ascent[1] - baseline)};
+          toPixels(-adj.y * line.ascender - line.baseline)};
 }
 
 // The text property every label of a style is rendered with. White: the
@@ -212,7 +226,7 @@ struct LabelProp::Impl {
   void calibrate(vtkTextRenderer* renderer, vtkTextProperty* p, GlyphLayout& glyphs,
                  vtkImageData* image);
   int emWidth = -1;  // of the atlas's font and size; -1: not measured yet
-  int ascent = 0;    // VTK's ascent of the font (its Metrics), pixels
+  double ascender = 0;  // of the font's line as rglOffset() takes it, pixels
   std::array<int, 2> glyphShift{0, 0};
   bool useGlyphs = false;
   Piece& place(int w, int h);
@@ -325,10 +339,13 @@ void LabelProp::Impl::calibrate(vtkTextRenderer* renderer, vtkTextProperty* p,
   }
   // Both with adj = 0: VTK's box bottom-left at the anchor moved up to the
   // baseline (rglOffset()), the composed text's pen start at the anchor.
-  const int vtkX = extent[0] + vtkInk[0] - static_cast<int>(m.BottomLeft[0]);
-  const int vtkY = extent[2] + vtkInk[1] - static_cast<int>(m.BottomLeft[1] - m.Descent[1]);
+  model::Adjust none;
+  none.x = none.y = 0.0;
+  const std::array<int, 2> offset = rglOffset(renderer, p, probe, none);
+  const int vtkX = extent[0] + vtkInk[0] + offset[0];
+  const int vtkY = extent[2] + vtkInk[1] + offset[1];
   glyphShift = {vtkX - (laid.left + glyphInk[0]), vtkY - (laid.bottom + glyphInk[1])};
-  ascent = m.Ascent[1];
+  ascender = lineMetrics(m).ascender;
   useGlyphs = std::abs(glyphShift[0]) <= 2 && std::abs(glyphShift[1]) <= laid.height;
 }
 
@@ -351,7 +368,7 @@ void LabelProp::Impl::renderString(vtkTextRenderer* renderer, vtkTextProperty* p
     // than the pen's travel.
     const int width = std::max(laid.advance - 1, 0);
     const int x = toPixels(-adj.x * width + adj.em * std::max(emWidth, 0));
-    const int y = toPixels(-adj.y * ascent);
+    const int y = toPixels(-adj.y * ascender);
     placeCoverage(laid.coverage.data(), laid.width, laid.height,
                   static_cast<std::size_t>(laid.width), 1, laid.left + x + glyphShift[0],
                   laid.bottom + y + glyphShift[1]);

@@ -223,7 +223,12 @@ test_that("a shown window resizes, and skipRedraw stops it drawing until it is F
     "par3d(skipRedraw = FALSE); cat('AFTER:', renders() - n1, '\\n')",
     "par3d(skipRedraw = TRUE); bg3d('green')",
     "img <- png::readPNG(snapshot3d()) * 255",
-    "cat('CORNER:', img[2, 2, ], '\\n')"),
+    "cat('CORNER:', img[2, 2, ], '\\n')",
+    "par3d(skipRedraw = FALSE, windowRect = c(30, 40, 250, 180))",
+    "win <- format(rglvtk:::rglvtk_device_info()$window, scientific = FALSE)",
+    "for (i in 1:10) Sys.sleep(0.05)",
+    "cat(system(sprintf('xdotool getwindowgeometry %s', win), intern = TRUE), sep = '\\n')",
+    "cat('MOVED:', par3d('windowRect'), '\\n')"),
     env = paste0("DISPLAY=", user$display))
   expect_identical(res$status, 0L, info = res$output)
   expect_match(res$output, "SHOWN: TRUE")
@@ -235,6 +240,10 @@ test_that("a shown window resizes, and skipRedraw stops it drawing until it is F
   expect_match(res$output, "AFTER: 1")
   # A snapshot renders the current scene whatever skipRedraw says.
   expect_match(res$output, "CORNER: 0 255 0")
+  # Moved there too (no window manager on the test server to say otherwise).
+  expect_match(res$output, "Position: 30,40")
+  expect_match(res$output, "Geometry: 220x140")
+  expect_match(res$output, "MOVED: 30 40 250 180")
 })
 
 test_that("observer3d() moves the camera as rgl's, and auto = TRUE puts it back", {
@@ -290,4 +299,51 @@ test_that("an observer moved sideways moves the picture the other way", {
   # Where rgl.user2window() says the data's centre is.
   w <- rgl.user2window(0, 0, 0)
   expect_equal(w[1] * 128 + 0.5, moved[1], tolerance = 0.02)
+})
+
+test_that("userProjection changes the projection as rgl's does (its row-vector convention)", {
+  local_device3d()
+  do.call(points3d, rgl_points)
+  expect_equal(par3d("userProjection"), diag(4))
+  up <- diag(4)
+  up[1, 1] <- 0.5
+  up[1, 4] <- 0.25
+  up[2, 4] <- -0.1
+  par3d(userProjection = up)
+  expect_equal(par3d("userProjection"), up)
+  # rgl 1.0.1's numbers: projMatrix is t(up) %*% the frustum's matrix.
+  expect_equal(par3d("projMatrix"), matrix(c(
+    1.86602544784546, 0, 0, 0.933012723922729, 0, 3.73205089569092, 0, -0.373205095529556,
+    0, 0, -3.86370277404785, -1, 0, 0, -28.7137222290039, 0), 4, 4), tolerance = tol)
+  expect_equal(do.call(rgl.user2window, rgl_points), matrix(c(
+    0.371472461658033, 0.5, 0.618716544395208, 0.0497528313883552, 0.473856150653917,
+    0.834671166508318, 0.528450259185004, 0.848160337294458, 0.50504856822678), 3, 3),
+    tolerance = tol)
+  # VTK draws with it.
+  vtk <- rglvtk:::rglvtk_test_vtk_camera()
+  expect_equal(vtk$proj, par3d("projMatrix"), tolerance = 1e-9)
+  expect_error(par3d(userProjection = diag(3)), "'userProjection'")
+  par3d(userProjection = diag(4))
+  expect_equal(par3d("projMatrix"), rgl_proj, tolerance = tol)
+})
+
+test_that("listeners are the subscene itself by default and can be set", {
+  local_device3d()
+  root <- currentSubscene3d()
+  expect_equal(par3d("listeners"), root)
+  s <- newSubscene3d()
+  par3d(listeners = c(root, s))
+  expect_equal(par3d("listeners"), c(root, s))
+  expect_error(par3d(listeners = 999), "'listeners'")
+})
+
+test_that("clear3d('viewpoint') makes the observer automatic and drops the user projection", {
+  local_device3d()
+  do.call(points3d, rgl_points)
+  observer3d(1, 1, 10)
+  par3d(userProjection = diag(c(0.5, 0.5, 1, 1)))
+  clear3d("viewpoint")
+  expect_equal(par3d("userProjection"), diag(4))
+  expect_equal(par3d("observer"), rgl_observer, tolerance = tol)
+  expect_equal(par3d("projMatrix"), rgl_proj, tolerance = tol)
 })
