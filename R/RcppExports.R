@@ -245,3 +245,19 @@ rglvtk_test_light_vertex <- function(normal, towardsViewer, base, ambient, specu
     .Call(`_rglvtk_rglvtk_test_light_vertex`, normal, towardsViewer, base, ambient, specular, shininess, lights)
 }
 
+rglvtk_export_mesh <- function(format, ids, options) {
+    .Call(`_rglvtk_rglvtk_export_mesh`, format, ids, options)
+}
+
+rglvtk_export_gltf <- function(ids, subscene, binary) {
+    .Call(`_rglvtk_rglvtk_export_gltf`, ids, subscene, binary)
+}
+
+rglvtk_export_vtk <- function(path, ids) {
+    invisible(.Call(`_rglvtk_rglvtk_export_vtk`, path, ids))
+}
+
+rglvtk_test_read_with_vtk <- function(path) {
+    .Call(`_rglvtk_rglvtk_test_read_with_vtk`, path)
+}
+

@@ -230,7 +230,8 @@ r3dDefaults <- list(
 #' `filename` as [rgl.snapshot()] does.
 #'
 #' @param filename Path of the PNG file; by default a temporary file.
-#' @param fmt Only `"png"`.
+#' @param fmt `"png"`, or a vector format of [rgl.postscript()] (`"pdf"`,
+#'   `"svg"`, `"eps"`, `"ps"`, `"tex"`), which rglvtk adds to rgl's `"png"`.
 #' @param top As in [rgl.snapshot()].
 #' @param ... Ignored (rgl passes them to `webshot2::webshot()`).
 #' @param scene Not supported: rglvtk snapshots the current device.
@@ -266,6 +267,12 @@ snapshot3d <- function(filename = tempfile(fileext = ".png"), fmt = "png", top =
   }
   if (webshot) {
     message("snapshot3d(webshot = TRUE): rglvtk has no WebGL export; using rgl.snapshot()")
+  }
+  # Vector formats go through GL2PS, as rgl.postscript() (not in rgl 1.0.1).
+  if (is.character(fmt) && length(fmt) == 1L && !is.na(fmt) &&
+      tolower(fmt) %in% c("pdf", "svg", "eps", "ps", "tex")) {
+    rgl.postscript(filename, fmt = tolower(fmt))
+    return(invisible(filename))
   }
   rgl.snapshot(filename, fmt = fmt, top = top)
 }

@@ -18,7 +18,8 @@ snapshot3d(
 \arguments{
 \item{filename}{Path of the PNG file; by default a temporary file.}
 
-\item{fmt}{Only `"png"`.}
+\item{fmt}{`"png"`, or a vector format of [rgl.postscript()] (`"pdf"`,
+`"svg"`, `"eps"`, `"ps"`, `"tex"`), which rglvtk adds to rgl's `"png"`.}
 
 \item{top}{As in [rgl.snapshot()].}
 

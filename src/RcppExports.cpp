@@ -703,6 +703,50 @@ BEGIN_RCPP
     return rcpp_result_gen;
 END_RCPP
 }
+// rglvtk_export_mesh
+Rcpp::RawVector rglvtk_export_mesh(std::string format, Rcpp::IntegerVector ids, Rcpp::List options);
+RcppExport SEXP _rglvtk_rglvtk_export_mesh(SEXP formatSEXP, SEXP idsSEXP, SEXP optionsSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< std::string >::type format(formatSEXP);
+    Rcpp::traits::input_parameter< Rcpp::IntegerVector >::type ids(idsSEXP);
+    Rcpp::traits::input_parameter< Rcpp::List >::type options(optionsSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_export_mesh(format, ids, options));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_export_gltf
+Rcpp::RawVector rglvtk_export_gltf(Rcpp::IntegerVector ids, int subscene, bool binary);
+RcppExport SEXP _rglvtk_rglvtk_export_gltf(SEXP idsSEXP, SEXP subsceneSEXP, SEXP binarySEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< Rcpp::IntegerVector >::type ids(idsSEXP);
+    Rcpp::traits::input_parameter< int >::type subscene(subsceneSEXP);
+    Rcpp::traits::input_parameter< bool >::type binary(binarySEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_export_gltf(ids, subscene, binary));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_export_vtk
+void rglvtk_export_vtk(std::string path, Rcpp::IntegerVector ids);
+RcppExport SEXP _rglvtk_rglvtk_export_vtk(SEXP pathSEXP, SEXP idsSEXP) {
+BEGIN_RCPP
+    Rcpp::traits::input_parameter< std::string >::type path(pathSEXP);
+    Rcpp::traits::input_parameter< Rcpp::IntegerVector >::type ids(idsSEXP);
+    rglvtk_export_vtk(path, ids);
+    return R_NilValue;
+END_RCPP
+}
+// rglvtk_test_read_with_vtk
+Rcpp::List rglvtk_test_read_with_vtk(std::string path);
+RcppExport SEXP _rglvtk_rglvtk_test_read_with_vtk(SEXP pathSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< std::string >::type path(pathSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_test_read_with_vtk(path));
+    return rcpp_result_gen;
+END_RCPP
+}
 
 static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_init", (DL_FUNC) &_rglvtk_rglvtk_init, 0},
@@ -766,6 +810,10 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_test_drawn_geometry", (DL_FUNC) &_rglvtk_rglvtk_test_drawn_geometry, 7},
     {"_rglvtk_rglvtk_test_fog_factor", (DL_FUNC) &_rglvtk_rglvtk_test_fog_factor, 4},
     {"_rglvtk_rglvtk_test_light_vertex", (DL_FUNC) &_rglvtk_rglvtk_test_light_vertex, 7},
+    {"_rglvtk_rglvtk_export_mesh", (DL_FUNC) &_rglvtk_rglvtk_export_mesh, 3},
+    {"_rglvtk_rglvtk_export_gltf", (DL_FUNC) &_rglvtk_rglvtk_export_gltf, 3},
+    {"_rglvtk_rglvtk_export_vtk", (DL_FUNC) &_rglvtk_rglvtk_export_vtk, 2},
+    {"_rglvtk_rglvtk_test_read_with_vtk", (DL_FUNC) &_rglvtk_rglvtk_test_read_with_vtk, 1},
     {NULL, NULL, 0}
 };
 

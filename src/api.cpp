@@ -16,6 +16,8 @@
 #include "device/Png.h"
 #include "device/TextureCache.h"
 #include "device/XDisplay.h"
+#include "export/GltfWriter.h"
+#include "export/MeshWriters.h"
 #include "model/AbcLines.h"
 #include "model/Describe.h"
 #include "model/DrawnGeometry.h"
@@ -29,6 +31,7 @@
 #include "model/Surface.h"
 #include "model/Texts.h"
 #include "vtk/VtkMessageSink.h"
+#include "vtk/XmlExport.h"
 
 using rglvtk::device::DeviceManager;
 using rglvtk::device::EventLoop;
@@ -1181,4 +1184,92 @@ Rcpp::NumericVector rglvtk_test_light_vertex(Rcpp::NumericVector normal,
                                     {towardsViewer[0], towardsViewer[1], towardsViewer[2]},
                                     {base[0], base[1], base[2], base[3]}, material, eyeLights);
   return Rcpp::NumericVector::create(c.r, c.g, c.b, c.a);
+}
+
+// --- exports (src/export) ---------------------------------------------------
+
+namespace {
+
+Rcpp::RawVector rawOf(const std::string& bytes) {
+  Rcpp::RawVector out(bytes.size());
+  std::copy(bytes.begin(), bytes.end(), out.begin());
+  return out;
+}
+
+std::vector<int> idsOf(const Rcpp::IntegerVector& ids) { return std::vector<int>(ids.begin(), ids.end()); }
+
+}  // namespace
+
+// The bytes of an OBJ, PLY or STL file of the current subscene's shapes;
+// `options` as R/export.R builds them.
+// [[Rcpp::export(rng = false)]]
+Rcpp::RawVector rglvtk_export_mesh(std::string format, Rcpp::IntegerVector ids, Rcpp::List options) {
+  PendingEvents drain;
+  namespace e = rglvtk::exports;
+  const rglvtk::device::Device& device = manager().currentDevice();
+  e::MeshRequest r;
+  r.format = format;
+  r.ids = idsOf(ids);
+  r.solid.pointsAsPoints = Rcpp::as<bool>(options["pointsAsPoints"]);
+  r.solid.linesAsLines = Rcpp::as<bool>(options["linesAsLines"]);
+  r.solid.pointRadius = Rcpp::as<double>(options["pointRadius"]);
+  r.solid.lineRadius = Rcpp::as<double>(options["lineRadius"]);
+  r.solid.lineSides = Rcpp::as<int>(options["lineSides"]);
+  const Rcpp::NumericVector shapeXyz = options["pointShapeXyz"];
+  const Rcpp::IntegerVector shapeTri = options["pointShapeTriangles"];
+  r.solid.pointShape.positions.assign(shapeXyz.begin(), shapeXyz.end());
+  r.solid.pointShape.triangles.assign(shapeTri.begin(), shapeTri.end());
+  r.obj.withNormals = r.ply.withNormals = Rcpp::as<bool>(options["withNormals"]);
+  r.obj.withTextures = Rcpp::as<bool>(options["withTextures"]);
+  r.obj.separateObjects = Rcpp::as<bool>(options["separateObjects"]);
+  r.ply.withColors = Rcpp::as<bool>(options["withColors"]);
+  const std::string ply = Rcpp::as<std::string>(options["plyFormat"]);
+  r.ply.format = ply == "ascii"        ? e::PlyFormat::Ascii
+                 : ply == "big_endian" ? e::PlyFormat::BigEndian
+                                       : e::PlyFormat::LittleEndian;
+  r.ascii = Rcpp::as<bool>(options["ascii"]);
+  return sayingOutOfMemory("the mesh file", [&] {
+    return rawOf(e::exportMesh(device.scene(), device.quality().sphereSegments, r));
+  });
+}
+
+// The bytes of a .glb (binary) or .gltf file of subscene `subscene` (0: the
+// current one) as the window shows it.
+// [[Rcpp::export(rng = false)]]
+Rcpp::RawVector rglvtk_export_gltf(Rcpp::IntegerVector ids, int subscene, bool binary) {
+  PendingEvents drain;
+  namespace e = rglvtk::exports;
+  const rglvtk::device::Device& device = manager().currentDevice();
+  int width = 0, height = 0;
+  device.size(width, height);
+  const int sub = subscene == 0 ? device.scene().currentId() : subscene;
+  device.scene().subscene(sub);  // throws for an unknown subscene
+  return sayingOutOfMemory("the glTF file", [&] {
+    const e::Gltf g = e::buildGltf(e::gltfSceneOf(device.scene(), sub, idsOf(ids),
+                                                  device.quality().sphereSegments, width, height));
+    return rawOf(binary ? e::glbOf(g) : e::gltfTextOf(g));
+  });
+}
+
+// Writes the current subscene's shapes as VTK XML (.vtp or .vtm).
+// [[Rcpp::export(rng = false)]]
+void rglvtk_export_vtk(std::string path, Rcpp::IntegerVector ids) {
+  PendingEvents drain;
+  const rglvtk::device::Device& device = manager().currentDevice();
+  const auto shapes = rglvtk::exports::collectShapes(device.scene(), device.scene().currentId(),
+                                                     idsOf(ids), device.quality().sphereSegments);
+  rglvtk::vtk::writeVtkXml(shapes, path);
+}
+
+// For tests: a file as VTK's own readers see it.
+// [[Rcpp::export(rng = false)]]
+Rcpp::List rglvtk_test_read_with_vtk(std::string path) {
+  PendingEvents drain;
+  const rglvtk::vtk::MeshSummary s = rglvtk::vtk::readWithVtk(path);
+  return Rcpp::List::create(
+      Rcpp::Named("points") = static_cast<double>(s.points),
+      Rcpp::Named("cells") = static_cast<double>(s.cells),
+      Rcpp::Named("blocks") = static_cast<double>(s.blocks),
+      Rcpp::Named("bounds") = Rcpp::NumericVector(s.bounds, s.bounds + 6),
+      Rcpp::Named("arrays") = Rcpp::CharacterVector(s.pointArrays.begin(), s.pointArrays.end()));
 }

@@ -8,7 +8,8 @@ cd "$(dirname "$0")/.."
 PACKAGES="r-base-dev r-cran-rcpp r-cran-testthat r-cran-png r-cran-withr
 r-cran-knitr r-cran-rmarkdown r-cran-sm pandoc imagemagick
 libvtk9-dev libgl2ps-dev libpng-dev libx11-dev libgl-dev libgl1-mesa-dri libglx-mesa0
-xvfb xauth xdotool x11-utils fonts-dejavu-core poppler-utils ghostscript"
+xvfb xauth xdotool x11-utils fonts-dejavu-core poppler-utils ghostscript
+r-cran-htmlwidgets chromium"
 
 missing=""
 for p in $PACKAGES; do

@@ -1,0 +1,201 @@
+// The exported parts as vtkPolyData for VTK's XML writers, and VTK's
+// readers for the tests of every export.
+#include "vtk/XmlExport.h"
+
+#include <vtkAppendPolyData.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCompositeDataIterator.h>
+#include <vtkCompositeDataSet.h>
+#include <vtkDataSet.h>
+#include <vtkDoubleArray.h>
+#include <vtkFloatArray.h>
+#include <vtkGLTFReader.h>
+#include <vtkInformation.h>
+#include <vtkIntArray.h>
+#include <vtkMultiBlockDataSet.h>
+#include <vtkNew.h>
+#include <vtkOBJReader.h>
+#include <vtkPLYReader.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSTLReader.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkXMLMultiBlockDataReader.h>
+#include <vtkXMLMultiBlockDataWriter.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+namespace rglvtk {
+namespace vtk {
+namespace {
+
+using exports::ExportedShape;
+using exports::Part;
+
+bool endsWith(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+vtkSmartPointer<vtkPolyData> polyDataOf(const ExportedShape& shape) {
+  const Part& p = shape.part;
+  const vtkIdType n = static_cast<vtkIdType>(p.vertexCount());
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  for (vtkIdType v = 0; v < n; ++v) points->SetPoint(v, &p.positions[3 * v]);
+  data->SetPoints(points);
+
+  vtkNew<vtkCellArray> cells;
+  const std::size_t per = p.per();
+  for (std::size_t k = 0; k < p.primitiveCount(); ++k) {
+    vtkIdType ids[3];
+    for (std::size_t j = 0; j < per; ++j) ids[j] = p.indices[per * k + j];
+    cells->InsertNextCell(static_cast<vtkIdType>(per), ids);
+  }
+  if (p.kind == Part::Kind::Triangles) {
+    data->SetPolys(cells);
+  } else if (p.kind == Part::Kind::Segments) {
+    data->SetLines(cells);
+  } else {
+    data->SetVerts(cells);
+  }
+
+  vtkNew<vtkUnsignedCharArray> rgba;
+  rgba->SetName("RGBA");
+  rgba->SetNumberOfComponents(4);
+  rgba->SetNumberOfTuples(n);
+  std::copy(p.rgba.begin(), p.rgba.end(), rgba->GetPointer(0));
+  data->GetPointData()->SetScalars(rgba);
+  if (p.normals.size() == 3 * p.vertexCount() && n > 0) {
+    vtkNew<vtkFloatArray> normals;
+    normals->SetName("Normals");
+    normals->SetNumberOfComponents(3);
+    normals->SetNumberOfTuples(n);
+    std::copy(p.normals.begin(), p.normals.end(), normals->GetPointer(0));
+    data->GetPointData()->SetNormals(normals);
+  }
+  if (p.uv.size() == 2 * p.vertexCount() && n > 0) {
+    vtkNew<vtkFloatArray> uv;
+    uv->SetName("TCoords");
+    uv->SetNumberOfComponents(2);
+    uv->SetNumberOfTuples(n);
+    std::copy(p.uv.begin(), p.uv.end(), uv->GetPointer(0));
+    data->GetPointData()->SetTCoords(uv);
+  }
+  vtkNew<vtkIntArray> id;
+  id->SetName("shape_id");
+  id->SetNumberOfTuples(static_cast<vtkIdType>(p.primitiveCount()));
+  id->FillValue(shape.id);
+  data->GetCellData()->AddArray(id);
+  return data;
+}
+
+}  // namespace
+
+void writeVtkXml(const std::vector<ExportedShape>& shapes, const std::string& path) {
+  int ok = 0;
+  if (endsWith(path, ".vtm")) {
+    vtkNew<vtkMultiBlockDataSet> blocks;
+    blocks->SetNumberOfBlocks(static_cast<unsigned>(shapes.size()));
+    for (std::size_t i = 0; i < shapes.size(); ++i) {
+      const auto b = static_cast<unsigned>(i);
+      blocks->SetBlock(b, polyDataOf(shapes[i]));
+      blocks->GetMetaData(b)->Set(vtkCompositeDataSet::NAME(),
+                                  (shapes[i].type + std::to_string(shapes[i].id)).c_str());
+    }
+    vtkNew<vtkXMLMultiBlockDataWriter> writer;
+    writer->SetFileName(path.c_str());
+    writer->SetInputData(blocks);
+    writer->SetDataModeToBinary();
+    ok = writer->Write();
+  } else {
+    vtkNew<vtkAppendPolyData> append;
+    vtkNew<vtkPolyData> none;
+    if (shapes.empty()) append->AddInputData(none);
+    for (const ExportedShape& s : shapes) append->AddInputData(polyDataOf(s));
+    append->Update();
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetFileName(path.c_str());
+    writer->SetInputData(append->GetOutput());
+    writer->SetDataModeToBinary();
+    ok = writer->Write();
+  }
+  if (!ok) throw std::runtime_error("VTK could not write '" + path + "'");
+}
+
+namespace {
+
+void addDataSet(vtkDataSet* d, MeshSummary& s) {
+  if (d == nullptr) return;
+  ++s.blocks;
+  for (vtkIdType i = 0; i < d->GetNumberOfPoints(); ++i) {
+    double x[3];
+    d->GetPoint(i, x);
+    for (int k = 0; k < 3; ++k) {
+      if (s.points == 0 && i == 0) s.bounds[2 * k] = s.bounds[2 * k + 1] = x[k];
+      s.bounds[2 * k] = std::min(s.bounds[2 * k], x[k]);
+      s.bounds[2 * k + 1] = std::max(s.bounds[2 * k + 1], x[k]);
+    }
+  }
+  s.points += d->GetNumberOfPoints();
+  s.cells += d->GetNumberOfCells();
+  vtkPointData* pd = d->GetPointData();
+  if (s.pointArrays.empty() && pd != nullptr) {
+    for (int a = 0; a < pd->GetNumberOfArrays(); ++a) {
+      const char* name = pd->GetArrayName(a);
+      s.pointArrays.push_back(name ? name : "");
+    }
+  }
+}
+
+void addComposite(vtkCompositeDataSet* c, MeshSummary& s) {
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(c->NewIterator());
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem()) {
+    addDataSet(vtkDataSet::SafeDownCast(it->GetCurrentDataObject()), s);
+  }
+}
+
+}  // namespace
+
+MeshSummary readWithVtk(const std::string& path) {
+  MeshSummary s;
+  auto simple = [&](auto reader) {
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    addDataSet(reader->GetOutput(), s);
+  };
+  if (endsWith(path, ".obj")) {
+    simple(vtkSmartPointer<vtkOBJReader>::New());
+  } else if (endsWith(path, ".ply")) {
+    simple(vtkSmartPointer<vtkPLYReader>::New());
+  } else if (endsWith(path, ".stl")) {
+    simple(vtkSmartPointer<vtkSTLReader>::New());
+  } else if (endsWith(path, ".vtp")) {
+    simple(vtkSmartPointer<vtkXMLPolyDataReader>::New());
+  } else if (endsWith(path, ".vtm")) {
+    vtkNew<vtkXMLMultiBlockDataReader> r;
+    r->SetFileName(path.c_str());
+    r->Update();
+    if (auto* c = vtkCompositeDataSet::SafeDownCast(r->GetOutputDataObject(0))) addComposite(c, s);
+  } else if (endsWith(path, ".gltf") || endsWith(path, ".glb")) {
+    vtkNew<vtkGLTFReader> r;
+    r->SetFileName(path.c_str());
+    r->Update();
+    if (auto* c = vtkCompositeDataSet::SafeDownCast(r->GetOutputDataObject(0))) addComposite(c, s);
+  } else {
+    throw std::invalid_argument("no VTK reader for '" + path + "'");
+  }
+  return s;
+}
+
+}  // namespace vtk
+}  // namespace rglvtk

@@ -1,0 +1,31 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "export/ExportScene.h"
+
+namespace rglvtk {
+namespace vtk {
+
+// VTK's XML formats, which ParaView, PyVista and pvserver read: `path`
+// ending in ".vtm" gets a multiblock file with one block (a .vtp file in
+// the directory VTK makes next to it) per shape, named after the shape;
+// ".vtp" gets every shape in one polydata. Points carry "RGBA" colours
+// (the active scalars), "Normals" and "TCoords" where the shape has them,
+// cells a "shape_id". Throws std::runtime_error when VTK cannot write.
+void writeVtkXml(const std::vector<exports::ExportedShape>& shapes, const std::string& path);
+
+// For tests: what VTK's own readers (OBJ, PLY, STL, glTF, VTP, VTM) make of
+// a file, so that exports are checked by code that shares nothing with
+// the writers. Sums over every block.
+struct MeshSummary {
+  long points = 0;
+  long cells = 0;
+  long blocks = 0;
+  double bounds[6] = {0, 0, 0, 0, 0, 0};
+  std::vector<std::string> pointArrays;  // names, of the first block that has any
+};
+MeshSummary readWithVtk(const std::string& path);
+
+}  // namespace vtk
+}  // namespace rglvtk
