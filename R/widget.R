@@ -1,0 +1,96 @@
+# The web viewer: an htmlwidget that draws the current subscene with
+# three.js (vendored in inst/htmlwidgets/lib/three, r160, MIT). The scene
+# travels as the .glb that writeGLTF() writes, so the browser sees the
+# triangles, colours and camera the device draws.
+
+#' An interactive web viewer of the scene
+#'
+#' `rglvtkWidget()` returns an htmlwidget that shows the current subscene in
+#' a web browser, the RStudio viewer, an R Markdown or Quarto HTML document or
+#' a file saved by [htmlwidgets::saveWidget()] (also with
+#' `selfcontained = TRUE`): the same viewpoint, colours, transparency,
+#' lights, textures, bbox and texts, drawn with three.js, which is part of
+#' the package, so the page works offline. The left mouse button turns the
+#' scene (as rgl's "trackball"); the wheel and the right button zoom.
+#' `rglwidget()` is the same under rgl's name.
+#'
+#' The scene is the glTF of [writeGLTF()], embedded in the page. three.js
+#' was chosen over vtk.js by size and by what it needs: its single-file
+#' build (`three.min.js`, r160) is 654 KB against 2.4 MB for vtk.js's
+#' (`vtk.js`, 37.3), and the viewer needs meshes, lines, points, Phong
+#' lighting, textures and blending, which both have.
+#'
+#' @param ids The shapes to show (from [ids3d()]); `NULL`: all of them.
+#' @param width,height The widget's size in pixels (CSS); `NULL`: the
+#'   device's window size, or the document's figure size in knitr.
+#' @param elementId The HTML element id; `NULL`: generated.
+#' @param x In `rglwidget()`: rgl's scene object; rglvtk shows the current
+#'   device, so it must be missing.
+#' @param ... In `rglwidget()`: rgl's other arguments, ignored.
+#' @return An htmlwidget (class `rglvtkWidget`).
+#' @seealso [writeGLTF()], [setupKnitr()]
+#' @examples
+#' open3d(windowRect = c(0, 0, 300, 300))
+#' spheres3d(0, 0, 0, radius = 1, color = "tomato")
+#' w <- rglvtkWidget()
+#' f <- tempfile(fileext = ".html")
+#' htmlwidgets::saveWidget(w, f, selfcontained = FALSE)
+#' file.exists(f)
+#' close3d()
+#' @export
+rglvtkWidget <- function(ids = NULL, width = NULL, height = NULL, elementId = NULL) {
+  if (!requireNamespace("htmlwidgets", quietly = TRUE)) {
+    stop("rglvtkWidget() needs the htmlwidgets package", call. = FALSE)
+  }
+  ids <- export_ids(ids, NULL)
+  if (!is.null(width)) width <- check_count(width, "width", 1, 10000)
+  if (!is.null(height)) height <- check_count(height, "height", 1, 10000)
+  if (!is.null(elementId)) elementId <- check_string(elementId, "elementId")
+  ensure_device3d()
+  window <- vtk_call(rglvtk_scene)$device
+  glb <- vtk_call(rglvtk_export_gltf, ids, 0L, TRUE)
+  htmlwidgets::createWidget(
+    "rglvtkWidget",
+    list(glb = base64_encode(glb)),
+    width = width, height = height, package = "rglvtk", elementId = elementId,
+    sizingPolicy = htmlwidgets::sizingPolicy(
+      defaultWidth = window$width, defaultHeight = window$height, padding = 0,
+      browser.fill = FALSE, viewer.fill = TRUE, knitr.figure = TRUE)
+  )
+}
+
+#' @rdname rglvtkWidget
+#' @export
+rglwidget <- function(x, width = NULL, height = NULL, elementId = NULL, ...) {
+  if (!missing(x)) stop_arg("x", "is not supported: rglvtk shows the current device")
+  rglvtkWidget(width = width, height = height, elementId = elementId)
+}
+
+#' @rdname rglvtkWidget
+#' @param outputId,expr,env,quoted For Shiny: the output's id, an expression
+#'   that makes an `rglvtkWidget()`, its environment and whether it is quoted.
+#' @export
+rglvtkWidgetOutput <- function(outputId, width = "100%", height = "400px") {
+  htmlwidgets::shinyWidgetOutput(outputId, "rglvtkWidget", width, height, package = "rglvtk")
+}
+
+#' @rdname rglvtkWidget
+#' @export
+renderRglvtkWidget <- function(expr, env = parent.frame(), quoted = FALSE) {
+  if (!quoted) expr <- substitute(expr)
+  htmlwidgets::shinyRenderWidget(expr, rglvtkWidgetOutput, env, quoted = TRUE)
+}
+
+# RFC 4648 base64 of a raw vector, without a package for it.
+base64_encode <- function(bytes) {
+  digits <- c(LETTERS, letters, 0:9, "+", "/")
+  n <- length(bytes)
+  pad <- (3 - n %% 3) %% 3
+  v <- as.integer(c(bytes, as.raw(rep(0, pad))))
+  m <- matrix(v, nrow = 3)
+  w <- m[1, ] * 65536 + m[2, ] * 256 + m[3, ]
+  idx <- rbind(w %/% 262144, (w %/% 4096) %% 64, (w %/% 64) %% 64, w %% 64) + 1
+  chars <- digits[idx]
+  if (pad > 0) chars[length(chars) - seq_len(pad) + 1] <- "="
+  paste(chars, collapse = "")
+}

@@ -1,0 +1,156 @@
+# The web viewer (R/widget.R, inst/htmlwidgets): structure without a
+# browser; pictures in headless Chromium (skipped with a message when it is
+# not installed: tools/install.sh installs it), compared with the device's
+# snapshot of the same scene. Every browser run has a time limit.
+
+chromium <- function() {
+  p <- Sys.which(c("chromium", "chromium-browser", "google-chrome"))
+  p <- p[nzchar(p)]
+  if (!length(p)) skip("Chromium is not installed (tools/install.sh installs Debian's chromium)")
+  p[[1]]
+}
+
+# A screenshot of `html` at size x size pixels, taken by headless Chromium
+# with a new profile and no network; never more than 90 seconds.
+browser_shot <- function(html, size = 400) {
+  exe <- chromium()
+  profile <- tempfile("chromium-profile-")
+  dir.create(profile)
+  on.exit(unlink(profile, recursive = TRUE), add = TRUE)
+  png <- tempfile(fileext = ".png")
+  args <- c("--headless", "--no-sandbox", "--disable-gpu", "--enable-unsafe-swiftshader",
+            "--disable-background-networking", "--disable-component-update", "--disable-sync",
+            "--no-first-run", paste0("--user-data-dir=", profile),
+            sprintf("--window-size=%d,%d", size, size), "--hide-scrollbars",
+            "--virtual-time-budget=5000", paste0("--screenshot=", png),
+            paste0("file://", normalizePath(html)))
+  status <- suppressWarnings(system2("timeout", c("90", shQuote(exe), shQuote(args)),
+                                     stdout = FALSE, stderr = FALSE, timeout = 120))
+  if (!file.exists(png)) fail(sprintf("Chromium wrote no screenshot (status %s)", status))
+  img <- png::readPNG(png)[, , 1:3]
+  img
+}
+
+# Pixels that are not the white background.
+foreground <- function(img) apply(abs(img - 1), c(1, 2), max) > 0.1
+
+# Centre (row, column) of the pixels close to `rgb` (0..1).
+centre_of <- function(img, rgb, tol = 0.25) {
+  hit <- abs(img[, , 1] - rgb[1]) < tol & abs(img[, , 2] - rgb[2]) < tol &
+    abs(img[, , 3] - rgb[3]) < tol
+  w <- which(hit, arr.ind = TRUE)
+  c(row = mean(w[, 1]), col = mean(w[, 2]), n = nrow(w))
+}
+
+two_spheres <- function(env = parent.frame()) {
+  open3d(windowRect = c(0, 0, 400, 400), offscreen = TRUE)
+  withr::defer(close3d(), envir = env)
+  spheres3d(0, 0, 0, radius = 1, color = "red")
+  spheres3d(2, 0, 0, radius = 0.5, color = "blue")
+  segments3d(c(-1, 3), c(-1.2, -1.2), c(0, 0), color = "black", lwd = 2)
+  triangles3d(c(1, 2.5, 1), c(-1, -1, -1), c(0.8, 0.8, 1.8), color = "green", alpha = 0.5)
+}
+
+save_widget <- function(w) {
+  f <- tempfile(fileext = ".html")
+  htmlwidgets::saveWidget(w, f, selfcontained = TRUE)
+  f
+}
+
+test_that("rglvtkWidget() embeds the scene's glb and the device's size", {
+  two_spheres()
+  w <- rglvtkWidget()
+  expect_s3_class(w, c("rglvtkWidget", "htmlwidget"))
+  glb <- jsonlite::base64_dec(w$x$glb)
+  expect_equal(rawToChar(glb[1:4]), "glTF")
+  f <- tempfile(fileext = ".glb")
+  writeGLTF(f)
+  expect_equal(glb, readBin(f, "raw", file.size(f)))
+  expect_equal(c(w$sizingPolicy$defaultWidth, w$sizingPolicy$defaultHeight), c(400, 400))
+  expect_equal(rglvtkWidget(width = 300, height = 200)$width, 300L)
+  expect_s3_class(rglwidget(), "rglvtkWidget")
+  expect_error(rglwidget(x = list()), "'x'")
+  expect_error(rglvtkWidget(width = 0), "'width'")
+  expect_error(rglvtkWidget(ids = "a"), "'ids'")
+  # The base64 encoder agrees with jsonlite's on every length modulo 3.
+  for (n in 0:5) {
+    b <- as.raw(seq_len(n) * 37 %% 256)
+    expect_equal(rglvtk:::base64_encode(b), if (n) jsonlite::base64_enc(b) else "")
+  }
+})
+
+test_that("a self-contained saved widget needs nothing from the network", {
+  two_spheres()
+  f <- save_widget(rglvtkWidget())
+  html <- paste(readLines(f, warn = FALSE), collapse = "\n")
+  expect_false(grepl("<script[^>]+src=\"https?:", html))
+  expect_true(grepl("three.js", html, fixed = TRUE) || grepl("THREE", html, fixed = TRUE))
+  expect_true(grepl("rglvtkWidget", html, fixed = TRUE))
+})
+
+test_that("in Chromium the widget shows what rgl.snapshot() shows", {
+  chromium()
+  two_spheres()
+  snap <- tempfile(fileext = ".png")
+  rgl.snapshot(snap)
+  a <- png::readPNG(snap)[, , 1:3]
+  b <- browser_shot(save_widget(rglvtkWidget()))
+  expect_equal(dim(b), c(400, 400, 3))
+  fa <- foreground(a)
+  fb <- foreground(b)
+  overlap <- sum(fa & fb) / sum(fa | fb)
+  expect_gt(overlap, 0.9)
+  # The spheres in their colours at the same places (within 3 pixels).
+  for (rgb in list(c(0.8, 0, 0), c(0, 0, 0.8))) {
+    ca <- centre_of(a, rgb)
+    cb <- centre_of(b, rgb)
+    expect_gt(cb[["n"]], 0.5 * ca[["n"]])
+    expect_lt(max(abs(ca[1:2] - cb[1:2])), 3)
+  }
+  # The translucent green triangle blends with the white background.
+  g <- centre_of(b, c(0.5, 1, 0.5), tol = 0.2)
+  expect_gt(g[["n"]], 200)
+})
+
+test_that("a mouse drag in Chromium turns the view", {
+  chromium()
+  two_spheres()
+  f <- save_widget(rglvtkWidget())
+  before <- browser_shot(f)
+  # A drag from the centre to the left, dispatched once the widget is drawn.
+  drag <- paste0(
+    "<script>(function wait() {",
+    "var el = document.querySelector('.rglvtkWidget');",
+    "if (!el || el.getAttribute('data-rglvtk-ready') !== 'true') return setTimeout(wait, 50);",
+    "var c = el.querySelector('canvas');",
+    "var r = c.getBoundingClientRect(), x = r.left + r.width / 2, y = r.top + r.height / 2;",
+    "c.dispatchEvent(new MouseEvent('mousedown', {clientX: x, clientY: y, button: 0, bubbles: true}));",
+    "for (var i = 1; i <= 10; i++) window.dispatchEvent(new MouseEvent('mousemove',",
+    " {clientX: x - 12 * i, clientY: y, button: 0, bubbles: true}));",
+    "window.dispatchEvent(new MouseEvent('mouseup', {bubbles: true}));",
+    "})();</script></body>")
+  html <- readLines(f, warn = FALSE)
+  writeLines(sub("</body>", drag, html, fixed = TRUE), f)
+  after <- browser_shot(f)
+  # Turned about the screen's vertical axis: the red sphere moves across.
+  r0 <- centre_of(before, c(0.8, 0, 0))
+  r1 <- centre_of(after, c(0.8, 0, 0))
+  expect_gt(abs(r1[["col"]] - r0[["col"]]), 15)
+  expect_gt(mean(foreground(before) != foreground(after)), 0.02)
+})
+
+test_that("the widget draws the bbox, labels, points and lines of the scene", {
+  chromium()
+  open3d(windowRect = c(0, 0, 400, 400), offscreen = TRUE)
+  on.exit(close3d())
+  points3d(c(0, 1), c(0, 1), c(0, 1), color = "red", size = 8)
+  segments3d(c(0, 1), c(1, 0), c(0, 0), color = "blue", lwd = 3)
+  text3d(0.5, 0.5, 1, "label", color = "purple")
+  rgl.bbox(color = c("#333377", "black"))
+  b <- browser_shot(save_widget(rglvtkWidget()))
+  expect_gt(centre_of(b, c(0.2, 0.2, 0.47), tol = 0.06)[["n"]], 5000)  # the box's far faces
+  expect_gt(centre_of(b, c(0.63, 0.13, 0.94), tol = 0.2)[["n"]], 20)   # the purple label
+  expect_gt(centre_of(b, c(1, 0, 0), tol = 0.1)[["n"]], 60)            # two 8-pixel points
+  # WebGL draws lines 1 pixel wide whatever lwd (as in rgl's rglwidget()).
+  expect_gt(centre_of(b, c(0, 0, 1), tol = 0.4)[["n"]], 60)            # the line
+})
