@@ -154,3 +154,59 @@ test_that("the widget draws the bbox, labels, points and lines of the scene", {
   # WebGL draws lines 1 pixel wide whatever lwd (as in rgl's rglwidget()).
   expect_gt(centre_of(b, c(0, 0, 1), tol = 0.4)[["n"]], 60)            # the line
 })
+
+# A document of three drawing chunks, one that draws nothing and one that
+# turns the hook off.
+three_chunk_rmd <- function() {
+  rmd <- tempfile(fileext = ".Rmd")
+  writeLines(c(
+    "---", "title: three scenes", "---",
+    "```{r, include = FALSE}", "library(rglvtk)", "setupKnitr(autoprint = TRUE)", "```",
+    "```{r one}", "spheres3d(0, 0, 0, radius = 1, color = 'red')", "```",
+    "```{r two}", "points3d(1:3, 1:3, 1:3, color = 'blue', size = 5)", "```",
+    "```{r three}", "surface3d(1:3, 1:3, matrix(c(1, 2, 1, 2, 3, 2, 1, 2, 1), 3), color = 'orange')",
+    "```",
+    "```{r none}", "1 + 1", "```",
+    "```{r off, rglvtk = FALSE}", "spheres3d(0, 0, 0)", "close3d()", "```"), rmd)
+  rmd
+}
+
+test_that("setupKnitr(): three drawing chunks give three live viewers in HTML", {
+  skip_if_not(rmarkdown::pandoc_available(), "pandoc is not installed")
+  rmd <- three_chunk_rmd()
+  html <- rmarkdown::render(rmd, "html_document", output_dir = tempfile(), quiet = TRUE,
+                            envir = new.env())
+  page <- paste(readLines(html, warn = FALSE), collapse = "\n")
+  expect_equal(lengths(regmatches(page, gregexpr("class=\"rglvtkWidget html-widget", page))), 3)
+  expect_false(grepl("<img", page, fixed = TRUE))
+  expect_length(rgl.dev.list(), 0)  # rgl.closewindows closed every chunk's device
+})
+
+test_that("setupKnitr(): the same chunks give three PNGs in Word, LaTeX and Markdown", {
+  skip_if_not(rmarkdown::pandoc_available(), "pandoc is not installed")
+  rmd <- three_chunk_rmd()
+  docx <- rmarkdown::render(rmd, "word_document", output_dir = tempfile(), quiet = TRUE,
+                            envir = new.env())
+  media <- grep("^word/media/.*\\.png$", utils::unzip(docx, list = TRUE)$Name, value = TRUE)
+  expect_length(media, 3)
+  tex <- rmarkdown::render(rmd, rmarkdown::latex_document(), output_dir = tempfile(),
+                           quiet = TRUE, envir = new.env())
+  expect_equal(sum(grepl("\\\\includegraphics.*(one|two|three)-1", readLines(tex))), 3)
+  md <- tempfile(fileext = ".md")
+  withr::with_dir(dirname(md), knitr::knit(rmd, output = md, quiet = TRUE, envir = new.env()))
+  figs <- regmatches(readLines(md), regexpr("[^(]*one-1\\.png", readLines(md)))
+  expect_length(figs, 1)
+  # The first chunk's picture is the device's snapshot: a red sphere.
+  img <- png::readPNG(file.path(dirname(md), figs))
+  red <- img[, , 1] > 0.5 & img[, , 2] < 0.3 & img[, , 3] < 0.3
+  expect_gt(mean(red), 0.1)
+  expect_length(rgl.dev.list(), 0)
+})
+
+test_that("hooks without a device, and bad setupKnitr() arguments", {
+  while (rgl.cur() != 0) rgl.close()
+  expect_null(hook_rgl(FALSE, list(), environment()))
+  expect_null(hook_webgl(TRUE, list(), environment()))
+  expect_error(setupKnitr(autoprint = NA), "'autoprint'")
+  expect_error(setupKnitr(rgl.newwindow = "yes"), "'rgl.newwindow'")
+})
