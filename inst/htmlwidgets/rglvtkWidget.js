@@ -125,7 +125,7 @@
   function build(el, x) {
     var gltf = parseGlb(decodeBase64(x.glb));
     var json = gltf.json, extras = json.scenes[0].extras || {};
-    var state = { el: el, gltf: gltf, labels: [], renders: 0 };
+    var state = { el: el, gltf: gltf, labels: [], renders: 0, beforeRender: [] };
     THREE.ColorManagement.enabled = false;  // colours as rgl gives them, unconverted
     var renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true, alpha: false });
     renderer.outputColorSpace = THREE.LinearSRGBColorSpace;
@@ -186,7 +186,9 @@
       sprite.center.set(adj[0], adj[1]);
       sprite.name = "label";
       scene.add(sprite);
-      state.labels.push({ sprite: sprite, at: at, width: w / ratio, height: h / ratio });
+      var label = { sprite: sprite, at: at, width: w / ratio, height: h / ratio };
+      state.labels.push(label);
+      return label;
     }
 
     (nodes[dataIndex].children || []).forEach(function (i) {
@@ -217,28 +219,97 @@
       var b = extras.bbox, lo = b.box.lo, hi = b.box.hi;
       var size = [hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]];
       var boxGeo = new THREE.BoxGeometry(Math.max(size[0], 1e-9), Math.max(size[1], 1e-9), Math.max(size[2], 1e-9));
-      var box = new THREE.Mesh(boxGeo, new THREE.MeshBasicMaterial({ color: color3(b.color), side: THREE.BackSide,
-        transparent: b.color[3] < 1, opacity: b.color[3], depthWrite: b.color[3] >= 1 }));
+      // Lit like any shape, as the device draws it (its inside: BackSide).
+      var boxParams = { color: color3(b.color), side: THREE.BackSide,
+        transparent: b.color[3] < 1, opacity: b.color[3], depthWrite: b.color[3] >= 1 };
+      var boxMaterial;
+      if (b.lit) {
+        var n = b.shininess === undefined ? 50 : b.shininess, spec = new THREE.Color(0, 0, 0);
+        lightDefs.forEach(function (l) {
+          if (l.extras && l.extras.specular && b.specular) spec.add(color3(l.extras.specular).multiply(color3(b.specular)));
+        });
+        boxParams.specular = spec.multiplyScalar(4 / (n / 2 + 1));
+        boxParams.shininess = n;
+        if (b.emission) boxParams.emissive = color3(b.emission);
+        boxMaterial = new THREE.MeshPhongMaterial(boxParams);
+      } else {
+        boxMaterial = new THREE.MeshBasicMaterial(boxParams);
+      }
+      var box = new THREE.Mesh(boxGeo, boxMaterial);
       box.position.set((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2);
       box.name = "bbox";
       data.add(box);
-      var tickPts = [];
-      b.axes.forEach(function (axis, a) {
-        axis.at.forEach(function (v, k) {
-          var p = [lo[0], lo[1], lo[2]];
-          p[a] = v;
-          var q = p.slice(), o = (a + 1) % 3;
-          q[o] -= b.tickLength;
-          tickPts.push(p[0], p[1], p[2], q[0], q[1], q[2]);
-          var r = p.slice();
-          r[o] -= 2.5 * b.tickLength;
-          addLabel(axis.labels[k], new THREE.Vector3(r[0], r[1], r[2]), b.tickColor,
-                   b.fontSize || 14, [0.5, 0.5]);
+      // Ticks and labels go on one contour edge per axis, the one nearest
+      // the eye, chosen again when the view turns (as the device does,
+      // model/BBox.cpp's chooseEdges).
+      var tickGeo = new THREE.BufferGeometry();
+      var ticks = new THREE.LineSegments(tickGeo, new THREE.LineBasicMaterial({ color: color3(b.tickColor) }));
+      data.add(ticks);
+      var axisLabels = b.axes.map(function (axis) {
+        return axis.labels.map(function (text) {
+          return addLabel(text, new THREE.Vector3(), b.tickColor, b.fontSize || 14, [0.5, 0.5]);
         });
       });
-      var tg = new THREE.BufferGeometry();
-      tg.setAttribute("position", new THREE.Float32BufferAttribute(tickPts, 3));
-      data.add(new THREE.LineSegments(tg, new THREE.LineBasicMaterial({ color: color3(b.tickColor) })));
+      var corner = function (k) {
+        return [k & 1 ? hi[0] : lo[0], k & 2 ? hi[1] : lo[1], k & 4 ? hi[2] : lo[2]];
+      };
+      var face = function (a, side) {
+        var bb = (a + 1) % 3, c = (a + 2) % 3, cycle = [[0, 0], [1, 0], [1, 1], [0, 1]];
+        var f = cycle.map(function (q) { return (side << a) | (q[0] << bb) | (q[1] << c); });
+        return side === 0 ? f.reverse() : f;
+      };
+      var lastKey = null;
+      state.beforeRender.push(function () {
+        var inv = new THREE.Matrix4().copy(data.matrixWorld).invert();
+        var eye = camera.position.clone().applyMatrix4(inv);
+        var towards = new THREE.Vector3(0, 0, 1).applyQuaternion(camera.quaternion)
+          .transformDirection(inv);
+        var ortho = camera.isOrthographicCamera, e3 = [eye.x, eye.y, eye.z], t3 = [towards.x, towards.y, towards.z];
+        var adj = [], a, k;
+        for (k = 0; k < 64; k++) adj.push(0);
+        for (a = 0; a < 3; a++) {
+          var seen = ortho ? [t3[a] >= 0, t3[a] < 0] : [e3[a] > lo[a], e3[a] < hi[a]];
+          for (var sd = 0; sd < 2; sd++) {
+            if (!seen[sd]) continue;
+            var f = face(a, sd);
+            for (k = 0; k < 4; k++) adj[8 * f[k] + f[(k + 1) % 4]] = 1;
+          }
+        }
+        var edges = [null, null, null], best = [Infinity, Infinity, Infinity];
+        for (var i = 0; i < 8; i++) for (var j = 0; j < 8; j++) {
+          if (!adj[8 * i + j] || adj[8 * j + i]) continue;
+          var x = i ^ j;
+          a = x === 1 ? 0 : x === 2 ? 1 : x === 4 ? 2 : -1;
+          if (a < 0) continue;
+          var p = corner(i), q = corner(j), mid = [(p[0] + q[0]) / 2, (p[1] + q[1]) / 2, (p[2] + q[2]) / 2];
+          var score = ortho ? -(mid[0] * t3[0] + mid[1] * t3[1] + mid[2] * t3[2]) :
+            Math.pow(mid[0] - e3[0], 2) + Math.pow(mid[1] - e3[1], 2) + Math.pow(mid[2] - e3[2], 2);
+          if (score < best[a]) { best[a] = score; edges[a] = i; }
+        }
+        var key = edges.join(",");
+        if (key === lastKey) return;
+        lastKey = key;
+        var pts = [], d = Math.sqrt(0.5);
+        for (a = 0; a < 3; a++) {
+          var e0 = edges[a], bb = (a + 1) % 3, c = (a + 2) % 3;
+          axisLabels[a].forEach(function (l) { l.sprite.visible = e0 !== null; });
+          if (e0 === null) continue;
+          var out = [0, 0, 0];
+          out[bb] = (e0 >> bb) & 1 ? d : -d;
+          out[c] = (e0 >> c) & 1 ? d : -d;
+          var base = corner(e0);
+          b.axes[a].at.forEach(function (v, n) {
+            var p0 = base.slice();
+            p0[a] = v;
+            pts.push(p0[0], p0[1], p0[2], p0[0] + out[0] * b.tickLength, p0[1] + out[1] * b.tickLength,
+                     p0[2] + out[2] * b.tickLength);
+            axisLabels[a][n].at.set(p0[0] + 2.5 * out[0] * b.tickLength, p0[1] + 2.5 * out[1] * b.tickLength,
+                                    p0[2] + 2.5 * out[2] * b.tickLength);
+          });
+        }
+        tickGeo.setAttribute("position", new THREE.Float32BufferAttribute(pts, 3));
+        tickGeo.computeBoundingSphere();
+      });
     }
 
     // The camera as the device frames the window.
@@ -287,6 +358,7 @@
     state.render = function () {
       scene.updateMatrixWorld(true);
       camera.updateProjectionMatrix();
+      state.beforeRender.forEach(function (f) { f(); });
       var e = camera.projectionMatrix.elements;
       state.labels.forEach(function (l) {
         l.sprite.position.copy(l.at).applyMatrix4(data.matrixWorld);

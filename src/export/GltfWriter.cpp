@@ -241,7 +241,10 @@ std::string bboxJson(const GltfScene& scene) {
   return "{\"box\":" + boundsJson(scene.bboxBounds) + ",\"color\":" +
          colorList(d.boxColor, true) + ",\"tickColor\":" + colorList(d.tickColor, true) +
          ",\"tickLength\":" + num(model::tickLength(d, scene.bboxBounds)) +
-         ",\"fontSize\":" + std::to_string(d.fontSize) + ",\"axes\":" + axes + "]}";
+         ",\"fontSize\":" + std::to_string(d.fontSize) + ",\"lit\":" +
+         (d.material.lit ? "true" : "false") + ",\"specular\":" +
+         colorList(d.material.specular, false) + ",\"shininess\":" + num(d.material.shininess) +
+         ",\"emission\":" + colorList(d.material.emission, false) + ",\"axes\":" + axes + "]}";
 }
 
 }  // namespace

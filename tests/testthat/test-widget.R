@@ -210,3 +210,36 @@ test_that("hooks without a device, and bad setupKnitr() arguments", {
   expect_error(setupKnitr(autoprint = NA), "'autoprint'")
   expect_error(setupKnitr(rgl.newwindow = "yes"), "'rgl.newwindow'")
 })
+
+test_that("the issue's full scene in Chromium overlaps the device's snapshot", {
+  chromium()
+  open3d(windowRect = c(0, 0, 400, 400), offscreen = TRUE)
+  on.exit(close3d())
+  tex <- tempfile(fileext = ".png")
+  img <- array(0, c(16, 16, 3))
+  img[, , 1] <- 1
+  img[1:8, , 2] <- 1
+  png::writePNG(img, tex)
+  points3d(c(0, 1), c(0, 1), c(0, 1), color = "red", size = 8)
+  segments3d(c(0, 1), c(1, 0), c(0, 0), color = "blue")
+  surface3d(c(0, 0.5, 1), c(0, 0.5, 1), matrix(c(0, 0.1, 0, 0.1, 0.2, 0.1, 0, 0.1, 0), 3),
+            color = "orange", alpha = 0.5)
+  spheres3d(0.25, 0.75, 0.5, radius = 0.15, color = "white", texture = tex)
+  spheres3d(0.75, 0.25, 0.5, radius = 0.15, color = "green")
+  text3d(0.5, 0.5, 1, "label", color = "purple")
+  rgl.bbox(color = c("#333377", "black"))
+  snap <- tempfile(fileext = ".png")
+  rgl.snapshot(snap)
+  a <- png::readPNG(snap)[, , 1:3]
+  b <- browser_shot(save_widget(rglvtkWidget()))
+  fa <- foreground(a)
+  fb <- foreground(b)
+  # Measured: 0.89 of the union in both, 0.99 of the snapshot's foreground
+  # covered (tick labels' glyphs and the box's side walls differ a little).
+  expect_gt(sum(fa & fb) / sum(fa | fb), 0.85)
+  expect_gt(sum(fa & fb) / sum(fa), 0.95)
+  # The green sphere in the same place.
+  ga <- centre_of(a, c(0, 0.8, 0))
+  gb <- centre_of(b, c(0, 0.8, 0))
+  expect_lt(max(abs(ga[1:2] - gb[1:2])), 3)
+})
