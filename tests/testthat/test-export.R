@@ -314,3 +314,48 @@ test_that("snapshot3d() writes vector formats through rgl.postscript()", {
   expect_true(startsWith(readLines(e, n = 1), "%!PS-Adobe"))
   expect_error(snapshot3d(tempfile(), fmt = "jpeg"), "'fmt'")
 })
+
+# An ASCII STL's triangles as a 3 x 3 x n array [corner, xyz, triangle].
+read_ascii_stl <- function(path) {
+  l <- trimws(readLines(path))
+  v <- do.call(rbind, lapply(strsplit(trimws(sub("^vertex", "", grep("^vertex", l, value = TRUE))), " +"),
+                             as.numeric))
+  aperm(array(t(v), c(3, 3, nrow(v) / 3)), c(2, 1, 3))
+}
+
+triangle_areas <- function(tri) {
+  apply(tri, 3, function(t) {
+    u <- t[2, ] - t[1, ]
+    w <- t[3, ] - t[1, ]
+    sqrt(sum(c(u[2] * w[3] - u[3] * w[2], u[3] * w[1] - u[1] * w[3], u[1] * w[2] - u[2] * w[1])^2)) / 2
+  })
+}
+
+test_that("the same scene gives the triangles and objects rgl's writers give", {
+  # rgl 1.0.1's files of this scene: ref/export/make-rgl-references.R.
+  open3d(windowRect = c(0, 0, 64, 64), offscreen = TRUE)
+  on.exit(close3d())
+  triangles3d(c(0, 1, 0, 2, 3, 2), c(0, 0, 1, 0, 0, 1), c(0, 0, 0, 1, 1, 1), color = "red")
+  quads3d(c(0, 1, 1, 0), c(0, 0, 1, 1), c(2, 2, 2, 2), color = "blue")
+  surface3d(1:4, 1:3, matrix(c(1, 2, 1, 2, 3, 2, 1, 2, 1, 0, 1, 0), 4, 3), color = "orange")
+  f <- tempfile(fileext = ".stl")
+  writeSTL(f, ascii = TRUE)
+  ours <- read_ascii_stl(f)
+  theirs <- read_ascii_stl(test_path("ref", "export", "rgl-mesh.stl"))
+  expect_equal(dim(ours), dim(theirs))  # 16 triangles
+  expect_equal(sum(triangle_areas(ours)), sum(triangle_areas(theirs)), tolerance = 1e-6)
+  expect_equal(apply(ours, 2, range), apply(theirs, 2, range))
+  # The same corners, each used as often (quads may split along the other diagonal).
+  key <- function(t) sort(apply(matrix(aperm(t, c(2, 1, 3)), 3), 2, paste, collapse = ","))
+  expect_equal(unique(key(ours)), unique(key(theirs)))
+  o <- tempfile(fileext = ".obj")
+  writeOBJ(o)
+  strip <- function(x) sub("[0-9]+$", "", grep("^o ", x, value = TRUE))
+  expect_equal(strip(readLines(o)), strip(readLines(test_path("ref", "export", "rgl-mesh.obj"))))
+  p <- tempfile(fileext = ".ply")
+  writePLY(p, format = "ascii")
+  faces <- function(x) as.integer(sub("element face ", "", grep("^element face", x, value = TRUE)))
+  expect_equal(faces(readLines(p)), 16)
+  # rgl keeps the quad whole (15 faces); both have the same vertices' bounds.
+  expect_equal(read_vtk(p)$bounds, read_vtk(test_path("ref", "export", "rgl-mesh.ply"))$bounds)
+})
