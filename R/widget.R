@@ -20,6 +20,12 @@
 #' (`vtk.js`, 37.3), and the viewer needs meshes, lines, points, Phong
 #' lighting, textures and blending, which both have.
 #'
+#' What differs from the device: lines are 1 pixel wide whatever `lwd`
+#' (WebGL draws no wider lines; rgl's `rglwidget()` has the same limit); the
+#' current subscene's children are drawn with its viewpoint, not in their
+#' own viewports; fog and the background sphere are not drawn; sprites keep
+#' the orientation of the view they were exported in.
+#'
 #' @param ids The shapes to show (from [ids3d()]); `NULL`: all of them.
 #' @param width,height The widget's size in pixels (CSS); `NULL`: the
 #'   device's window size, or the document's figure size in knitr.

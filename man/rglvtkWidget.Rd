@@ -50,6 +50,12 @@ was chosen over vtk.js by size and by what it needs: its single-file
 build (`three.min.js`, r160) is 654 KB against 2.4 MB for vtk.js's
 (`vtk.js`, 37.3), and the viewer needs meshes, lines, points, Phong
 lighting, textures and blending, which both have.
+
+What differs from the device: lines are 1 pixel wide whatever `lwd`
+(WebGL draws no wider lines; rgl's `rglwidget()` has the same limit); the
+current subscene's children are drawn with its viewpoint, not in their
+own viewports; fog and the background sphere are not drawn; sprites keep
+the orientation of the view they were exported in.
 }
 \examples{
 open3d(windowRect = c(0, 0, 300, 300))

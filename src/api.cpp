@@ -1229,7 +1229,9 @@ Rcpp::RawVector rglvtk_export_mesh(std::string format, Rcpp::IntegerVector ids, 
                                        : e::PlyFormat::LittleEndian;
   r.ascii = Rcpp::as<bool>(options["ascii"]);
   return sayingOutOfMemory("the mesh file", [&] {
-    return rawOf(e::exportMesh(device.scene(), device.quality().sphereSegments, r));
+    int width = 0, height = 0;
+    device.size(width, height);
+    return rawOf(e::exportMesh(device.scene(), device.quality().sphereSegments, width, height, r));
   });
 }
 
@@ -1256,8 +1258,11 @@ Rcpp::RawVector rglvtk_export_gltf(Rcpp::IntegerVector ids, int subscene, bool b
 void rglvtk_export_vtk(std::string path, Rcpp::IntegerVector ids) {
   PendingEvents drain;
   const rglvtk::device::Device& device = manager().currentDevice();
-  const auto shapes = rglvtk::exports::collectShapes(device.scene(), device.scene().currentId(),
-                                                     idsOf(ids), device.quality().sphereSegments);
+  int width = 0, height = 0;
+  device.size(width, height);
+  const auto shapes =
+      rglvtk::exports::collectShapes(device.scene(), device.scene().currentId(), idsOf(ids),
+                                     device.quality().sphereSegments, width, height);
   rglvtk::vtk::writeVtkXml(shapes, path);
 }
 

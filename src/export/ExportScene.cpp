@@ -9,6 +9,7 @@
 
 #include "model/Names.h"
 #include "model/Texts.h"
+#include "model/Viewpoint.h"
 
 namespace rglvtk {
 namespace exports {
@@ -130,7 +131,8 @@ Part partOf(const model::DrawnGeometry& g, bool translucent) {
 }
 
 std::vector<ExportedShape> collectShapes(const model::Scene& scene, int subscene,
-                                         const std::vector<int>& ids, int sphereSegments) {
+                                         const std::vector<int>& ids, int sphereSegments,
+                                         int width, int height) {
   std::vector<ExportedShape> out;
   for (int s : scene.subsceneIds()) {
     if (!inSubtree(scene, s, subscene)) continue;
@@ -138,6 +140,24 @@ std::vector<ExportedShape> collectShapes(const model::Scene& scene, int subscene
     model::DrawContext context;
     context.sphereSegments = std::max(4, sphereSegments);
     context.sceneBounds = sub.dataBounds();
+    if (width > 0 && height > 0) {
+      // The screen's axes in data coordinates, as the renderer turns sprites.
+      const model::CameraFrame c =
+          model::frameCamera(scene.viewpointOf(s), scene.framingBoundsOf(s), width, height);
+      const Vec3 back = model::sub(c.position, c.focalPoint);
+      const Vec3 right = model::cross(c.viewUp, back);
+      const model::Matrix4 toData = model::inverseAffine(c.modelMatrix);
+      auto unit = [](Vec3 v) {
+        const double n = model::norm(v);
+        return n > 0 ? model::scale(v, 1.0 / n) : v;
+      };
+      const Vec3 r = unit(model::transformDirection(toData, right));
+      const Vec3 u = unit(model::transformDirection(toData, c.viewUp));
+      if (model::norm(r) > 0 && model::norm(u) > 0) {
+        context.right = r;
+        context.up = u;
+      }
+    }
     for (const auto& e : sub.shapes()) {
       if (!ids.empty() && std::find(ids.begin(), ids.end(), e.id) == ids.end()) continue;
       ExportedShape shape;

@@ -52,8 +52,11 @@ struct ExportedShape {
 // whose ids are in `ids` (empty: all), as drawn with `sphereSegments`
 // segments around each sphere. Shapes that draw nothing (clip planes) are
 // left out.
+// Sprites face the screen: `width` x `height` (> 0) is the window they are
+// turned for, by the camera of `subscene`; without it, the initial view.
 std::vector<ExportedShape> collectShapes(const model::Scene& scene, int subscene,
-                                         const std::vector<int>& ids, int sphereSegments);
+                                         const std::vector<int>& ids, int sphereSegments,
+                                         int width = 0, int height = 0);
 
 // Converts drawn geometry (any kind, indexed or not) into a Part.
 Part partOf(const model::DrawnGeometry& g, bool translucent);

@@ -407,7 +407,7 @@ namespace exports {
 GltfScene gltfSceneOf(const model::Scene& scene, int subscene, const std::vector<int>& ids,
                       int sphereSegments, int width, int height) {
   GltfScene g;
-  g.shapes = collectShapes(scene, subscene, ids, sphereSegments);
+  g.shapes = collectShapes(scene, subscene, ids, sphereSegments, width, height);
   g.width = width;
   g.height = height;
   g.framing = scene.framingBoundsOf(subscene);

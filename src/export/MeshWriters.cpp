@@ -254,9 +254,10 @@ std::string writeStl(const std::vector<ExportedShape>& shapes, const SolidOption
 namespace rglvtk {
 namespace exports {
 
-std::string exportMesh(const model::Scene& scene, int sphereSegments, MeshRequest request) {
+std::string exportMesh(const model::Scene& scene, int sphereSegments, int width, int height,
+                       MeshRequest request) {
   const std::vector<ExportedShape> shapes =
-      collectShapes(scene, scene.currentId(), request.ids, sphereSegments);
+      collectShapes(scene, scene.currentId(), request.ids, sphereSegments, width, height);
   const double s = averageScale(scene.extentOf(scene.currentId()));
   request.solid.pointRadius *= s;
   request.solid.lineRadius *= s;

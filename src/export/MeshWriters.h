@@ -63,7 +63,9 @@ struct MeshRequest {
   PlyOptions ply;
   bool ascii = false;    // STL
 };
-std::string exportMesh(const model::Scene& scene, int sphereSegments, MeshRequest request);
+// Sprites face the screen of a width x height window.
+std::string exportMesh(const model::Scene& scene, int sphereSegments, int width, int height,
+                       MeshRequest request);
 
 }  // namespace exports
 }  // namespace rglvtk

@@ -359,3 +359,20 @@ test_that("the same scene gives the triangles and objects rgl's writers give", {
   # rgl keeps the quad whole (15 faces); both have the same vertices' bounds.
   expect_equal(read_vtk(p)$bounds, read_vtk(test_path("ref", "export", "rgl-mesh.ply"))$bounds)
 })
+
+test_that("sprites export facing the camera of the window", {
+  open3d(windowRect = c(0, 0, 64, 64), offscreen = TRUE)
+  on.exit(close3d())
+  sprites3d(0, 0, 0, radius = 1)
+  view3d(theta = 40, phi = 25)
+  f <- tempfile(fileext = ".stl")
+  writeSTL(f)
+  b <- readBin(f, "raw", file.size(f))
+  normal <- readBin(b[85:96], "double", n = 3, size = 4, endian = "little")
+  g <- tempfile(fileext = ".gltf")
+  writeGLTF(g)
+  nodes <- jsonlite::fromJSON(g, simplifyVector = FALSE)$nodes
+  cam <- nodes[[which(vapply(nodes, function(n) identical(n$name, "camera"), NA))]]
+  towards <- unlist(cam$matrix)[9:11]  # the camera's +z: back towards the viewer
+  expect_equal(abs(sum(normal * towards)), 1, tolerance = 1e-4)
+})
