@@ -55,8 +55,10 @@ rmd <- tempfile(fileext = ".Rmd")
 writeLines(c("```{r, include = FALSE}", "library(rglvtk)", "setupKnitr()", "```",
              "```{r}", "open3d(windowRect = c(0, 0, 200, 200))",
              "spheres3d(0, 0, 0, radius = 1, color = 'red')", "```"), rmd)
-md <- knitr::knit(rmd, output = tempfile(fileext = ".md"), quiet = TRUE)
+owd <- setwd(tempdir())  # knitr writes the figure/ directory here
+md <- knitr::knit(rmd, output = "scene.md", quiet = TRUE)
 grep("png", readLines(md), value = TRUE)  # the snapshot, in Markdown
+setwd(owd)
 close3d()
 }
 \seealso{
