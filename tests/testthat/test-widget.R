@@ -243,3 +243,24 @@ test_that("the issue's full scene in Chromium overlaps the device's snapshot", {
   gb <- centre_of(b, c(0, 0.8, 0))
   expect_lt(max(abs(ga[1:2] - gb[1:2])), 3)
 })
+
+test_that("the mouse wheel in Chromium zooms the view", {
+  chromium()
+  two_spheres()
+  f <- save_widget(rglvtkWidget())
+  before <- browser_shot(f)
+  wheel <- paste0(
+    "<script>(function wait() {",
+    "var el = document.querySelector('.rglvtkWidget');",
+    "if (!el || el.getAttribute('data-rglvtk-ready') !== 'true') return setTimeout(wait, 50);",
+    "el.querySelector('canvas').dispatchEvent(new WheelEvent('wheel',",
+    " {deltaY: -350, bubbles: true, cancelable: true}));",
+    "})();</script></body>")
+  writeLines(sub("</body>", wheel, readLines(f, warn = FALSE), fixed = TRUE), f)
+  after <- browser_shot(f)
+  # Zoomed in by e^0.7 (about 2): the red sphere covers about four times the pixels.
+  n0 <- centre_of(before, c(0.8, 0, 0))[["n"]]
+  n1 <- centre_of(after, c(0.8, 0, 0))[["n"]]
+  expect_gt(n1 / n0, 2.5)
+  expect_lt(n1 / n0, 6)
+})
