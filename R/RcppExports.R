@@ -313,3 +313,19 @@ rglvtk_window_distances <- function(m, x, y, z, lo, hi) {
     .Call(`_rglvtk_rglvtk_window_distances`, m, x, y, z, lo, hi)
 }
 
+rglvtk_export_mesh <- function(format, ids, options) {
+    .Call(`_rglvtk_rglvtk_export_mesh`, format, ids, options)
+}
+
+rglvtk_export_gltf <- function(ids, subscene, binary) {
+    .Call(`_rglvtk_rglvtk_export_gltf`, ids, subscene, binary)
+}
+
+rglvtk_export_vtk <- function(path, ids) {
+    invisible(.Call(`_rglvtk_rglvtk_export_vtk`, path, ids))
+}
+
+rglvtk_test_read_with_vtk <- function(path) {
+    .Call(`_rglvtk_rglvtk_test_read_with_vtk`, path)
+}
+
