@@ -56,6 +56,14 @@ struct BBoxActor::Impl {
   bool facesValid = false;
 
   void buildFaces();
+  // The faces' own view updates (lit outlines of both sides are drawn by two
+  // actors that keep the faces turned their way, see ShapeActors).
+  void updateFacesForView(const model::Vec3& eye, const model::Vec3& towardsEye,
+                          const EyeAxes& axes) {
+    if (faces && faces->needsViewUpdates()) {
+      faces->updateForView(eye, towardsEye, axes.orthographic, axes.up);
+    }
+  }
   void buildTicks();
   void buildRglTicks();
   void setLabels(const std::vector<std::pair<model::Vec3, std::string>>& wanted);
@@ -320,6 +328,7 @@ void BBoxActor::updateForView(const model::Vec3& eye, const model::Vec3& towards
       s.facesValid = true;
       s.buildFaces();
     }
+    s.updateFacesForView(eye, towardsEye, axes);
     // The labels' adjustment follows the view even when the edges do not;
     // the ticks are built again only when either changes.
     std::array<model::Adjust, 3> adj{};
@@ -344,6 +353,7 @@ void BBoxActor::updateForView(const model::Vec3& eye, const model::Vec3& towards
     s.facesValid = true;
     s.buildFaces();
   }
+  s.updateFacesForView(eye, towardsEye, axes);
   if (s.edgesValid && choice.axisEdge == s.edges) return;  // same edges: nothing to redo
   s.edges = choice.axisEdge;
   s.edgesValid = true;

@@ -34,6 +34,7 @@ class BBoxActor {
     model::Vec3 right{1, 0, 0};
     model::Vec3 up{0, 1, 0};
     model::Vec3 depth{0, 0, 1};
+    bool orthographic = false;
   };
   // Before each render: the faces and edges follow the view direction, in
   // perspective too, as RGL's do.

@@ -182,6 +182,7 @@ void SubsceneRenderer::Impl::updateForView() {
     axes.right = pull(x);
     axes.up = pull(y);
     axes.depth = pull(z);
+    axes.orthographic = ortho;
     bbox->updateForView(eye, towards, axes);
     bbox->setFogRange(range[0], range[1], ortho);
   }
