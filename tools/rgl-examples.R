@@ -19,12 +19,18 @@ example_dir <- file.path("tests", "testthat", "examples")
 texture_dir <- file.path(example_dir, "textures")
 out_dir <- arg_value("out", file.path("tests", "testthat", "ref", "examples"))
 
-# The help pages of the functions of the *3d issue (17): Rd names without ".Rd".
+# The help pages of the functions of the *3d issue (17), then of the issues after it:
+# Rd names without ".Rd". play3d (movies, wall-clock timing), identify3d (waits for a
+# person) and rglwidget (a browser) are left out.
 example_topics <- c(
   "open3d", "scene", "snapshot", "primitives", "spheres", "texts", "sprites", "surface3d",
   "abclines", "planes", "arrow3d", "polygon3d", "triangulate", "cylinder3d", "ellipse3d",
   "plot3d", "persp3d", "persp3d.function", "decorate3d", "aspect3d", "axes3d", "bbox",
-  "grid3d", "bgplot3d", "bg", "material", "viewpoint", "par3d", "observer3d")
+  "grid3d", "bgplot3d", "bg", "material", "viewpoint", "par3d", "observer3d",
+  # Meshes, transforms, reading and writing, animation and picking (issues 18-20).
+  "mesh3d", "cube3d", "shade3d", "shapelist3d", "addNormals", "mergeVertices",
+  "subdivision3d", "matrices", "extrude3d", "turn3d", "readSTL", "writeOBJ", "writePLY",
+  "spin3d", "par3dinterp", "select3d", "selectpoints3d", "callbacks")
 # Left out: light.Rd, whose example animates with play3d() for 2 s of wall-clock time, so
 # its last frame (the picture) depends on the timing.
 

@@ -1,0 +1,11 @@
+# The examples of rgl 1.0.1's help page writePLY.Rd, unchanged (GPL, by rgl's
+# authors), run by test-rgl-examples.R. Extracted by tools/rgl-examples.R.
+
+
+filename <- tempfile(fileext = ".ply")
+open3d()
+shade3d( icosahedron3d(col = "magenta") )
+writePLY(filename)
+
+
+
