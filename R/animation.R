@@ -166,7 +166,7 @@ interp_values <- function(keys, at, dev, subscene) {
   out <- list(dev = dev, subscene = subscene)
   if (!is.null(cols$rotation)) {
     m <- matrix(0, 4, 4)
-    m[1:3, 1:3] <- rotation_of(at[cols$rotation])
+    m[1:3, 1:3] <- quaternion_rotation(at[cols$rotation])
     m[4, 1:3] <- at[cols$perspective]
     m[, 4] <- at[cols$translation]
     out$userMatrix <- m
@@ -198,7 +198,7 @@ quaternion_of <- function(r) {
   q / sqrt(sum(q^2))
 }
 
-rotation_of <- function(q) {
+quaternion_rotation <- function(q) {
   q <- q / sqrt(sum(q^2))
   w <- q[1]; x <- q[2]; y <- q[3]; z <- q[4]
   matrix(c(1 - 2 * (y^2 + z^2), 2 * (x * y + w * z), 2 * (x * z - w * y),

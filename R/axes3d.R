@@ -159,31 +159,34 @@ axis3d <- function(edge, at = NULL, labels = TRUE, tick = TRUE, line = 0, pos = 
 #' @export
 box3d <- function(...) {
   ensure_device3d()
-  ranges <- data_ranges()
-  old <- par3d(ignoreExtent = TRUE)
-  on.exit(par3d(old), add = TRUE)
-  result <- integer()
-  if (ranges$strut) {
-    # A flat or empty box is given room, by a segment that does count.
-    par3d(ignoreExtent = FALSE)
-    result <- c(result, strut = segments3d(rep(ranges$lim[[1]], c(2, 2)),
-                                           rep(ranges$lim[[2]], c(2, 2)),
-                                           rep(ranges$lim[[3]], c(2, 2))))
-    par3d(ignoreExtent = TRUE)
-  }
-  corners <- as.matrix(expand.grid(x = ranges$wide[[1]], y = ranges$wide[[2]],
-                                   z = ranges$wide[[3]]))
-  # The 12 edges: corner pairs that differ in one coordinate (corner k - 1
-  # has bit j - 1 set when at the high end of axis j).
-  ends <- integer()
-  for (j in 1:3) {
-    for (k in 0:7) {
-      if (bitwAnd(k, 2^(j - 1)) == 0) ends <- c(ends, k + 1, k + 2^(j - 1) + 1)
+  # Several objects: a failure part way removes those already added.
+  all_or_nothing({
+    ranges <- data_ranges()
+    old <- par3d(ignoreExtent = TRUE)
+    on.exit(par3d(old), add = TRUE)
+    result <- integer()
+    if (ranges$strut) {
+      # A flat or empty box is given room, by a segment that does count.
+      par3d(ignoreExtent = FALSE)
+      result <- c(result, strut = segments3d(rep(ranges$lim[[1]], c(2, 2)),
+                                             rep(ranges$lim[[2]], c(2, 2)),
+                                             rep(ranges$lim[[3]], c(2, 2))))
+      par3d(ignoreExtent = TRUE)
     }
-  }
-  result <- c(result, lines = segments3d(corners[ends, 1], corners[ends, 2], corners[ends, 3],
-                                         ...))
-  invisible(result)
+    corners <- as.matrix(expand.grid(x = ranges$wide[[1]], y = ranges$wide[[2]],
+                                     z = ranges$wide[[3]]))
+    # The 12 edges: corner pairs that differ in one coordinate (corner k - 1
+    # has bit j - 1 set when at the high end of axis j).
+    ends <- integer()
+    for (j in 1:3) {
+      for (k in 0:7) {
+        if (bitwAnd(k, 2^(j - 1)) == 0) ends <- c(ends, k + 1, k + 2^(j - 1) + 1)
+      }
+    }
+    result <- c(result, lines = segments3d(corners[ends, 1], corners[ends, 2], corners[ends, 3],
+                                           ...))
+    invisible(result)
+  })
 }
 
 #' @rdname axes3d
@@ -254,22 +257,25 @@ title3d <- function(main = NULL, sub = NULL, xlab = NULL, ylab = NULL, zlab = NU
   }
   pick <- function(value, default) if (is.na(value)) default else value
   ensure_device3d()
-  result <- integer()
-  if (!is.null(main)) {
-    result <- c(result, main = mtext3d(main, "x++", line = pick(line, 2), level = pick(level, 2),
-                                       floating = titles, ...))
-  }
-  if (!is.null(sub)) {
-    result <- c(result, sub = mtext3d(sub, "x--", line = pick(line, 2), floating = titles, ...))
-  }
-  for (axis in c("x", "y", "z")) {
-    label <- get(paste0(axis, "lab"))
-    if (is.null(label)) next
-    ids <- mtext3d(label, axis, line = pick(line, 4), level = pick(level, 1),
-                   floating = labels, ...)
-    result <- c(result, stats::setNames(ids, rep(paste0(axis, "lab"), length(ids))))
-  }
-  invisible(result)
+  # Several objects: a failure part way removes those already added.
+  all_or_nothing({
+    result <- integer()
+    if (!is.null(main)) {
+      result <- c(result, main = mtext3d(main, "x++", line = pick(line, 2), level = pick(level, 2),
+                                         floating = titles, ...))
+    }
+    if (!is.null(sub)) {
+      result <- c(result, sub = mtext3d(sub, "x--", line = pick(line, 2), floating = titles, ...))
+    }
+    for (axis in c("x", "y", "z")) {
+      label <- get(paste0(axis, "lab"))
+      if (is.null(label)) next
+      ids <- mtext3d(label, axis, line = pick(line, 4), level = pick(level, 1),
+                     floating = labels, ...)
+      result <- c(result, stats::setNames(ids, rep(paste0(axis, "lab"), length(ids))))
+    }
+    invisible(result)
+  })
 }
 
 #' Grid lines on a side of the box, the rgl 1.x way

@@ -317,6 +317,10 @@ shapelist3d <- function(shapes, x = 0, y = NULL, z = NULL, size = 1, matrix = NU
       !all(vapply(shapes, inherits, logical(1), "shape3d"))) {
     stop_arg("shapes", "must be a shape3d object (a mesh) or a list of them")
   }
+  # rgl hands x, y, z straight to xyz.coords(), which evaluates y, then z, then x:
+  # so must we, or rgl's own example (x = rnorm(10), y = rnorm(10), ...) puts the
+  # same random numbers on other axes.
+  invisible(list(y, z, x))
   xyz <- check_xyz(x, y, z, recycle = TRUE)
   x <- xyz$x
   y <- if (length(xyz$y)) xyz$y else 0

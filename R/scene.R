@@ -150,3 +150,16 @@ check_scene_types <- function(type, extra = character()) {
   if ("all" %in% out) out <- c(setdiff(out, "all"), "shapes", "lights", "bbox")
   unique(out)
 }
+
+# Runs `code`, which adds several objects to the current device, all or
+# nothing: if it fails part way, the objects it had added are removed again
+# and the error goes on, so the failed call leaves the scene as it was. (What
+# can be checked first is; some errors only show in a later part.)
+all_or_nothing <- function(code) {
+  before <- vtk_call(rglvtk_subscene_ids, 0L)$id
+  tryCatch(code, error = function(e) {
+    added <- setdiff(vtk_call(rglvtk_subscene_ids, 0L)$id, before)
+    for (id in rev(added)) try(vtk_call(rglvtk_pop_id, id), silent = TRUE)
+    stop(e)
+  })
+}

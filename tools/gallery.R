@@ -40,4 +40,25 @@ rgl.texts(0, 0.75, 0, "exact translucency: depth peeling", color = "white")
 rgl.viewpoint(theta = 25, phi = 30)
 rgl.snapshot(file.path(dir, "translucency.png"))
 rgl.quit()
+# rgl 1.x's *3d API: plot3d() and persp3d() as rgl's help pages draw them.
+open3d(windowRect = c(0, 0, w, h))
+set.seed(1)
+x <- sort(rnorm(1000))
+y <- rnorm(1000)
+z <- rnorm(1000) + atan2(x, y)
+plot3d(x, y, z, col = rainbow(1000))
+snapshot3d(file.path(dir, "plot3d.png"))
+close3d()
+
+open3d(windowRect = c(0, 0, w, h))
+x <- seq(-10, 10, length.out = 20)
+f <- function(x, y) { r <- sqrt(x^2 + y^2); 10 * sin(r) / r }
+z <- outer(x, x, f)
+z[is.na(z)] <- 1
+persp3d(x, x, z, aspect = c(1, 1, 0.5), col = "lightblue", xlab = "X", ylab = "Y",
+        zlab = "Sinc( r )", polygon_offset = 1)
+persp3d(x, x, z, front = "lines", back = "lines", lit = FALSE, add = TRUE)
+snapshot3d(file.path(dir, "persp3d.png"))
+close3d()
+
 cat("gallery written to", dir, "\n")

@@ -242,3 +242,18 @@ test_that("a mesh's texture coordinates map its texture", {
   expect_equal(round(img[32, 20, 1:3]), c(255, 0, 0))
   expect_equal(round(img[32, 44, 1:3]), c(0, 0, 255))
 })
+
+test_that("shapelist3d() evaluates y, z, then x, as rgl's xyz.coords() does", {
+  # So that rgl's example, shapelist3d(..., x = rnorm(10), y = rnorm(10), z = rnorm(10)),
+  # puts the same random numbers on the same axes as in rgl.
+  set.seed(3)
+  shapes <- shapelist3d(cube3d(), x = rnorm(2), y = rnorm(2), z = rnorm(2), size = 0.1,
+                        plot = FALSE)
+  set.seed(3)
+  y <- rnorm(2)
+  z <- rnorm(2)
+  x <- rnorm(2)
+  centres <- t(vapply(shapes, function(s) rowMeans(s$vb[1:3, ] / rep(s$vb[4, ], each = 3)),
+                      numeric(3)))
+  expect_equal(unname(centres), cbind(x, y, z), ignore_attr = TRUE)
+})

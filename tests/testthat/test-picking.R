@@ -40,7 +40,10 @@ test_that("selection finds vertices of spheres, translucent shapes and subscenes
   expect_identical(unname(found), cbind(c(p, t), c(2L, 2L)))
   # No vertex inside: the nearest ones (closest = TRUE), or none. Just right
   # of where (-1, -1, 0) projects, which the point and the triangle share.
-  at <- rgl.user2window(-1, -1, 0)[1:2]
+  # (In the subscene's own window coordinates: rgl.user2window() adds the
+  # subscene's viewport offset, as rgl 1.0.1 does.)
+  clip <- m %*% c(-1, -1, 0, 1)
+  at <- (clip[1:2] / clip[4] + 1) / 2
   near <- rglvtk:::select_vertices(c(p, t), verts, m, at + 0.01, at + 0.02, TRUE, TRUE)
   expect_identical(unname(near), matrix(c(-1, -1, 0), 1))
   near_ids <- rglvtk:::select_vertices(c(p, t), verts, m, at + 0.01, at + 0.02, TRUE, FALSE)

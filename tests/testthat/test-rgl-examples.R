@@ -36,8 +36,9 @@ example_pictures_differ <- c(
                          "rglvtk's own surface3d example, not rgl's volcano"),
   "shade3d-2" = lit_head_on, "readSTL-1" = lit_head_on, "readSTL-2" = lit_head_on,
   "writeOBJ-1" = lit_head_on, "writePLY-1" = lit_head_on, "callbacks-1" = lit_head_on,
-  "shapelist3d-1" = paste("the ten icosahedra are coloured and placed differently from",
-                          "rgl 1.0.1's (which draws all of them black); not investigated yet"),
+  "shapelist3d-1" = paste("rgl 1.0.1 stores col = 1:5 in each mesh's material as 'col',",
+                          "which its shade3d() does not read, so it draws all ten black;",
+                          "rglvtk colours them from the palette, as the help page says"),
   "texts-1" = paste("rgl 1.0.1 (under xvfb-run here) draws every family and font in one",
                     "font, without bold or italic; rglvtk draws DejaVu Sans, Serif and Mono",
                     "with bold and italic, so the labels' shapes and widths differ")
