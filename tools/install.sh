@@ -24,5 +24,6 @@ if [ -n "$missing" ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends $missing
 fi
 
-R CMD INSTALL --preclean .
+# Compile on every core (a serial build of the C++ takes several minutes).
+MAKEFLAGS="${MAKEFLAGS:--j$(nproc 2>/dev/null || echo 2)}" R CMD INSTALL --preclean .
 Rscript inst/examples/demo.R demo.png

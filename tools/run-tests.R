@@ -1,6 +1,8 @@
 # Runs rglvtk's test suite against the package built from this checkout.
 # Usage (from the checkout's top directory): Rscript tools/run-tests.R
 # Ends with the line "N passed, N failed" and exits non-zero on failure.
+# On every core: a serial build of the C++ takes several minutes.
+if (!nzchar(Sys.getenv("MAKEFLAGS"))) Sys.setenv(MAKEFLAGS = paste0("-j", parallel::detectCores()))
 status <- system2(file.path(R.home("bin"), "R"), c("CMD", "INSTALL", "--preclean", "."),
                   stdout = FALSE, stderr = FALSE)
 if (status != 0) {
