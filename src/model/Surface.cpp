@@ -16,6 +16,30 @@ namespace model {
 
 namespace {
 
+// Each node's normal: the mean of the (up to four) quads' unit normals around
+// it (quad (i, j)'s at i + (nx - 1) * j, zero where dropped), gathered in grid
+// order rather than scattered quad by quad (one pass, in cache order); `none`
+// where they cancel or there are none.
+void nodeNormals(const std::vector<Vec3>& quadNormals, std::size_t nx, std::size_t nz,
+                 const Vec3& none, DrawnGeometry& g) {
+  const std::size_t cellsX = nx - 1;
+  g.normals.resize(3 * nx * nz);
+  for (std::size_t j = 0; j < nz; ++j) {
+    for (std::size_t i = 0; i < nx; ++i) {
+      Vec3 sum{0, 0, 0};
+      for (std::size_t qj = (j > 0 ? j - 1 : 0); qj <= j && qj + 1 < nz; ++qj) {
+        for (std::size_t qi = (i > 0 ? i - 1 : 0); qi <= i && qi + 1 < nx; ++qi) {
+          sum = add(sum, quadNormals[qi + cellsX * qj]);
+        }
+      }
+      const double len = norm(sum);
+      const Vec3 u = len > 0 && std::isfinite(len) ? scale(sum, 1.0 / len) : none;
+      const std::size_t k = i + nx * j;
+      for (int c = 0; c < 3; ++c) g.normals[3 * k + c] = static_cast<float>(u[c]);
+    }
+  }
+}
+
 // Puts rgl's given normals (normalised; a zero or non-finite one keeps the
 // computed normal) and texture coordinates into the geometry of n nodes.
 void applyGiven(DrawnGeometry& g, std::size_t n, const SurfaceGiven& given, bool zUp) {
@@ -165,26 +189,7 @@ Surface Surface::fromGrid(const double* x, std::size_t nx, const double* z, std:
     if (used[k]) s.bounds_.add(xyz + 3 * k);
   }
 
-  if (material.lit) {
-    // Each node averages the (up to four) quads around it, gathered in grid
-    // order rather than scattered quad by quad: one pass, in cache order.
-    g->normals.resize(3 * n);
-    for (std::size_t j = 0; j < nz; ++j) {
-      for (std::size_t i = 0; i < nx; ++i) {
-        Vec3 sum{0, 0, 0};
-        for (std::size_t qj = (j > 0 ? j - 1 : 0); qj <= j && qj + 1 < nz; ++qj) {
-          for (std::size_t qi = (i > 0 ? i - 1 : 0); qi <= i && qi + 1 < nx; ++qi) {
-            sum = add(sum, quadNormals[qi + cellsX * qj]);
-          }
-        }
-        const double len = norm(sum);
-        const Vec3 up = zUp ? Vec3{0, 0, 1} : Vec3{0, 1, 0};
-        const Vec3 u = len > 0 && std::isfinite(len) ? scale(sum, 1.0 / len) : up;
-        const std::size_t k = node(i, j);
-        for (int c = 0; c < 3; ++c) g->normals[3 * k + c] = static_cast<float>(u[c]);
-      }
-    }
-  }
+  if (material.lit) nodeNormals(quadNormals, nx, nz, zUp ? Vec3{0, 0, 1} : Vec3{0, 1, 0}, *g);
 
   if (g->texture) {
     const double xlo = std::min(xyz[0], xyz[3 * (nx - 1)]);
@@ -276,23 +281,7 @@ Surface Surface::fromNodes(const double* x, const double* y, const double* z, st
   for (std::size_t k = 0; k < n; ++k) {
     if (used[k]) s.bounds_.add(xyz + 3 * k);
   }
-  if (material.lit) {
-    g->normals.resize(3 * n);
-    for (std::size_t j = 0; j < nz; ++j) {
-      for (std::size_t i = 0; i < nx; ++i) {
-        Vec3 sum{0, 0, 0};
-        for (std::size_t qj = (j > 0 ? j - 1 : 0); qj <= j && qj + 1 < nz; ++qj) {
-          for (std::size_t qi = (i > 0 ? i - 1 : 0); qi <= i && qi + 1 < nx; ++qi) {
-            sum = add(sum, quadNormals[qi + cellsX * qj]);
-          }
-        }
-        const double len = norm(sum);
-        const Vec3 u = len > 0 && std::isfinite(len) ? scale(sum, 1.0 / len) : Vec3{0, 0, 1};
-        const std::size_t k = node(i, j);
-        for (int c = 0; c < 3; ++c) g->normals[3 * k + c] = static_cast<float>(u[c]);
-      }
-    }
-  }
+  if (material.lit) nodeNormals(quadNormals, nx, nz, Vec3{0, 0, 1}, *g);
   if (g->texture) {
     g->tcoords.resize(2 * n);
     for (std::size_t j = 0; j < nz; ++j) {
