@@ -40,6 +40,15 @@ void nodeNormals(const std::vector<Vec3>& quadNormals, std::size_t nx, std::size
   }
 }
 
+// Colours per node, recycled in R's order (none when they are all one).
+void nodeColors(const ColorSpec& colors, std::size_t n, DrawnGeometry& g) {
+  if (!colors.uniform()) {
+    g.rgba.reserve(4 * n);
+    for (std::size_t k = 0; k < n; ++k) colors.appendBytes(k, g.rgba);
+  }
+  g.uniformColor = colors.at(0);
+}
+
 // Puts rgl's given normals (normalised; a zero or non-finite one keeps the
 // computed normal) and texture coordinates into the geometry of n nodes.
 void applyGiven(DrawnGeometry& g, std::size_t n, const SurfaceGiven& given, bool zUp) {
@@ -206,12 +215,7 @@ Surface Surface::fromGrid(const double* x, std::size_t nx, const double* z, std:
     }
   }
   applyGiven(*g, n, given, zUp);
-
-  if (!colors.uniform()) {
-    g->rgba.reserve(4 * n);
-    for (std::size_t k = 0; k < n; ++k) colors.appendBytes(k, g->rgba);
-  }
-  g->uniformColor = colors.at(0);
+  nodeColors(colors, n, *g);
   s.geometry_ = std::move(g);
   return s;
 }
@@ -294,11 +298,7 @@ Surface Surface::fromNodes(const double* x, const double* y, const double* z, st
     }
   }
   applyGiven(*g, n, given, true);
-  if (!colors.uniform()) {
-    g->rgba.reserve(4 * n);
-    for (std::size_t k = 0; k < n; ++k) colors.appendBytes(k, g->rgba);
-  }
-  g->uniformColor = colors.at(0);
+  nodeColors(colors, n, *g);
   s.geometry_ = std::move(g);
   return s;
 }

@@ -113,7 +113,7 @@ GlyphLayout::~GlyphLayout() {
 
 bool GlyphLayout::ok() const { return impl_->face != nullptr; }
 
-bool GlyphLayout::layout(const std::string& utf8, Text& out, bool measureOnly) {
+bool GlyphLayout::layout(const std::string& utf8, Text& out, double rasteriseUpTo) {
   Impl& s = *impl_;
   if (s.face == nullptr) return false;
   struct Placed {
@@ -157,7 +157,8 @@ bool GlyphLayout::layout(const std::string& utf8, Text& out, bool measureOnly) {
   out.bottom = static_cast<int>(minY);
   out.width = static_cast<int>(maxX - minX);
   out.height = static_cast<int>(maxY - minY);
-  if (measureOnly) return true;
+  out.coverage.clear();
+  if ((out.width + 1.0) * (out.height + 1.0) > rasteriseUpTo) return true;
   out.coverage.assign(static_cast<std::size_t>(out.width) * out.height, 0);
   for (const Placed& p : placed) {
     const Glyph& g = *p.glyph;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -50,10 +51,12 @@ class GlyphLayout {
     // The pen's travel: the width of the text's box.
     int advance = 0;
   };
-  // Measures `utf8` (and, unless `measureOnly`, rasterises it into `out`).
-  // False: not laid out here (a control character, invalid UTF-8, a glyph
-  // FreeType fails on).
-  bool layout(const std::string& utf8, Text& out, bool measureOnly = false);
+  // Measures `utf8` and, when its ink box (one pixel wider and higher) covers
+  // at most `rasteriseUpTo` pixels, rasterises it into `out` (else, or with
+  // 0, `coverage` stays empty: measured only). False: not laid out here (a
+  // control character, invalid UTF-8, a glyph FreeType fails on).
+  bool layout(const std::string& utf8, Text& out,
+              double rasteriseUpTo = std::numeric_limits<double>::infinity());
 
  private:
   struct Impl;

@@ -353,16 +353,16 @@ void LabelProp::Impl::renderString(vtkTextRenderer* renderer, vtkTextProperty* p
                                    GlyphLayout& glyphs, const std::string& text,
                                    vtkImageData* image, std::size_t& skipped) {
   GlyphLayout::Text laid;
-  if (useGlyphs && glyphs.layout(text, laid, true)) {
+  // Measured and rasterised in one pass, unless it is too large to draw.
+  if (useGlyphs && glyphs.layout(text, laid, kMaxLabelPixels)) {
     if (laid.width == 0 || laid.height == 0) return;  // only spaces: nothing to draw
     if (tooLarge((laid.width + 1.0) * (laid.height + 1.0), text)) return;
-    glyphs.layout(text, laid);
     // rgl's placement (see rglOffset()): the baseline's start adj.x of the
     // box's width left of the anchor, adj.y of the ascender below it.
     const model::Adjust adj = style.adj;
     if (adj.em != 0.0 && emWidth < 0) {
       GlyphLayout::Text m;
-      emWidth = glyphs.layout("m", m, true) ? std::max(m.advance - 1, 0) : 0;
+      emWidth = glyphs.layout("m", m, 0.0) ? std::max(m.advance - 1, 0) : 0;
     }
     // VTK's metrics give a box's width as its last pixel column, one less
     // than the pen's travel.
