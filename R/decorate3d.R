@@ -16,8 +16,8 @@
 #' @param aspect `TRUE` (1 : 1 : 1), `FALSE` (unchanged), or a ratio for
 #'   [aspect3d()].
 #' @param expand How much wider than the data the decoration's box is.
-#' @param tag rgl's tag for the objects made: rglvtk's objects carry no
-#'   tags, so it must be empty (`""`, the default material's).
+#' @param tag The tag of the objects made (see [tagged3d()]); by default
+#'   the persistent material's.
 #' @param ... Ignored, as in rgl (so that [plot3d()] can pass everything).
 #' @return The ids of the objects added, invisibly.
 #' @seealso [plot3d()], [axes3d()], [title3d()]
@@ -34,9 +34,7 @@ decorate3d <- function(xlim = NULL, ylim = NULL, zlim = NULL, xlab = "x", ylab =
   check_flag(box, "box")
   check_flag(axes, "axes")
   check_flag(top, "top")
-  if (!identical(as.character(tag), "") && length(tag)) {
-    stop_arg("tag", "is not supported: rglvtk's objects carry no tags")
-  }
+  tag <- check_tag(tag)
   for (lim in list(list(xlim, "xlim"), list(ylim, "ylim"), list(zlim, "zlim"))) {
     check_limits(lim[[1]], lim[[2]])
   }
@@ -58,11 +56,12 @@ decorate3d <- function(xlim = NULL, ylim = NULL, zlim = NULL, xlab = "x", ylab =
     if (is.null(ylim)) ylim <- ranges$lim[[2]]
     if (is.null(zlim)) zlim <- ranges$lim[[3]]
     ends <- c(1, 1, 2, 2)
-    result <- c(result, strut = segments3d(xlim[ends], ylim[ends], zlim[ends]))
+    result <- c(result, strut = segments3d(xlim[ends], ylim[ends], zlim[ends], tag = tag))
   }
   if (autoscale) aspect3d(aspect)
-  if (axes) result <- c(result, axes = axes3d(box = box, expand = expand))
-  result <- c(result, title3d(xlab = xlab, ylab = ylab, zlab = zlab, main = main, sub = sub))
+  if (axes) result <- c(result, axes = axes3d(box = box, expand = expand, tag = tag))
+  result <- c(result, title3d(xlab = xlab, ylab = ylab, zlab = zlab, main = main, sub = sub,
+                              tag = tag))
   invisible(result)
 }
 

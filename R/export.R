@@ -220,7 +220,13 @@ mesh_options <- function(pointRadius, pointShape, lineRadius, lineSides, pointsA
 }
 
 export_ids <- function(ids, tags) {
-  if (!is.null(tags)) stop_arg("tags", "are not supported: rglvtk's objects carry no tags; give 'ids'")
+  if (!is.null(tags)) {
+    if (!is.null(ids)) stop_arg("tags", "cannot be given with 'ids': give one of them")
+    if (!is.character(tags) || anyNA(tags)) stop_arg("tags", "must be tags (strings)")
+    ensure_device3d()
+    ids <- tagged3d(tags)
+    if (!length(ids)) stop_arg("tags", "match no object in the scene")
+  }
   if (is.null(ids)) return(integer(0))
   if (!length(ids)) stop_arg("ids", "must name at least one object (NULL: all)")
   check_object_ids(ids)

@@ -57,6 +57,9 @@
 #'   only the full-size image.
 #' @param texmagfilter How a texture drawn larger than its image is sampled:
 #'   `"nearest"` (the nearest texel: blocks) or `"linear"` (interpolated).
+#' @param tag A single string stored with the shape (rgl 1.x's tag, empty by
+#'   default): [tagged3d()], [ids3d()]`(tags = TRUE)` and [pop3d()]`(tag = )`
+#'   find shapes by it; nothing draws with it.
 #' @section Classic RGL:
 #' The thesis prints the default colour `"#666699"`; every RGL release
 #' shipped `"white"` (points in `"#666699"` are nearly invisible on the
@@ -78,7 +81,7 @@ rgl.material <- function(color = "white", lit = TRUE, ambient = "#000000",
                          alpha = 1, smooth = TRUE, texture = NULL, front = "fill",
                          back = "fill", size = 1, fog = TRUE,
                          textype = "rgb", texmipmap = FALSE, texminfilter = "linear",
-                         texmagfilter = "linear") {
+                         texmagfilter = "linear", tag = "") {
   if (!is.null(texture)) {
     texture <- check_string(texture, "texture")
     if (!file.exists(texture)) stop_arg("texture", sprintf("names no file: \"%s\"", texture))
@@ -100,13 +103,24 @@ rgl.material <- function(color = "white", lit = TRUE, ambient = "#000000",
     textype = check_choice(textype, "textype", texture_types),
     texmipmap = check_flag(texmipmap, "texmipmap"),
     texminfilter = check_choice(texminfilter, "texminfilter", texture_min_filters),
-    texmagfilter = check_choice(texmagfilter, "texmagfilter", c("nearest", "linear"))
+    texmagfilter = check_choice(texmagfilter, "texmagfilter", c("nearest", "linear")),
+    # rgl 1.x's tag: stored, not drawn with.
+    tag = check_tag(tag)
   )
 }
 
 texture_types <- c("rgb", "rgba", "alpha", "luminance", "luminance.alpha")
 texture_min_filters <- c("nearest", "linear", "nearest.mipmap.nearest", "nearest.mipmap.linear",
                          "linear.mipmap.nearest", "linear.mipmap.linear")
+
+# rgl's tag: one string (as.character() of what is given, as rgl does);
+# NA is refused, "" is no tag.
+check_tag <- function(tag, name = "tag") {
+  if (is.null(tag) || length(tag) != 1L || is.na(tag) || !is.atomic(tag)) {
+    stop_arg(name, "must be a single string")
+  }
+  enc2utf8(as.character(tag))
+}
 
 check_size <- function(size) {
   size <- check_number(size, "size", 0, 1024)

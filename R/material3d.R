@@ -25,8 +25,12 @@
 #'   width in pixels; default 1), `fog`, `texture`, `textype`, `texmipmap`,
 #'   `texminfilter`, `texmagfilter`. rgl's `point_antialias`,
 #'   `line_antialias`, `depth_mask`, `depth_test`, `polygon_offset`,
-#'   `texmode`, `texenvmap`, `margin`, `floating`, `tag` and `blend` are
-#'   accepted and stored, but rglvtk does not draw with them.
+#'   `texmode`, `texenvmap` and `blend` are accepted and stored, but rglvtk
+#'   does not draw with them. `tag` (a single string) is stored with every
+#'   object drawn, see [tagged3d()]. `margin` (an edge name such as `"x++"`,
+#'   `""` for none) and `floating` (`TRUE`, `FALSE` or `NA`) make [text3d()]
+#'   draw margin text, as [mtext3d()] does: its coordinates are then `at`,
+#'   `line` and `level`.
 #' @param id Must be `NULL`: rglvtk cannot read the material of an existing
 #'   object yet.
 #' @return See Description.
@@ -89,6 +93,15 @@ merge_material3d <- function(material, args) {
     if (name %in% c("color", "ambient", "specular", "emission")) {
       value <- colour_strings(value, name, single = name != "color")
     }
+    # --- rgl 1.x's tag and margin text (kept apart for merges).
+    if (name == "tag") value <- check_tag(value)
+    if (name == "margin") {
+      if (!is.character(value) || length(value) != 1L || is.na(value)) {
+        stop_arg("margin", 'must be an edge name such as "x", "y+", "z--", or ""')
+      }
+      if (nzchar(value)) parse_edge(value, "margin")
+    }
+    if (name == "floating") check_flag(value, "floating", na_ok = TRUE)
     if (name == "lwd") {
       if (!is.numeric(value) || length(value) != 1L || !is.finite(value) || value <= 0) {
         stop_arg("lwd", "must be a single number greater than 0")
@@ -127,7 +140,7 @@ material_for <- function(material, width = c("size", "lwd")) {
                front = material$front, back = material$back, size = material[[width]],
                fog = material$fog, textype = material$textype,
                texmipmap = material$texmipmap, texminfilter = material$texminfilter,
-               texmagfilter = material$texmagfilter)
+               texmagfilter = material$texmagfilter, tag = material$tag)
 }
 
 material_for_points <- function(material) material_for(material, "size")
@@ -135,6 +148,11 @@ material_for_points <- function(material) material_for(material, "size")
 # The checked rgl.material() list for one *3d call: the device's persistent
 # material with the call's `...` put in, for the point size or the line width.
 material3d_call <- function(..., width = "size") {
+  material_for(material3d_merged(...), width)
+}
+
+# The device's persistent material with a call's `...` put in, checked.
+material3d_merged <- function(...) {
   ensure_device3d()
-  material_for(merge_material3d(device_state()$material, list(...)), width)
+  merge_material3d(device_state()$material, list(...))
 }

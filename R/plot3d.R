@@ -173,7 +173,8 @@ split_plot_dots <- function(dots) {
     stop("plot3d() takes named material and decoration arguments in '...'", call. = FALSE)
   }
   is_deco <- given %in% deco
-  list(decorate = dots[is_deco], material = dots[!is_deco])
+  # The tag goes to the data as well as to the decorations (as in rgl).
+  list(decorate = dots[is_deco], material = dots[!is_deco | given == "tag"])
 }
 
 # rgl's clip region: a subscene inheriting the current one's viewport,

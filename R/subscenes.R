@@ -123,7 +123,8 @@ useSubscene3d <- function(subscene) {
 
 #' @rdname newSubscene3d
 #' @param ids Object ids (from [ids3d()]).
-#' @param tags Not supported: rglvtk's objects carry no tags; give `ids`.
+#' @param tags Instead of `ids`: the objects with these tags (see
+#'   [tagged3d()]), from the whole scene.
 #' @export
 addToSubscene3d <- function(ids, tags, subscene = currentSubscene3d()) {
   ids <- check_object_ids(ids, tags)
@@ -221,10 +222,12 @@ subsceneInfo <- function(id = NA, embeddings, recursive = FALSE) {
 #' @param type Which objects: any of `"shapes"`, `"lights"`, `"bboxdeco"`,
 #'   `"background"`, `"subscene"`, or `"all"`.
 #' @param subscene The subscene: `NA` is the current one, `0` the whole scene.
-#' @param tags Not supported (rglvtk's objects carry no tags): must be `FALSE`.
+#' @param tags Whether to add a column `tag`: the material tag of each
+#'   shape and bbox decoration (`""` for none; lights, backgrounds and
+#'   subscenes have none), see [tagged3d()].
 #' @return `ids3d()`: a data frame with `id` and `type` (a shape's kind,
-#'   `"light"`, `"bboxdeco"`, `"background"` or `"subscene"`). `pop3d()`:
-#'   `NULL`, invisibly.
+#'   `"light"`, `"bboxdeco"`, `"background"` or `"subscene"`), and `tag`
+#'   when asked for. `pop3d()`: `NULL`, invisibly.
 #' @examples
 #' rgl.open(width = 64, height = 64, offscreen = TRUE)
 #' rgl.points(1:3, 1:3, 1:3)
@@ -236,7 +239,7 @@ subsceneInfo <- function(id = NA, embeddings, recursive = FALSE) {
 #' @export
 ids3d <- function(type = "shapes", subscene = NA, tags = FALSE) {
   kinds <- check_id_types(type)
-  if (!identical(tags, FALSE)) stop_arg("tags", "are not supported: rglvtk's objects carry no tags")
+  check_flag(tags, "tags")
   sub <- if (is_na_scalar(subscene)) {
     current_or_open()
   } else if (identical(check_subscene_id(subscene, "subscene", zero_ok = TRUE), 0L)) {
@@ -246,17 +249,32 @@ ids3d <- function(type = "shapes", subscene = NA, tags = FALSE) {
     existing_subscene(subscene, "subscene")
   }
   held <- vtk_call(rglvtk_subscene_ids, sub)
-  keep <- subscene_id_kind(held$type) %in% kinds
-  data.frame(id = held$id[keep], type = held$type[keep], stringsAsFactors = FALSE)
+  # The whole scene lists each object once, though several subscenes show it (as rgl).
+  keep <- subscene_id_kind(held$type) %in% kinds & !duplicated(held$id)
+  out <- data.frame(id = held$id[keep], type = held$type[keep], stringsAsFactors = FALSE)
+  # As rgl: only objects with a material carry a tag (its background's is not read).
+  if (tags) out$tag <- ifelse(out$type == "background", "", held$tag[keep])
+  out
 }
 
 #' @rdname ids3d
 #' @param id Ids of objects to remove; `0` removes the most recent object of
 #'   `type` in the current subscene (for `"subscene"`: the current subscene).
-#' @param tag Not supported: must be `NULL`.
+#' @param tag Instead of `id`: remove the shapes and bbox decorations (of
+#'   `type`) with these tags, anywhere in the scene.
 #' @export
 pop3d <- function(type = "shapes", id = 0, tag = NULL) {
-  if (!is.null(tag)) stop_arg("tag", "is not supported: rglvtk's objects carry no tags")
+  if (!is.null(tag)) {
+    if (!missing(id)) stop_arg("tag", "cannot be given with 'id': give one of them")
+    if (!is.character(tag) || anyNA(tag)) stop_arg("tag", "must be tags (strings)")
+    kinds <- check_id_types(type)
+    ensure_device()
+    all <- ids3d("all", subscene = 0, tags = TRUE)
+    hit <- all$tag %in% tag & subscene_id_kind(all$type) %in% intersect(kinds, c("shapes", "bboxdeco"))
+    id <- unique(all$id[hit])
+    if (!length(id)) return(invisible(NULL))
+    return(rgl.pop(id = id))
+  }
   if (length(id) && all(id == 0) && identical(type, "subscene")) {
     ensure_device()
     current <- currentSubscene3d()
@@ -527,7 +545,11 @@ check_subscene_id <- function(x, name, zero_ok = FALSE) {
 }
 
 check_object_ids <- function(ids, tags) {
-  if (!missing(tags)) stop_arg("tags", "are not supported: rglvtk's objects carry no tags; give 'ids'")
+  if (!missing(tags)) {
+    if (!missing(ids)) stop_arg("tags", "cannot be given with 'ids': give one of them")
+    if (!is.character(tags) || anyNA(tags)) stop_arg("tags", "must be tags (strings)")
+    return(as.integer(tagged3d(tags)))
+  }
   if (!is.numeric(ids) || anyNA(ids) || any(ids != round(ids)) || any(ids < 1) ||
       any(ids > .Machine$integer.max)) {
     stop_arg("ids", "must be object ids (whole numbers >= 1)")

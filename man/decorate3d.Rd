@@ -39,8 +39,8 @@ raised when shown, so this is only checked.}
 
 \item{expand}{How much wider than the data the decoration's box is.}
 
-\item{tag}{rgl's tag for the objects made: rglvtk's objects carry no
-tags, so it must be empty (`""`, the default material's).}
+\item{tag}{The tag of the objects made (see [tagged3d()]); by default
+the persistent material's.}
 
 \item{...}{Ignored, as in rgl (so that [plot3d()] can pass everything).}
 }

@@ -15,17 +15,20 @@ pop3d(type = "shapes", id = 0, tag = NULL)
 
 \item{subscene}{The subscene: `NA` is the current one, `0` the whole scene.}
 
-\item{tags}{Not supported (rglvtk's objects carry no tags): must be `FALSE`.}
+\item{tags}{Whether to add a column `tag`: the material tag of each
+shape and bbox decoration (`""` for none; lights, backgrounds and
+subscenes have none), see [tagged3d()].}
 
 \item{id}{Ids of objects to remove; `0` removes the most recent object of
 `type` in the current subscene (for `"subscene"`: the current subscene).}
 
-\item{tag}{Not supported: must be `NULL`.}
+\item{tag}{Instead of `id`: remove the shapes and bbox decorations (of
+`type`) with these tags, anywhere in the scene.}
 }
 \value{
 `ids3d()`: a data frame with `id` and `type` (a shape's kind,
-  `"light"`, `"bboxdeco"`, `"background"` or `"subscene"`). `pop3d()`:
-  `NULL`, invisibly.
+  `"light"`, `"bboxdeco"`, `"background"` or `"subscene"`), and `tag`
+  when asked for. `pop3d()`: `NULL`, invisibly.
 }
 \description{
 `ids3d()` lists objects with their types; `pop3d()` removes the most

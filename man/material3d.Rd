@@ -14,8 +14,12 @@ names), `size` (point size in pixels; rgl's default 3), `lwd` (line
 width in pixels; default 1), `fog`, `texture`, `textype`, `texmipmap`,
 `texminfilter`, `texmagfilter`. rgl's `point_antialias`,
 `line_antialias`, `depth_mask`, `depth_test`, `polygon_offset`,
-`texmode`, `texenvmap`, `margin`, `floating`, `tag` and `blend` are
-accepted and stored, but rglvtk does not draw with them.}
+`texmode`, `texenvmap` and `blend` are accepted and stored, but rglvtk
+does not draw with them. `tag` (a single string) is stored with every
+object drawn, see [tagged3d()]. `margin` (an edge name such as `"x++"`,
+`""` for none) and `floating` (`TRUE`, `FALSE` or `NA`) make [text3d()]
+draw margin text, as [mtext3d()] does: its coordinates are then `at`,
+`line` and `level`.}
 
 \item{id}{Must be `NULL`: rglvtk cannot read the material of an existing
 object yet.}

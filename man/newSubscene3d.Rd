@@ -75,7 +75,8 @@ of the bounds it frames; by default `TRUE` unless `model = "inherit"`.}
 
 \item{ids}{Object ids (from [ids3d()]).}
 
-\item{tags}{Not supported: rglvtk's objects carry no tags; give `ids`.}
+\item{tags}{Instead of `ids`: the objects with these tags (see
+[tagged3d()]), from the whole scene.}
 
 \item{protect}{Ids that `gc3d()` keeps even when no subscene shows them.}
 }

@@ -21,7 +21,8 @@ rgl.material(
   textype = "rgb",
   texmipmap = FALSE,
   texminfilter = "linear",
-  texmagfilter = "linear"
+  texmagfilter = "linear",
+  tag = ""
 )
 }
 \arguments{
@@ -85,6 +86,10 @@ only the full-size image.}
 
 \item{texmagfilter}{How a texture drawn larger than its image is sampled:
 `"nearest"` (the nearest texel: blocks) or `"linear"` (interpolated).}
+
+\item{tag}{A single string stored with the shape (rgl 1.x's tag, empty by
+default): [tagged3d()], [ids3d()]`(tags = TRUE)` and [pop3d()]`(tag = )`
+find shapes by it; nothing draws with it.}
 }
 \value{
 A list with the checked material: colours as a 3-row matrix of

@@ -43,6 +43,11 @@ struct Material {
   bool texmipmap = false;
   TexFilter texminfilter = TexFilter::Linear;
   TexFilter texmagfilter = TexFilter::Linear;
+
+  // --- rgl 1.x's tag (tagged3d(), ids3d(tags = TRUE), pop3d(tag = )): a
+  // name the user finds the object by; nothing draws with it. Kept apart
+  // from the drawing fields so that merges with them stay easy.
+  std::string tag;
 };
 
 }  // namespace model

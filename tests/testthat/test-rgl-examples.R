@@ -13,7 +13,6 @@ names(example_scripts) <- sub("\\.R$", "", basename(example_scripts))
 # so that a fix shows here); its pictures are not compared.
 examples_not_running <- c(
   arrow3d = "arrow3d(spriteOrigin = ) needs sprites that hold shapes, which rglvtk lacks",
-  scene = "plot3d(tag = ) is refused: rglvtk's objects carry no tags",
   sprites = "sprites3d(shapes = ) (3D sprites of shapes) is not supported"
 )
 

@@ -129,7 +129,7 @@ test_that("bad subscene calls are clear errors that change nothing", {
   expect_error(subsceneInfo(embeddings = c("inherit", "inherit", "inherit", "modify")),
                "'embeddings'")
   expect_error(ids3d("nonsense"), "'type'")
-  expect_error(ids3d(tags = TRUE), "'tags'")
+  expect_error(ids3d(tags = NA), "'tags'")
   expect_error(mfrow3d(0, 2), "'nr'")
   expect_error(layout3d(matrix(c(1, 3), 1)), "'mat'")
   expect_error(layout3d(matrix(2e9)), "'mat' asks for 2000000000 cells")
