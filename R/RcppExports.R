@@ -117,6 +117,10 @@ rglvtk_texts_add <- function(x, y, z, text, adj, rgb, alpha, material, fontFile,
     .Call(`_rglvtk_rglvtk_texts_add`, x, y, z, text, adj, rgb, alpha, material, fontFile, fontSize)
 }
 
+rglvtk_margin_texts_add <- function(coord, signs, floating, at, line, level, text, adj, rgb, alpha, material, fontFile, fontSize) {
+    .Call(`_rglvtk_rglvtk_margin_texts_add`, coord, signs, floating, at, line, level, text, adj, rgb, alpha, material, fontFile, fontSize)
+}
+
 rglvtk_light_add <- function(theta, phi, viewpointRelative, ambient, diffuse, specular) {
     .Call(`_rglvtk_rglvtk_light_add`, theta, phi, viewpointRelative, ambient, diffuse, specular)
 }

@@ -35,9 +35,12 @@
 #' one (`-`). Without a decoration, a tickless invisible one is set up (as
 #' rgl does). `floating = NA` is rgl's legacy placement: on the 3%-widened
 #' box, `line` lines of three 5% ticks out from the edge (or at `pos`), not
-#' tied to the decoration. rgl moves floating text when the view turns and
-#' the bbox chooses another edge; rglvtk places it when it is drawn, on the
-#' edge chosen for the view at that moment.
+#' tied to the decoration. The text is kept in these margin coordinates
+#' (the same as `text3d(at, line, level, margin = edge, floating = )`) and
+#' placed for every view: floating text moves with the decoration's ticks
+#' when the view turns and the bbox chooses another edge, as in rgl. Margin
+#' text needs a [bbox3d()] decoration, and follows the data's box too when
+#' more data is added (as rgl's does).
 #'
 #' `title3d()` draws `main` on edge `"x++"` (line 2, level 2) and `sub` on
 #' `"x--"` (line 2), fixed, and the axis labels floating on the edges of
@@ -233,10 +236,11 @@ mtext3d <- function(text, edge, at = NULL, line = 0, level = 0, floating = FALSE
                             points[2, ] + 3 * tick_size[2] * line,
                             points[3, ] + 3 * tick_size[3] * line, texts = text, ...)))
   }
+  if (any(!is.finite(par3d("bbox")))) return(invisible(integer()))
   at <- if (is.null(at)) rep(NA_real_, n) else rep_len(as.double(at), n)
-  points <- margin_points(margin, isTRUE(floating), at, line, level, bbox)
-  if (is.null(points)) return(invisible(integer()))
-  invisible(text3d(points[, 1], points[, 2], points[, 3], texts = text, ...))
+  # Margin coordinates, placed by the renderer for every view (floating
+  # text follows the decoration's ticks as the view turns).
+  invisible(text3d(at, line, level, texts = text, margin = edge, floating = floating, ...))
 }
 
 #' @rdname axes3d
@@ -415,44 +419,6 @@ edge_point <- function(margin, ranges) {
   vapply(1:3, function(k) {
     if (margin$signs[k] > 0) ranges$wide[[k]][2] else ranges$wide[[k]][1]
   }, numeric(1))
-}
-
-# The tick axis of a fixed edge, by rgl's tables of the bbox's edges: the
-# x axis's ticks point along z, the z axis's along x, the y axis's along x
-# except on the edge at low x and low z, whose point along z.
-fixed_tick_axis <- function(margin) {
-  switch(margin$coord, 3L, if (margin$signs[1] < 0 && margin$signs[3] < 0) 3L else 1L, 1L)
-}
-
-# Where margin text goes (rgl's margin coordinates: at, line, level), one
-# row per label, on the data's box and its bbox3d() tick lengths; NULL when
-# the decoration has no edge for the axis.
-margin_points <- function(margin, floating, at, line, level, bbox) {
-  bounds <- par3d("bbox")
-  if (any(!is.finite(bounds))) return(NULL)
-  lo <- bounds[c(1, 3, 5)]
-  hi <- bounds[c(2, 4, 6)]
-  coord <- margin$coord
-  code <- margin$signs
-  if (floating) {
-    from <- bbox$edges[coord, 1]
-    if (is.na(from)) return(NULL)
-    code <- ifelse(bitwAnd(from - 1L, c(1L, 2L, 4L)) > 0, 1, -1)
-    line_axis <- abs(bbox$tickdir[coord])
-  } else {
-    line_axis <- fixed_tick_axis(margin)
-  }
-  level_axis <- setdiff(1:3, c(coord, line_axis))[1]
-  marks <- bbox$marklen
-  side <- margin$signs * (if (floating) code else 1)
-  end <- ifelse(side > 0, hi, lo)
-  step <- marks * side
-  out <- matrix(0, length(at), 3)
-  out[, coord] <- ifelse(is.na(at), (lo[coord] + hi[coord]) / 2,
-                         ifelse(at == -Inf, lo[coord], ifelse(at == Inf, hi[coord], at)))
-  out[, line_axis] <- line * step[line_axis] + end[line_axis]
-  out[, level_axis] <- level * step[level_axis] + end[level_axis]
-  out
 }
 
 # rgl's invisible decoration that margin text floats on: no ticks, no faces.

@@ -158,6 +158,12 @@ sprites3d <- function(x, y = NULL, z = NULL, radius = 1, shapes = NULL, userMatr
 #' pick a DejaVu font (`options(rglvtk.font = path)` overrides both).
 #' Labels with different fonts or positions become one shape each.
 #'
+#' With the material's `margin` set to an edge name (`text3d(..., margin =
+#' "x++", floating = TRUE)`, or by [material3d()]), the coordinates are rgl's
+#' margin coordinates `at`, `line` and `level` against that edge, and the
+#' labels are placed for every view as [mtext3d()]'s are (that needs a
+#' [bbox3d()] decoration).
+#'
 #' @inheritParams primitives3d
 #' @param texts,text The labels, recycled to the anchors.
 #' @param adj One or two adjustments, see Description; a third (rgl's depth
@@ -215,7 +221,12 @@ text3d <- function(x, y = NULL, z = NULL, texts, adj = 0.5, pos = NULL, offset =
     stop_arg("cex", "must be numbers > 0")
   }
   check_flag(isTRUE(useFreeType) || isFALSE(useFreeType), "useFreeType")
-  material <- material3d_call(...)
+  merged <- material3d_merged(...)
+  material <- material_for(merged, "size")
+  # rgl 1.x's margin text: the coordinates are at, line and level.
+  margin <- if (nzchar(merged$margin)) parse_edge(merged$margin, "margin",
+                                                  floating = isTRUE(merged$floating))
+  if (!is.null(margin)) check_margin_coords(xyz)
   if (n == 0L) return(invisible(integer(0)))
   texts <- rep_len(texts, n)
   nfonts <- max(length(family), length(font), length(cex))
@@ -232,11 +243,25 @@ text3d <- function(x, y = NULL, z = NULL, texts, adj = 0.5, pos = NULL, offset =
     a <- if (p < 0) adj else pos_adj(p, offset, texts[i])
     size <- max(4L, min(512L, as.integer(round(16 * rep_len(cex, nfonts)[k]))))
     file <- font_file_for(rep_len(family, nfonts)[k], rep_len(font, nfonts)[k])
-    ids <- c(ids, vtk_call(rglvtk_texts_add, xyz$x[i], xyz$y[i], xyz$z[i], texts[i], a,
-                           material$color[, colour_of[i], drop = FALSE],
-                           material$alpha[alpha_of[i]], material, file, size))
+    colour <- material$color[, colour_of[i], drop = FALSE]
+    ids <- c(ids, if (is.null(margin)) {
+      vtk_call(rglvtk_texts_add, xyz$x[i], xyz$y[i], xyz$z[i], texts[i], a, colour,
+               material$alpha[alpha_of[i]], material, file, size)
+    } else {
+      vtk_call(rglvtk_margin_texts_add, margin$coord, as.integer(margin$signs),
+               isTRUE(merged$floating), xyz$x[i], xyz$y[i], xyz$z[i], texts[i], a, colour,
+               material$alpha[alpha_of[i]], material, file, size)
+    })
   }
   invisible(ids)
+}
+
+# Margin coordinates: `at` any number (NA the middle, -Inf and Inf the
+# ends), `line` and `level` finite.
+check_margin_coords <- function(xyz) {
+  if (any(!is.finite(xyz$y))) stop_arg("y", "(the margin line) must be finite with 'margin'")
+  if (any(!is.finite(xyz$z))) stop_arg("z", "(the margin level) must be finite with 'margin'")
+  invisible(xyz)
 }
 
 #' @rdname text3d

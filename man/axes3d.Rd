@@ -127,9 +127,12 @@ whether the text is on the same side as the ticks (`+`) or the opposite
 one (`-`). Without a decoration, a tickless invisible one is set up (as
 rgl does). `floating = NA` is rgl's legacy placement: on the 3%-widened
 box, `line` lines of three 5% ticks out from the edge (or at `pos`), not
-tied to the decoration. rgl moves floating text when the view turns and
-the bbox chooses another edge; rglvtk places it when it is drawn, on the
-edge chosen for the view at that moment.
+tied to the decoration. The text is kept in these margin coordinates
+(the same as `text3d(at, line, level, margin = edge, floating = )`) and
+placed for every view: floating text moves with the decoration's ticks
+when the view turns and the bbox chooses another edge, as in rgl. Margin
+text needs a [bbox3d()] decoration, and follows the data's box too when
+more data is added (as rgl's does).
 
 `title3d()` draws `main` on edge `"x++"` (line 2, level 2) and `sub` on
 `"x--"` (line 2), fixed, and the axis labels floating on the edges of

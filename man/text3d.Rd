@@ -64,6 +64,13 @@ ascenders vertically, in widths of an "m" horizontally, as rgl); `pos =
 pick a DejaVu font (`options(rglvtk.font = path)` overrides both).
 Labels with different fonts or positions become one shape each.
 }
+\details{
+With the material's `margin` set to an edge name (`text3d(..., margin =
+"x++", floating = TRUE)`, or by [material3d()]), the coordinates are rgl's
+margin coordinates `at`, `line` and `level` against that edge, and the
+labels are placed for every view as [mtext3d()]'s are (that needs a
+[bbox3d()] decoration).
+}
 \examples{
 open3d(windowRect = c(0, 0, 256, 256))
 points3d(1:3, 1:3, 1:3, size = 6, color = "red")

@@ -359,6 +359,28 @@ BEGIN_RCPP
     return rcpp_result_gen;
 END_RCPP
 }
+// rglvtk_margin_texts_add
+int rglvtk_margin_texts_add(int coord, Rcpp::IntegerVector signs, bool floating, Rcpp::NumericVector at, Rcpp::NumericVector line, Rcpp::NumericVector level, Rcpp::CharacterVector text, Rcpp::NumericVector adj, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material, std::string fontFile, int fontSize);
+RcppExport SEXP _rglvtk_rglvtk_margin_texts_add(SEXP coordSEXP, SEXP signsSEXP, SEXP floatingSEXP, SEXP atSEXP, SEXP lineSEXP, SEXP levelSEXP, SEXP textSEXP, SEXP adjSEXP, SEXP rgbSEXP, SEXP alphaSEXP, SEXP materialSEXP, SEXP fontFileSEXP, SEXP fontSizeSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< int >::type coord(coordSEXP);
+    Rcpp::traits::input_parameter< Rcpp::IntegerVector >::type signs(signsSEXP);
+    Rcpp::traits::input_parameter< bool >::type floating(floatingSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type at(atSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type line(lineSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type level(levelSEXP);
+    Rcpp::traits::input_parameter< Rcpp::CharacterVector >::type text(textSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type adj(adjSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericMatrix >::type rgb(rgbSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type alpha(alphaSEXP);
+    Rcpp::traits::input_parameter< Rcpp::List >::type material(materialSEXP);
+    Rcpp::traits::input_parameter< std::string >::type fontFile(fontFileSEXP);
+    Rcpp::traits::input_parameter< int >::type fontSize(fontSizeSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_margin_texts_add(coord, signs, floating, at, line, level, text, adj, rgb, alpha, material, fontFile, fontSize));
+    return rcpp_result_gen;
+END_RCPP
+}
 // rglvtk_light_add
 int rglvtk_light_add(double theta, double phi, bool viewpointRelative, Rcpp::NumericVector ambient, Rcpp::NumericVector diffuse, Rcpp::NumericVector specular);
 RcppExport SEXP _rglvtk_rglvtk_light_add(SEXP thetaSEXP, SEXP phiSEXP, SEXP viewpointRelativeSEXP, SEXP ambientSEXP, SEXP diffuseSEXP, SEXP specularSEXP) {
@@ -978,6 +1000,7 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_surface_add", (DL_FUNC) &_rglvtk_rglvtk_surface_add, 8},
     {"_rglvtk_rglvtk_surface_nodes_add", (DL_FUNC) &_rglvtk_rglvtk_surface_nodes_add, 9},
     {"_rglvtk_rglvtk_texts_add", (DL_FUNC) &_rglvtk_rglvtk_texts_add, 10},
+    {"_rglvtk_rglvtk_margin_texts_add", (DL_FUNC) &_rglvtk_rglvtk_margin_texts_add, 13},
     {"_rglvtk_rglvtk_light_add", (DL_FUNC) &_rglvtk_rglvtk_light_add, 6},
     {"_rglvtk_rglvtk_viewpoint_set", (DL_FUNC) &_rglvtk_rglvtk_viewpoint_set, 5},
     {"_rglvtk_rglvtk_viewpoint_modify", (DL_FUNC) &_rglvtk_rglvtk_viewpoint_modify, 2},

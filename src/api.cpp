@@ -128,6 +128,8 @@ rglvtk::model::Material toMaterial(const Rcpp::List& m) {
       parse<rglvtk::model::TexFilter>(Rcpp::as<std::string>(m["texminfilter"]), "texminfilter");
   out.texmagfilter =
       parse<rglvtk::model::TexFilter>(Rcpp::as<std::string>(m["texmagfilter"]), "texmagfilter");
+  // rgl 1.x's tag (absent from materials made before tags were stored).
+  if (m.containsElementNamed("tag")) out.tag = Rcpp::as<std::string>(m["tag"]);
   return out;
 }
 
@@ -684,6 +686,79 @@ int rglvtk_texts_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::Numeric
                                               static_cast<std::size_t>(x.size()), texts, present,
                                               j, toColorSpec(rgb, alpha), toMaterial(material),
                                               fontFile, fontSize)));
+}
+
+// Where margin text goes in the current subscene's view: its rgl-style bbox
+// decoration's edges as the renderer chooses them for the current camera.
+static rglvtk::model::MarginFrame currentMarginFrame() {
+  rglvtk::device::Device& device = manager().currentDevice();
+  int width = 0, height = 0;
+  device.size(width, height);
+  const rglvtk::model::Scene& scene = device.scene();
+  if (!scene.bbox() || !scene.bbox()->rglStyle) {
+    throw std::invalid_argument("margin text needs a bbox3d() decoration");
+  }
+  rglvtk::model::MarginFrame frame;
+  // The box the renderer decorates (vtk/SubsceneRenderer: the subscene's extent).
+  frame.box = scene.extentOf(scene.currentId());
+  if (frame.box.empty) throw std::invalid_argument("margin text needs some data to stand by");
+  frame.marks = rglvtk::model::markLengths(*scene.bbox(), frame.box);
+  const rglvtk::model::SceneDescription d = rglvtk::model::describe(scene, width, height);
+  // Without edges here (the description's box is the subscene's own data),
+  // the text starts on the fixed edges and the first render moves it.
+  for (int a = 0; a < 3 && d.bbox && d.bbox->drawn && d.bbox->rglStyle; ++a) {
+    const auto& want = d.bbox->edges[static_cast<std::size_t>(a)];
+    const auto& edges = rglvtk::model::rglAxisEdges(a);
+    for (std::size_t j = 0; j < edges.size(); ++j) {
+      if (edges[j].from == want[0] && edges[j].to == want[1]) {
+        frame.edge[static_cast<std::size_t>(a)] = static_cast<int>(j);
+      }
+    }
+  }
+  return frame;
+}
+
+// rgl 1.x's margin text (text3d(margin = ), mtext3d()): labels at margin
+// coordinates (at, line, level) against an edge (`coord` 1 to 3, `signs`
+// -1/+1 of the other axes, 0 at coord), placed for each view.
+// [[Rcpp::export(rng = false)]]
+int rglvtk_margin_texts_add(int coord, Rcpp::IntegerVector signs, bool floating,
+                            Rcpp::NumericVector at, Rcpp::NumericVector line,
+                            Rcpp::NumericVector level, Rcpp::CharacterVector text,
+                            Rcpp::NumericVector adj, Rcpp::NumericMatrix rgb,
+                            Rcpp::NumericVector alpha, Rcpp::List material, std::string fontFile,
+                            int fontSize) {
+  PendingEvents drain;
+  const R_xlen_t n = text.size();
+  if (at.size() != n || line.size() != n || level.size() != n) {
+    throw std::invalid_argument("'at', 'line', 'level' and 'text' must have the same length");
+  }
+  if (coord < 1 || coord > 3 || signs.size() != 3) {
+    throw std::invalid_argument("'coord' must be 1 to 3 and 'signs' 3 values");
+  }
+  rglvtk::model::MarginEdge edge;
+  edge.coord = coord - 1;
+  for (int k = 0; k < 3; ++k) edge.signs[static_cast<std::size_t>(k)] = signs[k];
+  edge.floating = floating;
+  std::vector<rglvtk::model::MarginCoord> coords(static_cast<std::size_t>(n));
+  std::vector<std::string> texts(static_cast<std::size_t>(n));
+  std::vector<bool> present(texts.size());
+  for (R_xlen_t i = 0; i < n; ++i) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    coords[k] = {at[i], line[i], level[i]};
+    if (!std::isfinite(line[i]) || !std::isfinite(level[i])) {
+      throw std::invalid_argument("'line' and 'level' must be finite");
+    }
+    present[k] = text[i] != NA_STRING;
+    if (present[k]) texts[k] = Rcpp::as<std::string>(text[i]);
+  }
+  if (adj.size() != 2 && adj.size() != 3) throw std::invalid_argument("'adj' must have 2 or 3 values");
+  const rglvtk::model::Adjust j{adj[0], adj[1], adj.size() == 3 ? adj[2] : 0.0};
+  const rglvtk::model::MarginFrame frame = currentMarginFrame();
+  return addShape(std::make_shared<const rglvtk::model::TextSet>(
+      rglvtk::model::TextSet::fromMargin(edge, coords, frame, texts, present, j,
+                                         toColorSpec(rgb, alpha), toMaterial(material),
+                                         fontFile, fontSize)));
 }
 
 // [[Rcpp::export(rng = false)]]
@@ -1373,17 +1448,28 @@ Rcpp::List rglvtk_subscene_ids(int id) {
   const rglvtk::model::Scene& scene = manager().currentDevice().scene();
   std::vector<int> ids;
   std::vector<std::string> types;
+  std::vector<std::string> tags;  // rgl 1.x's material tag; lights and subscenes have none
   auto addObjects = [&](const rglvtk::model::Subscene& s) {
     const std::vector<int> held = s.objectIds();  // its shapes first, in order
     for (std::size_t i = 0; i < held.size(); ++i) {
       ids.push_back(held[i]);
       types.push_back(i < s.shapes().size() ? rglvtk::model::name(s.shapes()[i].object->kind())
                                             : rglvtk::model::name(*scene.typeOf(held[i])));
+      if (i < s.shapes().size()) {
+        tags.push_back(s.shapes()[i].object->material().tag);
+      } else if (held[i] == s.bboxId() && s.bbox()) {
+        tags.push_back(s.bbox()->material.tag);
+      } else if (held[i] == s.backgroundId() && s.background()) {
+        tags.push_back(s.background()->material.tag);
+      } else {
+        tags.push_back("");
+      }
     }
   };
   auto addSubscene = [&](int sub) {
     ids.push_back(sub);
     types.push_back(rglvtk::model::name(ObjectType::Subscene));
+    tags.push_back("");
   };
   if (id == 0) {
     for (int sub : scene.subsceneIds()) {
@@ -1396,7 +1482,8 @@ Rcpp::List rglvtk_subscene_ids(int id) {
     for (int child : s.children()) addSubscene(child);
   }
   return Rcpp::List::create(Rcpp::Named("id") = Rcpp::IntegerVector(ids.begin(), ids.end()),
-                            Rcpp::Named("type") = Rcpp::CharacterVector(types.begin(), types.end()));
+                            Rcpp::Named("type") = Rcpp::CharacterVector(types.begin(), types.end()),
+                            Rcpp::Named("tag") = Rcpp::CharacterVector(tags.begin(), tags.end()));
 }
 
 // Clears `type` ("shapes", "lights", "bbox") in subscene `id`, leaving the

@@ -50,6 +50,52 @@ TextSet TextSet::fromCoordinates(const double* x, const double* y, const double*
   return s;
 }
 
+TextSet TextSet::fromMargin(const MarginEdge& edge, const std::vector<MarginCoord>& coords,
+                            const MarginFrame& frame, const std::vector<std::string>& texts,
+                            const std::vector<bool>& present, Adjust adj,
+                            const ColorSpec& colors, const Material& material,
+                            std::string fontFile, int fontSize) {
+  const std::size_t n = coords.size();
+  std::vector<double> x(n), y(n), z(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec3 p{0, 0, 0};
+    // A floating edge the first view gives no ticks starts on the fixed
+    // edge of the same name.
+    MarginEdge fixed = edge;
+    fixed.floating = false;
+    if (!marginPoint(edge, coords[i], frame, &p) && !marginPoint(fixed, coords[i], frame, &p)) {
+      throw std::invalid_argument("margin text needs a bounding box with room");
+    }
+    x[i] = p[0];
+    y[i] = p[1];
+    z[i] = p[2];
+  }
+  TextSet s = fromCoordinates(x.data(), y.data(), z.data(), n, texts, present, adj, colors,
+                              material, std::move(fontFile), fontSize);
+  s.marginEdge_ = edge;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (present[i]) s.marginCoords_.push_back(coords[i]);
+  }
+  return s;
+}
+
+bool TextSet::marginAnchors(const MarginFrame& frame, std::vector<double>* anchors) const {
+  bool moved = false;
+  if (anchors->size() != 3 * marginCoords_.size()) *anchors = anchors_;
+  for (std::size_t i = 0; i < marginCoords_.size(); ++i) {
+    Vec3 p{0, 0, 0};
+    if (!marginPoint(marginEdge_, marginCoords_[i], frame, &p)) continue;
+    for (std::size_t k = 0; k < 3; ++k) {
+      double& v = (*anchors)[3 * i + k];
+      if (v != p[k]) {
+        v = p[k];
+        moved = true;
+      }
+    }
+  }
+  return moved;
+}
+
 std::shared_ptr<const DrawnGeometry> TextSet::drawn(const DrawContext&) const {
   auto g = std::make_shared<DrawnGeometry>();
   g->primitive = DrawnGeometry::Primitive::Points;

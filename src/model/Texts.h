@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "model/MarginText.h"
 #include "model/Shape.h"
 
 namespace rglvtk {
@@ -36,6 +37,16 @@ class TextSet : public Shape {
                                  const ColorSpec& colors, const Material& material,
                                  std::string fontFile, int fontSize);
 
+  // rgl 1.x's margin text: labels at margin coordinates against `edge`,
+  // their first anchors placed in `frame` (the view's when drawn); the
+  // renderer moves them for every view (marginAnchors()). Every label needs
+  // a place in `frame` (its box not empty).
+  static TextSet fromMargin(const MarginEdge& edge, const std::vector<MarginCoord>& coords,
+                            const MarginFrame& frame, const std::vector<std::string>& texts,
+                            const std::vector<bool>& present, Adjust adj,
+                            const ColorSpec& colors, const Material& material,
+                            std::string fontFile, int fontSize);
+
   std::size_t vertexCount() const override { return texts_.size(); }
   std::size_t primitiveCount() const override { return texts_.size(); }
 
@@ -46,6 +57,14 @@ class TextSet : public Shape {
   // A TrueType file (empty: the renderer's built-in font) and pixel height.
   const std::string& fontFile() const { return fontFile_; }
   int fontSize() const { return fontSize_; }
+
+  // Margin text: its edge and one margin coordinate per label kept.
+  bool isMargin() const { return !marginCoords_.empty(); }
+  const MarginEdge& marginEdge() const { return marginEdge_; }
+  const std::vector<MarginCoord>& marginCoords() const { return marginCoords_; }
+  // The anchors for `frame` into `anchors` (xyz interleaved, one per label);
+  // a label without a place there keeps its value. False when none moved.
+  bool marginAnchors(const MarginFrame& frame, std::vector<double>* anchors) const;
 
   // The anchors as points in the labels' colours. The glyphs themselves are
   // drawn by the renderer's font engine, facing the screen at a fixed pixel
@@ -60,6 +79,8 @@ class TextSet : public Shape {
   Adjust adj_;
   std::string fontFile_;
   int fontSize_ = 16;
+  MarginEdge marginEdge_;
+  std::vector<MarginCoord> marginCoords_;
 };
 
 }  // namespace model

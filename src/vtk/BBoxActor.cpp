@@ -360,6 +360,13 @@ void BBoxActor::updateForView(const model::Vec3& eye, const model::Vec3& towards
   s.buildTicks();
 }
 
+bool BBoxActor::marginFrame(model::MarginFrame* out) const {
+  const Impl& s = *impl_;
+  if (!s.deco.rglStyle || !s.edgesValid || s.box.empty) return false;
+  *out = model::marginFrame(s.deco, s.box, s.rglChoice);
+  return true;
+}
+
 void BBoxActor::setPixelScale(double scale) {
   Impl& s = *impl_;
   s.ticks->GetProperty()->SetLineWidth(static_cast<float>(s.deco.material.size * scale));

@@ -4,6 +4,7 @@
 
 #include "model/BBox.h"
 #include "model/Background.h"
+#include "model/MarginText.h"
 #include "model/geom.h"
 #include "vtk/ShapeActors.h"
 
@@ -39,6 +40,10 @@ class BBoxActor {
   // Before each render: the faces and edges follow the view direction, in
   // perspective too, as RGL's do.
   void updateForView(const model::Vec3& eye, const model::Vec3& towardsEye, const EyeAxes& axes);
+  // For rgl-style decorations, after updateForView(): where margin text
+  // goes in this view (the edges the ticks were put on). False for classic
+  // decorations, an empty box, or before the first view.
+  bool marginFrame(model::MarginFrame* out) const;
   // Line width and label size times `scale` (supersampling).
   void setPixelScale(double scale);
   // The box's faces are lit and fogged like shapes (ShapeActors).

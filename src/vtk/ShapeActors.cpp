@@ -331,6 +331,12 @@ void ShapeActors::Impl::updateOrder(const model::Vec3& eye, const model::Vec3& t
   orderedOrtho = orthographic;
 }
 
+bool ShapeActors::marginText() const { return static_cast<bool>(impl_->drawing.marginUpdate); }
+
+void ShapeActors::updateMargins(const model::MarginFrame& frame) {
+  if (impl_->drawing.marginUpdate) impl_->drawing.marginUpdate(frame);
+}
+
 bool ShapeActors::needsViewUpdates() const {
   if (impl_->ordered || impl_->drawing.viewUpdate) return true;
   for (const auto& side : impl_->sides) {

@@ -15,6 +15,7 @@
 #include "model/Background.h"
 #include "model/Color.h"
 #include "model/DrawnGeometry.h"
+#include "model/MarginText.h"
 #include "model/Material.h"
 #include "model/Quality.h"
 #include "model/Shape.h"
@@ -58,6 +59,9 @@ struct ShapeDrawing {
   std::size_t farToNearTriangles = 0;
   // Sizes the props (text labels) for pixels times `scale` (supersampling).
   std::function<void(double scale)> scaleProps;
+  // Margin text (rgl 1.x's floating labels): moves its anchors for the
+  // view's bbox edges before each render (model/MarginText.h).
+  std::function<void(const model::MarginFrame& frame)> marginUpdate;
   // The model geometry whose arrays `data` reads: kept alive with it.
   std::shared_ptr<const model::DrawnGeometry> geometry;
 };
@@ -120,6 +124,11 @@ class ShapeActors {
   bool orderable() const;
   // Draw back to front (true) or in the stack's cell order (false).
   void setOrdered(bool ordered);
+
+  // Margin text: placed for the bbox decoration's edges of the view, before
+  // each render (after the decoration's own update).
+  bool marginText() const;
+  void updateMargins(const model::MarginFrame& frame);
 
   // Whether updateForView() has work to do (outlines or points of one side,
   // an ordered surface, or geometry that faces the camera).

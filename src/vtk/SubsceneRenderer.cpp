@@ -185,6 +185,13 @@ void SubsceneRenderer::Impl::updateForView() {
     axes.orthographic = ortho;
     bbox->updateForView(eye, towards, axes);
     bbox->setFogRange(range[0], range[1], ortho);
+    // Margin text follows the edges the decoration just chose.
+    model::MarginFrame frame;
+    if (bbox->marginFrame(&frame)) {
+      for (auto& entry : shapes) {
+        if (entry.second->marginText()) entry.second->updateMargins(frame);
+      }
+    }
   }
 }
 

@@ -723,6 +723,17 @@ ShapeDrawing textDrawing(const model::TextSet& texts) {
   style.fontFile = texts.fontFile();
   style.pixels = texts.fontSize();
   style.adj = texts.adj();
+  if (texts.isMargin()) {
+    // Margin text moves with the view: its anchors live here, not in the
+    // shape, and the strings already rendered are reused (setLabels()).
+    auto anchors = std::make_shared<std::vector<double>>(texts.anchors());
+    source.anchors = anchors->data();
+    source.owner = anchors;
+    const model::TextSet* shape = &texts;
+    d.marginUpdate = [labels, anchors, shape, source, style](const model::MarginFrame& frame) {
+      if (shape->marginAnchors(frame, anchors.get())) labels->setLabels(source, style);
+    };
+  }
   labels->setLabels(source, style);
   d.props.push_back(labels);
   d.scaleProps = [labels](double scale) { labels->setPixelScale(scale); };

@@ -141,21 +141,29 @@ test_that("mtext3d() and title3d() place text by rgl's margin rule", {
   bbox3d()
   b <- rgl.scene()$bbox
   mark <- b$marklen
+  # Where the model places a label first (the renderer moves it for later views).
+  anchor <- function(id) as.vector(rglvtk:::rglvtk_shape_vertices(id))
   # Floating: the x labels' edge is the ticks' (y hi, z hi, ticks along +z):
   # line 4 out along z, level 1 out along y, in the middle of x.
-  p <- rglvtk:::margin_points(rglvtk:::parse_edge("x", "edge", floating = TRUE), TRUE, NA, 4, 1, b)
-  expect_equal(as.vector(p), c(0.5, 2 + mark[2], 3 + 4 * mark[3]))
+  p <- anchor(mtext3d("a", "x", line = 4, level = 1, floating = TRUE))
+  expect_equal(p, c(0.5, 2 + mark[2], 3 + 4 * mark[3]))
   # "x--" floating: the opposite side of both.
-  p <- rglvtk:::margin_points(rglvtk:::parse_edge("x--", "edge"), TRUE, -Inf, 2, 0, b)
-  expect_equal(as.vector(p), c(0, 0, -2 * mark[3]))
+  p <- anchor(mtext3d("a", "x--", at = -Inf, line = 2, floating = TRUE))
+  expect_equal(p, c(0, 0, -2 * mark[3]))
   # Fixed "x--" (the subtitle): low y, low z, lines down z.
-  p <- rglvtk:::margin_points(rglvtk:::parse_edge("x--", "edge"), FALSE, NA, 2, 0, b)
-  expect_equal(as.vector(p), c(0.5, 0, -2 * mark[3]))
+  p <- anchor(mtext3d("a", "x--", line = 2, floating = FALSE))
+  expect_equal(p, c(0.5, 0, -2 * mark[3]))
   # Fixed "y--": rgl's table puts its ticks (and lines) along z there, along x elsewhere.
-  p <- rglvtk:::margin_points(rglvtk:::parse_edge("y--", "edge"), FALSE, 1, 1, 1, b)
-  expect_equal(as.vector(p), c(-mark[1], 1, -mark[3]))
-  p <- rglvtk:::margin_points(rglvtk:::parse_edge("y+-", "edge"), FALSE, Inf, 1, 2, b)
-  expect_equal(as.vector(p), c(1 + mark[1], 2, -2 * mark[3]))
+  p <- anchor(mtext3d("a", "y--", at = 1, line = 1, level = 1))
+  expect_equal(p, c(-mark[1], 1, -mark[3]))
+  p <- anchor(mtext3d("a", "y+-", at = Inf, line = 1, level = 2))
+  expect_equal(p, c(1 + mark[1], 2, -2 * mark[3]))
+  # text3d() with the margin material is the same text.
+  q <- anchor(text3d(Inf, 1, 2, "a", margin = "y+-", floating = FALSE))
+  expect_equal(q, p)
+  expect_error(text3d(1, NA, 0, "a", margin = "x"), "'y'")
+  expect_error(text3d(1, 1, 0, "a", margin = "w"), "'margin'")
+  expect_error(material3d(floating = "yes"), "'floating'")
   ids <- title3d("main", "sub", "xl", "yl", "zl")
   expect_equal(names(ids), c("main", "sub", "xlab", "ylab", "zlab"))
   expect_true(all(ids %in% ids3d()$id))
@@ -230,7 +238,7 @@ test_that("decorate3d() adds axes, titles and the aspect, and checks first", {
   expect_error(decorate3d(box = "no"), "'box'")
   expect_error(decorate3d(aspect = "wide"), "'aspect'")
   expect_error(decorate3d(xlim = 1:3), "'xlim'")
-  expect_error(decorate3d(tag = "mine"), "'tag'")
+  expect_error(decorate3d(tag = c("a", "b")), "'tag'")
   expect_equal(ids3d("all")$id, before)
   ids <- decorate3d(axes = FALSE, xlab = NULL, ylab = NULL, zlab = NULL)
   expect_length(ids, 0)
