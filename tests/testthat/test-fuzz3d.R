@@ -18,7 +18,8 @@ fuzz3d_functions <- c(
   "tmesh3d", "qmesh3d", "as.mesh3d", "cube3d", "translate3d", "rotate3d", "scale3d",
   "transform3d", "addNormals", "mergeVertices", "subdivision3d", "shapelist3d",
   "rotationMatrix", "par3dinterp", "spin3d", "readOBJ", "readSTL", "writeOBJ",
-  "writePLY", "writeSTL", "newSubscene3d", "useSubscene3d", "mfrow3d", "next3d")
+  "writePLY", "writeSTL", "newSubscene3d", "useSubscene3d", "mfrow3d", "next3d",
+  "tagged3d", "projectDown", "addToSubscene3d", "delFromSubscene3d")
 
 fuzz3d_script <- function(calls, seed, dir) {
   c(sprintf("set.seed(%d); calls <- %d; dir <- '%s'", seed, calls, dir),
@@ -39,7 +40,7 @@ fuzz3d_script <- function(calls, seed, dir) {
     "  'x', 'y+-', 'lines', 'shapes', 'lights', 'bbox', 'all', 99L, 1L, 2L,",
     "  function(x, y) x + y, y ~ x, cube, volcano[1:5, 1:6], data.frame(a = 1:3, b = 3:1))",
     "mat <- c('color', 'alpha', 'size', 'lwd', 'front', 'back', 'lit', 'texture', 'add',",
-    "  'type', 'radius', 'xlim', 'aspect', 'col')",
+    "  'type', 'radius', 'xlim', 'aspect', 'col', 'tag', 'tags', 'margin', 'floating')",
     "scene <- function() if (rgl.cur() > 0) list(rgl.scene(), ids3d('all', subscene = 0),",
     "  currentSubscene3d(), material3d(), par3d(no.readonly = TRUE)) else NULL",
     "failures <- 0; unchanged <- 0; changed_on_error <- character(); slow <- character()",
