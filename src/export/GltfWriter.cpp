@@ -257,6 +257,9 @@ Gltf buildGltf(const GltfScene& scene) {
     const int mesh = b.mesh(shape, unlitUsed);
     std::string extras = "\"extras\":{\"id\":" + std::to_string(shape.id) + ",\"type\":\"" +
                          shape.type + "\",\"subscene\":" + std::to_string(shape.subscene);
+    // rgl 1.x's tag, for readers that find objects by it.
+    const std::string& tag = shape.part.material.tag;
+    if (!tag.empty()) extras += ",\"tag\":" + jsonString(tag);
     if (!shape.labels.empty()) {
       std::string labels = "[";
       for (std::size_t i = 0; i < shape.labels.size(); ++i) {

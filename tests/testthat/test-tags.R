@@ -143,3 +143,17 @@ test_that("addToSubscene3d() and delFromSubscene3d() take tags in place of ids",
   expect_error(addToSubscene3d(a, tags = "a", subscene = sub), "'tags'")
   useSubscene3d(root)
 })
+
+test_that("glTF files keep each shape's tag in its node's extras", {
+  local_tag_device()
+  points3d(1:3, 1:3, 1:3, tag = "pts")
+  spheres3d(0, 0, 0, radius = 0.5)
+  f <- tempfile(fileext = ".gltf")
+  writeGLTF(f)
+  g <- jsonlite::fromJSON(f, simplifyVector = FALSE)
+  shapes <- Filter(function(n) !is.null(n$extras$type), g$nodes)
+  tags <- vapply(shapes, function(n) if (is.null(n$extras$tag)) "" else n$extras$tag, "")
+  types <- vapply(shapes, function(n) n$extras$type, "")
+  expect_equal(tags[types == "points"], "pts")
+  expect_equal(tags[types == "spheres"], "")
+})
