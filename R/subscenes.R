@@ -270,7 +270,8 @@ pop3d <- function(type = "shapes", id = 0, tag = NULL) {
     kinds <- check_id_types(type)
     ensure_device()
     all <- ids3d("all", subscene = 0, tags = TRUE)
-    hit <- all$tag %in% tag & subscene_id_kind(all$type) %in% intersect(kinds, c("shapes", "bboxdeco"))
+    taggable <- intersect(kinds, c("shapes", "bboxdeco"))
+    hit <- all$tag %in% tag & subscene_id_kind(all$type) %in% taggable
     id <- unique(all$id[hit])
     if (!length(id)) return(invisible(NULL))
     return(rgl.pop(id = id))

@@ -37,7 +37,9 @@ tagged3d <- function(tags = NULL, ids = NULL, full = FALSE, subscene = 0) {
              "must be given, and only one of 'tags' and 'ids'")
   }
   check_flag(full, "full")
-  if (!is.null(tags) && (!is.atomic(tags) || anyNA(tags))) stop_arg("tags", "must be tags (strings)")
+  if (!is.null(tags) && (!is.atomic(tags) || anyNA(tags))) {
+    stop_arg("tags", "must be tags (strings)")
+  }
   if (!is.null(ids)) {
     if (!is.numeric(ids) || anyNA(ids) || any(ids != round(ids))) {
       stop_arg("ids", "must be object ids (whole numbers)")
