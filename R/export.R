@@ -105,7 +105,8 @@ writeSTL <- function(con, ascii = FALSE, pointRadius = 0.005, pointShape = icosa
 #' (`KHR_lights_punctual`), those that move with the viewer attached to the
 #' camera. Labels, the background colour and the bbox go into the file's
 #' `extras`, which rglvtk's web viewer ([rglvtkWidget()]) reads and other
-#' readers ignore.
+#' readers ignore; so does each shape's node its id, type and (when it has
+#' one) its [tag][tagged3d()].
 #'
 #' @param filename The file; `.glb` gives the binary container, anything
 #'   else text glTF.
@@ -139,7 +140,9 @@ writeGLTF <- function(filename, ids = NULL, binary = grepl("\\.glb$", filename, 
 #' one polydata). ParaView, PyVista (`pyvista.read()`) and `pvserver`, which
 #' renders data too large for one machine in parallel, open them. Points
 #' carry their colours as `RGBA` (the active scalars: ParaView shows them
-#' with "Map Scalars" off), `Normals` and `TCoords`; cells a `shape_id`.
+#' with "Map Scalars" off), `Normals` and `TCoords`; cells a `shape_id`. In
+#' a `.vtm` file, the block of a shape with a [tag][tagged3d()] carries it as
+#' the field data string `tag`.
 #'
 #' @param filename A file name ending in `.vtm` or `.vtp`.
 #' @param ids The shapes to write (from [ids3d()]); `NULL`: all of them.

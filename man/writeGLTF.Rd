@@ -34,7 +34,8 @@ window frames the scene; the lights as directional lights
 (`KHR_lights_punctual`), those that move with the viewer attached to the
 camera. Labels, the background colour and the bbox go into the file's
 `extras`, which rglvtk's web viewer ([rglvtkWidget()]) reads and other
-readers ignore.
+readers ignore; so does each shape's node its id, type and (when it has
+one) its [tag][tagged3d()].
 }
 \examples{
 open3d(windowRect = c(0, 0, 200, 200))

@@ -21,7 +21,9 @@ and id, in a directory VTK makes next to it) or `.vtp` (every shape in
 one polydata). ParaView, PyVista (`pyvista.read()`) and `pvserver`, which
 renders data too large for one machine in parallel, open them. Points
 carry their colours as `RGBA` (the active scalars: ParaView shows them
-with "Map Scalars" off), `Normals` and `TCoords`; cells a `shape_id`.
+with "Map Scalars" off), `Normals` and `TCoords`; cells a `shape_id`. In
+a `.vtm` file, the block of a shape with a [tag][tagged3d()] carries it as
+the field data string `tag`.
 }
 \examples{
 open3d(windowRect = c(0, 0, 200, 200))

@@ -9,6 +9,7 @@
 #include <vtkCompositeDataSet.h>
 #include <vtkDataSet.h>
 #include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkFloatArray.h>
 #include <vtkGLTFReader.h>
 #include <vtkInformation.h>
@@ -22,6 +23,7 @@
 #include <vtkPolyData.h>
 #include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
+#include <vtkStringArray.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkXMLMultiBlockDataReader.h>
 #include <vtkXMLMultiBlockDataWriter.h>
@@ -107,7 +109,16 @@ void writeVtkXml(const std::vector<ExportedShape>& shapes, const std::string& pa
     blocks->SetNumberOfBlocks(static_cast<unsigned>(shapes.size()));
     for (std::size_t i = 0; i < shapes.size(); ++i) {
       const auto b = static_cast<unsigned>(i);
-      blocks->SetBlock(b, polyDataOf(shapes[i]));
+      vtkSmartPointer<vtkPolyData> block = polyDataOf(shapes[i]);
+      // rgl 1.x's tag, as the block's field data (its name stays type and id).
+      const std::string& tag = shapes[i].part.material.tag;
+      if (!tag.empty()) {
+        vtkNew<vtkStringArray> tagArray;
+        tagArray->SetName("tag");
+        tagArray->InsertNextValue(tag);
+        block->GetFieldData()->AddArray(tagArray);
+      }
+      blocks->SetBlock(b, block);
       blocks->GetMetaData(b)->Set(vtkCompositeDataSet::NAME(),
                                   (shapes[i].type + std::to_string(shapes[i].id)).c_str());
     }

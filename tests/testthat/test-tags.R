@@ -157,3 +157,14 @@ test_that("glTF files keep each shape's tag in its node's extras", {
   expect_equal(tags[types == "points"], "pts")
   expect_equal(tags[types == "spheres"], "")
 })
+
+test_that("VTK multiblock files keep a tagged shape's tag in its block's field data", {
+  local_tag_device()
+  points3d(1:3, 1:3, 1:3, tag = "pts")
+  lines3d(1:3, 3:1, 1:3)
+  f <- tempfile(fileext = ".vtm")
+  writeVTK(f)
+  blocks <- list.files(sub("\\.vtm$", "", f), full.names = TRUE, recursive = TRUE)
+  xml <- unlist(lapply(blocks, readLines))
+  expect_equal(sum(grepl('Name="tag"', xml)), 1)
+})
