@@ -65,12 +65,20 @@ rglvtk_quit <- function() {
     invisible(.Call(`_rglvtk_rglvtk_quit`))
 }
 
+rglvtk_snapshot_flush <- function(error) {
+    invisible(.Call(`_rglvtk_rglvtk_snapshot_flush`, error))
+}
+
+rglvtk_snapshot_pending <- function() {
+    .Call(`_rglvtk_rglvtk_snapshot_pending`)
+}
+
 rglvtk_render_now <- function() {
     invisible(.Call(`_rglvtk_rglvtk_render_now`))
 }
 
-rglvtk_snapshot <- function(filename, compression) {
-    invisible(.Call(`_rglvtk_rglvtk_snapshot`, filename, compression))
+rglvtk_snapshot <- function(filename, compression, background) {
+    invisible(.Call(`_rglvtk_rglvtk_snapshot`, filename, compression, background))
 }
 
 rglvtk_shape_add <- function(kind, x, y, z, rgb, alpha, material) {

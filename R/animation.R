@@ -424,6 +424,7 @@ movie3d <- function(f, duration, dev = cur3d(), ..., fps = 10, movie = "movie", 
   }
   if (bar) cli::cli_progress_done(.envir = environment())
   else if (verbose) cat("\n")
+  snapshotWait()  # the last frames may still be written in the background
 
   result <- switch(maker$kind,
     none = FALSE,

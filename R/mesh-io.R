@@ -329,6 +329,7 @@ new_mesh <- function(vb, it, ib = NULL, normals = NULL, texcoords = NULL, materi
 }
 
 open_for_reading <- function(con, label, mode) {
+  flush_snapshots()  # the file may be a snapshot still being written (R/snapshot.R)
   if (is.character(con)) {
     if (!file.exists(con)) stop(label, ": the file does not exist", call. = FALSE)
     if (dir.exists(con)) stop(label, ": is a directory, not a file", call. = FALSE)

@@ -1,5 +1,8 @@
 #' Save the current device's picture as a PNG file
 #'
+#' `rgl.snapshot()` saves the picture; `snapshotWait()` waits until the
+#' snapshots written in the background are in place.
+#'
 #' Renders the current device and writes the frame, at the window's size, to
 #' `filename`.
 #'
@@ -7,6 +10,38 @@
 #' that took 11 ms for a 120 KB file, against 50 ms for 85 KB with libpng's
 #' default settings. `rgl.quality(png = 0:9)` sets the level per device;
 #' `options(rglvtk.png.compression = 0:9)` overrides it for all devices.
+#'
+#' @section Written in the background:
+#' In a loop of `rgl.viewpoint()` (or [view3d()]) and `rgl.snapshot()` calls,
+#' each frame's PNG is encoded and written by a background thread while R
+#' goes on to draw the next frame; the frame is read back first, so later
+#' changes to the scene never reach a file already asked for. The file may
+#' therefore appear a little after `rgl.snapshot()` returns. It is complete
+#' and in place (under its name, atomically, as described below):
+#' \itemize{
+#' \item before the next `rgl.snapshot()` or [snapshot3d()] starts writing
+#'   (whatever its file name: one frame is written at a time);
+#' \item before [rgl.close()], [close3d()], [rgl.quit()] and the closing of the
+#'   package or of R return;
+#' \item before rglvtk reads a file (a texture, [readOBJ()], [readSTL()],
+#'   [readPLY()]), before [movie3d()] assembles its frames and before the
+#'   knitr hook ([setupKnitr()]) hands a snapshot to knitr;
+#' \item before a fork ([parallel::mclapply()]): the children see the file;
+#' \item at the end of each top-level call at the R prompt or in an
+#'   `Rscript` file, so a file snapshotted on one line is there on the next;
+#' \item when `snapshotWait()` returns: call it before reading a snapshot
+#'   with other code inside the same function or loop (for example
+#'   `rgl.snapshot(f); snapshotWait(); png::readPNG(f)`).
+#' }
+#' What can be checked at once is checked by `rgl.snapshot()` itself (a bad
+#' name, a missing or unwritable directory, a target that must not be
+#' replaced), and device nodes, FIFOs and files with several hard links are
+#' written before it returns. A background write that fails later (a full
+#' disk, for one) is reported, naming the file, at the next flush point: as
+#' an error by `snapshotWait()` and by the next snapshot (which then writes
+#' nothing, so a loop stops where a synchronous one would), as a warning at
+#' the others. `options(rglvtk.snapshot.background = FALSE)` writes every
+#' snapshot before `rgl.snapshot()` returns.
 #'
 #' @section The file written:
 #' A snapshot never damages the file it writes, and a failed one (an
@@ -41,14 +76,23 @@
 #'   the frame without raising anything, so it only needs to be `TRUE` or
 #'   `FALSE`.
 #' @param format The thesis's name for `fmt`.
-#' @return `filename`, invisibly.
+#' @return `rgl.snapshot()`: `filename`, invisibly. `snapshotWait()`:
+#'   `TRUE`, invisibly, once no snapshot is being written.
 #' @seealso [rgl.open()]
 #' @examples
 #' rgl.open(width = 120, height = 80, offscreen = TRUE)
 #' f <- tempfile(fileext = ".png")
 #' rgl.snapshot(f)
+#' snapshotWait()  # the file is complete now, even inside a function
 #' file.info(f)$size > 0
-#' rgl.close()
+#' # An animation: each PNG is written while the next frame is drawn.
+#' frames <- file.path(tempdir(), sprintf("frame-%02d.png", 1:4))
+#' for (k in 1:4) {
+#'   rgl.viewpoint(theta = 90 * k)
+#'   rgl.snapshot(frames[k])
+#' }
+#' rgl.close()  # all frames are in place
+#' all(file.exists(frames))
 #' @export
 rgl.snapshot <- function(filename, fmt = "png", top = TRUE, format = fmt) {
   filename <- check_string(filename, "filename")
@@ -56,7 +100,30 @@ rgl.snapshot <- function(filename, fmt = "png", top = TRUE, format = fmt) {
   check_flag(top, "top")
   level <- getOption("rglvtk.png.compression")
   level <- if (is.null(level)) -1L else check_count(level, "rglvtk.png.compression", 0, 9)
+  background <- getOption("rglvtk.snapshot.background", TRUE)
+  background <- check_flag(background, "rglvtk.snapshot.background")
   ensure_device()
-  vtk_call(rglvtk_snapshot, path.expand(filename), level)
+  vtk_call(rglvtk_snapshot, path.expand(filename), level, background)
   invisible(filename)
+}
+
+#' @rdname rgl.snapshot
+#' @export
+snapshotWait <- function() {
+  vtk_call(rglvtk_snapshot_flush, TRUE)
+  invisible(TRUE)
+}
+
+# The flush points other than snapshotWait() and the next snapshot: a failed
+# background write becomes a warning naming the file.
+flush_snapshots <- function() {
+  vtk_call(rglvtk_snapshot_flush, FALSE)
+  invisible(NULL)
+}
+
+# addTaskCallback(): runs after every top-level call at the prompt or in an
+# Rscript file. Stays registered (TRUE).
+flush_snapshots_callback <- function(expr, value, ok, visible) {
+  try(flush_snapshots(), silent = TRUE)
+  TRUE
 }

@@ -164,6 +164,24 @@ BEGIN_RCPP
     return R_NilValue;
 END_RCPP
 }
+// rglvtk_snapshot_flush
+void rglvtk_snapshot_flush(bool error);
+RcppExport SEXP _rglvtk_rglvtk_snapshot_flush(SEXP errorSEXP) {
+BEGIN_RCPP
+    Rcpp::traits::input_parameter< bool >::type error(errorSEXP);
+    rglvtk_snapshot_flush(error);
+    return R_NilValue;
+END_RCPP
+}
+// rglvtk_snapshot_pending
+bool rglvtk_snapshot_pending();
+RcppExport SEXP _rglvtk_rglvtk_snapshot_pending() {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    rcpp_result_gen = Rcpp::wrap(rglvtk_snapshot_pending());
+    return rcpp_result_gen;
+END_RCPP
+}
 // rglvtk_render_now
 void rglvtk_render_now();
 RcppExport SEXP _rglvtk_rglvtk_render_now() {
@@ -173,12 +191,13 @@ BEGIN_RCPP
 END_RCPP
 }
 // rglvtk_snapshot
-void rglvtk_snapshot(std::string filename, int compression);
-RcppExport SEXP _rglvtk_rglvtk_snapshot(SEXP filenameSEXP, SEXP compressionSEXP) {
+void rglvtk_snapshot(std::string filename, int compression, bool background);
+RcppExport SEXP _rglvtk_rglvtk_snapshot(SEXP filenameSEXP, SEXP compressionSEXP, SEXP backgroundSEXP) {
 BEGIN_RCPP
     Rcpp::traits::input_parameter< std::string >::type filename(filenameSEXP);
     Rcpp::traits::input_parameter< int >::type compression(compressionSEXP);
-    rglvtk_snapshot(filename, compression);
+    Rcpp::traits::input_parameter< bool >::type background(backgroundSEXP);
+    rglvtk_snapshot(filename, compression, background);
     return R_NilValue;
 END_RCPP
 }
@@ -965,8 +984,10 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_device_move", (DL_FUNC) &_rglvtk_rglvtk_device_move, 2},
     {"_rglvtk_rglvtk_device_flags", (DL_FUNC) &_rglvtk_rglvtk_device_flags, 2},
     {"_rglvtk_rglvtk_quit", (DL_FUNC) &_rglvtk_rglvtk_quit, 0},
+    {"_rglvtk_rglvtk_snapshot_flush", (DL_FUNC) &_rglvtk_rglvtk_snapshot_flush, 1},
+    {"_rglvtk_rglvtk_snapshot_pending", (DL_FUNC) &_rglvtk_rglvtk_snapshot_pending, 0},
     {"_rglvtk_rglvtk_render_now", (DL_FUNC) &_rglvtk_rglvtk_render_now, 0},
-    {"_rglvtk_rglvtk_snapshot", (DL_FUNC) &_rglvtk_rglvtk_snapshot, 2},
+    {"_rglvtk_rglvtk_snapshot", (DL_FUNC) &_rglvtk_rglvtk_snapshot, 3},
     {"_rglvtk_rglvtk_shape_add", (DL_FUNC) &_rglvtk_rglvtk_shape_add, 7},
     {"_rglvtk_rglvtk_spheres_add", (DL_FUNC) &_rglvtk_rglvtk_spheres_add, 7},
     {"_rglvtk_rglvtk_sprites_add", (DL_FUNC) &_rglvtk_rglvtk_sprites_add, 7},

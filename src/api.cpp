@@ -16,6 +16,7 @@
 #include "device/EventLoop.h"
 #include "device/MouseEvents.h"
 #include "device/Png.h"
+#include "device/PngWriter.h"
 #include "device/TextureCache.h"
 #include "device/XDisplay.h"
 #include "export/GltfWriter.h"
@@ -269,6 +270,7 @@ void rglvtk_init() {
 
 // [[Rcpp::export(rng = false)]]
 void rglvtk_shutdown() {
+  rglvtk::device::PngWriter::shutdown();
   manager().quit();
   EventLoop::setHooks(nullptr, nullptr);
   stopPolling();
@@ -310,6 +312,8 @@ int rglvtk_device_open(int width, int height, bool offscreen, std::string intera
 // [[Rcpp::export(rng = false)]]
 void rglvtk_device_close(int id) {
   PendingEvents drain;
+  // rgl.close(): the last snapshot is in place when it returns.
+  rglvtk::device::PngWriter::flushWarning();
   manager().close(id);
 }
 
@@ -377,8 +381,25 @@ Rcpp::List rglvtk_device_flags(Rcpp::LogicalVector skipRedraw, Rcpp::LogicalVect
 // [[Rcpp::export(rng = false)]]
 void rglvtk_quit() {
   PendingEvents drain;
+  rglvtk::device::PngWriter::flushWarning();
   manager().quit();
 }
+
+// snapshotWait() (error = TRUE) and the other flush points of R/snapshot.R
+// (warnings): the snapshot written in the background is in place on return.
+// No PendingEvents: this is called at the end of every top-level call.
+// [[Rcpp::export(rng = false)]]
+void rglvtk_snapshot_flush(bool error) {
+  if (error) {
+    rglvtk::device::PngWriter::flush();
+  } else {
+    rglvtk::device::PngWriter::flushWarning();
+  }
+}
+
+// For the tests of the flush points: whether a snapshot is still being written.
+// [[Rcpp::export(rng = false)]]
+bool rglvtk_snapshot_pending() { return rglvtk::device::PngWriter::pending(); }
 
 // Not exported from the namespace: inst/bench/bench.R times a render apart
 // from the snapshot's read-back and PNG encoding.
@@ -389,11 +410,12 @@ void rglvtk_render_now() {
 }
 
 // [[Rcpp::export(rng = false)]]
-void rglvtk_snapshot(std::string filename, int compression) {
+void rglvtk_snapshot(std::string filename, int compression, bool background) {
   PendingEvents drain;
   if (compression < -1 || compression > 9) {
     throw std::invalid_argument("'compression' must be an integer from 0 to 9");
   }
+  rglvtk::device::PngWriter::setBackground(background);
   sayingOutOfMemory("the snapshot",
                     [&] { manager().currentDevice().snapshot(filename, compression); });
 }

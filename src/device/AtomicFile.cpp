@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <climits>
@@ -55,7 +56,8 @@ bool unnamedFilesUsable() {
 std::string ownPrefix() { return kPrefix + std::to_string(getpid()) + "-"; }
 
 std::string randomTail() {
-  static unsigned long counter = 0;
+  // Atomic: the background writer (device/PngWriter.h) names files too.
+  static std::atomic<unsigned long> counter{0};
   static const char alphabet[] =
       "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
   unsigned long v = static_cast<unsigned long>(

@@ -11,6 +11,7 @@
 #include "device/AtomicFile.h"
 #include "device/MouseEvents.h"
 #include "device/Png.h"
+#include "device/PngWriter.h"
 #include "device/Supersampling.h"
 #include "vtk/CameraMatrices.h"
 
@@ -357,7 +358,10 @@ void Device::snapshot(const std::string& path, int compression) {
     currentFrame();
     rgb = window_.readPixels(width, height);
   }
-  writePng(path, rgb, width, height, compression < 0 ? quality_.pngLevel : compression);
+  // Encoded and written while R goes on (device/PngWriter.h): the frame's
+  // buffer moves to the writer, no copy.
+  PngWriter::write(path, std::move(rgb), width, height,
+                   compression < 0 ? quality_.pngLevel : compression);
 }
 
 namespace {

@@ -69,12 +69,18 @@ bool encode(std::FILE* file, png_bytep* rows, int width, int height, int compres
 
 void writePng(const std::string& path, const std::vector<unsigned char>& rgbBottomUp, int width,
               int height, int compression) {
+  AtomicFile out(path, "the snapshot", "filename");
+  writePng(out, rgbBottomUp, width, height, compression);
+}
+
+void writePng(AtomicFile& out, const std::vector<unsigned char>& rgbBottomUp, int width,
+              int height, int compression) {
+  const std::string& path = out.path();
   if (width <= 0 || height <= 0) throw std::invalid_argument("the image has no pixels");
   const std::size_t stride = static_cast<std::size_t>(width) * 3u;
   if (rgbBottomUp.size() < stride * static_cast<std::size_t>(height)) {
     throw std::invalid_argument("the pixel buffer is smaller than the image");
   }
-  AtomicFile out(path, "the snapshot", "filename");
   std::FILE* file = out.stream();
 
   // PNG rows run top to bottom: point at the GL rows in reverse, no copy.

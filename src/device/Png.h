@@ -15,6 +15,12 @@ namespace device {
 void writePng(const std::string& path, const std::vector<unsigned char>& rgbBottomUp, int width,
               int height, int compression);
 
+class AtomicFile;
+// The same into a target already checked and staged (device/PngWriter.h
+// writes it from a worker thread): encodes, then commits. Never calls R.
+void writePng(AtomicFile& out, const std::vector<unsigned char>& rgbBottomUp, int width,
+              int height, int compression);
+
 // Reads a PNG file (any colour type) as RGBA, bottom row first, for a
 // texture. Throws std::invalid_argument naming the file when it is missing,
 // unreadable, not a PNG or corrupt.

@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 
 #include "device/Png.h"
+#include "device/PngWriter.h"
 
 namespace rglvtk {
 namespace device {
@@ -34,6 +35,8 @@ std::map<std::string, Entry> cache;
 }  // namespace
 
 std::shared_ptr<const model::Image> loadTexture(const std::string& path) {
+  // A texture may be the snapshot just taken: it is in place first.
+  PngWriter::flushWarning();
   struct stat info {};
   if (stat(path.c_str(), &info) != 0 || !S_ISREG(info.st_mode)) {
     return readPng(path);  // which says what is wrong with the file
