@@ -2,7 +2,10 @@
 #
 #   Rscript bench-case.R IMPL CASE DATADIR OUTDIR
 #
-# IMPL is rglvtk or rgl; CASE as in rawvtk.cpp. Prints `phase=seconds` lines.
+# IMPL is rglvtk or rgl; CASE as in rawvtk.cpp, or scale-KIND-N for the
+# scaling table (KIND points, surface (N is the grid's side) or spheres; the
+# data is made in the process, before the clock starts). Prints
+# `phase=seconds` lines.
 # The data is read before the clock starts: it stands for the user's vectors.
 # rglvtk renders offscreen like the raw-VTK driver; rgl (which has no
 # offscreen device) draws in a window on the same X server.
@@ -18,7 +21,8 @@ read_doubles <- function(name) {
   path <- file.path(data_dir, paste0(name, ".bin"))
   readBin(path, "double", n = file.size(path) / 8)
 }
-now <- function() proc.time()[["elapsed"]]
+# Microseconds, where proc.time() counts whole milliseconds.
+now <- function() as.numeric(Sys.time())
 report <- function(...) {
   values <- c(...)
   cat(sprintf("%s=%.6f\n", names(values), values), sep = "")
@@ -87,7 +91,48 @@ scene_case <- function(add) {
   turned <- now() - t0
   t0 <- now()
   snapshot(png_file(case))
+  if (impl == "rglvtk") snapshotWait()  # the PNG is on disk inside the timing
   report(build = build, render = first, turn = turned, snapshot = now() - t0)
+}
+
+scale_case <- function(kind, n) {
+  set.seed(1)
+  add <- switch(kind,
+    points = {
+      x <- rnorm(n); y <- rnorm(n); z <- rnorm(n)
+      function() add_points(x, y, z)
+    },
+    surface = {
+      g <- seq(-3, 3, length.out = n)
+      heights <- outer(g, g, function(a, b) sin(a) * cos(b) + 0.1 * a * b)
+      function() add_surface(g, g, heights, 1)
+    },
+    spheres = {
+      x <- runif(n); y <- runif(n); z <- runif(n)
+      r <- runif(n, 0.25, 0.5) / n^(1 / 3)
+      col <- grDevices::rgb(runif(n), runif(n), runif(n))
+      function() add_spheres(x, y, z, r, col)
+    },
+    stop("unknown scaling kind ", kind))
+  open_device()
+  snapshot(tempfile(fileext = ".png"))  # the GL context exists before the clock starts
+  begin_build()
+  t0 <- now()
+  add()
+  build <- now() - t0
+  t0 <- now()
+  render()
+  first <- now() - t0
+  t0 <- now()
+  snapshot(png_file(case))
+  if (impl == "rglvtk") snapshotWait()  # the PNG is on disk inside the timing
+  report(build = build, render = first, snapshot = now() - t0)
+}
+
+if (startsWith(case, "scale-")) {
+  parts <- strsplit(case, "-", fixed = TRUE)[[1]]
+  scale_case(parts[[2]], as.numeric(parts[[3]]))
+  quit(save = "no")
 }
 
 switch(case,
@@ -112,17 +157,24 @@ switch(case,
     open_device()
     heights <- matrix(read_doubles("volcano-z"), 87, 61)
     add_surface(10 * seq_len(87), 10 * seq_len(61), 2 * heights, 1)
+    # New files each run, as a user's animation writes them (replacing the
+    # last run's files costs every implementation a little more).
+    frames_dir <- file.path(out_dir, paste0("orbit-", impl))
+    unlink(frames_dir, recursive = TRUE)
+    dir.create(frames_dir)
     t0 <- now()
     for (frame in seq_len(360)) {
       turn(frame)
-      snapshot(file.path(out_dir, sprintf("orbit-%03d.png", frame)))
+      snapshot(file.path(frames_dir, sprintf("orbit-%03d.png", frame)))
     }
+    if (impl == "rglvtk") snapshotWait()  # every PNG is on disk inside the timing
     report(frames = now() - t0)
   },
   open = {
     t0 <- now()
     open_device()
     snapshot(png_file("open"))
+    if (impl == "rglvtk") snapshotWait()
     report(open = now() - t0)
   },
   memory = {

@@ -123,7 +123,15 @@ void beforeFork() {
   }
 }
 
-bool inOwnProcess() { return theWorker == nullptr || theWorker->owner() == static_cast<int>(getpid()); }
+// The process that loaded the library. A forked child (mclapply) ends
+// without finalisers, so a frame left in flight there would be lost: it
+// writes synchronously, even when the parent never wrote in the background.
+const int loadedIn = static_cast<int>(getpid());
+
+bool inOwnProcess() {
+  const int self = static_cast<int>(getpid());
+  return self == loadedIn && (theWorker == nullptr || theWorker->owner() == self);
+}
 
 // At exit (R's finaliser normally came first): the frame in flight is put
 // in place, and the thread is joined before the library goes away.
