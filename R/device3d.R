@@ -238,6 +238,13 @@ r3dDefaults <- list(
 #' the snapshot taken, and the window's size put back, also when the
 #' snapshot fails.
 #'
+#' A PNG is encoded and written in the background while R goes on, as
+#' [rgl.snapshot()] describes (section "Written in the background"): it is
+#' complete after the next snapshot, [close3d()], the end of the top-level
+#' call, or [snapshotWait()]; call `snapshotWait()` before reading it inside
+#' the same function. Vector formats are written before `snapshot3d()`
+#' returns.
+#'
 #' @param filename Path of the PNG file; by default a temporary file.
 #' @param fmt `"png"`, or a vector format of [rgl.postscript()] (`"pdf"`,
 #'   `"svg"`, `"eps"`, `"ps"`, `"tex"`), which rglvtk adds to rgl's `"png"`.
@@ -255,8 +262,10 @@ r3dDefaults <- list(
 #' open3d(windowRect = c(0, 0, 160, 160))
 #' spheres3d(0, 0, 0, radius = 1, color = "red")
 #' f <- snapshot3d(tempfile(fileext = ".png"))
+#' snapshotWait()                    # f is complete, even inside a function
 #' dim(png::readPNG(f))
 #' g <- snapshot3d(tempfile(fileext = ".png"), width = 300, height = 200)
+#' snapshotWait()
 #' dim(png::readPNG(g))              # 200 x 300
 #' par3d("windowRect")               # 160 x 160 again
 #' close3d()

@@ -40,8 +40,9 @@
 #' disk, for one) is reported, naming the file, at the next flush point: as
 #' an error by `snapshotWait()` and by the next snapshot (which then writes
 #' nothing, so a loop stops where a synchronous one would), as a warning at
-#' the others. `options(rglvtk.snapshot.background = FALSE)` writes every
-#' snapshot before `rgl.snapshot()` returns.
+#' the others. While knitr runs a document (`knitr.in.progress`), and with
+#' `options(rglvtk.snapshot.background = FALSE)`, every snapshot is written
+#' before `rgl.snapshot()` returns.
 #'
 #' @section The file written:
 #' A snapshot never damages the file it writes, and a failed one (an
@@ -101,7 +102,10 @@ rgl.snapshot <- function(filename, fmt = "png", top = TRUE, format = fmt) {
   level <- getOption("rglvtk.png.compression")
   level <- if (is.null(level)) -1L else check_count(level, "rglvtk.png.compression", 0, 9)
   background <- getOption("rglvtk.snapshot.background", TRUE)
-  background <- check_flag(background, "rglvtk.snapshot.background")
+  background <- check_flag(background, "rglvtk.snapshot.background") &&
+    # knitr runs a whole document as one call, and its chunks pass the file
+    # on at once (include_graphics()).
+    !isTRUE(getOption("knitr.in.progress"))
   ensure_device()
   vtk_call(rglvtk_snapshot, path.expand(filename), level, background)
   invisible(filename)

@@ -68,8 +68,9 @@ written before it returns. A background write that fails later (a full
 disk, for one) is reported, naming the file, at the next flush point: as
 an error by `snapshotWait()` and by the next snapshot (which then writes
 nothing, so a loop stops where a synchronous one would), as a warning at
-the others. `options(rglvtk.snapshot.background = FALSE)` writes every
-snapshot before `rgl.snapshot()` returns.
+the others. While knitr runs a document (`knitr.in.progress`), and with
+`options(rglvtk.snapshot.background = FALSE)`, every snapshot is written
+before `rgl.snapshot()` returns.
 }
 
 \section{The file written}{

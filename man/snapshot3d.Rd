@@ -46,12 +46,22 @@ rgl 1.x's `snapshot3d()`: writes the current device's frame to
 the snapshot taken, and the window's size put back, also when the
 snapshot fails.
 }
+\details{
+A PNG is encoded and written in the background while R goes on, as
+[rgl.snapshot()] describes (section "Written in the background"): it is
+complete after the next snapshot, [close3d()], the end of the top-level
+call, or [snapshotWait()]; call `snapshotWait()` before reading it inside
+the same function. Vector formats are written before `snapshot3d()`
+returns.
+}
 \examples{
 open3d(windowRect = c(0, 0, 160, 160))
 spheres3d(0, 0, 0, radius = 1, color = "red")
 f <- snapshot3d(tempfile(fileext = ".png"))
+snapshotWait()                    # f is complete, even inside a function
 dim(png::readPNG(f))
 g <- snapshot3d(tempfile(fileext = ".png"), width = 300, height = 200)
+snapshotWait()
 dim(png::readPNG(g))              # 200 x 300
 par3d("windowRect")               # 160 x 160 again
 close3d()

@@ -45,6 +45,7 @@ if (impl == "rglvtk") {
     render()
   }
   snapshot <- function(file) rgl.snapshot(file)
+  set_view <- function() rgl.viewpoint(theta = 0, phi = 15)
   add_points <- function(x, y, z) rgl.points(x, y, z, color = "blue")
   add_spheres <- function(x, y, z, r, col) rgl.spheres(x, y, z, radius = r, color = col)
   add_surface <- function(x, z, y, alpha) {
@@ -65,6 +66,7 @@ if (impl == "rglvtk") {
   render <- function() par3d(skipRedraw = FALSE)
   turn <- function(theta) view3d(theta = theta, phi = 15)
   snapshot <- function(file) rgl.snapshot(file, fmt = "png")
+  set_view <- function() view3d(theta = 0, phi = 15)
   # rgl's defaults differ (points of size 3); the scene is set to match.
   add_points <- function(x, y, z) points3d(x, y, z, color = "blue", size = 1)
   add_spheres <- function(x, y, z, r, col) spheres3d(x, y, z, radius = r, color = col)
@@ -115,6 +117,7 @@ scale_case <- function(kind, n) {
     },
     stop("unknown scaling kind ", kind))
   open_device()
+  set_view()  # both packages look from the same place
   snapshot(tempfile(fileext = ".png"))  # the GL context exists before the clock starts
   begin_build()
   t0 <- now()

@@ -267,9 +267,10 @@ machine <- local({
   cpu <- grep("^model name", readLines("/proc/cpuinfo"), value = TRUE)
   cpu <- if (length(cpu)) sub(".*: *", "", cpu[[1]]) else "unknown CPU"
   mem <- grep("^MemTotal", readLines("/proc/meminfo"), value = TRUE)
+  mem <- as.numeric(sub("[^0-9]*([0-9]+).*", "\\1", mem)) * 1024
   gl <- "Mesa llvmpipe"
-  sprintf("%s, %d cores, %s RAM; %s; R %s; VTK %s; rgl %s; %s",
-          cpu, parallel::detectCores(), sub(" *kB", " kB", sub("MemTotal: *", "", mem)),
+  sprintf("%s, %d cores, %.1f GB RAM; %s; R %s; VTK %s; rgl %s; %s",
+          cpu, parallel::detectCores(), mem / 1e9,
           utils::sessionInfo()$running, paste(R.version$major, R.version$minor, sep = "."),
           sub("^vtk-", "", basename(tail(sort(Sys.glob("/usr/include/vtk-9.*")), 1))),
           if ("rgl" %in% impls) as.character(utils::packageVersion("rgl")) else "not installed", gl)
@@ -327,9 +328,9 @@ if ("memory" %in% cases) {
 
 # ---- the scaling table -----------------------------------------------------------
 scale_label <- function(kind, n) {
-  switch(kind, points = sprintf("%s points", format(n, scientific = TRUE)),
-         surface = sprintf("%s² surface", scale_key(n)),
-         spheres = sprintf("%s spheres", format(n, scientific = TRUE)))
+  count <- sub("e\\+0*", "e", format(n, scientific = TRUE))  # 1e+04 -> 1e4
+  switch(kind, points = sprintf("%s points", count), surface = sprintf("%s² surface", scale_key(n)),
+         spheres = sprintf("%s spheres", count))
 }
 elements <- function(kind, n) if (kind == "surface") n^2 else n
 per_element <- function(t, m) {
@@ -339,8 +340,7 @@ per_element <- function(t, m) {
 }
 scale_cell <- function(x) {
   if (!length(x)) return(c("–", NA_real_))
-  c(sprintf("%s (%s–%s)", format_one(stats::median(x), ""), format_one(min(x), ""), format_one(max(x), "")),
-    stats::median(x))
+  c(format_value(stats::median(x), min(x), max(x), ""), stats::median(x))
 }
 if (length(scaling)) {
   lines <- c(lines, "", "## Scaling", "",

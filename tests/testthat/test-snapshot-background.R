@@ -224,3 +224,24 @@ test_that("forked children see the parent's last snapshot and write their own at
                    rep("child 600x600x3x32x32x3", 2))
   expect_match(res$output, "after 600x600x3")
 })
+
+test_that("while knitr runs a document, and with the option off, the file is there when rgl.snapshot returns", {
+  close_all()
+  local_device(300, 300)
+  turning_scene()
+  dir <- bg_dir()
+  withr::with_options(list(rglvtk.snapshot.background = TRUE, knitr.in.progress = TRUE), {
+    f <- file.path(dir, "knitr.png")
+    rgl.snapshot(f)
+    expect_false(rglvtk:::rglvtk_snapshot_pending())
+    expect_identical(dim(png::readPNG(f)), c(300L, 300L, 3L))
+  })
+  withr::with_options(list(rglvtk.snapshot.background = FALSE), {
+    g <- file.path(dir, "sync.png")
+    rgl.snapshot(g)
+    expect_false(rglvtk:::rglvtk_snapshot_pending())
+    expect_identical(dim(png::readPNG(g)), c(300L, 300L, 3L))
+  })
+  expect_error(withr::with_options(list(rglvtk.snapshot.background = NA), rgl.snapshot(g)),
+               "rglvtk.snapshot.background")
+})
