@@ -82,7 +82,12 @@ class Worker {
         } catch (const std::exception& e) {
           failure = e.what();
         } catch (...) {
-          failure = "writing the snapshot to '" + job.file->path() + "' failed";
+          failure = "unknown error";
+        }
+        // Every failure names the file (std::bad_alloc says only that).
+        const std::string& path = job.file->path();
+        if (!failure.empty() && failure.find("'" + path + "'") == std::string::npos) {
+          failure = "writing the snapshot to '" + path + "' (argument 'filename') failed: " + failure;
         }
         // Destroyed here, outside the lock: a failed write removes its
         // temporary file now.
