@@ -21,6 +21,7 @@
 #' \itemize{
 #' \item before the next `rgl.snapshot()` or [snapshot3d()] starts writing
 #'   (whatever its file name: one frame is written at a time);
+#'   `snapshot3d()` itself returns only once its own PNG is complete;
 #' \item before [rgl.close()], [close3d()], [rgl.quit()] and the closing of the
 #'   package or of R return;
 #' \item before rglvtk reads a file (a texture, [readOBJ()], [readSTL()],

@@ -47,21 +47,19 @@ the snapshot taken, and the window's size put back, also when the
 snapshot fails.
 }
 \details{
-A PNG is encoded and written in the background while R goes on, as
-[rgl.snapshot()] describes (section "Written in the background"): it is
-complete after the next snapshot, [close3d()], the end of the top-level
-call, or [snapshotWait()]; call `snapshotWait()` before reading it inside
-the same function. Vector formats are written before `snapshot3d()`
-returns.
+Unlike [rgl.snapshot()], which returns while its PNG is still being
+written (section "Written in the background" there), `snapshot3d()`
+returns once the file is complete: its value is the file name, to be used
+at once (`png::readPNG(snapshot3d())`,
+`knitr::include_graphics(snapshot3d(f))`). A loop of frames gains from
+`rgl.snapshot()`, which writes each PNG while the next frame is drawn.
 }
 \examples{
 open3d(windowRect = c(0, 0, 160, 160))
 spheres3d(0, 0, 0, radius = 1, color = "red")
 f <- snapshot3d(tempfile(fileext = ".png"))
-snapshotWait()                    # f is complete, even inside a function
-dim(png::readPNG(f))
+dim(png::readPNG(f))              # complete when snapshot3d() returns
 g <- snapshot3d(tempfile(fileext = ".png"), width = 300, height = 200)
-snapshotWait()
 dim(png::readPNG(g))              # 200 x 300
 par3d("windowRect")               # 160 x 160 again
 close3d()

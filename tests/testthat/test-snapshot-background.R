@@ -245,3 +245,12 @@ test_that("while knitr runs a document, and with the option off, the file is the
   expect_error(withr::with_options(list(rglvtk.snapshot.background = NA), rgl.snapshot(g)),
                "rglvtk.snapshot.background")
 })
+
+test_that("snapshot3d() returns once its PNG is complete: its value can be read at once", {
+  close_all()
+  local_device(400, 300)
+  local_background()
+  turning_scene()
+  expect_identical(dim(png::readPNG(snapshot3d())), c(300L, 400L, 3L))
+  expect_false(rglvtk:::rglvtk_snapshot_pending())
+})
