@@ -85,6 +85,10 @@ rglvtk_sprites_add <- function(x, y, z, radius, rgb, alpha, material) {
     .Call(`_rglvtk_rglvtk_sprites_add`, x, y, z, radius, rgb, alpha, material)
 }
 
+rglvtk_shape_sprites_add <- function(x, y, z, radius, ids, userMatrix, fixedSize, rotating, adj, pos, offset, material) {
+    .Call(`_rglvtk_rglvtk_shape_sprites_add`, x, y, z, radius, ids, userMatrix, fixedSize, rotating, adj, pos, offset, material)
+}
+
 rglvtk_abclines_add <- function(x, y, z, a, b, c, rgb, alpha, material) {
     .Call(`_rglvtk_rglvtk_abclines_add`, x, y, z, a, b, c, rgb, alpha, material)
 }

@@ -22,8 +22,10 @@
 #' @param width The shaft's width as a fraction of the barbs' span.
 #' @param thickness The extrusion's thickness as a fraction of the barbs'
 #'   span.
-#' @param spriteOrigin rgl draws the arrow as 3D sprites at these points;
-#'   rglvtk's sprites are squares only, so it must be `NULL`.
+#' @param spriteOrigin `NULL`, or points (anything [xyz.coords()] takes):
+#'   the arrow, with `p0` and `p1` relative to them, is drawn as 3D sprites
+#'   at every one ([sprites3d()] with `shapes`), keeping its orientation on
+#'   the screen as the scene turns: a way to point at places in the scene.
 #' @param plot Draw the arrow (else return its mesh, or its points for
 #'   `"lines"` and `"flat"`).
 #' @param ... Material properties.
@@ -34,6 +36,9 @@
 #' points3d(c(0, 1), c(0, 1), c(0, 1))
 #' arrow3d(c(0, 0, 0), c(1, 1, 1), col = "red")
 #' arrow3d(c(1, 0, 0), c(0, 1, 1), type = "lines", col = "blue")
+#' # Arrows pointing at two places, keeping their look as the scene turns:
+#' arrow3d(c(0.2, 0.2, 0.2), c(0, 0, 0), spriteOrigin = rbind(c(1, 0, 0), c(0, 1, 0)),
+#'         type = "rotation", col = "purple")
 #' close3d()
 #' @export
 arrow3d <- function(p0 = c(1, 1, 1), p1 = c(0, 0, 0), barblen, s = 1 / 3, theta = pi / 12,
@@ -51,7 +56,12 @@ arrow3d <- function(p0 = c(1, 1, 1), p1 = c(0, 0, 0), barblen, s = 1 / 3, theta 
   thickness <- check_number(thickness, "thickness", min = 0)
   check_flag(plot, "plot")
   if (!is.null(spriteOrigin)) {
-    stop_arg("spriteOrigin", "is not supported: rglvtk's sprites cannot hold other shapes")
+    spriteOrigin <- check_xyz(spriteOrigin, NULL, NULL, names = rep("spriteOrigin", 3))
+  }
+  # The ids drawn, or (with spriteOrigin) the sprites holding them.
+  drawn <- function(id) {
+    if (is.null(spriteOrigin)) return(invisible(id))
+    invisible(sprites3d(spriteOrigin$x, spriteOrigin$y, spriteOrigin$z, shapes = id))
   }
   if (plot) material3d_call(...)  # checked before anything is drawn
   ensure_device3d()
@@ -83,7 +93,7 @@ arrow3d <- function(p0 = c(1, 1, 1), p1 = c(0, 0, 0), barblen, s = 1 / 3, theta 
     for (k in seq_len(barbs)) pts <- rbind(pts, w1, tips[k, ])
     pts <- to_user(pts)
     if (!plot) return(pts)
-    return(invisible(segments3d(pts, ...)))
+    return(drawn(segments3d(pts, ...)))
   }
   # The outline: head, barb, shaft, base (its middle too), shaft, barb, head.
   mid <- (tips[1, ] + tips[2, ]) / 2
@@ -97,7 +107,7 @@ arrow3d <- function(p0 = c(1, 1, 1), p1 = c(0, 0, 0), barblen, s = 1 / 3, theta 
     user <- to_user(outline[-9, ])
     mesh <- tmesh3d(rbind(t(user), 1), tri)
     if (!plot) return(user)
-    return(invisible(shade3d(mesh, ...)))
+    return(drawn(shade3d(mesh, ...)))
   }
   # In the arrow's frame: u along the shaft, v into the screen, w across.
   local <- outline %*% t(frame)
@@ -115,7 +125,7 @@ arrow3d <- function(p0 = c(1, 1, 1), p1 = c(0, 0, 0), barblen, s = 1 / 3, theta 
   mesh$vb <- rbind(t(to_user(win)), 1)
   mesh$material <- fix_material_names(list())
   if (!plot) return(mesh)
-  invisible(shade3d(mesh, ...))
+  drawn(shade3d(mesh, ...))
 }
 
 check_point <- function(p, name) {

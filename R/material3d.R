@@ -23,10 +23,32 @@
 #'   `back` (`"filled"`, `"lines"`, `"points"`, `"culled"`, or rglvtk's short
 #'   names), `size` (point size in pixels; rgl's default 3), `lwd` (line
 #'   width in pixels; default 1), `fog`, `texture`, `textype`, `texmipmap`,
-#'   `texminfilter`, `texmagfilter`. rgl's `point_antialias`,
-#'   `line_antialias`, `depth_mask`, `depth_test`, `polygon_offset`,
-#'   `texmode`, `texenvmap`, `margin`, `floating`, `tag` and `blend` are
-#'   accepted and stored, but rglvtk does not draw with them.
+#'   `texminfilter`, `texmagfilter`; and, as rgl draws them (see Drawing
+#'   order below), `depth_test` (`"never"`, `"less"`, `"equal"`, `"lequal"`,
+#'   `"greater"`, `"notequal"`, `"gequal"`, `"always"`), `depth_mask`,
+#'   `blend` (two of OpenGL's blend factors, `"zero"`, `"one"`,
+#'   `"src_color"`, `"one_minus_src_color"`, `"dst_color"`,
+#'   `"one_minus_dst_color"`, `"src_alpha"`, `"one_minus_src_alpha"`,
+#'   `"dst_alpha"`, `"one_minus_dst_alpha"`, the constant ones and
+#'   `"src_alpha_saturate"`: the factors of the shape's colour and of the
+#'   colour behind it) and `polygon_offset` (`glPolygonOffset()`'s factor and
+#'   units; one number is used for both). rgl's `point_antialias`,
+#'   `line_antialias`, `texmode`, `texenvmap`, `margin`, `floating` and `tag`
+#'   are accepted and stored, but rglvtk does not draw with them.
+#' @section Drawing order:
+#' `depth_test`, `depth_mask`, `blend` and `polygon_offset` are OpenGL's
+#' state around the shape's drawing, as in rgl: the depth comparison with
+#' what is drawn already, whether the shape's depth is stored, how its
+#' translucent colours mix with those behind (only translucent shapes
+#' blend, as in rgl), and how far filled faces are pushed back in depth
+#' (so that lines drawn on a surface, as in [persp3d()]'s first example,
+#' show). Text labels take `depth_test` and `blend` too. rglvtk draws
+#' translucency exactly by depth peeling (see [rgl.quality()]), which
+#' composites with its own operator: a subscene holding a translucent shape
+#' (or a label) with another `blend`, `depth_test` or `depth_mask = FALSE`
+#' draws its translucent shapes in stack order instead, one over the other,
+#' as rgl does (additive blending, `blend = c("src_alpha", "one")`, comes
+#' out the same in any order).
 #' @param id Must be `NULL`: rglvtk cannot read the material of an existing
 #'   object yet.
 #' @return See Description.
@@ -94,6 +116,7 @@ merge_material3d <- function(material, args) {
         stop_arg("lwd", "must be a single number greater than 0")
       }
     }
+    value <- check_draw_state(name, value)
     if (is.null(value)) material[name] <- list(NULL) else material[[name]] <- value
   }
   # The values rglvtk draws with are checked by rgl.material(), which names
@@ -120,14 +143,42 @@ colour_strings <- function(x, name, single = FALSE) {
 # points and faces take `size` (point size), lines `lwd` as their width.
 material_for <- function(material, width = c("size", "lwd")) {
   width <- match.arg(width)
-  rgl.material(color = material$color, lit = material$lit, ambient = material$ambient,
+  c(rgl.material(color = material$color, lit = material$lit, ambient = material$ambient,
                specular = material$specular, emission = material$emission,
                shininess = material$shininess, alpha = material$alpha,
                smooth = material$smooth, texture = material$texture,
                front = material$front, back = material$back, size = material[[width]],
                fog = material$fog, textype = material$textype,
                texmipmap = material$texmipmap, texminfilter = material$texminfilter,
-               texmagfilter = material$texmagfilter)
+               texmagfilter = material$texmagfilter),
+    material[c("depth_test", "depth_mask", "blend", "polygon_offset")])
+}
+
+# --- rgl's depth_test, depth_mask, blend and polygon_offset (helper "sprites"),
+# drawn by src/vtk/DrawStateActor.h: the value of material property `name`
+# checked (others pass through unchanged).
+depth_tests <- c("never", "less", "equal", "lequal", "greater", "notequal", "gequal", "always")
+blend_factors <- c("zero", "one", "src_color", "one_minus_src_color", "dst_color",
+                   "one_minus_dst_color", "src_alpha", "one_minus_src_alpha", "dst_alpha",
+                   "one_minus_dst_alpha", "constant_color", "one_minus_constant_color",
+                   "constant_alpha", "one_minus_constant_alpha", "src_alpha_saturate")
+check_draw_state <- function(name, value) {
+  switch(name,
+    depth_test = check_choice(value, "depth_test", depth_tests),
+    depth_mask = check_flag(value, "depth_mask"),
+    blend = {
+      if (!is.character(value) || !length(value) %in% 1:2 || anyNA(value)) {
+        stop_arg("blend", "must be one or two blend factors, e.g. c(\"src_alpha\", \"one\")")
+      }
+      rep_len(unname(vapply(value, function(v) check_choice(v, "blend", blend_factors), "")), 2L)
+    },
+    polygon_offset = {
+      if (!is.numeric(value) || !length(value) %in% 1:2 || any(!is.finite(value))) {
+        stop_arg("polygon_offset", "must be one or two finite numbers (factor and units)")
+      }
+      rep_len(as.double(value), 2L)
+    },
+    value)
 }
 
 material_for_points <- function(material) material_for(material, "size")

@@ -99,16 +99,50 @@ add_primitive3d <- function(kind, x, y, z, ..., width = "size") {
 #' @param radius Radii (sides, for sprites), recycled; finite and >= 0.
 #' @param fastTransparency rgl's choice of drawing for translucent spheres;
 #'   rglvtk sorts translucency itself, so it is only checked.
-#' @param shapes,userMatrix,fixedSize,adj,pos,offset,rotating rgl's 3D
-#'   sprites (other shapes drawn as sprites) and their placement are not
-#'   supported: giving `shapes` is an error; the others must keep their
-#'   defaults.
+#' @param shapes `NULL` for squares; or ids of shapes in the current
+#'   subscene (as [shade3d()] or [ids3d()] return them) for rgl's 3D sprites:
+#'   the shapes are taken off the scene and drawn at every sprite centre, the
+#'   shapes' origin at the centre, scaled by `radius` (the shapes' coordinates
+#'   times `radius` data units). `shapes` is evaluated with
+#'   `par3d(ignoreExtent = TRUE)`, as in rgl, so drawing the shapes in the call
+#'   leaves the scene's bounds alone. Points, lines, triangles, quads, meshes,
+#'   spheres and surfaces can be sprites; text and other sprites cannot.
+#' @param userMatrix For 3D sprites: the 4 x 4 transformation of the shapes'
+#'   coordinates; by default `r3dDefaults$userMatrix`. As rgl 1.0.1 does, the
+#'   shapes are transformed by its transpose (for a rotation, the opposite
+#'   turn), so that rgl's pictures and rglvtk's agree.
+#' @param fixedSize For 3D sprites: `TRUE` draws them at a fixed size on the
+#'   screen (27 pixels per unit of the shapes' coordinates times `radius`, as
+#'   rgl), not shrinking with distance or zoom.
+#' @param rotating For 3D sprites: `FALSE` (the default) keeps every copy at
+#'   the orientation `userMatrix` gives it however the scene turns (the
+#'   copies are placed in eye coordinates, at each centre's position); `TRUE`
+#'   turns them with the scene.
+#' @param adj,pos,offset For 3D sprites, as [text3d()]'s: `adj` (1 to 3
+#'   numbers, each 0.5 if missing) moves each copy by `(1 - 2 adj) radius`
+#'   along x, y and z (0.5: centred); `pos` (0 to 6, recycled; overrides
+#'   `adj`) puts it centred, below, left of, above, right of, in front of or
+#'   behind its centre, `offset` (a fraction of its size) away.
+#' @section 3D sprites:
+#' Every copy of a shape is drawn in that shape's own material, so 3D
+#' sprites take their colours from the shapes, not from `...`. rglvtk draws
+#' all copies of a shape as one mesh, placed again on the CPU when the
+#' camera moves (1e3 sprites of a mesh of a few hundred vertices: a few
+#' milliseconds per view). Exports ([writeOBJ()] and the others) leave 3D
+#' sprites out.
 #' @return The id of the new shape, invisibly.
 #' @examples
 #' open3d(windowRect = c(0, 0, 256, 256))
 #' spheres3d(rnorm(10), rnorm(10), rnorm(10), radius = runif(10, 0.1, 0.3),
 #'           color = rainbow(10))
 #' sprites3d(0, 0, 2, radius = 0.5, color = "grey50", lit = FALSE)
+#' snapshot3d(tempfile(fileext = ".png"))
+#' close3d()
+#' # 3D sprites: a red tetrahedron at each of 10 points, facing the viewer
+#' # the same way however the scene turns
+#' open3d(windowRect = c(0, 0, 256, 256))
+#' sprites3d(rnorm(10), rnorm(10), rnorm(10), radius = 0.5,
+#'           shapes = shade3d(tetrahedron3d(), col = "red"))
 #' snapshot3d(tempfile(fileext = ".png"))
 #' close3d()
 #' @name spheres3d
@@ -130,16 +164,54 @@ spheres3d <- function(x, y = NULL, z = NULL, radius = 1, fastTransparency = TRUE
 sprites3d <- function(x, y = NULL, z = NULL, radius = 1, shapes = NULL, userMatrix,
                       fixedSize = FALSE, adj = 0.5, pos = NULL, offset = 0.25,
                       rotating = FALSE, ...) {
-  if (!is.null(shapes)) stop_arg("shapes", "is not supported yet: rglvtk's sprites are squares")
-  if (!identical(fixedSize, FALSE)) stop_arg("fixedSize", "is not supported yet")
-  if (!identical(rotating, FALSE)) stop_arg("rotating", "is not supported yet")
-  if (!is.null(pos)) stop_arg("pos", "is not supported yet")
-  if (!isTRUE(all.equal(adj, 0.5))) stop_arg("adj", "is not supported yet")
+  check_flag(fixedSize, "fixedSize")
+  check_flag(rotating, "rotating")
+  if (missing(userMatrix)) {
+    userMatrix <- getr3dDefaults("userMatrix")
+    if (is.null(userMatrix)) userMatrix <- diag(4)
+  }
+  if (!is.numeric(userMatrix) || !identical(dim(userMatrix), c(4L, 4L)) ||
+      any(!is.finite(userMatrix))) {
+    stop_arg("userMatrix", "must be a 4 x 4 matrix of finite numbers")
+  }
+  if (!is.numeric(adj) || !length(adj) %in% 1:3 || any(!is.finite(adj))) {
+    stop_arg("adj", "must be 1 to 3 finite numbers")
+  }
+  if (!is.null(pos) && (!is.numeric(pos) || !length(pos) || anyNA(pos) ||
+                        any(pos != round(pos)) || any(pos < 0 | pos > 6))) {
+    stop_arg("pos", paste("must be integers from 0 to 6 (centred, below, left, above, right,",
+                          "in front, behind)"))
+  }
+  offset <- check_number(offset, "offset")
+  material <- material3d_call(...)
+  if (!missing(shapes)) {
+    # As rgl: `shapes` (often the call that draws them) is evaluated with the
+    # extent ignored, so that the shapes leave the scene's bounds as they were.
+    old <- par3d(ignoreExtent = TRUE)
+    shapes <- tryCatch(shapes, finally = par3d(old))
+  }
+  if (is.null(shapes)) {
+    for (arg in c("fixedSize", "rotating")) {
+      if (get(arg)) stop_arg(arg, "is supported for 3D sprites (with 'shapes') only")
+    }
+    if (!is.null(pos)) stop_arg("pos", "is supported for 3D sprites (with 'shapes') only")
+    if (!all(adj == 0.5)) stop_arg("adj", "is supported for 3D sprites (with 'shapes') only")
+    xyz <- check_xyz(x, y, z, recycle = TRUE)
+    radius <- check_radius(radius)
+    return(invisible(vtk_call(rglvtk_sprites_add, xyz$x, xyz$y, xyz$z, radius, material$color,
+                              material$alpha, material)))
+  }
+  if (!is.numeric(shapes) || !length(shapes) || anyNA(shapes) || any(shapes != round(shapes))) {
+    stop_arg("shapes", "must be ids of shapes in the scene (as shade3d() or ids3d() return them)")
+  }
   xyz <- check_xyz(x, y, z, recycle = TRUE)
   radius <- check_radius(radius)
-  material <- material3d_call(...)
-  invisible(vtk_call(rglvtk_sprites_add, xyz$x, xyz$y, xyz$z, radius, material$color,
-                     material$alpha, material))
+  # rgl 1.0.1 hands the matrix to its C code row by row, which reads it as
+  # columns: it turns the shapes by the transpose of `userMatrix` (the inverse
+  # of a rotation). Its pictures are the reference, so the same is done here.
+  invisible(vtk_call(rglvtk_shape_sprites_add, xyz$x, xyz$y, xyz$z, radius, as.integer(shapes),
+                     t(userMatrix), fixedSize, rotating, as.double(c(adj, 0.5, 0.5, 0.5)[1:3]),
+                     as.integer(if (is.null(pos)) integer() else pos), offset, material))
 }
 
 #' Text, the rgl 1.x way

@@ -230,6 +230,27 @@ BEGIN_RCPP
     return rcpp_result_gen;
 END_RCPP
 }
+// rglvtk_shape_sprites_add
+int rglvtk_shape_sprites_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z, Rcpp::NumericVector radius, Rcpp::IntegerVector ids, Rcpp::NumericMatrix userMatrix, bool fixedSize, bool rotating, Rcpp::NumericVector adj, Rcpp::IntegerVector pos, double offset, Rcpp::List material);
+RcppExport SEXP _rglvtk_rglvtk_shape_sprites_add(SEXP xSEXP, SEXP ySEXP, SEXP zSEXP, SEXP radiusSEXP, SEXP idsSEXP, SEXP userMatrixSEXP, SEXP fixedSizeSEXP, SEXP rotatingSEXP, SEXP adjSEXP, SEXP posSEXP, SEXP offsetSEXP, SEXP materialSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type x(xSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type y(ySEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type z(zSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type radius(radiusSEXP);
+    Rcpp::traits::input_parameter< Rcpp::IntegerVector >::type ids(idsSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericMatrix >::type userMatrix(userMatrixSEXP);
+    Rcpp::traits::input_parameter< bool >::type fixedSize(fixedSizeSEXP);
+    Rcpp::traits::input_parameter< bool >::type rotating(rotatingSEXP);
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type adj(adjSEXP);
+    Rcpp::traits::input_parameter< Rcpp::IntegerVector >::type pos(posSEXP);
+    Rcpp::traits::input_parameter< double >::type offset(offsetSEXP);
+    Rcpp::traits::input_parameter< Rcpp::List >::type material(materialSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_shape_sprites_add(x, y, z, radius, ids, userMatrix, fixedSize, rotating, adj, pos, offset, material));
+    return rcpp_result_gen;
+END_RCPP
+}
 // rglvtk_abclines_add
 int rglvtk_abclines_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z, Rcpp::NumericVector a, Rcpp::NumericVector b, Rcpp::NumericVector c, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material);
 RcppExport SEXP _rglvtk_rglvtk_abclines_add(SEXP xSEXP, SEXP ySEXP, SEXP zSEXP, SEXP aSEXP, SEXP bSEXP, SEXP cSEXP, SEXP rgbSEXP, SEXP alphaSEXP, SEXP materialSEXP) {
@@ -970,6 +991,7 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_shape_add", (DL_FUNC) &_rglvtk_rglvtk_shape_add, 7},
     {"_rglvtk_rglvtk_spheres_add", (DL_FUNC) &_rglvtk_rglvtk_spheres_add, 7},
     {"_rglvtk_rglvtk_sprites_add", (DL_FUNC) &_rglvtk_rglvtk_sprites_add, 7},
+    {"_rglvtk_rglvtk_shape_sprites_add", (DL_FUNC) &_rglvtk_rglvtk_shape_sprites_add, 12},
     {"_rglvtk_rglvtk_abclines_add", (DL_FUNC) &_rglvtk_rglvtk_abclines_add, 9},
     {"_rglvtk_rglvtk_planes_add", (DL_FUNC) &_rglvtk_rglvtk_planes_add, 7},
     {"_rglvtk_rglvtk_clipplanes_add", (DL_FUNC) &_rglvtk_rglvtk_clipplanes_add, 4},

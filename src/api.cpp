@@ -3,6 +3,7 @@
 // C++ exception (std::bad_alloc included) and turn it into an R error.
 // Arguments arrive checked by R/checks.R; the checks here only guard the C++
 // layer against misuse of the internal functions.
+#include <algorithm>
 #include <Rcpp.h>
 #include <R_ext/eventloop.h>
 
@@ -26,6 +27,7 @@
 #include "model/Lighting.h"
 #include "model/Mesh.h"
 #include "model/Names.h"
+#include "model/ShapeSprites.h"
 #include "model/Planes.h"
 #include "model/Primitive.h"
 #include "model/MouseModes.h"
@@ -128,6 +130,21 @@ rglvtk::model::Material toMaterial(const Rcpp::List& m) {
       parse<rglvtk::model::TexFilter>(Rcpp::as<std::string>(m["texminfilter"]), "texminfilter");
   out.texmagfilter =
       parse<rglvtk::model::TexFilter>(Rcpp::as<std::string>(m["texmagfilter"]), "texmagfilter");
+  // --- rgl's depth_test, depth_mask, blend, polygon_offset (helper "sprites"):
+  // only the *3d functions give them; the classic rgl.* material keeps the defaults.
+  if (m.containsElementNamed("depth_test")) {
+    rglvtk::model::DrawState& d = out.drawState;
+    d.depthTest =
+        parse<rglvtk::model::DepthTest>(Rcpp::as<std::string>(m["depth_test"]), "depth_test");
+    d.depthMask = Rcpp::as<bool>(m["depth_mask"]);
+    const Rcpp::CharacterVector blend = m["blend"];
+    d.blendSource = parse<rglvtk::model::BlendFactor>(Rcpp::as<std::string>(blend[0]), "blend");
+    d.blendDestination =
+        parse<rglvtk::model::BlendFactor>(Rcpp::as<std::string>(blend[1]), "blend");
+    const Rcpp::NumericVector offset = m["polygon_offset"];
+    d.offsetFactor = offset[0];
+    d.offsetUnits = offset[1];
+  }
   return out;
 }
 
@@ -449,6 +466,59 @@ int rglvtk_sprites_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::Numer
                        Rcpp::NumericVector alpha, Rcpp::List material) {
   PendingEvents drain;
   return addCentredShape<rglvtk::model::SpriteSet>(x, y, z, radius, rgb, alpha, material);
+}
+
+// rgl's 3D sprites: the shapes `ids` of the current subscene leave the
+// scene and are drawn at every centre (model/ShapeSprites.h). `userMatrix`
+// row-major 4 x 4; `pos` empty for `adj`.
+// [[Rcpp::export(rng = false)]]
+int rglvtk_shape_sprites_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z,
+                             Rcpp::NumericVector radius, Rcpp::IntegerVector ids,
+                             Rcpp::NumericMatrix userMatrix, bool fixedSize, bool rotating,
+                             Rcpp::NumericVector adj, Rcpp::IntegerVector pos, double offset,
+                             Rcpp::List material) {
+  PendingEvents drain;
+  requireSameLength({x.size(), y.size(), z.size()}, "'x', 'y' and 'z'");
+  if (userMatrix.nrow() != 4 || userMatrix.ncol() != 4 || adj.size() != 3) {
+    throw std::invalid_argument("'userMatrix' must be 4 x 4 and 'adj' 3 numbers");
+  }
+  rglvtk::model::ShapeSprites::Options options;
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) options.userMatrix.at(r, c) = userMatrix(r, c);
+  }
+  options.fixedSize = fixedSize;
+  options.rotating = rotating;
+  options.adj = {adj[0], adj[1], adj[2]};
+  options.pos.assign(pos.begin(), pos.end());
+  options.offset = offset;
+  const rglvtk::model::Material m = toMaterial(material);
+  rglvtk::device::Device& device = manager().currentDevice();
+  return sayingOutOfMemory("the sprites", [&] {
+    return pushAndShow(device, StackType::Shapes, [&](rglvtk::model::Scene& scene) {
+      // Every id checked and the sprites made before the scene changes.
+      std::vector<std::shared_ptr<const rglvtk::model::Shape>> shapes;
+      std::vector<int> shapeIds;
+      for (int id : ids) {
+        std::shared_ptr<const rglvtk::model::Shape> found;
+        for (const auto& e : scene.shapes()) {
+          if (e.id == id) found = e.object;
+        }
+        if (!found) {
+          throw std::invalid_argument("'shapes' must be ids of shapes in the current subscene; " +
+                                      std::to_string(id) + " is not");
+        }
+        if (std::find(shapeIds.begin(), shapeIds.end(), id) != shapeIds.end()) continue;
+        shapes.push_back(found);
+        shapeIds.push_back(id);
+      }
+      auto sprites = std::make_shared<const rglvtk::model::ShapeSprites>(
+          rglvtk::model::ShapeSprites::make(
+              x.begin(), y.begin(), z.begin(), static_cast<std::size_t>(x.size()),
+              std::vector<double>(radius.begin(), radius.end()), shapes, shapeIds, options, m));
+      for (int id : shapeIds) scene.removeId(id);  // drawn by the sprites only, as rgl hides them
+      return scene.pushShape(sprites);
+    });
+  });
 }
 
 // [[Rcpp::export(rng = false)]]

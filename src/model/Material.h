@@ -2,6 +2,7 @@
 #include <string>
 
 #include "model/Color.h"
+#include "model/DrawState.h"
 
 namespace rglvtk {
 namespace model {
@@ -43,6 +44,9 @@ struct Material {
   bool texmipmap = false;
   TexFilter texminfilter = TexFilter::Linear;
   TexFilter texmagfilter = TexFilter::Linear;
+
+  // --- rgl's depth_test, depth_mask, blend, polygon_offset (helper "sprites")
+  DrawState drawState;
 };
 
 }  // namespace model

@@ -54,6 +54,42 @@ struct NameTable<TexFilter> {
   }};
 };
 
+// rgl's depth_test and blend values (model/DrawState.h).
+template <>
+struct NameTable<DepthTest> {
+  static constexpr std::array<std::pair<DepthTest, const char*>, 8> entries{{
+      {DepthTest::NeverPass, "never"},
+      {DepthTest::Less, "less"},
+      {DepthTest::Equal, "equal"},
+      {DepthTest::LEqual, "lequal"},
+      {DepthTest::Greater, "greater"},
+      {DepthTest::NotEqual, "notequal"},
+      {DepthTest::GEqual, "gequal"},
+      {DepthTest::AlwaysPass, "always"},
+  }};
+};
+
+template <>
+struct NameTable<BlendFactor> {
+  static constexpr std::array<std::pair<BlendFactor, const char*>, 15> entries{{
+      {BlendFactor::Zero, "zero"},
+      {BlendFactor::One, "one"},
+      {BlendFactor::SrcColor, "src_color"},
+      {BlendFactor::OneMinusSrcColor, "one_minus_src_color"},
+      {BlendFactor::DstColor, "dst_color"},
+      {BlendFactor::OneMinusDstColor, "one_minus_dst_color"},
+      {BlendFactor::SrcAlpha, "src_alpha"},
+      {BlendFactor::OneMinusSrcAlpha, "one_minus_src_alpha"},
+      {BlendFactor::DstAlpha, "dst_alpha"},
+      {BlendFactor::OneMinusDstAlpha, "one_minus_dst_alpha"},
+      {BlendFactor::ConstantColor, "constant_color"},
+      {BlendFactor::OneMinusConstantColor, "one_minus_constant_color"},
+      {BlendFactor::ConstantAlpha, "constant_alpha"},
+      {BlendFactor::OneMinusConstantAlpha, "one_minus_constant_alpha"},
+      {BlendFactor::SrcAlphaSaturate, "src_alpha_saturate"},
+  }};
+};
+
 // Only the stacks themselves: classic RGL's "bboxdeco" (the bbox) and "all"
 // (every stack, and the viewpoint for rgl.clear) are spellings of R's API,
 // which R/scene.R maps onto these before any call reaches C++.

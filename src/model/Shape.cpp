@@ -1,5 +1,6 @@
 #include "model/Shape.h"
 
+#include "model/ShapeSprites.h"
 #include "model/Spheres.h"
 #include "model/Sprites.h"
 #include "model/Surface.h"
@@ -27,6 +28,9 @@ void ShapeVisitor::visit(const SphereSet& spheres) {
   visit(static_cast<const Shape&>(spheres));
 }
 void ShapeVisitor::visit(const SpriteSet& sprites) {
+  visit(static_cast<const Shape&>(sprites));
+}
+void ShapeVisitor::visit(const ShapeSprites& sprites) {
   visit(static_cast<const Shape&>(sprites));
 }
 void ShapeVisitor::visit(const Surface& surface) {

@@ -59,6 +59,7 @@ struct Image {
 
 class Shape;
 class SphereSet;
+class ShapeSprites;
 class SpriteSet;
 class Surface;
 class TextSet;
@@ -73,6 +74,7 @@ class ShapeVisitor {
   virtual void visit(const Shape& shape) = 0;
   virtual void visit(const SphereSet& spheres);
   virtual void visit(const SpriteSet& sprites);
+  virtual void visit(const ShapeSprites& sprites);
   virtual void visit(const Surface& surface);
   virtual void visit(const TextSet& texts);
 };

@@ -24,6 +24,7 @@
 #include <vtkUniforms.h>
 
 #include "model/Lighting.h"
+#include "vtk/DrawStateActor.h"
 #include "vtk/ShadingCode.h"
 
 // VTK's polygon fragment-shader template (vtkPolyDataFS.glsl, exported by
@@ -245,7 +246,7 @@ ShapeActors::ShapeActors(std::shared_ptr<const model::Shape> shape, ShapeDrawing
         mapper->SetScalarModeToUsePointData();
       }
     }
-    auto actor = vtkSmartPointer<vtkActor>::New();
+    vtkSmartPointer<vtkActor> actor = makeActor(m.drawState);
     actor->SetMapper(mapper);
     applyMaterial(actor->GetProperty(), m, d, side.style);
     if (!sa.cullOnCpu) {
@@ -271,15 +272,44 @@ ShapeActors::~ShapeActors() = default;
 void ShapeActors::addTo(vtkRenderer* renderer) {
   for (auto& side : impl_->sides) renderer->AddActor(side.actor);
   for (auto& prop : impl_->drawing.props) renderer->AddViewProp(prop);
+  for (auto& child : impl_->drawing.children) child->addTo(renderer);
 }
 
 void ShapeActors::removeFrom(vtkRenderer* renderer) {
   for (auto& side : impl_->sides) renderer->RemoveActor(side.actor);
   for (auto& prop : impl_->drawing.props) renderer->RemoveViewProp(prop);
+  for (auto& child : impl_->drawing.children) child->removeFrom(renderer);
 }
 
 std::size_t ShapeActors::actorCount() const {
-  return impl_->sides.size() + impl_->drawing.props.size();
+  std::size_t n = impl_->sides.size() + impl_->drawing.props.size();
+  for (const auto& child : impl_->drawing.children) n += child->actorCount();
+  return n;
+}
+
+bool ShapeActors::followsCamera() const {
+  if (impl_->drawing.cameraUpdate) return true;
+  for (const auto& child : impl_->drawing.children) {
+    if (child->followsCamera()) return true;
+  }
+  return false;
+}
+
+void ShapeActors::updateForCamera(const model::SpriteCamera& camera) {
+  if (impl_->drawing.cameraUpdate) impl_->drawing.cameraUpdate(camera);
+  for (auto& child : impl_->drawing.children) child->updateForCamera(camera);
+}
+
+bool ShapeActors::needsOrderedTranslucency() const {
+  for (const auto& child : impl_->drawing.children) {
+    if (child->needsOrderedTranslucency()) return true;
+  }
+  const model::DrawState& st = impl_->shape->material().drawState;
+  // Text labels are drawn as translucent geometry (vtk/TextLabels.h).
+  const bool translucentDrawing =
+      impl_->shape->translucent() || impl_->shape->kind() == model::ShapeKind::Texts;
+  return translucentDrawing &&
+         (!st.defaultBlend() || st.depthTest != model::DepthTest::Less || !st.depthMask);
 }
 
 bool ShapeActors::translucent() const { return impl_->shape->translucent(); }
@@ -333,6 +363,9 @@ void ShapeActors::Impl::updateOrder(const model::Vec3& eye, const model::Vec3& t
 
 bool ShapeActors::needsViewUpdates() const {
   if (impl_->ordered || impl_->drawing.viewUpdate) return true;
+  for (const auto& child : impl_->drawing.children) {
+    if (child->needsViewUpdates()) return true;
+  }
   for (const auto& side : impl_->sides) {
     if (side.cullOnCpu) return true;
   }
@@ -341,6 +374,9 @@ bool ShapeActors::needsViewUpdates() const {
 
 void ShapeActors::updateForView(const model::Vec3& eye, const model::Vec3& towardsEye,
                                 bool orthographic, const model::Vec3& up) {
+  for (auto& child : impl_->drawing.children) {
+    if (child->needsViewUpdates()) child->updateForView(eye, towardsEye, orthographic, up);
+  }
   if (impl_->ordered && !impl_->drawing.order) {
     impl_->updateOrder(eye, towardsEye, orthographic);
     return;  // an ordered surface has one filled side: nothing to cull
@@ -414,6 +450,7 @@ void ShapeActors::Impl::updateVisibleFaces(SideActor& side, const std::vector<vt
 }
 
 void ShapeActors::setLighting(const Lighting& lighting) {
+  for (auto& child : impl_->drawing.children) child->setLighting(lighting);
   const model::Material& m = impl_->shape->material();
   if (!m.lit || impl_->sides.empty()) return;
   const model::Color ambient = model::litMaterial(m, lighting.ambientSum).ambient;
@@ -438,6 +475,7 @@ void ShapeActors::setLighting(const Lighting& lighting) {
 }
 
 void ShapeActors::setFog(model::FogType type, const model::Color& color) {
+  for (auto& child : impl_->drawing.children) child->setFog(type, color);
   if (!impl_->shape->material().fog) type = model::FogType::NoFog;
   impl_->updateShader(impl_->ambientShader, type, impl_->specularLights);
   if (type == model::FogType::NoFog) return;
@@ -449,6 +487,7 @@ void ShapeActors::setFog(model::FogType type, const model::Color& color) {
 }
 
 void ShapeActors::setFogRange(double nearPlane, double farPlane, bool orthographic) {
+  for (auto& child : impl_->drawing.children) child->setFogRange(nearPlane, farPlane, orthographic);
   if (impl_->fog == model::FogType::NoFog) return;
   for (auto& side : impl_->sides) {
     vtkUniforms* u = side.actor->GetShaderProperty()->GetFragmentCustomUniforms();
@@ -458,7 +497,12 @@ void ShapeActors::setFogRange(double nearPlane, double farPlane, bool orthograph
   }
 }
 
-bool ShapeActors::fogged() const { return impl_->fog != model::FogType::NoFog; }
+bool ShapeActors::fogged() const {
+  for (const auto& child : impl_->drawing.children) {
+    if (child->fogged()) return true;
+  }
+  return impl_->fog != model::FogType::NoFog;
+}
 
 bool ShapeActors::ambientShader() const { return impl_->ambientShader; }
 
@@ -469,6 +513,7 @@ bool ShapeActors::hasNormals() const {
 }
 
 void ShapeActors::setPixelScale(double scale) {
+  for (auto& child : impl_->drawing.children) child->setPixelScale(scale);
   const double size = impl_->shape->material().size * scale;
   for (auto& side : impl_->sides) {
     side.actor->GetProperty()->SetPointSize(static_cast<float>(size));
@@ -478,6 +523,7 @@ void ShapeActors::setPixelScale(double scale) {
 }
 
 void ShapeActors::setClippingPlanes(vtkPlaneCollection* planes) {
+  for (auto& child : impl_->drawing.children) child->setClippingPlanes(planes);
   for (auto& side : impl_->sides) side.actor->GetMapper()->SetClippingPlanes(planes);
 }
 

@@ -24,7 +24,12 @@ class vtkPlaneCollection;
 class vtkRenderer;
 
 namespace rglvtk {
+namespace model {
+struct SpriteCamera;
+}
 namespace vtk {
+
+class ShapeActors;
 
 // How a shape's VTK data is to be drawn (made from the shape's drawn
 // geometry by ShapeGeometry.cpp).
@@ -60,6 +65,11 @@ struct ShapeDrawing {
   std::function<void(double scale)> scaleProps;
   // The model geometry whose arrays `data` reads: kept alive with it.
   std::shared_ptr<const model::DrawnGeometry> geometry;
+  // 3D sprites (vtk/ShapeSpritesDrawing.h): the actors of the shapes drawn
+  // as sprites, which every call on the owner's ShapeActors reaches too, and
+  // the update placing their copies for the camera before each render.
+  std::vector<std::shared_ptr<ShapeActors>> children;
+  std::function<void(const model::SpriteCamera& camera)> cameraUpdate;
 };
 
 // The VTK actors that draw one model::Shape. VTK reads the shape's arrays in
@@ -130,6 +140,14 @@ class ShapeActors {
   // view-up, which sprites are aligned with.
   void updateForView(const model::Vec3& eye, const model::Vec3& towardsEye, bool orthographic,
                      const model::Vec3& up);
+  // 3D sprites: whether their copies move with the camera, and placing them
+  // for it before each render (ShapeDrawing::cameraUpdate).
+  bool followsCamera() const;
+  void updateForCamera(const model::SpriteCamera& camera);
+  // Whether the material's blend, depth_test or depth_mask apply to
+  // translucent drawing (translucent shapes, text labels): those must be
+  // drawn in stack order, not depth-peeled (vtk/DrawStateActor.h).
+  bool needsOrderedTranslucency() const;
 
  private:
   struct Impl;

@@ -4,10 +4,12 @@
 #include <utility>
 
 #include "model/Shape.h"
+#include "model/ShapeSprites.h"
 #include "model/Surface.h"
 #include "model/SurfaceOrder.h"
 #include "vtk/GeometryDrawing.h"
 #include "vtk/ShapeActors.h"
+#include "vtk/ShapeSpritesDrawing.h"
 #include "vtk/SphereGeometry.h"
 #include "vtk/SpriteGeometry.h"
 #include "vtk/TextLabels.h"
@@ -31,6 +33,9 @@ class DrawingBuilder : public model::ShapeVisitor {
   }
   void visit(const model::SpriteSet& sprites) override {
     drawing_ = spriteDrawing(sprites, context_);
+  }
+  void visit(const model::ShapeSprites& sprites) override {
+    drawing_ = shapeSpritesDrawing(sprites, context_);
   }
   void visit(const model::Surface& surface) override {
     drawing_ = geometryDrawing(surface.drawn(context_));

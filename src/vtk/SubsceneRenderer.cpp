@@ -21,6 +21,7 @@
 #include <vtkRenderer.h>
 #include <vtkTexture.h>
 
+#include "model/ShapeSprites.h"
 #include "model/Spheres.h"
 #include "model/TextureImage.h"
 #include "model/Viewpoint.h"
@@ -52,6 +53,7 @@ struct SubsceneRenderer::Impl {
   // in data coordinates.
   model::Matrix4 worldToData = model::Matrix4::identity();
   model::Matrix4 dataToWorld = model::Matrix4::identity();
+  double zoom = 1;  // the viewpoint's, for fixed-size rotating 3D sprites
   model::Background background;
   vtkSmartPointer<vtkRenderer> sphereRenderer;
   std::unique_ptr<ShapeActors> sphere;
@@ -156,7 +158,29 @@ void SubsceneRenderer::Impl::updateForView() {
   const model::Vec3 up = model::transformDirection(worldToData, {u[0], u[1], u[2]});
   const bool ortho = cam->GetParallelProjection() != 0;
   placeRelativeLights();
+  // 3D sprites are placed with VTK's own matrices, as the GL will draw them.
+  model::SpriteCamera spriteCamera;
+  bool spriteCameraMade = false;
+  auto makeSpriteCamera = [&] {
+    vtkMatrix4x4* mv = cam->GetModelViewTransformMatrix();
+    vtkMatrix4x4* pr = cam->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1, 1);
+    for (int r = 0; r < 4; ++r) {
+      for (int c = 0; c < 4; ++c) {
+        spriteCamera.dataToEye.at(r, c) = mv->GetElement(r, c);
+        spriteCamera.eyeToClip.at(r, c) = pr->GetElement(r, c);
+      }
+    }
+    const int* size = renderer->GetSize();
+    spriteCamera.width = size[0];
+    spriteCamera.height = size[1];
+    spriteCamera.zoom = zoom;
+    spriteCameraMade = true;
+  };
   for (auto& entry : shapes) {
+    if (entry.second->followsCamera()) {
+      if (!spriteCameraMade) makeSpriteCamera();
+      entry.second->updateForCamera(spriteCamera);
+    }
     if (entry.second->needsViewUpdates()) entry.second->updateForView(eye, towards, ortho, up);
     if (entry.second->fogged()) entry.second->setFogRange(range[0], range[1], ortho);
   }
@@ -446,8 +470,10 @@ void SubsceneRenderer::Impl::syncViewport(const model::Scene& scene, int id, int
 
 void SubsceneRenderer::Impl::syncCamera(const model::Scene& scene, int id, int width,
                                         int height) {
+  const model::Viewpoint viewpoint = scene.viewpointOf(id);
+  zoom = viewpoint.zoomFactor / (1 + 9 * viewpoint.zoom);  // rgl's zoom
   const model::CameraFrame f =
-      model::frameCamera(scene.viewpointOf(id), scene.framingBoundsOf(id), width, height);
+      model::frameCamera(viewpoint, scene.framingBoundsOf(id), width, height);
   vtkCamera* cam = renderer->GetActiveCamera();
   cam->SetFocalPoint(f.focalPoint[0], f.focalPoint[1], f.focalPoint[2]);
   cam->SetPosition(f.position[0], f.position[1], f.position[2]);
@@ -528,8 +554,14 @@ void SubsceneRenderer::Impl::configurePasses() {
   for (auto& entry : shapes) entry.second->setOrdered(ordered && entry.second.get() == only);
   orderedSurface = ordered && only->kind() == model::ShapeKind::Surface;
   orderedSprites = ordered && only->kind() == model::ShapeKind::Sprites;
-  const bool peel = translucent && !fifo && !ordered;
-  const bool inOrder = fifo || ordered;
+  // A shape drawing translucent geometry with its own blend factors, depth
+  // test or depth mask (vtk/DrawStateActor.h) needs plain drawing in stack
+  // order, as rgl draws: depth peeling and VTK's order-independent blending
+  // composite with operators of their own.
+  bool stateOrdered = false;
+  for (auto& entry : shapes) stateOrdered = stateOrdered || entry.second->needsOrderedTranslucency();
+  const bool peel = translucent && !fifo && !ordered && !stateOrdered;
+  const bool inOrder = fifo || ordered || stateOrdered;
   if (!qualityChanged && peel == peeling && inOrder == stepsPass) return;
   qualityChanged = false;
   peeling = peel;

@@ -41,6 +41,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include "base/Messages.h"
+#include "vtk/DrawStateActor.h"
 #include "vtk/GlyphLayout.h"
 
 namespace rglvtk {
@@ -501,7 +502,7 @@ void LabelProp::Impl::buildMeshes() {
     mapper->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::AUTO_SHIFT);
     mapper->MapDataArrayToVertexAttribute("rglCorner", "rglCorner",
                                           vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
-    pg.actor = vtkSmartPointer<vtkActor>::New();
+    pg.actor = makeActor(style.drawState);  // the texts' depth_test, blend, ...
     pg.actor->SetMapper(mapper);
     pg.actor->SetTexture(pg.texture);
     vtkProperty* property = pg.actor->GetProperty();
@@ -723,6 +724,7 @@ ShapeDrawing textDrawing(const model::TextSet& texts) {
   style.fontFile = texts.fontFile();
   style.pixels = texts.fontSize();
   style.adj = texts.adj();
+  style.drawState = texts.material().drawState;
   labels->setLabels(source, style);
   d.props.push_back(labels);
   d.scaleProps = [labels](double scale) { labels->setPixelScale(scale); };

@@ -36,6 +36,7 @@ struct LabelStyle {
   std::string fontFile;  // empty: VTK's Arial
   int pixels = 16;
   model::Adjust adj;
+  model::DrawState drawState;  // the page actors' (vtk/DrawStateActor.h)
 };
 
 // Many labels as one prop. A VTK text actor per label costs a prop, an actor,

@@ -119,3 +119,108 @@ test_that("per-vertex colours with a material ambient stay per vertex", {
   expect_true(all(abs(img[, , 1][inside] - 64) <= 1))
   expect_true(all(abs(img[, , 2][inside] - 64) <= 1))
 })
+
+# --- depth_test, depth_mask, blend, polygon_offset (vtk/DrawStateActor.h) ----------------
+
+local_flat_view <- function(env = parent.frame()) {
+  close_all()
+  id <- open3d(windowRect = c(0, 0, 64, 64), offscreen = TRUE)
+  withr::defer(if (id %in% rglvtk:::rglvtk_device_ids()) {
+    rgl.set(id)
+    rgl.close()
+  }, envir = env)
+  bg3d("black")
+  view3d(0, 0, fov = 0)
+  points3d(c(-1, 1), c(-1, 1), c(-1, 1), col = "black")
+  id
+}
+
+square <- function(z, half = 0.6, dx = 0, ...) {
+  quads3d(c(-half, half, half, -half) + dx, c(-half, -half, half, half), rep(z, 4),
+          lit = FALSE, ...)
+}
+
+test_that("depth_test decides which of two overlapping shapes shows", {
+  local_flat_view()
+  middle <- function() snapshot_pixels("depth-test")[32, 32, ]
+  square(0.5, col = "blue")            # near, drawn first
+  square(-0.5, col = "red")            # far: hidden by the usual test
+  expect_equal(middle(), c(0, 0, 255))
+  pop3d()
+  square(-0.5, col = "red", depth_test = "always")
+  expect_equal(middle(), c(255, 0, 0))
+  pop3d()
+  square(-0.5, col = "red", depth_test = "greater")   # only where something is nearer
+  img <- snapshot_pixels("depth-greater")
+  expect_equal(img[32, 32, ], c(255, 0, 0))
+  pop3d()
+  square(-0.5, half = 0.9, col = "red", depth_test = "greater")
+  img <- snapshot_pixels("depth-greater-wide")
+  expect_equal(img[32, 32, ], c(255, 0, 0))
+  expect_equal(img[32, 4, ], c(0, 0, 0))   # outside the blue square: nothing nearer there
+  pop3d()
+  square(0.9, col = "red", depth_test = "never")
+  expect_equal(middle(), c(0, 0, 255))
+  expect_identical(material3d(depth_test = "lequal")$depth_test, "less")
+  expect_identical(material3d("depth_test"), "lequal")
+})
+
+test_that("depth_mask = FALSE shapes leave the depth buffer as it was", {
+  local_flat_view()
+  square(0.5, col = "blue", depth_mask = FALSE)
+  square(-0.5, col = "red")
+  expect_equal(snapshot_pixels("depth-mask")[32, 32, ], c(255, 0, 0))
+})
+
+test_that("blend sets the two factors translucent colours are mixed with", {
+  local_flat_view()
+  square(0, col = "red", alpha = 0.5, dx = -0.3, blend = c("src_alpha", "one"))
+  square(0.1, col = "green", alpha = 0.5, dx = 0.3, blend = c("src_alpha", "one"))
+  p <- rgl.scene()$pipeline
+  expect_false(p$depth.peeling)   # stack order: peeling would ignore the factors
+  img <- snapshot_pixels("blend-additive")
+  # Added over black: each half its colour, both where they overlap.
+  expect_equal(img[32, 32, ], c(128, 128, 0), tolerance = 0.03)
+  expect_equal(img[32, 20, ], c(128, 0, 0), tolerance = 0.03)
+  clear3d()
+  points3d(c(-1, 1), c(-1, 1), c(-1, 1), col = "black")
+  square(0, col = "red", alpha = 0.5, dx = -0.3)
+  square(0.1, col = "green", alpha = 0.5, dx = 0.3)
+  expect_true(rgl.scene()$pipeline$depth.peeling)
+  img <- snapshot_pixels("blend-over")
+  expect_equal(img[32, 32, ], c(64, 128, 0), tolerance = 0.05)
+  # Factors are checked and recycled.
+  expect_error(material3d(blend = "plus"), "'blend' must be one of")
+  expect_error(material3d(blend = c("one", "one", "one")), "'blend' must be one or two")
+  material3d(blend = "one")
+  expect_identical(material3d("blend"), c("one", "one"))
+})
+
+test_that("polygon_offset pushes filled faces back so lines on them show", {
+  local_flat_view()
+  # A far quad pulled in front of a nearer one by a large negative offset.
+  square(0, col = "blue")
+  square(-0.02, col = "red")
+  expect_equal(snapshot_pixels("offset-none")[32, 32, ], c(0, 0, 255))
+  pop3d()
+  square(-0.02, col = "red", polygon_offset = c(0, -1e6))
+  expect_equal(snapshot_pixels("offset-pulled")[32, 32, ], c(255, 0, 0))
+  # One number is factor and units.
+  material3d(polygon_offset = 1)
+  expect_identical(material3d("polygon_offset"), c(1, 1))
+  expect_error(material3d(polygon_offset = c(1, NA)), "'polygon_offset'")
+  expect_error(material3d(depth_mask = "no"), "'depth_mask'")
+  expect_error(material3d(depth_test = "sometimes"), "'depth_test' must be one of")
+})
+
+test_that("text labels take depth_test", {
+  local_flat_view()
+  square(0.5, half = 0.9, col = "blue")
+  text3d(0, 0, 0, "X", col = "white")
+  hidden <- sum(colour_mask(snapshot_pixels("text-hidden"), c(255, 255, 255), tol = 60))
+  pop3d()
+  text3d(0, 0, 0, "X", col = "white", depth_test = "always")
+  shown <- sum(colour_mask(snapshot_pixels("text-shown"), c(255, 255, 255), tol = 60))
+  expect_identical(hidden, 0L)
+  expect_gt(shown, 15)
+})

@@ -12,9 +12,7 @@ names(example_scripts) <- sub("\\.R$", "", basename(example_scripts))
 # Examples that stop with an error under rglvtk, and why. Each must still stop (strict,
 # so that a fix shows here); its pictures are not compared.
 examples_not_running <- c(
-  arrow3d = "arrow3d(spriteOrigin = ) needs sprites that hold shapes, which rglvtk lacks",
-  scene = "plot3d(tag = ) is refused: rglvtk's objects carry no tags",
-  sprites = "sprites3d(shapes = ) (3D sprites of shapes) is not supported"
+  scene = "plot3d(tag = ) is refused: rglvtk's objects carry no tags"
 )
 
 # Pictures that differ from rgl's for a known reason ("<topic>-<k>"). Each must still
@@ -28,10 +26,12 @@ example_pictures_differ <- c(
   "bg-1" = paste("the background sphere: rgl 1.0.1 draws it as a sphere around the data",
                  "with the texture seen from outside, rglvtk (SPEC 6, classic RGL) from",
                  "inside, so another part of the texture fills the view"),
-  "material-1" = paste("depth_test is stored but rglvtk draws every label with the usual",
-                       "depth test, so all eight show"),
-  "material-2" = paste("blend is stored but rglvtk blends with src_alpha,",
-                       "one_minus_src_alpha always, so rgl's additive colours are missing"),
+  "persp3d-1" = paste("polygon_offset = 1 is drawn as OpenGL's glPolygonOffset(1, 1) (as",
+                      "rgl does): its factor term, 1 times each face's depth slope, pushes",
+                      "the steep and grazing faces of the surface back far enough that, in",
+                      "rglvtk's frame, some of the grid lines behind them show through; in",
+                      "rgl 1.0.1's picture of the same call they stay hidden (with",
+                      "polygon_offset = c(0, 1) the two agree)"),
   "observer3d-1" = paste("example(surface3d) runs the example of the package that is loaded:",
                          "rglvtk's own surface3d example, not rgl's volcano"),
   "shade3d-2" = lit_head_on, "readSTL-1" = lit_head_on, "readSTL-2" = lit_head_on,
@@ -65,7 +65,9 @@ render_example <- function(topic) {
   list(error = error, pngs = pngs)
 }
 
+only_topics <- strsplit(Sys.getenv("RGLVTK_EXAMPLES_ONLY"), ",")[[1]]
 for (topic in names(example_scripts)) {
+  if (length(only_topics) && !topic %in% only_topics) next
   test_that(sprintf("rgl's example for %s runs and looks like rgl's picture", topic), {
     refs <- sort(Sys.glob(file.path(example_ref_dir, paste0(topic, "-*.png"))))
     result <- render_example(topic)

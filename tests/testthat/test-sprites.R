@@ -208,3 +208,156 @@ test_that("rgl.sprites opens a device when none is open", {
   expect_gt(rgl.cur(), 0L)
   expect_identical(rgl.ids()$id, id)
 })
+
+# --- rgl's 3D sprites: sprites3d(shapes = ) -------------------------------------------
+
+local_device3d <- function(size = 128, env = parent.frame()) {
+  close_all()
+  id <- open3d(windowRect = c(0, 0, size, size), offscreen = TRUE)
+  withr::defer(if (id %in% rglvtk:::rglvtk_device_ids()) {
+    rgl.set(id)
+    rgl.close()
+  }, envir = env)
+  id
+}
+
+red_mask <- function(img) img[, , 1] > 100 & img[, , 2] < 60 & img[, , 3] < 60
+
+test_that("3D sprites take their shapes off the scene and draw one copy per centre", {
+  local_device3d()
+  points3d(c(-3, 3), c(-3, 3), c(-3, 3))
+  cube <- shade3d(cube3d(), col = "red")
+  expect_true(cube %in% ids3d()$id)
+  before <- par3d("bbox")
+  id <- sprites3d(c(-1, 1), c(0, 0), c(0, 0), radius = 0.4, shapes = cube)
+  ids <- ids3d()
+  expect_false(cube %in% ids$id)
+  expect_identical(ids$type[ids$id == id], "sprites")
+  s <- rgl.scene()$shapes
+  expect_identical(s$primitives[s$id == id], 2)
+  # rgl's bounds: each centre +- radius / sqrt(2); the points still frame the view.
+  expect_equal(par3d("bbox"), before)
+  # Two red squares (the cube seen from the front, as r3dDefaults' user matrix turns it).
+  img <- snapshot_pixels("sprites3d-two")
+  red <- red_mask(img)
+  expect_gt(sum(red), 100)
+  cols <- which(colSums(red) > 0)
+  expect_gt(max(diff(cols)), 5)  # two separate copies, left and right
+  # The copies' size follows radius (areas by its square).
+  pop3d()
+  cube <- shade3d(cube3d(), col = "red")
+  sprites3d(c(-1, 1), c(0, 0), c(0, 0), radius = 0.8, shapes = cube)
+  bigger <- sum(red_mask(snapshot_pixels("sprites3d-bigger")))
+  expect_equal(bigger / sum(red), 4, tolerance = 0.15)
+})
+
+test_that("3D sprites keep facing the viewer as the scene turns, unless rotating", {
+  local_device3d()
+  points3d(c(-2, 2), c(-2, 2), c(-2, 2), col = "white")
+  silhouette <- function(rotating) {
+    clear3d()
+    points3d(c(-2, 2), c(-2, 2), c(-2, 2), col = "white")
+    shape <- shade3d(tetrahedron3d(), col = "red", lit = FALSE)
+    sprites3d(0, 0, 0, shapes = shape, rotating = rotating)
+    out <- list()
+    for (theta in c(0, 50, 140)) {
+      view3d(theta = theta, phi = 20, fov = 0)
+      out[[length(out) + 1]] <- red_mask(snapshot_pixels("sprites3d-turn"))
+    }
+    out
+  }
+  fixed <- silhouette(FALSE)
+  expect_gt(sum(fixed[[1]]), 200)
+  # The same silhouette from every view (but for a pixel of rounding at its edge).
+  changed <- function(a, b) sum(xor(a, b)) / sum(b)
+  for (k in 2:3) expect_lt(changed(fixed[[k]], fixed[[1]]), 0.02, label = paste("view", k))
+  turning <- silhouette(TRUE)
+  expect_gt(changed(turning[[2]], turning[[1]]), 0.1)
+  expect_gt(changed(turning[[3]], turning[[1]]), 0.1)
+})
+
+test_that("adj and pos move the copies; fixedSize keeps their size on the screen", {
+  local_device3d()
+  centre <- function(...) {
+    clear3d()
+    points3d(c(-3, 3), c(-3, 3), c(-3, 3), col = "white")
+    shape <- shade3d(cube3d(), col = "red", lit = FALSE)
+    sprites3d(0, 0, 0, radius = 0.5, shapes = shape, userMatrix = diag(4), ...)
+    img <- snapshot_pixels("sprites3d-adj")
+    m <- which(red_mask(img), arr.ind = TRUE)
+    c(x = mean(m[, "col"]), y = mean(m[, "row"]), n = nrow(m))
+  }
+  view3d(0, 0, fov = 0)
+  mid <- centre()
+  right <- centre(pos = 4)
+  left <- centre(adj = 1)
+  above <- centre(pos = 3, offset = 0)
+  expect_gt(right[["x"]] - mid[["x"]], 5)
+  expect_lt(left[["x"]] - mid[["x"]], -5)
+  expect_lt(above[["y"]] - mid[["y"]], -5)   # image rows count down
+  expect_equal(above[["x"]], mid[["x"]], tolerance = 0.02)
+  # adj = 1 moves the unit cube (side 2) by one side: radius * 2 data units.
+  expect_equal(left[["n"]], mid[["n"]], tolerance = 0.05)
+  # fixedSize: 27 pixels per unit of the shape's coordinates times 2 radius,
+  # whatever the zoom; without it the copies grow with the zoom.
+  small <- centre(fixedSize = TRUE)
+  par3d(zoom = 0.5)
+  zoomed <- centre(fixedSize = TRUE)
+  grown <- centre()
+  expect_equal(zoomed[["n"]], small[["n"]], tolerance = 0.05)
+  expect_equal(sqrt(small[["n"]]), 27, tolerance = 0.1)
+  expect_gt(grown[["n"]], 3 * mid[["n"]])
+})
+
+test_that("bad 3D sprite arguments are errors naming them, the scene unchanged", {
+  local_device3d(64)
+  tri <- triangles3d(c(0, 1, 0), c(0, 0, 1), c(0, 0, 0), col = "red")
+  txt <- text3d(0, 0, 0, "a")
+  before <- rgl.scene()
+  expect_error(sprites3d(0, 0, 0, shapes = 999), "'shapes' must be ids of shapes")
+  expect_error(sprites3d(0, 0, 0, shapes = "a"), "'shapes'")
+  expect_error(sprites3d(0, 0, 0, shapes = txt), "'shapes' must be points, lines")
+  expect_error(sprites3d(0, 0, 0, shapes = tri, userMatrix = diag(3)), "'userMatrix'")
+  expect_error(sprites3d(0, 0, 0, shapes = tri, pos = 7), "'pos'")
+  expect_error(sprites3d(0, 0, 0, shapes = tri, adj = NA), "'adj'")
+  expect_error(sprites3d(0, 0, 0, shapes = tri, fixedSize = NA), "'fixedSize'")
+  expect_error(sprites3d(0, 0, 0, shapes = tri, radius = -1), "'radius'")
+  expect_error(sprites3d(0, 0, 0, pos = 1), "'pos' is supported for 3D sprites")
+  expect_identical(rgl.scene(), before)
+  # NA centres are dropped, as for squares.
+  id <- sprites3d(c(0, NA), c(0, 0), c(0, 0), shapes = tri)
+  s <- rgl.scene()$shapes
+  expect_identical(s$primitives[s$id == id], 1)
+  expect_identical(s$dropped[s$id == id], 1)
+})
+
+test_that("arrow3d(spriteOrigin = ) draws the arrow as 3D sprites at every origin", {
+  local_device3d()
+  points3d(c(-2, 2), c(-2, 2), c(-2, 2), col = "white")
+  id <- arrow3d(spriteOrigin = rbind(c(-1, 0, 0), c(1, 0, 0)), col = "red", lit = FALSE)
+  ids <- ids3d()
+  expect_identical(ids$type[ids$id == id], "sprites")
+  expect_identical(sum(ids$type != "points"), 1L)
+  img <- snapshot_pixels("arrow3d-sprites")
+  red <- red_mask(img)
+  expect_gt(sum(red), 100)
+  # Two arrows, one on each side of the middle.
+  expect_gt(sum(red[, 1:60]), 20)
+  expect_gt(sum(red[, 69:128]), 20)
+  view3d(theta = 90, phi = 30)
+  expect_equal(sum(red_mask(snapshot_pixels("arrow3d-sprites-turned"))), sum(red),
+               tolerance = 0.1)
+})
+
+test_that("1e3 3D sprites of a sphere mesh render in well under a second per view", {
+  local_device3d(256)
+  set.seed(3)
+  shape <- shade3d(addNormals(subdivision3d(icosahedron3d(), 2)), col = "orange")
+  sprites3d(rnorm(1000), rnorm(1000), rnorm(1000), radius = 0.05, shapes = shape)
+  snapshot_pixels("sprites3d-many")
+  took <- system.time(for (theta in seq(10, 90, by = 20)) {
+    view3d(theta = theta, phi = 20)
+    rgl.snapshot(tempfile(fileext = ".png"))
+  })[["elapsed"]] / 5
+  expect_lt(took, 1)
+})

@@ -1,0 +1,130 @@
+#include "vtk/DrawStateActor.h"
+
+#include <cmath>
+
+#include <vtkHardwareSelector.h>
+#include <vtkInformation.h>
+#include <vtkMapper.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLRenderer.h>
+#include <vtkOpenGLState.h>
+#include <vtk_glew.h>
+
+namespace rglvtk {
+namespace vtk {
+namespace {
+
+GLenum depthFunction(model::DepthTest t) {
+  switch (t) {
+    case model::DepthTest::NeverPass: return GL_NEVER;
+    case model::DepthTest::Less: return GL_LESS;
+    case model::DepthTest::Equal: return GL_EQUAL;
+    case model::DepthTest::LEqual: return GL_LEQUAL;
+    case model::DepthTest::Greater: return GL_GREATER;
+    case model::DepthTest::NotEqual: return GL_NOTEQUAL;
+    case model::DepthTest::GEqual: return GL_GEQUAL;
+    case model::DepthTest::AlwaysPass: return GL_ALWAYS;
+  }
+  return GL_LESS;
+}
+
+GLenum blendFactor(model::BlendFactor f) {
+  using model::BlendFactor;
+  switch (f) {
+    case BlendFactor::Zero: return GL_ZERO;
+    case BlendFactor::One: return GL_ONE;
+    case BlendFactor::SrcColor: return GL_SRC_COLOR;
+    case BlendFactor::OneMinusSrcColor: return GL_ONE_MINUS_SRC_COLOR;
+    case BlendFactor::DstColor: return GL_DST_COLOR;
+    case BlendFactor::OneMinusDstColor: return GL_ONE_MINUS_DST_COLOR;
+    case BlendFactor::SrcAlpha: return GL_SRC_ALPHA;
+    case BlendFactor::OneMinusSrcAlpha: return GL_ONE_MINUS_SRC_ALPHA;
+    case BlendFactor::DstAlpha: return GL_DST_ALPHA;
+    case BlendFactor::OneMinusDstAlpha: return GL_ONE_MINUS_DST_ALPHA;
+    case BlendFactor::ConstantColor: return GL_CONSTANT_COLOR;
+    case BlendFactor::OneMinusConstantColor: return GL_ONE_MINUS_CONSTANT_COLOR;
+    case BlendFactor::ConstantAlpha: return GL_CONSTANT_ALPHA;
+    case BlendFactor::OneMinusConstantAlpha: return GL_ONE_MINUS_CONSTANT_ALPHA;
+    case BlendFactor::SrcAlphaSaturate: return GL_SRC_ALPHA_SATURATE;
+  }
+  return GL_SRC_ALPHA;
+}
+
+// rgl's `units` are steps of the 24-bit depth buffer of its windows; VTK's
+// offscreen framebuffers hold 32-bit depth, whose steps are 2^8 times
+// smaller: the units are scaled to the buffer drawn into, so that
+// polygon_offset moves faces as far as in rgl.
+double depthUnitScale() {
+  GLint bits = 0;
+  glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
+                                        GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &bits);
+  if (glGetError() != GL_NO_ERROR || bits <= 24) {
+    // The default framebuffer names its depth GL_DEPTH; 24 bits or fewer, or
+    // unknown: as drawn.
+    GLint fallback = 0;
+    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_DEPTH,
+                                          GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &fallback);
+    if (glGetError() != GL_NO_ERROR || fallback <= 24) return 1;
+    bits = fallback;
+  }
+  return std::ldexp(1.0, bits - 24);
+}
+
+}  // namespace
+
+vtkStandardNewMacro(DrawStateActor);
+
+void DrawStateActor::Render(vtkRenderer* renderer, vtkMapper* mapper) {
+  auto* gl = vtkOpenGLRenderer::SafeDownCast(renderer);
+  if (gl == nullptr || state_.isDefault()) {
+    Superclass::Render(renderer, mapper);
+    return;
+  }
+  vtkOpenGLState* st = gl->GetState();
+  vtkOpenGLState::ScopedglDepthMask maskSaver(st);
+  vtkOpenGLState::ScopedglDepthFunc funcSaver(st);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendSaver(st);
+  const bool opaque = !IsRenderingTranslucentPolygonalGeometry();
+  // Picking renders ids: it needs every prop's depth as VTK writes it.
+  const bool picking = renderer->GetSelector() != nullptr;
+  bool mask = opaque || picking;
+  vtkInformation* keys = GetPropertyKeys();
+  if (!mask && keys != nullptr && keys->Has(vtkOpenGLActor::GLDepthMaskOverride())) {
+    mask = keys->Get(vtkOpenGLActor::GLDepthMaskOverride()) == 1;
+  }
+  if (!picking) {
+    mask = mask && state_.depthMask;
+    st->vtkglDepthFunc(depthFunction(state_.depthTest));
+    if (!opaque && !state_.defaultBlend()) {
+      // The colour's factors are the material's; alpha keeps VTK's (the
+      // PNGs are written without it).
+      st->vtkglBlendFuncSeparate(blendFactor(state_.blendSource),
+                                 blendFactor(state_.blendDestination), GL_ONE,
+                                 GL_ONE_MINUS_SRC_ALPHA);
+    }
+  }
+  st->vtkglDepthMask(mask ? GL_TRUE : GL_FALSE);
+  // VTK never uses OpenGL's polygon offset itself (its own is done in its
+  // shaders), so it is set and cleared here directly.
+  const bool offset = state_.offsetFactor != 0 || state_.offsetUnits != 0;
+  if (offset) {
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(static_cast<GLfloat>(state_.offsetFactor),
+                    static_cast<GLfloat>(state_.offsetUnits * depthUnitScale()));
+  }
+  mapper->Render(renderer, this);
+  if (offset) {
+    glPolygonOffset(0, 0);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+  }
+}
+
+vtkSmartPointer<vtkActor> makeActor(const model::DrawState& state) {
+  if (state.isDefault()) return vtkSmartPointer<vtkActor>::New();
+  auto actor = vtkSmartPointer<DrawStateActor>::New();
+  actor->setDrawState(state);
+  return actor;
+}
+
+}  // namespace vtk
+}  // namespace rglvtk
