@@ -38,11 +38,14 @@
 #' @section Drawing order:
 #' `depth_test`, `depth_mask`, `blend` and `polygon_offset` are OpenGL's
 #' state around the shape's drawing, as in rgl: the depth comparison with
-#' what is drawn already, whether the shape's depth is stored, how its
+#' what is drawn already, whether the shape's depth is stored (as in rgl
+#' 1.0.1, `depth_mask = FALSE` counts for translucent shapes only: opaque
+#' ones store their depth all the same), how its
 #' translucent colours mix with those behind (only translucent shapes
 #' blend, as in rgl), and how far filled faces are pushed back in depth
 #' (so that lines drawn on a surface, as in [persp3d()]'s first example,
-#' show). Text labels take `depth_test` and `blend` too. rglvtk draws
+#' show; its units are steps of the 32-bit depth buffer, as in rgl's
+#' pictures). Text labels take `depth_test` and `blend` too. rglvtk draws
 #' translucency exactly by depth peeling (see [rgl.quality()]), which
 #' composites with its own operator: a subscene holding a translucent shape
 #' (or a label) with another `blend`, `depth_test` or `depth_mask = FALSE`

@@ -38,8 +38,10 @@ arrow3d(
 \item{thickness}{The extrusion's thickness as a fraction of the barbs'
 span.}
 
-\item{spriteOrigin}{rgl draws the arrow as 3D sprites at these points;
-rglvtk's sprites are squares only, so it must be `NULL`.}
+\item{spriteOrigin}{`NULL`, or points (anything [xyz.coords()] takes):
+the arrow, with `p0` and `p1` relative to them, is drawn as 3D sprites
+at every one ([sprites3d()] with `shapes`), keeping its orientation on
+the screen as the scene turns: a way to point at places in the scene.}
 
 \item{plot}{Draw the arrow (else return its mesh, or its points for
 `"lines"` and `"flat"`).}
@@ -68,5 +70,8 @@ open3d(windowRect = c(0, 0, 256, 256))
 points3d(c(0, 1), c(0, 1), c(0, 1))
 arrow3d(c(0, 0, 0), c(1, 1, 1), col = "red")
 arrow3d(c(1, 0, 0), c(0, 1, 1), type = "lines", col = "blue")
+# Arrows pointing at two places, keeping their look as the scene turns:
+arrow3d(c(0.2, 0.2, 0.2), c(0, 0, 0), spriteOrigin = rbind(c(1, 0, 0), c(0, 1, 0)),
+        type = "rotation", col = "purple")
 close3d()
 }

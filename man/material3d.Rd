@@ -12,10 +12,18 @@ material3d(..., id = NULL)
 `back` (`"filled"`, `"lines"`, `"points"`, `"culled"`, or rglvtk's short
 names), `size` (point size in pixels; rgl's default 3), `lwd` (line
 width in pixels; default 1), `fog`, `texture`, `textype`, `texmipmap`,
-`texminfilter`, `texmagfilter`. rgl's `point_antialias`,
-`line_antialias`, `depth_mask`, `depth_test`, `polygon_offset`,
-`texmode`, `texenvmap`, `margin`, `floating`, `tag` and `blend` are
-accepted and stored, but rglvtk does not draw with them.}
+`texminfilter`, `texmagfilter`; and, as rgl draws them (see Drawing
+order below), `depth_test` (`"never"`, `"less"`, `"equal"`, `"lequal"`,
+`"greater"`, `"notequal"`, `"gequal"`, `"always"`), `depth_mask`,
+`blend` (two of OpenGL's blend factors, `"zero"`, `"one"`,
+`"src_color"`, `"one_minus_src_color"`, `"dst_color"`,
+`"one_minus_dst_color"`, `"src_alpha"`, `"one_minus_src_alpha"`,
+`"dst_alpha"`, `"one_minus_dst_alpha"`, the constant ones and
+`"src_alpha_saturate"`: the factors of the shape's colour and of the
+colour behind it) and `polygon_offset` (`glPolygonOffset()`'s factor and
+units; one number is used for both). rgl's `point_antialias`,
+`line_antialias`, `texmode`, `texenvmap`, `margin`, `floating` and `tag`
+are accepted and stored, but rglvtk does not draw with them.}
 
 \item{id}{Must be `NULL`: rglvtk cannot read the material of an existing
 object yet.}
@@ -43,6 +51,26 @@ With no device open, `material3d()` reads and sets a material kept for
 no device and opens none (as rgl does); [open3d()] starts a new device
 from [r3dDefaults]' material.
 }
+\section{Drawing order}{
+
+`depth_test`, `depth_mask`, `blend` and `polygon_offset` are OpenGL's
+state around the shape's drawing, as in rgl: the depth comparison with
+what is drawn already, whether the shape's depth is stored (as in rgl
+1.0.1, `depth_mask = FALSE` counts for translucent shapes only: opaque
+ones store their depth all the same), how its
+translucent colours mix with those behind (only translucent shapes
+blend, as in rgl), and how far filled faces are pushed back in depth
+(so that lines drawn on a surface, as in [persp3d()]'s first example,
+show; its units are steps of the 32-bit depth buffer, as in rgl's
+pictures). Text labels take `depth_test` and `blend` too. rglvtk draws
+translucency exactly by depth peeling (see [rgl.quality()]), which
+composites with its own operator: a subscene holding a translucent shape
+(or a label) with another `blend`, `depth_test` or `depth_mask = FALSE`
+draws its translucent shapes in stack order instead, one over the other,
+as rgl does (additive blending, `blend = c("src_alpha", "one")`, comes
+out the same in any order).
+}
+
 \examples{
 open3d(windowRect = c(0, 0, 200, 200))
 material3d("color")                   # "#000000" after open3d()

@@ -32,10 +32,34 @@ rglvtk sorts translucency itself, so it is only checked.}
 
 \item{...}{Material arguments, see [material3d()].}
 
-\item{shapes, userMatrix, fixedSize, adj, pos, offset, rotating}{rgl's 3D
-sprites (other shapes drawn as sprites) and their placement are not
-supported: giving `shapes` is an error; the others must keep their
-defaults.}
+\item{shapes}{`NULL` for squares; or ids of shapes in the current
+subscene (as [shade3d()] or [ids3d()] return them) for rgl's 3D sprites:
+the shapes are taken off the scene and drawn at every sprite centre, the
+shapes' origin at the centre, scaled by `radius` (the shapes' coordinates
+times `radius` data units). `shapes` is evaluated with
+`par3d(ignoreExtent = TRUE)`, as in rgl, so drawing the shapes in the call
+leaves the scene's bounds alone. Points, lines, triangles, quads, meshes,
+spheres and surfaces can be sprites; text and other sprites cannot.}
+
+\item{userMatrix}{For 3D sprites: the 4 x 4 transformation of the shapes'
+coordinates; by default `r3dDefaults$userMatrix`. As rgl 1.0.1 does, the
+shapes are transformed by its transpose (for a rotation, the opposite
+turn), so that rgl's pictures and rglvtk's agree.}
+
+\item{fixedSize}{For 3D sprites: `TRUE` draws them at a fixed size on the
+screen (27 pixels per unit of the shapes' coordinates times `radius`, as
+rgl), not shrinking with distance or zoom.}
+
+\item{adj, pos, offset}{For 3D sprites, as [text3d()]'s: `adj` (1 to 3
+numbers, each 0.5 if missing) moves each copy by `(1 - 2 adj) radius`
+along x, y and z (0.5: centred); `pos` (0 to 6, recycled; overrides
+`adj`) puts it centred, below, left of, above, right of, in front of or
+behind its centre, `offset` (a fraction of its size) away.}
+
+\item{rotating}{For 3D sprites: `FALSE` (the default) keeps every copy at
+the orientation `userMatrix` gives it however the scene turns (the
+copies are placed in eye coordinates, at each centre's position); `TRUE`
+turns them with the scene.}
 }
 \value{
 The id of the new shape, invisibly.
@@ -46,11 +70,28 @@ The id of the new shape, invisibly.
 [rgl.sprites()] (`radius` is their side, as in rgl). Both start from the
 persistent material of [material3d()].
 }
+\section{3D sprites}{
+
+Every copy of a shape is drawn in that shape's own material, so 3D
+sprites take their colours from the shapes, not from `...`. rglvtk draws
+all copies of a shape as one mesh, placed again on the CPU when the
+camera moves (1e3 sprites of a mesh of a few hundred vertices: a few
+milliseconds per view). Exports ([writeOBJ()] and the others) leave 3D
+sprites out.
+}
+
 \examples{
 open3d(windowRect = c(0, 0, 256, 256))
 spheres3d(rnorm(10), rnorm(10), rnorm(10), radius = runif(10, 0.1, 0.3),
           color = rainbow(10))
 sprites3d(0, 0, 2, radius = 0.5, color = "grey50", lit = FALSE)
+snapshot3d(tempfile(fileext = ".png"))
+close3d()
+# 3D sprites: a red tetrahedron at each of 10 points, facing the viewer
+# the same way however the scene turns
+open3d(windowRect = c(0, 0, 256, 256))
+sprites3d(rnorm(10), rnorm(10), rnorm(10), radius = 0.5,
+          shapes = shade3d(tetrahedron3d(), col = "red"))
 snapshot3d(tempfile(fileext = ".png"))
 close3d()
 }

@@ -1,7 +1,5 @@
 #include "vtk/DrawStateActor.h"
 
-#include <cmath>
-
 #include <vtkHardwareSelector.h>
 #include <vtkInformation.h>
 #include <vtkMapper.h>
@@ -50,26 +48,6 @@ GLenum blendFactor(model::BlendFactor f) {
   return GL_SRC_ALPHA;
 }
 
-// rgl's `units` are steps of the 24-bit depth buffer of its windows; VTK's
-// offscreen framebuffers hold 32-bit depth, whose steps are 2^8 times
-// smaller: the units are scaled to the buffer drawn into, so that
-// polygon_offset moves faces as far as in rgl.
-double depthUnitScale() {
-  GLint bits = 0;
-  glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
-                                        GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &bits);
-  if (glGetError() != GL_NO_ERROR || bits <= 24) {
-    // The default framebuffer names its depth GL_DEPTH; 24 bits or fewer, or
-    // unknown: as drawn.
-    GLint fallback = 0;
-    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_DEPTH,
-                                          GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &fallback);
-    if (glGetError() != GL_NO_ERROR || fallback <= 24) return 1;
-    bits = fallback;
-  }
-  return std::ldexp(1.0, bits - 24);
-}
-
 }  // namespace
 
 vtkStandardNewMacro(DrawStateActor);
@@ -93,7 +71,9 @@ void DrawStateActor::Render(vtkRenderer* renderer, vtkMapper* mapper) {
     mask = keys->Get(vtkOpenGLActor::GLDepthMaskOverride()) == 1;
   }
   if (!picking) {
-    mask = mask && state_.depthMask;
+    // As rgl 1.0.1 draws: depth_mask = FALSE keeps translucent shapes out of
+    // the depth buffer; opaque ones store their depth all the same.
+    if (!opaque) mask = mask && state_.depthMask;
     st->vtkglDepthFunc(depthFunction(state_.depthTest));
     if (!opaque && !state_.defaultBlend()) {
       // The colour's factors are the material's; alpha keeps VTK's (the
@@ -105,12 +85,15 @@ void DrawStateActor::Render(vtkRenderer* renderer, vtkMapper* mapper) {
   }
   st->vtkglDepthMask(mask ? GL_TRUE : GL_FALSE);
   // VTK never uses OpenGL's polygon offset itself (its own is done in its
-  // shaders), so it is set and cleared here directly.
+  // shaders), so it is set and cleared here directly. The units are the
+  // depth buffer's smallest steps: VTK's offscreen buffers hold 32 bits,
+  // and so does the GL rgl's reference pictures come from (units of -1e7
+  // move a face less there than 1e-3 of the depth range).
   const bool offset = state_.offsetFactor != 0 || state_.offsetUnits != 0;
   if (offset) {
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(static_cast<GLfloat>(state_.offsetFactor),
-                    static_cast<GLfloat>(state_.offsetUnits * depthUnitScale()));
+                    static_cast<GLfloat>(state_.offsetUnits));
   }
   mapper->Render(renderer, this);
   if (offset) {

@@ -19,8 +19,10 @@ namespace vtk {
 // around this actor's draw and restored after it, is exactly what rgl sets
 // for a shape, for every mapper (imposters, text pages) and every pass.
 // vtkOpenGLActor::Render chooses the depth mask itself (on for opaque
-// geometry, off for translucent); this does the same, then applies the
-// material's.
+// geometry, off for translucent); this does the same, and depth_mask = FALSE
+// turns it off for translucent geometry only: rgl 1.0.1 stores the depth of
+// every opaque shape whatever its depth_mask (Material::beginUse), and its
+// pictures are the reference.
 //
 // Blend factors apply to translucent drawing only, as in rgl (which enables
 // blending only for translucent shapes). Depth peeling composites peels with

@@ -35,7 +35,10 @@ render_threed <- function(name) {
   list(png = png_file, error = error)
 }
 
+# RGLVTK_3D_ONLY=a,b runs only those scripts (while working on them).
+only_scripts <- strsplit(Sys.getenv("RGLVTK_3D_ONLY"), ",")[[1]]
 for (name in names(threed_scripts)) {
+  if (length(only_scripts) && !name %in% only_scripts) next
   test_that(sprintf("*3d script %s runs and looks like rgl's picture", name), {
     ref <- file.path(threed_ref_dir, paste0(name, ".png"))
     expect(file.exists(ref), sprintf(

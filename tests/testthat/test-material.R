@@ -165,11 +165,19 @@ test_that("depth_test decides which of two overlapping shapes shows", {
   expect_identical(material3d("depth_test"), "lequal")
 })
 
-test_that("depth_mask = FALSE shapes leave the depth buffer as it was", {
+test_that("depth_mask = FALSE: as in rgl 1.0.1, opaque shapes store their depth all the same", {
   local_flat_view()
   square(0.5, col = "blue", depth_mask = FALSE)
   square(-0.5, col = "red")
-  expect_equal(snapshot_pixels("depth-mask")[32, 32, ], c(255, 0, 0))
+  expect_equal(snapshot_pixels("depth-mask-opaque")[32, 32, ], c(0, 0, 255))
+  # A translucent one leaves the depth alone: what is drawn after it behind it shows.
+  clear3d()
+  points3d(c(-1, 1), c(-1, 1), c(-1, 1), col = "black")
+  square(0.5, col = "blue", alpha = 0.5, depth_mask = FALSE)
+  square(-0.5, col = "red")
+  expect_false(rgl.scene()$pipeline$depth.peeling)
+  expect_equal(snapshot_pixels("depth-mask-translucent")[32, 32, ], c(128, 0, 128),
+               tolerance = 0.05)
 })
 
 test_that("blend sets the two factors translucent colours are mixed with", {
@@ -198,12 +206,13 @@ test_that("blend sets the two factors translucent colours are mixed with", {
 
 test_that("polygon_offset pushes filled faces back so lines on them show", {
   local_flat_view()
-  # A far quad pulled in front of a nearer one by a large negative offset.
+  # A far quad pulled in front of a nearer one by a large negative offset (units are
+  # steps of the 32-bit depth buffer: 1e9 of them a quarter of its range).
   square(0, col = "blue")
   square(-0.02, col = "red")
   expect_equal(snapshot_pixels("offset-none")[32, 32, ], c(0, 0, 255))
   pop3d()
-  square(-0.02, col = "red", polygon_offset = c(0, -1e6))
+  square(-0.02, col = "red", polygon_offset = c(0, -1e9))
   expect_equal(snapshot_pixels("offset-pulled")[32, 32, ], c(255, 0, 0))
   # One number is factor and units.
   material3d(polygon_offset = 1)
