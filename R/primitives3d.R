@@ -111,18 +111,21 @@ add_primitive3d <- function(kind, x, y, z, ..., width = "size") {
 #'   coordinates; by default `r3dDefaults$userMatrix`. As rgl 1.0.1 does, the
 #'   shapes are transformed by its transpose (for a rotation, the opposite
 #'   turn), so that rgl's pictures and rglvtk's agree.
-#' @param fixedSize For 3D sprites: `TRUE` draws them at a fixed size on the
+#' @param fixedSize For 3D sprites only (squares must keep `FALSE`): `TRUE`
+#'   draws them at a fixed size on the
 #'   screen (27 pixels per unit of the shapes' coordinates times `radius`, as
 #'   rgl), not shrinking with distance or zoom.
-#' @param rotating For 3D sprites: `FALSE` (the default) keeps every copy at
+#' @param rotating `TRUE` turns the squares (in the data's x-y plane) or the
+#'   copies with the scene. For 3D sprites: `FALSE` (the default) keeps every copy at
 #'   the orientation `userMatrix` gives it however the scene turns (the
 #'   copies are placed in eye coordinates, at each centre's position); `TRUE`
 #'   turns them with the scene.
-#' @param adj,pos,offset For 3D sprites, as [text3d()]'s: `adj` (1 to 3
-#'   numbers, each 0.5 if missing) moves each copy by `(1 - 2 adj) radius`
-#'   along x, y and z (0.5: centred); `pos` (0 to 6, recycled; overrides
-#'   `adj`) puts it centred, below, left of, above, right of, in front of or
-#'   behind its centre, `offset` (a fraction of its size) away.
+#' @param adj,pos,offset As [text3d()]'s: `adj` (1 to 3 numbers, each 0.5
+#'   if missing) moves each square or copy along the screen's x, y and z by
+#'   `(1 - 2 adj)` halves of its size (0.5: centred, 0: to the right of the
+#'   point, 1: to the left); `pos` (0 to 6, recycled; overrides `adj`) puts it
+#'   centred, below, left of, above, right of, in front of or behind its
+#'   point, `offset` (a fraction of its size) away.
 #' @section 3D sprites:
 #' Every copy of a shape is drawn in that shape's own material, so 3D
 #' sprites take their colours from the shapes, not from `...`. rglvtk draws
@@ -190,16 +193,14 @@ sprites3d <- function(x, y = NULL, z = NULL, radius = 1, shapes = NULL, userMatr
     old <- par3d(ignoreExtent = TRUE)
     shapes <- tryCatch(shapes, finally = par3d(old))
   }
+  adj <- as.double(c(adj, 0.5, 0.5, 0.5)[1:3])
+  pos <- as.integer(if (is.null(pos)) integer() else pos)
   if (is.null(shapes)) {
-    for (arg in c("fixedSize", "rotating")) {
-      if (get(arg)) stop_arg(arg, "is supported for 3D sprites (with 'shapes') only")
-    }
-    if (!is.null(pos)) stop_arg("pos", "is supported for 3D sprites (with 'shapes') only")
-    if (!all(adj == 0.5)) stop_arg("adj", "is supported for 3D sprites (with 'shapes') only")
+    if (fixedSize) stop_arg("fixedSize", "is supported for 3D sprites (with 'shapes') only")
     xyz <- check_xyz(x, y, z, recycle = TRUE)
     radius <- check_radius(radius)
     return(invisible(vtk_call(rglvtk_sprites_add, xyz$x, xyz$y, xyz$z, radius, material$color,
-                              material$alpha, material)))
+                              material$alpha, material, adj, pos, offset, rotating)))
   }
   if (!is.numeric(shapes) || !length(shapes) || anyNA(shapes) || any(shapes != round(shapes))) {
     stop_arg("shapes", "must be ids of shapes in the scene (as shade3d() or ids3d() return them)")
@@ -210,8 +211,7 @@ sprites3d <- function(x, y = NULL, z = NULL, radius = 1, shapes = NULL, userMatr
   # columns: it turns the shapes by the transpose of `userMatrix` (the inverse
   # of a rotation). Its pictures are the reference, so the same is done here.
   invisible(vtk_call(rglvtk_shape_sprites_add, xyz$x, xyz$y, xyz$z, radius, as.integer(shapes),
-                     t(userMatrix), fixedSize, rotating, as.double(c(adj, 0.5, 0.5, 0.5)[1:3]),
-                     as.integer(if (is.null(pos)) integer() else pos), offset, material))
+                     t(userMatrix), fixedSize, rotating, adj, pos, offset, material))
 }
 
 #' Text, the rgl 1.x way

@@ -46,17 +46,20 @@ coordinates; by default `r3dDefaults$userMatrix`. As rgl 1.0.1 does, the
 shapes are transformed by its transpose (for a rotation, the opposite
 turn), so that rgl's pictures and rglvtk's agree.}
 
-\item{fixedSize}{For 3D sprites: `TRUE` draws them at a fixed size on the
+\item{fixedSize}{For 3D sprites only (squares must keep `FALSE`): `TRUE`
+draws them at a fixed size on the
 screen (27 pixels per unit of the shapes' coordinates times `radius`, as
 rgl), not shrinking with distance or zoom.}
 
-\item{adj, pos, offset}{For 3D sprites, as [text3d()]'s: `adj` (1 to 3
-numbers, each 0.5 if missing) moves each copy by `(1 - 2 adj) radius`
-along x, y and z (0.5: centred); `pos` (0 to 6, recycled; overrides
-`adj`) puts it centred, below, left of, above, right of, in front of or
-behind its centre, `offset` (a fraction of its size) away.}
+\item{adj, pos, offset}{As [text3d()]'s: `adj` (1 to 3 numbers, each 0.5
+if missing) moves each square or copy along the screen's x, y and z by
+`(1 - 2 adj)` halves of its size (0.5: centred, 0: to the right of the
+point, 1: to the left); `pos` (0 to 6, recycled; overrides `adj`) puts it
+centred, below, left of, above, right of, in front of or behind its
+point, `offset` (a fraction of its size) away.}
 
-\item{rotating}{For 3D sprites: `FALSE` (the default) keeps every copy at
+\item{rotating}{`TRUE` turns the squares (in the data's x-y plane) or the
+copies with the scene. For 3D sprites: `FALSE` (the default) keeps every copy at
 the orientation `userMatrix` gives it however the scene turns (the
 copies are placed in eye coordinates, at each centre's position); `TRUE`
 turns them with the scene.}

@@ -215,8 +215,8 @@ BEGIN_RCPP
 END_RCPP
 }
 // rglvtk_sprites_add
-int rglvtk_sprites_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z, Rcpp::NumericVector radius, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material);
-RcppExport SEXP _rglvtk_rglvtk_sprites_add(SEXP xSEXP, SEXP ySEXP, SEXP zSEXP, SEXP radiusSEXP, SEXP rgbSEXP, SEXP alphaSEXP, SEXP materialSEXP) {
+int rglvtk_sprites_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z, Rcpp::NumericVector radius, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material, Rcpp::NumericVector adj, Rcpp::IntegerVector pos, double offset, bool rotating);
+RcppExport SEXP _rglvtk_rglvtk_sprites_add(SEXP xSEXP, SEXP ySEXP, SEXP zSEXP, SEXP radiusSEXP, SEXP rgbSEXP, SEXP alphaSEXP, SEXP materialSEXP, SEXP adjSEXP, SEXP posSEXP, SEXP offsetSEXP, SEXP rotatingSEXP) {
 BEGIN_RCPP
     Rcpp::RObject rcpp_result_gen;
     Rcpp::traits::input_parameter< Rcpp::NumericVector >::type x(xSEXP);
@@ -226,7 +226,11 @@ BEGIN_RCPP
     Rcpp::traits::input_parameter< Rcpp::NumericMatrix >::type rgb(rgbSEXP);
     Rcpp::traits::input_parameter< Rcpp::NumericVector >::type alpha(alphaSEXP);
     Rcpp::traits::input_parameter< Rcpp::List >::type material(materialSEXP);
-    rcpp_result_gen = Rcpp::wrap(rglvtk_sprites_add(x, y, z, radius, rgb, alpha, material));
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type adj(adjSEXP);
+    Rcpp::traits::input_parameter< Rcpp::IntegerVector >::type pos(posSEXP);
+    Rcpp::traits::input_parameter< double >::type offset(offsetSEXP);
+    Rcpp::traits::input_parameter< bool >::type rotating(rotatingSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_sprites_add(x, y, z, radius, rgb, alpha, material, adj, pos, offset, rotating));
     return rcpp_result_gen;
 END_RCPP
 }
@@ -990,7 +994,7 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_snapshot", (DL_FUNC) &_rglvtk_rglvtk_snapshot, 2},
     {"_rglvtk_rglvtk_shape_add", (DL_FUNC) &_rglvtk_rglvtk_shape_add, 7},
     {"_rglvtk_rglvtk_spheres_add", (DL_FUNC) &_rglvtk_rglvtk_spheres_add, 7},
-    {"_rglvtk_rglvtk_sprites_add", (DL_FUNC) &_rglvtk_rglvtk_sprites_add, 7},
+    {"_rglvtk_rglvtk_sprites_add", (DL_FUNC) &_rglvtk_rglvtk_sprites_add, 11},
     {"_rglvtk_rglvtk_shape_sprites_add", (DL_FUNC) &_rglvtk_rglvtk_shape_sprites_add, 12},
     {"_rglvtk_rglvtk_abclines_add", (DL_FUNC) &_rglvtk_rglvtk_abclines_add, 9},
     {"_rglvtk_rglvtk_planes_add", (DL_FUNC) &_rglvtk_rglvtk_planes_add, 7},

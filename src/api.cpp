@@ -460,12 +460,30 @@ int rglvtk_spheres_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::Numer
   return addCentredShape<rglvtk::model::SphereSet>(x, y, z, radius, rgb, alpha, material);
 }
 
+// Squares facing the viewer; `adj` (3 numbers), `pos` (empty: adj), `offset`
+// and `rotating` place them as rgl 1.x's sprites3d() does.
 // [[Rcpp::export(rng = false)]]
 int rglvtk_sprites_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z,
                        Rcpp::NumericVector radius, Rcpp::NumericMatrix rgb,
-                       Rcpp::NumericVector alpha, Rcpp::List material) {
+                       Rcpp::NumericVector alpha, Rcpp::List material, Rcpp::NumericVector adj,
+                       Rcpp::IntegerVector pos, double offset, bool rotating) {
   PendingEvents drain;
-  return addCentredShape<rglvtk::model::SpriteSet>(x, y, z, radius, rgb, alpha, material);
+  requireSameLength({x.size(), y.size(), z.size()}, "'x', 'y' and 'z'");
+  if (adj.size() != 3) throw std::invalid_argument("'adj' must be 3 numbers");
+  rglvtk::model::SpriteSet::Placement placement;
+  placement.adj = {adj[0], adj[1], adj[2]};
+  placement.pos.assign(pos.begin(), pos.end());
+  placement.offset = offset;
+  placement.rotating = rotating;
+  const rglvtk::model::Material m = toMaterial(material);
+  return sayingOutOfMemory("the shape", [&] {
+    auto texture = textureOf(m);  // before the device: a bad file changes nothing
+    return addShape(std::make_shared<const rglvtk::model::SpriteSet>(
+        rglvtk::model::SpriteSet::fromCoordinates(
+            x.begin(), y.begin(), z.begin(), static_cast<std::size_t>(x.size()),
+            std::vector<double>(radius.begin(), radius.end()), toColorSpec(rgb, alpha), m,
+            texture, placement)));
+  });
 }
 
 // rgl's 3D sprites: the shapes `ids` of the current subscene leave the

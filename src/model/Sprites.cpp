@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 #include <utility>
 
 
@@ -12,11 +13,40 @@ namespace model {
 SpriteSet SpriteSet::fromCoordinates(const double* x, const double* y, const double* z,
                                      std::size_t n, const std::vector<double>& radius,
                                      const ColorSpec& colors, const Material& material,
-                                     std::shared_ptr<const Image> texture) {
-  // The bounds: a sphere of half the square's diagonal holds it however it turns.
+                                     std::shared_ptr<const Image> texture,
+                                     const Placement& placement) {
+  for (int p : placement.pos) {
+    if (p < 0 || p > 6) throw std::invalid_argument("'pos' must be integers from 0 to 6");
+  }
+  // The bounds: a sphere of half the square's diagonal holds it however it
+  // turns (rgl's, whatever adj says).
   SpriteSet s;
   s.fill(ShapeKind::Sprites, x, y, z, n, radius, colors, material, std::move(texture),
          0.5 * std::sqrt(2.0));
+  s.rotating_ = placement.rotating;
+  const Vec3& a = placement.adj;
+  const bool centred = placement.pos.empty() && a[0] == 0.5 && a[1] == 0.5 && a[2] == 0.5;
+  if (centred || radius.empty()) return s;
+  s.shifts_.reserve(3 * s.sizes_.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    // The sprites fill() kept, by the same test.
+    const double r = radius[i % radius.size()];
+    if (!drawable(x[i]) || !drawable(y[i]) || !drawable(z[i]) || !drawable(r) || r < 0) continue;
+    Vec3 adj = a;
+    if (!placement.pos.empty()) {
+      // text3d's positions: below, left, above, right, in front, behind.
+      const int p = placement.pos[i % placement.pos.size()];
+      const double o = placement.offset;
+      adj = {0.5, 0.5, 0.5};
+      if (p == 2) adj[0] = 1 + o;
+      if (p == 4) adj[0] = -o;
+      if (p == 1) adj[1] = 1 + o;
+      if (p == 3) adj[1] = -o;
+      if (p == 5) adj[2] = -o;
+      if (p == 6) adj[2] = 1 + o;
+    }
+    for (double v : adj) s.shifts_.push_back(1 - 2 * v);
+  }
   return s;
 }
 
@@ -24,9 +54,11 @@ std::shared_ptr<const DrawnGeometry> SpriteSet::drawn(const DrawContext& context
   const std::size_t n = sizes_.size();
   const std::shared_ptr<DrawnGeometry> g = newQuads();
   g->positions.resize(12 * n);
-  corners(context.right, context.up, g->positions.data());
+  const Vec3 right = rotating_ ? Vec3{1, 0, 0} : context.right;
+  const Vec3 up = rotating_ ? Vec3{0, 1, 0} : context.up;
+  corners(right, up, g->positions.data());
   if (material_.lit) {
-    const Vec3 towardsViewer = cross(context.right, context.up);
+    const Vec3 towardsViewer = cross(right, up);
     g->normals.reserve(12 * n);
     for (std::size_t v = 0; v < 4 * n; ++v) {
       for (double c : towardsViewer) g->normals.push_back(static_cast<float>(c));

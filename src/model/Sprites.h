@@ -9,6 +9,20 @@
 namespace rglvtk {
 namespace model {
 
+// rgl 1.x's placement of the squares (sprites3d()'s adj, pos, offset and
+// rotating): each square moves by (1 - 2 adj) halves of its side along the
+// screen's right, up and towards the viewer (adj = 0.5: centred), or as
+// text3d()'s pos puts it (0 to 6, recycled over the user's data, `offset`
+// fractions of the side away); rotating squares lie in the data's x-y plane
+// and turn with the scene instead of facing the viewer.
+struct SpritePlacement {
+  Vec3 adj{0.5, 0.5, 0.5};
+  std::vector<int> pos;
+  double offset = 0.25;
+  bool rotating = false;
+};
+
+
 // Classic RGL's sprites: squares parallel to the screen, centred at their
 // points, of side `radius` in data units (RGL's "radius" is the square's side:
 // radius 1 draws the 1 by 1 squares its help describes), so they shrink with
@@ -17,10 +31,16 @@ namespace model {
 // bounds hold each square however it turns: a sphere of half its diagonal.
 class SpriteSet : public CentredSet {
  public:
+  using Placement = SpritePlacement;
+
   static SpriteSet fromCoordinates(const double* x, const double* y, const double* z,
                                    std::size_t n, const std::vector<double>& radius,
                                    const ColorSpec& colors, const Material& material,
-                                   std::shared_ptr<const Image> texture);
+                                   std::shared_ptr<const Image> texture,
+                                   const Placement& placement = Placement());
+
+  // Rotating squares keep the data's axes: right (1, 0, 0), up (0, 1, 0).
+  bool rotating() const { return rotating_; }
 
   std::size_t vertexCount() const override { return 4 * sizes_.size(); }
   std::size_t primitiveCount() const override { return sizes_.size(); }
@@ -49,6 +69,12 @@ class SpriteSet : public CentredSet {
   // translucent sprites, since they all lie parallel to the screen. Ties keep
   // the data's order.
   std::vector<std::uint32_t> farToNear(const Vec3& towardsEye) const;
+
+ private:
+  // Per sprite the shift (1 - 2 adj), 3 values each; empty when all are
+  // centred.
+  std::vector<double> shifts_;
+  bool rotating_ = false;
 };
 
 // The screen axes of a camera looking along -towardsEye with view-up `up`:
@@ -61,13 +87,18 @@ void SpriteSet::corners(const Vec3& right, const Vec3& up, T* out,
                         const std::uint32_t* order) const {
   static const double kSigns[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
   const std::size_t n = sizes_.size();
+  const Vec3 back = cross(right, up);
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = order != nullptr ? order[k] : k;
-    const double* c = &centres_[3 * i];
     const double h = 0.5 * sizes_[i];
+    Vec3 c{centres_[3 * i], centres_[3 * i + 1], centres_[3 * i + 2]};
+    if (!shifts_.empty()) {
+      const double* d = &shifts_[3 * i];
+      for (int a = 0; a < 3; ++a) c[a] += h * (d[0] * right[a] + d[1] * up[a] + d[2] * back[a]);
+    }
     for (const auto& s : kSigns) {
-      for (int k = 0; k < 3; ++k) {
-        *out++ = static_cast<T>(c[k] + h * (s[0] * right[k] + s[1] * up[k]));
+      for (int a = 0; a < 3; ++a) {
+        *out++ = static_cast<T>(c[a] + h * (s[0] * right[a] + s[1] * up[a]));
       }
     }
   }

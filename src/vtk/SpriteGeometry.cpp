@@ -23,6 +23,7 @@ struct SpriteView {
   vtkSmartPointer<vtkUnsignedCharArray> colors;  // null when uniform
   vtkSmartPointer<vtkPolyData> data;
   model::Vec3 right{0, 0, 0}, up{0, 0, 0};
+  model::Vec3 towards{0, 0, 1};  // the view rotating sprites were last ordered for
   bool valid = false;
   // Back to front (translucent sprites drawn without depth peeling): the
   // sprite in each slot, for the current view.
@@ -37,6 +38,14 @@ struct SpriteView {
   }
 
   void update(const model::Vec3& towardsEye, const model::Vec3& viewUp) {
+    if (sprites->rotating()) {
+      // In the data's x-y plane: only their order follows the view.
+      if (ordered && towardsEye != towards) {
+        towards = towardsEye;
+        place();
+      }
+      return;
+    }
     model::Vec3 r, u;
     if (!model::screenAxes(towardsEye, viewUp, r, u)) return;
     if (valid && r == right && u == up) return;  // the camera moved, but did not turn
@@ -51,7 +60,7 @@ struct SpriteView {
     // data's order returns.
     const bool recolor = ordered || !order.empty() || !colorsWritten;
     if (ordered) {
-      order = sprites->farToNear(model::cross(right, up));
+      order = sprites->farToNear(sprites->rotating() ? towards : model::cross(right, up));
     } else {
       order.clear();
     }
@@ -104,8 +113,8 @@ ShapeDrawing spriteDrawing(const model::SpriteSet& s, const model::DrawContext& 
   view->normals = vtkFloatArray::SafeDownCast(data->GetPointData()->GetNormals());
   view->colors = vtkUnsignedCharArray::SafeDownCast(data->GetPointData()->GetScalars());
   // As drawn: the context's view, colours in the data's order.
-  view->right = context.right;
-  view->up = context.up;
+  view->right = s.rotating() ? model::Vec3{1, 0, 0} : context.right;
+  view->up = s.rotating() ? model::Vec3{0, 1, 0} : context.up;
   view->valid = true;
   view->colorsWritten = true;
   d.viewUpdate = [view](const model::Vec3& towardsEye, const model::Vec3& up) {

@@ -322,7 +322,8 @@ test_that("bad 3D sprite arguments are errors naming them, the scene unchanged",
   expect_error(sprites3d(0, 0, 0, shapes = tri, adj = NA), "'adj'")
   expect_error(sprites3d(0, 0, 0, shapes = tri, fixedSize = NA), "'fixedSize'")
   expect_error(sprites3d(0, 0, 0, shapes = tri, radius = -1), "'radius'")
-  expect_error(sprites3d(0, 0, 0, pos = 1), "'pos' is supported for 3D sprites")
+  expect_error(sprites3d(0, 0, 0, fixedSize = TRUE), "'fixedSize' is supported for 3D sprites")
+  expect_error(sprites3d(0, 0, 0, pos = 0.5), "'pos'")
   expect_identical(rgl.scene(), before)
   # NA centres are dropped, as for squares.
   id <- sprites3d(c(0, NA), c(0, 0), c(0, 0), shapes = tri)
@@ -360,4 +361,33 @@ test_that("1e3 3D sprites of a sphere mesh render in well under a second per vie
     rgl.snapshot(tempfile(fileext = ".png"))
   })[["elapsed"]] / 5
   expect_lt(took, 1)
+})
+
+test_that("squares take adj, pos and rotating as rgl's sprites3d() does", {
+  local_device3d()
+  view3d(0, 0, fov = 0)
+  where <- function(...) {
+    clear3d()
+    points3d(c(-3, 3), c(-3, 3), c(-3, 3), col = "white")
+    sprites3d(0, 0, 0, radius = 1, col = "red", lit = FALSE, ...)
+    m <- which(red_mask(snapshot_pixels("square-placed")), arr.ind = TRUE)
+    c(x = mean(m[, "col"]), y = mean(m[, "row"]), n = nrow(m))
+  }
+  mid <- where()
+  side <- sqrt(mid[["n"]])
+  # adj = 0: the square to the right of the point (its left edge on it).
+  right <- where(adj = 0)
+  expect_equal(right[["x"]] - mid[["x"]], side / 2, tolerance = 0.1)
+  expect_equal(right[["y"]], mid[["y"]], tolerance = 0.01)
+  # pos = 1: below, offset 0.25 of the side further.
+  below <- where(pos = 1)
+  expect_equal(below[["y"]] - mid[["y"]], 0.75 * side, tolerance = 0.1)
+  above <- where(pos = 3, offset = 0)
+  expect_equal(above[["y"]] - mid[["y"]], -side / 2, tolerance = 0.1)
+  # rotating: the square lies in the x-y plane, seen edge-on from the side.
+  view3d(90, 0, fov = 0)
+  facing <- where()
+  flat <- where(rotating = TRUE)
+  expect_equal(facing[["n"]], mid[["n"]], tolerance = 0.05)
+  expect_lt(flat[["n"]], 0.2 * mid[["n"]])
 })
