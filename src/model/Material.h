@@ -2,6 +2,7 @@
 #include <string>
 
 #include "model/Color.h"
+#include "model/DrawState.h"
 
 namespace rglvtk {
 namespace model {
@@ -48,6 +49,8 @@ struct Material {
   // name the user finds the object by; nothing draws with it. Kept apart
   // from the drawing fields so that merges with them stay easy.
   std::string tag;
+  // --- rgl's depth_test, depth_mask, blend, polygon_offset (helper "sprites")
+  DrawState drawState;
 };
 
 }  // namespace model
