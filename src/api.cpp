@@ -179,7 +179,9 @@ Rcpp::List pipelineToR(const rglvtk::device::Device::PipelineInfo& p) {
       Rcpp::Named("with.normals") = n(p.shapesWithNormals),
       Rcpp::Named("with.texture.coordinates") = n(p.shapesWithTextureCoordinates),
       Rcpp::Named("view.dependent") = n(p.viewDependentShapes),
-      Rcpp::Named("sphere.imposters") = n(p.sphereImposters));
+      Rcpp::Named("sphere.imposters") = n(p.sphereImposters),
+      Rcpp::Named("direct.shapes") = n(p.directShapes),
+      Rcpp::Named("buffer.bytes") = n(p.bufferBytes));
   // One flat list: passes first, then what the shapes carry.
   for (R_xlen_t i = 0; i < shapes.size(); ++i) {
     passes.push_back(shapes[i], Rcpp::as<std::string>(Rcpp::CharacterVector(shapes.names())[i]));

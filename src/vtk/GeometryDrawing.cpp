@@ -77,13 +77,8 @@ vtkSmartPointer<vtkCellArray> makeCells(std::size_t vertices, std::size_t per) {
   return fixedSizeCells<vtkTypeInt64Array>(vertices, per);
 }
 
-ShapeDrawing geometryDrawing(std::shared_ptr<const DrawnGeometry> geometry, bool owned) {
-  const DrawnGeometry& g = *geometry;
+void addCells(vtkPolyData* data, const DrawnGeometry& g) {
   const std::size_t per = g.verticesPer();
-  auto data = vtkSmartPointer<vtkPolyData>::New();
-  // Double precision straight from the model; VTK's VBO shift/scale keeps
-  // far-from-origin data exact.
-  data->SetPoints(wrapPoints(g.positions));
   vtkSmartPointer<vtkCellArray> cells =
       g.indexed ? indexedCells(g.indices, per) : makeCells(g.vertexCount(), per);
   switch (g.primitive) {
@@ -91,6 +86,15 @@ ShapeDrawing geometryDrawing(std::shared_ptr<const DrawnGeometry> geometry, bool
     case DrawnGeometry::Primitive::Segments: data->SetLines(cells); break;
     default: data->SetPolys(cells); break;
   }
+}
+
+ShapeDrawing geometryDrawing(std::shared_ptr<const DrawnGeometry> geometry, bool owned) {
+  const DrawnGeometry& g = *geometry;
+  const std::size_t per = g.verticesPer();
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  // Double precision straight from the model; VTK's VBO shift/scale keeps
+  // far-from-origin data exact.
+  data->SetPoints(wrapPoints(g.positions));
 
   ShapeDrawing d;
   d.faces = g.faces();
@@ -112,11 +116,13 @@ ShapeDrawing geometryDrawing(std::shared_ptr<const DrawnGeometry> geometry, bool
   }
   if (!g.tcoords.empty()) data->GetPointData()->SetTCoords(wrapFloats(g.tcoords, 2, "tcoords"));
   if (owned) {
+    addCells(data, g);
     // VTK's own copies of the arrays that wrapped the model's memory.
     auto copy = vtkSmartPointer<vtkPolyData>::New();
     copy->DeepCopy(data);
     data = copy;
   }
+  d.cellsDeferred = !owned;
   d.texture = makeTexture(g.texture, g.material);
   d.data = data;
   if (!owned) d.geometry = std::move(geometry);

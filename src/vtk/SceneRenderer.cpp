@@ -103,6 +103,8 @@ SceneRenderer::Pipeline SceneRenderer::pipeline() const {
     all.shapesWithTextureCoordinates += p.shapesWithTextureCoordinates;
     all.viewDependentShapes += p.viewDependentShapes;
     all.sphereImposters += p.sphereImposters;
+    all.directShapes += p.directShapes;
+    all.bufferBytes += p.bufferBytes;
   }
   return all;
 }

@@ -24,6 +24,8 @@
 #include <vtkUniforms.h>
 
 #include "model/Lighting.h"
+#include "vtk/DirectMapper.h"
+#include "vtk/GeometryDrawing.h"
 #include "vtk/ShadingCode.h"
 
 // VTK's polygon fragment-shader template (vtkPolyDataFS.glsl, exported by
@@ -77,6 +79,8 @@ struct SideActor {
   bool flipNormals = false;
   std::vector<vtkIdType> visibleIds;
   bool visibleValid = false;
+  // Drawn by vtk/DirectMapper (null: VTK's own mapper).
+  vtkSmartPointer<DirectMapper> direct;
 };
 
 void applyMaterial(vtkProperty* p, const model::Material& m, const ShapeDrawing& d,
@@ -209,9 +213,23 @@ ShapeActors::ShapeActors(std::shared_ptr<const model::Shape> shape, ShapeDrawing
     if (m.back != FaceStyle::Cull) sides.push_back({m.back, true, false});
   }
 
+  // Which sides fill their buffers from the model directly; the others
+  // need the cells on the data.
+  auto cullsOnCpu = [](const Side& side) {
+    return (side.cullFront || side.cullBack) && side.style != FaceStyle::Fill;
+  };
+  const bool directOk = d.cellsDeferred && d.geometry && !d.makeMapper && !d.cellScalars &&
+                        DirectMapper::canDraw(*d.geometry);
+  bool needCells = !directOk;
+  for (const Side& side : sides) needCells = needCells || cullsOnCpu(side);
+  if (d.cellsDeferred && needCells) {
+    addCells(d.data, *d.geometry);
+    impl_->drawing.cellsDeferred = false;
+  }
+
   for (const Side& side : sides) {
     SideActor sa;
-    sa.cullOnCpu = (side.cullFront || side.cullBack) && side.style != FaceStyle::Fill;
+    sa.cullOnCpu = cullsOnCpu(side);
     sa.wantFront = side.cullBack;
     vtkPolyData* input = d.data;
     if (sa.cullOnCpu) {
@@ -233,8 +251,14 @@ ShapeActors::ShapeActors(std::shared_ptr<const model::Shape> shape, ShapeDrawing
       }
       input = sa.visible;
     }
-    vtkSmartPointer<vtkOpenGLPolyDataMapper> mapper =
-        d.makeMapper ? d.makeMapper(input) : vtkSmartPointer<vtkOpenGLPolyDataMapper>::New();
+    vtkSmartPointer<vtkOpenGLPolyDataMapper> mapper;
+    if (directOk && !sa.cullOnCpu) {
+      sa.direct = vtkSmartPointer<DirectMapper>::New();
+      sa.direct->setGeometry(d.geometry);
+      mapper = sa.direct;
+    } else {
+      mapper = d.makeMapper ? d.makeMapper(input) : vtkSmartPointer<vtkOpenGLPolyDataMapper>::New();
+    }
     mapper->SetInputData(input);
     mapper->SetColorModeToDirectScalars();
     mapper->SetScalarVisibility(d.scalars);
@@ -282,6 +306,22 @@ std::size_t ShapeActors::actorCount() const {
   return impl_->sides.size() + impl_->drawing.props.size();
 }
 
+bool ShapeActors::direct() const {
+  if (impl_->sides.empty()) return false;
+  for (const auto& side : impl_->sides) {
+    if (!side.direct) return false;
+  }
+  return true;
+}
+
+std::size_t ShapeActors::bufferBytes() const {
+  std::size_t n = 0;
+  for (const auto& side : impl_->sides) {
+    if (side.direct) n += side.direct->bufferBytes();
+  }
+  return n;
+}
+
 bool ShapeActors::translucent() const { return impl_->shape->translucent(); }
 
 model::ShapeKind ShapeActors::kind() const { return impl_->shape->kind(); }
@@ -302,6 +342,13 @@ void ShapeActors::setOrdered(bool ordered) {
     s.ordered = ordered;
     return;
   }
+  if (DirectMapper* direct = s.sides[0].direct) {
+    // The triangles go to the mapper's index buffer before each render.
+    if (!ordered) direct->clearTriangles();
+    s.orderValid = false;
+    s.ordered = ordered;
+    return;
+  }
   vtkPolyData* data = s.drawing.data;
   if (ordered) {
     s.quads = data->GetPolys();
@@ -319,12 +366,19 @@ void ShapeActors::Impl::updateOrder(const model::Vec3& eye, const model::Vec3& t
       orthographic == orderedOrtho) {
     return;
   }
-  vtkNew<vtkTypeInt32Array> connectivity;
-  connectivity->SetNumberOfValues(static_cast<vtkIdType>(3 * drawing.farToNearTriangles));
-  drawing.farToNear(eye, towardsEye, orthographic, connectivity->GetPointer(0));
-  vtkNew<vtkCellArray> cells;
-  cells->SetData(3, connectivity);
-  drawing.data->SetPolys(cells);
+  if (DirectMapper* direct = sides[0].direct) {
+    std::vector<std::uint32_t> triangles(3 * drawing.farToNearTriangles);
+    drawing.farToNear(eye, towardsEye, orthographic,
+                      reinterpret_cast<std::int32_t*>(triangles.data()));
+    direct->setTriangles(std::move(triangles));
+  } else {
+    vtkNew<vtkTypeInt32Array> connectivity;
+    connectivity->SetNumberOfValues(static_cast<vtkIdType>(3 * drawing.farToNearTriangles));
+    drawing.farToNear(eye, towardsEye, orthographic, connectivity->GetPointer(0));
+    vtkNew<vtkCellArray> cells;
+    cells->SetData(3, connectivity);
+    drawing.data->SetPolys(cells);
+  }
   orderValid = true;
   orderedEye = eye;
   orderedTowards = towardsEye;

@@ -60,6 +60,9 @@ struct ShapeDrawing {
   std::function<void(double scale)> scaleProps;
   // The model geometry whose arrays `data` reads: kept alive with it.
   std::shared_ptr<const model::DrawnGeometry> geometry;
+  // `data` has no cells yet: actors drawn by vtk/DirectMapper read the
+  // geometry instead, the others get them (addCells()) when made.
+  bool cellsDeferred = false;
 };
 
 // The VTK actors that draw one model::Shape. VTK reads the shape's arrays in
@@ -109,6 +112,10 @@ class ShapeActors {
   void setClippingPlanes(vtkPlaneCollection* planes);
 
   std::size_t actorCount() const;
+  // Whether every actor of the shape fills its GL buffers from the model
+  // (vtk/DirectMapper), and the bytes of those buffers.
+  bool direct() const;
+  std::size_t bufferBytes() const;
 
   bool translucent() const;
   model::ShapeKind kind() const;

@@ -625,6 +625,8 @@ SubsceneRenderer::Pipeline SubsceneRenderer::pipeline() const {
     p.shapesWithTextureCoordinates += a.hasTextureCoordinates() ? 1 : 0;
     p.viewDependentShapes += a.needsViewUpdates() ? 1 : 0;
     p.sphereImposters += a.imposters() ? 1 : 0;
+    p.directShapes += a.direct() ? 1 : 0;
+    p.bufferBytes += a.bufferBytes();
   }
   return p;
 }

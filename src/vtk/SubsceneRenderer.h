@@ -54,6 +54,10 @@ class SubsceneRenderer {
     std::size_t shapesWithTextureCoordinates = 0;
     std::size_t viewDependentShapes = 0;
     std::size_t sphereImposters = 0;
+    // Shapes whose buffers are filled from the model (vtk/DirectMapper),
+    // and the GL memory of those buffers in bytes.
+    std::size_t directShapes = 0;
+    std::size_t bufferBytes = 0;
   };
   Pipeline pipeline() const;
   // Number of VTK actors drawing shapes (two for faces whose sides differ).

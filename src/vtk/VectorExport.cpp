@@ -36,6 +36,7 @@
 #include "base/Messages.h"
 #include "model/Lighting.h"
 #include "model/geom.h"
+#include "vtk/DirectMapper.h"
 #include "vtk/RenderWindow.h"
 #include "vtk/SceneRenderer.h"
 #include "vtk/TextLabels.h"
@@ -110,6 +111,13 @@ class Vectorizer {
   void add(vtkActor* actor) {
     vtkMapper* mapper = actor->GetMapper();
     vtkPolyData* data = mapper ? vtkPolyData::SafeDownCast(mapper->GetInput()) : nullptr;
+    // A mapper that fills its buffers from the model has no cells to walk:
+    // the same data with them.
+    vtkSmartPointer<vtkPolyData> withCells;
+    if (auto* direct = DirectMapper::SafeDownCast(mapper)) {
+      withCells = direct->withCells();
+      data = withCells;
+    }
     if (data == nullptr || data->GetNumberOfPoints() == 0) return;
     vtkProperty* property = actor->GetProperty();
     Look look = lookOf(actor, property);
