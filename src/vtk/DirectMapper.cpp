@@ -120,6 +120,7 @@ bool DirectMapper::canDraw(const DrawnGeometry& g) {
 void DirectMapper::setGeometry(std::shared_ptr<const DrawnGeometry> geometry) {
   geometry_ = std::move(geometry);
   boundsValid_ = false;
+  rangeValid_ = false;
   vertexKey_ = -1;
   builtRepresentation_ = -1;
   this->Modified();
@@ -180,6 +181,23 @@ std::size_t DirectMapper::bufferBytes() const {
   return groupOf(this->VBOs)->bytes() + indexBytes_;
 }
 
+const double* DirectMapper::positionRange() {
+  if (!rangeValid_) {
+    const DrawnGeometry& g = *geometry_;
+    const double* xyz = g.positions.data();
+    const std::size_t n = g.vertexCount();
+    for (int k = 0; k < 3; ++k) range_[2 * k] = range_[2 * k + 1] = n > 0 ? xyz[k] : 0.0;
+    for (std::size_t v = 1; v < n; ++v) {
+      for (int k = 0; k < 3; ++k) {
+        range_[2 * k] = std::min(range_[2 * k], xyz[3 * v + k]);
+        range_[2 * k + 1] = std::max(range_[2 * k + 1], xyz[3 * v + k]);
+      }
+    }
+    rangeValid_ = true;
+  }
+  return range_;
+}
+
 void DirectMapper::ComputeBounds() {
   if (!geometry_) {
     this->Superclass::ComputeBounds();
@@ -201,8 +219,12 @@ void DirectMapper::ComputeBounds() {
     };
     if (g.indexed) {
       for (std::uint32_t v : g.indices) add(v);
-    } else {
-      for (std::size_t v = 0; v < g.vertexCount(); ++v) add(v);
+    } else if (g.vertexCount() > 0) {
+      const double* range = positionRange();  // every vertex is used
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = range[2 * k];
+        hi[k] = range[2 * k + 1];
+      }
     }
     if (lo[0] <= hi[0]) {
       for (int k = 0; k < 3; ++k) {
@@ -265,13 +287,8 @@ void DirectMapper::buildVertexBuffers(vtkActor* act) {
 
   // Positions: floats, shifted and scaled as VTK would.
   const double* xyz = g.positions.data();
-  double lo[3] = {xyz[0], xyz[1], xyz[2]}, hi[3] = {xyz[0], xyz[1], xyz[2]};
-  for (std::size_t v = 1; v < n; ++v) {
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = std::min(lo[k], xyz[3 * v + k]);
-      hi[k] = std::max(hi[k], xyz[3 * v + k]);
-    }
-  }
+  const double* range = positionRange();
+  const double lo[3] = {range[0], range[2], range[4]}, hi[3] = {range[1], range[3], range[5]};
   const int method = this->ShiftScaleMethod;
   const bool shiftScale = vtkOpenGLVertexBufferObject::GetGlobalCoordShiftAndScaleEnabled() &&
                           ((method == vtkOpenGLVertexBufferObject::AUTO_SHIFT_SCALE &&
@@ -336,7 +353,10 @@ void DirectMapper::buildIndexBuffers(int representation) {
   const std::size_t per = g.verticesPer();
   const std::size_t primitives = g.primitiveCount();
   std::size_t counts[PrimitiveEnd] = {};
-  std::vector<unsigned> list;  // the index buffer of `target`, when not linear
+  // The index buffer of `target`, when not linear: `built`, or the model's
+  // own indices.
+  std::vector<std::uint32_t> built;
+  const std::vector<std::uint32_t>* list = &built;
   int target = PrimitivePoints;
   bool linear = false;
   switch (g.primitive) {
@@ -350,28 +370,27 @@ void DirectMapper::buildIndexBuffers(int representation) {
   // from its first corner, without degenerate ones) for a surface.
   if (target != PrimitiveTris || representation == VTK_POINTS) {
     if (g.indexed) {
-      list.assign(g.indices.begin(), g.indices.end());
+      list = &g.indices;
     } else {
       linear = true;
       counts[target] = g.vertexCount();
     }
   } else if (representation == VTK_WIREFRAME) {
-    list.reserve(2 * per * primitives);
+    built.reserve(2 * per * primitives);
     for (std::size_t p = 0; p < primitives; ++p) {
       for (std::size_t k = 0; k < per; ++k) {
-        list.push_back(g.vertex(p, k));
-        list.push_back(g.vertex(p, (k + 1) % per));
+        built.push_back(g.vertex(p, k));
+        built.push_back(g.vertex(p, (k + 1) % per));
       }
     }
   } else if (ordered_) {
-    list.assign(triangles_.begin(), triangles_.end());
+    list = &triangles_;
   } else if (g.primitive == DrawnGeometry::Primitive::Triangles && !g.indexed) {
     // Independent triangles in order; a degenerate one covers no pixel.
     linear = true;
     counts[target] = g.vertexCount();
   } else {
-    const std::vector<std::uint32_t> t = g.triangles();
-    list.assign(t.begin(), t.end());
+    built = g.triangles();
   }
   indexBytes_ = 0;
   for (int i = PrimitiveStart; i < PrimitiveEnd; ++i) {
@@ -384,7 +403,7 @@ void DirectMapper::buildIndexBuffers(int representation) {
       ibo->IndexCount = counts[i];
       linear_[i] = true;
     } else if (i == target) {
-      indexBytes_ += uploadIndices(ibo, list.data(), list.size());
+      indexBytes_ += uploadIndices(ibo, list->data(), list->size());
     } else if (ibo->IndexCount != 0 || ibo->GetHandle() != 0) {
       uploadIndices(ibo, nullptr, 0);
     }

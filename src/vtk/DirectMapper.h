@@ -67,6 +67,8 @@ class DirectMapper : public vtkOpenGLPolyDataMapper {
  private:
   void buildVertexBuffers(vtkActor* act);
   void buildIndexBuffers(int representation);
+  // Smallest and largest x, y, z of all the positions (xmin, xmax, ...).
+  const double* positionRange();
 
   std::shared_ptr<const model::DrawnGeometry> geometry_;
   std::vector<std::uint32_t> triangles_;
@@ -80,6 +82,8 @@ class DirectMapper : public vtkOpenGLPolyDataMapper {
   bool builtOrdered_ = false;
   bool indicesDirty_ = false;
   std::size_t indexBytes_ = 0;
+  bool rangeValid_ = false;
+  double range_[6] = {0, 0, 0, 0, 0, 0};
   bool boundsValid_ = false;
   bool hasBounds_ = false;
   double bounds_[6] = {0, 0, 0, 0, 0, 0};
