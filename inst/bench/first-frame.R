@@ -58,18 +58,19 @@ cpu <- sub(".*: ", "", grep("^model name", readLines("/proc/cpuinfo"), value = T
 cat(sprintf("%d reps per case and build; %s, %d cores\n", reps, cpu, parallel::detectCores()))
 for (case in cases) {
   loads <- numeric(0)
-  results <- stats::setNames(vector("list", length(libs)), libs)
+  results <- vector("list", length(libs))
   for (i in seq_len(reps)) {
-    for (lib in libs) {
+    for (k in seq_along(libs)) {
       loads <- c(loads, load())
-      results[[lib]] <- rbind(results[[lib]], run(case, lib))
+      results[[k]] <- rbind(results[[k]], run(case, libs[[k]]))
     }
   }
   fmt <- function(v, scale, unit) {
     sprintf("%.0f / %.0f / %.0f %s", scale * min(v), scale * stats::median(v), scale * max(v), unit)
   }
-  for (lib in libs) {
-    m <- results[[lib]]
+  for (k in seq_along(libs)) {
+    lib <- libs[[k]]
+    m <- results[[k]]
     label <- if (nzchar(lib)) lib else "(default library)"
     if (case == "memory") {
       cat(sprintf("%-8s %s: peak RSS growth (min / median / max) %s\n", case, label,
