@@ -65,6 +65,10 @@ rglvtk_quit <- function() {
     invisible(.Call(`_rglvtk_rglvtk_quit`))
 }
 
+rglvtk_buffer_bytes <- function() {
+    .Call(`_rglvtk_rglvtk_buffer_bytes`)
+}
+
 rglvtk_render_now <- function() {
     invisible(.Call(`_rglvtk_rglvtk_render_now`))
 }

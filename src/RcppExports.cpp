@@ -164,6 +164,15 @@ BEGIN_RCPP
     return R_NilValue;
 END_RCPP
 }
+// rglvtk_buffer_bytes
+double rglvtk_buffer_bytes();
+RcppExport SEXP _rglvtk_rglvtk_buffer_bytes() {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    rcpp_result_gen = Rcpp::wrap(rglvtk_buffer_bytes());
+    return rcpp_result_gen;
+END_RCPP
+}
 // rglvtk_render_now
 void rglvtk_render_now();
 RcppExport SEXP _rglvtk_rglvtk_render_now() {
@@ -965,6 +974,7 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_device_move", (DL_FUNC) &_rglvtk_rglvtk_device_move, 2},
     {"_rglvtk_rglvtk_device_flags", (DL_FUNC) &_rglvtk_rglvtk_device_flags, 2},
     {"_rglvtk_rglvtk_quit", (DL_FUNC) &_rglvtk_rglvtk_quit, 0},
+    {"_rglvtk_rglvtk_buffer_bytes", (DL_FUNC) &_rglvtk_rglvtk_buffer_bytes, 0},
     {"_rglvtk_rglvtk_render_now", (DL_FUNC) &_rglvtk_rglvtk_render_now, 0},
     {"_rglvtk_rglvtk_snapshot", (DL_FUNC) &_rglvtk_rglvtk_snapshot, 2},
     {"_rglvtk_rglvtk_shape_add", (DL_FUNC) &_rglvtk_rglvtk_shape_add, 7},

@@ -180,8 +180,7 @@ Rcpp::List pipelineToR(const rglvtk::device::Device::PipelineInfo& p) {
       Rcpp::Named("with.texture.coordinates") = n(p.shapesWithTextureCoordinates),
       Rcpp::Named("view.dependent") = n(p.viewDependentShapes),
       Rcpp::Named("sphere.imposters") = n(p.sphereImposters),
-      Rcpp::Named("direct.shapes") = n(p.directShapes),
-      Rcpp::Named("buffer.bytes") = n(p.bufferBytes));
+      Rcpp::Named("direct.shapes") = n(p.directShapes));
   // One flat list: passes first, then what the shapes carry.
   for (R_xlen_t i = 0; i < shapes.size(); ++i) {
     passes.push_back(shapes[i], Rcpp::as<std::string>(Rcpp::CharacterVector(shapes.names())[i]));
@@ -380,6 +379,16 @@ Rcpp::List rglvtk_device_flags(Rcpp::LogicalVector skipRedraw, Rcpp::LogicalVect
 void rglvtk_quit() {
   PendingEvents drain;
   manager().quit();
+}
+
+// Not exported from the namespace: the GL memory, in bytes, of the vertex
+// and index buffers the current device's shapes fill from the model
+// (vtk/DirectMapper), as last rendered (tests/testthat/test-direct-upload.R
+// holds it to its budget).
+// [[Rcpp::export(rng = false)]]
+double rglvtk_buffer_bytes() {
+  PendingEvents drain;
+  return static_cast<double>(manager().currentDevice().pipeline().bufferBytes);
 }
 
 // Not exported from the namespace: inst/bench/bench.R times a render apart

@@ -31,12 +31,12 @@ test_that("1e6 points take 12 bytes a point of GL buffers: floats, no index buff
   n <- 1e6
   rgl.points(rnorm(n), rnorm(n), rnorm(n))
   invisible(snapshot_pixels("direct-bytes"))
-  expect_equal(rgl.scene()$pipeline$buffer.bytes, 12 * n)
+  expect_equal(rglvtk:::rglvtk_buffer_bytes(), 12 * n)
   # With colours: 4 more bytes a point, as the model holds them.
   rgl.clear()
   rgl.points(rnorm(n), rnorm(n), rnorm(n), color = rainbow(7))
   invisible(snapshot_pixels("direct-bytes-colours"))
-  expect_equal(rgl.scene()$pipeline$buffer.bytes, 16 * n)
+  expect_equal(rglvtk:::rglvtk_buffer_bytes(), 16 * n)
 })
 
 test_that("a surface shares its vertices and draws one index list of triangles", {
@@ -47,7 +47,7 @@ test_that("a surface shares its vertices and draws one index list of triangles",
   vertices <- nx * nx
   triangles <- 2 * (nx - 1)^2
   # Positions and normals (lit) per node, three 32-bit indices a triangle.
-  expect_equal(rgl.scene()$pipeline$buffer.bytes, vertices * (12 + 12) + triangles * 3 * 4)
+  expect_equal(rglvtk:::rglvtk_buffer_bytes(), vertices * (12 + 12) + triangles * 3 * 4)
 })
 
 test_that("points 1e9 away from the origin land on the pixels they land on at the origin", {
