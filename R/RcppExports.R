@@ -73,6 +73,10 @@ rglvtk_snapshot_pending <- function() {
     .Call(`_rglvtk_rglvtk_snapshot_pending`)
 }
 
+rglvtk_buffer_bytes <- function() {
+    .Call(`_rglvtk_rglvtk_buffer_bytes`)
+}
+
 rglvtk_render_now <- function() {
     invisible(.Call(`_rglvtk_rglvtk_render_now`))
 }

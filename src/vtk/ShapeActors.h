@@ -74,6 +74,9 @@ struct ShapeDrawing {
   // the update placing their copies for the camera before each render.
   std::vector<std::shared_ptr<ShapeActors>> children;
   std::function<void(const model::SpriteCamera& camera)> cameraUpdate;
+  // `data` has no cells yet: actors drawn by vtk/DirectMapper read the
+  // geometry instead, the others get them (addCells()) when made.
+  bool cellsDeferred = false;
 };
 
 // The VTK actors that draw one model::Shape. VTK reads the shape's arrays in
@@ -123,6 +126,10 @@ class ShapeActors {
   void setClippingPlanes(vtkPlaneCollection* planes);
 
   std::size_t actorCount() const;
+  // Whether every actor of the shape fills its GL buffers from the model
+  // (vtk/DirectMapper), and the bytes of those buffers.
+  bool direct() const;
+  std::size_t bufferBytes() const;
 
   bool translucent() const;
   model::ShapeKind kind() const;
