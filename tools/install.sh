@@ -5,11 +5,16 @@
 set -eu
 cd "$(dirname "$0")/.."
 
+# LaTeX for R Markdown's pdf_document (the document tests): the smallest
+# set that renders its default template (texlive-latex-extra for framed.sty,
+# which highlighted code needs; lmodern for the fonts); about 340 MB,
+# 1.5-4 minutes to install.
 PACKAGES="r-base-dev r-cran-rcpp r-cran-testthat r-cran-png r-cran-withr
 r-cran-knitr r-cran-rmarkdown r-cran-sm r-cran-cli pandoc imagemagick
 libvtk9-dev libfreetype-dev libgl2ps-dev libpng-dev libx11-dev libgl-dev libgl1-mesa-dri libglx-mesa0
 xvfb xauth xdotool x11-utils fonts-dejavu-core poppler-utils ghostscript
-r-cran-htmlwidgets chromium"
+r-cran-htmlwidgets chromium
+texlive-latex-base texlive-latex-recommended texlive-latex-extra lmodern"
 
 missing=""
 for p in $PACKAGES; do
