@@ -321,6 +321,10 @@ rglvtk_export_gltf <- function(ids, subscene, binary) {
     .Call(`_rglvtk_rglvtk_export_gltf`, ids, subscene, binary)
 }
 
+rglvtk_widget_subscenes <- function(ids) {
+    .Call(`_rglvtk_rglvtk_widget_subscenes`, ids)
+}
+
 rglvtk_export_vtk <- function(path, ids) {
     invisible(.Call(`_rglvtk_rglvtk_export_vtk`, path, ids))
 }

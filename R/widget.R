@@ -5,7 +5,7 @@
 
 #' An interactive web viewer of the scene
 #'
-#' `rglvtkWidget()` returns an htmlwidget that shows the current subscene in
+#' `rglvtkWidget()` returns an htmlwidget that shows the device's scene in
 #' a web browser, the RStudio viewer, an R Markdown or Quarto HTML document or
 #' a file saved by [htmlwidgets::saveWidget()] (also with
 #' `selfcontained = TRUE`): the same viewpoint, colours, transparency,
@@ -14,17 +14,30 @@
 #' scene (as rgl's "trackball"); the wheel and the right button zoom.
 #' `rglwidget()` is the same under rgl's name.
 #'
-#' The scene is the glTF of [writeGLTF()], embedded in the page. three.js
+#' Every subscene of the window (as [mfrow3d()] and [layout3d()] make them)
+#' is drawn in its own viewport with its own viewpoint, lights, background
+#' and bbox; a subscene without a background of its own is drawn over its
+#' parent's picture, as on the device. A drag or the wheel moves the
+#' viewpoint of the subscene under the mouse (where its model and
+#' projection come from, so subscenes that share a viewpoint move
+#' together, as on the device). Fog (`bg3d(fog = )`: linear, exp, exp2) and
+#' the background sphere (`bg3d(sphere = TRUE)`) are drawn as the device
+#' draws them.
+#'
+#' Each subscene travels as the glTF of [writeGLTF()] (its own shapes, the
+#' camera framed for its viewport), embedded in the page. three.js
 #' was chosen over vtk.js by size and by what it needs: its single-file
 #' build (`three.min.js`, r160) is 654 KB against 2.4 MB for vtk.js's
 #' (`vtk.js`, 37.3), and the viewer needs meshes, lines, points, Phong
 #' lighting, textures and blending, which both have.
 #'
 #' What differs from the device: lines are 1 pixel wide whatever `lwd`
-#' (WebGL draws no wider lines; rgl's `rglwidget()` has the same limit); the
-#' current subscene's children are drawn with its viewpoint, not in their
-#' own viewports; fog and the background sphere are not drawn; sprites keep
-#' the orientation of the view they were exported in.
+#' (WebGL draws no wider lines; rgl's `rglwidget()` has the same limit);
+#' texts use the browser's sans-serif font at the device's size; `bbox3d()`'s
+#' ticks go on the edges [rgl.bbox()] chooses, not on rgl 1.x's; par3d's
+#' `listeners` and mouse modes other than trackball and zoom are not
+#' followed; sprites keep the orientation of the view they were exported
+#' in.
 #'
 #' @param ids The shapes to show (from [ids3d()]); `NULL`: all of them.
 #' @param width,height The widget's size in pixels (CSS); `NULL`: the
@@ -53,14 +66,17 @@ rglvtkWidget <- function(ids = NULL, width = NULL, height = NULL, elementId = NU
   if (!is.null(height)) height <- check_count(height, "height", 1, 10000)
   if (!is.null(elementId)) elementId <- check_string(elementId, "elementId")
   ensure_device3d()
-  window <- vtk_call(rglvtk_scene)$device
-  glb <- vtk_call(rglvtk_export_gltf, ids, 0L, TRUE)
+  scene <- vtk_call(rglvtk_widget_subscenes, ids)
+  subscenes <- lapply(scene$subscenes, function(s) {
+    list(id = s$id, parent = s$parent, viewport = s$viewport, model = s$model,
+         projection = s$projection, glb = base64_encode(s$glb))
+  })
   htmlwidgets::createWidget(
     "rglvtkWidget",
-    list(glb = base64_encode(glb)),
+    list(width = scene$width, height = scene$height, subscenes = subscenes),
     width = width, height = height, package = "rglvtk", elementId = elementId,
     sizingPolicy = htmlwidgets::sizingPolicy(
-      defaultWidth = window$width, defaultHeight = window$height, padding = 0,
+      defaultWidth = scene$width, defaultHeight = scene$height, padding = 0,
       browser.fill = FALSE, viewer.fill = TRUE, knitr.figure = TRUE)
   )
 }

@@ -927,6 +927,16 @@ BEGIN_RCPP
     return rcpp_result_gen;
 END_RCPP
 }
+// rglvtk_widget_subscenes
+Rcpp::List rglvtk_widget_subscenes(Rcpp::IntegerVector ids);
+RcppExport SEXP _rglvtk_rglvtk_widget_subscenes(SEXP idsSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< Rcpp::IntegerVector >::type ids(idsSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_widget_subscenes(ids));
+    return rcpp_result_gen;
+END_RCPP
+}
 // rglvtk_export_vtk
 void rglvtk_export_vtk(std::string path, Rcpp::IntegerVector ids);
 RcppExport SEXP _rglvtk_rglvtk_export_vtk(SEXP pathSEXP, SEXP idsSEXP) {
@@ -1029,6 +1039,7 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_window_distances", (DL_FUNC) &_rglvtk_rglvtk_window_distances, 6},
     {"_rglvtk_rglvtk_export_mesh", (DL_FUNC) &_rglvtk_rglvtk_export_mesh, 3},
     {"_rglvtk_rglvtk_export_gltf", (DL_FUNC) &_rglvtk_rglvtk_export_gltf, 3},
+    {"_rglvtk_rglvtk_widget_subscenes", (DL_FUNC) &_rglvtk_rglvtk_widget_subscenes, 1},
     {"_rglvtk_rglvtk_export_vtk", (DL_FUNC) &_rglvtk_rglvtk_export_vtk, 2},
     {"_rglvtk_rglvtk_test_read_with_vtk", (DL_FUNC) &_rglvtk_rglvtk_test_read_with_vtk, 1},
     {NULL, NULL, 0}

@@ -1729,6 +1729,41 @@ Rcpp::RawVector rglvtk_export_gltf(Rcpp::IntegerVector ids, int subscene, bool b
   });
 }
 
+// The web viewer's scene: every subscene of the window (as the device and
+// rgl's scene3d() show them), each
+// as a .glb of its own shapes framed for its own viewport, with where that
+// viewport is (window pixels from the bottom left) and whose viewpoint the
+// mouse moves there (the model and projection sources, as the device's
+// navigation changes them).
+// [[Rcpp::export(rng = false)]]
+Rcpp::List rglvtk_widget_subscenes(Rcpp::IntegerVector ids) {
+  PendingEvents drain;
+  namespace e = rglvtk::exports;
+  const rglvtk::device::Device& device = manager().currentDevice();
+  const rglvtk::model::Scene& scene = device.scene();
+  int width = 0, height = 0;
+  device.size(width, height);
+  const std::vector<int> wanted = idsOf(ids);
+  return sayingOutOfMemory("the web viewer's scene", [&] {
+    Rcpp::List out;
+    for (int id : scene.subsceneIds()) {
+      const rglvtk::model::PixelRect r = scene.pixelViewport(id, width, height);
+      const e::Gltf g = e::buildGltf(e::gltfSceneOf(scene, id, wanted,
+                                                    device.quality().sphereSegments,
+                                                    std::max(r.width, 1), std::max(r.height, 1),
+                                                    false));
+      out.push_back(Rcpp::List::create(
+          Rcpp::Named("id") = id, Rcpp::Named("parent") = scene.subscene(id).parent(),
+          Rcpp::Named("viewport") = Rcpp::IntegerVector::create(r.x, r.y, r.width, r.height),
+          Rcpp::Named("model") = scene.modelSource(id),
+          Rcpp::Named("projection") = scene.projectionSource(id),
+          Rcpp::Named("glb") = rawOf(e::glbOf(g))));
+    }
+    return Rcpp::List::create(Rcpp::Named("width") = width, Rcpp::Named("height") = height,
+                              Rcpp::Named("subscenes") = out);
+  });
+}
+
 // Writes the current subscene's shapes as VTK XML (.vtp or .vtm).
 // [[Rcpp::export(rng = false)]]
 void rglvtk_export_vtk(std::string path, Rcpp::IntegerVector ids) {

@@ -24,6 +24,10 @@
     return { json: json, bin: bin };
   }
 
+  // Measured against the device's pictures: its baseline sits this many
+  // pixels higher than rgl's rule puts it (VTK's rounding of the anchor).
+  var LABEL_RAISE = 0;
+
   var COMPONENTS = { SCALAR: 1, VEC2: 2, VEC3: 3, VEC4: 4 };
 
   function accessorArray(gltf, index) {
@@ -73,13 +77,17 @@
     var transparent = matJson.alphaMode === "BLEND";
     var common = { vertexColors: true, transparent: transparent, depthWrite: !transparent };
     var unlit = matJson.extensions && matJson.extensions.KHR_materials_unlit;
+    var obj = null;
     if (prim.mode === 0) {
-      return new THREE.Points(geo, new THREE.PointsMaterial(Object.assign(
+      obj = new THREE.Points(geo, new THREE.PointsMaterial(Object.assign(
         { size: ex.size || 1, sizeAttenuation: false }, common)));
-    }
-    if (prim.mode === 1) {
-      return new THREE.LineSegments(geo, new THREE.LineBasicMaterial(Object.assign(
+    } else if (prim.mode === 1) {
+      obj = new THREE.LineSegments(geo, new THREE.LineBasicMaterial(Object.assign(
         { linewidth: ex.size || 1 }, common)));
+    }
+    if (obj) {
+      obj.userData.fog = ex.fog !== false;
+      return obj;
     }
     var side = matJson.doubleSided ? THREE.DoubleSide : THREE.FrontSide;
     if (ex.front === "cull" && ex.back !== "cull") side = THREE.BackSide;
@@ -107,7 +115,9 @@
       params.flatShading = ex.smooth === false;
       material = new THREE.MeshPhongMaterial(params);
     }
-    return new THREE.Mesh(geo, material);
+    var mesh = new THREE.Mesh(geo, material);
+    mesh.userData.fog = ex.fog !== false;
+    return mesh;
   }
 
   function matrixOf(node) {
@@ -121,23 +131,16 @@
       Math.round(255 * c[2]) + "," + (c.length > 3 ? c[3] : 1) + ")";
   }
 
-  // The scene of a glb in `el`; returns the viewer's state.
-  function build(el, x) {
-    var gltf = parseGlb(decodeBase64(x.glb));
+  // One subscene: the scene of its glb, drawn by `view` (the widget's
+  // renderer) in its own viewport with its own camera.
+  function buildSubscene(view, sub) {
+    var gltf = parseGlb(decodeBase64(sub.glb));
     var json = gltf.json, extras = json.scenes[0].extras || {};
-    var state = { el: el, gltf: gltf, labels: [], renders: 0, beforeRender: [] };
-    THREE.ColorManagement.enabled = false;  // colours as rgl gives them, unconverted
-    var renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true, alpha: false });
-    renderer.outputColorSpace = THREE.LinearSRGBColorSpace;
-    renderer.useLegacyLights = true;  // OpenGL's light intensities, as the device's
-    renderer.setPixelRatio(window.devicePixelRatio || 1);
-    var bg = extras.background || [1, 1, 1, 1];
-    renderer.setClearColor(color3(bg), 1);
-    el.style.position = "relative";
-    el.style.overflow = "hidden";
-    el.innerHTML = "";
-    el.appendChild(renderer.domElement);
-    renderer.domElement.style.display = "block";
+    var state = { id: sub.id, model: sub.model, projection: sub.projection,
+                  viewport: sub.viewport, gltf: gltf, labels: [], beforeRender: [],
+                  ownBackground: extras.ownBackground !== false,
+                  background: color3(extras.background || [1, 1, 1, 1]) };
+    var renderer = view.renderer;
 
     var scene = new THREE.Scene();
     var nodes = json.nodes;
@@ -148,7 +151,7 @@
     });
     var lightDefs = (json.extensions && json.extensions.KHR_lights_punctual &&
                      json.extensions.KHR_lights_punctual.lights) || [];
-    function render() { state.render(); }
+    function render() { view.render(); }
 
     // The data, turned by the mouse about the view's centre.
     var pivot = new THREE.Group(), data = new THREE.Group();
@@ -168,22 +171,32 @@
 
     // Labels face the screen at a fixed pixel size and are hidden behind
     // nearer shapes, as the device draws them: sprites of a canvas, placed
-    // and scaled before each render.
+    // and scaled before each render. As the device places text (rgl's rule,
+    // vtk/TextLabels.cpp): the baseline starts adj[0] of the width left of
+    // the anchor and adj[1] of the font's ascender below it, the anchor
+    // rounded down to a pixel so that the glyphs' texels meet the pixels.
     function addLabel(text, at, color, fontSize, adj) {
       var ratio = window.devicePixelRatio || 1, canvas = document.createElement("canvas");
-      var ctx = canvas.getContext("2d"), font = fontSize * ratio + "px sans-serif";
+      var ctx = canvas.getContext("2d"), font = fontSize * ratio + "px sans-serif", pad = 1;
       ctx.font = font;
-      var w = Math.max(1, Math.ceil(ctx.measureText(text).width)), h = Math.ceil(fontSize * 1.25 * ratio);
+      var m = ctx.measureText(text);
+      var ascent = m.fontBoundingBoxAscent || 0.93 * fontSize * ratio;
+      var descent = m.fontBoundingBoxDescent || 0.24 * fontSize * ratio;
+      var w = Math.max(1, Math.ceil(m.width)) + 2 * pad, h = Math.ceil(ascent) + Math.ceil(descent) + 2 * pad;
       canvas.width = w; canvas.height = h;
       ctx.font = font;
-      ctx.textBaseline = "middle";
+      ctx.textBaseline = "alphabetic";
       ctx.fillStyle = cssColor(color);
-      ctx.fillText(text, 0, h / 2);
+      ctx.fillText(text, pad, pad + Math.ceil(ascent));
       var tex = new THREE.CanvasTexture(canvas);
       tex.minFilter = THREE.LinearFilter;
+      tex.generateMipmaps = false;
       var sprite = new THREE.Sprite(new THREE.SpriteMaterial({ map: tex, transparent: true,
         depthWrite: false, sizeAttenuation: false }));
-      sprite.center.set(adj[0], adj[1]);
+      // The anchor in the canvas, whole pixels from its bottom-left corner.
+      var ox = pad + Math.round(adj[0] * m.width);
+      var oy = pad + Math.ceil(descent) + Math.round(adj[1] * ascent) + LABEL_RAISE * ratio;
+      sprite.center.set(ox / w, oy / h);
       sprite.name = "label";
       scene.add(sprite);
       var label = { sprite: sprite, at: at, width: w / ratio, height: h / ratio };
@@ -203,7 +216,7 @@
           obj.visible = false;  // texts draw their labels, not their anchors
           ne.labels.forEach(function (text, k) {
             addLabel(text, new THREE.Vector3(pos.getX(k), pos.getY(k), pos.getZ(k)),
-                     [col.getX(k), col.getY(k), col.getZ(k), 1], 16, ne.adj || [0.5, 0.5]);
+                     [col.getX(k), col.getY(k), col.getZ(k), 1], ne.fontSize || 16, ne.adj || [0.5, 0.5]);
           });
         }
       } else if (node.extensions && node.extensions.KHR_lights_punctual) {
@@ -213,14 +226,17 @@
       }
     });
 
-    // The bbox: the box's far faces from inside (as rgl draws it) and tick
-    // labels along one edge of each axis.
+    // The bbox: the far faces as the device chooses them (by the view
+    // direction, in perspective too: with the eye between a pair of faces
+    // both would be far faces for the eye point, and RGL draws one), lit
+    // from inside (both sides, as the device's two-sided lighting).
     if (extras.bbox) {
       var b = extras.bbox, lo = b.box.lo, hi = b.box.hi;
-      var size = [hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]];
-      var boxGeo = new THREE.BoxGeometry(Math.max(size[0], 1e-9), Math.max(size[1], 1e-9), Math.max(size[2], 1e-9));
-      // Lit like any shape, as the device draws it (its inside: BackSide).
-      var boxParams = { color: color3(b.color), side: THREE.BackSide,
+      var boxGeo = new THREE.BufferGeometry();
+      // Pushed back a little, as VTK resolves coincident topology: lines
+      // and points on a face stay in front of it.
+      var boxParams = { color: color3(b.color), side: THREE.DoubleSide,
+        polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1,
         transparent: b.color[3] < 1, opacity: b.color[3], depthWrite: b.color[3] >= 1 };
       var boxMaterial;
       if (b.lit) {
@@ -236,14 +252,15 @@
         boxMaterial = new THREE.MeshBasicMaterial(boxParams);
       }
       var box = new THREE.Mesh(boxGeo, boxMaterial);
-      box.position.set((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2);
       box.name = "bbox";
+      box.userData.fog = b.fog !== false;
       data.add(box);
       // Ticks and labels go on one contour edge per axis, the one nearest
-      // the eye, chosen again when the view turns (as the device does,
+      // the viewer, chosen again when the view turns (as the device does,
       // model/BBox.cpp's chooseEdges).
       var tickGeo = new THREE.BufferGeometry();
       var ticks = new THREE.LineSegments(tickGeo, new THREE.LineBasicMaterial({ color: color3(b.tickColor) }));
+      ticks.userData.fog = false;  // the device fogs the box's faces only
       data.add(ticks);
       var axisLabels = b.axes.map(function (axis) {
         return axis.labels.map(function (text) {
@@ -258,22 +275,47 @@
         var f = cycle.map(function (q) { return (side << a) | (q[0] << bb) | (q[1] << c); });
         return side === 0 ? f.reverse() : f;
       };
-      var lastKey = null;
+      var lastKey = null, lastFaces = null;
       state.beforeRender.push(function () {
         var inv = new THREE.Matrix4().copy(data.matrixWorld).invert();
-        var eye = camera.position.clone().applyMatrix4(inv);
         var towards = new THREE.Vector3(0, 0, 1).applyQuaternion(camera.quaternion)
           .transformDirection(inv);
-        var ortho = camera.isOrthographicCamera, e3 = [eye.x, eye.y, eye.z], t3 = [towards.x, towards.y, towards.z];
-        var adj = [], a, k;
+        // Edge-on within rounding counts as exactly edge-on (the lo face
+        // drawn, as RGL): the camera's matrices carry rounding errors.
+        var t3 = [towards.x, towards.y, towards.z].map(function (v) { return Math.abs(v) < 1e-9 ? 0 : v; });
+        var adj = [], a, k, faceKey = "", quads = [], seen, drawn;
+        if (b.rglStyle) {
+          // bbox3d() (model::chooseRglEdges): back faces by the eye's z axis
+          // as a covector in data coordinates, an edge-on face by its x axis;
+          // with drawFront every face is drawn.
+          var pull = new THREE.Matrix3().setFromMatrix4(data.matrixWorld).transpose();
+          var depth = new THREE.Vector3(0, 0, 1).applyQuaternion(camera.quaternion).applyMatrix3(pull);
+          var right = new THREE.Vector3(1, 0, 0).applyQuaternion(camera.quaternion).applyMatrix3(pull);
+          var tie = 1e-9 * Math.max(depth.length(), 1e-300);
+          var d3 = [depth.x, depth.y, depth.z], r3 = [right.x, right.y, right.z];
+        }
         for (k = 0; k < 64; k++) adj.push(0);
         for (a = 0; a < 3; a++) {
-          var seen = ortho ? [t3[a] >= 0, t3[a] < 0] : [e3[a] > lo[a], e3[a] < hi[a]];
+          if (b.rglStyle) {
+            var outward = Math.abs(d3[a]) <= tie ? r3[a] : d3[a];  // of the hi face
+            seen = [outward > 0, outward < 0];
+            drawn = b.drawFront ? [true, true] : seen;
+          } else {
+            seen = drawn = [t3[a] >= 0, t3[a] < 0];
+          }
           for (var sd = 0; sd < 2; sd++) {
-            if (!seen[sd]) continue;
+            faceKey += drawn[sd] ? "1" : "0";
             var f = face(a, sd);
+            if (drawn[sd]) [0, 1, 2, 0, 2, 3].forEach(function (v) { quads.push.apply(quads, corner(f[v])); });
+            if (!seen[sd]) continue;
             for (k = 0; k < 4; k++) adj[8 * f[k] + f[(k + 1) % 4]] = 1;
           }
+        }
+        if (faceKey !== lastFaces) {
+          lastFaces = faceKey;
+          boxGeo.setAttribute("position", new THREE.Float32BufferAttribute(quads, 3));
+          boxGeo.computeVertexNormals();
+          boxGeo.computeBoundingSphere();
         }
         var edges = [null, null, null], best = [Infinity, Infinity, Infinity];
         for (var i = 0; i < 8; i++) for (var j = 0; j < 8; j++) {
@@ -282,8 +324,7 @@
           a = x === 1 ? 0 : x === 2 ? 1 : x === 4 ? 2 : -1;
           if (a < 0) continue;
           var p = corner(i), q = corner(j), mid = [(p[0] + q[0]) / 2, (p[1] + q[1]) / 2, (p[2] + q[2]) / 2];
-          var score = ortho ? -(mid[0] * t3[0] + mid[1] * t3[1] + mid[2] * t3[2]) :
-            Math.pow(mid[0] - e3[0], 2) + Math.pow(mid[1] - e3[1], 2) + Math.pow(mid[2] - e3[2], 2);
+          var score = -(mid[0] * t3[0] + mid[1] * t3[1] + mid[2] * t3[2]);
           if (score < best[a]) { best[a] = score; edges[a] = i; }
         }
         var key = edges.join(",");
@@ -334,14 +375,61 @@
     data.matrix.premultiply(new THREE.Matrix4().makeTranslation(-focal.x, -focal.y, -focal.z));
     var aspect0 = extras.width / extras.height;
 
-    state.renderer = renderer; state.scene = scene; state.camera = camera; state.pivot = pivot;
+    // Fog (bg3d(fog = )) as the device computes it (vtk/ShadingCode.cpp):
+    // the factor of the eye distance between the camera's near and far
+    // planes, mixed with the background's colour; three.js's own linear fog
+    // is a smoothstep and it has no "exp", so its fog chunk is replaced.
+    if (extras.fog && extras.fog !== "none") {
+      scene.fog = new THREE.Fog(state.background.clone(), camera.near, camera.far);
+      scene.traverse(function (obj) {
+        if (!obj.material) return;
+        var on = obj.name === "label" ? false :
+          obj.userData.fog === undefined ? true : obj.userData.fog;
+        fogMaterial(obj.material, extras.fog, on);
+      });
+    } else {
+      scene.traverse(function (obj) { if (obj.material) obj.material.fog = false; });
+    }
+
+    // The background sphere (bg3d(sphere = TRUE)): the unit sphere around a
+    // camera at its centre that looks the way the scene's camera looks (in
+    // the data's directions) with the same angle (60 degrees for an
+    // orthographic view), lit by the subscene's lights, drawn first.
+    var sphereView = null;
+    if (extras.sphere && extras.sphere.mesh !== undefined) {
+      var sphereScene = new THREE.Scene(), sphereCamera = new THREE.PerspectiveCamera(60, 1, 0.01, 10);
+      var ball = makeObject(gltf, extras.sphere.mesh, lightDefs, render);
+      ball.material.side = THREE.BackSide;
+      ball.material.fog = false;
+      var sphereTurn = new THREE.Group();
+      sphereTurn.add(ball);
+      sphereScene.add(sphereTurn);
+      sphereScene.add(sphereCamera);
+      (cnode.children || []).forEach(function (i) {
+        var l = lightNode(nodes[i]);
+        sphereCamera.add(l);
+        sphereCamera.add(l.target);
+      });
+      (nodes[dataIndex].children || []).forEach(function (i) {
+        var node = nodes[i];
+        if (node.extensions && node.extensions.KHR_lights_punctual) {
+          var l = lightNode(node);
+          sphereTurn.add(l);
+          sphereTurn.add(l.target);
+        }
+      });
+      sphereView = { scene: sphereScene, camera: sphereCamera, turn: sphereTurn };
+    }
+
+    state.scene = scene; state.camera = camera; state.pivot = pivot;
     state.data = data; state.focal = focal;
-    state.resize = function (w, h) {
+    // The viewport, w x h pixels, starts at (x, y) from the bottom left.
+    state.resize = function (x, y, w, h) {
       w = Math.max(1, w); h = Math.max(1, h);
-      renderer.setSize(w, h, true);
+      state.rect = { x: x, y: y, width: w, height: h };
       var aspect = w / h;
       if (camera.isPerspectiveCamera) {
-        // The device's angle spans the window's smaller side.
+        // The device's angle spans the viewport's smaller side.
         var half = Math.atan(Math.tan(cdef.perspective.yfov / 2) *
                              Math.min(1, aspect0) / Math.min(1, aspect));
         camera.fov = 2 * half * 180 / Math.PI;
@@ -352,71 +440,185 @@
         camera.left = -ymag * aspect; camera.right = ymag * aspect;
       }
       camera.updateProjectionMatrix();
+      if (sphereView) {
+        sphereView.camera.fov = camera.isPerspectiveCamera ? camera.fov : 60;
+        sphereView.camera.aspect = aspect;
+        sphereView.camera.updateProjectionMatrix();
+      }
       state.width = w; state.height = h;
-      state.render();
     };
-    state.render = function () {
+    state.draw = function () {
+      var r = state.rect;
+      renderer.setViewport(r.x, r.y, r.width, r.height);
+      renderer.setScissor(r.x, r.y, r.width, r.height);
+      renderer.setScissorTest(true);
+      // Without a background of its own a subscene is drawn over the
+      // picture below it: neither colour nor depth is cleared (the device's).
+      if (state.ownBackground) {
+        renderer.setClearColor(state.background, 1);
+        renderer.clear(true, true, true);
+      }
       scene.updateMatrixWorld(true);
       camera.updateProjectionMatrix();
+      if (sphereView) {
+        // The sphere turns with the data (the pivot and the model matrix),
+        // never moves with them.
+        var turn = new THREE.Matrix4().extractRotation(data.matrixWorld);
+        var look = new THREE.Matrix4().extractRotation(camera.matrixWorld);
+        sphereView.camera.quaternion.setFromRotationMatrix(look);
+        sphereView.turn.quaternion.setFromRotationMatrix(turn);
+        sphereView.camera.zoom = camera.isPerspectiveCamera ? camera.zoom : 1;
+        sphereView.camera.updateProjectionMatrix();
+        sphereView.scene.updateMatrixWorld(true);
+        renderer.render(sphereView.scene, sphereView.camera);
+        renderer.clear(false, true, false);
+      }
       state.beforeRender.forEach(function (f) { f(); });
       var e = camera.projectionMatrix.elements;
+      var ratio = window.devicePixelRatio || 1, pw = state.width * ratio, ph = state.height * ratio;
       state.labels.forEach(function (l) {
-        l.sprite.position.copy(l.at).applyMatrix4(data.matrixWorld);
+        var v = l.at.clone().applyMatrix4(data.matrixWorld).project(camera);
+        if (Math.abs(v.x) < 10 && Math.abs(v.y) < 10) {
+          v.x = 2 * Math.floor((v.x + 1) / 2 * pw) / pw - 1;
+          v.y = 2 * Math.floor((v.y + 1) / 2 * ph) / ph - 1;
+        }
+        l.sprite.position.copy(v.unproject(camera));
         // Without size attenuation a sprite of scale s spans P s of the
         // normalised screen (2 across): this gives its size in pixels.
         l.sprite.scale.set(2 * l.width / (e[0] * state.width), 2 * l.height / (e[5] * state.height), 1);
       });
       renderer.render(scene, camera);
-      state.renders++;
     };
-    attachMouse(state);
     return state;
+  }
+
+  // The GLSL that mixes the fog in (model::fogFactor()): f = 1 is no fog.
+  function fogMaterial(material, type, on) {
+    material.fog = on;
+    if (!on) return;
+    var z = "vFogDepth", f = type === "linear" ? "(fogFar - " + z + ") / (fogFar - fogNear)" :
+      type === "exp" ? "exp(-" + z + " / fogFar)" : "exp(-(" + z + " / fogFar) * (" + z + " / fogFar))";
+    material.onBeforeCompile = function (shader) {
+      shader.fragmentShader = shader.fragmentShader.replace("#include <fog_fragment>",
+        "#ifdef USE_FOG\n  gl_FragColor.rgb = mix(fogColor, gl_FragColor.rgb, clamp(" + f +
+        ", 0.0, 1.0));\n#endif");
+    };
+    material.customProgramCacheKey = function () { return "rglvtk-fog-" + type; };
+  }
+
+  // The widget: every subscene of the scene in one canvas, parents first.
+  function build(el, x) {
+    THREE.ColorManagement.enabled = false;  // colours as rgl gives them, unconverted
+    var renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true, alpha: false });
+    renderer.outputColorSpace = THREE.LinearSRGBColorSpace;
+    renderer.useLegacyLights = true;  // OpenGL's light intensities, as the device's
+    renderer.setPixelRatio(window.devicePixelRatio || 1);
+    renderer.autoClear = false;
+    el.style.position = "relative";
+    el.style.overflow = "hidden";
+    el.innerHTML = "";
+    el.appendChild(renderer.domElement);
+    renderer.domElement.style.display = "block";
+    var view = { el: el, renderer: renderer, renders: 0, subscenes: [],
+                 windowWidth: x.width, windowHeight: x.height };
+    view.render = function () {
+      view.subscenes.forEach(function (s) {
+        // Subscenes sharing a model (or projection) source share its turn
+        // (zoom): the mouse changes the source's.
+        s.pivot.quaternion.copy((view.subscenes.byId[s.model] || s).turn);
+        s.camera.zoom = (view.subscenes.byId[s.projection] || s).zoom;
+        s.draw();
+      });
+      renderer.setScissorTest(false);
+      view.renders++;
+    };
+    view.subscenes.byId = {};
+    (x.subscenes || []).forEach(function (sub) {
+      var s = buildSubscene(view, sub);
+      s.turn = new THREE.Quaternion();
+      s.zoom = 1;
+      view.subscenes.push(s);
+      view.subscenes.byId[s.id] = s;
+    });
+    view.resize = function (w, h) {
+      w = Math.max(1, w); h = Math.max(1, h);
+      renderer.setSize(w, h, true);
+      var sx = w / Math.max(1, view.windowWidth), sy = h / Math.max(1, view.windowHeight);
+      view.subscenes.forEach(function (s) {
+        var v = s.viewport, x0 = Math.round(v[0] * sx), y0 = Math.round(v[1] * sy);
+        s.resize(x0, y0, Math.round((v[0] + v[2]) * sx) - x0, Math.round((v[1] + v[3]) * sy) - y0);
+      });
+      view.width = w; view.height = h;
+      view.render();
+    };
+    // The root's parts, for scripts.
+    var root = view.subscenes[0];
+    if (root) { view.camera = root.camera; view.pivot = root.pivot; view.scene = root.scene; }
+    attachMouse(view);
+    return view;
   }
 
   // Left drag: a virtual trackball about the view's centre; wheel and right
   // drag: zoom (camera.zoom, which scales the frustum as rgl's zoom does).
-  function attachMouse(state) {
-    var canvas = state.renderer.domElement, last = null, button = 0;
+  // Each acts on the subscene under the mouse where the drag began (the
+  // last drawn whose viewport holds it, as the device chooses), on the
+  // subscenes its viewpoint comes from.
+  function attachMouse(view) {
+    var canvas = view.renderer.domElement, last = null, button = 0, target = null;
     canvas.addEventListener("contextmenu", function (e) { e.preventDefault(); });
+    function subsceneAt(x, y) {
+      // On the canvas's edge (or an event without a position): the nearest pixel.
+      var r = canvas.getBoundingClientRect(), found = null;
+      var px = Math.min(Math.max(x - r.left, 0), r.width - 1), py = Math.min(Math.max(r.bottom - y, 0), r.height - 1);
+      view.subscenes.forEach(function (s) {
+        var v = s.rect;
+        if (px >= v.x && px < v.x + v.width && py >= v.y && py < v.y + v.height) found = s;
+      });
+      return found;
+    }
     function ball(x, y) {
-      var r = canvas.getBoundingClientRect();
-      var px = (2 * (x - r.left) - r.width) / r.width, py = (r.height - 2 * (y - r.top)) / r.height;
+      var r = canvas.getBoundingClientRect(), v = target.rect;
+      var cx = x - r.left - v.x, cy = (r.bottom - y) - v.y;
+      var px = (2 * cx - v.width) / v.width, py = (2 * cy - v.height) / v.height;
       var d = px * px + py * py;
       return new THREE.Vector3(px, py, d < 1 ? Math.sqrt(1 - d) : 0).normalize();
     }
     canvas.addEventListener("mousedown", function (e) {
+      target = subsceneAt(e.clientX, e.clientY);
+      if (!target) return;
       button = e.button;
       last = button === 0 ? ball(e.clientX, e.clientY) : e.clientY;
       e.preventDefault();
     });
     window.addEventListener("mouseup", function () { last = null; });
     window.addEventListener("mousemove", function (e) {
-      if (last === null) return;
+      if (last === null || !target) return;
       if (button === 0) {
         var now = ball(e.clientX, e.clientY);
         var axis = new THREE.Vector3().crossVectors(last, now);
         var angle = Math.acos(Math.min(1, Math.max(-1, last.dot(now))));
         if (axis.lengthSq() > 1e-12 && angle > 0) {
           // The axis is in the camera's frame: turn it into the world's.
-          axis.normalize().applyQuaternion(state.camera.quaternion);
+          axis.normalize().applyQuaternion(target.camera.quaternion);
           var q = new THREE.Quaternion().setFromAxisAngle(axis, angle);
-          state.pivot.quaternion.premultiply(q);
-          state.pivot.updateMatrixWorld(true);
+          (view.subscenes.byId[target.model] || target).turn.premultiply(q);
         }
         last = now;
       } else {
-        zoomBy(Math.exp((e.clientY - last) / 200));
+        zoomBy(target, Math.exp((e.clientY - last) / 200));
         last = e.clientY;
       }
-      state.render();
+      view.render();
     });
-    function zoomBy(f) {
-      state.camera.zoom = Math.min(100, Math.max(0.01, state.camera.zoom / f));
-      state.camera.updateProjectionMatrix();
+    function zoomBy(s, f) {
+      var p = view.subscenes.byId[s.projection] || s;
+      p.zoom = Math.min(100, Math.max(0.01, p.zoom / f));
     }
     canvas.addEventListener("wheel", function (e) {
-      zoomBy(Math.exp(e.deltaY / 500));
-      state.render();
+      var s = subsceneAt(e.clientX, e.clientY);
+      if (!s) return;
+      zoomBy(s, Math.exp(e.deltaY / 500));
+      view.render();
       e.preventDefault();
     }, { passive: false });
   }

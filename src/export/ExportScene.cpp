@@ -35,6 +35,8 @@ class Collector : public model::ShapeVisitor {
     out_.labels = texts.texts();
     out_.textAdjX = texts.adj().x;
     out_.textAdjY = texts.adj().y;
+    out_.fontSize = texts.fontSize();
+    out_.fontFile = texts.fontFile();
   }
 
  private:
@@ -132,10 +134,10 @@ Part partOf(const model::DrawnGeometry& g, bool translucent) {
 
 std::vector<ExportedShape> collectShapes(const model::Scene& scene, int subscene,
                                          const std::vector<int>& ids, int sphereSegments,
-                                         int width, int height) {
+                                         int width, int height, bool descendants) {
   std::vector<ExportedShape> out;
   for (int s : scene.subsceneIds()) {
-    if (!inSubtree(scene, s, subscene)) continue;
+    if (descendants ? !inSubtree(scene, s, subscene) : s != subscene) continue;
     const model::Subscene& sub = scene.subscene(s);
     model::DrawContext context;
     context.sphereSegments = std::max(4, sphereSegments);

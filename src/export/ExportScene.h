@@ -46,6 +46,8 @@ struct ExportedShape {
   Part part;
   std::vector<std::string> labels;
   double textAdjX = 0.5, textAdjY = 0.5;
+  int fontSize = 16;     // pixels
+  std::string fontFile;  // empty: the renderer's own
 };
 
 // The shapes of subscene `subscene` and its descendants, in drawing order,
@@ -54,9 +56,12 @@ struct ExportedShape {
 // left out.
 // Sprites face the screen: `width` x `height` (> 0) is the window they are
 // turned for, by the camera of `subscene`; without it, the initial view.
+// Without `descendants`, the shapes of `subscene` alone (the web viewer
+// draws each subscene in its own viewport).
 std::vector<ExportedShape> collectShapes(const model::Scene& scene, int subscene,
                                          const std::vector<int>& ids, int sphereSegments,
-                                         int width = 0, int height = 0);
+                                         int width = 0, int height = 0,
+                                         bool descendants = true);
 
 // Converts drawn geometry (any kind, indexed or not) into a Part.
 Part partOf(const model::DrawnGeometry& g, bool translucent);

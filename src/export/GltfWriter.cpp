@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "export/Encoding.h"
+#include "model/Spheres.h"
 
 namespace rglvtk {
 namespace exports {
@@ -241,10 +242,46 @@ std::string bboxJson(const GltfScene& scene) {
   return "{\"box\":" + boundsJson(scene.bboxBounds) + ",\"color\":" +
          colorList(d.boxColor, true) + ",\"tickColor\":" + colorList(d.tickColor, true) +
          ",\"tickLength\":" + num(model::tickLength(d, scene.bboxBounds)) +
-         ",\"fontSize\":" + std::to_string(d.fontSize) + ",\"lit\":" +
+         ",\"fontSize\":" + std::to_string(d.fontSize) + ",\"fontFile\":" +
+         jsonString(d.fontFile) + ",\"rglStyle\":" + (d.rglStyle ? "true" : "false") +
+         ",\"drawFront\":" + (d.drawFront ? "true" : "false") +
+         ",\"fog\":" + (d.material.fog ? "true" : "false") + ",\"lit\":" +
          (d.material.lit ? "true" : "false") + ",\"specular\":" +
          colorList(d.material.specular, false) + ",\"shininess\":" + num(d.material.shininess) +
          ",\"emission\":" + colorList(d.material.emission, false) + ",\"axes\":" + axes + "]}";
+}
+
+const char* fogName(model::FogType f) {
+  switch (f) {
+    case model::FogType::Linear: return "linear";
+    case model::FogType::Exp: return "exp";
+    case model::FogType::Exp2: return "exp2";
+    case model::FogType::NoFog: break;
+  }
+  return "none";
+}
+
+// The background sphere (bg3d(sphere = TRUE)) of a subscene with a
+// background of its own, for viewers that draw it: a mesh (the unit sphere
+// the device draws around its camera, seen from inside) that no node
+// places. Empty without one.
+std::string sphereJson(Builder& b, const GltfScene& scene, bool& unlitUsed) {
+  const model::Background& bg = scene.backgroundSlot;
+  if (!scene.ownBackground || !bg.sphere) return "";
+  model::ColorSpec colors;
+  colors.colors = {bg.sphereColor};
+  colors.alphas = {bg.sphereColor.a};
+  model::Material m = bg.material;
+  m.front = model::FaceStyle::Cull;  // seen from inside: only the back side shows
+  const double origin[3] = {0, 0, 0};
+  const model::SphereSet sphere = model::SphereSet::fromCoordinates(
+      origin, origin + 1, origin + 2, 1, {1.0}, colors, m, bg.texture);
+  model::DrawContext context;
+  context.sphereSegments = std::max(4, scene.sphereSegments);
+  ExportedShape shape;
+  shape.type = "background";
+  shape.part = partOf(*sphere.drawn(context), bg.sphereColor.a < 1);
+  return ",\"sphere\":{\"mesh\":" + std::to_string(b.mesh(shape, unlitUsed)) + "}";
 }
 
 }  // namespace
@@ -263,7 +300,8 @@ Gltf buildGltf(const GltfScene& scene) {
         labels += (i ? "," : "") + jsonString(shape.labels[i]);
       }
       extras += ",\"labels\":" + labels + "],\"adj\":[" + num(shape.textAdjX) + "," +
-                num(shape.textAdjY) + "]";
+                num(shape.textAdjY) + "],\"fontSize\":" + std::to_string(shape.fontSize) +
+                ",\"fontFile\":" + jsonString(shape.fontFile);
     }
     extras += "}";
     dataChildren.push_back(b.node("\"name\":" + jsonString(shape.type + std::to_string(shape.id)) +
@@ -333,6 +371,9 @@ Gltf buildGltf(const GltfScene& scene) {
   std::string extras = "{\"generator\":\"rglvtk\",\"width\":" + std::to_string(scene.width) +
                        ",\"height\":" + std::to_string(scene.height) +
                        ",\"background\":" + colorList(scene.background, true) +
+                       ",\"ownBackground\":" + (scene.ownBackground ? "true" : "false") +
+                       ",\"fog\":\"" + fogName(scene.backgroundSlot.fog) + "\"" +
+                       sphereJson(b, scene, unlitUsed) +
                        ",\"framing\":" + boundsJson(scene.framing);
   if (scene.hasBBox) extras += ",\"bbox\":" + bboxJson(scene);
   extras += "}";
@@ -405,15 +446,18 @@ namespace rglvtk {
 namespace exports {
 
 GltfScene gltfSceneOf(const model::Scene& scene, int subscene, const std::vector<int>& ids,
-                      int sphereSegments, int width, int height) {
+                      int sphereSegments, int width, int height, bool descendants) {
   GltfScene g;
-  g.shapes = collectShapes(scene, subscene, ids, sphereSegments, width, height);
+  g.shapes = collectShapes(scene, subscene, ids, sphereSegments, width, height, descendants);
   g.width = width;
   g.height = height;
   g.framing = scene.framingBoundsOf(subscene);
   g.camera = model::frameCamera(scene.viewpointOf(subscene), g.framing, width, height);
+  g.sphereSegments = sphereSegments;
   g.background = scene.backgroundOf(subscene).color;
+  g.backgroundSlot = scene.backgroundOf(subscene);
   const model::Subscene& s = scene.subscene(subscene);
+  g.ownBackground = s.background() != nullptr;
   for (const auto& e : s.lights()) g.lights.push_back(*e.object);
   if (s.bbox() != nullptr) {
     g.hasBBox = true;

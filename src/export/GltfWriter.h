@@ -4,6 +4,7 @@
 
 #include "export/ExportScene.h"
 #include "model/BBox.h"
+#include "model/Background.h"
 #include "model/Light.h"
 #include "model/Viewpoint.h"
 
@@ -20,6 +21,11 @@ struct GltfScene {
   int width = 256;
   int height = 256;
   model::Color background{1, 1, 1, 1};
+  // The subscene's own background (false: drawn over its parent's picture
+  // without clearing it, as the device draws it), its fog and sphere.
+  bool ownBackground = true;
+  model::Background backgroundSlot;
+  int sphereSegments = 32;
   std::vector<model::Light> lights;
   bool hasBBox = false;
   model::BBoxDecoration bbox;
@@ -53,10 +59,10 @@ std::string gltfTextOf(const Gltf& gltf);
 namespace rglvtk {
 namespace exports {
 
-// The glTF scene of subscene `subscene` (and its descendants' shapes) as a
-// window of width x height shows it.
+// The glTF scene of subscene `subscene` (and, with `descendants`, its
+// descendants' shapes) as a viewport of width x height shows it.
 GltfScene gltfSceneOf(const model::Scene& scene, int subscene, const std::vector<int>& ids,
-                      int sphereSegments, int width, int height);
+                      int sphereSegments, int width, int height, bool descendants = true);
 
 }  // namespace exports
 }  // namespace rglvtk

@@ -61,7 +61,9 @@ test_that("rglvtkWidget() embeds the scene's glb and the device's size", {
   two_spheres()
   w <- rglvtkWidget()
   expect_s3_class(w, c("rglvtkWidget", "htmlwidget"))
-  glb <- jsonlite::base64_dec(w$x$glb)
+  expect_length(w$x$subscenes, 1)
+  expect_equal(w$x$subscenes[[1]]$viewport, c(0L, 0L, 400L, 400L))
+  glb <- jsonlite::base64_dec(w$x$subscenes[[1]]$glb)
   expect_equal(rawToChar(glb[1:4]), "glTF")
   f <- tempfile(fileext = ".glb")
   writeGLTF(f)
@@ -203,6 +205,29 @@ test_that("setupKnitr(): the same chunks give three PNGs in Word, LaTeX and Mark
   expect_length(rgl.dev.list(), 0)
 })
 
+test_that("setupKnitr(): the same chunks give a PDF with three pictures", {
+  skip_if_not(rmarkdown::pandoc_available(), "pandoc is not installed")
+  skip_if(!nzchar(Sys.which("pdflatex")),
+          "LaTeX is not installed (tools/install.sh installs Debian's texlive-latex-extra)")
+  rmd <- three_chunk_rmd()
+  pdf <- rmarkdown::render(rmd, "pdf_document", output_dir = tempfile(), quiet = TRUE,
+                           envir = new.env())
+  expect_true(file.exists(pdf))
+  # pdfimages (poppler-utils) lists every image of the file; a PNG with an
+  # alpha channel brings an "smask" row of its own.
+  rows <- system2("pdfimages", c("-list", shQuote(pdf)), stdout = TRUE)
+  kinds <- vapply(strsplit(trimws(rows[-(1:2)]), " +"), `[`, "", 3)
+  expect_equal(sum(kinds == "image"), 3)
+  # The first picture is the red sphere of the first chunk.
+  dir <- tempfile()
+  dir.create(dir)
+  system2("pdfimages", c("-png", shQuote(pdf), file.path(dir, "img")))
+  first <- png::readPNG(sort(list.files(dir, full.names = TRUE))[[1]])
+  red <- first[, , 1] > 0.5 & first[, , 2] < 0.3 & first[, , 3] < 0.3
+  expect_gt(mean(red), 0.1)
+  expect_length(rgl.dev.list(), 0)
+})
+
 test_that("hooks without a device, and bad setupKnitr() arguments", {
   while (rgl.cur() != 0) rgl.close()
   expect_null(hook_rgl(FALSE, list(), environment()))
@@ -234,9 +259,10 @@ test_that("the issue's full scene in Chromium overlaps the device's snapshot", {
   b <- browser_shot(save_widget(rglvtkWidget()))
   fa <- foreground(a)
   fb <- foreground(b)
-  # Measured: 0.89 of the union in both, 0.99 of the snapshot's foreground
-  # covered (tick labels' glyphs and the box's side walls differ a little).
-  expect_gt(sum(fa & fb) / sum(fa | fb), 0.85)
+  # Measured: 0.96 of the union in both (0.87 before the widget drew the
+  # box's faces and placed the labels as the device does); what is left is
+  # the browser's glyphs against FreeType's.
+  expect_gt(sum(fa & fb) / sum(fa | fb), 0.90)
   expect_gt(sum(fa & fb) / sum(fa), 0.95)
   # The green sphere in the same place.
   ga <- centre_of(a, c(0, 0.8, 0))
@@ -263,4 +289,117 @@ test_that("the mouse wheel in Chromium zooms the view", {
   n1 <- centre_of(after, c(0.8, 0, 0))[["n"]]
   expect_gt(n1 / n0, 2.5)
   expect_lt(n1 / n0, 6)
+})
+
+# Pixels whose colour differs by more than 0.1 in some channel.
+changed <- function(a, b) apply(abs(a - b), c(1, 2), max) > 0.1
+
+# A drag of `dx` pixels from window pixel (x, y) (from the top left) in the
+# saved widget `f`, dispatched once it is drawn.
+add_drag <- function(f, x, y, dx) {
+  drag <- sprintf(paste0(
+    "<script>(function wait() {",
+    "var el = document.querySelector('.rglvtkWidget');",
+    "if (!el || el.getAttribute('data-rglvtk-ready') !== 'true') return setTimeout(wait, 50);",
+    "var c = el.querySelector('canvas'), r = c.getBoundingClientRect();",
+    "var x = r.left + %d, y = r.top + %d;",
+    "c.dispatchEvent(new MouseEvent('mousedown', {clientX: x, clientY: y, button: 0, bubbles: true}));",
+    "for (var i = 1; i <= 10; i++) window.dispatchEvent(new MouseEvent('mousemove',",
+    " {clientX: x + %d * i / 10, clientY: y, button: 0, bubbles: true}));",
+    "window.dispatchEvent(new MouseEvent('mouseup', {bubbles: true}));",
+    "})();</script></body>"), x, y, dx)
+  writeLines(sub("</body>", drag, readLines(f, warn = FALSE), fixed = TRUE), f)
+}
+
+test_that("in Chromium each subscene of mfrow3d() has its viewport, viewpoint and background", {
+  chromium()
+  open3d(windowRect = c(0, 0, 400, 400), offscreen = TRUE)
+  on.exit(close3d())
+  mfrow3d(1, 2)
+  bg3d("yellow")
+  view3d(theta = 0, phi = 0)
+  triangles3d(c(0, 1, 0), c(0, 0, 1), c(0, 0, 0), color = "red")
+  points3d(0.8, 0, 0.8, color = "blue", size = 10)
+  next3d()
+  bg3d("lightblue")
+  view3d(theta = 90, phi = 60)
+  triangles3d(c(0, 1, 0), c(0, 0, 1), c(0, 0, 0), color = "red")
+  points3d(0.8, 0, 0.8, color = "blue", size = 10)
+  w <- rglvtkWidget()
+  expect_length(w$x$subscenes, 3)  # the root and the two of mfrow3d()
+  expect_equal(w$x$subscenes[[2]]$viewport, c(0L, 0L, 200L, 400L))
+  expect_equal(w$x$subscenes[[3]]$viewport, c(200L, 0L, 200L, 400L))
+  snap <- tempfile(fileext = ".png")
+  rgl.snapshot(snap)
+  a <- png::readPNG(snap)[, , 1:3]
+  f <- save_widget(w)
+  b <- browser_shot(f)
+  # Each half in its background colour, as the device draws them.
+  yellow <- c(1, 1, 0)
+  lightblue <- unname(grDevices::col2rgb("lightblue")[, 1] / 255)
+  expect_equal(b[10, 10, ], yellow, tolerance = 0.02)
+  expect_equal(b[390, 390, ], lightblue, tolerance = 0.02)
+  expect_lt(mean(changed(a, b)), 0.03)
+  # The blue point where the device draws it in each half, and in
+  # different places in the two halves (their own viewpoints).
+  left <- 1:200
+  right <- 201:400
+  pa <- list(centre_of(a[, left, ], c(0, 0, 1), 0.2), centre_of(a[, right, ], c(0, 0, 1), 0.2))
+  pb <- list(centre_of(b[, left, ], c(0, 0, 1), 0.2), centre_of(b[, right, ], c(0, 0, 1), 0.2))
+  for (k in 1:2) {
+    expect_gt(pb[[k]][["n"]], 50)
+    expect_lt(max(abs(pa[[k]][1:2] - pb[[k]][1:2])), 3)
+  }
+  expect_gt(max(abs(pb[[1]][1:2] - pb[[2]][1:2])), 10)
+  # A drag in the right half turns the right half's view only.
+  add_drag(f, 300, 200, -100)
+  d <- browser_shot(f)
+  expect_lt(mean(changed(b[, left, ], d[, left, ])), 0.001)
+  expect_gt(mean(changed(b[, right, ], d[, right, ])), 0.01)
+})
+
+test_that("in Chromium fog fades the far shapes as on the device", {
+  chromium()
+  for (type in c("linear", "exp", "exp2")) {
+    open3d(windowRect = c(0, 0, 400, 400), offscreen = TRUE)
+    for (i in 0:4) spheres3d(i, 0, -2 * i, radius = 0.5, color = "red")
+    view3d(theta = 30, phi = 10)
+    plain <- tempfile(fileext = ".png")
+    rgl.snapshot(plain)
+    bg3d(color = "white", fogtype = type)
+    snap <- tempfile(fileext = ".png")
+    rgl.snapshot(snap)
+    a <- png::readPNG(snap)[, , 1:3]
+    b <- browser_shot(save_widget(rglvtkWidget()))
+    close3d()
+    # Measured: 0.4 % of the pixels differ (spheres' rims), against 3 %
+    # between the device's pictures with and without fog.
+    near <- mean(changed(a, b))
+    far <- mean(changed(png::readPNG(plain)[, , 1:3], b))
+    expect_lt(near, 0.01)
+    expect_gt(far, 3 * near)
+  }
+})
+
+test_that("in Chromium the background sphere is drawn as on the device", {
+  chromium()
+  open3d(windowRect = c(0, 0, 400, 400), offscreen = TRUE)
+  on.exit(close3d())
+  tex <- tempfile(fileext = ".png")
+  img <- array(0, c(16, 16, 3))
+  img[, , 1] <- 1
+  img[1:8, , 2] <- 1
+  png::writePNG(img, tex)
+  bg3d(color = c("white", "white"), sphere = TRUE, back = "filled", texture = tex)
+  spheres3d(0, 0, 0, radius = 0.3, color = "red")
+  view3d(theta = 40, phi = 20)
+  snap <- tempfile(fileext = ".png")
+  rgl.snapshot(snap)
+  a <- png::readPNG(snap)[, , 1:3]
+  b <- browser_shot(save_widget(rglvtkWidget()))
+  expect_lt(mean(changed(a, b)), 0.04)
+  # The texture's yellow half and red half, around the red ball.
+  expect_gt(centre_of(b, c(1, 1, 0), 0.1)[["n"]], 5000)
+  expect_gt(centre_of(b[, 1:60, ], c(1, 0, 0), 0.1)[["n"]], 5000)
+  expect_gt(mean(foreground(b)), 0.95)
 })
