@@ -193,13 +193,16 @@
       tex.generateMipmaps = false;
       var sprite = new THREE.Sprite(new THREE.SpriteMaterial({ map: tex, transparent: true,
         depthWrite: false, sizeAttenuation: false }));
-      // The anchor in the canvas, whole pixels from its bottom-left corner.
-      var ox = pad + Math.round(adj[0] * m.width);
-      var oy = pad + Math.ceil(descent) + Math.round(adj[1] * ascent) + LABEL_RAISE * ratio;
-      sprite.center.set(ox / w, oy / h);
       sprite.name = "label";
       scene.add(sprite);
       var label = { sprite: sprite, at: at, width: w / ratio, height: h / ratio };
+      // The anchor in the canvas, whole pixels from its bottom-left corner.
+      label.setAdj = function (a) {
+        var ox = pad + Math.round(a[0] * m.width);
+        var oy = pad + Math.ceil(descent) + Math.round(a[1] * ascent) + LABEL_RAISE * ratio;
+        sprite.center.set(ox / w, oy / h);
+      };
+      label.setAdj(adj);
       state.labels.push(label);
       return label;
     }
@@ -276,6 +279,70 @@
         return side === 0 ? f.reverse() : f;
       };
       var lastKey = null, lastFaces = null;
+      // bbox3d()'s ticks as the device draws them (model::chooseRglEdges,
+      // BBoxActor's buildRglTicks): the back faces' edges in rgl's corner
+      // order; of each axis's candidate edges (b.axes[a].edges: from, to,
+      // tick axis, tick sign) one that a back face runs along one way only,
+      // nearest the viewer on the box widened by `expand`; ticks of the
+      // axis's mark length along the tick direction, labels twice as far,
+      // their adj following where that direction points on the screen.
+      var RGL_SIDES = [[4, [0, 2, 3, 1]], [5, [4, 5, 7, 6]], [0, [4, 6, 2, 0]],
+                       [1, [5, 1, 3, 7]], [2, [0, 1, 5, 4]], [3, [6, 7, 3, 2]]];
+      function rglTicks(d3, r3, u3, tie) {
+        var adj = [], k, a;
+        for (k = 0; k < 64; k++) adj.push(0);
+        RGL_SIDES.forEach(function (side) {
+          a = side[0] >> 1;
+          var outward = (side[0] % 2) ? d3[a] : -d3[a];
+          if (Math.abs(outward) <= tie) outward = (side[0] % 2) ? r3[a] : -r3[a];
+          if (outward >= 0) return;  // a front face
+          for (k = 0; k < 4; k++) adj[8 * side[1][k] + side[1][(k + 1) % 4]] = 1;
+        });
+        var ex = b.expand === undefined ? 1 : b.expand;
+        var wide = function (k) {
+          return corner(k).map(function (v, i) { var c = (lo[i] + hi[i]) / 2; return c + (v - c) * ex; });
+        };
+        var choice = [], adjs = [];
+        for (a = 0; a < 3; a++) {
+          var best = Infinity, pick = null;
+          (b.axes[a].edges || []).forEach(function (e) {
+            if (!adj[8 * e[0] + e[1]] || adj[8 * e[1] + e[0]]) return;
+            var p = wide(e[0]), q = wide(e[1]);
+            var dd = -(d3[0] * (p[0] + q[0]) + d3[1] * (p[1] + q[1]) + d3[2] * (p[2] + q[2])) / 2;
+            if (dd < best) { best = dd; pick = e; }
+          });
+          choice.push(pick);
+          var ax = 0.5;
+          if (pick) {
+            var sx = pick[3] * r3[pick[2]], sy = pick[3] * u3[pick[2]];
+            if (Math.abs(sx) > Math.abs(sy)) {
+              ax = Math.abs(sy) / Math.abs(sx) / 2;
+              if (sx < 0) ax = 1 - ax;
+            }
+          }
+          adjs.push(ax);
+        }
+        var key = JSON.stringify(choice) + adjs.map(function (v) { return v.toFixed(3); }).join(",");
+        if (key === lastKey) return;
+        lastKey = key;
+        var pts = [];
+        for (a = 0; a < 3; a++) {
+          var e = choice[a];
+          axisLabels[a].forEach(function (l) { l.sprite.visible = e !== null; l.setAdj([adjs[a], 0.5]); });
+          if (!e) continue;
+          var dir = [0, 0, 0];
+          dir[e[2]] = e[3] * b.marks[e[2]];
+          var base = corner(e[0]);
+          b.axes[a].at.forEach(function (v, n) {
+            var p0 = base.slice();
+            p0[a] = v;
+            pts.push(p0[0], p0[1], p0[2], p0[0] + dir[0], p0[1] + dir[1], p0[2] + dir[2]);
+            axisLabels[a][n].at.set(p0[0] + 2 * dir[0], p0[1] + 2 * dir[1], p0[2] + 2 * dir[2]);
+          });
+        }
+        tickGeo.setAttribute("position", new THREE.Float32BufferAttribute(pts, 3));
+        tickGeo.computeBoundingSphere();
+      }
       state.beforeRender.push(function () {
         var inv = new THREE.Matrix4().copy(data.matrixWorld).invert();
         var towards = new THREE.Vector3(0, 0, 1).applyQuaternion(camera.quaternion)
@@ -291,8 +358,9 @@
           var pull = new THREE.Matrix3().setFromMatrix4(data.matrixWorld).transpose();
           var depth = new THREE.Vector3(0, 0, 1).applyQuaternion(camera.quaternion).applyMatrix3(pull);
           var right = new THREE.Vector3(1, 0, 0).applyQuaternion(camera.quaternion).applyMatrix3(pull);
+          var up = new THREE.Vector3(0, 1, 0).applyQuaternion(camera.quaternion).applyMatrix3(pull);
           var tie = 1e-9 * Math.max(depth.length(), 1e-300);
-          var d3 = [depth.x, depth.y, depth.z], r3 = [right.x, right.y, right.z];
+          var d3 = [depth.x, depth.y, depth.z], r3 = [right.x, right.y, right.z], u3 = [up.x, up.y, up.z];
         }
         for (k = 0; k < 64; k++) adj.push(0);
         for (a = 0; a < 3; a++) {
@@ -316,6 +384,10 @@
           boxGeo.setAttribute("position", new THREE.Float32BufferAttribute(quads, 3));
           boxGeo.computeVertexNormals();
           boxGeo.computeBoundingSphere();
+        }
+        if (b.rglStyle) {
+          rglTicks(d3, r3, u3, tie);
+          return;
         }
         var edges = [null, null, null], best = [Infinity, Infinity, Infinity];
         for (var i = 0; i < 8; i++) for (var j = 0; j < 8; j++) {

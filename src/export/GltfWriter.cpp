@@ -237,14 +237,28 @@ std::string bboxJson(const GltfScene& scene) {
       values += (i ? "," : "") + num(ticks[i].value);
       labels += (i ? "," : "") + jsonString(ticks[i].label);
     }
-    axes += std::string(a ? "," : "") + "{\"at\":" + values + "],\"labels\":" + labels + "]}";
+    // bbox3d()'s candidate edges (model::rglAxisEdges): corners, tick axis and sign.
+    std::string edges = "[";
+    if (d.rglStyle) {
+      const std::vector<model::RglEdge>& table = model::rglAxisEdges(a);
+      for (std::size_t j = 0; j < table.size(); ++j) {
+        const model::RglEdge& e = table[j];
+        edges += std::string(j ? "," : "") + "[" + std::to_string(e.from) + "," +
+                 std::to_string(e.to) + "," + std::to_string(e.tickAxis) + "," +
+                 std::to_string(e.tickSign) + "]";
+      }
+    }
+    axes += std::string(a ? "," : "") + "{\"at\":" + values + "],\"labels\":" + labels +
+            "],\"edges\":" + edges + "]}";
   }
+  const model::Vec3 marks = model::markLengths(d, scene.bboxBounds);
   return "{\"box\":" + boundsJson(scene.bboxBounds) + ",\"color\":" +
          colorList(d.boxColor, true) + ",\"tickColor\":" + colorList(d.tickColor, true) +
          ",\"tickLength\":" + num(model::tickLength(d, scene.bboxBounds)) +
          ",\"fontSize\":" + std::to_string(d.fontSize) + ",\"fontFile\":" +
          jsonString(d.fontFile) + ",\"rglStyle\":" + (d.rglStyle ? "true" : "false") +
-         ",\"drawFront\":" + (d.drawFront ? "true" : "false") +
+         ",\"drawFront\":" + (d.drawFront ? "true" : "false") + ",\"expand\":" +
+         num(d.expand) + ",\"marks\":" + list(marks.data(), 3) +
          ",\"fog\":" + (d.material.fog ? "true" : "false") + ",\"lit\":" +
          (d.material.lit ? "true" : "false") + ",\"specular\":" +
          colorList(d.material.specular, false) + ",\"shininess\":" + num(d.material.shininess) +

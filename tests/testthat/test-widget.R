@@ -403,3 +403,29 @@ test_that("in Chromium the background sphere is drawn as on the device", {
   expect_gt(centre_of(b[, 1:60, ], c(1, 0, 0), 0.1)[["n"]], 5000)
   expect_gt(mean(foreground(b)), 0.95)
 })
+
+test_that("in Chromium bbox3d() has its faces, ticks and labels where the device puts them", {
+  chromium()
+  open3d(windowRect = c(0, 0, 400, 400), offscreen = TRUE)
+  on.exit(close3d())
+  spheres3d(c(0, 1), c(0, 1), c(0, 1), radius = 0.2, color = "red")
+  text3d(0.5, 0.5, 0.5, "big", cex = 2, color = "blue")
+  bbox3d(color = c("#333377", "black"))
+  snap <- tempfile(fileext = ".png")
+  rgl.snapshot(snap)
+  a <- png::readPNG(snap)[, , 1:3]
+  b <- browser_shot(save_widget(rglvtkWidget()))
+  fa <- foreground(a)
+  fb <- foreground(b)
+  # Measured 0.955 (0.83 with rgl.bbox()'s edges: rgl 1.x puts the x labels
+  # on top and the z labels on the right here).
+  expect_gt(sum(fa & fb) / sum(fa | fb), 0.92)
+  # The z tick labels right of the box, as the device draws them (the
+  # glyphs themselves differ: the browser's rasteriser against FreeType's).
+  za <- which(fa[, 295:340], arr.ind = TRUE)
+  zb <- which(fb[, 295:340], arr.ind = TRUE)
+  expect_gt(nrow(zb), 0.6 * nrow(za))
+  expect_lt(nrow(zb), 1.6 * nrow(za))
+  expect_lt(max(abs(range(za[, 1]) - range(zb[, 1]))), 3)
+  expect_lt(max(abs(range(za[, 2]) - range(zb[, 2]))), 4)
+})
