@@ -64,8 +64,9 @@ lighting, textures and blending, which both have.
 
 What differs from the device: lines are 1 pixel wide whatever `lwd`
 (WebGL draws no wider lines; rgl's `rglwidget()` has the same limit);
-texts use the browser's sans-serif font at the device's size; `bbox3d()`'s
-ticks go on the edges [rgl.bbox()] chooses, not on rgl 1.x's; par3d's
+texts are drawn by the browser in the device's font family (the DejaVu
+font installed there, else its generic family) and size, so glyphs differ a
+little; the browser anti-aliases edges; par3d's
 `listeners` and mouse modes other than trackball and zoom are not
 followed; sprites keep the orientation of the view they were exported
 in.

@@ -26,7 +26,7 @@
 
   // Measured against the device's pictures: its baseline sits this many
   // pixels higher than rgl's rule puts it (VTK's rounding of the anchor).
-  var LABEL_RAISE = 0;
+  var LABEL_RAISE = 0, INK_PAD_X = 0, INK_PAD_Y = 1;
 
   var COMPONENTS = { SCALAR: 1, VEC2: 2, VEC3: 3, VEC4: 4 };
 
@@ -120,6 +120,25 @@
     return mesh;
   }
 
+  // The CSS font of the device's TrueType file at `px` pixels: the DejaVu
+  // files rglvtk chooses (DejaVuSans-Bold.ttf: "DejaVu Sans", bold) or, for
+  // another file, its name as the family; then the generic family, as the
+  // browser's own sans-serif (often Arial's metrics) is 10 % narrower.
+  function cssFont(file, px) {
+    var name = String(file || "").split("/").pop().replace(/\.[a-z0-9]+$/i, "");
+    var m = /^DejaVu(Sans|Serif)(Mono)?(?:-(Bold)?(Oblique|Italic)?)?$/.exec(name);
+    var family, generic = "sans-serif", weight = "", style = "";
+    if (m) {
+      family = "DejaVu " + m[1] + (m[2] ? " Mono" : "");
+      generic = m[2] ? "monospace" : m[1] === "Serif" ? "serif" : "sans-serif";
+      weight = m[3] ? "bold " : "";
+      style = m[4] ? "italic " : "";
+    } else {
+      family = name.replace(/-.*$/, "");
+    }
+    return style + weight + px + "px " + (family ? "\"" + family.replace(/"/g, "") + "\", " : "") + generic;
+  }
+
   function matrixOf(node) {
     var m = new THREE.Matrix4();
     if (node.matrix) m.fromArray(node.matrix);
@@ -175,9 +194,9 @@
     // vtk/TextLabels.cpp): the baseline starts adj[0] of the width left of
     // the anchor and adj[1] of the font's ascender below it, the anchor
     // rounded down to a pixel so that the glyphs' texels meet the pixels.
-    function addLabel(text, at, color, fontSize, adj) {
+    function addLabel(text, at, color, fontSize, adj, fontFile) {
       var ratio = window.devicePixelRatio || 1, canvas = document.createElement("canvas");
-      var ctx = canvas.getContext("2d"), font = fontSize * ratio + "px sans-serif", pad = 1;
+      var ctx = canvas.getContext("2d"), font = cssFont(fontFile, fontSize * ratio), pad = 1;
       ctx.font = font;
       var m = ctx.measureText(text);
       var ascent = m.fontBoundingBoxAscent || 0.93 * fontSize * ratio;
@@ -197,9 +216,13 @@
       scene.add(sprite);
       var label = { sprite: sprite, at: at, width: w / ratio, height: h / ratio };
       // The anchor in the canvas, whole pixels from its bottom-left corner.
+      // The device measures the text's box (VTK's metrics): its ink's
+      // width and its ink's height above the baseline, one pixel more.
+      var inkWidth = (m.actualBoundingBoxLeft || 0) + (m.actualBoundingBoxRight || m.width) + INK_PAD_X;
+      var inkAscent = m.actualBoundingBoxAscent === undefined ? ascent : m.actualBoundingBoxAscent + INK_PAD_Y * ratio;
       label.setAdj = function (a) {
-        var ox = pad + Math.round(a[0] * m.width);
-        var oy = pad + Math.ceil(descent) + Math.round(a[1] * ascent) + LABEL_RAISE * ratio;
+        var ox = pad + Math.round(a[0] * inkWidth);
+        var oy = pad + Math.ceil(descent) + Math.round(a[1] * inkAscent) + LABEL_RAISE * ratio;
         sprite.center.set(ox / w, oy / h);
       };
       label.setAdj(adj);
@@ -219,7 +242,8 @@
           obj.visible = false;  // texts draw their labels, not their anchors
           ne.labels.forEach(function (text, k) {
             addLabel(text, new THREE.Vector3(pos.getX(k), pos.getY(k), pos.getZ(k)),
-                     [col.getX(k), col.getY(k), col.getZ(k), 1], ne.fontSize || 16, ne.adj || [0.5, 0.5]);
+                     [col.getX(k), col.getY(k), col.getZ(k), 1], ne.fontSize || 16, ne.adj || [0.5, 0.5],
+                     ne.fontFile);
           });
         }
       } else if (node.extensions && node.extensions.KHR_lights_punctual) {
@@ -267,7 +291,7 @@
       data.add(ticks);
       var axisLabels = b.axes.map(function (axis) {
         return axis.labels.map(function (text) {
-          return addLabel(text, new THREE.Vector3(), b.tickColor, b.fontSize || 14, [0.5, 0.5]);
+          return addLabel(text, new THREE.Vector3(), b.tickColor, b.fontSize || 14, [0.5, 0.5], b.fontFile);
         });
       });
       var corner = function (k) {

@@ -11,21 +11,28 @@ chromium <- function() {
 }
 
 # A screenshot of `html` at size x size pixels, taken by headless Chromium
-# with a new profile and no network; never more than 90 seconds.
+# with a new profile and no network; each try at most 90 seconds.
 browser_shot <- function(html, size = 400) {
   exe <- chromium()
-  profile <- tempfile("chromium-profile-")
-  dir.create(profile)
-  on.exit(unlink(profile, recursive = TRUE), add = TRUE)
   png <- tempfile(fileext = ".png")
-  args <- c("--headless", "--no-sandbox", "--disable-gpu", "--enable-unsafe-swiftshader",
-            "--disable-background-networking", "--disable-component-update", "--disable-sync",
-            "--no-first-run", paste0("--user-data-dir=", profile),
-            sprintf("--window-size=%d,%d", size, size), "--hide-scrollbars",
-            "--virtual-time-budget=5000", paste0("--screenshot=", png),
-            paste0("file://", normalizePath(html)))
-  status <- suppressWarnings(system2("timeout", c("90", shQuote(exe), shQuote(args)),
-                                     stdout = FALSE, stderr = FALSE, timeout = 120))
+  # A second try (in a profile of its own: a killed browser leaves its lock)
+  # when the browser wrote nothing: on a machine loaded many times over,
+  # headless Chromium has hung past the limit once in a suite run (a shot
+  # takes 4-6 s otherwise).
+  for (attempt in 1:2) {
+    profile <- tempfile("chromium-profile-")
+    dir.create(profile)
+    args <- c("--headless", "--no-sandbox", "--disable-gpu", "--enable-unsafe-swiftshader",
+              "--disable-background-networking", "--disable-component-update", "--disable-sync",
+              "--no-first-run", paste0("--user-data-dir=", profile),
+              sprintf("--window-size=%d,%d", size, size), "--hide-scrollbars",
+              "--virtual-time-budget=5000", paste0("--screenshot=", png),
+              paste0("file://", normalizePath(html)))
+    status <- suppressWarnings(system2("timeout", c("90", shQuote(exe), shQuote(args)),
+                                       stdout = FALSE, stderr = FALSE, timeout = 120))
+    unlink(profile, recursive = TRUE)
+    if (file.exists(png)) break
+  }
   if (!file.exists(png)) fail(sprintf("Chromium wrote no screenshot (status %s)", status))
   img <- png::readPNG(png)[, , 1:3]
   img
@@ -259,9 +266,10 @@ test_that("the issue's full scene in Chromium overlaps the device's snapshot", {
   b <- browser_shot(save_widget(rglvtkWidget()))
   fa <- foreground(a)
   fb <- foreground(b)
-  # Measured: 0.96 of the union in both (0.87 before the widget drew the
-  # box's faces and placed the labels as the device does); what is left is
-  # the browser's glyphs against FreeType's.
+  # Measured: 0.97 of the union in both (0.87 before the widget drew the
+  # box's faces the device draws and placed and sized the labels as it
+  # does, in its font); what is left is the browser's anti-aliased edges and
+  # its glyphs against FreeType's hinted ones.
   expect_gt(sum(fa & fb) / sum(fa | fb), 0.90)
   expect_gt(sum(fa & fb) / sum(fa), 0.95)
   # The green sphere in the same place.
@@ -417,7 +425,7 @@ test_that("in Chromium bbox3d() has its faces, ticks and labels where the device
   b <- browser_shot(save_widget(rglvtkWidget()))
   fa <- foreground(a)
   fb <- foreground(b)
-  # Measured 0.955 (0.83 with rgl.bbox()'s edges: rgl 1.x puts the x labels
+  # Measured 0.97 (0.83 with rgl.bbox()'s edges: rgl 1.x puts the x labels
   # on top and the z labels on the right here).
   expect_gt(sum(fa & fb) / sum(fa | fb), 0.92)
   # The z tick labels right of the box, as the device draws them (the
