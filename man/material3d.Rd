@@ -21,9 +21,13 @@ order below), `depth_test` (`"never"`, `"less"`, `"equal"`, `"lequal"`,
 `"dst_alpha"`, `"one_minus_dst_alpha"`, the constant ones and
 `"src_alpha_saturate"`: the factors of the shape's colour and of the
 colour behind it) and `polygon_offset` (`glPolygonOffset()`'s factor and
-units; one number is used for both). rgl's `point_antialias`,
-`line_antialias`, `texmode`, `texenvmap`, `margin`, `floating` and `tag`
-are accepted and stored, but rglvtk does not draw with them.}
+units; one number is used for both). `tag` (a single string) is stored
+with every object drawn, see [tagged3d()]. `margin` (an edge name such as
+`"x++"`, `""` for none) and `floating` (`TRUE`, `FALSE` or `NA`) make
+[text3d()] draw margin text, as [mtext3d()] does: its coordinates are
+then `at`, `line` and `level`. rgl's `point_antialias`,
+`line_antialias`, `texmode` and `texenvmap` are accepted and stored, but
+rglvtk does not draw with them.}
 
 \item{id}{Must be `NULL`: rglvtk cannot read the material of an existing
 object yet.}
