@@ -325,6 +325,18 @@ rglvtk_export_vtk <- function(path, ids) {
     invisible(.Call(`_rglvtk_rglvtk_export_vtk`, path, ids))
 }
 
+rglvtk_write_file <- function(path, bytes, what, argument) {
+    invisible(.Call(`_rglvtk_rglvtk_write_file`, path, bytes, what, argument))
+}
+
+rglvtk_file_kind <- function(path) {
+    .Call(`_rglvtk_rglvtk_file_kind`, path)
+}
+
+rglvtk_copy_file <- function(source, path, what, argument) {
+    invisible(.Call(`_rglvtk_rglvtk_copy_file`, source, path, what, argument))
+}
+
 rglvtk_test_read_with_vtk <- function(path) {
     .Call(`_rglvtk_rglvtk_test_read_with_vtk`, path)
 }

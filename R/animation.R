@@ -392,7 +392,10 @@ movie3d <- function(f, duration, dev = cur3d(), ..., fps = 10, movie = "movie", 
   dir <- normalizePath(dir)
   files <- sprintf("%s%03d.png", frames, index)
   output <- paste0(movie, ".", type)
-  partial <- sprintf(".%s-partial-%d.%s", movie, Sys.getpid(), type)
+  # Made in the session's temporary directory and copied into place whole
+  # (as rgl.snapshot() writes): the movie's name may be as long as any file
+  # name, and a symbolic link, a FIFO or a file's mode stay as they are.
+  partial <- tempfile("movie-partial-", fileext = paste0(".", type))
   old_wd <- setwd(dir)
   on.exit(setwd(old_wd), add = TRUE)
   remove_frames <- clean && maker$kind %in% c("magick", "imagemagick", "ffmpeg")
@@ -400,7 +403,7 @@ movie3d <- function(f, duration, dev = cur3d(), ..., fps = 10, movie = "movie", 
   # On any exit, normal or interrupted: no partial movie, and no frames if
   # they were to be cleaned.
   on.exit({
-    unlink(file.path(dir, partial))
+    unlink(partial)
     if (remove_frames) unlink(file.path(dir, written))
   }, add = TRUE)
 
@@ -469,10 +472,7 @@ movie3d <- function(f, duration, dev = cur3d(), ..., fps = 10, movie = "movie", 
       command
     })
   if (maker$kind %in% c("magick", "imagemagick", "ffmpeg")) {
-    if (!file.rename(partial, output)) {
-      stop(sprintf("movie3d(): could not rename the finished movie to %s", file.path(dir, output)),
-           call. = FALSE)
-    }
+    vtk_call(rglvtk_copy_file, partial, file.path(dir, output), "the movie", "movie")
     if (remove_frames && verbose) cat("Deleting frames\n")
   }
   invisible(result)

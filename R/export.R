@@ -127,7 +127,7 @@ writeGLTF <- function(filename, ids = NULL, binary = grepl("\\.glb$", filename, 
   ids <- export_ids(ids, NULL)
   ensure_device3d()
   bytes <- vtk_call(rglvtk_export_gltf, ids, 0L, binary)
-  write_bytes(bytes, path.expand(filename), "filename", text = !binary)
+  write_bytes(bytes, path.expand(filename), "filename", text = !binary, what = "the glTF file")
   invisible(filename)
 }
 
@@ -231,7 +231,7 @@ write_mesh <- function(format, con, options, ids, tags, text) {
   ids <- export_ids(ids, tags)
   ensure_device3d()
   bytes <- vtk_call(rglvtk_export_mesh, format, ids, options)
-  write_bytes(bytes, con, "con", text)
+  write_bytes(bytes, con, "con", text, what = sprintf("the %s file", toupper(format)))
   invisible(con)
 }
 
@@ -240,9 +240,12 @@ check_con <- function(con) {
   check_string(con, "con")
 }
 
-# Writes `bytes` to a file name (whole: a failed write leaves no partial
-# file) or a connection.
-write_bytes <- function(bytes, con, name, text) {
+# Writes `bytes` to a file name or a connection. A file is written whole,
+# with the snapshots' care (src/device/WholeFile.h): a failed or killed write
+# leaves nothing behind, a symbolic link is followed, a file keeps its mode
+# and its hard links, a FIFO is written into (an error at once when nothing
+# reads it) and never replaced.
+write_bytes <- function(bytes, con, name, text, what) {
   if (inherits(con, "connection")) {
     if (!isOpen(con)) {
       open(con, "wb")
@@ -256,16 +259,6 @@ write_bytes <- function(bytes, con, name, text) {
     }
     return(invisible(con))
   }
-  path <- path.expand(con)
-  if (dir.exists(path)) stop_arg(name, sprintf("is a directory: '%s'", con))
-  tmp <- tempfile(".rglvtk-", tmpdir = dirname(path))
-  ok <- tryCatch({
-    writeBin(bytes, tmp)
-    file.rename(tmp, path)
-  }, error = function(e) FALSE, warning = function(w) FALSE)
-  if (!isTRUE(ok)) {
-    unlink(tmp)
-    stop_arg(name, sprintf("cannot be written: '%s'", con))
-  }
+  vtk_call(rglvtk_write_file, path.expand(con), bytes, what, name)
   invisible(con)
 }

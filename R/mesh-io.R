@@ -332,6 +332,12 @@ open_for_reading <- function(con, label, mode) {
   if (is.character(con)) {
     if (!file.exists(con)) stop(label, ": the file does not exist", call. = FALSE)
     if (dir.exists(con)) stop(label, ": is a directory, not a file", call. = FALSE)
+    # Opening a FIFO by name would wait for a writer, for ever if none comes.
+    kind <- rglvtk_file_kind(path.expand(con))
+    if (kind != "regular") {
+      stop(label, sprintf(": is a %s, not a regular file (a connection such as fifo() reads one)",
+                          kind), call. = FALSE)
+    }
     return(file(con, mode))
   }
   if (!isOpen(con)) {

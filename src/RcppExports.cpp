@@ -937,6 +937,40 @@ BEGIN_RCPP
     return R_NilValue;
 END_RCPP
 }
+// rglvtk_write_file
+void rglvtk_write_file(std::string path, Rcpp::RawVector bytes, std::string what, std::string argument);
+RcppExport SEXP _rglvtk_rglvtk_write_file(SEXP pathSEXP, SEXP bytesSEXP, SEXP whatSEXP, SEXP argumentSEXP) {
+BEGIN_RCPP
+    Rcpp::traits::input_parameter< std::string >::type path(pathSEXP);
+    Rcpp::traits::input_parameter< Rcpp::RawVector >::type bytes(bytesSEXP);
+    Rcpp::traits::input_parameter< std::string >::type what(whatSEXP);
+    Rcpp::traits::input_parameter< std::string >::type argument(argumentSEXP);
+    rglvtk_write_file(path, bytes, what, argument);
+    return R_NilValue;
+END_RCPP
+}
+// rglvtk_file_kind
+std::string rglvtk_file_kind(std::string path);
+RcppExport SEXP _rglvtk_rglvtk_file_kind(SEXP pathSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< std::string >::type path(pathSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_file_kind(path));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_copy_file
+void rglvtk_copy_file(std::string source, std::string path, std::string what, std::string argument);
+RcppExport SEXP _rglvtk_rglvtk_copy_file(SEXP sourceSEXP, SEXP pathSEXP, SEXP whatSEXP, SEXP argumentSEXP) {
+BEGIN_RCPP
+    Rcpp::traits::input_parameter< std::string >::type source(sourceSEXP);
+    Rcpp::traits::input_parameter< std::string >::type path(pathSEXP);
+    Rcpp::traits::input_parameter< std::string >::type what(whatSEXP);
+    Rcpp::traits::input_parameter< std::string >::type argument(argumentSEXP);
+    rglvtk_copy_file(source, path, what, argument);
+    return R_NilValue;
+END_RCPP
+}
 // rglvtk_test_read_with_vtk
 Rcpp::List rglvtk_test_read_with_vtk(std::string path);
 RcppExport SEXP _rglvtk_rglvtk_test_read_with_vtk(SEXP pathSEXP) {
@@ -1030,6 +1064,9 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_export_mesh", (DL_FUNC) &_rglvtk_rglvtk_export_mesh, 3},
     {"_rglvtk_rglvtk_export_gltf", (DL_FUNC) &_rglvtk_rglvtk_export_gltf, 3},
     {"_rglvtk_rglvtk_export_vtk", (DL_FUNC) &_rglvtk_rglvtk_export_vtk, 2},
+    {"_rglvtk_rglvtk_write_file", (DL_FUNC) &_rglvtk_rglvtk_write_file, 4},
+    {"_rglvtk_rglvtk_file_kind", (DL_FUNC) &_rglvtk_rglvtk_file_kind, 1},
+    {"_rglvtk_rglvtk_copy_file", (DL_FUNC) &_rglvtk_rglvtk_copy_file, 4},
     {"_rglvtk_rglvtk_test_read_with_vtk", (DL_FUNC) &_rglvtk_rglvtk_test_read_with_vtk, 1},
     {NULL, NULL, 0}
 };

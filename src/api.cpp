@@ -11,12 +11,14 @@
 #include <optional>
 #include <string>
 
+#include "base/FileKind.h"
 #include "base/Messages.h"
 #include "device/DeviceManager.h"
 #include "device/EventLoop.h"
 #include "device/MouseEvents.h"
 #include "device/Png.h"
 #include "device/TextureCache.h"
+#include "device/WholeFile.h"
 #include "device/XDisplay.h"
 #include "export/GltfWriter.h"
 #include "export/MeshWriters.h"
@@ -1739,7 +1741,35 @@ void rglvtk_export_vtk(std::string path, Rcpp::IntegerVector ids) {
   const auto shapes =
       rglvtk::exports::collectShapes(device.scene(), device.scene().currentId(), idsOf(ids),
                                      device.quality().sphereSegments, width, height);
-  rglvtk::vtk::writeVtkXml(shapes, path);
+  const std::size_t slash = path.rfind('/');
+  const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
+  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const auto files = sayingOutOfMemory("the VTK file", [&] {
+    return rglvtk::vtk::vtkXmlFiles(shapes, name);
+  });
+  std::vector<std::pair<std::string, std::string>> named;
+  for (const auto& f : files) named.emplace_back(dir + f.path, f.bytes);
+  rglvtk::device::writeWholeFiles(named, "the VTK file", "filename");
+}
+
+// Writes `bytes` to `path` whole, never damaging it (device/WholeFile.h).
+// [[Rcpp::export(rng = false)]]
+void rglvtk_write_file(std::string path, Rcpp::RawVector bytes, std::string what,
+                       std::string argument) {
+  rglvtk::device::writeWholeFile(
+      path, std::string(reinterpret_cast<const char*>(bytes.begin()), bytes.size()), what,
+      argument);
+}
+
+// What a path names (base/FileKind.h), for the readers' checks.
+// [[Rcpp::export(rng = false)]]
+std::string rglvtk_file_kind(std::string path) { return rglvtk::fileKind(path); }
+
+// Puts a copy of the file `source` at `path` in the same way.
+// [[Rcpp::export(rng = false)]]
+void rglvtk_copy_file(std::string source, std::string path, std::string what,
+                      std::string argument) {
+  rglvtk::device::copyWholeFile(source, path, what, argument);
 }
 
 // For tests: a file as VTK's own readers see it.

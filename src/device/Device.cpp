@@ -259,9 +259,23 @@ void Device::resized(int width, int height) {
 }
 
 void Device::setQuality(const model::Quality& quality) {
+  const model::Quality old = quality_;
   quality_ = quality;
   renderer_.setQuality(quality);
-  changed();
+  try {
+    changed();
+  } catch (...) {
+    // Spheres turned into meshes that do not fit in memory, say: the device
+    // keeps the quality it had.
+    quality_ = old;
+    renderer_.setQuality(old);
+    try {
+      sync();
+    } catch (...) {
+      // The next change or render syncs again.
+    }
+    throw;
+  }
   // Said now (rgl.open(), rgl.quality()) rather than at the first snapshot.
   ssaaWarning_.clear();
   if (quality_.antialias == model::Quality::AntiAlias::Ssaa && window_.offscreen()) {

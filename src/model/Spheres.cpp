@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <utility>
+
+#include "base/Memory.h"
 
 namespace rglvtk {
 namespace model {
@@ -16,12 +19,29 @@ SphereSet SphereSet::fromCoordinates(const double* x, const double* y, const dou
   return s;
 }
 
+double SphereSet::meshBytes(std::size_t n, int segments, bool lit, bool textured, bool coloured) {
+  // Measured at the peak of the first render (inst/bench/sphere-meshes.R):
+  // per quad its indices in the model, VTK's cell array and the GL's
+  // triangles; per vertex the positions (doubles, then floats in the GL),
+  // 24 B more for normals, 16 for texture coordinates, 8 for colours; per
+  // sphere its imposter-sized share.
+  const int rings = std::max(2, segments / 2);
+  const double vertices = static_cast<double>(rings + 1) * (segments + 1);
+  const double quads = static_cast<double>(rings) * segments;
+  const double perVertex = 10.0 + (lit ? 24.0 : 0.0) + (textured ? 16.0 : 0.0) +
+                           (coloured ? 8.0 : 0.0);
+  return static_cast<double>(n) * (300.0 + perVertex * vertices + 130.0 * quads);
+}
+
 std::shared_ptr<const DrawnGeometry> SphereSet::drawn(const DrawContext& context) const {
   constexpr double kPi = 3.14159265358979323846;
   const int segments = std::max(4, context.sphereSegments);
   const int rings = std::max(2, segments / 2);
   const std::size_t n = sizes_.size();
   const std::size_t perSphere = static_cast<std::size_t>((rings + 1) * (segments + 1));
+  requireMemory(meshBytes(n, segments, material_.lit, static_cast<bool>(texture_), !rgba_.empty()),
+                formatCount(static_cast<double>(n)) + (n == 1 ? " sphere" : " spheres") +
+                    " drawn as meshes of " + std::to_string(segments) + " segments");
   const std::shared_ptr<DrawnGeometry> g = newQuads();
   g->indexed = true;
   const bool lit = material_.lit;

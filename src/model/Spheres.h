@@ -28,7 +28,11 @@ class SphereSet : public CentredSet {
   // colours per sphere. Quads, counter-clockwise seen from outside; the ones
   // at the poles have two corners there and draw as triangles.
   // (Renderers that ray-cast spheres read centres() and radii() instead.)
+  // Throws (base/Memory.h) when the meshes cannot fit in memory.
   std::shared_ptr<const DrawnGeometry> drawn(const DrawContext& context) const override;
+  // What n spheres drawn as meshes of `segments` cost at their peak, in
+  // bytes: the model's mesh, VTK's copy and the GL's buffers.
+  static double meshBytes(std::size_t n, int segments, bool lit, bool textured, bool coloured);
   void accept(ShapeVisitor& visitor) const override { visitor.visit(*this); }
 };
 

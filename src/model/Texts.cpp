@@ -1,5 +1,7 @@
 #include "model/Texts.h"
 
+#include "model/geom.h"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -26,6 +28,7 @@ TextSet TextSet::fromCoordinates(const double* x, const double* y, const double*
   s.fontFile_ = std::move(fontFile);
   s.fontSize_ = fontSize;
   s.translucent_ = colors.translucent();
+  std::size_t beyond = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (present[i]) {
       // Code points: every byte but UTF-8's continuation bytes.
@@ -38,8 +41,11 @@ TextSet TextSet::fromCoordinates(const double* x, const double* y, const double*
                                     " are allowed");
       }
     }
-    if (!present[i] || !std::isfinite(x[i]) || !std::isfinite(y[i]) || !std::isfinite(z[i])) {
+    // Anchors beyond +-kMaxCoordinate too (model/geom.h): a label at 1e308
+    // took the camera, and every other shape, with it.
+    if (!present[i] || !drawable(x[i]) || !drawable(y[i]) || !drawable(z[i])) {
       ++s.dropped_;
+      if (present[i] && (beyondRange(x[i]) || beyondRange(y[i]) || beyondRange(z[i]))) ++beyond;
       continue;
     }
     s.anchors_.insert(s.anchors_.end(), {x[i], y[i], z[i]});
@@ -47,6 +53,7 @@ TextSet TextSet::fromCoordinates(const double* x, const double* y, const double*
     s.colors_.push_back(colors.at(i));
     s.bounds_.add(&s.anchors_[s.anchors_.size() - 3]);
   }
+  warnBeyondRange(beyond, beyond == 1 ? "label" : "labels", "'x', 'y', 'z'");
   return s;
 }
 

@@ -24,7 +24,6 @@
 #include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkXMLMultiBlockDataReader.h>
-#include <vtkXMLMultiBlockDataWriter.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
@@ -100,35 +99,66 @@ vtkSmartPointer<vtkPolyData> polyDataOf(const ExportedShape& shape) {
 
 }  // namespace
 
-void writeVtkXml(const std::vector<ExportedShape>& shapes, const std::string& path) {
-  int ok = 0;
-  if (endsWith(path, ".vtm")) {
-    vtkNew<vtkMultiBlockDataSet> blocks;
-    blocks->SetNumberOfBlocks(static_cast<unsigned>(shapes.size()));
-    for (std::size_t i = 0; i < shapes.size(); ++i) {
-      const auto b = static_cast<unsigned>(i);
-      blocks->SetBlock(b, polyDataOf(shapes[i]));
-      blocks->GetMetaData(b)->Set(vtkCompositeDataSet::NAME(),
-                                  (shapes[i].type + std::to_string(shapes[i].id)).c_str());
+namespace {
+
+// The polydata as the bytes of a binary .vtp file, written in memory: the
+// caller puts them in place whole (device/WholeFile.h), so a FIFO, a
+// symbolic link or a killed R never meet VTK's own file writing.
+std::string vtpBytes(vtkPolyData* data) {
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->WriteToOutputStringOn();
+  writer->SetInputData(data);
+  writer->SetDataModeToBinary();
+  if (!writer->Write()) throw std::runtime_error("VTK could not write the polydata");
+  return writer->GetOutputString();
+}
+
+std::string xmlAttribute(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
     }
-    vtkNew<vtkXMLMultiBlockDataWriter> writer;
-    writer->SetFileName(path.c_str());
-    writer->SetInputData(blocks);
-    writer->SetDataModeToBinary();
-    ok = writer->Write();
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<XmlFile> vtkXmlFiles(const std::vector<ExportedShape>& shapes,
+                                 const std::string& name) {
+  std::vector<XmlFile> files;
+  if (endsWith(name, ".vtm")) {
+    // The layout of vtkXMLMultiBlockDataWriter: block i of "base.vtm" in
+    // "base/base_i.vtp", named in the .vtm by its relative path.
+    const std::string base = name.substr(0, name.size() - 4);
+    std::string vtm =
+        "<?xml version=\"1.0\"?>\n"
+        "<VTKFile type=\"vtkMultiBlockDataSet\" version=\"1.0\" byte_order=\"LittleEndian\" "
+        "header_type=\"UInt32\">\n"
+        "  <vtkMultiBlockDataSet>\n";
+    for (std::size_t i = 0; i < shapes.size(); ++i) {
+      const std::string block = base + "/" + base + "_" + std::to_string(i) + ".vtp";
+      files.push_back({block, vtpBytes(polyDataOf(shapes[i]))});
+      vtm += "    <DataSet index=\"" + std::to_string(i) + "\" name=\"" +
+             xmlAttribute(shapes[i].type + std::to_string(shapes[i].id)) + "\" file=\"" +
+             xmlAttribute(block) + "\"/>\n";
+    }
+    vtm += "  </vtkMultiBlockDataSet>\n</VTKFile>\n";
+    files.push_back({name, vtm});
   } else {
     vtkNew<vtkAppendPolyData> append;
     vtkNew<vtkPolyData> none;
     if (shapes.empty()) append->AddInputData(none);
     for (const ExportedShape& s : shapes) append->AddInputData(polyDataOf(s));
     append->Update();
-    vtkNew<vtkXMLPolyDataWriter> writer;
-    writer->SetFileName(path.c_str());
-    writer->SetInputData(append->GetOutput());
-    writer->SetDataModeToBinary();
-    ok = writer->Write();
+    files.push_back({name, vtpBytes(append->GetOutput())});
   }
-  if (!ok) throw std::runtime_error("VTK could not write '" + path + "'");
+  return files;
 }
 
 namespace {

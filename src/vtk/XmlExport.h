@@ -7,13 +7,19 @@
 namespace rglvtk {
 namespace vtk {
 
-// VTK's XML formats, which ParaView, PyVista and pvserver read: `path`
-// ending in ".vtm" gets a multiblock file with one block (a .vtp file in
-// the directory VTK makes next to it) per shape, named after the shape;
+// VTK's XML formats, which ParaView, PyVista and pvserver read, as the
+// files to write: `name` (a basename) ending in ".vtm" gets a multiblock
+// file with one block per shape, named after the shape, each block a .vtp
+// file "base/base_i.vtp" beside it (VTK's own layout), the .vtm last;
 // ".vtp" gets every shape in one polydata. Points carry "RGBA" colours
 // (the active scalars), "Normals" and "TCoords" where the shape has them,
 // cells a "shape_id". Throws std::runtime_error when VTK cannot write.
-void writeVtkXml(const std::vector<exports::ExportedShape>& shapes, const std::string& path);
+struct XmlFile {
+  std::string path;  // relative to the directory of `name`
+  std::string bytes;
+};
+std::vector<XmlFile> vtkXmlFiles(const std::vector<exports::ExportedShape>& shapes,
+                                 const std::string& name);
 
 // For tests: what VTK's own readers (OBJ, PLY, STL, glTF, VTP, VTM) make of
 // a file, so that exports are checked by code that shares nothing with

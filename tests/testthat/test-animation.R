@@ -326,7 +326,9 @@ test_that("movie3d uses the magick package when it is installed (a stand-in here
   expect_s3_class(image, "stub")
   expect_identical(basename(image$files), sprintf("movie%03d.png", 0:4))
   expect_identical(getOption("stub.animate"), list(fps = 10, loop = 1, dispose = "previous"))
-  expect_match(getOption("stub.write"), "^\\.movie-partial-[0-9]+\\.gif$")   # then renamed
+  # Made in the session's temporary directory, then copied into place whole.
+  expect_identical(normalizePath(dirname(getOption("stub.write"))), normalizePath(tempdir()))
+  expect_match(basename(getOption("stub.write")), "^movie-partial-.*\\.gif$")
   expect_identical(list.files(dir, all.files = TRUE, no.. = TRUE), "movie.gif")
   expect_identical(identify_frames(file.path(dir, "movie.gif")), 5L)
   # convert = TRUE skips magick for the ImageMagick program.

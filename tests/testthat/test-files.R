@@ -205,3 +205,106 @@ test_that("stale temporaries of dead processes go with the next snapshot, with o
     expect_true(is_png(file.path(dir, "new.png")))
   }
 })
+
+# The exporters write their files the same way (src/device/WholeFile.h).
+# Each writer with the file name it is given; `movie3d()` names its file by
+# `dir` and `movie`.
+exporters <- list(
+  obj = function(f) writeOBJ(f), ply = function(f) writePLY(f), stl = function(f) writeSTL(f),
+  gltf = function(f) writeGLTF(f), glb = function(f) writeGLTF(f), vtp = function(f) writeVTK(f),
+  vtm = function(f) writeVTK(f),
+  gif = function(f) movie3d(spin3d(), duration = 0.1, fps = 10, dir = dirname(f),
+                            movie = sub("\\.gif$", "", basename(f)), convert = TRUE,
+                            verbose = FALSE))
+
+test_that("the exporters keep a file's mode, follow symbolic links and write hard links in place", {
+  close_all()
+  local_device(20, 20)
+  shade3d(cube3d(), color = "red")
+  for (ext in names(exporters)) {
+    dir <- local_dir()
+    write <- exporters[[ext]]
+    private <- file.path(dir, paste0("private.", ext))
+    writeLines("old", private)
+    Sys.chmod(private, "0600", use_umask = FALSE)
+    write(private)
+    expect_identical(stat_of(private)$mode, "600", label = ext)
+    expect_gt(file.size(private), 4)
+    target <- file.path(dir, paste0("target.", ext))
+    writeLines("old", target)
+    link <- file.path(dir, paste0("link.", ext))
+    file.symlink(basename(target), link)
+    write(link)
+    expect_identical(Sys.readlink(link), basename(target), label = ext)
+    expect_gt(file.size(target), 4)
+    a <- file.path(dir, paste0("a.", ext))
+    b <- file.path(dir, paste0("b.", ext))
+    writeLines(strrep("old content ", 1e4), a)
+    file.link(a, b)
+    write(a)
+    expect_identical(stat_of(a)$inode, stat_of(b)$inode, label = ext)
+    expect_identical(readBin(b, "raw", 16), readBin(private, "raw", 16), label = ext)
+    # Nothing but the files named (and a .vtm's directories of blocks).
+    # (movie3d() removes its frames.)
+    blocks <- if (ext == "vtm") c("a", "link", "private")
+    expect_setequal(all_files(dir), c(basename(c(private, target, link, a, b)), blocks))
+  }
+  # The files are what VTK's readers read.
+  for (ext in c("obj", "ply", "stl", "vtp", "vtm")) {
+    f <- file.path(local_dir(), paste0("cube.", ext))
+    exporters[[ext]](f)
+    expect_gt(rglvtk:::rglvtk_test_read_with_vtk(f)$points, 0, label = ext)
+  }
+})
+
+test_that("the exporters write into a FIFO, and one without a reader is an error at once", {
+  dir <- local_dir()
+  res <- run_r(c(
+    "options(rglvtk.display = 'private')",
+    "rgl.open(20, 20, offscreen = TRUE); shade3d(cube3d())",
+    sprintf("dir <- '%s'", dir),
+    sprintf("exporters <- %s", paste(deparse(exporters), collapse = "\n")),
+    "for (ext in names(exporters)) {",
+    "  fifo <- file.path(dir, paste0('fifo.', ext)); system2('mkfifo', shQuote(fifo))",
+    "  t0 <- Sys.time()",
+    "  r <- tryCatch(exporters[[ext]](fifo), error = conditionMessage)",
+    "  cat(ext, 'alone:', r, format(as.numeric(Sys.time() - t0, units = 'secs')), '\\n')",
+    "  out <- file.path(dir, paste0('read-', ext))",
+    "  system(sprintf('cat %s > %s &', shQuote(fifo), shQuote(out))); Sys.sleep(0.3)",
+    "  exporters[[ext]](fifo)",
+    "  for (k in 1:100) if (isTRUE(file.size(out) > 100)) break else Sys.sleep(0.05)",
+    "  cat(ext, 'read', file.size(out) > 100, '\\n')",
+    "}"
+  ), timeout = 120)
+  expect_identical(res$status, 0L, info = res$output)
+  for (ext in names(exporters)) {
+    expect_match(res$output, sprintf(
+      "%s alone: cannot write the [a-zA-Z ]+ to '[^']*fifo\\.%s' \\(argument '(con|filename|movie)'\\): it is a FIFO that no process reads [0-9.e-]+ ",
+      ext, ext), info = res$output)
+    seconds <- as.numeric(sub(sprintf(".*%s alone: [^\n]*reads ([0-9.e-]+).*", ext), "\\1", res$output))
+    # movie3d renders its frames first.
+    expect_lt(seconds, if (ext == "gif") 10 else 2)
+    expect_match(res$output, sprintf("%s read TRUE", ext))
+    expect_identical(stat_of(file.path(dir, paste0("fifo.", ext)))$type, "fifo")
+  }
+})
+
+test_that("the mesh readers refuse a FIFO by name instead of waiting for a writer", {
+  dir <- local_dir()
+  fifo <- file.path(dir, "mesh.obj")
+  expect_identical(system2("mkfifo", shQuote(fifo)), 0L)
+  res <- run_r(c(
+    sprintf("fifo <- '%s'", fifo),
+    "for (read in list(readOBJ, readSTL, readPLY)) {",
+    "  cat('result:', tryCatch(read(fifo), error = conditionMessage), '\\n')",
+    "}",
+    "# A connection still reads one.",
+    "system(sprintf('printf \"v 0 0 0\\\\nv 1 0 0\\\\nv 0 1 0\\\\nf 1 2 3\\\\n\" > %s &', fifo))",
+    "m <- readOBJ(fifo(fifo))",
+    "cat('triangles', ncol(m$it), '\\n')"
+  ), timeout = 60)
+  expect_identical(res$status, 0L, info = res$output)
+  expect_identical(lengths(regmatches(res$output, gregexpr(
+    "result: 'con' \\(\"[^\"]*mesh.obj\"\\): is a FIFO, not a regular file", res$output))), 3L)
+  expect_match(res$output, "triangles 1")
+})
