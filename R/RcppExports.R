@@ -329,6 +329,14 @@ rglvtk_write_file <- function(path, bytes, what, argument) {
     invisible(.Call(`_rglvtk_rglvtk_write_file`, path, bytes, what, argument))
 }
 
+rglvtk_test_sphere_mesh_bytes <- function(n, segments, lit, textured, coloured) {
+    .Call(`_rglvtk_rglvtk_test_sphere_mesh_bytes`, n, segments, lit, textured, coloured)
+}
+
+rglvtk_require_memory <- function(bytes, count, what) {
+    invisible(.Call(`_rglvtk_rglvtk_require_memory`, bytes, count, what))
+}
+
 rglvtk_file_kind <- function(path) {
     .Call(`_rglvtk_rglvtk_file_kind`, path)
 }

@@ -383,6 +383,10 @@ movie3d <- function(f, duration, dev = cur3d(), ..., fps = 10, movie = "movie", 
   first <- round(startTime * fps)
   last <- floor(duration * fps + 1e-9)
   if (last < first) stop_arg("duration", "ends before 'startTime': there would be no frames")
+  if (last - first >= 1e6) {
+    stop_arg("duration", sprintf("with 'fps' = %g would make %s frames; at most 1e6",
+                                 fps, format(last - first + 1)))
+  }
   index <- first:last
   force(dev)
   if (cur3d() == 0L) stop("movie3d(): no device is open", call. = FALSE)

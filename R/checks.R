@@ -212,3 +212,12 @@ check_plane_args <- function(a, b, c, d) {
   normal$d <- as.double(d)
   normal
 }
+
+# Refuses, before it is built, a mesh the memory cannot hold: `vertices` at
+# `bytes` each (the peak of R's copies while it is built, measured), e.g.
+# "1e10 vertices of cylinder3d() ('center' x 'sides') need about 2200 GB of
+# memory, but only 12 GB are available".
+check_mesh_memory <- function(vertices, bytes, what) {
+  rglvtk_require_memory(as.double(vertices) * bytes, as.double(vertices), what)
+  invisible(vertices)
+}

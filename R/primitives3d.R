@@ -189,6 +189,8 @@ text3d <- function(x, y = NULL, z = NULL, texts, adj = 0.5, pos = NULL, offset =
   }
   xyz <- check_xyz(x, y, z, recycle = TRUE)
   n <- length(xyz$x)
+  # Before the labels are copied and split by font (see rgl.texts()).
+  check_mesh_memory(n, 2200, "labels ('x', 'y', 'z')")
   if (!is.atomic(texts)) stop_arg("texts", "must be a character vector")
   if (!length(texts)) {
     if (n) warning("No text to plot", call. = FALSE)

@@ -147,6 +147,9 @@ rgl.texts <- function(x, y = NULL, z = NULL, text, adj = 0.5, justify, ...) {
     stop_arg("text", sprintf("has %d labels, which do not recycle to %d anchors",
                              length(text), n))
   }
+  # About 2 KB a label at the first render's peak (1e6 labels measured):
+  # said before R copies the labels.
+  check_mesh_memory(n, 2200, "labels ('x', 'y', 'z')")
   text <- rep_len(text, n)
   if (!missing(justify)) {
     if (!missing(adj)) stop("give 'adj' or 'justify', not both", call. = FALSE)

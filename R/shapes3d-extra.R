@@ -170,6 +170,9 @@ cylinder3d <- function(center, radius = 1, twist = 0, e1 = NULL, e2 = NULL, e3 =
     if (ncol(section) == 2L) section <- cbind(section, 0)
     sides <- nrow(section)
   }
+  # About 220 B a vertex measured (1e6 vertices).
+  check_mesh_memory(as.double(n) * sides, 300,
+                    "vertices of cylinder3d() ('center' x 'sides')")
   rows_of <- function(v, name) {
     if (is.null(v)) return(NULL)
     p <- check_xyz(v, NULL, NULL, names = rep(name, 3))
@@ -625,6 +628,8 @@ turn3d <- function(x, y = NULL, n = 12, smooth = FALSE, ...) {
   y <- zapsmall(xy$y)
   if (anyNA(x) || anyNA(y) || any(y < 0)) stop_arg("y", "must be finite and >= 0")
   len <- length(x)
+  # About 110 B a vertex measured (1e6 vertices).
+  check_mesh_memory(as.double(len) * n, 160, "vertices of turn3d() ('x' x 'n')")
   theta <- seq(0, 2 * pi, length.out = n + 1)[-(n + 1)]
   vb <- do.call(cbind, lapply(seq_len(len), function(i) {
     rbind(x[i], sin(theta) * y[i], cos(theta) * y[i], 1)

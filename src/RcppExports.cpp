@@ -949,6 +949,31 @@ BEGIN_RCPP
     return R_NilValue;
 END_RCPP
 }
+// rglvtk_test_sphere_mesh_bytes
+double rglvtk_test_sphere_mesh_bytes(double n, int segments, bool lit, bool textured, bool coloured);
+RcppExport SEXP _rglvtk_rglvtk_test_sphere_mesh_bytes(SEXP nSEXP, SEXP segmentsSEXP, SEXP litSEXP, SEXP texturedSEXP, SEXP colouredSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< double >::type n(nSEXP);
+    Rcpp::traits::input_parameter< int >::type segments(segmentsSEXP);
+    Rcpp::traits::input_parameter< bool >::type lit(litSEXP);
+    Rcpp::traits::input_parameter< bool >::type textured(texturedSEXP);
+    Rcpp::traits::input_parameter< bool >::type coloured(colouredSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_test_sphere_mesh_bytes(n, segments, lit, textured, coloured));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_require_memory
+void rglvtk_require_memory(double bytes, double count, std::string what);
+RcppExport SEXP _rglvtk_rglvtk_require_memory(SEXP bytesSEXP, SEXP countSEXP, SEXP whatSEXP) {
+BEGIN_RCPP
+    Rcpp::traits::input_parameter< double >::type bytes(bytesSEXP);
+    Rcpp::traits::input_parameter< double >::type count(countSEXP);
+    Rcpp::traits::input_parameter< std::string >::type what(whatSEXP);
+    rglvtk_require_memory(bytes, count, what);
+    return R_NilValue;
+END_RCPP
+}
 // rglvtk_file_kind
 std::string rglvtk_file_kind(std::string path);
 RcppExport SEXP _rglvtk_rglvtk_file_kind(SEXP pathSEXP) {
@@ -1065,6 +1090,8 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_export_gltf", (DL_FUNC) &_rglvtk_rglvtk_export_gltf, 3},
     {"_rglvtk_rglvtk_export_vtk", (DL_FUNC) &_rglvtk_rglvtk_export_vtk, 2},
     {"_rglvtk_rglvtk_write_file", (DL_FUNC) &_rglvtk_rglvtk_write_file, 4},
+    {"_rglvtk_rglvtk_test_sphere_mesh_bytes", (DL_FUNC) &_rglvtk_rglvtk_test_sphere_mesh_bytes, 5},
+    {"_rglvtk_rglvtk_require_memory", (DL_FUNC) &_rglvtk_rglvtk_require_memory, 3},
     {"_rglvtk_rglvtk_file_kind", (DL_FUNC) &_rglvtk_rglvtk_file_kind, 1},
     {"_rglvtk_rglvtk_copy_file", (DL_FUNC) &_rglvtk_rglvtk_copy_file, 4},
     {"_rglvtk_rglvtk_test_read_with_vtk", (DL_FUNC) &_rglvtk_rglvtk_test_read_with_vtk, 1},

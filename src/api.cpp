@@ -12,6 +12,7 @@
 #include <string>
 
 #include "base/FileKind.h"
+#include "base/Memory.h"
 #include "base/Messages.h"
 #include "device/DeviceManager.h"
 #include "device/EventLoop.h"
@@ -1759,6 +1760,21 @@ void rglvtk_write_file(std::string path, Rcpp::RawVector bytes, std::string what
   rglvtk::device::writeWholeFile(
       path, std::string(reinterpret_cast<const char*>(bytes.begin()), bytes.size()), what,
       argument);
+}
+
+// For tests: the memory n spheres drawn as meshes are estimated to need.
+// [[Rcpp::export(rng = false)]]
+double rglvtk_test_sphere_mesh_bytes(double n, int segments, bool lit, bool textured,
+                                     bool coloured) {
+  return rglvtk::model::SphereSet::meshBytes(static_cast<std::size_t>(n), segments, lit, textured,
+                                             coloured);
+}
+
+// R's mesh builders (cylinder3d(), turn3d()) ask before they allocate:
+// throws "<count> <what> need about <bytes> of memory, ...".
+// [[Rcpp::export(rng = false)]]
+void rglvtk_require_memory(double bytes, double count, std::string what) {
+  rglvtk::requireMemory(bytes, rglvtk::formatCount(count) + " " + what);
 }
 
 // What a path names (base/FileKind.h), for the readers' checks.

@@ -5,8 +5,10 @@
 # package has, so the fuzzer grows with the *3d layer. RGLVTK_FUZZ_CALLS sets the number
 # of calls (default 900).
 
-# Functions that block for a person (select3d, identify3d, play3d with its default
-# infinite duration) or write movies are left out.
+# The selection functions run on the fuzzer's offscreen devices, where they do
+# not wait for a person; play3d() and movie3d() get a short duration (their
+# default play3d() runs for ever), movie3d() writes its frames into the
+# fuzzer's directory.
 fuzz3d_functions <- c(
   "open3d", "close3d", "set3d", "clear3d", "pop3d", "ids3d", "points3d", "lines3d",
   "segments3d", "triangles3d", "quads3d", "spheres3d", "text3d", "texts3d", "sprites3d",
@@ -18,7 +20,16 @@ fuzz3d_functions <- c(
   "tmesh3d", "qmesh3d", "as.mesh3d", "cube3d", "translate3d", "rotate3d", "scale3d",
   "transform3d", "addNormals", "mergeVertices", "subdivision3d", "shapelist3d",
   "rotationMatrix", "par3dinterp", "spin3d", "readOBJ", "readSTL", "writeOBJ",
-  "writePLY", "writeSTL", "newSubscene3d", "useSubscene3d", "mfrow3d", "next3d")
+  "writePLY", "writeSTL", "newSubscene3d", "useSubscene3d", "mfrow3d", "next3d",
+  # Issues 18-20: more of the mesh functions and transforms, the readers and
+  # writers, selection, animation, the widget.
+  "extrude3d", "turn3d", "deform.mesh3d", "divide.mesh3d", "normalize.mesh3d",
+  "icosahedron3d", "dodecahedron3d", "octahedron3d", "tetrahedron3d", "cuboctahedron3d",
+  "oh3d", "asEuclidean", "asHomogeneous", "asEuclidean2", "asHomogeneous2", "scaleMatrix",
+  "translationMatrix", "identityMatrix", "readPLY", "writeGLTF", "writeVTK", "select3d",
+  "selectpoints3d", "identify3d", "rgl.select", "selectionFunction3d", "play3d", "movie3d",
+  "rglwidget", "setUserCallbacks", "rgl.setMouseCallbacks", "rgl.setWheelCallback",
+  "subsceneList", "rootSubscene", "gc3d")
 
 fuzz3d_script <- function(calls, seed, dir) {
   c(sprintf("set.seed(%d); calls <- %d; dir <- '%s'", seed, calls, dir),
@@ -29,15 +40,31 @@ fuzz3d_script <- function(calls, seed, dir) {
     "funs <- mget(have, envir = asNamespace('rglvtk'))",
     "funs$open3d <- function(...) open3d(..., offscreen = TRUE)",
     "funs$snapshot3d <- function(...) snapshot3d(file.path(dir, 'snap.png'), ...)",
+    "if ('play3d' %in% have) funs$play3d <- function(...) play3d(..., duration = 0.2)",
+    "if ('movie3d' %in% have) funs$movie3d <- function(...)",
+    "  movie3d(..., duration = 0.2, dir = dir, convert = FALSE, verbose = FALSE)",
     "texture_ok <- file.path(dir, 'ok.png'); png::writePNG(array(0.5, c(4, 4, 3)), texture_ok)",
     "writeLines('not a mesh', file.path(dir, 'bad.obj'))",
+    # Garbage and odd files for the readers and writers: random bytes, a
+    # binary STL cut short, a PLY header promising 1e12 vertices, a FIFO that
+    # nothing reads or writes, a symbolic link, a directory, a file in a
+    # directory that does not exist.
+    "writeBin(as.raw(sample(0:255, 3000, TRUE)), file.path(dir, 'noise.ply'))",
+    "writeBin(as.raw(c(rep(0, 80), 255, 255, 0, 0, 1:60)), file.path(dir, 'cut.stl'))",
+    "writeLines(c('ply', 'format ascii 1.0', 'element vertex 1000000000000', 'property float x', 'end_header'), file.path(dir, 'huge.ply'))",
+    "system2('mkfifo', shQuote(file.path(dir, 'fifo.obj')))",
+    "file.symlink(file.path(dir, 'ok.png'), file.path(dir, 'link.gltf'))",
     "cube <- if ('cube3d' %in% have) cube3d() else NULL",
     "vals <- list(NULL, NA, NaN, Inf, -Inf, 1e308, 0, -1, 0.5, 1:3, numeric(0), 'a',",
     "  c('a', NA), list(1, 2), matrix(1:6, 2), matrix(rnorm(12), 4), diag(4), TRUE,",
     "  c(TRUE, NA), '\\u03b1\\u00e9', factor('a'), 1e6, rnorm(7), rnorm(12), 'red',",
     "  c('red', 'blue'), '#12345', texture_ok, file.path(dir, 'bad.obj'), '/no/such/file',",
     "  'x', 'y+-', 'lines', 'shapes', 'lights', 'bbox', 'all', 99L, 1L, 2L,",
-    "  function(x, y) x + y, y ~ x, cube, volcano[1:5, 1:6], data.frame(a = 1:3, b = 3:1))",
+    "  function(x, y) x + y, y ~ x, cube, volcano[1:5, 1:6], data.frame(a = 1:3, b = 3:1),",
+    "  file.path(dir, 'noise.ply'), file.path(dir, 'cut.stl'), file.path(dir, 'huge.ply'),",
+    "  file.path(dir, 'fifo.obj'), file.path(dir, 'link.gltf'), dir, file.path(dir, 'out.vtm'),",
+    "  file.path(dir, 'no', 'such', 'dir.ply'), function(time) list(zoom = 1 + time),",
+    "  function(...) stop('callback error'), 0:2)",
     "mat <- c('color', 'alpha', 'size', 'lwd', 'front', 'back', 'lit', 'texture', 'add',",
     "  'type', 'radius', 'xlim', 'aspect', 'col')",
     "scene <- function() if (rgl.cur() > 0) list(rgl.scene(), ids3d('all', subscene = 0),",

@@ -186,3 +186,64 @@ test_that("spheres too large for the imposters' single precision are drawn as me
     rgl.close()
   }
 })
+
+test_that("the memory estimate of spheres drawn as meshes is within 1.5x of what they take", {
+  # The peak of adding and rendering them, against SphereSet::meshBytes().
+  # /proc/self/clear_refs resets the peak (VmHWM) between the cases.
+  res <- run_r_limited(c(status_mb_code,
+    "rgl.open(width = 64, height = 64, offscreen = TRUE)",
+    "f <- tempfile(fileext = '.png')",
+    "cases <- list(list(n = 6e4, segments = 8, lit = TRUE, col = FALSE, tex = FALSE),",
+    "  list(n = 8000, segments = 32, lit = TRUE, col = TRUE, tex = FALSE),",
+    "  list(n = 8000, segments = 32, lit = FALSE, col = FALSE, tex = TRUE),",
+    "  list(n = 400, segments = 128, lit = TRUE, col = FALSE, tex = FALSE))",
+    "tex <- tempfile(fileext = '.png'); png::writePNG(array(0.5, c(8, 8, 3)), tex)",
+    "for (k in cases) {",
+    "  rgl.clear(); rgl.quality(spheres = 'mesh', segments = k$segments)",
+    "  rgl.snapshot(f); invisible(gc()); base <- status_mb('VmRSS')",
+    "  writeLines('5', '/proc/self/clear_refs')",
+    "  x <- runif(k$n)",
+    "  rgl.spheres(x, x, x, radius = 0.01, lit = k$lit, color = if (k$col) rainbow(k$n) else 'red',",
+    "              texture = if (k$tex) tex)",
+    "  rgl.snapshot(f)",
+    "  measured <- (status_mb('VmHWM') - base) * 2^20",
+    "  estimate <- rglvtk:::rglvtk_test_sphere_mesh_bytes(k$n, k$segments, k$lit, k$tex, k$col)",
+    "  cat(sprintf('CASE %g x %d: estimate %.0f MB measured %.0f MB ratio %.2f\\n', k$n,",
+    "              k$segments, estimate / 2^20, measured / 2^20, estimate / measured))",
+    "}"), timeout = 300)
+  expect_equal(res$status, 0, info = res$output)
+  ratios <- as.numeric(regmatches(res$output, gregexpr("(?<=ratio )[0-9.]+", res$output,
+                                                       perl = TRUE))[[1]])
+  expect_length(ratios, 4)
+  expect_true(all(ratios > 1 / 1.5 & ratios < 1.5), info = res$output)
+})
+
+test_that("spheres too many to draw as meshes are a clear error; the scene and quality stay", {
+  res <- run_r_limited(c(
+    "rgl.open(width = 64, height = 64, offscreen = TRUE)",
+    "rgl.quality(spheres = 'mesh', segments = 256)",
+    "x <- as.numeric(1:1e5); r <- tryCatch(rgl.spheres(x, x, x), error = conditionMessage)",
+    "cat('MESH:', r, '\\n')",
+    "rgl.quality(spheres = 'imposter', segments = 32)",
+    "x <- as.numeric(1:1e6); rgl.spheres(x, x, x, radius = 0.1)",
+    "r <- tryCatch(rgl.quality(spheres = 'mesh', segments = 64), error = conditionMessage)",
+    "cat('QUALITY:', r, '\\n')",
+    "cat('NOW:', rgl.quality()$spheres, rgl.quality()$segments, '\\n')",
+    "r <- tryCatch(clipplanes3d(1, 0, 0, 0), error = conditionMessage)",
+    "cat('CLIP:', r, '\\n')",
+    "r <- tryCatch(writeOBJ(tempfile(fileext = '.obj')), error = conditionMessage)",
+    "cat('OBJ:', r, '\\n')",
+    "cat('SHAPES:', nrow(rgl.ids()), '\\n')",
+    "f <- tempfile(fileext = '.png'); rgl.snapshot(f); cat('SNAPSHOT: ok\\n')"),
+    limit_kb = 4e6, timeout = 120)
+  expect_equal(res$status, 0, info = res$output)
+  expect_match(res$output, paste0("MESH: 1e5 spheres drawn as meshes of 256 segments need about ",
+                                  "5[0-9]{2} GB of memory, but only [0-9.]+ [MG]B are available"))
+  expect_match(res$output, "QUALITY: 1e6 spheres drawn as meshes of 64 segments need about 3[0-9]{2} GB")
+  expect_match(res$output, "NOW: imposter 32")
+  expect_match(res$output, "CLIP: 1e6 spheres drawn as meshes of 32 segments need about")
+  expect_match(res$output, "OBJ: 1e6 spheres drawn as meshes")
+  expect_match(res$output, "SHAPES: 1 ")
+  expect_match(res$output, "SNAPSHOT: ok")
+  expect_no_match(res$output, "bad_alloc")
+})
