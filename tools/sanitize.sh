@@ -1,7 +1,10 @@
 #!/bin/sh
 # Runs the test suite once with rglvtk built under AddressSanitizer and
 # UndefinedBehaviorSanitizer (R itself and VTK are not instrumented).
-#   sh tools/sanitize.sh [LIBRARY]   # from anywhere in the checkout
+#   sh tools/sanitize.sh [LIBRARY [FILTER]]   # from anywhere in the checkout
+# FILTER, a regular expression, runs only the matching test files (testthat's
+# filter); with a LIBRARY that already holds the instrumented build,
+# RGLVTK_SANITIZE_REUSE=1 skips the build.
 # The instrumented package is built from a copy of the checkout (the
 # checkout's own object files stay as they are) and installed into LIBRARY,
 # a private library: by default a temporary one, removed at the end. It is
@@ -27,14 +30,17 @@ cat > "$work/Makevars" <<MK
 CXX17FLAGS = -g -O1 -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize=vptr
 SHLIB_CXX17LDFLAGS = -shared -fsanitize=address,undefined
 MK
-R_MAKEVARS_USER="$work/Makevars" R CMD INSTALL --preclean --no-test-load -l "$lib" "$work/src"
+if [ "${RGLVTK_SANITIZE_REUSE:-0}" != 1 ]; then
+  R_MAKEVARS_USER="$work/Makevars" R CMD INSTALL --preclean --no-test-load -l "$lib" "$work/src"
+fi
+filter=${2:-}
 log="$work/logs"
 mkdir "$log"
 export LD_PRELOAD="$(gcc -print-file-name=libasan.so):$(gcc -print-file-name=libubsan.so)"
 export ASAN_OPTIONS="detect_leaks=0:halt_on_error=0:log_path=$log/asan"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=0:log_path=$log/ubsan"
 export R_LIBS="$lib${R_LIBS:+:$R_LIBS}"
-Rscript -e 'testthat::test_dir("tests/testthat", package = "rglvtk", load_package = "installed", stop_on_failure = FALSE)' || true
+RGLVTK_SANITIZE_FILTER="$filter" Rscript -e 'f <- Sys.getenv("RGLVTK_SANITIZE_FILTER"); testthat::test_dir("tests/testthat", filter = if (nzchar(f)) f, package = "rglvtk", load_package = "installed", stop_on_failure = FALSE)' || true
 unset LD_PRELOAD
 if ls "$log"/* > /dev/null 2>&1; then
   keep=$(mktemp -d)
