@@ -164,6 +164,10 @@ test_that("vertices beyond +-1e35 are dropped with a warning and the other shape
   expect_warning(rgl.spheres(0, 0, 0, radius = 1e300),
                  "1 sphere beyond \\+-1e35 in 'x', 'y', 'z' or 'radius' dropped")
   expect_warning(rgl.lines(c(0, 1e40), c(0, 0), c(0, 0)), "2 vertices|1 vertex")
+  # Labels too: one at 1e308 took the camera.
+  expect_warning(rgl.texts(c(1e308, 0), c(0, 0), c(0, -1e300), c("far", "near")),
+                 "2 labels beyond \\+-1e35 in 'x', 'y', 'z' dropped")
+  expect_warning(text3d(1e308, 0, 0, "far"), "1 label beyond")
   y <- matrix(0, 3, 3)
   y[2, 2] <- -1e300
   expect_warning(rgl.surface(c(-3, -2, -1), c(-3, -2, -1), y, color = "blue", lit = FALSE),
