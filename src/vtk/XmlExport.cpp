@@ -26,7 +26,6 @@
 #include <vtkStringArray.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkXMLMultiBlockDataReader.h>
-#include <vtkXMLMultiBlockDataWriter.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
@@ -102,44 +101,75 @@ vtkSmartPointer<vtkPolyData> polyDataOf(const ExportedShape& shape) {
 
 }  // namespace
 
-void writeVtkXml(const std::vector<ExportedShape>& shapes, const std::string& path) {
-  int ok = 0;
-  if (endsWith(path, ".vtm")) {
-    vtkNew<vtkMultiBlockDataSet> blocks;
-    blocks->SetNumberOfBlocks(static_cast<unsigned>(shapes.size()));
+namespace {
+
+// The polydata as the bytes of a binary .vtp file, written in memory: the
+// caller puts them in place whole (device/WholeFile.h), so a FIFO, a
+// symbolic link or a killed R never meet VTK's own file writing.
+std::string vtpBytes(vtkPolyData* data) {
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->WriteToOutputStringOn();
+  writer->SetInputData(data);
+  writer->SetDataModeToBinary();
+  if (!writer->Write()) throw std::runtime_error("VTK could not write the polydata");
+  return writer->GetOutputString();
+}
+
+std::string xmlAttribute(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<XmlFile> vtkXmlFiles(const std::vector<ExportedShape>& shapes,
+                                 const std::string& name) {
+  std::vector<XmlFile> files;
+  if (endsWith(name, ".vtm")) {
+    // The layout of vtkXMLMultiBlockDataWriter: block i of "base.vtm" in
+    // "base/base_i.vtp", named in the .vtm by its relative path.
+    const std::string base = name.substr(0, name.size() - 4);
+    std::string vtm =
+        "<?xml version=\"1.0\"?>\n"
+        "<VTKFile type=\"vtkMultiBlockDataSet\" version=\"1.0\" byte_order=\"LittleEndian\" "
+        "header_type=\"UInt32\">\n"
+        "  <vtkMultiBlockDataSet>\n";
     for (std::size_t i = 0; i < shapes.size(); ++i) {
-      const auto b = static_cast<unsigned>(i);
-      vtkSmartPointer<vtkPolyData> block = polyDataOf(shapes[i]);
+      const std::string block = base + "/" + base + "_" + std::to_string(i) + ".vtp";
+      vtkSmartPointer<vtkPolyData> data = polyDataOf(shapes[i]);
       // rgl 1.x's tag, as the block's field data (its name stays type and id).
       const std::string& tag = shapes[i].part.material.tag;
       if (!tag.empty()) {
         vtkNew<vtkStringArray> tagArray;
         tagArray->SetName("tag");
         tagArray->InsertNextValue(tag);
-        block->GetFieldData()->AddArray(tagArray);
+        data->GetFieldData()->AddArray(tagArray);
       }
-      blocks->SetBlock(b, block);
-      blocks->GetMetaData(b)->Set(vtkCompositeDataSet::NAME(),
-                                  (shapes[i].type + std::to_string(shapes[i].id)).c_str());
+      files.push_back({block, vtpBytes(data)});
+      vtm += "    <DataSet index=\"" + std::to_string(i) + "\" name=\"" +
+             xmlAttribute(shapes[i].type + std::to_string(shapes[i].id)) + "\" file=\"" +
+             xmlAttribute(block) + "\"/>\n";
     }
-    vtkNew<vtkXMLMultiBlockDataWriter> writer;
-    writer->SetFileName(path.c_str());
-    writer->SetInputData(blocks);
-    writer->SetDataModeToBinary();
-    ok = writer->Write();
+    vtm += "  </vtkMultiBlockDataSet>\n</VTKFile>\n";
+    files.push_back({name, vtm});
   } else {
     vtkNew<vtkAppendPolyData> append;
     vtkNew<vtkPolyData> none;
     if (shapes.empty()) append->AddInputData(none);
     for (const ExportedShape& s : shapes) append->AddInputData(polyDataOf(s));
     append->Update();
-    vtkNew<vtkXMLPolyDataWriter> writer;
-    writer->SetFileName(path.c_str());
-    writer->SetInputData(append->GetOutput());
-    writer->SetDataModeToBinary();
-    ok = writer->Write();
+    files.push_back({name, vtpBytes(append->GetOutput())});
   }
-  if (!ok) throw std::runtime_error("VTK could not write '" + path + "'");
+  return files;
 }
 
 namespace {
