@@ -54,8 +54,8 @@
 #' @param box Whether `axes3d("bbox")` draws the full box.
 #' @param expand How much `axes3d("bbox")` widens the box (see [bbox3d()]).
 #' @param edge One edge name.
-#' @param at Tick positions (`axis3d()`), or where along the edge
-#'   (`mtext3d()`).
+#' @param at Tick positions (`axis3d()`, at most 1000, as [rgl.bbox()]'s
+#'   `xat`), or where along the edge (`mtext3d()`).
 #' @param line,level Margin lines out from the edge, see Margin text.
 #' @param pos For `axis3d()` and legacy `mtext3d()`: a point whose other two
 #'   coordinates place the edge.
@@ -114,6 +114,10 @@ axis3d <- function(edge, at = NULL, labels = TRUE, tick = TRUE, line = 0, pos = 
   check_flag(tick, "tick")
   nticks <- check_count(nticks, "nticks", min = 1, max = 1000)
   if (!is.null(at) && (!is.numeric(at) || anyNA(at))) stop_arg("at", "must be numbers or NULL")
+  # Each tick is a label and a segment: far more than fit on an axis only cost time.
+  if (length(at) > max_tick_values) {
+    stop_arg("at", sprintf("must have at most %d tick values, not %d", max_tick_values, length(at)))
+  }
   if (!is.logical(labels) && !is.atomic(labels)) stop_arg("labels", "must be TRUE, FALSE or labels")
   if (is.logical(labels) && length(labels) != 1L) stop_arg("labels", "must be TRUE, FALSE or labels")
   if (!is.null(pos) && (!is.numeric(pos) || length(pos) != 3L)) {

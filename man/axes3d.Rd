@@ -72,8 +72,8 @@ title3d(
 
 \item{edge}{One edge name.}
 
-\item{at}{Tick positions (`axis3d()`), or where along the edge
-(`mtext3d()`).}
+\item{at}{Tick positions (`axis3d()`, at most 1000, as [rgl.bbox()]'s
+`xat`), or where along the edge (`mtext3d()`).}
 
 \item{line, level}{Margin lines out from the edge, see Margin text.}
 

@@ -130,6 +130,9 @@ test_that("axis3d() puts ticks and labels on the named edge of the widened box",
   expect_error(axis3d("x+-+"), "'edge'")
   expect_error(axes3d(c("x", "q")), "'edges'")
   expect_error(axis3d("x", at = "a"), "'at'")
+  before <- rgl.ids()
+  expect_error(axis3d("x", at = seq(0, 1, length.out = 1001)), "'at'.*at most 1000")
+  expect_equal(rgl.ids(), before)
   ids <- box3d(color = "grey")
   s <- rgl.scene()$shapes
   expect_equal(s$primitives[s$id == ids[["lines"]]], 12)
