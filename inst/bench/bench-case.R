@@ -78,8 +78,11 @@ if (impl == "rglvtk") {
   stop("unknown implementation ", impl)
 }
 
-scene_case <- function(add) {
+# Build, first render, (optionally) a 1-degree turn and the PNG, each timed;
+# `setup` runs on the open device before the clock starts.
+timed_phases <- function(add, turn_too = TRUE, setup = function() NULL) {
   open_device()
+  setup()
   snapshot(tempfile(fileext = ".png"))  # the GL context exists before the clock starts
   begin_build()
   t0 <- now()
@@ -88,14 +91,19 @@ scene_case <- function(add) {
   t0 <- now()
   render()
   first <- now() - t0
-  t0 <- now()
-  turn(1)
-  turned <- now() - t0
+  turned <- NULL
+  if (turn_too) {
+    t0 <- now()
+    turn(1)
+    turned <- now() - t0
+  }
   t0 <- now()
   snapshot(png_file(case))
   if (impl == "rglvtk") snapshotWait()  # the PNG is on disk inside the timing
-  report(build = build, render = first, turn = turned, snapshot = now() - t0)
+  report(build = build, render = first, turn = turned, snapshot = now() - t0)  # NULL turn: left out
 }
+
+scene_case <- function(add) timed_phases(add)
 
 scale_case <- function(kind, n) {
   set.seed(1)
@@ -116,20 +124,8 @@ scale_case <- function(kind, n) {
       function() add_spheres(x, y, z, r, col)
     },
     stop("unknown scaling kind ", kind))
-  open_device()
-  set_view()  # both packages look from the same place
-  snapshot(tempfile(fileext = ".png"))  # the GL context exists before the clock starts
-  begin_build()
-  t0 <- now()
-  add()
-  build <- now() - t0
-  t0 <- now()
-  render()
-  first <- now() - t0
-  t0 <- now()
-  snapshot(png_file(case))
-  if (impl == "rglvtk") snapshotWait()  # the PNG is on disk inside the timing
-  report(build = build, render = first, snapshot = now() - t0)
+  # Both packages look from the same place.
+  timed_phases(add, turn_too = FALSE, setup = set_view)
 }
 
 if (startsWith(case, "scale-")) {

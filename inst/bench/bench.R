@@ -112,24 +112,7 @@ start_xvfb <- function() {
 }
 
 # ---- the data, written once, read by every implementation --------------------
-write_doubles <- function(name, x) writeBin(as.double(x), file.path(data_dir, paste0(name, ".bin")))
-write_data <- function() {
-  set.seed(1)
-  n <- 1e6
-  write_doubles("points-x", rnorm(n)); write_doubles("points-y", rnorm(n))
-  write_doubles("points-z", rnorm(n))
-  n <- 1e4
-  write_doubles("spheres-x", runif(n)); write_doubles("spheres-y", runif(n))
-  write_doubles("spheres-z", runif(n)); write_doubles("spheres-r", runif(n, 0.005, 0.02))
-  write_doubles("spheres-rgb", matrix(runif(3 * n), n, 3))
-  g <- seq(-3, 3, length.out = 500)
-  write_doubles("surface-x", g); write_doubles("surface-y", g)
-  write_doubles("surface-z", outer(g, g, function(a, b) sin(a) * cos(b) + 0.1 * a * b))
-  write_doubles("volcano-z", datasets::volcano)
-  n <- 1e7
-  write_doubles("memory-x", rnorm(n)); write_doubles("memory-y", rnorm(n))
-  write_doubles("memory-z", rnorm(n))
-}
+source(file.path(bench_dir, "bench-data.R"))  # write_data(data_dir)
 
 # ---- running one case -------------------------------------------------------
 run_case <- function(impl, case, timeout = 600) {
@@ -166,7 +149,7 @@ on.exit(if (!is.null(xvfb_pid)) tools::pskill(xvfb_pid), add = TRUE)
 message("building the raw-VTK driver")
 driver <- build_driver()
 message("writing the data")
-write_data()
+write_data(data_dir)
 impls <- c("rglvtk", "rawvtk", if (rgl_available()) "rgl")
 message("implementations: ", paste(impls, collapse = ", "), "; display ", Sys.getenv("DISPLAY"))
 

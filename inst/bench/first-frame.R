@@ -25,25 +25,8 @@ out_dir <- file.path(tempdir(), "rglvtk-first-frame-out")
 dir.create(data_dir, showWarnings = FALSE, recursive = TRUE)
 dir.create(out_dir, showWarnings = FALSE, recursive = TRUE)
 
-write_doubles <- function(name, x) writeBin(as.double(x), file.path(data_dir, paste0(name, ".bin")))
-if (!file.exists(file.path(data_dir, "memory-z.bin"))) {
-  # bench.R's data section, in its order (the seeds must line up).
-  set.seed(1)
-  n <- 1e6
-  write_doubles("points-x", rnorm(n)); write_doubles("points-y", rnorm(n))
-  write_doubles("points-z", rnorm(n))
-  n <- 1e4
-  write_doubles("spheres-x", runif(n)); write_doubles("spheres-y", runif(n))
-  write_doubles("spheres-z", runif(n)); write_doubles("spheres-r", runif(n, 0.005, 0.02))
-  write_doubles("spheres-rgb", matrix(runif(3 * n), n, 3))
-  g <- seq(-3, 3, length.out = 500)
-  write_doubles("surface-x", g); write_doubles("surface-y", g)
-  write_doubles("surface-z", outer(g, g, function(a, b) sin(a) * cos(b) + 0.1 * a * b))
-  write_doubles("volcano-z", datasets::volcano)
-  n <- 1e7
-  write_doubles("memory-x", rnorm(n)); write_doubles("memory-y", rnorm(n))
-  write_doubles("memory-z", rnorm(n))
-}
+source(file.path(bench_dir, "bench-data.R"))
+if (!file.exists(file.path(data_dir, "memory-z.bin"))) write_data(data_dir)
 
 run <- function(case, lib) {
   out <- system2(file.path(R.home("bin"), "Rscript"), env = paste0("R_LIBS=", shQuote(lib)),
