@@ -58,6 +58,10 @@ two_spheres <- function(env = parent.frame()) {
   triangles3d(c(1, 2.5, 1), c(-1, -1, -1), c(0.8, 0.8, 1.8), color = "green", alpha = 0.5)
 }
 
+# The device's own picture of the scene the widget shows: RGB in [0, 1], as
+# browser_shot() gives the browser's.
+device_picture <- function() snapshot_pixels("widget-device")[, , 1:3] / 255
+
 save_widget <- function(w) {
   f <- tempfile(fileext = ".html")
   htmlwidgets::saveWidget(w, f, selfcontained = TRUE)
@@ -100,9 +104,7 @@ test_that("a self-contained saved widget needs nothing from the network", {
 test_that("in Chromium the widget shows what rgl.snapshot() shows", {
   chromium()
   two_spheres()
-  snap <- tempfile(fileext = ".png")
-  rgl.snapshot(snap)
-  a <- png::readPNG(snap)[, , 1:3]
+  a <- device_picture()
   b <- browser_shot(save_widget(rglvtkWidget()))
   expect_equal(dim(b), c(400, 400, 3))
   fa <- foreground(a)
@@ -260,9 +262,7 @@ test_that("the issue's full scene in Chromium overlaps the device's snapshot", {
   spheres3d(0.75, 0.25, 0.5, radius = 0.15, color = "green")
   text3d(0.5, 0.5, 1, "label", color = "purple")
   rgl.bbox(color = c("#333377", "black"))
-  snap <- tempfile(fileext = ".png")
-  rgl.snapshot(snap)
-  a <- png::readPNG(snap)[, , 1:3]
+  a <- device_picture()
   b <- browser_shot(save_widget(rglvtkWidget()))
   fa <- foreground(a)
   fb <- foreground(b)
@@ -337,9 +337,7 @@ test_that("in Chromium each subscene of mfrow3d() has its viewport, viewpoint an
   expect_length(w$x$subscenes, 3)  # the root and the two of mfrow3d()
   expect_equal(w$x$subscenes[[2]]$viewport, c(0L, 0L, 200L, 400L))
   expect_equal(w$x$subscenes[[3]]$viewport, c(200L, 0L, 200L, 400L))
-  snap <- tempfile(fileext = ".png")
-  rgl.snapshot(snap)
-  a <- png::readPNG(snap)[, , 1:3]
+  a <- device_picture()
   f <- save_widget(w)
   b <- browser_shot(f)
   # Each half in its background colour, as the device draws them.
@@ -375,9 +373,7 @@ test_that("in Chromium fog fades the far shapes as on the device", {
     plain <- tempfile(fileext = ".png")
     rgl.snapshot(plain)
     bg3d(color = "white", fogtype = type)
-    snap <- tempfile(fileext = ".png")
-    rgl.snapshot(snap)
-    a <- png::readPNG(snap)[, , 1:3]
+    a <- device_picture()
     b <- browser_shot(save_widget(rglvtkWidget()))
     close3d()
     # Measured: 0.4 % of the pixels differ (spheres' rims), against 3 %
@@ -401,9 +397,7 @@ test_that("in Chromium the background sphere is drawn as on the device", {
   bg3d(color = c("white", "white"), sphere = TRUE, back = "filled", texture = tex)
   spheres3d(0, 0, 0, radius = 0.3, color = "red")
   view3d(theta = 40, phi = 20)
-  snap <- tempfile(fileext = ".png")
-  rgl.snapshot(snap)
-  a <- png::readPNG(snap)[, , 1:3]
+  a <- device_picture()
   b <- browser_shot(save_widget(rglvtkWidget()))
   expect_lt(mean(changed(a, b)), 0.04)
   # The texture's yellow half and red half, around the red ball.
@@ -419,9 +413,7 @@ test_that("in Chromium bbox3d() has its faces, ticks and labels where the device
   spheres3d(c(0, 1), c(0, 1), c(0, 1), radius = 0.2, color = "red")
   text3d(0.5, 0.5, 0.5, "big", cex = 2, color = "blue")
   bbox3d(color = c("#333377", "black"))
-  snap <- tempfile(fileext = ".png")
-  rgl.snapshot(snap)
-  a <- png::readPNG(snap)[, , 1:3]
+  a <- device_picture()
   b <- browser_shot(save_widget(rglvtkWidget()))
   fa <- foreground(a)
   fb <- foreground(b)
