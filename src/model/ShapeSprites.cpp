@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "model/Sprites.h"
+
 namespace rglvtk {
 namespace model {
 namespace {
@@ -145,20 +147,7 @@ ShapeSprites ShapeSprites::make(const double* x, const double* y, const double* 
 }
 
 Vec3 ShapeSprites::shift(std::size_t i) const {
-  Vec3 adj = options_.adj;
-  if (!pos_.empty()) {
-    // text3d's positions: below, left, above, right, in front, behind.
-    const int p = pos_[i];
-    const double o = options_.offset;
-    adj = {0.5, 0.5, 0.5};
-    if (p == 2) adj[0] = 1 + o;
-    if (p == 4) adj[0] = -o;
-    if (p == 1) adj[1] = 1 + o;
-    if (p == 3) adj[1] = -o;
-    if (p == 5) adj[2] = -o;
-    if (p == 6) adj[2] = 1 + o;
-  }
-  return {1 - 2 * adj[0], 1 - 2 * adj[1], 1 - 2 * adj[2]};
+  return spriteShift(options_.adj, pos_.empty() ? -1 : pos_[i], options_.offset);
 }
 
 Matrix4 ShapeSprites::placement(std::size_t i, const SpriteCamera& camera) const {

@@ -10,6 +10,20 @@
 namespace rglvtk {
 namespace model {
 
+Vec3 spriteShift(const Vec3& adj, int pos, double offset) {
+  Vec3 a = adj;
+  if (pos >= 0) {
+    a = {0.5, 0.5, 0.5};
+    if (pos == 2) a[0] = 1 + offset;
+    if (pos == 4) a[0] = -offset;
+    if (pos == 1) a[1] = 1 + offset;
+    if (pos == 3) a[1] = -offset;
+    if (pos == 5) a[2] = -offset;
+    if (pos == 6) a[2] = 1 + offset;
+  }
+  return {1 - 2 * a[0], 1 - 2 * a[1], 1 - 2 * a[2]};
+}
+
 SpriteSet SpriteSet::fromCoordinates(const double* x, const double* y, const double* z,
                                      std::size_t n, const std::vector<double>& radius,
                                      const ColorSpec& colors, const Material& material,
@@ -32,20 +46,8 @@ SpriteSet SpriteSet::fromCoordinates(const double* x, const double* y, const dou
     // The sprites fill() kept, by the same test.
     const double r = radius[i % radius.size()];
     if (!drawable(x[i]) || !drawable(y[i]) || !drawable(z[i]) || !drawable(r) || r < 0) continue;
-    Vec3 adj = a;
-    if (!placement.pos.empty()) {
-      // text3d's positions: below, left, above, right, in front, behind.
-      const int p = placement.pos[i % placement.pos.size()];
-      const double o = placement.offset;
-      adj = {0.5, 0.5, 0.5};
-      if (p == 2) adj[0] = 1 + o;
-      if (p == 4) adj[0] = -o;
-      if (p == 1) adj[1] = 1 + o;
-      if (p == 3) adj[1] = -o;
-      if (p == 5) adj[2] = -o;
-      if (p == 6) adj[2] = 1 + o;
-    }
-    for (double v : adj) s.shifts_.push_back(1 - 2 * v);
+    const int p = placement.pos.empty() ? -1 : placement.pos[i % placement.pos.size()];
+    for (double v : spriteShift(a, p, placement.offset)) s.shifts_.push_back(v);
   }
   return s;
 }

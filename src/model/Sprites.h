@@ -23,6 +23,12 @@ struct SpritePlacement {
 };
 
 
+// A sprite's centre shift along each axis, in half-sizes (1 - 2 adj): from
+// `adj`, or from text3d's `pos` (1 to 6: below, left, above, right, in front,
+// behind; 0 centred) with `offset`; a negative pos (none given) keeps `adj`.
+// Both kinds of sprites use it.
+Vec3 spriteShift(const Vec3& adj, int pos, double offset);
+
 // Classic RGL's sprites: squares parallel to the screen, centred at their
 // points, of side `radius` in data units (RGL's "radius" is the square's side:
 // radius 1 draws the 1 by 1 squares its help describes), so they shrink with
