@@ -400,13 +400,15 @@ font_file_for <- function(family = "sans", font = 1L) {
 #'   `FALSE`; rglvtk's surfaces face up (+z) whichever way the grid runs.
 #' @return The id of the new shape, invisibly.
 #' @examples
-#' open3d(windowRect = c(0, 0, 256, 256))
+#' # R's volcano, its relief doubled, on a 10 m grid, coloured by height; the device is
+#' # left open, so that other pages' examples (observer3d's) can start from it.
 #' z <- 2 * datasets::volcano
 #' x <- 10 * seq_len(nrow(z))
 #' y <- 10 * seq_len(ncol(z))
-#' surface3d(x, y, z, color = grDevices::terrain.colors(64)[cut(z, 64)], back = "lines")
-#' snapshot3d(tempfile(fileext = ".png"))
-#' close3d()
+#' heights <- z - min(z) + 1
+#' palette <- grDevices::terrain.colors(max(heights))
+#' open3d()
+#' surface3d(x, y, z, color = palette[heights], back = "lines")
 #' @export
 surface3d <- function(x, y = NULL, z = NULL, ..., normal_x = NULL, normal_y = NULL,
                       normal_z = NULL, texture_s = NULL, texture_t = NULL, flip = FALSE) {

@@ -66,11 +66,13 @@ persistent material ([material3d()]) applies, with `color` and `alpha`
 recycled over the grid nodes.
 }
 \examples{
-open3d(windowRect = c(0, 0, 256, 256))
+# R's volcano, its relief doubled, on a 10 m grid, coloured by height; the device is
+# left open, so that other pages' examples (observer3d's) can start from it.
 z <- 2 * datasets::volcano
 x <- 10 * seq_len(nrow(z))
 y <- 10 * seq_len(ncol(z))
-surface3d(x, y, z, color = grDevices::terrain.colors(64)[cut(z, 64)], back = "lines")
-snapshot3d(tempfile(fileext = ".png"))
-close3d()
+heights <- z - min(z) + 1
+palette <- grDevices::terrain.colors(max(heights))
+open3d()
+surface3d(x, y, z, color = palette[heights], back = "lines")
 }

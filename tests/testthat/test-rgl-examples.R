@@ -31,8 +31,6 @@ example_pictures_differ <- c(
                       "rglvtk's frame, some of the grid lines behind them show through; in",
                       "rgl 1.0.1's picture of the same call they stay hidden (with",
                       "polygon_offset = c(0, 1) the two agree)"),
-  "observer3d-1" = paste("example(surface3d) runs the example of the package that is loaded:",
-                         "rglvtk's own surface3d example, not rgl's volcano"),
   "shade3d-2" = lit_head_on, "readSTL-1" = lit_head_on, "readSTL-2" = lit_head_on,
   "writeOBJ-1" = lit_head_on, "writePLY-1" = lit_head_on, "callbacks-1" = lit_head_on,
   "shapelist3d-1" = paste("rgl 1.0.1 stores col = 1:5 in each mesh's material as 'col',",
