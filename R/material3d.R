@@ -156,9 +156,18 @@ colour_strings <- function(x, name, single = FALSE) {
 }
 
 # The arguments of rgl.material() for a shape drawn with `material`:
-# points and faces take `size` (point size), lines `lwd` as their width.
-material_for <- function(material, width = c("size", "lwd")) {
+# points take `size` (point size), lines `lwd` as their width, and faces
+# ("polygon") whichever their front and back styles draw.
+material_for <- function(material, width = c("size", "lwd", "polygon")) {
   width <- match.arg(width)
+  if (width == "polygon") {
+    # The model has one width for points and lines: a face drawn as lines takes
+    # rgl's lwd, as points its size (lines and points together: the size).
+    sides <- c(material$front, material$back)
+    width <- if (any(sides %in% c("line", "lines")) && !any(sides %in% c("point", "points"))) {
+      "lwd"
+    } else "size"
+  }
   c(rgl.material(color = material$color, lit = material$lit, ambient = material$ambient,
                specular = material$specular, emission = material$emission,
                shininess = material$shininess, alpha = material$alpha,

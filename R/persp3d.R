@@ -69,9 +69,10 @@ persp3d.default <- function(x = seq(0, 1, length.out = nrow(z)),
   }
   if (!is.logical(aspect)) check_aspect(aspect) else check_flag(aspect, "aspect")
   dots <- list(...)
-  # rgl's normals and texture coordinates go to surface3d(), not the material.
-  surface_args <- c("normal_x", "normal_y", "normal_z", "texture_s", "texture_t")
+  # rgl's normals, texture coordinates and flip go to surface3d(), not the material.
+  surface_args <- c("normal_x", "normal_y", "normal_z", "texture_s", "texture_t", "flip")
   given <- dots[intersect(names(dots), surface_args)]
+  if (!is.null(given$flip)) check_flag(given$flip, "flip")
   split <- split_plot_dots(dots[setdiff(names(dots), surface_args)])
   ensure_device3d()
   material_for(merge_material3d(device_state()$material, split$material))
@@ -101,9 +102,11 @@ persp3d.default <- function(x = seq(0, 1, length.out = nrow(z)),
 #' and `ylim`, if given, then clip. `otherargs` are further arguments of
 #' `f`. `col` is a colour (or colours, recycled over the grid) or a palette
 #' function such as [grDevices::rainbow()], whose 100 colours are then
-#' spread over the heights' range. rgl's `normal` and `texcoords` (given
-#' normals and texture coordinates) are not supported yet: they must be
-#' `NULL`. The rest of `...` goes to [persp3d()].
+#' spread over the heights' range. `normal` gives the surface's normals
+#' and `texcoords` its texture coordinates: each either a function called
+#' with the same arguments as `f` (the grid's points and `otherargs`) or a
+#' matrix with a row for each of those points, with 3 columns (x, y, z of
+#' the normal) or 2 (s, t). The rest of `...` goes to [persp3d()].
 #'
 #' @param x A function of two arguments.
 #' @param xlim,ylim Ranges of x and y (parametric: clipping limits).
@@ -114,7 +117,8 @@ persp3d.default <- function(x = seq(0, 1, length.out = nrow(z)),
 #' @param xlab,ylab,zlab Axis labels, see Description.
 #' @param col A colour, colours, or a palette function.
 #' @param otherargs A list of further arguments of `x`.
-#' @param normal,texcoords Must be `NULL`, see Description.
+#' @param normal,texcoords `NULL`, or a function or matrix giving normals
+#'   (3 columns) or texture coordinates (2 columns), see Description.
 #' @param ... Passed to [persp3d()].
 #' @return What [persp3d()] returns.
 #' @seealso [persp3d()], [plot3d()]
@@ -136,8 +140,11 @@ persp3d.function <- function(x, xlim = c(0, 1), ylim = c(0, 1), slim = NULL, tli
                              xlab = NULL, ylab = NULL, zlab = NULL, col = "gray",
                              otherargs = list(), normal = NULL, texcoords = NULL, ...) {
   f <- x
-  if (!is.null(normal)) stop_arg("normal", "is not supported yet: must be NULL")
-  if (!is.null(texcoords)) stop_arg("texcoords", "is not supported yet: must be NULL")
+  for (given in list(list(normal, "normal"), list(texcoords, "texcoords"))) {
+    if (!is.null(given[[1]]) && !is.function(given[[1]]) && !is.matrix(given[[1]])) {
+      stop_arg(given[[2]], "must be NULL, a function or a matrix")
+    }
+  }
   if (!is.numeric(n) || !length(n) %in% 1:2 || anyNA(n) || any(n < 2) || any(n != round(n))) {
     stop_arg("n", "must be one or two whole numbers >= 2")
   }
@@ -194,11 +201,35 @@ persp3d.function <- function(x, xlim = c(0, 1), ylim = c(0, 1), slim = NULL, tli
     col <- matrix(grDevices::rgb(ramp, maxColorValue = 255), n1, n2)
   }
   call <- list(xs, ys, zvals, col = col, xlab = xlab, ylab = ylab, zlab = zlab, ...)
+  grid_dim <- c(n1, n2)
+  normals <- persp_function_columns(normal, "normal", 3L, args, grid_dim)
+  if (!is.null(normals)) {
+    call[c("normal_x", "normal_y", "normal_z")] <- normals
+  }
+  texture <- persp_function_columns(texcoords, "texcoords", 2L, args, grid_dim)
+  if (!is.null(texture)) {
+    call[c("texture_s", "texture_t")] <- texture
+  }
   if (parametric) {
     call$xlim <- if (!missing(xlim)) xlim
     call$ylim <- if (!missing(ylim)) ylim
   }
   do.call(persp3d, call)
+}
+
+# persp3d.function()'s normals or texture coordinates: `given` (a function of the
+# grid's arguments, or a matrix with a row per grid point) as one grid-shaped matrix
+# per column, or NULL.
+persp_function_columns <- function(given, arg, columns, args, grid_dim) {
+  if (is.null(given)) return(NULL)
+  values <- if (is.function(given)) do.call(given, args) else given
+  points <- prod(grid_dim)
+  if (!is.numeric(values) || !is.matrix(values) || ncol(values) != columns ||
+      nrow(values) != points) {
+    stop_arg(arg, sprintf("must %s a %d x %d numeric matrix (a row for each grid point)",
+                          if (is.function(given)) "return" else "be", points, columns))
+  }
+  lapply(seq_len(columns), function(j) matrix(values[, j], grid_dim[1], grid_dim[2]))
 }
 
 # persp3d()'s grid: vectors x, y increasing with a matrix z, or three

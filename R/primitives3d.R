@@ -62,13 +62,13 @@ segments3d <- function(x, y = NULL, z = NULL, ...) {
 #' @rdname primitives3d
 #' @export
 triangles3d <- function(x, y = NULL, z = NULL, ...) {
-  add_primitive3d("triangles", x, y, z, ...)
+  add_primitive3d("triangles", x, y, z, ..., width = "polygon")
 }
 
 #' @rdname primitives3d
 #' @export
 quads3d <- function(x, y = NULL, z = NULL, ...) {
-  add_primitive3d("quads", x, y, z, ...)
+  add_primitive3d("quads", x, y, z, ..., width = "polygon")
 }
 
 add_primitive3d <- function(kind, x, y, z, ..., width = "size") {
@@ -157,7 +157,7 @@ spheres3d <- function(x, y = NULL, z = NULL, radius = 1, fastTransparency = TRUE
   xyz <- check_xyz(x, y, z, recycle = TRUE)
   radius <- check_radius(radius)
   check_flag(fastTransparency, "fastTransparency")
-  material <- material3d_call(...)
+  material <- material3d_call(..., width = "polygon")
   invisible(vtk_call(rglvtk_spheres_add, xyz$x, xyz$y, xyz$z, radius, material$color,
                      material$alpha, material))
 }
@@ -396,8 +396,10 @@ font_file_for <- function(family = "sans", font = 1L) {
 #'   normal is the mean of its quads'.
 #' @param texture_s,texture_t Texture coordinates at the nodes, both or
 #'   neither; by default the texture spans the grid once.
-#' @param flip rgl's flag to turn the surface's front and back: must be
-#'   `FALSE`; rglvtk's surfaces face up (+z) whichever way the grid runs.
+#' @param flip `FALSE`: the surface's front faces up (towards +z for a
+#'   height grid), whichever way the grid runs; `TRUE`: its front faces
+#'   down, so the material's `front` and `back` styles (and culling) trade
+#'   sides, as rgl's `flip` does.
 #' @return The id of the new shape, invisibly.
 #' @examples
 #' # R's volcano, its relief doubled, on a 10 m grid, coloured by height; the device is
@@ -412,7 +414,7 @@ font_file_for <- function(family = "sans", font = 1L) {
 #' @export
 surface3d <- function(x, y = NULL, z = NULL, ..., normal_x = NULL, normal_y = NULL,
                       normal_z = NULL, texture_s = NULL, texture_t = NULL, flip = FALSE) {
-  if (!identical(flip, FALSE)) stop_arg("flip", "is not supported yet: must be FALSE")
+  flip <- check_flag(flip, "flip")
   if (!is.numeric(z) && !(is.logical(z) && length(z) && all(is.na(z)))) {
     stop_arg("z", "must be numeric heights")
   }
@@ -441,7 +443,12 @@ surface3d <- function(x, y = NULL, z = NULL, ..., normal_x = NULL, normal_y = NU
   }
   given <- surface_given(list(normal_x = normal_x, normal_y = normal_y, normal_z = normal_z,
                               texture_s = texture_s, texture_t = texture_t), nx * ny)
-  material <- material3d_call(...)
+  material <- material3d_call(..., width = "polygon")
+  if (flip) {
+    # Which side is the front shows only in the front/back styles (lighting is
+    # two-sided), so trading them draws what turning every face over would.
+    material[c("front", "back")] <- material[c("back", "front")]
+  }
   if (parametric) {
     return(invisible(vtk_call(rglvtk_surface_nodes_add, as.double(x), as.double(y),
                               as.double(z), nx, ny, material$color, material$alpha, material,
@@ -535,7 +542,7 @@ abclines3d <- function(x, y = NULL, z = NULL, a, b = NULL, c = NULL, ...) {
 #' @export
 planes3d <- function(a, b = NULL, c = NULL, d = 0, ...) {
   normal <- check_plane_args(a, b, c, d)
-  material <- material3d_call(...)
+  material <- material3d_call(..., width = "polygon")
   invisible(vtk_call(rglvtk_planes_add, normal$x, normal$y, normal$z, normal$d,
                      material$color, material$alpha, material))
 }

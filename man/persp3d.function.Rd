@@ -43,7 +43,8 @@ limits).}
 
 \item{otherargs}{A list of further arguments of `x`.}
 
-\item{normal, texcoords}{Must be `NULL`, see Description.}
+\item{normal, texcoords}{`NULL`, or a function or matrix giving normals
+(3 columns) or texture coordinates (2 columns), see Description.}
 
 \item{...}{Passed to [persp3d()].}
 }
@@ -61,9 +62,11 @@ over the grid `svals` by `tvals`, labelled by its column names; `xlim`
 and `ylim`, if given, then clip. `otherargs` are further arguments of
 `f`. `col` is a colour (or colours, recycled over the grid) or a palette
 function such as [grDevices::rainbow()], whose 100 colours are then
-spread over the heights' range. rgl's `normal` and `texcoords` (given
-normals and texture coordinates) are not supported yet: they must be
-`NULL`. The rest of `...` goes to [persp3d()].
+spread over the heights' range. `normal` gives the surface's normals
+and `texcoords` its texture coordinates: each either a function called
+with the same arguments as `f` (the grid's points and `otherargs`) or a
+matrix with a row for each of those points, with 3 columns (x, y, z of
+the normal) or 2 (s, t). The rest of `...` goes to [persp3d()].
 }
 \examples{
 open3d(windowRect = c(0, 0, 256, 256))

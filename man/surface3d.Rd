@@ -49,8 +49,10 @@ normal is the mean of its quads'.}
 \item{texture_s, texture_t}{Texture coordinates at the nodes, both or
 neither; by default the texture spans the grid once.}
 
-\item{flip}{rgl's flag to turn the surface's front and back: must be
-`FALSE`; rglvtk's surfaces face up (+z) whichever way the grid runs.}
+\item{flip}{`FALSE`: the surface's front faces up (towards +z for a
+height grid), whichever way the grid runs; `TRUE`: its front faces
+down, so the material's `front` and `back` styles (and culling) trade
+sides, as rgl's `flip` does.}
 }
 \value{
 The id of the new shape, invisibly.
