@@ -187,3 +187,64 @@ test_that("persp3d.function() evaluates heights, labels and colours as rgl does"
   expect_error(persp3d(f, n = 1), "'n'")
   expect_error(persp3d(function(u, v) 1, n = 3), "'x'")
 })
+
+test_that("persp3d.function() draws the normals and texture coordinates it is given", {
+  local_plot_device()
+  f <- function(u, v) u + v
+  flat_up <- function(u, v) cbind(0, 0, rep(1, length(u)))
+  ids <- persp3d(f, n = 4, normal = flat_up, texcoords = function(u, v) cbind(u, v))
+  expect_true("surface" %in% names(ids))
+  # A matrix with a row per grid point does as well as a function.
+  grid <- expand.grid(u = seq(0, 1, length.out = 4), v = seq(0, 1, length.out = 4))
+  ids <- persp3d(f, n = 4, normal = as.matrix(flat_up(grid$u, grid$v)))
+  expect_true("surface" %in% names(ids))
+  before <- scene_ids()
+  expect_error(persp3d(f, n = 4, normal = "up"), "'normal'")
+  expect_error(persp3d(f, n = 4, texcoords = function(u, v) cbind(u, v, 0)), "'texcoords'")
+  expect_error(persp3d(f, n = 4, texcoords = matrix(0, 15, 2)), "'texcoords'.*16 x 2")
+  expect_equal(scene_ids(), before)
+  # Given normals shade a tilted plane as if it were flat: one colour over the face.
+  clear3d()
+  persp3d(f, n = 4, normal = flat_up, col = "steelblue", axes = FALSE, box = FALSE,
+          xlab = "", ylab = "", zlab = "")
+  view3d(20, 30)
+  img <- snapshot_pixels("persp3d-normals")
+  face <- !colour_mask(img, c(255, 255, 255), tol = 0)
+  shades <- img[, , 3][face]
+  expect_gt(length(shades), 200)
+  expect_lt(diff(range(shades)), 3)
+})
+
+test_that("surface3d(flip = TRUE) puts the front on the lower side, as rgl does", {
+  local_plot_device()
+  view3d(0, 0)  # the x-y plane face on, from +z
+  z <- matrix(0, 5, 5)
+  up <- surface3d(1:5, 1:5, z, color = "red", front = "fill", back = "lines", lit = FALSE)
+  filled <- sum(colour_mask(snapshot_pixels("flip-no"), c(255, 0, 0), tol = 10))
+  pop3d(id = up)
+  surface3d(1:5, 1:5, z, color = "red", front = "fill", back = "lines", lit = FALSE,
+            flip = TRUE)
+  lined <- sum(colour_mask(snapshot_pixels("flip-yes"), c(255, 0, 0), tol = 10))
+  expect_gt(filled, 2000)
+  expect_gt(lined, 0)
+  expect_lt(lined, filled / 3)
+  before <- scene_ids()
+  expect_error(surface3d(1:5, 1:5, z, flip = NA), "'flip'")
+  expect_error(persp3d(1:5, 1:5, z, flip = "yes"), "'flip'")
+  expect_equal(scene_ids(), before)
+})
+
+test_that("faces drawn as lines take lwd, as rgl's do, and as points the size", {
+  local_plot_device()
+  view3d(0, 0)
+  square <- function(...) quads3d(c(-1, 1, 1, -1), c(-1, -1, 1, 1), 0, color = "black",
+                                  lit = FALSE, ...)
+  ink <- function() sum(colour_mask(snapshot_pixels("faces-as-lines"), c(0, 0, 0), tol = 60))
+  id <- square(front = "lines", back = "lines", lwd = 1, size = 9)
+  thin <- ink()
+  pop3d(id = id)
+  square(front = "lines", back = "lines", lwd = 5, size = 1)
+  thick <- ink()
+  expect_gt(thin, 100)
+  expect_gt(thick, 3 * thin)
+})
