@@ -121,6 +121,10 @@ rglvtk_shape_geometry <- function(id) {
     .Call(`_rglvtk_rglvtk_shape_geometry`, id)
 }
 
+rglvtk_object_material <- function(id) {
+    .Call(`_rglvtk_rglvtk_object_material`, id)
+}
+
 rglvtk_surface_add <- function(x, z, y, rgb, alpha, material, zUp, given) {
     .Call(`_rglvtk_rglvtk_surface_add`, x, z, y, rgb, alpha, material, zUp, given)
 }

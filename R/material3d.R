@@ -56,8 +56,23 @@
 #' draws its translucent shapes in stack order instead, one over the other,
 #' as rgl does (additive blending, `blend = c("src_alpha", "one")`, comes
 #' out the same in any order).
-#' @param id Must be `NULL`: rglvtk cannot read the material of an existing
-#'   object yet.
+#' @section An object's material:
+#' With `id`, the id of a shape, bounding box or background of the current
+#' device, `material3d()` reads that object's material instead of the
+#' defaults: `material3d(id = id)` the whole list, `material3d("color", id =
+#' id)` one value (an object's material cannot be set: draw it again).
+#' `color` and `alpha` are then what the object is drawn with: one per
+#' vertex (points, lines, faces, surfaces, meshes) or per item (spheres,
+#' sprites, labels), or a single value when all are the same, with alpha in
+#' steps of 1/255 as it is drawn, as rgl reports them; `isTransparent` says
+#' whether any is translucent. rglvtk keeps one width per object, drawn as
+#' the point size of points and the line width of lines (and of faces drawn
+#' as lines): it is reported as `size` or `lwd`, whichever the object drew
+#' with, and the other is the current default. `point_antialias`,
+#' `line_antialias`, `texenvmap`, `texmode`, `margin` and `floating`, which
+#' rglvtk does not keep per object, are reported as the current defaults.
+#' @param id `NULL` (the defaults), or the id of an object whose material
+#'   is read; see An object's material.
 #' @return See Description.
 #' @seealso [open3d()], [rgl.material()]
 #' @examples
@@ -71,7 +86,6 @@
 #' close3d()
 #' @export
 material3d <- function(..., id = NULL) {
-  if (!is.null(id)) stop_arg("id", "is not supported: rglvtk cannot read an object's material yet")
   args <- list(...)
   if (length(args) == 1L && is.null(names(args)) && (is.list(args[[1]]) || is.null(args[[1]]))) {
     args <- as.list(args[[1]])
@@ -79,6 +93,12 @@ material3d <- function(..., id = NULL) {
   # With no device open this is the material kept for no device (device 0), as rgl's
   # material3d() reads and sets its material without opening a window.
   current <- device_state()$material
+  if (!is.null(id)) {
+    if (length(args) && !(is.null(names(args)) && all(vapply(args, is.character, logical(1))))) {
+      stop_arg("id", "reads an object's material; it cannot be set (draw the object again)")
+    }
+    current <- object_material3d(id, current)
+  }
   if (!length(args)) return(current)
   if (is.null(names(args)) && all(vapply(args, is.character, logical(1)))) {
     wanted <- unlist(args, use.names = FALSE)
@@ -92,6 +112,38 @@ material3d <- function(..., id = NULL) {
   updated <- merge_material3d(current, args)
   set_device_state(material = updated)
   invisible(current[material3d_names(names(args))])
+}
+
+# The material of object `id` on the current device, in material3d()'s names and
+# order; what rglvtk keeps per object comes from the model, the rest from
+# `defaults` (the device's material3d()).
+object_material3d <- function(id, defaults) {
+  id <- check_count(id, "id", min = 1)
+  got <- if (rgl.cur() == 0) NULL else vtk_call(rglvtk_object_material, as.integer(id))
+  if (is.null(got)) {
+    stop_arg("id", sprintf("is %d, which is no shape, bounding box or background of the current device", id))
+  }
+  styles <- c(fill = "filled", line = "lines", point = "points", cull = "culled")
+  colors <- got$colors
+  out <- defaults
+  out$color <- grDevices::rgb(colors[1, ], colors[2, ], colors[3, ])
+  out$alpha <- colors[4, ]
+  for (name in c("lit", "shininess", "smooth", "fog", "textype", "texmipmap", "texminfilter",
+                 "texmagfilter", "tag", "depth_test", "depth_mask", "blend", "polygon_offset")) {
+    out[[name]] <- got[[name]]
+  }
+  for (name in c("ambient", "specular", "emission")) {
+    out[[name]] <- grDevices::rgb(got[[name]][1], got[[name]][2], got[[name]][3])
+  }
+  out["texture"] <- list(if (nzchar(got$texture)) got$texture)
+  out$front <- styles[[got$front]]
+  out$back <- styles[[got$back]]
+  lines_drawn <- got$kind %in% c("lines", "abclines") ||
+    (got$kind %in% c("triangles", "quads", "surface", "spheres", "planes", "mesh") &&
+       "line" %in% c(got$front, got$back) && !"point" %in% c(got$front, got$back))
+  out[[if (lines_drawn) "lwd" else "size"]] <- got$size
+  out$isTransparent <- got$translucent
+  out
 }
 
 # rgl's material names, rglvtk's defaults for them (rgl.material0's, with

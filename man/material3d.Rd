@@ -29,8 +29,8 @@ then `at`, `line` and `level`. rgl's `point_antialias`,
 `line_antialias`, `texmode` and `texenvmap` are accepted and stored, but
 rglvtk does not draw with them.}
 
-\item{id}{Must be `NULL`: rglvtk cannot read the material of an existing
-object yet.}
+\item{id}{`NULL` (the defaults), or the id of an object whose material
+is read; see An object's material.}
 }
 \value{
 See Description.
@@ -73,6 +73,24 @@ composites with its own operator: a subscene holding a translucent shape
 draws its translucent shapes in stack order instead, one over the other,
 as rgl does (additive blending, `blend = c("src_alpha", "one")`, comes
 out the same in any order).
+}
+
+\section{An object's material}{
+
+With `id`, the id of a shape, bounding box or background of the current
+device, `material3d()` reads that object's material instead of the
+defaults: `material3d(id = id)` the whole list, `material3d("color", id =
+id)` one value (an object's material cannot be set: draw it again).
+`color` and `alpha` are then what the object is drawn with: one per
+vertex (points, lines, faces, surfaces, meshes) or per item (spheres,
+sprites, labels), or a single value when all are the same, with alpha in
+steps of 1/255 as it is drawn, as rgl reports them; `isTransparent` says
+whether any is translucent. rglvtk keeps one width per object, drawn as
+the point size of points and the line width of lines (and of faces drawn
+as lines): it is reported as `size` or `lwd`, whichever the object drew
+with, and the other is the current default. `point_antialias`,
+`line_antialias`, `texenvmap`, `texmode`, `margin` and `floating`, which
+rglvtk does not keep per object, are reported as the current defaults.
 }
 
 \examples{

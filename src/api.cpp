@@ -31,6 +31,7 @@
 #include "model/Lighting.h"
 #include "model/Mesh.h"
 #include "model/Names.h"
+#include "model/ShapeColors.h"
 #include "model/ShapeSprites.h"
 #include "model/Planes.h"
 #include "model/Primitive.h"
@@ -720,6 +721,83 @@ SEXP rglvtk_shape_geometry(int id) {
         Rcpp::Named("color") = Rcpp::NumericVector::create(c.r, c.g, c.b, c.a));
   }
   return R_NilValue;
+}
+
+// What object `id` of the current device is drawn with, for rgl's
+// material3d(id = ): the model's material, the object's colours (RGBA, one
+// column per vertex or item, or one for all), whether it is translucent,
+// and its kind ("bboxdeco", "background" or a shape kind). NULL for an id
+// that is no shape, bounding box or background of this device.
+// [[Rcpp::export(rng = false)]]
+SEXP rglvtk_object_material(int id) {
+  PendingEvents drain;
+  namespace m = rglvtk::model;
+  const m::Scene& scene = manager().currentDevice().scene();
+  const m::Material* material = nullptr;
+  std::vector<Color> colors;
+  std::string kind;
+  bool translucent = false;
+  if (const m::Shape* shape = m::findShape(scene, id)) {
+    material = &shape->material();
+    m::DrawContext context;
+    context.sphereSegments = manager().currentDevice().quality().sphereSegments;
+    context.sceneBounds = scene.dataBounds();
+    colors = m::shapeColors(*shape, context);
+    kind = m::name(shape->kind());
+    translucent = shape->translucent();
+  } else {
+    for (int sub : scene.subsceneIds()) {
+      const m::Subscene& s = scene.subscene(sub);
+      if (s.bbox() && s.bboxId() == id) {
+        material = &s.bbox()->material;
+        colors = {s.bbox()->boxColor, s.bbox()->tickColor};
+        kind = "bboxdeco";
+      } else if (s.background() && s.backgroundId() == id) {
+        material = &s.background()->material;
+        colors = {s.background()->color};
+        if (s.background()->sphere) colors.push_back(s.background()->sphereColor);
+        kind = "background";
+      }
+      if (material) break;
+    }
+  }
+  if (!material) return R_NilValue;
+  Rcpp::NumericMatrix rgba(4, static_cast<int>(colors.size()));
+  for (std::size_t i = 0; i < colors.size(); ++i) {
+    const int c = static_cast<int>(i);
+    rgba(0, c) = colors[i].r;
+    rgba(1, c) = colors[i].g;
+    rgba(2, c) = colors[i].b;
+    rgba(3, c) = colors[i].a;
+    translucent = translucent || colors[i].a < 1;
+  }
+  const m::DrawState& d = material->drawState;
+  // More fields than Rcpp::List::create() takes at once.
+  Rcpp::List out;
+  out["kind"] = kind;
+  out["colors"] = rgba;
+  out["translucent"] = translucent;
+  out["lit"] = material->lit;
+  out["ambient"] = colorToR(material->ambient);
+  out["specular"] = colorToR(material->specular);
+  out["emission"] = colorToR(material->emission);
+  out["shininess"] = material->shininess;
+  out["smooth"] = material->smooth;
+  out["texture"] = material->texture;
+  out["front"] = m::name(material->front);
+  out["back"] = m::name(material->back);
+  out["size"] = material->size;
+  out["fog"] = material->fog;
+  out["textype"] = m::name(material->textype);
+  out["texmipmap"] = material->texmipmap;
+  out["texminfilter"] = m::name(material->texminfilter);
+  out["texmagfilter"] = m::name(material->texmagfilter);
+  out["tag"] = material->tag;
+  out["depth_test"] = m::name(d.depthTest);
+  out["depth_mask"] = d.depthMask;
+  out["blend"] = Rcpp::CharacterVector::create(m::name(d.blendSource), m::name(d.blendDestination));
+  out["polygon_offset"] = Rcpp::NumericVector::create(d.offsetFactor, d.offsetUnits);
+  return out;
 }
 
 // zUp: rgl 1.x's surface3d(x, y, z), heights along z (`z` here is then the

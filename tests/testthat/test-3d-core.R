@@ -258,3 +258,44 @@ test_that("the rgl.* and *3d layers share one scene", {
   rgl.clear()
   expect_equal(nrow(ids3d()), 0L)
 })
+
+test_that("material3d(id = ) reads an object's material, as rgl does", {
+  local_device3d()
+  material3d(shininess = 20)
+  pts <- points3d(1:10, 1:10, 1:10, col = c("red", "blue"), alpha = c(0.5, 1), size = 6)
+  m <- material3d(id = pts)
+  expect_named(m, names(material3d()))
+  # Colours per vertex, recycled as drawn; alpha in the 1/255 steps it is drawn with.
+  expect_equal(m$color, rep(c("#FF0000", "#0000FF"), 5))
+  expect_equal(m$alpha, rep(c(128 / 255, 1), 5))
+  expect_true(m$isTransparent)
+  expect_equal(m$size, 6)
+  expect_equal(m$shininess, 20)
+  # One colour when all vertices have it; a face drawn as lines reports its lwd.
+  quad <- quads3d(c(0, 1, 1, 0), c(0, 0, 1, 1), 0, col = "orange", front = "lines",
+                  back = "culled", lwd = 4, tag = "q")
+  expect_equal(material3d(c("color", "front", "back", "lwd", "tag"), id = quad),
+               list(color = "#FFA500", front = "lines", back = "culled", lwd = 4, tag = "q"))
+  expect_false(material3d("isTransparent", id = quad))
+  # Items: spheres and labels have a colour each.
+  sph <- spheres3d(1:3, 0, 0, radius = 0.1, col = c("green", "white", "black"))
+  expect_equal(material3d("color", id = sph), c("#00FF00", "#FFFFFF", "#000000"))
+  lab <- text3d(1:2, 0, 0, c("a", "b"), col = c("red", "blue"))
+  expect_equal(material3d("color", id = lab), c("#FF0000", "#0000FF"))
+  tex <- tempfile(fileext = ".png")
+  png::writePNG(array(1, c(2, 2, 3)), tex)
+  srf <- surface3d(1:3, 1:3, matrix(1:9, 3), col = "grey", texture = tex,
+                   polygon_offset = c(1, 2), depth_test = "lequal")
+  expect_equal(material3d(c("texture", "polygon_offset", "depth_test"), id = srf),
+               list(texture = tex, polygon_offset = c(1, 2), depth_test = "lequal"))
+  expect_null(material3d("texture", id = pts))
+  box <- bbox3d(color = c("navy", "red"))
+  expect_equal(material3d("color", id = box), c("#000080", "#FF0000"))
+  # Errors name 'id' and change nothing.
+  before <- material3d()
+  expect_error(material3d(id = 999), "'id'.*999")
+  expect_error(material3d(id = "a"), "'id'")
+  expect_error(material3d(color = "red", id = pts), "'id'.*cannot be set")
+  expect_equal(material3d(), before)
+  expect_equal(material3d("color", id = pts), rep(c("#FF0000", "#0000FF"), 5))
+})
