@@ -125,6 +125,10 @@ rglvtk_object_material <- function(id) {
     .Call(`_rglvtk_rglvtk_object_material`, id)
 }
 
+rglvtk_shape_attrib <- function(id, attrib) {
+    .Call(`_rglvtk_rglvtk_shape_attrib`, id, attrib)
+}
+
 rglvtk_surface_add <- function(x, z, y, rgb, alpha, material, zUp, given) {
     .Call(`_rglvtk_rglvtk_surface_add`, x, z, y, rgb, alpha, material, zUp, given)
 }

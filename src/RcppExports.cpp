@@ -368,6 +368,17 @@ BEGIN_RCPP
     return rcpp_result_gen;
 END_RCPP
 }
+// rglvtk_shape_attrib
+SEXP rglvtk_shape_attrib(int id, std::string attrib);
+RcppExport SEXP _rglvtk_rglvtk_shape_attrib(SEXP idSEXP, SEXP attribSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< int >::type id(idSEXP);
+    Rcpp::traits::input_parameter< std::string >::type attrib(attribSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_shape_attrib(id, attrib));
+    return rcpp_result_gen;
+END_RCPP
+}
 // rglvtk_surface_add
 int rglvtk_surface_add(Rcpp::NumericVector x, Rcpp::NumericVector z, Rcpp::NumericVector y, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material, bool zUp, Rcpp::List given);
 RcppExport SEXP _rglvtk_rglvtk_surface_add(SEXP xSEXP, SEXP zSEXP, SEXP ySEXP, SEXP rgbSEXP, SEXP alphaSEXP, SEXP materialSEXP, SEXP zUpSEXP, SEXP givenSEXP) {
@@ -1134,6 +1145,7 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_mesh_add", (DL_FUNC) &_rglvtk_rglvtk_mesh_add, 9},
     {"_rglvtk_rglvtk_shape_geometry", (DL_FUNC) &_rglvtk_rglvtk_shape_geometry, 1},
     {"_rglvtk_rglvtk_object_material", (DL_FUNC) &_rglvtk_rglvtk_object_material, 1},
+    {"_rglvtk_rglvtk_shape_attrib", (DL_FUNC) &_rglvtk_rglvtk_shape_attrib, 2},
     {"_rglvtk_rglvtk_surface_add", (DL_FUNC) &_rglvtk_rglvtk_surface_add, 8},
     {"_rglvtk_rglvtk_surface_nodes_add", (DL_FUNC) &_rglvtk_rglvtk_surface_nodes_add, 9},
     {"_rglvtk_rglvtk_texts_add", (DL_FUNC) &_rglvtk_rglvtk_texts_add, 10},

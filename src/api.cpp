@@ -31,6 +31,7 @@
 #include "model/Lighting.h"
 #include "model/Mesh.h"
 #include "model/Names.h"
+#include "model/ShapeAttributes.h"
 #include "model/ShapeColors.h"
 #include "model/ShapeSprites.h"
 #include "model/Planes.h"
@@ -798,6 +799,30 @@ SEXP rglvtk_object_material(int id) {
   out["blend"] = Rcpp::CharacterVector::create(m::name(d.blendSource), m::name(d.blendDestination));
   out["polygon_offset"] = Rcpp::NumericVector::create(d.offsetFactor, d.offsetUnits);
   return out;
+}
+
+// Attribute `attrib` of shape `id` on the current device, for rgl's
+// rgl.attrib(): list(columns, numbers) or list(columns, strings), the values
+// column by column (model/ShapeAttributes.h); NULL when `id` is no shape.
+// [[Rcpp::export(rng = false)]]
+SEXP rglvtk_shape_attrib(int id, std::string attrib) {
+  PendingEvents drain;
+  namespace m = rglvtk::model;
+  const rglvtk::device::Device& device = manager().currentDevice();
+  const m::Shape* shape = m::findShape(device.scene(), id);
+  if (!shape) return R_NilValue;
+  m::DrawContext context;
+  context.sphereSegments = device.quality().sphereSegments;
+  context.sceneBounds = device.scene().dataBounds();
+  const m::ShapeAttribute a = m::shapeAttribute(*shape, attrib, context);
+  if (!a.strings.empty()) {
+    return Rcpp::List::create(
+        Rcpp::Named("columns") = static_cast<int>(a.columns),
+        Rcpp::Named("strings") = Rcpp::CharacterVector(a.strings.begin(), a.strings.end()));
+  }
+  return Rcpp::List::create(Rcpp::Named("columns") = static_cast<int>(a.columns),
+                            Rcpp::Named("numbers") = Rcpp::NumericVector(a.numbers.begin(),
+                                                                         a.numbers.end()));
 }
 
 // zUp: rgl 1.x's surface3d(x, y, z), heights along z (`z` here is then the
