@@ -30,7 +30,9 @@ fuzz3d_functions <- c(
   "translationMatrix", "identityMatrix", "readPLY", "writeGLTF", "writeVTK", "select3d",
   "selectpoints3d", "identify3d", "rgl.select", "selectionFunction3d", "play3d", "movie3d",
   "rglwidget", "setUserCallbacks", "rgl.setMouseCallbacks", "rgl.setWheelCallback",
-  "subsceneList", "rootSubscene", "gc3d")
+  "subsceneList", "rootSubscene", "gc3d",
+  # Reading objects back.
+  "rgl.attrib", "rgl.attrib.count", "rgl.attrib.info")
 
 fuzz3d_script <- function(calls, seed, dir) {
   c(sprintf("set.seed(%d); calls <- %d; dir <- '%s'", seed, calls, dir),
