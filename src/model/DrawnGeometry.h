@@ -25,6 +25,10 @@ struct DrawContext {
   // render (SpriteSet::corners()).
   Vec3 right{1, 0, 0};
   Vec3 up{0, 1, 0};
+  // The scale the subscene draws with (par3d("scale")): spheres' meshes
+  // divide their radii by it, axis by axis, so that they are round where
+  // they are drawn, as the imposters and rgl's spheres are.
+  Vec3 scale{1, 1, 1};
 };
 
 // The geometry a shape draws, in plain C++: what the VTK layer maps onto

@@ -51,6 +51,10 @@ std::shared_ptr<const DrawnGeometry> SphereSet::drawn(const DrawContext& context
   if (textured) g->tcoords.reserve(2 * n * perSphere);
   if (!rgba_.empty()) g->rgba.reserve(4 * n * perSphere);
   g->indices.reserve(4 * n * static_cast<std::size_t>(rings * segments));
+  // Round after the subscene's scale: offsets divided by it, normals (which
+  // the GL turns by the inverse transpose) multiplied.
+  const Vec3 s = context.scale;
+  const bool scaled = s[0] != 1.0 || s[1] != 1.0 || s[2] != 1.0;
   std::uint32_t p = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const double* c = &centres_[3 * k];
@@ -64,10 +68,17 @@ std::shared_ptr<const DrawnGeometry> SphereSet::drawn(const DrawContext& context
         const double theta = 2 * kPi * i / segments;
         // Directions as in SPEC 4: theta about y from +z, phi up.
         const double u[3] = {cosPhi * std::sin(theta), std::sin(phi), cosPhi * std::cos(theta)};
-        g->positions.insert(g->positions.end(), {c[0] + r * u[0], c[1] + r * u[1], c[2] + r * u[2]});
+        g->positions.insert(g->positions.end(),
+                            {c[0] + r * u[0] / s[0], c[1] + r * u[1] / s[1], c[2] + r * u[2] / s[2]});
         if (lit) {
-          g->normals.insert(g->normals.end(), {static_cast<float>(u[0]), static_cast<float>(u[1]),
-                                               static_cast<float>(u[2])});
+          double nv[3] = {u[0], u[1], u[2]};
+          if (scaled) {
+            const double len = std::sqrt(u[0] * u[0] * s[0] * s[0] + u[1] * u[1] * s[1] * s[1] +
+                                         u[2] * u[2] * s[2] * s[2]);
+            for (int a = 0; a < 3; ++a) nv[a] = len > 0 ? u[a] * s[a] / len : u[a];
+          }
+          g->normals.insert(g->normals.end(), {static_cast<float>(nv[0]), static_cast<float>(nv[1]),
+                                               static_cast<float>(nv[2])});
         }
         if (textured) {
           g->tcoords.insert(g->tcoords.end(), {static_cast<float>(static_cast<double>(i) / segments),

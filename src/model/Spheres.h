@@ -23,7 +23,7 @@ class SphereSet : public CentredSet {
   const std::vector<double>& radii() const { return sizes_; }
 
   // Each sphere as a mesh of context.sphereSegments (at least 4) segments
-  // around and half as many rings: normals when lit, spherical texture
+  // around and half as many rings, round after context.scale: normals when lit, spherical texture
   // coordinates (u around the equator, v from pole to pole) with a texture,
   // colours per sphere. Quads, counter-clockwise seen from outside; the ones
   // at the poles have two corners there and draw as triangles.

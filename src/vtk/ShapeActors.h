@@ -171,10 +171,12 @@ class ShapeActors {
 };
 
 // Builds the VTK data of any shape (ShapeGeometry.cpp); abclines and planes
-// are drawn where they cut `sceneBounds` (model::clippedToScene()).
+// are drawn where they cut `sceneBounds` (model::clippedToScene()), spheres'
+// meshes round after the subscene's `scale`.
 std::unique_ptr<ShapeActors> makeShapeActors(std::shared_ptr<const model::Shape> shape,
                                              const model::Quality& quality,
-                                             const model::Bounds& sceneBounds = {});
+                                             const model::Bounds& sceneBounds = {},
+                                             const model::Vec3& scale = {1, 1, 1});
 
 }  // namespace vtk
 }  // namespace rglvtk

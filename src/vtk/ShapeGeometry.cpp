@@ -61,10 +61,12 @@ class DrawingBuilder : public model::ShapeVisitor {
 
 std::unique_ptr<ShapeActors> makeShapeActors(std::shared_ptr<const model::Shape> shape,
                                              const model::Quality& quality,
-                                             const model::Bounds& sceneBounds) {
+                                             const model::Bounds& sceneBounds,
+                                             const model::Vec3& scale) {
   model::DrawContext context;
   context.sphereSegments = quality.sphereSegments;
   context.sceneBounds = sceneBounds;
+  context.scale = scale;
   DrawingBuilder builder(quality, context);
   shape->accept(builder);
   return std::make_unique<ShapeActors>(std::move(shape), builder.take());

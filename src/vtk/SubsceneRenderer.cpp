@@ -67,6 +67,7 @@ struct SubsceneRenderer::Impl {
   // planes as VTK's mappers take them (null: none).
   model::Bounds shapeBounds;
   bool clipPlanesBuilt = false;  // the shapes were built for a clipped scene
+  model::Vec3 meshScale{1, 1, 1};  // the scale spheres' meshes were built for
   std::vector<model::Plane> clipPlanes;
   vtkSmartPointer<vtkPlaneCollection> clipCollection;
 
@@ -90,7 +91,7 @@ struct SubsceneRenderer::Impl {
   std::vector<std::pair<vtkSmartPointer<vtkLight>, model::Vec3>> relativeLights;
   void placeRelativeLights();
 
-  void syncShapes(const model::Subscene& scene);
+  void syncShapes(const model::Subscene& scene, const model::Vec3& scale);
   void syncClipPlanes(const model::Subscene& scene);
   bool syncLights(const model::Subscene& scene);
   void syncBackground(const model::Scene& scene, int id);
@@ -261,7 +262,7 @@ void SubsceneRenderer::Impl::updateBackgroundCamera() {
   }
 }
 
-void SubsceneRenderer::Impl::syncShapes(const model::Subscene& scene) {
+void SubsceneRenderer::Impl::syncShapes(const model::Subscene& scene, const model::Vec3& scale) {
   std::set<int> present;
   for (const auto& e : scene.shapes()) present.insert(e.id);
   for (auto it = shapes.begin(); it != shapes.end();) {
@@ -281,17 +282,24 @@ void SubsceneRenderer::Impl::syncShapes(const model::Subscene& scene) {
       b.empty != shapeBounds.empty || b.lo != shapeBounds.lo || b.hi != shapeBounds.hi;
   const bool clipping = !scene.clipPlanes().empty();
   const bool clippingChanged = clipping != clipPlanesBuilt;
+  // Spheres drawn as meshes are built round for the subscene's scale.
+  const bool scaleChanged = scale != meshScale;
   shapeBounds = b;
   clipPlanesBuilt = clipping;
+  meshScale = scale;
   bool rebuilt = false;
   for (const auto& e : scene.shapes()) {
     const model::ShapeKind kind = e.object->kind();
     if (!(boundsChanged && model::clippedToScene(kind)) &&
-        !(clippingChanged && kind == model::ShapeKind::Spheres)) {
+        !((clippingChanged || scaleChanged) && kind == model::ShapeKind::Spheres)) {
       continue;
     }
     auto it = shapes.find(e.id);
     if (it == shapes.end()) continue;
+    if (!clippingChanged && !(boundsChanged && model::clippedToScene(kind)) &&
+        it->second->imposters()) {
+      continue;  // only the scale changed, and imposters are round at any scale
+    }
     it->second->removeFrom(renderer);
     shapes.erase(it);
     rebuilt = true;
@@ -300,7 +308,7 @@ void SubsceneRenderer::Impl::syncShapes(const model::Subscene& scene) {
   if (clipping) shapeQuality.spheres = model::Quality::Spheres::Mesh;
   for (const auto& e : scene.shapes()) {
     if (shapes.count(e.id) != 0) continue;
-    auto actors = makeShapeActors(e.object, shapeQuality, scene.dataBounds());
+    auto actors = makeShapeActors(e.object, shapeQuality, scene.dataBounds(), scale);
     actors->setLighting(lighting);
     actors->setFog(background.fog, background.color);
     actors->addTo(renderer);
@@ -607,7 +615,7 @@ void SubsceneRenderer::sync(const model::Scene& scene, int id, int width, int he
   const model::Subscene& sub = scene.subscene(id);
   const bool lightsChanged = s.syncLights(sub);
   s.syncBackground(scene, id);
-  s.syncShapes(sub);
+  s.syncShapes(sub, scene.viewpointOf(id).scale);
   s.syncClipPlanes(sub);
   if (lightsChanged) {
     for (auto& entry : s.shapes) entry.second->setLighting(s.lighting);
