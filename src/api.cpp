@@ -931,8 +931,8 @@ static rglvtk::model::MarginFrame currentMarginFrame() {
   if (frame.box.empty) throw std::invalid_argument("margin text needs some data to stand by");
   frame.marks = rglvtk::model::markLengths(*scene.bbox(), frame.box);
   const rglvtk::model::SceneDescription d = rglvtk::model::describe(scene, width, height);
-  // Without edges here (the description's box is the subscene's own data),
-  // the text starts on the fixed edges and the first render moves it.
+  // Without edges here (no data in the subscene or its children), the text
+  // starts on the fixed edges and the first render moves it.
   for (int a = 0; a < 3 && d.bbox && d.bbox->drawn && d.bbox->rglStyle; ++a) {
     const auto& want = d.bbox->edges[static_cast<std::size_t>(a)];
     const auto& edges = rglvtk::model::rglAxisEdges(a);

@@ -10,7 +10,9 @@ SceneDescription::BBoxPart describeBBox(const Scene& scene, const BBoxDecoration
                                         const CameraFrame& camera) {
   SceneDescription::BBoxPart part;
   part.id = scene.bboxId();
-  const Bounds& box = scene.dataBounds();
+  // The box the renderer decorates: the subscene's extent, its children's
+  // data included (a plot3d() whose data is in a clip region).
+  const Bounds box = scene.extentOf(scene.currentId());
   if (box.empty) return part;
   part.drawn = true;
   if (deco.rglStyle) {

@@ -284,3 +284,19 @@ test_that("legend3d() draws a legend in the background and returns legend()'s va
   bg3d("white")
   expect_all_pixels(snapshot_pixels("legend3d-cleared"), c(255, 255, 255))
 })
+
+test_that("axis labels float by the ticks when the data are in a clip region", {
+  # plot3d(forceClipregion = TRUE) puts the data in a child subscene; the labels, in
+  # the root, must still stand by the box the root decorates, as without it.
+  picture <- function(force) {
+    id <- open3d(windowRect = c(0, 0, 160, 160), offscreen = TRUE)
+    on.exit(close3d(id))
+    set.seed(3)
+    plot3d(rnorm(20), rnorm(20), rnorm(20), col = "red", forceClipregion = force)
+    snapshot_pixels(sprintf("clipregion-labels-%s", force))
+  }
+  plain <- picture(FALSE)
+  clipped <- picture(TRUE)
+  expect_lt(mean(abs(plain - clipped)), 0.05)
+  expect_lt(sum(rowSums(abs(plain - clipped), dims = 2) > 30), 10)
+})
