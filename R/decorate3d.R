@@ -72,7 +72,10 @@ decorate3d <- function(xlim = NULL, ylim = NULL, zlim = NULL, xlab = "x", ylab =
 #' its mean size kept: each axis is scaled by its ratio times the root mean
 #' square of the three extents, divided by its own extent (an axis without
 #' extent counts as 1). `"iso"` (partial matching) shows all three at the
-#' same scale (`scale = c(1, 1, 1)`).
+#' same scale (`scale = c(1, 1, 1)`). As in rgl, spheres stay round where
+#' they are drawn, so their extent along an axis is their radius over that
+#' axis's scale: the box changes with the scale, and `aspect3d()` repeats
+#' the calculation (at most 5 times) until the scale settles.
 #'
 #' @param x The x ratio, all three ratios, or `"iso"`.
 #' @param y,z The y and z ratios, when `x` is a single number.
@@ -106,11 +109,20 @@ aspect3d <- function(x, y = NULL, z = NULL) {
   }
   if (any(ratio <= 0)) stop_arg(if (is.null(y)) "x" else "x', 'y' and 'z", "must be > 0")
   ensure_device3d()
-  bbox <- par3d("bbox")
-  extent <- c(bbox[2] - bbox[1], bbox[4] - bbox[3], bbox[6] - bbox[5])
-  extent[!is.finite(extent) | extent <= 0] <- 1
-  mean_extent <- sqrt(sum(extent^2) / 3)
-  par3d(scale = ratio * mean_extent / extent)
+  # Spheres keep their radius in the scaled space, so their extent (and the
+  # box) changes with the scale: repeated until the scale settles, as rgl does.
+  first <- NULL
+  for (i in 1:5) {
+    bbox <- par3d("bbox")
+    extent <- c(bbox[2] - bbox[1], bbox[4] - bbox[3], bbox[6] - bbox[5])
+    extent[!is.finite(extent) | extent <= 0] <- 1
+    mean_extent <- sqrt(sum(extent^2) / 3)
+    scale <- ratio * mean_extent / extent
+    old <- par3d(scale = scale)
+    if (is.null(first)) first <- old
+    if (isTRUE(all.equal(scale, old$scale))) break
+  }
+  invisible(first)
 }
 
 check_aspect <- function(aspect, name = "aspect") {

@@ -21,7 +21,10 @@ is shown with sides in the ratio `x : y : z` (with ratios 1, as a cube),
 its mean size kept: each axis is scaled by its ratio times the root mean
 square of the three extents, divided by its own extent (an axis without
 extent counts as 1). `"iso"` (partial matching) shows all three at the
-same scale (`scale = c(1, 1, 1)`).
+same scale (`scale = c(1, 1, 1)`). As in rgl, spheres stay round where
+they are drawn, so their extent along an axis is their radius over that
+axis's scale: the box changes with the scale, and `aspect3d()` repeats
+the calculation (at most 5 times) until the scale settles.
 }
 \examples{
 open3d(windowRect = c(0, 0, 256, 256))

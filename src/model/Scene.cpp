@@ -80,6 +80,7 @@ int Scene::addSubscene(int parent, const Embeddings& embeddings, bool ignoreExte
   s.ignoreExtent_ = ignoreExtent;
   // Its own viewpoint starts as the view it is made in.
   s.viewpoint_ = viewpointOf(parent);
+  s.boundsScale_ = s.viewpoint_.scale;
   s.viewpointId_ = nextId_++;
   p.children_.push_back(s.id_);
   const int id = s.id_;
@@ -100,7 +101,18 @@ void Scene::setEmbeddings(int id, const Embeddings& embeddings) {
   Subscene& s = mutableSubscene(id);
   checkEmbeddings(embeddings, id == rootId_);
   s.embeddings_ = embeddings;
+  refreshBoundsScales();
   ++revision_;
+}
+
+void Scene::refreshBoundsScales() {
+  for (int id : subsceneIds()) {
+    const Vec3 scale = viewpointOf(id).scale;
+    Subscene& s = mutableSubscene(id);
+    if (scale == s.boundsScale_) continue;
+    s.boundsScale_ = scale;
+    s.recomputeBounds();
+  }
 }
 
 void Scene::setListeners(int id, const std::vector<int>& listeners) {
@@ -215,6 +227,7 @@ void Scene::updateViewpoint(int id, const Viewpoint& vp) {
   p.viewpoint_.observerAuto = vp.observerAuto;
   p.viewpoint_.observer = vp.observer;
   p.viewpoint_.userProjection = vp.userProjection;
+  if (vp.scale != before.scale) refreshBoundsScales();
   ++revision_;
 }
 
@@ -237,7 +250,7 @@ void Scene::place(Subscene& s, int id, const Object& object) {
                                 " and " + std::to_string(planes) + " more were given");
       }
       s.shapes_.push_back({id, object.shape, !object.ignoreExtent});
-      if (!object.ignoreExtent) s.unclippedBounds_.add(object.shape->bounds());
+      if (!object.ignoreExtent) s.unclippedBounds_.add(object.shape->boundsAt(s.boundsScale_));
       if (planes > 0) {
         s.recomputeBounds();
       } else {

@@ -162,6 +162,9 @@ class Scene {
   int addToCurrent(Object object);
   // Puts a registered object into a subscene, checking the limits first.
   void place(Subscene& s, int id, const Object& object);
+  // Takes every subscene's shape bounds again at the scale it now draws
+  // with, where that changed (spheres' extent depends on it).
+  void refreshBoundsScales();
   // Takes `id` out of `s`; true if it was there.
   bool unplace(Subscene& s, int id);
   // Objects no subscene shows any more leave the registry.

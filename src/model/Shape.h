@@ -97,6 +97,14 @@ class Shape {
   ShapeKind kind() const { return kind_; }
   const Material& material() const { return material_; }
   const Bounds& bounds() const { return bounds_; }
+  // The bounds when the subscene draws at `scale` (par3d("scale")): the same
+  // for every kind but spheres, which stay round where they are drawn, so
+  // that their extent along an axis is their radius over its scale (rgl's
+  // rule; aspect3d() iterates over it).
+  virtual Bounds boundsAt(const Vec3& scale) const {
+    (void)scale;
+    return bounds_;
+  }
   bool translucent() const { return translucent_; }
   virtual std::size_t vertexCount() const = 0;
   virtual std::size_t primitiveCount() const = 0;

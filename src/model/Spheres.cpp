@@ -33,6 +33,20 @@ double SphereSet::meshBytes(std::size_t n, int segments, bool lit, bool textured
   return static_cast<double>(n) * (300.0 + perVertex * vertices + 130.0 * quads);
 }
 
+Bounds SphereSet::boundsAt(const Vec3& scale) const {
+  if (scale[0] == 1.0 && scale[1] == 1.0 && scale[2] == 1.0) return bounds_;
+  Bounds b;
+  for (std::size_t k = 0; k < sizes_.size(); ++k) {
+    const double* c = &centres_[3 * k];
+    const double r = sizes_[k];
+    const double lo[3] = {c[0] - r / scale[0], c[1] - r / scale[1], c[2] - r / scale[2]};
+    const double hi[3] = {c[0] + r / scale[0], c[1] + r / scale[1], c[2] + r / scale[2]};
+    b.add(lo);
+    b.add(hi);
+  }
+  return b;
+}
+
 std::shared_ptr<const DrawnGeometry> SphereSet::drawn(const DrawContext& context) const {
   constexpr double kPi = 3.14159265358979323846;
   const int segments = std::max(4, context.sphereSegments);

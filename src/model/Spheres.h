@@ -21,6 +21,8 @@ class SphereSet : public CentredSet {
   std::size_t primitiveCount() const override { return sizes_.size(); }
 
   const std::vector<double>& radii() const { return sizes_; }
+  // Each sphere's centre +- its radius over the scale, axis by axis.
+  Bounds boundsAt(const Vec3& scale) const override;
 
   // Each sphere as a mesh of context.sphereSegments (at least 4) segments
   // around and half as many rings, round after context.scale: normals when lit, spherical texture

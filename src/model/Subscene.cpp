@@ -30,7 +30,7 @@ void Subscene::recomputeBounds() {
   unclippedBounds_ = Bounds{};
   clipPlanes_.clear();
   for (const auto& e : shapes_) {
-    if (e.countsInExtent) unclippedBounds_.add(e.object->bounds());
+    if (e.countsInExtent) unclippedBounds_.add(e.object->boundsAt(boundsScale_));
     const std::vector<Plane>& planes = e.object->clipPlanes();
     clipPlanes_.insert(clipPlanes_.end(), planes.begin(), planes.end());
   }

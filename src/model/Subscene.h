@@ -112,6 +112,9 @@ class Subscene {
   bool ignoreExtent_ = false;
   std::vector<int> listeners_;
   Viewpoint viewpoint_;
+  // The scale the shapes' bounds were taken at (Shape::boundsAt): the one
+  // this subscene draws with, kept up to date by Scene.
+  Vec3 boundsScale_{1, 1, 1};
   int viewpointId_ = 0;
   std::shared_ptr<const Background> background_;
   int backgroundId_ = 0;

@@ -71,7 +71,10 @@ test_that("plot3d() takes xyz.coords() input and labels the axes as rgl does", {
   expect_equal(par3d("bbox"), c(1, 3, 2, 5, 0, 1))
   m <- cbind(1:4, 4:1, c(0, 2, 0, 2))
   plot3d(m, type = "s", radius = 0.5, aspect = FALSE, decorate = FALSE)
-  expect_equal(par3d("bbox"), c(0.5, 4.5, 0.5, 4.5, -0.5, 2.5))
+  # The spheres' extent is their radius over the scale the first plot left
+  # (1.08, 0.72, 2.16): rgl 1.0.1's box for the same calls.
+  expect_equal(par3d("bbox"), c(0.5370899, 4.4629102, 0.3056349, 4.6943650, -0.2314550,
+                                2.2314551), tolerance = 1e-6)
   u <- 1:5
   v <- (1:5)^2
   w <- rev(u)

@@ -34,3 +34,21 @@ test_that("mesh and imposter spheres are round under par3d(scale = c(1, 1, 4))",
     expect_lt(sum(xor(a, b)) / sum(a), 0.05)
   }
 })
+
+test_that("spheres' extent is their radius over the scale, and aspect3d() settles it", {
+  id <- open3d(windowRect = c(0, 0, 100, 100), offscreen = TRUE)
+  on.exit(close3d(id))
+  spheres3d(c(0, 1), c(0, 1), c(0, 0.1), radius = 0.1)
+  expect_equal(par3d("bbox"), c(-0.1, 1.1, -0.1, 1.1, -0.1, 0.2))
+  par3d(scale = c(1, 2, 10))
+  expect_equal(par3d("bbox"), c(-0.1, 1.1, -0.05, 1.05, -0.01, 0.11))
+  # rgl 1.0.1's answer for the same calls: the fixed point of the scale.
+  par3d(scale = c(1, 1, 1))
+  aspect3d(1, 1, 1)
+  expect_equal(par3d("scale"), c(0.8185443, 0.8185443, 8.1674461), tolerance = 1e-6)
+  # Other shapes' extents do not depend on the scale.
+  clear3d()
+  points3d(c(0, 1), c(0, 1), c(0, 0.1))
+  par3d(scale = c(1, 2, 10))
+  expect_equal(par3d("bbox"), c(0, 1, 0, 1, 0, 0.1))
+})
