@@ -155,10 +155,16 @@ colour_strings <- function(x, name, single = FALSE) {
   grDevices::rgb(rgb[1, ], rgb[2, ], rgb[3, ])
 }
 
-# The arguments of rgl.material() for a shape drawn with `material`:
-# points and faces take `size` (point size), lines `lwd` as their width.
-material_for <- function(material, width = c("size", "lwd")) {
+# The arguments of rgl.material() for a shape drawn with `material`: points
+# take `size` as their width, lines `lwd`, and faces the one their sides are
+# drawn with ("faces"): rgl sets both glPointSize(size) and glLineWidth(lwd)
+# for every shape, so a face drawn as lines (persp3d(front = "lines")) is
+# lwd wide, not size (3 by default) wide. rgl.material() has one width for
+# both (classic RGL's size); a shape with one side as points and the other as
+# lines keeps size.
+material_for <- function(material, width = c("faces", "size", "lwd")) {
   width <- match.arg(width)
+  if (width == "faces") width <- face_width(material$front, material$back)
   c(rgl.material(color = material$color, lit = material$lit, ambient = material$ambient,
                specular = material$specular, emission = material$emission,
                shininess = material$shininess, alpha = material$alpha,
@@ -199,9 +205,16 @@ check_draw_state <- function(name, value) {
 
 material_for_points <- function(material) material_for(material, "size")
 
+# Which of the material's widths a shape whose sides are drawn `front` and
+# `back` takes (see material_for()).
+face_width <- function(front, back) {
+  sides <- c(check_face_style(front, "front"), check_face_style(back, "back"))
+  if (any(sides == "line") && !any(sides == "point")) "lwd" else "size"
+}
+
 # The checked rgl.material() list for one *3d call: the device's persistent
 # material with the call's `...` put in, for the point size or the line width.
-material3d_call <- function(..., width = "size") {
+material3d_call <- function(..., width = "faces") {
   material_for(material3d_merged(...), width)
 }
 

@@ -184,10 +184,8 @@ draw_mesh3d <- function(x, override, meshColor, default_color, texcoords, front,
     }
     storage.mode(normals) <- "double"
   }
-  lines <- front == "line" || back == "line"
-  width <- if (lines && front != "point" && back != "point") "lwd" else "size"
   # Every check (and the texture file) before the first shape is drawn.
-  faces_material <- do.call(material3d_call, c(material, list(width = width)))
+  faces_material <- do.call(material3d_call, c(material, list(width = "faces")))
   segs_material <- do.call(material3d_call, c(material, list(width = "lwd")))
   pts_material <- do.call(material3d_call, c(material, list(width = "size")))
 

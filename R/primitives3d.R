@@ -32,7 +32,7 @@ NULL
 #' @rdname primitives3d
 #' @export
 points3d <- function(x, y = NULL, z = NULL, ...) {
-  add_primitive3d("points", x, y, z, ...)
+  add_primitive3d("points", x, y, z, ..., width = "size")
 }
 
 #' @rdname primitives3d
@@ -71,7 +71,7 @@ quads3d <- function(x, y = NULL, z = NULL, ...) {
   add_primitive3d("quads", x, y, z, ...)
 }
 
-add_primitive3d <- function(kind, x, y, z, ..., width = "size") {
+add_primitive3d <- function(kind, x, y, z, ..., width = "faces") {
   # rgl recycles a scalar coordinate: quads3d(x, y, 0).
   xyz <- check_xyz(x, y, z, recycle = TRUE)
   per <- c(points = 1L, lines = 2L, triangles = 3L, quads = 4L)[[kind]]

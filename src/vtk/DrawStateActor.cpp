@@ -84,21 +84,28 @@ void DrawStateActor::Render(vtkRenderer* renderer, vtkMapper* mapper) {
     }
   }
   st->vtkglDepthMask(mask ? GL_TRUE : GL_FALSE);
-  // VTK never uses OpenGL's polygon offset itself (its own is done in its
-  // shaders), so it is set and cleared here directly. The units are the
-  // depth buffer's smallest steps: VTK's offscreen buffers hold 32 bits,
-  // and so does the GL rgl's reference pictures come from (units of -1e7
-  // move a face less there than 1e-3 of the depth range).
+  // OpenGL's own polygon offset, not VTK's: VTK 9.1's coincident topology
+  // (vtkMapper::SetRelativeCoincidentTopologyPolygonOffsetParameters) only
+  // acts while the process-wide mode is VTK_RESOLVE_POLYGON_OFFSET, and its
+  // shader then adds units/65000 to gl_FragDepth and drops the factor, so it
+  // cannot draw rgl's glPolygonOffset(factor, units), whose factor term (the
+  // face's depth slope) is what keeps a grid on a steep surface visible. VTK
+  // itself never enables GL_POLYGON_OFFSET_FILL, so the state goes through
+  // its vtkOpenGLState (which passes the capability on uncached) and nothing
+  // it caches is out of step. The units are the depth buffer's smallest
+  // steps: VTK's offscreen buffers hold 32 bits, and so does the GL rgl's
+  // reference pictures come from (units of -1e7 move a face less there than
+  // 1e-3 of the depth range).
   const bool offset = state_.offsetFactor != 0 || state_.offsetUnits != 0;
   if (offset) {
-    glEnable(GL_POLYGON_OFFSET_FILL);
+    st->vtkglEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(static_cast<GLfloat>(state_.offsetFactor),
                     static_cast<GLfloat>(state_.offsetUnits));
   }
   mapper->Render(renderer, this);
   if (offset) {
     glPolygonOffset(0, 0);
-    glDisable(GL_POLYGON_OFFSET_FILL);
+    st->vtkglDisable(GL_POLYGON_OFFSET_FILL);
   }
 }
 

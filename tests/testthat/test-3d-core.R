@@ -258,3 +258,27 @@ test_that("the rgl.* and *3d layers share one scene", {
   rgl.clear()
   expect_equal(nrow(ids3d()), 0L)
 })
+
+test_that("faces drawn as lines are lwd wide and as points size wide, as in rgl", {
+  local_device3d(128, 128)
+  view3d(0, 0, fov = 0)
+  dark <- function(...) {
+    clear3d()
+    quads3d(c(-1, 1, 1, -1), c(-1, -1, 1, 1), 0, lit = FALSE, ...)
+    sum(snapshot_pixels("face-width")[, , 1] < 128)
+  }
+  # size = 3 and lwd = 1 are rgl 1.x's defaults: the outline is one pixel wide.
+  thin <- dark(front = "lines", back = "lines")
+  expect_gt(thin, 150)
+  wide <- dark(front = "lines", back = "lines", lwd = 3)
+  expect_gt(wide, 2.5 * thin)
+  expect_equal(dark(front = "lines", back = "lines", size = 9), thin)
+  # surface3d() (persp3d's grid) and shade3d() follow the same rule.
+  clear3d()
+  surface3d(c(-1, 1), c(-1, 1), matrix(0, 2, 2), front = "lines", back = "lines", lit = FALSE)
+  expect_equal(sum(snapshot_pixels("surface-width")[, , 1] < 128), thin)
+  expect_equal(rglvtk:::face_width("lines", "filled"), "lwd")
+  expect_equal(rglvtk:::face_width("lines", "points"), "size")
+  expect_equal(rglvtk:::face_width("fill", "cull"), "size")
+  expect_error(rglvtk:::face_width("wires", "fill"), "'front'")
+})
