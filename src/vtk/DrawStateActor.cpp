@@ -65,15 +65,21 @@ void DrawStateActor::Render(vtkRenderer* renderer, vtkMapper* mapper) {
   const bool opaque = !IsRenderingTranslucentPolygonalGeometry();
   // Picking renders ids: it needs every prop's depth as VTK writes it.
   const bool picking = renderer->GetSelector() != nullptr;
+  // As rgl 1.0.1 draws (Material::beginUse sets glDepthMask(depth_mask) after
+  // its translucent pass turned depth writes off): a translucent shape
+  // stores its depth unless depth_mask = FALSE; opaque ones store it all the
+  // same. VTK's own translucent drawing writes no depth, but a pass that
+  // needs its own mask says so with GLDepthMaskOverride (the depth peels
+  // write it): that pass's choice stands, and depth_mask = FALSE still
+  // keeps the shape out.
   bool mask = opaque || picking;
   vtkInformation* keys = GetPropertyKeys();
-  if (!mask && keys != nullptr && keys->Has(vtkOpenGLActor::GLDepthMaskOverride())) {
-    mask = keys->Get(vtkOpenGLActor::GLDepthMaskOverride()) == 1;
+  if (!mask) {
+    const bool overridden = keys != nullptr && keys->Has(vtkOpenGLActor::GLDepthMaskOverride());
+    mask = state_.depthMask &&
+           (!overridden || keys->Get(vtkOpenGLActor::GLDepthMaskOverride()) == 1);
   }
   if (!picking) {
-    // As rgl 1.0.1 draws: depth_mask = FALSE keeps translucent shapes out of
-    // the depth buffer; opaque ones store their depth all the same.
-    if (!opaque) mask = mask && state_.depthMask;
     st->vtkglDepthFunc(depthFunction(state_.depthTest));
     if (!opaque && !state_.defaultBlend()) {
       // The colour's factors are the material's; alpha keeps VTK's (the

@@ -8,6 +8,7 @@
 #include <vtkActor.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkFloatArray.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkOpenGLPolyDataMapper.h>
@@ -137,6 +138,7 @@ struct ShapeActors::Impl {
   // the view the triangles were last ordered for.
   bool ordered = false;
   vtkSmartPointer<vtkCellArray> quads;
+  vtkSmartPointer<vtkDataArray> faceNormals;  // the cells' normals as built
   bool orderValid = false;
   model::Vec3 orderedEye{0, 0, 0}, orderedTowards{0, 0, 0};
   bool orderedOrtho = false;
@@ -356,7 +358,9 @@ bool ShapeActors::translucent() const { return impl_->shape->translucent(); }
 
 model::ShapeKind ShapeActors::kind() const { return impl_->shape->kind(); }
 
-bool ShapeActors::orderable() const {
+bool ShapeActors::orderable() const { return sortable() && !impl_->drawing.centreOrder; }
+
+bool ShapeActors::sortable() const {
   const Impl& s = *impl_;
   if (!s.shape->translucent()) return false;
   if (!s.drawing.order && !s.drawing.farToNear) return false;
@@ -366,7 +370,7 @@ bool ShapeActors::orderable() const {
 
 void ShapeActors::setOrdered(bool ordered) {
   Impl& s = *impl_;
-  if (ordered == s.ordered || (ordered && !orderable())) return;
+  if (ordered == s.ordered || (ordered && !sortable())) return;
   if (s.drawing.order) {
     s.drawing.order(ordered);  // sorted by the shape's own view update
     s.ordered = ordered;
@@ -382,10 +386,14 @@ void ShapeActors::setOrdered(bool ordered) {
   vtkPolyData* data = s.drawing.data;
   if (ordered) {
     s.quads = data->GetPolys();
+    // Normals per face follow their faces' triangles (updateOrder()).
+    s.faceNormals = data->GetCellData()->GetNormals();
     s.orderValid = false;  // ordered before the next render
   } else {
     data->SetPolys(s.quads);
     s.quads = nullptr;
+    if (s.faceNormals) data->GetCellData()->SetNormals(s.faceNormals);
+    s.faceNormals = nullptr;
   }
   s.ordered = ordered;
 }
@@ -408,6 +416,19 @@ void ShapeActors::Impl::updateOrder(const model::Vec3& eye, const model::Vec3& t
     vtkNew<vtkCellArray> cells;
     cells->SetData(3, connectivity);
     drawing.data->SetPolys(cells);
+    if (faceNormals && drawing.faceVertices > 0) {
+      // Independent faces: a triangle's first corner tells its face.
+      const vtkIdType n = static_cast<vtkIdType>(drawing.farToNearTriangles);
+      vtkNew<vtkFloatArray> normals;
+      normals->SetName(faceNormals->GetName());
+      normals->SetNumberOfComponents(3);
+      normals->SetNumberOfTuples(n);
+      const auto per = static_cast<vtkIdType>(drawing.faceVertices);
+      for (vtkIdType t = 0; t < n; ++t) {
+        normals->SetTuple(t, connectivity->GetValue(3 * t) / per, faceNormals);
+      }
+      drawing.data->GetCellData()->SetNormals(normals);
+    }
   }
   orderValid = true;
   orderedEye = eye;

@@ -62,6 +62,13 @@ struct ShapeDrawing {
                      std::int32_t* triangles)>
       farToNear;
   std::size_t farToNearTriangles = 0;
+  // farToNear is rgl's order by face centres (model/FaceOrder.h), not an
+  // exact one: used only where a subscene draws its translucent shapes as
+  // rgl does, in stack order, each storing its depth. Faces with normals of
+  // their own are independent faces of `faceVertices` vertices each, so
+  // that the normals can follow the triangles.
+  bool centreOrder = false;
+  std::size_t faceVertices = 0;
   // Sizes the props (text labels) for pixels times `scale` (supersampling).
   std::function<void(double scale)> scaleProps;
   // Margin text (rgl 1.x's floating labels): moves its anchors for the
@@ -139,7 +146,12 @@ class ShapeActors {
   // render (model/SurfaceOrder.h), or translucent filled sprites, sorted
   // likewise (ShapeDrawing::order).
   bool orderable() const;
-  // Draw back to front (true) or in the stack's cell order (false).
+  // Whether this shape can be drawn back to front at all: orderable(), or a
+  // translucent shape of faces drawn by one filled actor in rgl's order of
+  // face centres (ShapeDrawing::centreOrder), as rgl draws translucency.
+  bool sortable() const;
+  // Draw back to front (true; ignored unless sortable()) or in the stack's
+  // cell order (false).
   void setOrdered(bool ordered);
 
   // Margin text: placed for the bbox decoration's edges of the view, before

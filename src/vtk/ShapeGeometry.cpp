@@ -3,6 +3,7 @@
 // screen, ordered surfaces) add to it through model::ShapeVisitor.
 #include <utility>
 
+#include "model/FaceOrder.h"
 #include "model/Shape.h"
 #include "model/ShapeSprites.h"
 #include "model/Surface.h"
@@ -26,7 +27,9 @@ class DrawingBuilder : public model::ShapeVisitor {
   ShapeDrawing take() { return std::move(drawing_); }
 
   void visit(const model::Shape& shape) override {
-    drawing_ = geometryDrawing(shape.drawn(context_));
+    auto geometry = shape.drawn(context_);
+    drawing_ = geometryDrawing(geometry);
+    centreOrder(std::move(geometry));
   }
   void visit(const model::SphereSet& spheres) override {
     drawing_ = sphereDrawing(spheres, quality_, context_);
@@ -47,11 +50,29 @@ class DrawingBuilder : public model::ShapeVisitor {
         model::surfaceTrianglesFarToNear(*s, eye, towardsEye, orthographic, triangles);
       };
       drawing_.farToNearTriangles = surface.quads().size() / 2;
+    } else {
+      centreOrder(surface.drawn(context_));
     }
   }
   void visit(const model::TextSet& texts) override { drawing_ = textDrawing(texts); }
 
  private:
+  // rgl's order of translucent faces (model/FaceOrder.h) for faces that have
+  // no exact one. Not for indexed faces with normals per face, whose
+  // triangles cannot tell their face's normal.
+  void centreOrder(std::shared_ptr<const model::DrawnGeometry> geometry) {
+    if (!geometry || !geometry->faces()) return;
+    const bool faceNormals = geometry->normalsPerFace && !geometry->normals.empty();
+    if (faceNormals && geometry->indexed) return;
+    drawing_.farToNearTriangles = model::faceTriangleCount(*geometry);
+    drawing_.centreOrder = true;
+    drawing_.faceVertices = faceNormals ? geometry->verticesPer() : 0;
+    drawing_.farToNear = [geometry](const model::Vec3&, const model::Vec3& towardsEye, bool,
+                                    std::int32_t* triangles) {
+      model::facesFarToNear(*geometry, towardsEye, triangles);
+    };
+  }
+
   const model::Quality& quality_;
   const model::DrawContext& context_;
   ShapeDrawing drawing_;

@@ -558,15 +558,20 @@ void SubsceneRenderer::Impl::configurePasses() {
     }
   }
   const bool ordered = !fifo && translucentShapes == 1 && only->orderable();
-  for (auto& entry : shapes) entry.second->setOrdered(ordered && entry.second.get() == only);
-  orderedSurface = ordered && only->kind() == model::ShapeKind::Surface;
-  orderedSprites = ordered && only->kind() == model::ShapeKind::Sprites;
   // A shape drawing translucent geometry with its own blend factors, depth
   // test or depth mask (vtk/DrawStateActor.h) needs plain drawing in stack
   // order, as rgl draws: depth peeling and VTK's order-independent blending
-  // composite with operators of their own.
+  // composite with operators of their own. Then each translucent shape puts
+  // its faces back to front too, as rgl sorts them (model/FaceOrder.h), for
+  // they store their depth (unless depth_mask = FALSE).
   bool stateOrdered = false;
   for (auto& entry : shapes) stateOrdered = stateOrdered || entry.second->needsOrderedTranslucency();
+  for (auto& entry : shapes) {
+    ShapeActors* a = entry.second.get();
+    a->setOrdered((ordered && a == only) || (stateOrdered && !fifo && a->translucent()));
+  }
+  orderedSurface = ordered && only->kind() == model::ShapeKind::Surface;
+  orderedSprites = ordered && only->kind() == model::ShapeKind::Sprites;
   const bool peel = translucent && !fifo && !ordered && !stateOrdered;
   const bool inOrder = fifo || ordered || stateOrdered;
   if (!qualityChanged && peel == peeling && inOrder == stepsPass) return;
