@@ -93,8 +93,8 @@ rglvtk_spheres_add <- function(x, y, z, radius, rgb, alpha, material) {
     .Call(`_rglvtk_rglvtk_spheres_add`, x, y, z, radius, rgb, alpha, material)
 }
 
-rglvtk_sprites_add <- function(x, y, z, radius, rgb, alpha, material, adj, pos, offset, rotating) {
-    .Call(`_rglvtk_rglvtk_sprites_add`, x, y, z, radius, rgb, alpha, material, adj, pos, offset, rotating)
+rglvtk_sprites_add <- function(x, y, z, radius, rgb, alpha, material, adj, pos, offset, rotating, fixedSize) {
+    .Call(`_rglvtk_rglvtk_sprites_add`, x, y, z, radius, rgb, alpha, material, adj, pos, offset, rotating, fixedSize)
 }
 
 rglvtk_shape_sprites_add <- function(x, y, z, radius, ids, userMatrix, fixedSize, rotating, adj, pos, offset, material) {

@@ -111,10 +111,13 @@ add_primitive3d <- function(kind, x, y, z, ..., width = "faces") {
 #'   coordinates; by default `r3dDefaults$userMatrix`. As rgl 1.0.1 does, the
 #'   shapes are transformed by its transpose (for a rotation, the opposite
 #'   turn), so that rgl's pictures and rglvtk's agree.
-#' @param fixedSize For 3D sprites only (squares must keep `FALSE`): `TRUE`
-#'   draws them at a fixed size on the
-#'   screen (27 pixels per unit of the shapes' coordinates times `radius`, as
-#'   rgl), not shrinking with distance or zoom.
+#' @param fixedSize `TRUE` draws the sprites at a fixed size on the screen,
+#'   not shrinking with distance or zoom, as rgl: squares 27 times `radius`
+#'   pixels a side, 3D sprites 27 pixels per unit of the shapes' coordinates
+#'   times `radius`. With `rotating = TRUE` (squares in the data's x-y plane,
+#'   turning with the scene) the size follows the zoom and the window as in
+#'   rgl instead: a side of `216 * radius * zoom / sqrt(width * height)` data
+#'   units for squares.
 #' @param rotating `TRUE` turns the squares (in the data's x-y plane) or the
 #'   copies with the scene. For 3D sprites: `FALSE` (the default) keeps every copy at
 #'   the orientation `userMatrix` gives it however the scene turns (the
@@ -196,11 +199,11 @@ sprites3d <- function(x, y = NULL, z = NULL, radius = 1, shapes = NULL, userMatr
   adj <- as.double(c(adj, 0.5, 0.5, 0.5)[1:3])
   pos <- as.integer(if (is.null(pos)) integer() else pos)
   if (is.null(shapes)) {
-    if (fixedSize) stop_arg("fixedSize", "is supported for 3D sprites (with 'shapes') only")
     xyz <- check_xyz(x, y, z, recycle = TRUE)
     radius <- check_radius(radius)
     return(invisible(vtk_call(rglvtk_sprites_add, xyz$x, xyz$y, xyz$z, radius, material$color,
-                              material$alpha, material, adj, pos, offset, rotating)))
+                              material$alpha, material, adj, pos, offset, rotating,
+                              fixedSize)))
   }
   if (!is.numeric(shapes) || !length(shapes) || anyNA(shapes) || any(shapes != round(shapes))) {
     stop_arg("shapes", "must be ids of shapes in the scene (as shade3d() or ids3d() return them)")

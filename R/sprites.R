@@ -47,7 +47,7 @@ rgl.sprites <- function(x, y = NULL, z = NULL, radius = 1, ...) {
   material <- material_from_dots(...)
   ensure_device()
   invisible(vtk_call(rglvtk_sprites_add, xyz$x, xyz$y, xyz$z, radius, material$color,
-                     material$alpha, material, c(0.5, 0.5, 0.5), integer(), 0.25, FALSE))
+                     material$alpha, material, c(0.5, 0.5, 0.5), integer(), 0.25, FALSE, FALSE))
 }
 
 

@@ -46,10 +46,13 @@ coordinates; by default `r3dDefaults$userMatrix`. As rgl 1.0.1 does, the
 shapes are transformed by its transpose (for a rotation, the opposite
 turn), so that rgl's pictures and rglvtk's agree.}
 
-\item{fixedSize}{For 3D sprites only (squares must keep `FALSE`): `TRUE`
-draws them at a fixed size on the
-screen (27 pixels per unit of the shapes' coordinates times `radius`, as
-rgl), not shrinking with distance or zoom.}
+\item{fixedSize}{`TRUE` draws the sprites at a fixed size on the screen,
+not shrinking with distance or zoom, as rgl: squares 27 times `radius`
+pixels a side, 3D sprites 27 pixels per unit of the shapes' coordinates
+times `radius`. With `rotating = TRUE` (squares in the data's x-y plane,
+turning with the scene) the size follows the zoom and the window as in
+rgl instead: a side of `216 * radius * zoom / sqrt(width * height)` data
+units for squares.}
 
 \item{adj, pos, offset}{As [text3d()]'s: `adj` (1 to 3 numbers, each 0.5
 if missing) moves each square or copy along the screen's x, y and z by

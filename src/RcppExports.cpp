@@ -243,8 +243,8 @@ BEGIN_RCPP
 END_RCPP
 }
 // rglvtk_sprites_add
-int rglvtk_sprites_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z, Rcpp::NumericVector radius, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material, Rcpp::NumericVector adj, Rcpp::IntegerVector pos, double offset, bool rotating);
-RcppExport SEXP _rglvtk_rglvtk_sprites_add(SEXP xSEXP, SEXP ySEXP, SEXP zSEXP, SEXP radiusSEXP, SEXP rgbSEXP, SEXP alphaSEXP, SEXP materialSEXP, SEXP adjSEXP, SEXP posSEXP, SEXP offsetSEXP, SEXP rotatingSEXP) {
+int rglvtk_sprites_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z, Rcpp::NumericVector radius, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material, Rcpp::NumericVector adj, Rcpp::IntegerVector pos, double offset, bool rotating, bool fixedSize);
+RcppExport SEXP _rglvtk_rglvtk_sprites_add(SEXP xSEXP, SEXP ySEXP, SEXP zSEXP, SEXP radiusSEXP, SEXP rgbSEXP, SEXP alphaSEXP, SEXP materialSEXP, SEXP adjSEXP, SEXP posSEXP, SEXP offsetSEXP, SEXP rotatingSEXP, SEXP fixedSizeSEXP) {
 BEGIN_RCPP
     Rcpp::RObject rcpp_result_gen;
     Rcpp::traits::input_parameter< Rcpp::NumericVector >::type x(xSEXP);
@@ -258,7 +258,8 @@ BEGIN_RCPP
     Rcpp::traits::input_parameter< Rcpp::IntegerVector >::type pos(posSEXP);
     Rcpp::traits::input_parameter< double >::type offset(offsetSEXP);
     Rcpp::traits::input_parameter< bool >::type rotating(rotatingSEXP);
-    rcpp_result_gen = Rcpp::wrap(rglvtk_sprites_add(x, y, z, radius, rgb, alpha, material, adj, pos, offset, rotating));
+    Rcpp::traits::input_parameter< bool >::type fixedSize(fixedSizeSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_sprites_add(x, y, z, radius, rgb, alpha, material, adj, pos, offset, rotating, fixedSize));
     return rcpp_result_gen;
 END_RCPP
 }
@@ -1116,7 +1117,7 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_snapshot", (DL_FUNC) &_rglvtk_rglvtk_snapshot, 3},
     {"_rglvtk_rglvtk_shape_add", (DL_FUNC) &_rglvtk_rglvtk_shape_add, 7},
     {"_rglvtk_rglvtk_spheres_add", (DL_FUNC) &_rglvtk_rglvtk_spheres_add, 7},
-    {"_rglvtk_rglvtk_sprites_add", (DL_FUNC) &_rglvtk_rglvtk_sprites_add, 11},
+    {"_rglvtk_rglvtk_sprites_add", (DL_FUNC) &_rglvtk_rglvtk_sprites_add, 12},
     {"_rglvtk_rglvtk_shape_sprites_add", (DL_FUNC) &_rglvtk_rglvtk_shape_sprites_add, 12},
     {"_rglvtk_rglvtk_abclines_add", (DL_FUNC) &_rglvtk_rglvtk_abclines_add, 9},
     {"_rglvtk_rglvtk_planes_add", (DL_FUNC) &_rglvtk_rglvtk_planes_add, 7},

@@ -498,13 +498,14 @@ int rglvtk_spheres_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::Numer
   return addCentredShape<rglvtk::model::SphereSet>(x, y, z, radius, rgb, alpha, material);
 }
 
-// Squares facing the viewer; `adj` (3 numbers), `pos` (empty: adj), `offset`
-// and `rotating` place them as rgl 1.x's sprites3d() does.
+// Squares facing the viewer; `adj` (3 numbers), `pos` (empty: adj), `offset`,
+// `rotating` and `fixedSize` place them as rgl 1.x's sprites3d() does.
 // [[Rcpp::export(rng = false)]]
 int rglvtk_sprites_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z,
                        Rcpp::NumericVector radius, Rcpp::NumericMatrix rgb,
                        Rcpp::NumericVector alpha, Rcpp::List material, Rcpp::NumericVector adj,
-                       Rcpp::IntegerVector pos, double offset, bool rotating) {
+                       Rcpp::IntegerVector pos, double offset, bool rotating,
+                       bool fixedSize) {
   PendingEvents drain;
   requireSameLength({x.size(), y.size(), z.size()}, "'x', 'y' and 'z'");
   if (adj.size() != 3) throw std::invalid_argument("'adj' must be 3 numbers");
@@ -513,6 +514,7 @@ int rglvtk_sprites_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::Numer
   placement.pos.assign(pos.begin(), pos.end());
   placement.offset = offset;
   placement.rotating = rotating;
+  placement.fixedSize = fixedSize;
   const rglvtk::model::Material m = toMaterial(material);
   return sayingOutOfMemory("the shape", [&] {
     auto texture = textureOf(m);  // before the device: a bad file changes nothing

@@ -12,46 +12,7 @@ namespace rglvtk {
 namespace model {
 namespace {
 
-// rgl's fixed-size sprites: 27 pixels per unit, chosen there so that its
-// plotmath sprites match text3d().
-constexpr double kFixedPixels = 27.0;
-
 using Matrix3 = std::array<double, 9>;  // row-major
-
-// The inverse of any invertible 4 x 4 matrix (Gauss-Jordan with partial
-// pivoting): the fixed-size placement undoes a perspective projection.
-Matrix4 inverse(const Matrix4& a) {
-  double m[4][8];
-  for (int r = 0; r < 4; ++r) {
-    for (int c = 0; c < 4; ++c) {
-      m[r][c] = a.at(r, c);
-      m[r][c + 4] = r == c ? 1 : 0;
-    }
-  }
-  for (int c = 0; c < 4; ++c) {
-    int pivot = c;
-    for (int r = c + 1; r < 4; ++r) {
-      if (std::fabs(m[r][c]) > std::fabs(m[pivot][c])) pivot = r;
-    }
-    if (!(std::fabs(m[pivot][c]) > 0)) throw std::invalid_argument("the camera is singular");
-    if (pivot != c) {
-      for (int k = 0; k < 8; ++k) std::swap(m[c][k], m[pivot][k]);
-    }
-    const double d = m[c][c];
-    for (int k = 0; k < 8; ++k) m[c][k] /= d;
-    for (int r = 0; r < 4; ++r) {
-      if (r == c) continue;
-      const double f = m[r][c];
-      if (f == 0) continue;
-      for (int k = 0; k < 8; ++k) m[r][k] -= f * m[c][k];
-    }
-  }
-  Matrix4 out;
-  for (int r = 0; r < 4; ++r) {
-    for (int c = 0; c < 4; ++c) out.at(r, c) = m[r][c + 4];
-  }
-  return out;
-}
 
 // The matrix that carries normals under the linear part of `a`: its
 // cofactor matrix (the inverse transpose times the determinant), with the
@@ -161,7 +122,7 @@ Matrix4 ShapeSprites::placement(std::size_t i, const SpriteCamera& camera) const
     // In data coordinates: the copies turn and scale with the scene.
     double size = r;
     if (options_.fixedSize) {
-      size *= camera.zoom * std::sqrt(kFixedPixels / w * kFixedPixels / h) * 4;
+      size *= camera.zoom * std::sqrt(kFixedSpritePixels / w * kFixedSpritePixels / h) * 4;
     }
     return multiply(translation(o), multiply(scaling({size, size, size}), local));
   }
@@ -181,7 +142,7 @@ Matrix4 ShapeSprites::placement(std::size_t i, const SpriteCamera& camera) const
   }
   if (!(std::fabs(clip[3]) > 0)) clip[3] = 1;
   const Vec3 ndc{clip[0] / clip[3], clip[1] / clip[3], clip[2] / clip[3]};
-  const double sx = kFixedPixels / w, sy = kFixedPixels / h;
+  const double sx = kFixedSpritePixels / w, sy = kFixedSpritePixels / h;
   const Matrix4 inNdc = multiply(translation(ndc),
                                  multiply(scaling({sx * r, sy * r, (sx + sy) / 2 * r}), local));
   return multiply(inverse(dataToClip), inNdc);

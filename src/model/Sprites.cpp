@@ -10,6 +10,39 @@
 namespace rglvtk {
 namespace model {
 
+Matrix4 inverse(const Matrix4& a) {
+  double m[4][8];
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) {
+      m[r][c] = a.at(r, c);
+      m[r][c + 4] = r == c ? 1 : 0;
+    }
+  }
+  for (int c = 0; c < 4; ++c) {
+    int pivot = c;
+    for (int r = c + 1; r < 4; ++r) {
+      if (std::fabs(m[r][c]) > std::fabs(m[pivot][c])) pivot = r;
+    }
+    if (!(std::fabs(m[pivot][c]) > 0)) throw std::invalid_argument("the camera is singular");
+    if (pivot != c) {
+      for (int k = 0; k < 8; ++k) std::swap(m[c][k], m[pivot][k]);
+    }
+    const double d = m[c][c];
+    for (int k = 0; k < 8; ++k) m[c][k] /= d;
+    for (int r = 0; r < 4; ++r) {
+      if (r == c) continue;
+      const double f = m[r][c];
+      if (f == 0) continue;
+      for (int k = 0; k < 8; ++k) m[r][k] -= f * m[c][k];
+    }
+  }
+  Matrix4 out;
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) out.at(r, c) = m[r][c + 4];
+  }
+  return out;
+}
+
 Vec3 spriteShift(const Vec3& adj, int pos, double offset) {
   Vec3 a = adj;
   if (pos >= 0) {
@@ -38,6 +71,7 @@ SpriteSet SpriteSet::fromCoordinates(const double* x, const double* y, const dou
   s.fill(ShapeKind::Sprites, x, y, z, n, radius, colors, material, std::move(texture),
          0.5 * std::sqrt(2.0));
   s.rotating_ = placement.rotating;
+  s.fixedSize_ = placement.fixedSize;
   const Vec3& a = placement.adj;
   const bool centred = placement.pos.empty() && a[0] == 0.5 && a[1] == 0.5 && a[2] == 0.5;
   if (centred || radius.empty()) return s;
@@ -80,6 +114,42 @@ std::shared_ptr<const DrawnGeometry> SpriteSet::drawn(const DrawContext& context
     }
   }
   return g;
+}
+
+void SpriteSet::fixedCorners(const SpriteCamera& camera, double* out,
+                             const std::uint32_t* order) const {
+  const double w = std::max(camera.width, 1), h = std::max(camera.height, 1);
+  const double sx = kFixedSpritePixels / w, sy = kFixedSpritePixels / h;
+  if (rotating_) {
+    cornersScaled({1, 0, 0}, {0, 1, 0}, camera.zoom * std::sqrt(sx * sy) * 4, out, order);
+    return;
+  }
+  static const double kSigns[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  const Matrix4 dataToClip = multiply(camera.eyeToClip, camera.dataToEye);
+  const Matrix4 clipToData = inverse(dataToClip);
+  auto apply = [](const Matrix4& m, const Vec3& p, double* to) {
+    double q[4];
+    for (int k = 0; k < 4; ++k) {
+      q[k] = m.at(k, 0) * p[0] + m.at(k, 1) * p[1] + m.at(k, 2) * p[2] + m.at(k, 3);
+    }
+    const double wk = std::fabs(q[3]) > 0 ? q[3] : 1;
+    for (int k = 0; k < 3; ++k) to[k] = q[k] / wk;
+  };
+  const std::size_t n = sizes_.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = order != nullptr ? order[k] : k;
+    const double size = sizes_[i];
+    double ndc[3];
+    apply(dataToClip, {centres_[3 * i], centres_[3 * i + 1], centres_[3 * i + 2]}, ndc);
+    const double half[3] = {sx * size, sy * size, (sx + sy) / 2 * size};
+    if (!shifts_.empty()) {
+      for (int a = 0; a < 3; ++a) ndc[a] += half[a] * shifts_[3 * i + static_cast<std::size_t>(a)];
+    }
+    for (const auto& sign : kSigns) {
+      apply(clipToData, {ndc[0] + half[0] * sign[0], ndc[1] + half[1] * sign[1], ndc[2]}, out);
+      out += 3;
+    }
+  }
 }
 
 std::vector<std::uint32_t> SpriteSet::farToNear(const Vec3& towardsEye) const {

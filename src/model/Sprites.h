@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "model/CentredSet.h"
+#include "model/ShapeSprites.h"
 #include "model/geom.h"
 
 namespace rglvtk {
@@ -20,7 +21,18 @@ struct SpritePlacement {
   std::vector<int> pos;
   double offset = 0.25;
   bool rotating = false;
+  // rgl's fixedSize = TRUE: a size on the screen (SpriteSet::fixedCorners()).
+  bool fixedSize = false;
 };
+
+// rgl's fixed-size sprites, squares and 3D: 27 pixels per unit of radius,
+// chosen there so that its plotmath sprites match text3d().
+constexpr double kFixedSpritePixels = 27.0;
+
+// The inverse of an invertible 4 x 4 matrix (Gauss-Jordan with partial
+// pivoting; throws std::invalid_argument when singular): the fixed-size
+// placement of both kinds of sprites undoes a perspective projection.
+Matrix4 inverse(const Matrix4& a);
 
 
 // A sprite's centre shift along each axis, in half-sizes (1 - 2 adj): from
@@ -47,6 +59,8 @@ class SpriteSet : public CentredSet {
 
   // Rotating squares keep the data's axes: right (1, 0, 0), up (0, 1, 0).
   bool rotating() const { return rotating_; }
+  // Fixed-size squares are placed for the camera (fixedCorners()).
+  bool fixedSize() const { return fixedSize_; }
 
   std::size_t vertexCount() const override { return 4 * sizes_.size(); }
   std::size_t primitiveCount() const override { return sizes_.size(); }
@@ -70,6 +84,16 @@ class SpriteSet : public CentredSet {
   void corners(const Vec3& right, const Vec3& up, T* out,
                const std::uint32_t* order = nullptr) const;
 
+  // The corners of fixed-size squares for `camera`, as corners() writes them
+  // (texture coordinates alike), as rgl 1.0.1 draws them: a square of
+  // 27 * radius pixels a side, shifted by adj in halves of that, flat in
+  // normalised device coordinates at its centre's projection (so parallel
+  // to the screen, and not shrinking with distance or zoom); rotating ones
+  // lie in the data's x-y plane, their side 216 * radius * zoom /
+  // sqrt(width * height) data units (rgl's approximation of the same size).
+  void fixedCorners(const SpriteCamera& camera, double* out,
+                    const std::uint32_t* order = nullptr) const;
+
   // The sprites from the farthest to the nearest for a viewer looking along
   // -towardsEye (any length): exact back-to-front order for drawing
   // translucent sprites, since they all lie parallel to the screen. Ties keep
@@ -77,10 +101,16 @@ class SpriteSet : public CentredSet {
   std::vector<std::uint32_t> farToNear(const Vec3& towardsEye) const;
 
  private:
+  // corners() with half sides of `halfPerSize` times each sprite's size.
+  template <typename T>
+  void cornersScaled(const Vec3& right, const Vec3& up, double halfPerSize, T* out,
+                     const std::uint32_t* order) const;
+
   // Per sprite the shift (1 - 2 adj), 3 values each; empty when all are
   // centred.
   std::vector<double> shifts_;
   bool rotating_ = false;
+  bool fixedSize_ = false;
 };
 
 // The screen axes of a camera looking along -towardsEye with view-up `up`:
@@ -91,12 +121,18 @@ bool screenAxes(const Vec3& towardsEye, const Vec3& up, Vec3& right, Vec3& scree
 template <typename T>
 void SpriteSet::corners(const Vec3& right, const Vec3& up, T* out,
                         const std::uint32_t* order) const {
+  cornersScaled(right, up, 0.5, out, order);
+}
+
+template <typename T>
+void SpriteSet::cornersScaled(const Vec3& right, const Vec3& up, double halfPerSize, T* out,
+                              const std::uint32_t* order) const {
   static const double kSigns[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
   const std::size_t n = sizes_.size();
   const Vec3 back = cross(right, up);
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = order != nullptr ? order[k] : k;
-    const double h = 0.5 * sizes_[i];
+    const double h = halfPerSize * sizes_[i];
     Vec3 c{centres_[3 * i], centres_[3 * i + 1], centres_[3 * i + 2]};
     if (!shifts_.empty()) {
       const double* d = &shifts_[3 * i];

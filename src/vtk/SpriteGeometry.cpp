@@ -30,6 +30,9 @@ struct SpriteView {
   bool ordered = false;
   std::vector<std::uint32_t> order;
   bool colorsWritten = false;
+  // Fixed-size squares: the camera they were last placed for.
+  model::SpriteCamera camera;
+  bool cameraValid = false;
 
   void setOrdered(bool on) {
     if (on == ordered) return;
@@ -55,6 +58,27 @@ struct SpriteView {
     place();
   }
 
+  // Fixed-size squares move with every change of the camera, the window
+  // and the zoom, not only when the view turns.
+  void updateCamera(const model::SpriteCamera& c) {
+    if (cameraValid && sameCamera(c, camera)) return;
+    camera = c;
+    cameraValid = true;
+    place();
+  }
+
+  static bool sameCamera(const model::SpriteCamera& a, const model::SpriteCamera& b) {
+    for (int r = 0; r < 4; ++r) {
+      for (int k = 0; k < 4; ++k) {
+        if (a.dataToEye.at(r, k) != b.dataToEye.at(r, k) ||
+            a.eyeToClip.at(r, k) != b.eyeToClip.at(r, k)) {
+          return false;
+        }
+      }
+    }
+    return a.width == b.width && a.height == b.height && a.zoom == b.zoom;
+  }
+
   void place() {
     // Colours move only with the order: written when sorted, or when the
     // data's order returns.
@@ -65,7 +89,11 @@ struct SpriteView {
       order.clear();
     }
     const std::uint32_t* slots = order.empty() ? nullptr : order.data();
-    sprites->corners(right, up, coordinates->GetPointer(0), slots);
+    if (sprites->fixedSize() && cameraValid) {
+      sprites->fixedCorners(camera, coordinates->GetPointer(0), slots);
+    } else {
+      sprites->corners(right, up, coordinates->GetPointer(0), slots);
+    }
     coordinates->Modified();
     if (colors && recolor) writeColors(slots);
     colorsWritten = true;
@@ -121,6 +149,9 @@ ShapeDrawing spriteDrawing(const model::SpriteSet& s, const model::DrawContext& 
     view->update(towardsEye, up);
   };
   d.order = [view](bool on) { view->setOrdered(on); };
+  if (s.fixedSize()) {
+    d.cameraUpdate = [view](const model::SpriteCamera& camera) { view->updateCamera(camera); };
+  }
   return d;
 }
 

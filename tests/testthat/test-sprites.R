@@ -309,6 +309,37 @@ test_that("adj and pos move the copies; fixedSize keeps their size on the screen
   expect_gt(grown[["n"]], 3 * mid[["n"]])
 })
 
+test_that("fixed-size squares are 27 * radius pixels a side, near and far, at any zoom", {
+  local_device3d()
+  points3d(c(-3, 3), c(-3, 3), c(-3, 3), col = "white")
+  view3d(0, 0, fov = 60)
+  square <- function(z, ...) {
+    id <- sprites3d(0, 0, z, radius = 1, col = "red", lit = FALSE, ...)
+    on.exit(pop3d(id = id))
+    m <- which(red_mask(snapshot_pixels("sprites-fixed")), arr.ind = TRUE)
+    c(w = diff(range(m[, "col"])) + 1, h = diff(range(m[, "row"])) + 1, n = nrow(m))
+  }
+  near <- square(2, fixedSize = TRUE)
+  far <- square(-2, fixedSize = TRUE)
+  expect_equal(unname(near[c("w", "h")]), c(27, 27), tolerance = 1 / 27)
+  expect_equal(far, near)
+  # Without fixedSize a square of side 1 shrinks with distance...
+  expect_gt(square(2)[["n"]], 1.5 * square(-2)[["n"]])
+  # ... and grows with the zoom; a fixed one keeps its size.
+  par3d(zoom = 0.5)
+  expect_equal(square(2, fixedSize = TRUE), near)
+  # adj moves it by half its side per 0.5.
+  view3d(0, 0, fov = 0)
+  pixels <- function(...) {
+    id <- sprites3d(0, 0, 2, radius = 1, col = "red", lit = FALSE, fixedSize = TRUE, ...)
+    on.exit(pop3d(id = id))
+    which(red_mask(snapshot_pixels("sprites-fixed")), arr.ind = TRUE)
+  }
+  centred <- pixels()
+  moved <- pixels(adj = c(0, 0.5))
+  expect_equal(mean(moved[, "col"]) - mean(centred[, "col"]), 13.5, tolerance = 0.1)
+})
+
 test_that("bad 3D sprite arguments are errors naming them, the scene unchanged", {
   local_device3d(64)
   tri <- triangles3d(c(0, 1, 0), c(0, 0, 1), c(0, 0, 0), col = "red")
@@ -322,7 +353,7 @@ test_that("bad 3D sprite arguments are errors naming them, the scene unchanged",
   expect_error(sprites3d(0, 0, 0, shapes = tri, adj = NA), "'adj'")
   expect_error(sprites3d(0, 0, 0, shapes = tri, fixedSize = NA), "'fixedSize'")
   expect_error(sprites3d(0, 0, 0, shapes = tri, radius = -1), "'radius'")
-  expect_error(sprites3d(0, 0, 0, fixedSize = TRUE), "'fixedSize' is supported for 3D sprites")
+  expect_error(sprites3d(0, 0, 0, fixedSize = "yes"), "'fixedSize'")
   expect_error(sprites3d(0, 0, 0, pos = 0.5), "'pos'")
   expect_identical(rgl.scene(), before)
   # NA centres are dropped, as for squares.
