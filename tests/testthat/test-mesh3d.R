@@ -257,3 +257,38 @@ test_that("shapelist3d() evaluates y, z, then x, as rgl's xyz.coords() does", {
                       numeric(3)))
   expect_equal(unname(centres), cbind(x, y, z), ignore_attr = TRUE)
 })
+
+test_that("facing3d() keeps the triangles facing up, quads split, unused vertices dropped", {
+  cube <- cube3d()
+  top <- facing3d(cube)
+  # The top quad, split in two; only its four corners stay.
+  expect_null(top$ib)
+  expect_equal(dim(top$it), c(3L, 2L))
+  expect_equal(ncol(top$vb), 4L)
+  expect_true(all(top$vb[3, ] / top$vb[4, ] == 1))
+  bottom <- facing3d(cube, front = FALSE)
+  expect_true(all(bottom$vb[3, ] / bottom$vb[4, ] == -1))
+  # The four sides are flat seen from above: kept on both sides unless strict.
+  expect_equal(ncol(facing3d(cube, strict = FALSE)$it), 10L)
+  expect_equal(ncol(facing3d(cube, front = FALSE, strict = FALSE)$it), 10L)
+  # Any direction: front and back share out the faces of a closed solid.
+  ico <- icosahedron3d()
+  d <- c(0.3, -0.5, 0.8)
+  up <- facing3d(ico, up = d)
+  down <- facing3d(ico, up = d, front = FALSE)
+  expect_equal(ncol(up$it) + ncol(down$it), ncol(ico$it))
+  xyz <- up$vb[1:3, ] / rep(up$vb[4, ], each = 3)
+  normal <- function(k) {
+    p <- xyz[, up$it[, k]]
+    a <- p[, 2] - p[, 1]
+    b <- p[, 3] - p[, 1]
+    c(a[2] * b[3] - a[3] * b[2], a[3] * b[1] - a[1] * b[3], a[1] * b[2] - a[2] * b[1])
+  }
+  expect_true(all(vapply(seq_len(ncol(up$it)), function(k) sum(normal(k) * d), 0) > 0))
+  # A projection of one's own: looking down x.
+  expect_equal(ncol(facing3d(cube, P = projectDown(c(1, 0, 0)))$it), 2L)
+  expect_error(facing3d(cube, front = NA), "'front'")
+  expect_error(facing3d(cube, strict = "no"), "'strict'")
+  expect_error(facing3d(cube, P = diag(3)), "'P'")
+  expect_error(facing3d(cube, up = c(0, 0)), "'up'")
+})
