@@ -21,8 +21,9 @@
 #' @param ... Material arguments as in rgl: `color` (or `col`), `alpha`,
 #'   `lit`, `ambient`, `specular`, `emission`, `shininess`, `smooth`, `front`,
 #'   `back` (`"filled"`, `"lines"`, `"points"`, `"culled"`, or rglvtk's short
-#'   names), `size` (point size in pixels; rgl's default 3), `lwd` (line
-#'   width in pixels; default 1), `fog`, `texture`, `textype`, `texmipmap`,
+#'   names), `size` (point size in pixels, also of faces drawn as points;
+#'   rgl's default 3), `lwd` (line width in pixels, also of faces drawn as
+#'   lines, as [persp3d()]'s grid; default 1), `fog`, `texture`, `textype`, `texmipmap`,
 #'   `texminfilter`, `texmagfilter`; and, as rgl draws them (see Drawing
 #'   order below), `depth_test` (`"never"`, `"less"`, `"equal"`, `"lequal"`,
 #'   `"greater"`, `"notequal"`, `"gequal"`, `"always"`), `depth_mask`,
@@ -43,8 +44,8 @@
 #' `depth_test`, `depth_mask`, `blend` and `polygon_offset` are OpenGL's
 #' state around the shape's drawing, as in rgl: the depth comparison with
 #' what is drawn already, whether the shape's depth is stored (as in rgl
-#' 1.0.1, `depth_mask = FALSE` counts for translucent shapes only: opaque
-#' ones store their depth all the same), how its
+#' 1.0.1, translucent shapes store it too unless `depth_mask = FALSE`, and
+#' opaque ones store it whatever `depth_mask` says), how its
 #' translucent colours mix with those behind (only translucent shapes
 #' blend, as in rgl), and how far filled faces are pushed back in depth
 #' (so that lines drawn on a surface, as in [persp3d()]'s first example,
@@ -53,9 +54,11 @@
 #' translucency exactly by depth peeling (see [rgl.quality()]), which
 #' composites with its own operator: a subscene holding a translucent shape
 #' (or a label) with another `blend`, `depth_test` or `depth_mask = FALSE`
-#' draws its translucent shapes in stack order instead, one over the other,
-#' as rgl does (additive blending, `blend = c("src_alpha", "one")`, comes
-#' out the same in any order).
+#' draws its translucent shapes as rgl does instead: in stack order, the
+#' faces of each back to front by their centres (rgl sorts the faces of all
+#' shapes together), one over the other, each storing its depth unless
+#' `depth_mask = FALSE` (so a face can hide the parts of later ones behind
+#' it, as in rgl's pictures).
 #' @param id Must be `NULL`: rglvtk cannot read the material of an existing
 #'   object yet.
 #' @return See Description.
