@@ -22,7 +22,9 @@
 #' projection come from, so subscenes that share a viewpoint move
 #' together, as on the device). Fog (`bg3d(fog = )`: linear, exp, exp2) and
 #' the background sphere (`bg3d(sphere = TRUE)`) are drawn as the device
-#' draws them.
+#' draws them. Floating margin text ([mtext3d()], [title3d()]'s labels)
+#' moves with the edges [bbox3d()] puts its ticks on as the view turns, as on
+#' the device.
 #'
 #' Each subscene travels as the glTF of [writeGLTF()] (its own shapes, the
 #' camera framed for its viewport), embedded in the page. three.js

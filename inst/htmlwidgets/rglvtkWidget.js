@@ -230,6 +230,9 @@
       return label;
     }
 
+    // Floating margin text (mtext3d(), title3d()): moved with the ticks'
+    // edges of bbox3d() as the view turns (placeMargins()).
+    var marginLabels = [];
     (nodes[dataIndex].children || []).forEach(function (i) {
       var node = nodes[i];
       if (node.mesh !== undefined) {
@@ -241,9 +244,10 @@
           var pos = obj.geometry.getAttribute("position"), col = obj.geometry.getAttribute("color");
           obj.visible = false;  // texts draw their labels, not their anchors
           ne.labels.forEach(function (text, k) {
-            addLabel(text, new THREE.Vector3(pos.getX(k), pos.getY(k), pos.getZ(k)),
+            var label = addLabel(text, new THREE.Vector3(pos.getX(k), pos.getY(k), pos.getZ(k)),
                      [col.getX(k), col.getY(k), col.getZ(k), 1], ne.fontSize || 16, ne.adj || [0.5, 0.5],
                      ne.fontFile);
+            if (ne.margin) marginLabels.push({ label: label, edge: ne.margin, coord: ne.margin.coords[k] });
           });
         }
       } else if (node.extensions && node.extensions.KHR_lights_punctual) {
@@ -348,6 +352,7 @@
         }
         var key = JSON.stringify(choice) + adjs.map(function (v) { return v.toFixed(3); }).join(",");
         if (key === lastKey) return;
+        placeMargins(choice);
         lastKey = key;
         var pts = [];
         for (a = 0; a < 3; a++) {
@@ -366,6 +371,27 @@
         }
         tickGeo.setAttribute("position", new THREE.Float32BufferAttribute(pts, 3));
         tickGeo.computeBoundingSphere();
+      }
+      // As the device places floating margin text (model::marginPoint): on
+      // the edge the ticks of its axis are on, `signs` +1 on the ticks' side
+      // of the box and -1 opposite, `line` marks out along the ticks'
+      // direction and `level` along the third axis; hidden while the view
+      // gives the axis no tick edge.
+      function placeMargins(choice) {
+        marginLabels.forEach(function (m) {
+          var a = m.edge.coord, pick = choice[a];
+          m.label.sprite.visible = pick !== null;
+          if (!pick) return;
+          var side = [0, 0, 0], k;
+          for (k = 0; k < 3; k++) side[k] = k === a ? 0 : m.edge.signs[k] * ((pick[0] >> k) & 1 ? 1 : -1);
+          var lineAxis = pick[2], levelAxis = 3 - a - lineAxis, c = m.coord, p = [0, 0, 0];
+          p[a] = c[0] === null ? (lo[a] + hi[a]) / 2 : c[0] === "lo" ? lo[a] : c[0] === "hi" ? hi[a] : c[0];
+          [[lineAxis, c[1]], [levelAxis, c[2]]].forEach(function (q) {
+            var ax = q[0];
+            p[ax] = (side[ax] > 0 ? hi[ax] : lo[ax]) + q[1] * b.marks[ax] * side[ax];
+          });
+          m.label.at.set(p[0], p[1], p[2]);
+        });
       }
       state.beforeRender.push(function () {
         var inv = new THREE.Matrix4().copy(data.matrixWorld).invert();

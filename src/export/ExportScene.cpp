@@ -37,6 +37,10 @@ class Collector : public model::ShapeVisitor {
     out_.textAdjY = texts.adj().y;
     out_.fontSize = texts.fontSize();
     out_.fontFile = texts.fontFile();
+    if (texts.isMargin() && texts.marginEdge().floating) {
+      out_.marginEdge = texts.marginEdge();
+      out_.marginCoords = texts.marginCoords();
+    }
   }
 
  private:

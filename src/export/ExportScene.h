@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "model/DrawnGeometry.h"
+#include "model/MarginText.h"
 #include "model/Material.h"
 #include "model/Scene.h"
 
@@ -48,6 +49,12 @@ struct ExportedShape {
   double textAdjX = 0.5, textAdjY = 0.5;
   int fontSize = 16;     // pixels
   std::string fontFile;  // empty: the renderer's own
+  // Floating margin text (mtext3d(), title3d()): the edge and each label's
+  // margin coordinates, for a viewer that moves the labels with the bbox
+  // decoration's ticks as the view turns (the positions are the labels'
+  // for the view they were drawn in). Empty coords: not floating.
+  model::MarginEdge marginEdge;
+  std::vector<model::MarginCoord> marginCoords;
 };
 
 // The shapes of subscene `subscene` and its descendants, in drawing order,

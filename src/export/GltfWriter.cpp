@@ -265,6 +265,24 @@ std::string bboxJson(const GltfScene& scene) {
          ",\"emission\":" + colorList(d.material.emission, false) + ",\"axes\":" + axes + "]}";
 }
 
+// Floating margin text for the viewer: the edge's axis and sides, and per
+// label [at, line, level], `at` null for the edge's middle and "lo" or "hi"
+// for its ends (JSON has no NaN or infinities).
+std::string marginJson(const ExportedShape& shape) {
+  const model::MarginEdge& e = shape.marginEdge;
+  std::string coords = "[";
+  for (std::size_t i = 0; i < shape.marginCoords.size(); ++i) {
+    const model::MarginCoord& c = shape.marginCoords[i];
+    const std::string at = std::isnan(c.at)   ? "null"
+                           : std::isinf(c.at) ? (c.at < 0 ? "\"lo\"" : "\"hi\"")
+                                              : num(c.at);
+    coords += std::string(i ? "," : "") + "[" + at + "," + num(c.line) + "," + num(c.level) + "]";
+  }
+  return "{\"coord\":" + std::to_string(e.coord) + ",\"signs\":[" + std::to_string(e.signs[0]) +
+         "," + std::to_string(e.signs[1]) + "," + std::to_string(e.signs[2]) +
+         "],\"coords\":" + coords + "]}";
+}
+
 const char* fogName(model::FogType f) {
   switch (f) {
     case model::FogType::Linear: return "linear";
@@ -320,6 +338,7 @@ Gltf buildGltf(const GltfScene& scene) {
                 num(shape.textAdjY) + "],\"fontSize\":" + std::to_string(shape.fontSize) +
                 ",\"fontFile\":" + jsonString(shape.fontFile);
     }
+    if (!shape.marginCoords.empty()) extras += ",\"margin\":" + marginJson(shape);
     extras += "}";
     dataChildren.push_back(b.node("\"name\":" + jsonString(shape.type + std::to_string(shape.id)) +
                                   ",\"mesh\":" + std::to_string(mesh) + "," + extras));

@@ -429,3 +429,29 @@ test_that("in Chromium bbox3d() has its faces, ticks and labels where the device
   expect_lt(max(abs(range(za[, 1]) - range(zb[, 1]))), 3)
   expect_lt(max(abs(range(za[, 2]) - range(zb[, 2]))), 4)
 })
+
+test_that("in Chromium floating margin text follows the bbox3d() ticks' edge as on the device", {
+  chromium()
+  open3d(windowRect = c(0, 0, 400, 400), offscreen = TRUE)
+  on.exit(close3d())
+  spheres3d(c(0, 1), c(0, 1), c(0, 1), radius = 0.1, color = "grey50")
+  bbox3d(color = c("#DDDDDD", "black"))
+  mtext3d("XXXX", edge = "x", line = 3, floating = TRUE, color = "red", cex = 1.5)
+  mtext3d("ZZZZ", edge = "z", line = 3, floating = TRUE, color = "blue", cex = 1.5)
+  before <- device_picture()
+  # Turned half round: the ticks, and the labels with them, change edges on
+  # the device; the widget is made in this view.
+  view3d(theta = 160, phi = 25)
+  a <- device_picture()
+  b <- browser_shot(save_widget(rglvtkWidget()))
+  red <- c(1, 0, 0)
+  blue <- c(0, 0, 1)
+  moved <- centre_of(a, red)[c("row", "col")] - centre_of(before, red)[c("row", "col")]
+  expect_gt(max(abs(moved)), 40)
+  for (rgb in list(red, blue)) {
+    ca <- centre_of(a, rgb)
+    cb <- centre_of(b, rgb)
+    expect_gt(cb[["n"]], 0.5 * ca[["n"]])
+    expect_lt(max(abs(cb[c("row", "col")] - ca[c("row", "col")])), 8)
+  }
+})
