@@ -19,16 +19,17 @@ namespace vtk {
 // around this actor's draw and restored after it, is exactly what rgl sets
 // for a shape, for every mapper (imposters, text pages) and every pass.
 // vtkOpenGLActor::Render chooses the depth mask itself (on for opaque
-// geometry, off for translucent); this does the same, and depth_mask = FALSE
-// turns it off for translucent geometry only: rgl 1.0.1 stores the depth of
-// every opaque shape whatever its depth_mask (Material::beginUse), and its
-// pictures are the reference.
+// geometry, off for translucent); this follows rgl 1.0.1 instead
+// (Material::beginUse): translucent geometry stores its depth unless
+// depth_mask = FALSE, opaque geometry whatever its depth_mask, and a pass
+// that sets its own mask (depth peeling) keeps it.
 //
 // Blend factors apply to translucent drawing only, as in rgl (which enables
 // blending only for translucent shapes). Depth peeling composites peels with
 // its own operators and ignores them; so a subscene holding a translucent
 // shape or a text label with such a state draws its translucent shapes in
-// stack order instead (SubsceneRenderer::configurePasses), as rgl does.
+// stack order instead, each shape's faces back to front
+// (SubsceneRenderer::configurePasses, model/FaceOrder.h), as rgl does.
 class DrawStateActor : public vtkOpenGLActor {
  public:
   static DrawStateActor* New();
