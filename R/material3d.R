@@ -21,8 +21,9 @@
 #' @param ... Material arguments as in rgl: `color` (or `col`), `alpha`,
 #'   `lit`, `ambient`, `specular`, `emission`, `shininess`, `smooth`, `front`,
 #'   `back` (`"filled"`, `"lines"`, `"points"`, `"culled"`, or rglvtk's short
-#'   names), `size` (point size in pixels; rgl's default 3), `lwd` (line
-#'   width in pixels; default 1), `fog`, `texture`, `textype`, `texmipmap`,
+#'   names), `size` (point size in pixels, also of faces drawn as points;
+#'   rgl's default 3), `lwd` (line width in pixels, also of faces drawn as
+#'   lines, as [persp3d()]'s grid; default 1), `fog`, `texture`, `textype`, `texmipmap`,
 #'   `texminfilter`, `texmagfilter`; and, as rgl draws them (see Drawing
 #'   order below), `depth_test` (`"never"`, `"less"`, `"equal"`, `"lequal"`,
 #'   `"greater"`, `"notequal"`, `"gequal"`, `"always"`), `depth_mask`,
@@ -43,8 +44,8 @@
 #' `depth_test`, `depth_mask`, `blend` and `polygon_offset` are OpenGL's
 #' state around the shape's drawing, as in rgl: the depth comparison with
 #' what is drawn already, whether the shape's depth is stored (as in rgl
-#' 1.0.1, `depth_mask = FALSE` counts for translucent shapes only: opaque
-#' ones store their depth all the same), how its
+#' 1.0.1, translucent shapes store it too unless `depth_mask = FALSE`, and
+#' opaque ones store it whatever `depth_mask` says), how its
 #' translucent colours mix with those behind (only translucent shapes
 #' blend, as in rgl), and how far filled faces are pushed back in depth
 #' (so that lines drawn on a surface, as in [persp3d()]'s first example,
@@ -53,9 +54,11 @@
 #' translucency exactly by depth peeling (see [rgl.quality()]), which
 #' composites with its own operator: a subscene holding a translucent shape
 #' (or a label) with another `blend`, `depth_test` or `depth_mask = FALSE`
-#' draws its translucent shapes in stack order instead, one over the other,
-#' as rgl does (additive blending, `blend = c("src_alpha", "one")`, comes
-#' out the same in any order).
+#' draws its translucent shapes as rgl does instead: in stack order, the
+#' faces of each back to front by their centres (rgl sorts the faces of all
+#' shapes together), one over the other, each storing its depth unless
+#' `depth_mask = FALSE` (so a face can hide the parts of later ones behind
+#' it, as in rgl's pictures).
 #' @section An object's material:
 #' With `id`, the id of a shape, bounding box or background of the current
 #' device, `material3d()` reads that object's material instead of the
@@ -138,10 +141,10 @@ object_material3d <- function(id, defaults) {
   out["texture"] <- list(if (nzchar(got$texture)) got$texture)
   out$front <- styles[[got$front]]
   out$back <- styles[[got$back]]
-  lines_drawn <- got$kind %in% c("lines", "abclines") ||
-    (got$kind %in% c("triangles", "quads", "surface", "spheres", "planes", "mesh") &&
-       "line" %in% c(got$front, got$back) && !"point" %in% c(got$front, got$back))
-  out[[if (lines_drawn) "lwd" else "size"]] <- got$size
+  width <- if (got$kind %in% c("lines", "abclines")) "lwd" else if (got$kind == "points") {
+    "size"
+  } else face_width(got$front, got$back)
+  out[[width]] <- got$size
   out$isTransparent <- got$translucent
   out
 }
@@ -207,19 +210,16 @@ colour_strings <- function(x, name, single = FALSE) {
   grDevices::rgb(rgb[1, ], rgb[2, ], rgb[3, ])
 }
 
-# The arguments of rgl.material() for a shape drawn with `material`:
-# points take `size` (point size), lines `lwd` as their width, and faces
-# ("polygon") whichever their front and back styles draw.
-material_for <- function(material, width = c("size", "lwd", "polygon")) {
+# The arguments of rgl.material() for a shape drawn with `material`: points
+# take `size` as their width, lines `lwd`, and faces the one their sides are
+# drawn with ("faces"): rgl sets both glPointSize(size) and glLineWidth(lwd)
+# for every shape, so a face drawn as lines (persp3d(front = "lines")) is
+# lwd wide, not size (3 by default) wide. rgl.material() has one width for
+# both (classic RGL's size); a shape with one side as points and the other as
+# lines keeps size.
+material_for <- function(material, width = c("faces", "size", "lwd")) {
   width <- match.arg(width)
-  if (width == "polygon") {
-    # The model has one width for points and lines: a face drawn as lines takes
-    # rgl's lwd, as points its size (lines and points together: the size).
-    sides <- c(material$front, material$back)
-    width <- if (any(sides %in% c("line", "lines")) && !any(sides %in% c("point", "points"))) {
-      "lwd"
-    } else "size"
-  }
+  if (width == "faces") width <- face_width(material$front, material$back)
   c(rgl.material(color = material$color, lit = material$lit, ambient = material$ambient,
                specular = material$specular, emission = material$emission,
                shininess = material$shininess, alpha = material$alpha,
@@ -260,9 +260,16 @@ check_draw_state <- function(name, value) {
 
 material_for_points <- function(material) material_for(material, "size")
 
+# Which of the material's widths a shape whose sides are drawn `front` and
+# `back` takes (see material_for()).
+face_width <- function(front, back) {
+  sides <- c(check_face_style(front, "front"), check_face_style(back, "back"))
+  if (any(sides == "line") && !any(sides == "point")) "lwd" else "size"
+}
+
 # The checked rgl.material() list for one *3d call: the device's persistent
 # material with the call's `...` put in, for the point size or the line width.
-material3d_call <- function(..., width = "size") {
+material3d_call <- function(..., width = "faces") {
   material_for(material3d_merged(...), width)
 }
 

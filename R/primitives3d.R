@@ -32,7 +32,7 @@ NULL
 #' @rdname primitives3d
 #' @export
 points3d <- function(x, y = NULL, z = NULL, ...) {
-  add_primitive3d("points", x, y, z, ...)
+  add_primitive3d("points", x, y, z, ..., width = "size")
 }
 
 #' @rdname primitives3d
@@ -62,16 +62,16 @@ segments3d <- function(x, y = NULL, z = NULL, ...) {
 #' @rdname primitives3d
 #' @export
 triangles3d <- function(x, y = NULL, z = NULL, ...) {
-  add_primitive3d("triangles", x, y, z, ..., width = "polygon")
+  add_primitive3d("triangles", x, y, z, ...)
 }
 
 #' @rdname primitives3d
 #' @export
 quads3d <- function(x, y = NULL, z = NULL, ...) {
-  add_primitive3d("quads", x, y, z, ..., width = "polygon")
+  add_primitive3d("quads", x, y, z, ...)
 }
 
-add_primitive3d <- function(kind, x, y, z, ..., width = "size") {
+add_primitive3d <- function(kind, x, y, z, ..., width = "faces") {
   # rgl recycles a scalar coordinate: quads3d(x, y, 0).
   xyz <- check_xyz(x, y, z, recycle = TRUE)
   per <- c(points = 1L, lines = 2L, triangles = 3L, quads = 4L)[[kind]]
@@ -111,10 +111,13 @@ add_primitive3d <- function(kind, x, y, z, ..., width = "size") {
 #'   coordinates; by default `r3dDefaults$userMatrix`. As rgl 1.0.1 does, the
 #'   shapes are transformed by its transpose (for a rotation, the opposite
 #'   turn), so that rgl's pictures and rglvtk's agree.
-#' @param fixedSize For 3D sprites only (squares must keep `FALSE`): `TRUE`
-#'   draws them at a fixed size on the
-#'   screen (27 pixels per unit of the shapes' coordinates times `radius`, as
-#'   rgl), not shrinking with distance or zoom.
+#' @param fixedSize `TRUE` draws the sprites at a fixed size on the screen,
+#'   not shrinking with distance or zoom, as rgl: squares 27 times `radius`
+#'   pixels a side, 3D sprites 27 pixels per unit of the shapes' coordinates
+#'   times `radius`. With `rotating = TRUE` (squares in the data's x-y plane,
+#'   turning with the scene) the size follows the zoom and the window as in
+#'   rgl instead: a side of `216 * radius * zoom / sqrt(width * height)` data
+#'   units for squares.
 #' @param rotating `TRUE` turns the squares (in the data's x-y plane) or the
 #'   copies with the scene. For 3D sprites: `FALSE` (the default) keeps every copy at
 #'   the orientation `userMatrix` gives it however the scene turns (the
@@ -157,7 +160,7 @@ spheres3d <- function(x, y = NULL, z = NULL, radius = 1, fastTransparency = TRUE
   xyz <- check_xyz(x, y, z, recycle = TRUE)
   radius <- check_radius(radius)
   check_flag(fastTransparency, "fastTransparency")
-  material <- material3d_call(..., width = "polygon")
+  material <- material3d_call(...)
   invisible(vtk_call(rglvtk_spheres_add, xyz$x, xyz$y, xyz$z, radius, material$color,
                      material$alpha, material))
 }
@@ -196,11 +199,11 @@ sprites3d <- function(x, y = NULL, z = NULL, radius = 1, shapes = NULL, userMatr
   adj <- as.double(c(adj, 0.5, 0.5, 0.5)[1:3])
   pos <- as.integer(if (is.null(pos)) integer() else pos)
   if (is.null(shapes)) {
-    if (fixedSize) stop_arg("fixedSize", "is supported for 3D sprites (with 'shapes') only")
     xyz <- check_xyz(x, y, z, recycle = TRUE)
     radius <- check_radius(radius)
     return(invisible(vtk_call(rglvtk_sprites_add, xyz$x, xyz$y, xyz$z, radius, material$color,
-                              material$alpha, material, adj, pos, offset, rotating)))
+                              material$alpha, material, adj, pos, offset, rotating,
+                              fixedSize)))
   }
   if (!is.numeric(shapes) || !length(shapes) || anyNA(shapes) || any(shapes != round(shapes))) {
     stop_arg("shapes", "must be ids of shapes in the scene (as shade3d() or ids3d() return them)")
@@ -443,7 +446,7 @@ surface3d <- function(x, y = NULL, z = NULL, ..., normal_x = NULL, normal_y = NU
   }
   given <- surface_given(list(normal_x = normal_x, normal_y = normal_y, normal_z = normal_z,
                               texture_s = texture_s, texture_t = texture_t), nx * ny)
-  material <- material3d_call(..., width = "polygon")
+  material <- material3d_call(...)
   if (flip) {
     # Which side is the front shows only in the front/back styles (lighting is
     # two-sided), so trading them draws what turning every face over would.
@@ -542,7 +545,7 @@ abclines3d <- function(x, y = NULL, z = NULL, a, b = NULL, c = NULL, ...) {
 #' @export
 planes3d <- function(a, b = NULL, c = NULL, d = 0, ...) {
   normal <- check_plane_args(a, b, c, d)
-  material <- material3d_call(..., width = "polygon")
+  material <- material3d_call(...)
   invisible(vtk_call(rglvtk_planes_add, normal$x, normal$y, normal$z, normal$d,
                      material$color, material$alpha, material))
 }

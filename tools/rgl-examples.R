@@ -31,8 +31,8 @@ example_topics <- c(
   "mesh3d", "cube3d", "shade3d", "shapelist3d", "addNormals", "mergeVertices",
   "subdivision3d", "matrices", "extrude3d", "turn3d", "readSTL", "writeOBJ", "writePLY",
   "spin3d", "par3dinterp", "select3d", "selectpoints3d", "callbacks",
-  # Reading objects back: rgl.attrib() and friends.
-  "attributes", "rgl.attrib.info")
+  # Reading objects back: rgl.attrib() and friends; rgl 1.0.1 functions added later.
+  "attributes", "rgl.attrib.info", "facing3d")
 # Left out: light.Rd, whose example animates with play3d() for 2 s of wall-clock time, so
 # its last frame (the picture) depends on the timing.
 

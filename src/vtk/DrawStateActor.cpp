@@ -65,15 +65,21 @@ void DrawStateActor::Render(vtkRenderer* renderer, vtkMapper* mapper) {
   const bool opaque = !IsRenderingTranslucentPolygonalGeometry();
   // Picking renders ids: it needs every prop's depth as VTK writes it.
   const bool picking = renderer->GetSelector() != nullptr;
+  // As rgl 1.0.1 draws (Material::beginUse sets glDepthMask(depth_mask) after
+  // its translucent pass turned depth writes off): a translucent shape
+  // stores its depth unless depth_mask = FALSE; opaque ones store it all the
+  // same. VTK's own translucent drawing writes no depth, but a pass that
+  // needs its own mask says so with GLDepthMaskOverride (the depth peels
+  // write it): that pass's choice stands, and depth_mask = FALSE still
+  // keeps the shape out.
   bool mask = opaque || picking;
   vtkInformation* keys = GetPropertyKeys();
-  if (!mask && keys != nullptr && keys->Has(vtkOpenGLActor::GLDepthMaskOverride())) {
-    mask = keys->Get(vtkOpenGLActor::GLDepthMaskOverride()) == 1;
+  if (!mask) {
+    const bool overridden = keys != nullptr && keys->Has(vtkOpenGLActor::GLDepthMaskOverride());
+    mask = state_.depthMask &&
+           (!overridden || keys->Get(vtkOpenGLActor::GLDepthMaskOverride()) == 1);
   }
   if (!picking) {
-    // As rgl 1.0.1 draws: depth_mask = FALSE keeps translucent shapes out of
-    // the depth buffer; opaque ones store their depth all the same.
-    if (!opaque) mask = mask && state_.depthMask;
     st->vtkglDepthFunc(depthFunction(state_.depthTest));
     if (!opaque && !state_.defaultBlend()) {
       // The colour's factors are the material's; alpha keeps VTK's (the
@@ -84,21 +90,28 @@ void DrawStateActor::Render(vtkRenderer* renderer, vtkMapper* mapper) {
     }
   }
   st->vtkglDepthMask(mask ? GL_TRUE : GL_FALSE);
-  // VTK never uses OpenGL's polygon offset itself (its own is done in its
-  // shaders), so it is set and cleared here directly. The units are the
-  // depth buffer's smallest steps: VTK's offscreen buffers hold 32 bits,
-  // and so does the GL rgl's reference pictures come from (units of -1e7
-  // move a face less there than 1e-3 of the depth range).
+  // OpenGL's own polygon offset, not VTK's: VTK 9.1's coincident topology
+  // (vtkMapper::SetRelativeCoincidentTopologyPolygonOffsetParameters) only
+  // acts while the process-wide mode is VTK_RESOLVE_POLYGON_OFFSET, and its
+  // shader then adds units/65000 to gl_FragDepth and drops the factor, so it
+  // cannot draw rgl's glPolygonOffset(factor, units), whose factor term (the
+  // face's depth slope) is what keeps a grid on a steep surface visible. VTK
+  // itself never enables GL_POLYGON_OFFSET_FILL, so the state goes through
+  // its vtkOpenGLState (which passes the capability on uncached) and nothing
+  // it caches is out of step. The units are the depth buffer's smallest
+  // steps: VTK's offscreen buffers hold 32 bits, and so does the GL rgl's
+  // reference pictures come from (units of -1e7 move a face less there than
+  // 1e-3 of the depth range).
   const bool offset = state_.offsetFactor != 0 || state_.offsetUnits != 0;
   if (offset) {
-    glEnable(GL_POLYGON_OFFSET_FILL);
+    st->vtkglEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(static_cast<GLfloat>(state_.offsetFactor),
                     static_cast<GLfloat>(state_.offsetUnits));
   }
   mapper->Render(renderer, this);
   if (offset) {
     glPolygonOffset(0, 0);
-    glDisable(GL_POLYGON_OFFSET_FILL);
+    st->vtkglDisable(GL_POLYGON_OFFSET_FILL);
   }
 }
 
