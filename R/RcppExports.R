@@ -81,8 +81,8 @@ rglvtk_render_now <- function() {
     invisible(.Call(`_rglvtk_rglvtk_render_now`))
 }
 
-rglvtk_snapshot <- function(filename, compression, background) {
-    invisible(.Call(`_rglvtk_rglvtk_snapshot`, filename, compression, background))
+rglvtk_snapshot <- function(filename, compression, background, tile) {
+    invisible(.Call(`_rglvtk_rglvtk_snapshot`, filename, compression, background, tile))
 }
 
 rglvtk_shape_add <- function(kind, x, y, z, rgb, alpha, material) {

@@ -107,8 +107,12 @@ rgl.snapshot <- function(filename, fmt = "png", top = TRUE, format = fmt) {
     # knitr runs a whole document as one call, and its chunks pass the file
     # on at once (include_graphics()).
     !isTRUE(getOption("knitr.in.progress"))
+  # Internal, for the tests: the side of the tiles a supersampled snapshot
+  # renders its large frame in (NULL: 2048, at most what the GL renders).
+  tile <- getOption("rglvtk.snapshot.tile")
+  tile <- if (is.null(tile)) 0L else check_count(tile, "rglvtk.snapshot.tile", 16, 16384)
   ensure_device()
-  vtk_call(rglvtk_snapshot, path.expand(filename), level, background)
+  vtk_call(rglvtk_snapshot, path.expand(filename), level, background, tile)
   invisible(filename)
 }
 

@@ -200,13 +200,14 @@ BEGIN_RCPP
 END_RCPP
 }
 // rglvtk_snapshot
-void rglvtk_snapshot(std::string filename, int compression, bool background);
-RcppExport SEXP _rglvtk_rglvtk_snapshot(SEXP filenameSEXP, SEXP compressionSEXP, SEXP backgroundSEXP) {
+void rglvtk_snapshot(std::string filename, int compression, bool background, int tile);
+RcppExport SEXP _rglvtk_rglvtk_snapshot(SEXP filenameSEXP, SEXP compressionSEXP, SEXP backgroundSEXP, SEXP tileSEXP) {
 BEGIN_RCPP
     Rcpp::traits::input_parameter< std::string >::type filename(filenameSEXP);
     Rcpp::traits::input_parameter< int >::type compression(compressionSEXP);
     Rcpp::traits::input_parameter< bool >::type background(backgroundSEXP);
-    rglvtk_snapshot(filename, compression, background);
+    Rcpp::traits::input_parameter< int >::type tile(tileSEXP);
+    rglvtk_snapshot(filename, compression, background, tile);
     return R_NilValue;
 END_RCPP
 }
@@ -1113,7 +1114,7 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_snapshot_pending", (DL_FUNC) &_rglvtk_rglvtk_snapshot_pending, 0},
     {"_rglvtk_rglvtk_buffer_bytes", (DL_FUNC) &_rglvtk_rglvtk_buffer_bytes, 0},
     {"_rglvtk_rglvtk_render_now", (DL_FUNC) &_rglvtk_rglvtk_render_now, 0},
-    {"_rglvtk_rglvtk_snapshot", (DL_FUNC) &_rglvtk_rglvtk_snapshot, 3},
+    {"_rglvtk_rglvtk_snapshot", (DL_FUNC) &_rglvtk_rglvtk_snapshot, 4},
     {"_rglvtk_rglvtk_shape_add", (DL_FUNC) &_rglvtk_rglvtk_shape_add, 7},
     {"_rglvtk_rglvtk_spheres_add", (DL_FUNC) &_rglvtk_rglvtk_spheres_add, 7},
     {"_rglvtk_rglvtk_sprites_add", (DL_FUNC) &_rglvtk_rglvtk_sprites_add, 11},

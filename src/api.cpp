@@ -442,15 +442,18 @@ void rglvtk_render_now() {
   manager().currentDevice().renderNow();
 }
 
+// `tile`: the side of a supersampled snapshot's tiles, 0 for the default
+// (options(rglvtk.snapshot.tile), internal: R/snapshot.R).
 // [[Rcpp::export(rng = false)]]
-void rglvtk_snapshot(std::string filename, int compression, bool background) {
+void rglvtk_snapshot(std::string filename, int compression, bool background, int tile) {
   PendingEvents drain;
   if (compression < -1 || compression > 9) {
     throw std::invalid_argument("'compression' must be an integer from 0 to 9");
   }
+  if (tile < 0) throw std::invalid_argument("'rglvtk.snapshot.tile' must be a count");
   rglvtk::device::PngWriter::setBackground(background);
   sayingOutOfMemory("the snapshot",
-                    [&] { manager().currentDevice().snapshot(filename, compression); });
+                    [&] { manager().currentDevice().snapshot(filename, compression, tile); });
 }
 
 // [[Rcpp::export(rng = false)]]

@@ -12,6 +12,7 @@
 #include "device/MouseEvents.h"
 #include "device/Png.h"
 #include "device/PngWriter.h"
+#include "device/SnapshotTiles.h"
 #include "device/Supersampling.h"
 #include "vtk/CameraMatrices.h"
 
@@ -280,32 +281,43 @@ void Device::setQuality(const model::Quality& quality) {
   // Said now (rgl.open(), rgl.quality()) rather than at the first snapshot.
   ssaaWarning_.clear();
   if (quality_.antialias == model::Quality::AntiAlias::Ssaa && window_.offscreen()) {
-    supersamplingFactor();
+    supersamplingFactor(tileSide(0));
   }
 }
 
-int Device::supersamplingFactor() {
+int Device::tileSide(int requested) {
+  const int side = requested > 0 ? requested : kSnapshotTileSide;
+  const int limit = window_.maxFrameSize();
+  return limit > 0 ? std::min(side, limit) : side;
+}
+
+int Device::supersamplingFactor(int tileSide) {
   int width = 0, height = 0;
   window_.size(width, height);
   std::string why;
-  const int factor = device::supersamplingFactor(quality_.ssaaFactor, width, height,
-                                                 window_.maxFrameSize(), availableMemory(), why);
+  const int factor = device::supersamplingFactor(quality_.ssaaFactor, width, height, tileSide,
+                                                 availableMemory(), why);
   if (!why.empty() && why != ssaaWarning_) pushMessage(why);
   ssaaWarning_ = why;
   return factor;
 }
 
-std::vector<unsigned char> Device::supersampled(int factor, int& width, int& height) {
+std::vector<unsigned char> Device::supersampled(int factor, int tileSide, int& width,
+                                                int& height) {
   // Render k times larger (offscreen, so the window does not change on
-  // screen), with pixel sizes scaled to match, and average k x k blocks,
-  // reading the large frame back in bands: only the result is held whole.
+  // screen), with pixel sizes scaled to match, tile by tile
+  // (device/SnapshotTiles.h), each tile averaged down into the picture as
+  // it is read: the GL holds one tile, and only the picture is held whole.
   frameCurrent_ = false;  // the framebuffer is about to hold the large frame
   window_.size(width, height);
+  const SnapshotTiling tiling =
+      tileSnapshot(width, height, factor, tileSide, tileMargin(scene_, factor, tileSide));
   std::vector<unsigned char> rgb(static_cast<std::size_t>(width) * height * 3);
   struct Restore {
     Device& d;
     int w, h;
     ~Restore() {
+      d.renderer_.endTiles();
       d.renderer_.setPixelScale(1.0);
       d.window_.setFrameSize(w, h);
       d.sync();
@@ -317,57 +329,41 @@ std::vector<unsigned char> Device::supersampled(int factor, int& width, int& hei
       releaseFreeMemory();
     }
   } restore{*this, width, height};
-  window_.setFrameSize(width * factor, height * factor);
+  window_.setFrameSize(tiling.frameWidth, tiling.frameHeight);
   renderer_.setPixelScale(factor);
-  sync();
-  window_.render();
-  int bigW = 0, bigH = 0;
-  window_.size(bigW, bigH);
-  if (bigW != width * factor || bigH != height * factor) {
-    throw std::runtime_error("the supersampled frame has the wrong size");
-  }
-  // Bands of whole output rows, about 16 MB of the large frame each.
-  const std::size_t bigRow = static_cast<std::size_t>(bigW) * 3;
-  const int bandRows = static_cast<int>(
-      std::max<std::size_t>(1, (std::size_t{16} << 20) / (bigRow * factor)));
-  std::vector<unsigned char> band(bigRow * factor * static_cast<std::size_t>(bandRows));
-  std::vector<int> sums(static_cast<std::size_t>(width) * 3);
-  const int n = factor * factor;
-  for (int y0 = 0; y0 < height; y0 += bandRows) {
-    const int rows = std::min(bandRows, height - y0);
-    window_.readRows(y0 * factor, rows * factor, band.data());
-    for (int y = 0; y < rows; ++y) {
-      std::fill(sums.begin(), sums.end(), 0);
-      for (int dy = 0; dy < factor; ++dy) {
-        const unsigned char* row = band.data() + static_cast<std::size_t>(y * factor + dy) * bigRow;
-        for (int x = 0; x < width; ++x) {
-          for (int dx = 0; dx < factor; ++dx) {
-            const unsigned char* p = row + static_cast<std::size_t>(x * factor + dx) * 3;
-            int* s = &sums[static_cast<std::size_t>(x) * 3];
-            s[0] += p[0];
-            s[1] += p[1];
-            s[2] += p[2];
-          }
-        }
-      }
-      unsigned char* out = rgb.data() + static_cast<std::size_t>(y0 + y) * width * 3;
-      for (std::size_t i = 0; i < sums.size(); ++i) {
-        out[i] = static_cast<unsigned char>((sums[i] + n / 2) / n);
-      }
+  // The subscenes' viewports and cameras are the whole large frame's; each
+  // tile shows its part of them.
+  renderer_.sync(scene_, width * factor, height * factor);
+  std::vector<unsigned char> block;
+  for (const SnapshotTile& t : tiling.tiles) {
+    if (!tiling.single()) {
+      renderer_.showTile(t.renderX, t.renderY, tiling.frameWidth, tiling.frameHeight);
     }
+    window_.render();
+    int frameW = 0, frameH = 0;
+    window_.size(frameW, frameH);
+    if (frameW != tiling.frameWidth || frameH != tiling.frameHeight) {
+      throw std::runtime_error("the supersampled frame has the wrong size");
+    }
+    block.resize(static_cast<std::size_t>(t.keepWidth) * t.keepHeight * 3);
+    window_.readRgb(t.keepX - t.renderX, t.keepY - t.renderY, t.keepWidth, t.keepHeight,
+                    block.data());
+    downsampleInto(block.data(), t.keepWidth, t.keepHeight, factor, rgb.data(), width,
+                   t.keepX / factor, t.keepY / factor);
   }
   return rgb;
 }
 
-void Device::snapshot(const std::string& path, int compression) {
+void Device::snapshot(const std::string& path, int compression, int tileSide) {
   requireAlive();
   int width = 0, height = 0;
   std::vector<unsigned char> rgb;
-  const int factor = quality_.antialias == model::Quality::AntiAlias::Ssaa && window_.offscreen()
-                         ? supersamplingFactor()
-                         : 1;
+  const bool ssaa =
+      quality_.antialias == model::Quality::AntiAlias::Ssaa && window_.offscreen();
+  const int side = this->tileSide(tileSide);
+  const int factor = ssaa ? supersamplingFactor(side) : 1;
   if (factor > 1) {
-    rgb = supersampled(factor, width, height);
+    rgb = supersampled(factor, side, width, height);
   } else {
     currentFrame();
     rgb = window_.readPixels(width, height);

@@ -77,8 +77,10 @@ class Device {
   const model::Quality& quality() const { return quality_; }
   void setQuality(const model::Quality& quality);
   // Render now and write the frame to `path` as PNG.
-  // compression < 0: the device's quality setting.
-  void snapshot(const std::string& path, int compression);
+  // compression < 0: the device's quality setting. A supersampled frame is
+  // rendered in tiles of at most `tileSide` pixels a side (0:
+  // kSnapshotTileSide; the tests force small ones).
+  void snapshot(const std::string& path, int compression, int tileSide = 0);
 
   // --- classic RGL's read-backs and exports (rgl.pixels() and friends) ----
   // A block of the frame (bottom-left origin, inside the window), rendered
@@ -126,10 +128,13 @@ class Device {
   void renderFrame();
   // Renders unless the offscreen frame already shows the current scene.
   void currentFrame();
-  std::vector<unsigned char> supersampled(int factor, int& width, int& height);
+  std::vector<unsigned char> supersampled(int factor, int tileSide, int& width, int& height);
+  // The side of a supersampled snapshot's tiles: `requested` (0: the
+  // default), at most what the GL renders.
+  int tileSide(int requested);
   // The supersampling factor snapshots can use now (1: none); warns once
   // for each reduced factor and size.
-  int supersamplingFactor();
+  int supersamplingFactor(int tileSide);
 
   // Destroyed last, after the window and its GL buffers: gives the freed
   // heap back to the system when a device closes.

@@ -88,27 +88,6 @@ std::vector<unsigned char> RenderWindow::readPixels(int& width, int& height) {
   return rgb;
 }
 
-void RenderWindow::readRows(int y, int rows, unsigned char* out) {
-  const int* size = impl_->window->GetSize();
-  const int width = size[0];
-  if (width <= 0 || y < 0 || rows <= 0 || y + rows > size[1]) {
-    throw std::invalid_argument("the rows lie outside the window");
-  }
-  const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(rows) * 3u;
-  vtkNew<vtkUnsignedCharArray> data;
-  data->SetNumberOfComponents(3);
-  data->SetArray(out, static_cast<vtkIdType>(n), 1);
-  if (impl_->window->GetPixelData(0, y, width - 1, y + rows - 1, 0, data, 0) == VTK_ERROR) {
-    throw std::runtime_error("reading the rendered pixels back failed");
-  }
-  if (data->GetPointer(0) != out) {
-    if (static_cast<std::size_t>(data->GetNumberOfValues()) < n) {
-      throw std::runtime_error("the pixel read-back returned too few values");
-    }
-    std::copy(data->GetPointer(0), data->GetPointer(0) + n, out);
-  }
-}
-
 int RenderWindow::maxFrameSize() {
   if (impl_->maxFrameSize >= 0) return impl_->maxFrameSize;
   vtkXOpenGLRenderWindow* w = impl_->window;
@@ -139,6 +118,26 @@ void checkBlock(vtkRenderWindow* w, int x, int y, int width, int height) {
 }
 
 }  // namespace
+
+void RenderWindow::readRgb(int x, int y, int width, int height, unsigned char* out) {
+  checkBlock(impl_->window, x, y, width, height);
+  const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3u;
+  // VTK reads straight into `out` (save = 1: VTK must not free it), from the
+  // back buffer it rendered into (front = 0), as readPixels().
+  vtkNew<vtkUnsignedCharArray> data;
+  data->SetNumberOfComponents(3);
+  data->SetArray(out, static_cast<vtkIdType>(n), 1);
+  if (impl_->window->GetPixelData(x, y, x + width - 1, y + height - 1, 0, data, 0) ==
+      VTK_ERROR) {
+    throw std::runtime_error("reading the rendered pixels back failed");
+  }
+  if (data->GetPointer(0) != out) {
+    if (static_cast<std::size_t>(data->GetNumberOfValues()) < n) {
+      throw std::runtime_error("the pixel read-back returned too few values");
+    }
+    std::copy(data->GetPointer(0), data->GetPointer(0) + n, out);
+  }
+}
 
 std::vector<unsigned char> RenderWindow::readRgba(int x, int y, int width, int height) {
   checkBlock(impl_->window, x, y, width, height);

@@ -29,10 +29,11 @@ class RenderWindow {
 
   // The rendered frame as tightly packed RGB rows, bottom row first.
   std::vector<unsigned char> readPixels(int& width, int& height);
-  // `rows` whole rows of the rendered frame from row `y` (bottom first) into
-  // `out` (width * rows * 3 bytes), tightly packed RGB: a band of a frame too
-  // large to hold twice.
-  void readRows(int y, int rows, unsigned char* out);
+  // A block of the rendered frame, `width` x `height` pixels from (x, y)
+  // (bottom-left origin), inside the frame, into `out` (width * height * 3
+  // bytes), tightly packed RGB rows, bottom first: one tile of a large
+  // supersampled frame, read without a copy.
+  void readRgb(int x, int y, int width, int height, unsigned char* out);
   // The largest frame side the GL can render offscreen: the least of
   // GL_MAX_RENDERBUFFER_SIZE, GL_MAX_VIEWPORT_DIMS and GL_MAX_TEXTURE_SIZE
   // (queried once; 0 if the GL would not say).

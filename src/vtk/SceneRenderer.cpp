@@ -52,6 +52,16 @@ void SceneRenderer::arrange() {
   arranged_ = wanted;
 }
 
+void SceneRenderer::showTile(int x, int y, int width, int height) {
+  for (int id : order_) subscenes_.at(id)->showTile(x, y, width, height);
+  arrange();  // a flat background image gets a renderer of its own
+}
+
+void SceneRenderer::endTiles() {
+  for (int id : order_) subscenes_.at(id)->endTile();
+  arrange();
+}
+
 std::vector<vtkRenderer*> SceneRenderer::shapeRenderers() const {
   std::vector<vtkRenderer*> out;
   for (int id : order_) out.push_back(subscenes_.at(id)->renderer());

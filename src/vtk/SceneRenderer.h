@@ -39,6 +39,13 @@ class SceneRenderer {
   void setQuality(const model::Quality& quality);
   // Sizes in pixels (points, lines, text) times `scale`: for supersampling.
   void setPixelScale(double scale);
+  // One tile of a supersampled snapshot (device/SnapshotTiles.h): after
+  // sync() for the whole large frame, every subscene draws only its part of
+  // the block [x, x + width) x [y, y + height) of that frame into a window
+  // frame of width x height, as it looks in the whole frame
+  // (SubsceneRenderer::showTile). endTiles() draws whole viewports again.
+  void showTile(int x, int y, int width, int height);
+  void endTiles();
   // The window the renderers are drawn in.
   void attach(vtkRenderWindow* window);
 

@@ -7,6 +7,15 @@
 
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCuller.h>
+#include <vtkCullerCollection.h>
+#include <vtkFloatArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper2D.h>
+#include <vtkTexturedActor2D.h>
 #include <vtkTransform.h>
 #include <vtkOpenGLFXAAPass.h>
 #include <vtkRenderStepsPass.h>
@@ -29,6 +38,7 @@
 #include "base/Messages.h"
 #include "vtk/ShapeActors.h"
 #include "vtk/Texture.h"
+#include "vtk/TileViewport.h"
 
 namespace rglvtk {
 namespace vtk {
@@ -69,6 +79,25 @@ struct SubsceneRenderer::Impl {
   bool clipPlanesBuilt = false;  // the shapes were built for a clipped scene
   std::vector<model::Plane> clipPlanes;
   vtkSmartPointer<vtkPlaneCollection> clipCollection;
+
+  // The viewport in pixels of the frame last synced, and the camera's
+  // projection change (par3d("userProjection"); null: none): the untiled
+  // frame's, which each tile crops.
+  model::PixelRect wholeRect;
+  vtkSmartPointer<vtkTransform> projectionChange;
+  // While a tile of a supersampled snapshot renders (showTile()): the crop
+  // of normalised device coordinates (x' = scale x + offset) that the
+  // cameras put before their projection, VTK's frustum cullers, taken off,
+  // and the flat background image drawn by a renderer of its own.
+  bool tiled = false;
+  TileViewport tile;
+  std::vector<vtkSmartPointer<vtkCuller>> cullers;
+  vtkSmartPointer<vtkRenderer> flatRenderer;
+  vtkSmartPointer<vtkPoints> flatQuad;
+  void showTile(int x, int y, int width, int height);
+  void endTile();
+  void showFlatBackground(int x0, int y0);
+  vtkSmartPointer<vtkTransform> cropped(vtkTransform* change) const;
 
   model::Quality quality;
   bool qualityChanged = true;
@@ -173,6 +202,19 @@ void SubsceneRenderer::Impl::updateForView() {
     const int* size = renderer->GetSize();
     spriteCamera.width = size[0];
     spriteCamera.height = size[1];
+    if (tiled) {
+      // Fixed-size sprites are as large as in the whole viewport: placed
+      // with its projection (the tile's crop undone) and its size.
+      for (int c = 0; c < 4; ++c) {
+        const double w = spriteCamera.eyeToClip.at(3, c);
+        double& x = spriteCamera.eyeToClip.at(0, c);
+        double& y = spriteCamera.eyeToClip.at(1, c);
+        x = (x - tile.offsetX * w) / tile.scaleX;
+        y = (y - tile.offsetY * w) / tile.scaleY;
+      }
+      spriteCamera.width = wholeRect.width;
+      spriteCamera.height = wholeRect.height;
+    }
     spriteCamera.zoom = zoom;
     spriteCameraMade = true;
   };
@@ -256,6 +298,14 @@ void SubsceneRenderer::Impl::updateBackgroundCamera() {
   cam->SetViewAngle(main->GetParallelProjection() ? 60.0 : main->GetViewAngle());
   cam->SetUseHorizontalViewAngle(main->GetUseHorizontalViewAngle());
   cam->SetClippingRange(0.01, 10.0);
+  if (tiled) {
+    cam->SetExplicitAspectRatio(static_cast<double>(wholeRect.width) / wholeRect.height);
+    cam->UseExplicitAspectRatioOn();
+    cam->SetUserTransform(cropped(nullptr));
+  } else {
+    cam->UseExplicitAspectRatioOff();
+    if (cam->GetUserTransform() != nullptr) cam->SetUserTransform(nullptr);
+  }
   if (sphere && sphere->needsViewUpdates()) {
     sphere->updateForView({0, 0, 0}, model::scale(look, -1.0), false, up);
   }
@@ -471,6 +521,7 @@ void SubsceneRenderer::Impl::syncViewport(const model::Scene& scene, int id, int
   const double w = std::max(width, 1), h = std::max(height, 1);
   renderer->SetViewport(r.x / w, r.y / h, (r.x + r.width) / w, (r.y + r.height) / h);
   if (sphereRenderer) sphereRenderer->SetViewport(renderer->GetViewport());
+  wholeRect = r;
   viewportWidth = r.width;
   viewportHeight = r.height;
 }
@@ -505,15 +556,16 @@ void SubsceneRenderer::Impl::syncCamera(const model::Scene& scene, int id, int w
     }
   }
   if (identity) {
+    projectionChange = nullptr;
     if (cam->GetUserTransform() != nullptr) cam->SetUserTransform(nullptr);
   } else {
-    vtkNew<vtkTransform> change;
+    projectionChange = vtkSmartPointer<vtkTransform>::New();
     vtkNew<vtkMatrix4x4> pm;
     for (int r = 0; r < 4; ++r) {
       for (int c = 0; c < 4; ++c) pm->SetElement(r, c, f.projectionChange.at(r, c));
     }
-    change->SetMatrix(pm);
-    cam->SetUserTransform(change);
+    projectionChange->SetMatrix(pm);
+    cam->SetUserTransform(projectionChange);
   }
   // The user matrix and scale move the data, not the camera: VTK applies
   // a camera's model transform to every actor it sees.
@@ -626,6 +678,7 @@ void SubsceneRenderer::sync(const model::Scene& scene, int id, int width, int he
 
 void SubsceneRenderer::renderersInOrder(std::vector<vtkRenderer*>& out) const {
   if (impl_->sphereRenderer) out.push_back(impl_->sphereRenderer);
+  if (impl_->flatRenderer) out.push_back(impl_->flatRenderer);
   out.push_back(impl_->renderer);
 }
 
@@ -634,6 +687,166 @@ vtkRenderer* SubsceneRenderer::renderer() const { return impl_->renderer; }
 void SubsceneRenderer::setPixelScale(double scale) {
   for (auto& entry : impl_->shapes) entry.second->setPixelScale(scale);
   if (impl_->bbox) impl_->bbox->setPixelScale(scale);
+}
+
+void SubsceneRenderer::showTile(int x, int y, int width, int height) {
+  impl_->showTile(x, y, width, height);
+}
+
+void SubsceneRenderer::endTile() { impl_->endTile(); }
+
+// Tiles: what VTK offers, and why it is not used.
+// * vtkRenderLargeImage renders a magnified image as tiles, but into one
+//   vtkImageData of the whole large image (the memory this is meant to
+//   save), moving one camera's window centre and narrowing its view angle
+//   by asin(sin(angle / 2) / magnification), which is not the tile's
+//   sub-frustum, and moving VTK's 2D actors by hand; rglvtk's subscenes
+//   have a camera each, and its labels and sprites are not 2D actors.
+// * vtkWindow::SetTileViewport / SetTileScale: VTK's renderers intersect
+//   their viewports with the tile (GetTiledSizeAndOrigin) and its 2D actors
+//   scale by it, but the cameras ignore it (vtkCamera's projection knows
+//   only an aspect ratio), the textured background would be stretched over
+//   the tile (vtkOpenGLRenderer::Clear), and rglvtk draws no VTK 2D actors
+//   in a snapshot.
+// * vtkCamera::SetWindowCenter shifts the frustum, but the model's framing
+//   already uses it (CameraFrame::windowCenter), the view angle would have
+//   to narrow with it, and orthographic and user projections would need
+//   their own arithmetic.
+// Instead each renderer's viewport is set to its part of the tile, and its
+// camera keeps the whole viewport's frustum (UseExplicitAspectRatio with the
+// whole viewport's aspect) with a crop of normalised device coordinates
+// before it (the user transform VTK puts leftmost): exact for perspective,
+// orthographic and user projections alike, and depth (z, w) is untouched,
+// so fog and depth tests are as in the whole frame.
+vtkSmartPointer<vtkTransform> SubsceneRenderer::Impl::cropped(vtkTransform* change) const {
+  vtkNew<vtkMatrix4x4> crop;
+  crop->SetElement(0, 0, tile.scaleX);
+  crop->SetElement(0, 3, tile.offsetX);
+  crop->SetElement(1, 1, tile.scaleY);
+  crop->SetElement(1, 3, tile.offsetY);
+  if (change != nullptr) vtkMatrix4x4::Multiply4x4(crop, change->GetMatrix(), crop);
+  auto t = vtkSmartPointer<vtkTransform>::New();
+  t->SetMatrix(crop);
+  return t;
+}
+
+void SubsceneRenderer::Impl::showTile(int x, int y, int width, int height) {
+  const model::PixelRect& r = wholeRect;
+  const int x0 = std::max(r.x, x), x1 = std::min(r.x + r.width, x + width);
+  const int y0 = std::max(r.y, y), y1 = std::min(r.y + r.height, y + height);
+  const bool visible = x1 > x0 && y1 > y0;
+  if (!tiled) {
+    // VTK's culler would test each prop against the tile's frustum and drop
+    // a shape whose anchors lie beyond the tile though its labels reach into
+    // it; what lies outside the whole frustum is clipped anyway.
+    vtkCullerCollection* all = renderer->GetCullers();
+    all->InitTraversal();
+    while (vtkCuller* c = all->GetNextItem()) cullers.emplace_back(c);
+    all->RemoveAllItems();
+  }
+  tiled = true;
+  renderer->SetDraw(visible);
+  if (sphereRenderer) sphereRenderer->SetDraw(visible);
+  if (flatRenderer) flatRenderer->SetDraw(visible);
+  if (!visible) {
+    clearTileViewport(renderer);
+    return;
+  }
+  const double w = width, h = height;
+  renderer->SetViewport((x0 - x) / w, (y0 - y) / h, (x1 - x) / w, (y1 - y) / h);
+  if (sphereRenderer) sphereRenderer->SetViewport(renderer->GetViewport());
+  const double vw = x1 - x0, vh = y1 - y0;
+  tile.x = r.x - x;
+  tile.y = r.y - y;
+  tile.width = r.width;
+  tile.height = r.height;
+  tile.scaleX = r.width / vw;
+  tile.scaleY = r.height / vh;
+  tile.offsetX = (2.0 * (r.x - x0) + r.width) / vw - 1.0;
+  tile.offsetY = (2.0 * (r.y - y0) + r.height) / vh - 1.0;
+  setTileViewport(renderer, tile);
+  // VTK's own aspect for the whole viewport (its usize / vsize).
+  vtkCamera* cam = renderer->GetActiveCamera();
+  cam->SetExplicitAspectRatio(static_cast<double>(r.width) / r.height);
+  cam->UseExplicitAspectRatioOn();
+  cam->SetUserTransform(cropped(projectionChange));
+  if (flatTexture) showFlatBackground(x0, y0);
+}
+
+// VTK draws a textured background over the renderer's viewport (its
+// Clear()), here the tile's part: the image would be squeezed into every
+// tile. A renderer of its own, drawn just before the subscene's, clears to
+// the colour and draws the image as VTK does, over the whole viewport's
+// rectangle, of which the tile shows its part; the subscene keeps that
+// colour buffer.
+void SubsceneRenderer::Impl::showFlatBackground(int x0, int y0) {
+  if (!flatRenderer) {
+    flatRenderer = vtkSmartPointer<vtkRenderer>::New();
+    const model::Color& c = background.color;
+    flatRenderer->SetBackground(c.r, c.g, c.b);
+    flatRenderer->SetBackgroundAlpha(1.0);
+    flatRenderer->AutomaticLightCreationOff();
+    flatRenderer->InteractiveOff();
+    flatQuad = vtkSmartPointer<vtkPoints>::New();
+    flatQuad->SetNumberOfPoints(4);
+    vtkNew<vtkCellArray> triangles;
+    const vtkIdType first[3] = {0, 1, 2}, second[3] = {0, 2, 3};
+    triangles->InsertNextCell(3, first);
+    triangles->InsertNextCell(3, second);
+    vtkNew<vtkFloatArray> tcoords;
+    tcoords->SetNumberOfComponents(2);
+    const float uv[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    for (const auto& t : uv) tcoords->InsertNextTypedTuple(t);
+    vtkNew<vtkPolyData> quad;
+    quad->SetPoints(flatQuad);
+    quad->SetPolys(triangles);
+    quad->GetPointData()->SetTCoords(tcoords);
+    vtkNew<vtkPolyDataMapper2D> mapper;
+    mapper->SetInputData(quad);
+    vtkNew<vtkTexturedActor2D> image;
+    image->SetMapper(mapper);
+    flatTexture->InterpolateOn();  // as VTK's Clear() sets it
+    image->SetTexture(flatTexture);
+    flatRenderer->AddActor2D(image);
+    renderer->TexturedBackgroundOff();
+    renderer->SetPreserveColorBuffer(1);
+  }
+  flatRenderer->SetViewport(renderer->GetViewport());
+  // In pixels from the viewport's lower-left corner (the tile's part).
+  const model::PixelRect& r = wholeRect;
+  const double left = r.x - x0, bottom = r.y - y0;
+  flatQuad->SetPoint(0, left, bottom, 0);
+  flatQuad->SetPoint(1, left + r.width, bottom, 0);
+  flatQuad->SetPoint(2, left + r.width, bottom + r.height, 0);
+  flatQuad->SetPoint(3, left, bottom + r.height, 0);
+  flatQuad->Modified();
+}
+
+void SubsceneRenderer::Impl::endTile() {
+  if (!tiled) return;
+  tiled = false;
+  tile = TileViewport{};
+  clearTileViewport(renderer);
+  for (auto& c : cullers) renderer->AddCuller(c);
+  cullers.clear();
+  renderer->DrawOn();
+  if (sphereRenderer) sphereRenderer->DrawOn();
+  vtkCamera* cam = renderer->GetActiveCamera();
+  cam->UseExplicitAspectRatioOff();
+  cam->SetUserTransform(projectionChange);
+  if (flatRenderer) {
+    flatRenderer = nullptr;
+    flatQuad = nullptr;
+    if (flatTexture) {
+      renderer->SetBackgroundTexture(flatTexture);
+      renderer->TexturedBackgroundOn();
+      renderer->SetPreserveColorBuffer(0);  // a flat image is the subscene's own
+    }
+  }
+  const double w = std::max(syncedWidth, 1), h = std::max(syncedHeight, 1);
+  const model::PixelRect& r = wholeRect;
+  renderer->SetViewport(r.x / w, r.y / h, (r.x + r.width) / w, (r.y + r.height) / h);
+  if (sphereRenderer) sphereRenderer->SetViewport(renderer->GetViewport());
 }
 
 std::size_t SubsceneRenderer::actorCount() const {

@@ -34,6 +34,14 @@ class SubsceneRenderer {
   void setQuality(const model::Quality& quality);
   // Sizes in pixels (points, lines, text) times `scale`: for supersampling.
   void setPixelScale(double scale);
+  // Draw only the part of the subscene inside the block [x, x + width) x
+  // [y, y + height) of the frame last synced, into a window frame of
+  // width x height pixels, as it looks in the whole frame: one tile of a
+  // supersampled snapshot (device/SnapshotTiles.h). Call after sync() for
+  // the whole frame's size; endTile() draws the whole viewport again. The
+  // renderers in order may change (renderersInOrder()).
+  void showTile(int x, int y, int width, int height);
+  void endTile();
 
   // What runs, for rgl.scene(): only what the scene calls for.
   struct Pipeline {

@@ -43,6 +43,7 @@
 #include "base/Messages.h"
 #include "vtk/DrawStateActor.h"
 #include "vtk/GlyphLayout.h"
+#include "vtk/TileViewport.h"
 
 namespace rglvtk {
 namespace vtk {
@@ -133,18 +134,22 @@ std::uint8_t toByte(double v) {
 // (vtkBillboardTextActor3D::GenerateQuad); this does the same on the GPU,
 // after VTK has computed gl_Position of the anchor. rglCorner is the
 // corner's offset in pixels; the uniforms are the renderer's size and
-// its display origin as VTK's coordinate conversion uses them.
+// its display origin as VTK's coordinate conversion uses them. While a tile
+// of a supersampled frame renders (vtk/TileViewport.h) they are those of the
+// subscene's whole viewport, and rglCrop (scale xy, offset zw) takes its
+// normalised device coordinates to the tile's, so that labels land on the
+// pixels they have in the untiled frame; (1, 1, 0, 0) otherwise.
 const char* kCornerDeclaration =
     "//VTK::Camera::Dec\n"
     "in vec2 rglCorner;\n";
 const char* kCornerCode =
     "//VTK::PositionVC::Impl\n"
     "  {\n"
+    "    vec2 rglNdc = (gl_Position.xy / gl_Position.w - rglCrop.zw) / rglCrop.xy;\n"
     "    vec2 rglScale = max(rglViewportSize - 1.0, vec2(1.0));\n"
-    "    vec2 rglAnchor = floor((gl_Position.xy / gl_Position.w + 1.0) * 0.5 * rglScale\n"
-    "                           + rglDisplayOffset);\n"
+    "    vec2 rglAnchor = floor((rglNdc + 1.0) * 0.5 * rglScale + rglDisplayOffset);\n"
     "    vec2 rglAt = (rglAnchor + rglCorner - rglDisplayOffset) / rglScale * 2.0 - 1.0;\n"
-    "    gl_Position.xy = rglAt * gl_Position.w;\n"
+    "    gl_Position.xy = (rglAt * rglCrop.xy + rglCrop.zw) * gl_Position.w;\n"
     "  }\n";
 // The atlas holds coverage in its one channel: it becomes the alpha of the
 // label's colour (VTK would take a one-channel texture for luminance).
@@ -519,6 +524,8 @@ void LabelProp::Impl::buildMeshes() {
     const float zero[2] = {0.0f, 0.0f};
     sp->GetVertexCustomUniforms()->SetUniform2f("rglViewportSize", zero);
     sp->GetVertexCustomUniforms()->SetUniform2f("rglDisplayOffset", zero);
+    const float identity[4] = {1.0f, 1.0f, 0.0f, 0.0f};
+    sp->GetVertexCustomUniforms()->SetUniform4f("rglCrop", identity);
   }
 
   for (std::size_t i = 0; i < source.count; ++i) {
@@ -667,9 +674,21 @@ int LabelProp::RenderTranslucentPolygonalGeometry(vtkViewport* viewport) {
     const int* size = renderer->GetSize();
     const int* windowSize = window->GetSize();
     const double* vp = renderer->GetViewport();
-    const float viewportSize[2] = {static_cast<float>(size[0]), static_cast<float>(size[1])};
-    const float displayOffset[2] = {static_cast<float>(vp[0] * windowSize[0] + 0.5),
-                                    static_cast<float>(vp[1] * windowSize[1] + 0.5)};
+    float viewportSize[2] = {static_cast<float>(size[0]), static_cast<float>(size[1])};
+    float displayOffset[2] = {static_cast<float>(vp[0] * windowSize[0] + 0.5),
+                              static_cast<float>(vp[1] * windowSize[1] + 0.5)};
+    float crop[4] = {1.0f, 1.0f, 0.0f, 0.0f};
+    TileViewport whole;
+    if (tileViewport(renderer, &whole)) {
+      viewportSize[0] = static_cast<float>(whole.width);
+      viewportSize[1] = static_cast<float>(whole.height);
+      displayOffset[0] = static_cast<float>(whole.x + 0.5);
+      displayOffset[1] = static_cast<float>(whole.y + 0.5);
+      crop[0] = static_cast<float>(whole.scaleX);
+      crop[1] = static_cast<float>(whole.scaleY);
+      crop[2] = static_cast<float>(whole.offsetX);
+      crop[3] = static_cast<float>(whole.offsetY);
+    }
     Impl& s = *impl_;
     s.upload(window);
     if (s.lost) {
@@ -682,6 +701,7 @@ int LabelProp::RenderTranslucentPolygonalGeometry(vtkViewport* viewport) {
       vtkUniforms* u = pg.actor->GetShaderProperty()->GetVertexCustomUniforms();
       u->SetUniform2f("rglViewportSize", viewportSize);
       u->SetUniform2f("rglDisplayOffset", displayOffset);
+      u->SetUniform4f("rglCrop", crop);
       // The passes' keys (depth peeling's among them) reach the page actors.
       pg.actor->SetPropertyKeys(GetPropertyKeys());
       drawn += pg.actor->RenderTranslucentPolygonalGeometry(viewport);
