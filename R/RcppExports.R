@@ -85,6 +85,14 @@ rglvtk_snapshot <- function(filename, compression, background, tile) {
     invisible(.Call(`_rglvtk_rglvtk_snapshot`, filename, compression, background, tile))
 }
 
+rglvtk_test_snapshot_tiles <- function(width, height, factor, side, margin) {
+    .Call(`_rglvtk_rglvtk_test_snapshot_tiles`, width, height, factor, side, margin)
+}
+
+rglvtk_test_supersampling_factor <- function(requested, width, height, side, available) {
+    .Call(`_rglvtk_rglvtk_test_supersampling_factor`, requested, width, height, side, available)
+}
+
 rglvtk_shape_add <- function(kind, x, y, z, rgb, alpha, material) {
     .Call(`_rglvtk_rglvtk_shape_add`, kind, x, y, z, rgb, alpha, material)
 }

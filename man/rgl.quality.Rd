@@ -35,13 +35,20 @@ changed in a peel (0 to 0.5; 0 is exact).}
 `ssaa` times larger, point sizes, line widths and text with them, and
 averaged down; shown windows draw without it).}
 
-\item{ssaa}{Supersampling factor, 2 to 4. A snapshot uses less when the
-large frame would exceed what the GL renders (`GL_MAX_RENDERBUFFER_SIZE`,
-`GL_MAX_VIEWPORT_DIMS`, `GL_MAX_TEXTURE_SIZE`: 16384 pixels a side under
-llvmpipe, so 3x stops at 5461 x 5461) or the memory available (about 32
-bytes a pixel of the large frame), with a warning naming `ssaa` at
-`rgl.open()`, `rgl.quality()` or the snapshot; the large frame is read
-back in bands, and the GL's buffers shrink back after the snapshot.}
+\item{ssaa}{Supersampling factor, 2 to 4. The large frame is rendered in
+tiles of at most 1024 x 1024 pixels, each averaged down into the
+picture as it is read back, so a snapshot holds one tile and the
+picture whatever the factor and the window's size (a 5461 x 5461
+window at 3x adds about 0.2 GB while the snapshot renders), and the
+GL's largest frame (`GL_MAX_RENDERBUFFER_SIZE`, `GL_MAX_VIEWPORT_DIMS`,
+`GL_MAX_TEXTURE_SIZE`) does not limit the factor. Tiles look as the
+untiled frame would: each shows its part of every subscene's whole
+view, with sizes in pixels (points, lines, text, sprites) and
+backgrounds as in the whole frame. A snapshot uses less only when the
+memory available cannot hold one tile, with a warning naming `ssaa`
+at `rgl.open()`, `rgl.quality()` or the snapshot; the GL's buffers
+shrink back after the snapshot. `rgl.scene()$pipeline$snapshot.tiles`
+is the number of tiles the last supersampled snapshot took.}
 
 \item{spheres}{`"imposter"` (exact, ray-cast per pixel) or `"mesh"`.}
 

@@ -211,6 +211,34 @@ BEGIN_RCPP
     return R_NilValue;
 END_RCPP
 }
+// rglvtk_test_snapshot_tiles
+Rcpp::List rglvtk_test_snapshot_tiles(int width, int height, int factor, int side, int margin);
+RcppExport SEXP _rglvtk_rglvtk_test_snapshot_tiles(SEXP widthSEXP, SEXP heightSEXP, SEXP factorSEXP, SEXP sideSEXP, SEXP marginSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< int >::type width(widthSEXP);
+    Rcpp::traits::input_parameter< int >::type height(heightSEXP);
+    Rcpp::traits::input_parameter< int >::type factor(factorSEXP);
+    Rcpp::traits::input_parameter< int >::type side(sideSEXP);
+    Rcpp::traits::input_parameter< int >::type margin(marginSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_test_snapshot_tiles(width, height, factor, side, margin));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_test_supersampling_factor
+Rcpp::List rglvtk_test_supersampling_factor(int requested, int width, int height, int side, double available);
+RcppExport SEXP _rglvtk_rglvtk_test_supersampling_factor(SEXP requestedSEXP, SEXP widthSEXP, SEXP heightSEXP, SEXP sideSEXP, SEXP availableSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< int >::type requested(requestedSEXP);
+    Rcpp::traits::input_parameter< int >::type width(widthSEXP);
+    Rcpp::traits::input_parameter< int >::type height(heightSEXP);
+    Rcpp::traits::input_parameter< int >::type side(sideSEXP);
+    Rcpp::traits::input_parameter< double >::type available(availableSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_test_supersampling_factor(requested, width, height, side, available));
+    return rcpp_result_gen;
+END_RCPP
+}
 // rglvtk_shape_add
 int rglvtk_shape_add(std::string kind, Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::NumericVector z, Rcpp::NumericMatrix rgb, Rcpp::NumericVector alpha, Rcpp::List material);
 RcppExport SEXP _rglvtk_rglvtk_shape_add(SEXP kindSEXP, SEXP xSEXP, SEXP ySEXP, SEXP zSEXP, SEXP rgbSEXP, SEXP alphaSEXP, SEXP materialSEXP) {
@@ -1115,6 +1143,8 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_buffer_bytes", (DL_FUNC) &_rglvtk_rglvtk_buffer_bytes, 0},
     {"_rglvtk_rglvtk_render_now", (DL_FUNC) &_rglvtk_rglvtk_render_now, 0},
     {"_rglvtk_rglvtk_snapshot", (DL_FUNC) &_rglvtk_rglvtk_snapshot, 4},
+    {"_rglvtk_rglvtk_test_snapshot_tiles", (DL_FUNC) &_rglvtk_rglvtk_test_snapshot_tiles, 5},
+    {"_rglvtk_rglvtk_test_supersampling_factor", (DL_FUNC) &_rglvtk_rglvtk_test_supersampling_factor, 5},
     {"_rglvtk_rglvtk_shape_add", (DL_FUNC) &_rglvtk_rglvtk_shape_add, 7},
     {"_rglvtk_rglvtk_spheres_add", (DL_FUNC) &_rglvtk_rglvtk_spheres_add, 7},
     {"_rglvtk_rglvtk_sprites_add", (DL_FUNC) &_rglvtk_rglvtk_sprites_add, 11},

@@ -20,6 +20,8 @@
 #include "device/MouseEvents.h"
 #include "device/Png.h"
 #include "device/PngWriter.h"
+#include "device/SnapshotTiles.h"
+#include "device/Supersampling.h"
 #include "device/TextureCache.h"
 #include "device/WholeFile.h"
 #include "device/XDisplay.h"
@@ -195,7 +197,8 @@ Rcpp::List pipelineToR(const rglvtk::device::Device::PipelineInfo& p) {
       Rcpp::Named("fifo") = p.fifo, Rcpp::Named("ordered.surface") = p.orderedSurface,
       Rcpp::Named("fxaa") = p.fxaa, Rcpp::Named("ssaa") = p.ssaa,
       Rcpp::Named("ordered.sprites") = p.orderedSprites,
-      Rcpp::Named("background.sphere") = p.backgroundSphere, Rcpp::Named("bbox") = p.bbox);
+      Rcpp::Named("background.sphere") = p.backgroundSphere, Rcpp::Named("bbox") = p.bbox,
+      Rcpp::Named("snapshot.tiles") = p.snapshotTiles);
   Rcpp::List shapes = Rcpp::List::create(
       Rcpp::Named("fogged.shapes") = n(p.foggedShapes),
       Rcpp::Named("ambient.shaders") = n(p.ambientShaders),
@@ -454,6 +457,44 @@ void rglvtk_snapshot(std::string filename, int compression, bool background, int
   rglvtk::device::PngWriter::setBackground(background);
   sayingOutOfMemory("the snapshot",
                     [&] { manager().currentDevice().snapshot(filename, compression, tile); });
+}
+
+// For tests/testthat/test-snapshot-tiles.R: the tiles of a supersampled
+// snapshot (device/SnapshotTiles.h), one row each, and the factor a window
+// gets with `available` bytes (device/Supersampling.h).
+// [[Rcpp::export(rng = false)]]
+Rcpp::List rglvtk_test_snapshot_tiles(int width, int height, int factor, int side, int margin) {
+  if (width < 1 || height < 1 || factor < 1 || side < 1 || margin < 0) {
+    throw std::invalid_argument("the sizes must be positive");
+  }
+  const rglvtk::device::SnapshotTiling t =
+      rglvtk::device::tileSnapshot(width, height, factor, side, margin);
+  const R_xlen_t n = static_cast<R_xlen_t>(t.tiles.size());
+  Rcpp::IntegerVector rx(n), ry(n), kx(n), ky(n), kw(n), kh(n);
+  for (R_xlen_t i = 0; i < n; ++i) {
+    const rglvtk::device::SnapshotTile& tile = t.tiles[static_cast<std::size_t>(i)];
+    rx[i] = tile.renderX;
+    ry[i] = tile.renderY;
+    kx[i] = tile.keepX;
+    ky[i] = tile.keepY;
+    kw[i] = tile.keepWidth;
+    kh[i] = tile.keepHeight;
+  }
+  return Rcpp::List::create(
+      Rcpp::Named("frame") = Rcpp::IntegerVector::create(t.frameWidth, t.frameHeight),
+      Rcpp::Named("tiles") = Rcpp::DataFrame::create(
+          Rcpp::Named("renderX") = rx, Rcpp::Named("renderY") = ry, Rcpp::Named("keepX") = kx,
+          Rcpp::Named("keepY") = ky, Rcpp::Named("keepWidth") = kw,
+          Rcpp::Named("keepHeight") = kh));
+}
+
+// [[Rcpp::export(rng = false)]]
+Rcpp::List rglvtk_test_supersampling_factor(int requested, int width, int height, int side,
+                                            double available) {
+  std::string why;
+  const int factor =
+      rglvtk::device::supersamplingFactor(requested, width, height, side, available, why);
+  return Rcpp::List::create(Rcpp::Named("factor") = factor, Rcpp::Named("why") = why);
 }
 
 // [[Rcpp::export(rng = false)]]

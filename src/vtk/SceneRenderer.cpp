@@ -53,11 +53,14 @@ void SceneRenderer::arrange() {
 }
 
 void SceneRenderer::showTile(int x, int y, int width, int height) {
+  ++tilesShown_;
   for (int id : order_) subscenes_.at(id)->showTile(x, y, width, height);
   arrange();  // a flat background image gets a renderer of its own
 }
 
 void SceneRenderer::endTiles() {
+  snapshotTiles_ = std::max(1, tilesShown_);
+  tilesShown_ = 0;
   for (int id : order_) subscenes_.at(id)->endTile();
   arrange();
 }
@@ -116,6 +119,7 @@ SceneRenderer::Pipeline SceneRenderer::pipeline() const {
     all.directShapes += p.directShapes;
     all.bufferBytes += p.bufferBytes;
   }
+  all.snapshotTiles = snapshotTiles_;
   return all;
 }
 

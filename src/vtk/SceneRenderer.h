@@ -66,6 +66,8 @@ class SceneRenderer {
   std::map<int, std::unique_ptr<SubsceneRenderer>> subscenes_;
   std::vector<int> order_;
   std::vector<vtkRenderer*> arranged_;
+  int tilesShown_ = 0;     // by showTile() since the last endTiles()
+  int snapshotTiles_ = 0;  // of the last supersampled snapshot (Pipeline)
 };
 
 }  // namespace vtk

@@ -66,6 +66,9 @@ class SubsceneRenderer {
     // and the GL memory of those buffers in bytes.
     std::size_t directShapes = 0;
     std::size_t bufferBytes = 0;
+    // Tiles the last supersampled snapshot was rendered in (1: untiled; 0:
+    // none yet): SceneRenderer's.
+    int snapshotTiles = 0;
   };
   Pipeline pipeline() const;
   // Number of VTK actors drawing shapes (two for faces whose sides differ).

@@ -1,5 +1,5 @@
-# Sizes and values at the edge (issue 22, items 5 and 6): supersampling the
-# GL cannot render, requests the memory cannot hold, shared textures, tick
+# Sizes and values at the edge (issue 22, items 5 and 6): supersampling past
+# the GL's largest frame, requests the memory cannot hold, shared textures, tick
 # counts, coordinates whose extent overflows. Heavy cases run in fresh
 # processes, some under an address-space limit (ulimit -v), each with a timeout.
 
@@ -20,11 +20,6 @@ run_r_limited <- function(code, limit_kb = NULL, timeout = 120) {
   list(status = status, output = paste(readLines(out, warn = FALSE), collapse = "\n"))
 }
 
-mem_available_gb <- function() {
-  m <- grep("^MemAvailable:", readLines("/proc/meminfo"), value = TRUE)
-  as.numeric(gsub("[^0-9]", "", m)) / 1024^2
-}
-
 # What the process uses, in MB: "VmRSS" now, "VmHWM" at its peak.
 status_mb_code <- c(
   "status_mb <- function(key) {",
@@ -32,35 +27,35 @@ status_mb_code <- c(
   "  as.numeric(gsub('[^0-9]', '', s)) / 1024",
   "}")
 
-test_that("supersampling beyond the GL's largest frame is reduced with a warning naming 'ssaa'", {
-  skip_if(mem_available_gb() < 7, "needs about 6 GB of memory")
-  res <- run_r_limited(c(status_mb_code,
-    "w <- NULL",
-    "withCallingHandlers(rgl.open(width = 5462, height = 5462, quality = 'best', offscreen = TRUE),",
-    "  warning = function(e) { w <<- conditionMessage(e); invokeRestart('muffleWarning') })",
-    "cat('OPEN-WARNING:', w, '\\n')",
-    "rgl.spheres(c(-1, 1), c(0, 0), c(0, 0), radius = 0.5, color = 'orange')",
-    "f <- tempfile(fileext = '.png')",
-    "rgl.snapshot(f)",
+test_that("supersampling beyond the GL's largest frame renders in tiles, without a warning", {
+  # 5462 x 3 = 16386 pixels: wider than the GL renders (16384 under
+  # llvmpipe), which used to reduce the factor; tiles of 1024 do not care.
+  # 64 rows keep the frame cheap (the 5461^2 case: test-snapshot-memory.R).
+  res <- run_r_limited(c(
+    "w <- 'none'",
+    "withCallingHandlers({",
+    "  rgl.open(width = 5462, height = 64, quality = 'best', offscreen = TRUE)",
+    "  rgl.spheres(c(-1, 1), c(0, 0), c(0, 0), radius = 0.5, color = 'orange')",
+    "  f <- tempfile(fileext = '.png')",
+    "  rgl.snapshot(f); snapshotWait()",
+    "}, warning = function(e) { w <<- conditionMessage(e); invokeRestart('muffleWarning') })",
+    "cat('WARNING:', w, '\\n')",
+    "cat('TILES:', rgl.scene()$pipeline$snapshot.tiles, '\\n')",
     "img <- png::readPNG(f)",
     "cat('SIZE:', dim(img)[1:2], '\\n')",
     "cat('ORANGE:', mean(img[, , 1] > 0.9 & img[, , 3] < 0.1), '\\n')",
-    "rm(img); invisible(gc())",
-    "cat('PEAK-MB:', status_mb('VmHWM'), '\\n')",
-    "rgl.close()",
-    "cat('CLOSED-MB:', status_mb('VmRSS'), '\\n')"), timeout = 300)
+    # Averaged 3 x 3 blocks: the spheres' edges take in-between colours.
+    "edge <- img[, , 1] > 0.2 & img[, , 1] < 0.8 & img[, , 3] < 0.1",
+    "cat('EDGE:', sum(edge), '\\n')"), timeout = 120)
   expect_equal(res$status, 0, info = res$output)
-  expect_match(res$output, "OPEN-WARNING: quality setting 'ssaa' = 3 needs a 16386 x 16386 frame")
-  expect_match(res$output, "supersampled 2x instead")
-  expect_match(res$output, "SIZE: 5462 5462")
+  expect_match(res$output, "WARNING: none")
+  expect_match(res$output, "SIZE: 64 5462")
+  tiles <- as.numeric(sub(".*TILES: ([0-9]+).*", "\\1", res$output))
+  expect_gt(tiles, 16)
   orange <- as.numeric(sub(".*ORANGE: ([0-9.e-]+).*", "\\1", res$output))
-  expect_gt(orange, 0.01)
-  # The 2x frame is 10924^2 pixels: the GL's buffers, read back in bands
-  # (4.3 GB measured); the memory goes back when the device closes.
-  peak <- as.numeric(sub(".*PEAK-MB: ([0-9.]+).*", "\\1", res$output))
-  closed <- as.numeric(sub(".*CLOSED-MB: ([0-9.]+).*", "\\1", res$output))
-  expect_lt(peak, 5500)
-  expect_lt(closed, 600)
+  expect_gt(orange, 1e-4)
+  edge <- as.numeric(sub(".*EDGE: ([0-9]+).*", "\\1", res$output))
+  expect_gt(edge, 0)
 })
 
 test_that("a request the memory cannot hold is a clear error that says how much it needs", {
