@@ -13,6 +13,7 @@
 #include <string>
 
 #include "base/FileKind.h"
+#include "base/Interrupt.h"
 #include "base/Memory.h"
 #include "base/Messages.h"
 #include "device/DeviceManager.h"
@@ -445,8 +446,19 @@ void rglvtk_render_now() {
   manager().currentDevice().renderNow();
 }
 
+namespace {
+
+// R's own check for a pending Ctrl-C, as Rcpp::checkUserInterrupt() makes
+// it: R_CheckUserInterrupt() jumps out of the top-level context R_ToplevelExec
+// sets up, never through C++ frames.
+void checkInterrupt(void*) { R_CheckUserInterrupt(); }
+bool rInterruptPending() { return R_ToplevelExec(checkInterrupt, nullptr) == FALSE; }
+
+}  // namespace
+
 // `tile`: the side of a supersampled snapshot's tiles, 0 for the default
-// (options(rglvtk.snapshot.tile), internal: R/snapshot.R).
+// (options(rglvtk.snapshot.tile), internal: R/snapshot.R). Ctrl-C between
+// tiles is R's interrupt, after the device is put back and with no file.
 // [[Rcpp::export(rng = false)]]
 void rglvtk_snapshot(std::string filename, int compression, bool background, int tile) {
   PendingEvents drain;
@@ -455,8 +467,13 @@ void rglvtk_snapshot(std::string filename, int compression, bool background, int
   }
   if (tile < 0) throw std::invalid_argument("'rglvtk.snapshot.tile' must be a count");
   rglvtk::device::PngWriter::setBackground(background);
-  sayingOutOfMemory("the snapshot",
-                    [&] { manager().currentDevice().snapshot(filename, compression, tile); });
+  rglvtk::setInterruptCheck(&rInterruptPending);
+  try {
+    sayingOutOfMemory("the snapshot",
+                      [&] { manager().currentDevice().snapshot(filename, compression, tile); });
+  } catch (const rglvtk::Interrupted&) {
+    throw Rcpp::internal::InterruptedException();
+  }
 }
 
 // For tests/testthat/test-snapshot-tiles.R: the tiles of a supersampled

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <sys/stat.h>
 
+#include "base/Interrupt.h"
 #include "base/Memory.h"
 #include "base/Messages.h"
 #include "device/AtomicFile.h"
@@ -336,6 +337,10 @@ std::vector<unsigned char> Device::supersampled(int factor, int tileSide, int& w
   renderer_.sync(scene_, width * factor, height * factor);
   std::vector<unsigned char> block;
   for (const SnapshotTile& t : tiling.tiles) {
+    // Between tiles Ctrl-C stops the snapshot (a 5461^2 window at 3x takes
+    // 289 tiles, about 40 s): Restore puts the device back as it was, and
+    // no file is written.
+    if (interruptRequested()) throw Interrupted();
     if (!tiling.single()) {
       renderer_.showTile(t.renderX, t.renderY, tiling.frameWidth, tiling.frameHeight);
     }
@@ -360,7 +365,7 @@ void Device::snapshot(const std::string& path, int compression, int tileSide) {
   std::vector<unsigned char> rgb;
   const bool ssaa =
       quality_.antialias == model::Quality::AntiAlias::Ssaa && window_.offscreen();
-  const int side = this->tileSide(tileSide);
+  const int side = ssaa ? this->tileSide(tileSide) : 0;
   const int factor = ssaa ? supersamplingFactor(side) : 1;
   if (factor > 1) {
     rgb = supersampled(factor, side, width, height);

@@ -198,3 +198,31 @@ test_that("the factor is reduced only when the memory cannot hold one tile, with
   expect_identical(reduced$factor, 3L)
   expect_match(reduced$why, "supersampled 3x instead")
 })
+
+test_that("Ctrl-C between tiles stops a supersampled snapshot, writes nothing and leaves the device working", {
+  res <- run_r(c(
+    "options(rglvtk.display = 'private')",
+    "rgl.open(2500, 2500, offscreen = TRUE, quality = 'best')",
+    "rgl.spheres(0, 0, 0, radius = 1, color = 'red')",
+    "rglvtk:::rglvtk_render_now()",
+    "f <- tempfile(fileext = '.png')",
+    # What a terminal sends for Ctrl-C, 1.5 s into the 64 tiles (about 8 s).
+    "system(sprintf('(sleep 1.5; kill -INT %d) &', Sys.getpid()))",
+    "t0 <- proc.time()[[3]]",
+    "r <- tryCatch({ rgl.snapshot(f); snapshotWait(); 'finished' },",
+    "              interrupt = function(e) 'interrupted')",
+    "cat('RESULT', r, 'SECONDS', proc.time()[[3]] - t0, 'FILE', file.exists(f), '\\n')",
+    "rgl.quality(antialias = 'ssaa', ssaa = 2)",
+    "g <- tempfile(fileext = '.png'); rgl.snapshot(g); snapshotWait()",
+    "img <- png::readPNG(g)",
+    "cat('AFTER', dim(img)[1:2], mean(img[, , 1] > 0.5 & img[, , 2] < 0.2), '\\n')"),
+    timeout = 120)
+  expect_identical(res$status, 0L, info = res$output)
+  expect_match(res$output, "RESULT interrupted", info = res$output)
+  expect_match(res$output, "FILE FALSE")
+  seconds <- as.numeric(sub(".*SECONDS ([0-9.]+).*", "\\1", res$output))
+  expect_lt(seconds, 4.5)  # 1.5 s, then at most a tile or two
+  expect_match(res$output, "AFTER 2500 2500")
+  red <- as.numeric(sub(".*AFTER 2500 2500 ([0-9.e-]+).*", "\\1", res$output))
+  expect_gt(red, 0.05)
+})
