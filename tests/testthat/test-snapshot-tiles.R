@@ -52,6 +52,9 @@ test_that("tiles match the untiled frame: labels, wide points and lines, sprites
   segments3d(c(-2.2, 2.1, -2.3, 2.2), c(-2.1, 2.2, 2.1, -2.2), c(0.3, -0.2, 0.1, 0.2),
              lwd = 4, col = "red")
   text3d(x[1:8], y[1:8] + 0.2, z[1:8], texts = paste0("label", 1:8), col = "black")
+  # 3D sprites of a fixed size in pixels (27 a unit of radius, times 3).
+  cube <- shade3d(cube3d(color = "darkgreen"))
+  sprites3d(x[20:26], y[20:26], z[20:26], shapes = cube, radius = 0.3, fixedSize = TRUE)
   bbox3d(color = c("grey40", "black"), alpha = 0.2, emission = "grey60")
   next3d()
   view3d(30, 20, fov = 0)  # orthographic
@@ -66,12 +69,13 @@ test_that("tiles match the untiled frame: labels, wide points and lines, sprites
   expect_gt(p$tiles, 30)
   expect_same_picture(p, "subscenes")
   # What the scene is made of shows in both: the background, blue points,
-  # red lines, black labels, green sprites.
+  # red lines, black labels, green sprites (both kinds).
   img <- p$tiled
   expect_gt(share_of_colour(img, c(255, 255, 224)), 0.2)
   expect_gt(share_of_colour(img, c(0, 0, 255), tol = 10), 0.002)
   expect_gt(share_of_colour(img, c(255, 0, 0), tol = 10), 0.002)
-  expect_gt(share_of_colour(img, c(0, 100, 0), tol = 10), 0.002)
+  expect_gt(share_of_colour(img, c(0, 100, 0), tol = 10), 0.003)
+  expect_gt(share_of_colour(img[, 1:150, , drop = FALSE], c(0, 100, 0), tol = 40), 0.0005)
   expect_gt(share_of_colour(img, c(0, 0, 0), tol = 30), 0.002)
 })
 
