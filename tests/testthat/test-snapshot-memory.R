@@ -61,7 +61,7 @@ test_that("a 5461 x 5461 snapshot at 3x (the 16383^2 frame that took 13 GB) stay
   skip_if(as.numeric(gsub("[^0-9]", "", mem)) / 1024^2 < 4, "needs about 3 GB of memory")
   m <- snapshot_memory(5461, timeout = 400)
   expect_identical(m$tiles, 289)
-  # Measured 208 MB: the 89 MB picture and one tile. The window's own
+  # Measured 175 to 208 MB: the 89 MB picture and one tile. The window's own
   # 5461^2 buffers (1.7 GB) exist before the snapshot and are not counted.
   expect_lt(m$growth, 3 * 5461^2 / 1e6 + 200)
   expect_lt(m$after, 40)
