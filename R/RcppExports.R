@@ -81,8 +81,16 @@ rglvtk_render_now <- function() {
     invisible(.Call(`_rglvtk_rglvtk_render_now`))
 }
 
-rglvtk_snapshot <- function(filename, compression, background) {
-    invisible(.Call(`_rglvtk_rglvtk_snapshot`, filename, compression, background))
+rglvtk_snapshot <- function(filename, compression, background, tile) {
+    invisible(.Call(`_rglvtk_rglvtk_snapshot`, filename, compression, background, tile))
+}
+
+rglvtk_test_snapshot_tiles <- function(width, height, factor, side, margin) {
+    .Call(`_rglvtk_rglvtk_test_snapshot_tiles`, width, height, factor, side, margin)
+}
+
+rglvtk_test_supersampling_factor <- function(requested, width, height, side, available) {
+    .Call(`_rglvtk_rglvtk_test_supersampling_factor`, requested, width, height, side, available)
 }
 
 rglvtk_shape_add <- function(kind, x, y, z, rgb, alpha, material) {

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "base/FileKind.h"
+#include "base/Interrupt.h"
 #include "base/Memory.h"
 #include "base/Messages.h"
 #include "device/DeviceManager.h"
@@ -20,6 +21,8 @@
 #include "device/MouseEvents.h"
 #include "device/Png.h"
 #include "device/PngWriter.h"
+#include "device/SnapshotTiles.h"
+#include "device/Supersampling.h"
 #include "device/TextureCache.h"
 #include "device/WholeFile.h"
 #include "device/XDisplay.h"
@@ -197,7 +200,8 @@ Rcpp::List pipelineToR(const rglvtk::device::Device::PipelineInfo& p) {
       Rcpp::Named("fifo") = p.fifo, Rcpp::Named("ordered.surface") = p.orderedSurface,
       Rcpp::Named("fxaa") = p.fxaa, Rcpp::Named("ssaa") = p.ssaa,
       Rcpp::Named("ordered.sprites") = p.orderedSprites,
-      Rcpp::Named("background.sphere") = p.backgroundSphere, Rcpp::Named("bbox") = p.bbox);
+      Rcpp::Named("background.sphere") = p.backgroundSphere, Rcpp::Named("bbox") = p.bbox,
+      Rcpp::Named("snapshot.tiles") = p.snapshotTiles);
   Rcpp::List shapes = Rcpp::List::create(
       Rcpp::Named("fogged.shapes") = n(p.foggedShapes),
       Rcpp::Named("ambient.shaders") = n(p.ambientShaders),
@@ -444,15 +448,72 @@ void rglvtk_render_now() {
   manager().currentDevice().renderNow();
 }
 
+namespace {
+
+// R's own check for a pending Ctrl-C, as Rcpp::checkUserInterrupt() makes
+// it: R_CheckUserInterrupt() jumps out of the top-level context R_ToplevelExec
+// sets up, never through C++ frames.
+void checkInterrupt(void*) { R_CheckUserInterrupt(); }
+bool rInterruptPending() { return R_ToplevelExec(checkInterrupt, nullptr) == FALSE; }
+
+}  // namespace
+
+// `tile`: the side of a supersampled snapshot's tiles, 0 for the default
+// (options(rglvtk.snapshot.tile), internal: R/snapshot.R). Ctrl-C between
+// tiles is R's interrupt, after the device is put back and with no file.
 // [[Rcpp::export(rng = false)]]
-void rglvtk_snapshot(std::string filename, int compression, bool background) {
+void rglvtk_snapshot(std::string filename, int compression, bool background, int tile) {
   PendingEvents drain;
   if (compression < -1 || compression > 9) {
     throw std::invalid_argument("'compression' must be an integer from 0 to 9");
   }
+  if (tile < 0) throw std::invalid_argument("'rglvtk.snapshot.tile' must be a count");
   rglvtk::device::PngWriter::setBackground(background);
-  sayingOutOfMemory("the snapshot",
-                    [&] { manager().currentDevice().snapshot(filename, compression); });
+  rglvtk::setInterruptCheck(&rInterruptPending);
+  try {
+    sayingOutOfMemory("the snapshot",
+                      [&] { manager().currentDevice().snapshot(filename, compression, tile); });
+  } catch (const rglvtk::Interrupted&) {
+    throw Rcpp::internal::InterruptedException();
+  }
+}
+
+// For tests/testthat/test-snapshot-tiles.R: the tiles of a supersampled
+// snapshot (device/SnapshotTiles.h), one row each, and the factor a window
+// gets with `available` bytes (device/Supersampling.h).
+// [[Rcpp::export(rng = false)]]
+Rcpp::List rglvtk_test_snapshot_tiles(int width, int height, int factor, int side, int margin) {
+  if (width < 1 || height < 1 || factor < 1 || side < 1 || margin < 0) {
+    throw std::invalid_argument("the sizes must be positive");
+  }
+  const rglvtk::device::SnapshotTiling t =
+      rglvtk::device::tileSnapshot(width, height, factor, side, margin);
+  const R_xlen_t n = static_cast<R_xlen_t>(t.tiles.size());
+  Rcpp::IntegerVector rx(n), ry(n), kx(n), ky(n), kw(n), kh(n);
+  for (R_xlen_t i = 0; i < n; ++i) {
+    const rglvtk::device::SnapshotTile& tile = t.tiles[static_cast<std::size_t>(i)];
+    rx[i] = tile.renderX;
+    ry[i] = tile.renderY;
+    kx[i] = tile.keepX;
+    ky[i] = tile.keepY;
+    kw[i] = tile.keepWidth;
+    kh[i] = tile.keepHeight;
+  }
+  return Rcpp::List::create(
+      Rcpp::Named("frame") = Rcpp::IntegerVector::create(t.frameWidth, t.frameHeight),
+      Rcpp::Named("tiles") = Rcpp::DataFrame::create(
+          Rcpp::Named("renderX") = rx, Rcpp::Named("renderY") = ry, Rcpp::Named("keepX") = kx,
+          Rcpp::Named("keepY") = ky, Rcpp::Named("keepWidth") = kw,
+          Rcpp::Named("keepHeight") = kh));
+}
+
+// [[Rcpp::export(rng = false)]]
+Rcpp::List rglvtk_test_supersampling_factor(int requested, int width, int height, int side,
+                                            double available) {
+  std::string why;
+  const int factor =
+      rglvtk::device::supersamplingFactor(requested, width, height, side, available, why);
+  return Rcpp::List::create(Rcpp::Named("factor") = factor, Rcpp::Named("why") = why);
 }
 
 // [[Rcpp::export(rng = false)]]

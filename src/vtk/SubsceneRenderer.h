@@ -34,6 +34,14 @@ class SubsceneRenderer {
   void setQuality(const model::Quality& quality);
   // Sizes in pixels (points, lines, text) times `scale`: for supersampling.
   void setPixelScale(double scale);
+  // Draw only the part of the subscene inside the block [x, x + width) x
+  // [y, y + height) of the frame last synced, into a window frame of
+  // width x height pixels, as it looks in the whole frame: one tile of a
+  // supersampled snapshot (device/SnapshotTiles.h). Call after sync() for
+  // the whole frame's size; endTile() draws the whole viewport again. The
+  // renderers in order may change (renderersInOrder()).
+  void showTile(int x, int y, int width, int height);
+  void endTile();
 
   // What runs, for rgl.scene(): only what the scene calls for.
   struct Pipeline {
@@ -58,6 +66,9 @@ class SubsceneRenderer {
     // and the GL memory of those buffers in bytes.
     std::size_t directShapes = 0;
     std::size_t bufferBytes = 0;
+    // Tiles the last supersampled snapshot was rendered in (1: untiled; 0:
+    // none yet): SceneRenderer's.
+    int snapshotTiles = 0;
   };
   Pipeline pipeline() const;
   // Number of VTK actors drawing shapes (two for faces whose sides differ).
