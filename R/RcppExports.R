@@ -137,8 +137,8 @@ rglvtk_margin_texts_add <- function(coord, signs, floating, at, line, level, tex
     .Call(`_rglvtk_rglvtk_margin_texts_add`, coord, signs, floating, at, line, level, text, adj, rgb, alpha, material, fontFile, fontSize)
 }
 
-rglvtk_light_add <- function(theta, phi, viewpointRelative, ambient, diffuse, specular) {
-    .Call(`_rglvtk_rglvtk_light_add`, theta, phi, viewpointRelative, ambient, diffuse, specular)
+rglvtk_light_add <- function(theta, phi, viewpointRelative, ambient, diffuse, specular, position) {
+    .Call(`_rglvtk_rglvtk_light_add`, theta, phi, viewpointRelative, ambient, diffuse, specular, position)
 }
 
 rglvtk_viewpoint_set <- function(theta, phi, fov, zoom, interactive) {
@@ -289,8 +289,8 @@ rglvtk_test_fog_factor <- function(type, z, nearPlane, farPlane) {
     .Call(`_rglvtk_rglvtk_test_fog_factor`, type, z, nearPlane, farPlane)
 }
 
-rglvtk_test_light_vertex <- function(normal, towardsViewer, base, ambient, specular, shininess, lights) {
-    .Call(`_rglvtk_rglvtk_test_light_vertex`, normal, towardsViewer, base, ambient, specular, shininess, lights)
+rglvtk_test_light_vertex <- function(normal, towardsViewer, base, ambient, specular, shininess, lights, at) {
+    .Call(`_rglvtk_rglvtk_test_light_vertex`, normal, towardsViewer, base, ambient, specular, shininess, lights, at)
 }
 
 rglvtk_read_ply <- function(bytes) {

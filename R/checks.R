@@ -221,3 +221,25 @@ check_mesh_memory <- function(vertices, bytes, what) {
   rglvtk_require_memory(as.double(vertices) * bytes, as.double(vertices), what)
   invisible(vertices)
 }
+
+# A point light's position (?light3d): NULL when x, y and z are all NULL (a
+# directional light), else the one point they give, from x alone when it
+# holds all three coordinates (a matrix, list or data frame, as
+# xyz.coords() takes it) or from three numbers.
+check_light_position <- function(x, y, z) {
+  if (is.null(x) && is.null(y) && is.null(z)) return(NULL)
+  need <- "is missing: a point light needs x, y and z (or all three in x)"
+  if (is.null(x)) stop_arg("x", need)
+  if (!(is.null(y) && is.null(z) && (is.matrix(x) || is.list(x)))) {
+    if (is.null(y)) stop_arg("y", need)
+    if (is.null(z)) stop_arg("z", need)
+  }
+  xyz <- check_xyz(x, y, z)
+  for (k in c("x", "y", "z")) {
+    v <- xyz[[k]]
+    if (length(v) == 0L) stop_arg(k, need)
+    if (length(v) != 1L) stop_arg(k, "must give one position: a light is in one place at a time")
+    if (!is.finite(v)) stop_arg(k, "must be a finite number")
+  }
+  c(xyz$x, xyz$y, xyz$z)
+}

@@ -55,6 +55,18 @@ rgl.viewpoint <- function(theta = 0, phi = 15, fov = 60, zoom = 0, interactive =
 #' light and the view direction), so a flat face has one colour, without a
 #' hot spot.
 #'
+#' Given `x`, `y` and `z` (rgl's classic API since 0.93), the light is a point
+#' light at that position instead, and `theta` and `phi` are ignored (with a
+#' warning when given): it shines from there in every direction, so a flat
+#' face is brighter where it is nearer the light and faces the light more
+#' squarely. As OpenGL's default light, it has no attenuation. The position is
+#' in data coordinates with `viewpoint.rel = FALSE` (the light stays with the
+#' data as the view turns), and in eye coordinates with `viewpoint.rel =
+#' TRUE`: the viewer at the origin looking down the negative z axis, x to the
+#' right and y up (so `(0, 0, 0)` is a lamp at the eye). Lighting is computed
+#' per pixel, as for directional lights, with the infinite viewer's
+#' highlight.
+#'
 #' @section Classic RGL:
 #' The thesis prints `viewpoint.rel = FALSE`; RGL as shipped defaults to
 #' `TRUE` (since 2004), and its C++ default light was viewpoint-relative from
@@ -69,25 +81,47 @@ rgl.viewpoint <- function(theta = 0, phi = 15, fov = 60, zoom = 0, interactive =
 #'   scene.
 #' @param ambient,diffuse,specular Single colours of the light's components,
 #'   multiplying the material's.
+#' @param x,y,z `NULL` (a directional light), or the position of a point
+#'   light: three numbers, or all three coordinates in `x` (a one-row matrix,
+#'   list or data frame, as [grDevices::xyz.coords()] takes them).
 #' @return The id of the new light, invisibly.
-#' @seealso [rgl.pop()] with `type = "lights"`
+#' @seealso [rgl.pop()] with `type = "lights"`, [light3d()]
 #' @examples
 #' rgl.open(width = 128, height = 128, offscreen = TRUE)
 #' rgl.clear("lights")
 #' rgl.light(theta = 45, phi = 30, diffuse = "orange")
+#' rgl.light(x = 0, y = 0, z = 2, viewpoint.rel = FALSE, diffuse = "grey60")
 #' rgl.ids("lights")
 #' rgl.close()
 #' @export
 rgl.light <- function(theta = 0, phi = 0, viewpoint.rel = TRUE, ambient = "#FFFFFF",
-                      diffuse = "#FFFFFF", specular = "#FFFFFF") {
-  theta <- check_number(theta, "theta")
-  phi <- clamp_with_warning(check_number(phi, "phi"), "phi", -90, 90)
+                      diffuse = "#FFFFFF", specular = "#FFFFFF", x = NULL, y = NULL, z = NULL) {
+  position <- check_light_position(x, y, z)
+  if (!is.null(position) && (!missing(theta) || !missing(phi))) {
+    warning("'theta' and 'phi' ignored when 'x' is present", call. = FALSE)
+  }
+  light_add(theta, phi, viewpoint.rel, ambient, diffuse, specular, position, ensure_device)
+}
+
+# Checks and adds a light; `position` NULL (directional, from theta and phi)
+# or a point light's x, y, z; `open` opens the device a call needs.
+light_add <- function(theta, phi, viewpoint.rel, ambient, diffuse, specular, position, open) {
+  if (is.null(position)) {
+    theta <- check_number(theta, "theta")
+    phi <- clamp_with_warning(check_number(phi, "phi"), "phi", -90, 90)
+    position <- numeric(0)
+  } else {
+    # rgl keeps no direction for a point light.
+    theta <- 0
+    phi <- 0
+  }
   viewpoint.rel <- check_flag(viewpoint.rel, "viewpoint.rel")
   ambient <- check_colors(ambient, "ambient", single = TRUE)[, 1]
   diffuse <- check_colors(diffuse, "diffuse", single = TRUE)[, 1]
   specular <- check_colors(specular, "specular", single = TRUE)[, 1]
-  ensure_device()
-  invisible(vtk_call(rglvtk_light_add, theta, phi, viewpoint.rel, ambient, diffuse, specular))
+  open()
+  invisible(vtk_call(rglvtk_light_add, theta, phi, viewpoint.rel, ambient, diffuse, specular,
+                     position))
 }
 
 #' Set the background and fog

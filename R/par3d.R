@@ -489,12 +489,25 @@ bg3d <- function(color, sphere = FALSE, back = "lines", fogtype = "none", fogSca
 #'
 #' rgl 1.x's `light3d()`: a directional light from azimuth `theta` and
 #' elevation `phi`, as [rgl.light()] adds it (the *3d default `phi` is 15
-#' degrees). A new device has one light (theta 0, phi 0, relative to the
-#' viewer), in rgl and in rglvtk.
+#' degrees), or, given `x`, `y` and `z`, a point light at that position
+#' (`theta` and `phi` are then ignored, with a warning when given). A new
+#' device has one light (theta 0, phi 0, relative to the viewer), in rgl and
+#' in rglvtk; a scene holds at most 8.
+#'
+#' A point light shines from its position in every direction, without
+#' attenuation (OpenGL's default, as in rgl). With `viewpoint.rel = FALSE` the
+#' position is in data coordinates and the light stays with the data as the
+#' view turns; with `viewpoint.rel = TRUE` (the default) it is relative to
+#' the viewer: in eye coordinates, the eye at the origin looking down the
+#' negative z axis, x to the right and y up. rglvtk lights per pixel with an
+#' infinite viewer (see [rgl.light()]); rgl 1.0.1 lights per vertex, so on
+#' coarse meshes its point-light gradients are coarser. The widget
+#' ([rglwidget()]) lights point lights too.
 #'
 #' @inheritParams rgl.light
-#' @param x,y,z rgl's position of a point light. rglvtk's lights are
-#'   directional: giving them is an error.
+#' @param x,y,z `NULL` (a directional light), or the position of a point
+#'   light: three numbers, or all three coordinates in `x` (a one-row matrix,
+#'   list or data frame, as [grDevices::xyz.coords()] takes them).
 #' @return The id of the new light, invisibly.
 #' @examples
 #' open3d(windowRect = c(0, 0, 160, 160))
@@ -502,16 +515,21 @@ bg3d <- function(color, sphere = FALSE, back = "lines", fogtype = "none", fogSca
 #' light3d(theta = -45, phi = 30, diffuse = "gold")
 #' spheres3d(0, 0, 0, radius = 1, color = "white")
 #' snapshot3d(tempfile(fileext = ".png"))
+#' # A lamp just above a floor, fixed in the scene: the floor is brightest
+#' # under it.
+#' clear3d()
+#' quads3d(c(-2, 2, 2, -2), c(-2, -2, 2, 2), 0, color = "white", specular = "black")
+#' light3d(x = 0.5, y = 0.5, z = 0.7, viewpoint.rel = FALSE)
+#' snapshot3d(tempfile(fileext = ".png"))
 #' close3d()
 #' @export
 light3d <- function(theta = 0, phi = 15, x = NULL, y = NULL, z = NULL, viewpoint.rel = TRUE,
                     ambient = "#FFFFFF", diffuse = "#FFFFFF", specular = "#FFFFFF") {
-  if (!is.null(x) || !is.null(y) || !is.null(z)) {
-    stop_arg("x", "is not supported: rglvtk's lights are directional (give theta and phi)")
+  position <- check_light_position(x, y, z)
+  if (!is.null(position) && (!missing(theta) || !missing(phi))) {
+    warning("'theta' and 'phi' ignored when 'x' is present", call. = FALSE)
   }
-  ensure_device3d()
-  rgl.light(theta = theta, phi = phi, viewpoint.rel = viewpoint.rel, ambient = ambient,
-            diffuse = diffuse, specular = specular)
+  light_add(theta, phi, viewpoint.rel, ambient, diffuse, specular, position, ensure_device3d)
 }
 
 #' Place the observer, the rgl 1.x way

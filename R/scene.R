@@ -111,7 +111,9 @@ rgl.ids <- function(type = "shapes") {
 #'   * `shapes`: a data frame with `id`, `kind`, `vertices` and `primitives`
 #'     drawn, `dropped` (primitives with non-finite coordinates), `translucent`
 #'     and `lit`;
-#'   * `lights`: a data frame with `id`, `theta`, `phi`, `viewpoint.rel`;
+#'   * `lights`: a data frame with `id`, `theta`, `phi`, `viewpoint.rel`,
+#'     `finite` (a point light, as rgl's flag is called) and `x`, `y`, `z`
+#'     (a point light's position, `NA` for a directional light);
 #'   * `bounds`: the data bounding box `c(xmin, xmax, ymin, ymax, zmin, zmax)`,
 #'     or `NULL` for a scene without shapes.
 #' @examples

@@ -10,7 +10,10 @@ rgl.light(
   viewpoint.rel = TRUE,
   ambient = "#FFFFFF",
   diffuse = "#FFFFFF",
-  specular = "#FFFFFF"
+  specular = "#FFFFFF",
+  x = NULL,
+  y = NULL,
+  z = NULL
 )
 }
 \arguments{
@@ -23,6 +26,10 @@ scene.}
 
 \item{ambient, diffuse, specular}{Single colours of the light's components,
 multiplying the material's.}
+
+\item{x, y, z}{`NULL` (a directional light), or the position of a point
+light: three numbers, or all three coordinates in `x` (a one-row matrix,
+list or data frame, as [grDevices::xyz.coords()] takes them).}
 }
 \value{
 The id of the new light, invisibly.
@@ -41,6 +48,18 @@ Lit shapes follow OpenGL's fixed-function lighting model, which RGL used:
 directional lights and an infinite viewer (Blinn's half vector between the
 light and the view direction), so a flat face has one colour, without a
 hot spot.
+
+Given `x`, `y` and `z` (rgl's classic API since 0.93), the light is a point
+light at that position instead, and `theta` and `phi` are ignored (with a
+warning when given): it shines from there in every direction, so a flat
+face is brighter where it is nearer the light and faces the light more
+squarely. As OpenGL's default light, it has no attenuation. The position is
+in data coordinates with `viewpoint.rel = FALSE` (the light stays with the
+data as the view turns), and in eye coordinates with `viewpoint.rel =
+TRUE`: the viewer at the origin looking down the negative z axis, x to the
+right and y up (so `(0, 0, 0)` is a lamp at the eye). Lighting is computed
+per pixel, as for directional lights, with the infinite viewer's
+highlight.
 }
 \section{Classic RGL}{
 
@@ -55,9 +74,10 @@ once the view turns.
 rgl.open(width = 128, height = 128, offscreen = TRUE)
 rgl.clear("lights")
 rgl.light(theta = 45, phi = 30, diffuse = "orange")
+rgl.light(x = 0, y = 0, z = 2, viewpoint.rel = FALSE, diffuse = "grey60")
 rgl.ids("lights")
 rgl.close()
 }
 \seealso{
-[rgl.pop()] with `type = "lights"`
+[rgl.pop()] with `type = "lights"`, [light3d()]
 }

@@ -435,8 +435,8 @@ BEGIN_RCPP
 END_RCPP
 }
 // rglvtk_light_add
-int rglvtk_light_add(double theta, double phi, bool viewpointRelative, Rcpp::NumericVector ambient, Rcpp::NumericVector diffuse, Rcpp::NumericVector specular);
-RcppExport SEXP _rglvtk_rglvtk_light_add(SEXP thetaSEXP, SEXP phiSEXP, SEXP viewpointRelativeSEXP, SEXP ambientSEXP, SEXP diffuseSEXP, SEXP specularSEXP) {
+int rglvtk_light_add(double theta, double phi, bool viewpointRelative, Rcpp::NumericVector ambient, Rcpp::NumericVector diffuse, Rcpp::NumericVector specular, Rcpp::NumericVector position);
+RcppExport SEXP _rglvtk_rglvtk_light_add(SEXP thetaSEXP, SEXP phiSEXP, SEXP viewpointRelativeSEXP, SEXP ambientSEXP, SEXP diffuseSEXP, SEXP specularSEXP, SEXP positionSEXP) {
 BEGIN_RCPP
     Rcpp::RObject rcpp_result_gen;
     Rcpp::traits::input_parameter< double >::type theta(thetaSEXP);
@@ -445,7 +445,8 @@ BEGIN_RCPP
     Rcpp::traits::input_parameter< Rcpp::NumericVector >::type ambient(ambientSEXP);
     Rcpp::traits::input_parameter< Rcpp::NumericVector >::type diffuse(diffuseSEXP);
     Rcpp::traits::input_parameter< Rcpp::NumericVector >::type specular(specularSEXP);
-    rcpp_result_gen = Rcpp::wrap(rglvtk_light_add(theta, phi, viewpointRelative, ambient, diffuse, specular));
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type position(positionSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_light_add(theta, phi, viewpointRelative, ambient, diffuse, specular, position));
     return rcpp_result_gen;
 END_RCPP
 }
@@ -854,8 +855,8 @@ BEGIN_RCPP
 END_RCPP
 }
 // rglvtk_test_light_vertex
-Rcpp::NumericVector rglvtk_test_light_vertex(Rcpp::NumericVector normal, Rcpp::NumericVector towardsViewer, Rcpp::NumericVector base, Rcpp::NumericVector ambient, Rcpp::NumericVector specular, double shininess, Rcpp::NumericMatrix lights);
-RcppExport SEXP _rglvtk_rglvtk_test_light_vertex(SEXP normalSEXP, SEXP towardsViewerSEXP, SEXP baseSEXP, SEXP ambientSEXP, SEXP specularSEXP, SEXP shininessSEXP, SEXP lightsSEXP) {
+Rcpp::NumericVector rglvtk_test_light_vertex(Rcpp::NumericVector normal, Rcpp::NumericVector towardsViewer, Rcpp::NumericVector base, Rcpp::NumericVector ambient, Rcpp::NumericVector specular, double shininess, Rcpp::NumericMatrix lights, Rcpp::NumericVector at);
+RcppExport SEXP _rglvtk_rglvtk_test_light_vertex(SEXP normalSEXP, SEXP towardsViewerSEXP, SEXP baseSEXP, SEXP ambientSEXP, SEXP specularSEXP, SEXP shininessSEXP, SEXP lightsSEXP, SEXP atSEXP) {
 BEGIN_RCPP
     Rcpp::RObject rcpp_result_gen;
     Rcpp::traits::input_parameter< Rcpp::NumericVector >::type normal(normalSEXP);
@@ -865,7 +866,8 @@ BEGIN_RCPP
     Rcpp::traits::input_parameter< Rcpp::NumericVector >::type specular(specularSEXP);
     Rcpp::traits::input_parameter< double >::type shininess(shininessSEXP);
     Rcpp::traits::input_parameter< Rcpp::NumericMatrix >::type lights(lightsSEXP);
-    rcpp_result_gen = Rcpp::wrap(rglvtk_test_light_vertex(normal, towardsViewer, base, ambient, specular, shininess, lights));
+    Rcpp::traits::input_parameter< Rcpp::NumericVector >::type at(atSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_test_light_vertex(normal, towardsViewer, base, ambient, specular, shininess, lights, at));
     return rcpp_result_gen;
 END_RCPP
 }
@@ -1127,7 +1129,7 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_surface_nodes_add", (DL_FUNC) &_rglvtk_rglvtk_surface_nodes_add, 9},
     {"_rglvtk_rglvtk_texts_add", (DL_FUNC) &_rglvtk_rglvtk_texts_add, 10},
     {"_rglvtk_rglvtk_margin_texts_add", (DL_FUNC) &_rglvtk_rglvtk_margin_texts_add, 13},
-    {"_rglvtk_rglvtk_light_add", (DL_FUNC) &_rglvtk_rglvtk_light_add, 6},
+    {"_rglvtk_rglvtk_light_add", (DL_FUNC) &_rglvtk_rglvtk_light_add, 7},
     {"_rglvtk_rglvtk_viewpoint_set", (DL_FUNC) &_rglvtk_rglvtk_viewpoint_set, 5},
     {"_rglvtk_rglvtk_viewpoint_modify", (DL_FUNC) &_rglvtk_rglvtk_viewpoint_modify, 2},
     {"_rglvtk_rglvtk_bg_set", (DL_FUNC) &_rglvtk_rglvtk_bg_set, 5},
@@ -1165,7 +1167,7 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_subscene_clear", (DL_FUNC) &_rglvtk_rglvtk_subscene_clear, 2},
     {"_rglvtk_rglvtk_test_drawn_geometry", (DL_FUNC) &_rglvtk_rglvtk_test_drawn_geometry, 7},
     {"_rglvtk_rglvtk_test_fog_factor", (DL_FUNC) &_rglvtk_rglvtk_test_fog_factor, 4},
-    {"_rglvtk_rglvtk_test_light_vertex", (DL_FUNC) &_rglvtk_rglvtk_test_light_vertex, 7},
+    {"_rglvtk_rglvtk_test_light_vertex", (DL_FUNC) &_rglvtk_rglvtk_test_light_vertex, 8},
     {"_rglvtk_rglvtk_read_ply", (DL_FUNC) &_rglvtk_rglvtk_read_ply, 1},
     {"_rglvtk_rglvtk_mouse_modes", (DL_FUNC) &_rglvtk_rglvtk_mouse_modes, 2},
     {"_rglvtk_rglvtk_mouse_set_mode", (DL_FUNC) &_rglvtk_rglvtk_mouse_set_mode, 3},

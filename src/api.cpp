@@ -887,13 +887,19 @@ int rglvtk_margin_texts_add(int coord, Rcpp::IntegerVector signs, bool floating,
 
 // [[Rcpp::export(rng = false)]]
 int rglvtk_light_add(double theta, double phi, bool viewpointRelative, Rcpp::NumericVector ambient,
-                     Rcpp::NumericVector diffuse, Rcpp::NumericVector specular) {
+                     Rcpp::NumericVector diffuse, Rcpp::NumericVector specular,
+                     Rcpp::NumericVector position) {
   PendingEvents drain;
   rglvtk::device::Device& device = manager().currentDevice();
   rglvtk::model::Light light;
   light.theta = theta;
   light.phi = phi;
   light.viewpointRelative = viewpointRelative;
+  // A point light's x, y, z (empty: a directional light).
+  if (position.size() == 3) {
+    light.positional = true;
+    light.position = {position[0], position[1], position[2]};
+  }
   light.ambient = toColor(ambient);
   light.diffuse = toColor(diffuse);
   light.specular = toColor(specular);
@@ -1169,13 +1175,18 @@ Rcpp::List rglvtk_scene() {
   const R_xlen_t nl = static_cast<R_xlen_t>(d.lights.size());
   Rcpp::IntegerVector lightId(nl);
   Rcpp::NumericVector lightTheta(nl), lightPhi(nl);
-  Rcpp::LogicalVector lightRelative(nl);
+  Rcpp::LogicalVector lightRelative(nl), lightFinite(nl);
+  Rcpp::NumericVector lightX(nl), lightY(nl), lightZ(nl);
   for (R_xlen_t i = 0; i < nl; ++i) {
     const auto& row = d.lights[static_cast<std::size_t>(i)];
     lightId[i] = row.id;
     lightTheta[i] = row.theta;
     lightPhi[i] = row.phi;
     lightRelative[i] = row.viewpointRelative;
+    lightFinite[i] = row.positional;
+    lightX[i] = row.positional ? row.position[0] : NA_REAL;
+    lightY[i] = row.positional ? row.position[1] : NA_REAL;
+    lightZ[i] = row.positional ? row.position[2] : NA_REAL;
   }
 
   auto vec = [](const rglvtk::model::Vec3& v) { return Rcpp::NumericVector::create(v[0], v[1], v[2]); };
@@ -1245,7 +1256,9 @@ Rcpp::List rglvtk_scene() {
           Rcpp::Named("lit") = lit),
       Rcpp::Named("lights") = Rcpp::List::create(
           Rcpp::Named("id") = lightId, Rcpp::Named("theta") = lightTheta,
-          Rcpp::Named("phi") = lightPhi, Rcpp::Named("viewpoint.rel") = lightRelative),
+          Rcpp::Named("phi") = lightPhi, Rcpp::Named("viewpoint.rel") = lightRelative,
+          Rcpp::Named("finite") = lightFinite, Rcpp::Named("x") = lightX,
+          Rcpp::Named("y") = lightY, Rcpp::Named("z") = lightZ),
       Rcpp::Named("bounds") = bounds);
 }
 
@@ -1681,13 +1694,16 @@ double rglvtk_test_fog_factor(int type, double z, double nearPlane, double farPl
                                   farPlane);
 }
 
-// One row per light: towards xyz, diffuse rgb, specular rgb (eye coordinates).
+// One row per light: towards xyz, diffuse rgb, specular rgb (eye
+// coordinates), and optionally a 10th column, 1 for a point light whose
+// position is the first three; `at` the lit point's eye position.
 // [[Rcpp::export(rng = false)]]
 Rcpp::NumericVector rglvtk_test_light_vertex(Rcpp::NumericVector normal,
                                              Rcpp::NumericVector towardsViewer,
                                              Rcpp::NumericVector base, Rcpp::NumericVector ambient,
                                              Rcpp::NumericVector specular, double shininess,
-                                             Rcpp::NumericMatrix lights) {
+                                             Rcpp::NumericMatrix lights,
+                                             Rcpp::NumericVector at) {
   namespace m = rglvtk::model;
   m::LitMaterial material;
   material.ambient = {ambient[0], ambient[1], ambient[2], 1};
@@ -1695,11 +1711,16 @@ Rcpp::NumericVector rglvtk_test_light_vertex(Rcpp::NumericVector normal,
   material.shininess = shininess;
   std::vector<m::EyeLight> eyeLights;
   for (int r = 0; r < lights.nrow(); ++r) {
-    eyeLights.push_back({{lights(r, 0), lights(r, 1), lights(r, 2)},
-                         {lights(r, 3), lights(r, 4), lights(r, 5), 1},
-                         {lights(r, 6), lights(r, 7), lights(r, 8), 1}});
+    m::EyeLight l{{lights(r, 0), lights(r, 1), lights(r, 2)},
+                  {lights(r, 3), lights(r, 4), lights(r, 5), 1},
+                  {lights(r, 6), lights(r, 7), lights(r, 8), 1}};
+    if (lights.ncol() > 9 && lights(r, 9) == 1) {
+      l.positional = true;
+      l.position = l.towards;
+    }
+    eyeLights.push_back(l);
   }
-  const m::Color c = m::lightVertex({normal[0], normal[1], normal[2]},
+  const m::Color c = m::lightPoint({at[0], at[1], at[2]}, {normal[0], normal[1], normal[2]},
                                     {towardsViewer[0], towardsViewer[1], towardsViewer[2]},
                                     {base[0], base[1], base[2], base[3]}, material, eyeLights);
   return Rcpp::NumericVector::create(c.r, c.g, c.b, c.a);

@@ -325,17 +325,25 @@ Gltf buildGltf(const GltfScene& scene) {
                                   ",\"mesh\":" + std::to_string(mesh) + "," + extras));
   }
 
-  // Lights: directional, the viewer's under the camera, the others with the data.
+  // Lights: directional or point lights (no attenuation: the range is left
+  // out), the viewer's under the camera, the others with the data.
   std::vector<std::string> lights;
   std::vector<int> cameraChildren;
   for (const model::Light& l : scene.lights) {
-    lights.push_back("{\"type\":\"directional\",\"color\":" + colorList(l.diffuse, false) +
+    const std::string where =
+        l.positional ? ",\"x\":" + num(l.position[0]) + ",\"y\":" + num(l.position[1]) +
+                           ",\"z\":" + num(l.position[2])
+                     : ",\"theta\":" + num(l.theta) + ",\"phi\":" + num(l.phi);
+    lights.push_back(std::string("{\"type\":\"") + (l.positional ? "point" : "directional") +
+                     "\",\"color\":" + colorList(l.diffuse, false) +
                      ",\"intensity\":1,\"extras\":{\"ambient\":" + colorList(l.ambient, false) +
-                     ",\"specular\":" + colorList(l.specular, false) + ",\"theta\":" +
-                     num(l.theta) + ",\"phi\":" + num(l.phi) + ",\"viewpoint\":" +
+                     ",\"specular\":" + colorList(l.specular, false) + where + ",\"viewpoint\":" +
                      (l.viewpointRelative ? "true" : "false") + "}}");
-    const int node = b.node("\"name\":\"light" + std::to_string(lights.size()) + "\",\"matrix\":" +
-                            matrixJson(facing(model::orbitDirection(l.theta, l.phi))) +
+    const std::string place =
+        l.positional ? "\"translation\":[" + num(l.position[0]) + "," + num(l.position[1]) + "," +
+                           num(l.position[2]) + "]"
+                     : "\"matrix\":" + matrixJson(facing(model::orbitDirection(l.theta, l.phi)));
+    const int node = b.node("\"name\":\"light" + std::to_string(lights.size()) + "\"," + place +
                             ",\"extensions\":{\"KHR_lights_punctual\":{\"light\":" +
                             std::to_string(lights.size() - 1) + "}}");
     (l.viewpointRelative ? cameraChildren : dataChildren).push_back(node);

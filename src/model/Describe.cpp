@@ -67,7 +67,8 @@ SceneDescription describe(const Scene& scene, int width, int height) {
                         e.object->translucent(), e.object->material().lit});
   }
   for (const auto& e : scene.lights()) {
-    d.lights.push_back({e.id, e.object->theta, e.object->phi, e.object->viewpointRelative});
+    const Light& l = *e.object;
+    d.lights.push_back({e.id, l.theta, l.phi, l.viewpointRelative, l.positional, l.position});
   }
   d.viewpointId = scene.viewpointId();
   d.viewpoint = scene.viewpoint();

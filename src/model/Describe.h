@@ -32,6 +32,8 @@ struct SceneDescription {
     double theta = 0;
     double phi = 0;
     bool viewpointRelative = false;
+    bool positional = false;  // a point light at `position`
+    Vec3 position{0, 0, 0};
   };
   struct BackgroundPart {
     int id = 0;

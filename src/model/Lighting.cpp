@@ -16,13 +16,21 @@ LitMaterial litMaterial(const Material& m, const Color& sum) {
   return out;
 }
 
-Color lightVertex(const Vec3& normal, const Vec3& towardsViewer, const Color& base,
-                  const LitMaterial& m, const std::vector<EyeLight>& lights) {
+Color lightPoint(const Vec3& at, const Vec3& normal, const Vec3& towardsViewer, const Color& base,
+                 const LitMaterial& m, const std::vector<EyeLight>& lights) {
   Color out{m.ambient.r, m.ambient.g, m.ambient.b, base.a};
   for (const EyeLight& l : lights) {
-    const double diffuse = std::max(0.0, dot(normal, l.towards));
+    Vec3 towards = l.towards;
+    if (l.positional) {
+      const Vec3 d = sub(l.position, at);
+      const double n = norm(d);
+      // A light at the point itself lights it from no direction.
+      if (!(n > 0)) continue;
+      towards = scale(d, 1.0 / n);
+    }
+    const double diffuse = std::max(0.0, dot(normal, towards));
     if (diffuse <= 0) continue;
-    const Vec3 h = add(l.towards, towardsViewer);
+    const Vec3 h = add(towards, towardsViewer);
     const double hn = norm(h);
     const double nh = hn > 0 ? std::max(0.0, dot(normal, scale(h, 1.0 / hn))) : 0.0;
     const double specular = m.shininess > 0 ? std::pow(nh, m.shininess) : 1.0;
@@ -34,6 +42,11 @@ Color lightVertex(const Vec3& normal, const Vec3& towardsViewer, const Color& ba
   out.g = std::min(1.0, out.g);
   out.b = std::min(1.0, out.b);
   return out;
+}
+
+Color lightVertex(const Vec3& normal, const Vec3& towardsViewer, const Color& base,
+                  const LitMaterial& m, const std::vector<EyeLight>& lights) {
+  return lightPoint({0, 0, 0}, normal, towardsViewer, base, m, lights);
 }
 
 }  // namespace model

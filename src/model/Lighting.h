@@ -9,15 +9,18 @@ namespace rglvtk {
 namespace model {
 
 // RGL's lighting model (SPEC 5): OpenGL's fixed-function lighting with
-// directional lights and an infinite viewer (GL_LIGHT_MODEL_LOCAL_VIEWER
-// false), two-sided. This is the one definition; the GPU runs the same
+// directional and point lights (no attenuation) and an infinite viewer
+// (GL_LIGHT_MODEL_LOCAL_VIEWER false), two-sided. This is the one definition; the GPU runs the same
 // model (vtk/ShadingCode.h), and tests compare its pixels with this.
 
-// A directional light in eye coordinates.
+// A light in eye coordinates: directional (`towards`) or, when
+// `positional`, a point light at `position`.
 struct EyeLight {
-  Vec3 towards{0, 0, 1};  // unit direction towards the light
+  Vec3 towards{0, 0, 1};  // unit direction towards a directional light
   Color diffuse{1, 1, 1, 1};
   Color specular{1, 1, 1, 1};
+  bool positional = false;
+  Vec3 position{0, 0, 0};
 };
 
 // The light-independent part of a material.
@@ -39,6 +42,11 @@ LitMaterial litMaterial(const Material& material, const Color& lightAmbientSum);
 // material's specular colours, h the unit half vector of l and the view
 // direction; each channel at most 1. Two-sided lighting lights a back face
 // with its normal reversed: pass the normal of the side that is seen.
+// A point light's direction is the unit vector from the lit point `at`
+// (eye coordinates) to it; lightVertex() lights the eye's origin, for
+// directional lights alone.
+Color lightPoint(const Vec3& at, const Vec3& normal, const Vec3& towardsViewer, const Color& base,
+                 const LitMaterial& material, const std::vector<EyeLight>& lights);
 Color lightVertex(const Vec3& normal, const Vec3& towardsViewer, const Color& base,
                   const LitMaterial& material, const std::vector<EyeLight>& lights);
 

@@ -1,23 +1,37 @@
 #include "vtk/ShadingCode.h"
 
+#include <algorithm>
+
 namespace rglvtk {
 namespace vtk {
 
-std::string specularCode(std::size_t lights, bool separate) {
+std::string specularCode(const std::vector<bool>& positional, bool separate) {
   std::string code =
       "  vec3 rglSeparateSpecular = vec3(0.0);\n"
       "  {\n"
       "    vec3 rglSpecular = vec3(0.0);\n"
       "    float rglNL;\n";
-  for (std::size_t i = 0; i < lights; ++i) {
+  const bool anyPositional =
+      std::find(positional.begin(), positional.end(), true) != positional.end();
+  if (anyPositional) code += "    vec3 rglL;\n";
+  for (std::size_t i = 0; i < positional.size(); ++i) {
     const std::string n = std::to_string(i);
-    code += "    rglNL = dot(normalVCVSOutput, -lightDirectionVC" + n + ");\n"
-            "    if (rglNL > 0.0) {\n"
-            "      float rglNH = max(0.0, dot(normalVCVSOutput,\n"
-            "                                 normalize(vec3(0.0, 0.0, 1.0) - lightDirectionVC" + n +
-            ")));\n"
-            // OpenGL takes 0^0 as 1: shininess 0 is a uniform highlight.
-            "      rglSpecular += (specularPower > 0.0 ? pow(rglNH, specularPower) : 1.0) *\n"
+    if (positional[i]) {
+      // Towards the light from this fragment; no attenuation (SPEC 5).
+      code += "    rglL = normalize(lightPositionVC" + n + " - vertexVC.xyz);\n"
+              "    rglNL = dot(normalVCVSOutput, rglL);\n"
+              "    if (rglNL > 0.0) {\n"
+              "      float rglNH = max(0.0, dot(normalVCVSOutput,\n"
+              "                                 normalize(vec3(0.0, 0.0, 1.0) + rglL)));\n";
+    } else {
+      code += "    rglNL = dot(normalVCVSOutput, -lightDirectionVC" + n + ");\n"
+              "    if (rglNL > 0.0) {\n"
+              "      float rglNH = max(0.0, dot(normalVCVSOutput,\n"
+              "                                 normalize(vec3(0.0, 0.0, 1.0) - lightDirectionVC" +
+              n + ")));\n";
+    }
+    // OpenGL takes 0^0 as 1: shininess 0 is a uniform highlight.
+    code += "      rglSpecular += (specularPower > 0.0 ? pow(rglNH, specularPower) : 1.0) *\n"
             "                     rglLightSpecular" + n + ";\n"
             "    }\n";
   }

@@ -1,6 +1,7 @@
 #pragma once
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "model/Background.h"
 
@@ -13,16 +14,20 @@ namespace vtk {
 // model/Lighting.h and model::fogFactor(); tests render them and compare
 // the pixels with the C++ values (test-lighting.R, test-environment.R).
 
-// The infinite-viewer Blinn specular term of model::lightVertex() for
-// `lights` directional lights, replacing VTK's (which reflects towards the
-// eye point and so draws a radial hot spot): a flat face has one colour.
-// Reads VTK's `diffuse` (already times the material colour), ambientColor,
-// lightDirectionVC<i>, normalVCVSOutput, specularPower and specularColor,
-// and our uniforms rglLightSpecular<i>, each light's specular colour.
+// The infinite-viewer Blinn specular term of model::lightPoint() for one
+// light per entry of `positional`, replacing VTK's (which reflects towards
+// the eye point and so draws a radial hot spot): a flat face has one colour
+// under a directional light. Reads VTK's `diffuse` (already times the
+// material colour), ambientColor, normalVCVSOutput, specularPower and
+// specularColor, and our uniforms rglLightSpecular<i>, each light's specular
+// colour; a directional light's lightDirectionVC<i>, a point light's
+// (`positional[i]`) lightPositionVC<i> and the fragment's vertexVC, which
+// VTK declares when any light of the renderer is positional (its "light
+// complexity" 3, where lightDirectionVC<i> stays what it was).
 // With `separate` (textured shapes) the highlight is left in
 // rglSeparateSpecular, added after the texture has modulated the colour, as
 // RGL did (GL_SEPARATE_SPECULAR_COLOR): a white highlight stays white.
-std::string specularCode(std::size_t lights, bool separate);
+std::string specularCode(const std::vector<bool>& positional, bool separate);
 
 // model::fogFactor() of the fragment's eye distance, from 1 / gl_FragCoord.w
 // (perspective) or from its depth between rglFogNear and rglFogFar

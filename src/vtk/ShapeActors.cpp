@@ -122,8 +122,9 @@ struct ShapeActors::Impl {
   // they change.
   bool ambientShader = false;
   model::FogType fog = model::FogType::NoFog;
-  // Lights the specular term is computed for (lit shapes only; 0: none).
-  std::size_t specularLights = 0;
+  // Lights the specular term is computed for (lit shapes only; empty:
+  // none), true for a point light.
+  std::vector<bool> specularLights;
   // Translucent lit shapes clamp their colour before it is blended, as
   // OpenGL does with any colour written to a fixed-point buffer. Depth
   // peeling blends in floating point and would let highlights brighter than
@@ -143,20 +144,21 @@ struct ShapeActors::Impl {
 
   void updateVisibleFaces(SideActor& side, const std::vector<vtkIdType>& ids);
   void updateOrder(const model::Vec3& eye, const model::Vec3& towardsEye, bool orthographic);
-  void updateShader(bool ambient, model::FogType fogType, std::size_t lights);
+  void updateShader(bool ambient, model::FogType fogType, const std::vector<bool>& lights);
 };
 
 // Appends to VTK's lighting code, where gl_FragData[0] holds the lit colour:
 // the infinite-viewer specular term, the ambient term (see setLighting) and
 // the fog of SPEC 6 (vtk/ShadingCode.h).
-void ShapeActors::Impl::updateShader(bool ambient, model::FogType fogType, std::size_t lights) {
+void ShapeActors::Impl::updateShader(bool ambient, model::FogType fogType,
+                                     const std::vector<bool>& lights) {
   if (shaderBuilt && ambient == ambientShader && fogType == fog && lights == specularLights) {
     return;
   }
   shaderBuilt = true;
   std::string code = "//VTK::Light::Impl\n";
-  const bool separate = lights > 0 && drawing.texture;
-  if (lights > 0) code += specularCode(lights, separate);
+  const bool separate = !lights.empty() && drawing.texture;
+  if (!lights.empty()) code += specularCode(lights, separate);
   if (ambient) code += "  gl_FragData[0].rgb += rglAmbient;\n";
   code += fogCode(fogType);
   if (clampColour) code += "  gl_FragData[0] = clamp(gl_FragData[0], 0.0, 1.0);\n";
@@ -164,7 +166,7 @@ void ShapeActors::Impl::updateShader(bool ambient, model::FogType fogType, std::
     vtkShaderProperty* sp = side.actor->GetShaderProperty();
     sp->ClearAllFragmentShaderReplacements();  // VTK 9.1: the shader code too
     if (opaqueTemplate) sp->SetFragmentShaderCode(opaqueFragmentTemplate().c_str());
-    if (lights > 0 || ambient || fogType != model::FogType::NoFog || clampColour) {
+    if (!lights.empty() || ambient || fogType != model::FogType::NoFog || clampColour) {
       // VTK declares custom uniforms itself (//VTK::CustomUniforms::Dec).
       sp->AddFragmentShaderReplacement("//VTK::Light::Impl", true, code, false);
     }
@@ -288,7 +290,7 @@ ShapeActors::ShapeActors(std::shared_ptr<const model::Shape> shape, ShapeDrawing
   impl_->opaqueTemplate = !d.makeMapper && !d.texture && !impl_->shape->translucent() &&
                           !opaqueFragmentTemplate().empty();
   impl_->clampColour = m.lit && impl_->shape->translucent();
-  impl_->updateShader(false, model::FogType::NoFog, 0);
+  impl_->updateShader(false, model::FogType::NoFog, {});
 }
 
 ShapeActors::~ShapeActors() = default;
@@ -520,8 +522,13 @@ void ShapeActors::setLighting(const Lighting& lighting) {
   // The default (no material ambient or emission) adds no ambient code.
   // Points and lines carry no normals: VTK's shader then has no normal for
   // the specular term to use, and keeps its own lighting.
-  const std::size_t lights = hasNormals() || imposters() ? lighting.specular.size() : 0;
-  impl_->updateShader(needed, impl_->fog, lights);
+  std::vector<bool> kinds;
+  if (hasNormals() || imposters()) {
+    kinds = lighting.positional;
+    kinds.resize(lighting.specular.size(), false);
+  }
+  const std::size_t lights = kinds.size();
+  impl_->updateShader(needed, impl_->fog, kinds);
   for (auto& side : impl_->sides) {
     vtkUniforms* u = side.actor->GetShaderProperty()->GetFragmentCustomUniforms();
     if (needed) u->SetUniform3f("rglAmbient", term);

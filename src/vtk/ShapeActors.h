@@ -105,6 +105,8 @@ class ShapeActors {
     model::Color ambientSum{0, 0, 0, 1};
     // One per VTK light, in the renderer's order.
     std::vector<model::Color> specular;
+    // Whether each of those is a point light (the shader reads its position).
+    std::vector<bool> positional;
   };
   void setLighting(const Lighting& lighting);
 

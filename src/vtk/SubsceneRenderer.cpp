@@ -88,6 +88,8 @@ struct SubsceneRenderer::Impl {
   // with the model-view matrix), so a user matrix would turn the headlight
   // with the data: they are scene lights placed anew for every render.
   std::vector<std::pair<vtkSmartPointer<vtkLight>, model::Vec3>> relativeLights;
+  // Viewpoint-relative point lights and their eye positions, likewise.
+  std::vector<std::pair<vtkSmartPointer<vtkLight>, model::Vec3>> relativePointLights;
   void placeRelativeLights();
 
   void syncShapes(const model::Subscene& scene);
@@ -220,6 +222,19 @@ void SubsceneRenderer::Impl::updateForView() {
 }
 
 void SubsceneRenderer::Impl::placeRelativeLights() {
+  if (!relativePointLights.empty()) {
+    // VTK takes a point light's position to eye coordinates by the
+    // model-view matrix: the world position is its inverse times the eye's.
+    vtkNew<vtkMatrix4x4> inverse;
+    vtkMatrix4x4::Invert(renderer->GetActiveCamera()->GetModelViewTransformMatrix(), inverse);
+    for (auto& entry : relativePointLights) {
+      const model::Vec3& e = entry.second;
+      const double eye[4] = {e[0], e[1], e[2], 1.0};
+      double w[4];
+      inverse->MultiplyPoint(eye, w);
+      entry.first->SetPosition(w[0] / w[3], w[1] / w[3], w[2] / w[3]);
+    }
+  }
   if (relativeLights.empty()) return;
   // VTK takes a scene light's direction to eye coordinates as a normal, by
   // the inverse transpose of the model-view matrix (3 x 3): the world
@@ -342,18 +357,29 @@ bool SubsceneRenderer::Impl::syncLights(const model::Subscene& scene) {
   lightIds = ids;
   renderer->RemoveAllLights();
   relativeLights.clear();
+  relativePointLights.clear();
   lighting = ShapeActors::Lighting{};
   for (const auto& e : scene.lights()) {
     const model::Light& l = *e.object;
     const model::Vec3 dir = model::orbitDirection(l.theta, l.phi);
     vtkNew<vtkLight> light;
-    light->SetPositional(false);
+    light->SetPositional(l.positional);
     // Viewpoint-relative lights: `dir` in eye coordinates (the camera at
     // (0, 0, 1) looking at 0), placed for each render (placeRelativeLights).
     light->SetLightTypeToSceneLight();
-    if (l.viewpointRelative) relativeLights.emplace_back(light.GetPointer(), dir);
-    light->SetPosition(dir[0], dir[1], dir[2]);
-    light->SetFocalPoint(0, 0, 0);
+    if (l.positional) {
+      // A point light: a cone of 180 degrees is no spot light, and OpenGL's
+      // default attenuation (constant 1) none. Scene lights are in data
+      // coordinates, which VTK takes through the camera's model transform.
+      light->SetConeAngle(180.0);
+      light->SetAttenuationValues(1.0, 0.0, 0.0);
+      light->SetPosition(l.position[0], l.position[1], l.position[2]);
+      if (l.viewpointRelative) relativePointLights.emplace_back(light.GetPointer(), l.position);
+    } else {
+      if (l.viewpointRelative) relativeLights.emplace_back(light.GetPointer(), dir);
+      light->SetPosition(dir[0], dir[1], dir[2]);
+      light->SetFocalPoint(0, 0, 0);
+    }
     light->SetIntensity(1.0);
     // VTK's shaders use one colour per light for the diffuse and specular
     // terms: the diffuse colour. The specular term is computed again with
@@ -366,6 +392,7 @@ bool SubsceneRenderer::Impl::syncLights(const model::Subscene& scene) {
     lighting.ambientSum.g += l.ambient.g;
     lighting.ambientSum.b += l.ambient.b;
     lighting.specular.push_back(l.specular);
+    lighting.positional.push_back(l.positional);
   }
   if (scene.lights().empty()) {
     // Without lights VTK stops lighting and shows lit shapes in their full

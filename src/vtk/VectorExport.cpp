@@ -104,7 +104,17 @@ class Vectorizer {
       const double* c = light->GetDiffuseColor();
       const double* sc = light->GetSpecularColor();
       const double i = light->GetIntensity();
-      lights_.push_back({towards, {c[0] * i, c[1] * i, c[2] * i, 1}, {sc[0] * i, sc[1] * i, sc[2] * i, 1}});
+      model::EyeLight eyeLight{towards, {c[0] * i, c[1] * i, c[2] * i, 1},
+                               {sc[0] * i, sc[1] * i, sc[2] * i, 1}};
+      if (light->GetPositional()) {
+        // A point light (SubsceneRenderer's are scene lights): its eye position.
+        const double w[4] = {p[0], p[1], p[2], 1.0};
+        double e[4];
+        modelView_->MultiplyPoint(w, e);
+        eyeLight.positional = true;
+        eyeLight.position = {e[0] / e[3], e[1] / e[3], e[2] / e[3]};
+      }
+      lights_.push_back(eyeLight);
     }
   }
 
@@ -164,7 +174,7 @@ class Vectorizer {
       double rgba[4];
       base(point, cell, rgba);
       const std::size_t k = static_cast<std::size_t>(point);
-      return vertex(pts.window[k], shade(look, {0, 0, 1}, rgba));
+      return vertex(pts.window[k], shade(look, pts.eye[k], {0, 0, 1}, rgba));
     };
 
     vtkIdType npts = 0;
@@ -231,7 +241,7 @@ class Vectorizer {
         double rgba[4];
         base(ids[k], cellId, rgba);
         const std::size_t at = static_cast<std::size_t>(ids[k]);
-        corner.push_back(vertex(pts.window[at], shade(look, n, rgba)));
+        corner.push_back(vertex(pts.window[at], shade(look, pts.eye[at], n, rgba)));
       }
       if (representation == VTK_POINTS) {
         for (const GL2PSvertex& v : corner) primitives_.push_back({GL2PS_POINT, {v}, size});
@@ -354,11 +364,13 @@ class Vectorizer {
     return out;
   }
 
-  // The lighting the shapes are drawn with, per vertex: the model's, seen
-  // along +z in eye coordinates (an infinite viewer).
-  std::array<double, 4> shade(const Look& look, const Vec3& normal, const double rgba[4]) const {
+  // The lighting the shapes are drawn with, per vertex (at `eye`, where
+  // point lights shine from): the model's, seen along +z in eye coordinates
+  // (an infinite viewer).
+  std::array<double, 4> shade(const Look& look, const Vec3& eye, const Vec3& normal,
+                              const double rgba[4]) const {
     if (!look.lit) return {rgba[0], rgba[1], rgba[2], rgba[3]};
-    const model::Color c = model::lightVertex(normal, {0, 0, 1},
+    const model::Color c = model::lightPoint(eye, normal, {0, 0, 1},
                                               {rgba[0], rgba[1], rgba[2], rgba[3]},
                                               look.material, lights_);
     return {c.r, c.g, c.b, c.a};

@@ -376,3 +376,36 @@ test_that("sprites export facing the camera of the window", {
   towards <- unlist(cam$matrix)[9:11]  # the camera's +z: back towards the viewer
   expect_equal(abs(sum(normal * towards)), 1, tolerance = 1e-4)
 })
+
+test_that("point lights export: glTF point lights where they are, SVG lit by them", {
+  open3d(windowRect = c(0, 0, 128, 128), offscreen = TRUE)
+  on.exit(close3d())
+  x <- seq(-1, 1, length.out = 21)
+  surface3d(x, x, matrix(0, 21, 21), color = "white", specular = "black")
+  clear3d("lights")
+  light3d(x = 0.5, y = 0.25, z = 0.4, viewpoint.rel = FALSE, diffuse = "gold")
+  light3d(x = 0, y = 0, z = 0, diffuse = "grey20")
+  light3d(theta = 20, phi = 10, diffuse = "grey10")
+  f <- tempfile(fileext = ".gltf")
+  writeGLTF(f)
+  g <- jsonlite::fromJSON(f, simplifyVector = FALSE)
+  defs <- g$extensions$KHR_lights_punctual$lights
+  expect_equal(vapply(defs, function(d) d$type, ""), c("point", "point", "directional"))
+  expect_null(defs[[1]]$range)  # no attenuation
+  expect_equal(unlist(defs[[1]]$color), as.numeric(col2rgb("gold")) / 255)
+  nodes <- Filter(function(n) !is.null(n$extensions$KHR_lights_punctual), g$nodes)
+  expect_equal(unlist(nodes[[1]]$translation), c(0.5, 0.25, 0.4))
+  expect_equal(unlist(nodes[[2]]$translation), c(0, 0, 0))
+  # The scene light under the data node, the viewer's under the camera.
+  node_index <- function(n) which(vapply(g$nodes, identical, TRUE, n)) - 1
+  camera <- Filter(function(n) !is.null(n$camera), g$nodes)[[1]]
+  expect_true(node_index(nodes[[2]]) %in% unlist(camera$children))
+  expect_false(node_index(nodes[[1]]) %in% unlist(camera$children))
+  # Vector output: the floor's triangles are shaded by distance from the lamp.
+  s <- tempfile(fileext = ".svg")
+  snapshot3d(s, fmt = "svg")
+  svg <- readLines(s, warn = FALSE)
+  fills <- regmatches(svg, gregexpr("fill=\"#[0-9a-f]{6}\"", svg))
+  rgb <- grDevices::col2rgb(substr(unlist(fills), 7, 13))
+  expect_gt(diff(range(rgb[1, ])), 80)
+})

@@ -2,13 +2,15 @@
 # infinite-viewer specular term, imposter spheres shaded like meshes.
 
 # Pixels of a sphere scene drawn with the given sphere quality.
-sphere_scene <- function(spheres, fov, centres, radius) {
+sphere_scene <- function(spheres, fov, centres, radius, point = FALSE) {
   rgl.open(width = 256, height = 256, offscreen = TRUE,
            quality = list(spheres = spheres, segments = 64, antialias = "none"))
   on.exit(rgl.close())
   rgl.spheres(centres[, 1], centres[, 2], centres[, 3], radius = radius, color = "orange",
               specular = "grey40", shininess = 20)
   rgl.light(theta = 40, phi = 30, diffuse = "grey50", specular = "white")
+  # A point light close to the spheres, fixed in the scene (light3d(x, y, z)).
+  if (point) rgl.light(x = 1.2, y = 1.5, z = 1.6, viewpoint.rel = FALSE, diffuse = "grey60")
   rgl.viewpoint(theta = 0, phi = 0, fov = fov)
   snapshot_pixels(sprintf("spheres-%s-fov%d", spheres, fov))
 }
@@ -175,6 +177,209 @@ test_that("a lit face renders as the model's lighting computes it", {
   lit <- rglvtk:::rglvtk_test_light_vertex(
     normal = c(0, 0, 1), towardsViewer = c(0, 0, 1), base = c(rgb("orange"), 1),
     ambient = rgb("grey20") * 1, specular = rgb("grey60"), shininess = 20,
-    lights = matrix(c(l, rgb("grey80"), rgb("yellow")), nrow = 1))
+    lights = matrix(c(l, rgb("grey80"), rgb("yellow")), nrow = 1), at = c(0, 0, 0))
   expect_lte(max(abs(as.numeric(img[100, 100, ]) - 255 * lit[1:3])), 1.5)
+})
+
+# ---- point lights (light3d(x, y, z), rgl.light(x, y, z)) ---------------------------
+
+rgb01 <- function(name) as.numeric(col2rgb(name)) / 255
+
+# The pixel of `img` (a snapshot of the current device) where data point p is drawn.
+pixel_at <- function(img, p, pr) {
+  w <- rgl.user2window(p[1], p[2], p[3], projection = pr)
+  img[nrow(img) - floor(w[2] * nrow(img)), floor(w[1] * ncol(img)) + 1, ]
+}
+
+# What the model's lighting (model::lightPoint) gives at data point p of a face with
+# data normal (0, 0, 1), seen through rgl.projection() `pr` (rgl's model-view matrix
+# takes data to eye coordinates), under one point light at eye position `light`.
+model_at <- function(p, pr, light, base, specular, shininess, diffuse, light_specular) {
+  eye <- (pr$model %*% c(p, 1))[1:3]
+  n <- pr$model[1:3, 1:3] %*% c(0, 0, 1)
+  n <- as.numeric(n / sqrt(sum(n^2)))
+  stopifnot(n[3] > 0)  # the front is seen
+  255 * rglvtk:::rglvtk_test_light_vertex(
+    normal = n, towardsViewer = c(0, 0, 1), base = c(base, 1), ambient = c(0, 0, 0),
+    specular = specular, shininess = shininess,
+    lights = matrix(c(light, diffuse, light_specular, 1), nrow = 1), at = eye)[1:3]
+}
+
+# A 4 x 4 quad in the plane z = 0, one face (two triangles): any gradient is per pixel.
+point_light_quad <- function() {
+  rgl.quads(c(-2, 2, 2, -2), c(-2, -2, 2, 2), c(0, 0, 0, 0), color = "orange",
+            specular = "grey40", shininess = 10)
+}
+
+# The data point of the quad (z = 0) drawn at the centre of the pixel nearest to p:
+# where the ray through that pixel meets the plane.
+pixel_centre_on_quad <- function(img, p, pr) {
+  w <- rgl.user2window(p[1], p[2], p[3], projection = pr)
+  col <- floor(w[1] * ncol(img)) + 1
+  row <- nrow(img) - floor(w[2] * nrow(img))
+  x <- (col - 0.5) / ncol(img)
+  y <- (nrow(img) - row + 0.5) / nrow(img)
+  ray <- rgl.window2user(c(x, x), c(y, y), c(0, 1), projection = pr)
+  t <- ray[1, 3] / (ray[1, 3] - ray[2, 3])
+  list(point = ray[1, ] + t * (ray[2, ] - ray[1, ]), pixel = img[row, col, ])
+}
+
+# The largest difference, over a grid of pixels of the quad, between the picture and
+# the model for a light at eye position `light` (a function of the projection).
+point_light_error <- function(img, light) {
+  pr <- rgl.projection()
+  grid <- as.matrix(expand.grid(x = seq(-1.5, 1.5, by = 0.5), y = seq(-1.5, 1.5, by = 0.5)))
+  errors <- apply(grid, 1, function(q) {
+    at <- pixel_centre_on_quad(img, c(q, 0), pr)
+    want <- model_at(at$point, pr, light(pr), rgb01("orange"), rgb01("grey40"), 10,
+                     rgb01("grey90"), rgb01("white"))
+    max(abs(as.numeric(at$pixel) - want))
+  })
+  max(errors)
+}
+
+test_that("the model lights a point from a point light's direction, unattenuated", {
+  light <- function(at, pos) {
+    rglvtk:::rglvtk_test_light_vertex(
+      normal = c(0, 0, 1), towardsViewer = c(0, 0, 1), base = c(1, 1, 1, 1),
+      ambient = c(0, 0, 0), specular = c(0, 0, 0), shininess = 50,
+      lights = matrix(c(pos, 1, 1, 1, 0, 0, 0, 1), nrow = 1), at = at)[1]
+  }
+  expect_equal(light(c(0, 0, 0), c(0, 0, 5)), 1)
+  expect_equal(light(c(0, 0, 0), c(0, 0, 500)), 1)  # no attenuation
+  expect_equal(light(c(3, 0, 0), c(0, 0, 3)), cos(pi / 4))
+  expect_equal(light(c(0, 0, 0), c(0, 0, -1)), 0)  # behind the face
+})
+
+test_that("a nearby point light draws a gradient on a flat face, as the model does", {
+  local_device(200, 200)
+  point_light_quad()
+  rgl.clear("lights")
+  rgl.light(x = 0.5, y = 0.3, z = 0.6, viewpoint.rel = FALSE, diffuse = "grey90")
+  rgl.viewpoint(theta = 0, phi = 0, fov = 60)
+  img <- snapshot_pixels("point-light-quad")
+  pr <- rgl.projection()
+  fixed <- function(pr) (pr$model %*% c(0.5, 0.3, 0.6, 1))[1:3]
+  expect_lte(point_light_error(img, fixed), 3)
+  # Under the lamp against a corner: a gradient of most of the range.
+  under <- pixel_at(img, c(0.5, 0.3, 0), pr)
+  far <- pixel_at(img, c(-1.5, -1.5, 0), pr)
+  expect_gt(under[2] - far[2], 80)
+  # The same face under a directional light has one colour.
+  rgl.clear("lights")
+  rgl.light(theta = 10, phi = 20, diffuse = "grey90")
+  img <- snapshot_pixels("directional-quad")
+  face <- img[50:150, 50:150, ]
+  for (ch in 1:3) expect_lte(diff(range(face[, , ch])), 1)
+})
+
+test_that("viewpoint.rel: a point light moves with the viewer, or stays with the data", {
+  start <- list(theta = 0, phi = 0, fov = 60)
+  turned <- list(theta = 35, phi = 25, fov = 60)
+  pictures <- list()
+  for (rel in c(TRUE, FALSE)) {
+    local_device(200, 200)
+    point_light_quad()
+    rgl.clear("lights")
+    do.call(rgl.viewpoint, start)
+    pr0 <- rgl.projection()
+    # The same place in the first view: (0.5, 0.3, 0.6) in data coordinates.
+    at0 <- (pr0$model %*% c(0.5, 0.3, 0.6, 1))[1:3]
+    if (rel) {
+      rgl.light(x = at0[1], y = at0[2], z = at0[3], diffuse = "grey90")
+      light <- function(pr) at0
+    } else {
+      rgl.light(x = 0.5, y = 0.3, z = 0.6, viewpoint.rel = FALSE, diffuse = "grey90")
+      light <- function(pr) (pr$model %*% c(0.5, 0.3, 0.6, 1))[1:3]
+    }
+    before <- snapshot_pixels(sprintf("point-rel-%s-before", rel))
+    expect_lte(point_light_error(before, light), 3)
+    do.call(rgl.viewpoint, turned)
+    after <- snapshot_pixels(sprintf("point-rel-%s-after", rel))
+    expect_lte(point_light_error(after, light), 3)
+    pictures[[as.character(rel)]] <- list(before = before, after = after)
+    rgl.close()
+  }
+  # Alike in the first view, apart once the view has turned.
+  expect_lte(max(abs(pictures[["TRUE"]]$before - pictures[["FALSE"]]$before)), 2)
+  expect_gt(max(abs(pictures[["TRUE"]]$after - pictures[["FALSE"]]$after)), 40)
+})
+
+test_that("a point light at the eye lights the face most where it is nearest", {
+  local_device(200, 200)
+  point_light_quad()
+  rgl.clear("lights")
+  light3d(x = 0, y = 0, z = 0, diffuse = "grey90")
+  rgl.viewpoint(theta = 0, phi = 0, fov = 60)
+  img <- snapshot_pixels("point-at-eye")
+  expect_lte(point_light_error(img, function(pr) c(0, 0, 0)), 3)
+  # Straight ahead of the eye: the face's middle, brighter than its edge.
+  expect_gt(img[100, 100, 2] - img[100, 20, 2], 5)
+})
+
+test_that("a point light among directional ones leaves their light as it was", {
+  draw <- function(point) {
+    local_device(128, 128)
+    rgl.quads(c(-1, 1, 1, -1), c(-1, -1, 1, 1), c(0, 0, 0, 0), color = "orange")
+    rgl.spheres(0.5, 0.5, 0.5, radius = 0.4, color = "skyblue")
+    rgl.clear("lights")
+    rgl.light(theta = 30, phi = 20, diffuse = "grey70", specular = "yellow")
+    # VTK lights every shape of a renderer with a point light in its positional
+    # shader code; a black one adds nothing.
+    if (point) rgl.light(x = 0, y = 0, z = 1, diffuse = "black", specular = "black")
+    rgl.light(theta = -40, phi = 10, viewpoint.rel = FALSE, diffuse = "grey40")
+    rgl.viewpoint(theta = 20, phi = 30)
+    img <- snapshot_pixels(sprintf("mixed-%s", point))
+    rgl.close()
+    img
+  }
+  expect_lte(max(abs(draw(TRUE) - draw(FALSE))), 1)
+})
+
+test_that("imposter spheres take point lights as meshes do", {
+  centres <- rbind(c(-1.2, -1, 0), c(1, 1, 0.3))
+  imposter <- sphere_scene("imposter", 60, centres, 0.8, point = TRUE)
+  mesh <- sphere_scene("mesh", 60, centres, 0.8, point = TRUE)
+  directional <- sphere_scene("imposter", 60, centres, 0.8)
+  inside <- erode1(rowSums(imposter, dims = 2) > 0 & rowSums(mesh, dims = 2) > 0)
+  expect_gt(sum(inside), 1000)
+  for (ch in 1:3) {
+    expect_lte(mean(abs(imposter[, , ch][inside] - mesh[, , ch][inside])), 2)
+  }
+  # The point light shows: brighter than the directional lights alone (in green: red
+  # saturates).
+  expect_gt(mean(imposter[, , 2][inside] - directional[, , 2][inside]), 8)
+})
+
+test_that("light3d() and rgl.light() check a point light's x, y, z before adding it", {
+  local_device(64, 64)
+  n <- nrow(rgl.scene()$lights)
+  expect_error(light3d(x = 1), "'y' is missing")
+  expect_error(light3d(x = 1, y = 2), "'z' is missing")
+  expect_error(light3d(y = 1, z = 2), "'x' is missing")
+  expect_error(rgl.light(x = 1, z = 2), "'y' is missing")
+  expect_error(light3d(x = NA, y = 1, z = 1), "'x'")
+  expect_error(light3d(x = 1, y = Inf, z = 1), "'y' must be a finite number")
+  expect_error(light3d(x = "a", y = 1, z = 1), "'x' must be numeric")
+  expect_error(light3d(x = 1:2, y = 1:2, z = 1:2), "one position")
+  expect_error(light3d(x = list(x = 1, y = 2)), "'x' is a list")
+  expect_error(light3d(x = 0, y = 0, z = 0, viewpoint.rel = NA), "'viewpoint.rel'")
+  expect_error(light3d(x = 0, y = 0, z = 0, diffuse = "nocolour"), "'diffuse'")
+  expect_equal(nrow(rgl.scene()$lights), n)
+  # All three in x (a matrix, as ?light3d's example gives it), or three numbers.
+  light3d(x = matrix(c(1, 2, 3), ncol = 3), viewpoint.rel = FALSE)
+  rgl.light(x = 4, y = 5, z = 6)
+  expect_warning(light3d(theta = 10, x = 0, y = 0, z = 1), "'theta' and 'phi' ignored")
+  lights <- rgl.scene()$lights
+  expect_equal(nrow(lights), n + 3)
+  expect_equal(lights$finite, c(rep(FALSE, n), TRUE, TRUE, TRUE))
+  expect_equal(lights$x, c(rep(NA, n), 1, 4, 0))
+  expect_equal(lights$y, c(rep(NA, n), 2, 5, 0))
+  expect_equal(lights$z, c(rep(NA, n), 3, 6, 1))
+  expect_equal(lights$viewpoint.rel, c(rep(TRUE, n), FALSE, TRUE, TRUE))
+  expect_equal(rgl.ids("lights")$id, lights$id)
+  # At most 8 lights, point lights too; the 9th leaves the scene as it was.
+  for (i in seq_len(8 - nrow(lights))) light3d(x = i, y = 0, z = 0)
+  expect_error(light3d(x = 9, y = 0, z = 0))
+  expect_equal(nrow(rgl.scene()$lights), 8)
 })
