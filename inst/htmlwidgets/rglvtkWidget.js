@@ -181,6 +181,15 @@
 
     function lightNode(node) {
       var def = lightDefs[node.extensions.KHR_lights_punctual.light];
+      if (def.type === "point") {
+        // light3d(x, y, z): no attenuation (decay 0, unlimited range), at
+        // the node's translation in its parent's (data or eye) coordinates.
+        var point = new THREE.PointLight(color3(def.color), def.intensity || 1, 0, 0);
+        var t = node.translation || [0, 0, 0];
+        point.position.set(t[0], t[1], t[2]);
+        point.target = new THREE.Object3D();  // callers add a light's target
+        return point;
+      }
       var light = new THREE.DirectionalLight(color3(def.color), def.intensity || 1);
       // A glTF light shines along its node's -Z: put the light on +Z.
       var m = matrixOf(node), dir = new THREE.Vector3(m.elements[8], m.elements[9], m.elements[10]);

@@ -429,3 +429,31 @@ test_that("in Chromium bbox3d() has its faces, ticks and labels where the device
   expect_lt(max(abs(range(za[, 1]) - range(zb[, 1]))), 3)
   expect_lt(max(abs(range(za[, 2]) - range(zb[, 2]))), 4)
 })
+
+test_that("in Chromium point lights light the scene as on the device", {
+  chromium()
+  open3d(windowRect = c(0, 0, 400, 400), offscreen = TRUE)
+  on.exit(close3d())
+  x <- seq(-1, 1, length.out = 41)
+  surface3d(x, x, matrix(0, 41, 41), color = "white", specular = "black")
+  clear3d("lights")
+  light3d(x = 0.5, y = 0.4, z = 0.3, viewpoint.rel = FALSE, diffuse = "gold")
+  light3d(x = -2, y = 0, z = 0, diffuse = "grey30")  # from the viewer's left
+  view3d(theta = 0, phi = -40)
+  a <- device_picture()
+  b <- browser_shot(save_widget(rglvtkWidget()))
+  fa <- foreground(a)
+  fb <- foreground(b)
+  expect_gt(sum(fa & fb) / sum(fa | fb), 0.9)
+  both <- fa & fb
+  # The gradient: as bright under the lamp, as dark away from it.
+  expect_gt(diff(range(b[, , 1][both])), 0.5)
+  expect_lt(mean(abs(a[, , 1][both] - b[, , 1][both])), 0.02)
+  expect_lt(mean(abs(a[, , 3][both] - b[, , 3][both])), 0.02)
+  # The brightest spot in the same place (within 4 pixels).
+  spot <- function(img) {
+    w <- which(both & img[, , 2] >= quantile(img[, , 2][both], 0.99), arr.ind = TRUE)
+    colMeans(w)
+  }
+  expect_lt(max(abs(spot(a) - spot(b))), 4)
+})
