@@ -292,7 +292,8 @@ spin3d <- function(axis = c(0, 0, 1), rpm = 5, dev = cur3d(), subscene = par3d_l
 #' FALSE`).
 #'
 #' @param f A function of time (and `...`) returning a list for `par3d()`,
-#'   as [spin3d()] and [par3dinterp()] make. It may also change the scene.
+#'   as [spin3d()] and [par3dinterp()] make, or `NULL` (nothing to set, as in
+#'   rgl). It may also change the scene.
 #' @param duration Seconds to play.
 #' @param dev The device to play on; selected before each frame when given.
 #' @param ... Passed to `f`.
@@ -527,8 +528,10 @@ ffmpeg_args <- function(fps, frames, first, output, type) {
 }
 
 # Applies what an animation function returned: par3d() values for each of
-# its subscenes, on its device.
+# its subscenes, on its device. NULL changes nothing, as in rgl (?light3d's
+# example animates its scene itself and returns NULL).
 apply_frame <- function(values) {
+  if (is.null(values)) return(invisible())
   if (!is.list(values)) stop("the animation function must return a list of par3d() values", call. = FALSE)
   dev <- values$dev
   subscenes <- values$subscene

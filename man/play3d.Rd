@@ -27,7 +27,8 @@ movie3d(
 }
 \arguments{
 \item{f}{A function of time (and `...`) returning a list for `par3d()`,
-as [spin3d()] and [par3dinterp()] make. It may also change the scene.}
+as [spin3d()] and [par3dinterp()] make, or `NULL` (nothing to set, as in
+rgl). It may also change the scene.}
 
 \item{duration}{Seconds to play.}
 

@@ -124,6 +124,14 @@ test_that("play3d on an offscreen device calls f with rising times and sets par3
   expect_error(play3d("f"), "'f' must be a function")
   expect_error(play3d(f, duration = -1), "'duration' must be a number >= 0")
   expect_error(play3d(function(t) 1, duration = 1), "must return a list of par3d\\(\\) values")
+  # NULL sets nothing (?light3d's example changes the scene itself and returns NULL).
+  frames <- 0
+  expect_silent(play3d(function(t) {
+    frames <<- frames + 1
+    NULL
+  }, duration = 0.2))
+  expect_gt(frames, 0)
+  expect_equal(par3d("userMatrix"), last$userMatrix, tolerance = 1e-12)
 })
 
 test_that("play3d applies each subscene of f's result, and stops on an interrupt", {

@@ -383,3 +383,40 @@ test_that("light3d() and rgl.light() check a point light's x, y, z before adding
   expect_error(light3d(x = 9, y = 0, z = 0))
   expect_equal(nrow(rgl.scene()$lights), 8)
 })
+
+test_that("?light3d's example runs: a point light moving through the scene with play3d()", {
+  open3d(windowRect = c(0, 0, 128, 128), offscreen = TRUE)
+  on.exit(close3d())
+  # rgl 1.0.1's example as its help page has it, for half a second.
+  z <- 2 * volcano
+  x <- 10 * (1:nrow(z))
+  y <- 10 * (1:ncol(z))
+  zlim <- range(z)
+  colorlut <- terrain.colors(zlim[2] - zlim[1] + 1)
+  col <- colorlut[z - zlim[1] + 1]
+  bg3d("gray50")
+  surface3d(x, y, z, color = col, back = "lines")
+  r <- max(y) - mean(y)
+  lightid <- spheres3d(1, 1, 1, alpha = 0)
+  frame <- function(time) {
+    a <- pi * (time - 1)
+    save <- par3d(skipRedraw = TRUE)
+    clear3d(type = "lights")
+    pop3d(id = lightid)
+    xyz <- matrix(c(r * sin(a) + mean(x), r * cos(a) + mean(y), max(z)), ncol = 3)
+    light3d(x = xyz, diffuse = "gray75", specular = "gray75", viewpoint.rel = FALSE)
+    light3d(diffuse = "gray10", specular = "gray25")
+    lightid <<- spheres3d(xyz, emission = "white", radius = 4)
+    par3d(save)
+    Sys.sleep(0.02)
+    NULL
+  }
+  play3d(frame, duration = 0.5)
+  lights <- rgl.scene()$lights
+  expect_equal(lights$finite, c(TRUE, FALSE))
+  expect_false(lights$viewpoint.rel[1])
+  # On the circle of radius r about the middle of the data, at the top of the relief.
+  expect_equal(sqrt((lights$x[1] - mean(x))^2 + (lights$y[1] - mean(y))^2), r)
+  expect_equal(lights$z[1], max(z))
+  expect_equal(nrow(ids3d()), 2)  # the surface and the lamp
+})
