@@ -32,7 +32,8 @@ example_topics <- c(
   "subdivision3d", "matrices", "extrude3d", "turn3d", "readSTL", "writeOBJ", "writePLY",
   "spin3d", "par3dinterp", "select3d", "selectpoints3d", "callbacks")
 # Left out: light.Rd, whose example animates with play3d() for 2 s of wall-clock time, so
-# its last frame (the picture) depends on the timing.
+# its last frame (the picture) depends on the timing. test-lighting.R runs that example;
+# tests/testthat/threed/light3d-volcano.R draws one of its frames for a picture test.
 
 extract_examples <- function() {
   db <- tools::Rd_db("rgl")
