@@ -260,7 +260,7 @@ test_that("a nearby point light draws a gradient on a flat face, as the model do
   img <- snapshot_pixels("point-light-quad")
   pr <- rgl.projection()
   fixed <- function(pr) (pr$model %*% c(0.5, 0.3, 0.6, 1))[1:3]
-  expect_lte(point_light_error(img, fixed), 3)
+  expect_lte(point_light_error(img, fixed), 1.5)
   # Under the lamp against a corner: a gradient of most of the range.
   under <- pixel_at(img, c(0.5, 0.3, 0), pr)
   far <- pixel_at(img, c(-1.5, -1.5, 0), pr)
@@ -293,10 +293,10 @@ test_that("viewpoint.rel: a point light moves with the viewer, or stays with the
       light <- function(pr) (pr$model %*% c(0.5, 0.3, 0.6, 1))[1:3]
     }
     before <- snapshot_pixels(sprintf("point-rel-%s-before", rel))
-    expect_lte(point_light_error(before, light), 3)
+    expect_lte(point_light_error(before, light), 1.5)
     do.call(rgl.viewpoint, turned)
     after <- snapshot_pixels(sprintf("point-rel-%s-after", rel))
-    expect_lte(point_light_error(after, light), 3)
+    expect_lte(point_light_error(after, light), 1.5)
     pictures[[as.character(rel)]] <- list(before = before, after = after)
     rgl.close()
   }
@@ -312,7 +312,7 @@ test_that("a point light at the eye lights the face most where it is nearest", {
   light3d(x = 0, y = 0, z = 0, diffuse = "grey90")
   rgl.viewpoint(theta = 0, phi = 0, fov = 60)
   img <- snapshot_pixels("point-at-eye")
-  expect_lte(point_light_error(img, function(pr) c(0, 0, 0)), 3)
+  expect_lte(point_light_error(img, function(pr) c(0, 0, 0)), 1.5)
   # Straight ahead of the eye: the face's middle, brighter than its edge.
   expect_gt(img[100, 100, 2] - img[100, 20, 2], 5)
 })
