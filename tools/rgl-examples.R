@@ -34,7 +34,8 @@ example_topics <- c(
   # Reading objects back: rgl.attrib() and friends; rgl 1.0.1 functions added later.
   "attributes", "rgl.attrib.info", "facing3d")
 # Left out: light.Rd, whose example animates with play3d() for 2 s of wall-clock time, so
-# its last frame (the picture) depends on the timing.
+# its last frame (the picture) depends on the timing. test-lighting.R runs that example;
+# tests/testthat/threed/light3d-volcano.R draws one of its frames for a picture test.
 
 extract_examples <- function() {
   db <- tools::Rd_db("rgl")
