@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <thread>
@@ -19,6 +20,9 @@ namespace device {
 bool reap(int pid, double seconds, int* exitStatus) {
   const auto deadline = std::chrono::steady_clock::now() +
                         std::chrono::duration<double>(seconds);
+  // Short sleeps first: a child just killed, or one about to exit, is
+  // usually gone within a millisecond.
+  int sleepMicros = 100;
   do {
     int status = 0;
     const pid_t r = waitpid(pid, &status, WNOHANG);
@@ -27,7 +31,8 @@ bool reap(int pid, double seconds, int* exitStatus) {
       return true;
     }
     if (r < 0 && errno == ECHILD) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    std::this_thread::sleep_for(std::chrono::microseconds(sleepMicros));
+    sleepMicros = std::min(2 * sleepMicros, 5000);
   } while (std::chrono::steady_clock::now() < deadline);
   return false;
 }

@@ -12,6 +12,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cerrno>
 #include <cstdio>
@@ -146,30 +147,80 @@ void checkGlx(Display* d, const std::string& name) {
 // never answers (a stopped server, a stalled ssh tunnel); nothing interrupts
 // it, and it holds Xlib's global lock meanwhile, so no other connection of
 // the process could be opened while a thread waited on it. So a forked
-// child tries first: it connects and makes one round trip, and is killed if
-// it has not finished within `seconds`. False if it did not finish; a child
-// that failed quickly (a refused connection) leaves the verdict to the
-// connection attempts that follow.
-bool answersWithin(const std::string& name, double seconds) {
-  const char* display = name.c_str();
-  const pid_t pid = fork();
-  if (pid < 0) return true;  // no probe: connect directly
-  if (pid == 0) {
-    // Default dispositions: R's handlers would take the child back into R.
-    signal(SIGINT, SIG_DFL);
-    signal(SIGPIPE, SIG_DFL);
-    signal(SIGTERM, SIG_DFL);
-    prctl(PR_SET_PDEATHSIG, SIGKILL);
-    XSetIOErrorHandler([](Display*) -> int { endChild(1); });
-    Display* d = XOpenDisplay(display);
-    if (d != nullptr) XSync(d, False);
-    endChild(d != nullptr ? 0 : 1);
+// child tries first: it connects, makes one round trip and says so through
+// a pipe, and is killed if it has not said so within `seconds`.
+//
+// The child keeps its connection until the parent has made its own (the
+// Probe's destructor ends it): an X server started without -noreset (Xvfb
+// as xvfb-run and most scripts start it) resets itself when its last client
+// disconnects, and a probe that hung up first made the parent's connection
+// wait for that reset, 80 ms and more. The parent waits on the pipe, not in
+// sleeps, so the answer is taken the moment it comes.
+class Probe {
+ public:
+  // False in `answered` if the child did not answer within `seconds`. A
+  // child that failed quickly (a refused connection) counts as answered: the
+  // connection attempts that follow give the verdict.
+  Probe(const std::string& name, double seconds) {
+    int fds[2];
+    if (pipe2(fds, O_CLOEXEC) != 0) return;  // no probe: connect directly
+    const char* display = name.c_str();
+    const pid_t pid = fork();
+    if (pid < 0) {
+      close(fds[0]);
+      close(fds[1]);
+      return;
+    }
+    if (pid == 0) {
+      // Default dispositions: R's handlers would take the child back into R.
+      signal(SIGINT, SIG_DFL);
+      signal(SIGPIPE, SIG_DFL);
+      signal(SIGTERM, SIG_DFL);
+      prctl(PR_SET_PDEATHSIG, SIGKILL);
+      close(fds[0]);
+      XSetIOErrorHandler([](Display*) -> int { endChild(1); });
+      Display* d = XOpenDisplay(display);
+      if (d == nullptr) endChild(1);
+      XSync(d, False);
+      const char yes = 1;
+      if (write(fds[1], &yes, 1) != 1) endChild(1);
+      // Holding the connection until the parent kills us.
+      for (;;) pause();
+    }
+    pid_ = pid;
+    close(fds[1]);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    for (;;) {
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+                            deadline - std::chrono::steady_clock::now())
+                            .count();
+      if (left <= 0) {
+        answered_ = false;
+        break;
+      }
+      pollfd p{fds[0], POLLIN, 0};
+      const int ready = poll(&p, 1, static_cast<int>(std::min<long long>(left, 1000)));
+      if (ready < 0 && errno != EINTR) break;  // cannot wait: connect directly
+      if (ready > 0) break;  // a byte (answered) or EOF (failed quickly)
+    }
+    close(fds[0]);
+    if (!answered_) end();
   }
-  if (reap(pid, seconds)) return true;
-  kill(pid, SIGKILL);
-  reap(pid, 2.0);
-  return false;
-}
+  ~Probe() { end(); }
+  bool answered() const { return answered_; }
+
+ private:
+  void end() {
+    if (pid_ <= 0) return;
+    kill(pid_, SIGKILL);
+    reap(pid_, 2.0);
+    pid_ = -1;
+  }
+  pid_t pid_ = -1;
+  bool answered_ = true;
+  Probe(const Probe&) = delete;
+  Probe& operator=(const Probe&) = delete;
+};
 
 }  // namespace
 
@@ -189,7 +240,8 @@ std::unique_ptr<XDisplay> XDisplay::open(const std::string& name, double timeout
         "options(rglvtk.display.timeout) must be a positive number of seconds");
   }
   checkTcpReachable(name);
-  if (!answersWithin(name, timeoutSeconds)) {
+  Probe probe(name, timeoutSeconds);
+  if (!probe.answered()) {
     char shown[32];
     std::snprintf(shown, sizeof(shown), "%g", timeoutSeconds);
     throw std::runtime_error("the X display '" + name +

@@ -5,6 +5,7 @@
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -77,8 +78,13 @@ std::unique_ptr<Xvfb> Xvfb::start(const std::string& program, const std::string&
       dup2(log, 1);
       dup2(log, 2);
     }
-    for (int fd = 3; fd < maxFd; ++fd) {
-      if (fd != childFd) close(fd);
+    // close_range() (Linux 5.9) in two calls; one close() a descriptor
+    // where it is missing (up to 65536 of them: tens of milliseconds).
+    if ((childFd > 3 && syscall(SYS_close_range, 3u, static_cast<unsigned>(childFd) - 1u, 0u) != 0) ||
+        syscall(SYS_close_range, static_cast<unsigned>(childFd) + 1u, ~0u, 0u) != 0) {
+      for (int fd = 3; fd < maxFd; ++fd) {
+        if (fd != childFd) close(fd);
+      }
     }
     // Default signal dispositions for the server, not R's.
     signal(SIGINT, SIG_DFL);
