@@ -92,7 +92,22 @@ An X server that accepts connections but never answers (a stopped server,
 a stalled `ssh -X` tunnel) would make the connection wait for ever, so
 rglvtk gives it `options(rglvtk.display.timeout = 5)` seconds to answer
 (a forked child process tries first and is stopped when the time is up);
-then it is a display that cannot be used.
+then it is a display that cannot be used. The child holds its connection
+until R has its own, so that a server that resets when its last client
+leaves (`Xvfb` without `-noreset`, as `xvfb-run` starts it) does not reset
+between the two.
+}
+
+\section{Memory}{
+
+Under Mesa's software renderer (llvmpipe) a frame allocates and frees
+several megabytes of working memory in small blocks. The first
+`rgl.open()` of a session sets glibc's trim threshold (`mallopt(M_TRIM_THRESHOLD)`)
+to 64 MB, the value glibc itself reaches once a session has freed a large
+vector, so that this memory is reused rather than handed back to the
+system and faulted in again every frame (a quarter of a frame's CPU time
+for 1e6 points in a fresh session). Up to 64 MB of freed memory may then
+stay with the R process; rglvtk gives it back when a device closes.
 }
 
 \section{Forked processes}{

@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 
+#include "base/FrameHeap.h"
 #include "device/EventLoop.h"
 
 namespace rglvtk {
@@ -85,6 +86,7 @@ int DeviceManager::open(int width, int height, bool offscreen, const std::string
     throw std::runtime_error("the connection to the X display '" + display_->name() +
                              "' was lost");
   }
+  keepFrameHeap();
   const int id = nextId_;
   auto device = std::make_unique<Device>(id, display_, width, height, offscreen, interactor);
   ++nextId_;

@@ -1,0 +1,22 @@
+#include "base/FrameHeap.h"
+
+#include <mutex>
+
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
+namespace rglvtk {
+
+void keepFrameHeap() {
+#if defined(__GLIBC__)
+  static std::once_flag once;
+  std::call_once(once, [] {
+    // glibc's largest dynamic trim threshold (2 x DEFAULT_MMAP_THRESHOLD_MAX
+    // on 64-bit systems).
+    mallopt(M_TRIM_THRESHOLD, 64 << 20);
+  });
+#endif
+}
+
+}  // namespace rglvtk
