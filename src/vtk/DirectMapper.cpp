@@ -68,18 +68,21 @@ bool samePlace(const double* xyz, std::uint32_t a, std::uint32_t b) {
 // fence, with at most one piece ahead of the rasteriser, that memory stays
 // a few megabytes whatever the shape's size and the threads still overlap
 // (1e7 points: 50 bytes a point peak with pieces of 2^18, 39 with 2^15,
-// 38 with 2^14). Smaller pieces are also faster: a piece's tile lists are
-// still in the cache when the rasteriser threads read them. A frame of 1e6
-// one-pixel points took about 370 ms of CPU with pieces of 2^15, 300 with
-// 2^13 and 290 with 2^12 (8 runs each, medians); below that the fences
-// begin to cost more than the cache saves. Surfaces measured no different.
-constexpr GLsizei kDrawPiece = 1 << 13;
+// 38 with 2^13).
+constexpr GLsizei kDrawPiece = 1 << 15;
+// Points in smaller pieces: a piece's tile lists are then still in the
+// cache when the rasteriser threads read them. A frame of 1e6 one-pixel
+// points took about 370 ms of CPU with pieces of 2^15, 300 with 2^13 and
+// 290 with 2^12 (8 runs each, medians); below that the fences begin to cost
+// what the cache saves. Surfaces measured no faster (within the noise) and
+// keep 2^15.
+constexpr GLsizei kPointPiece = 1 << 13;
 
 void drawInPieces(GLenum mode, GLsizei count, bool linear, GLuint last,
                   vtkOpenGLIndexBufferObject* ibo) {
   // Whole primitives in each piece.
   const GLsizei per = mode == GL_TRIANGLES ? 3 : mode == GL_LINES ? 2 : 1;
-  const GLsizei piece = kDrawPiece / per * per;
+  const GLsizei piece = mode == GL_POINTS ? kPointPiece : kDrawPiece / per * per;
   if (!linear) ibo->Bind();
   GLsync ahead = nullptr;
   for (GLsizei first = 0; first < count; first += piece) {
