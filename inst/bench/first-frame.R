@@ -2,7 +2,8 @@
 # (bench-case.R, each repetition in a fresh process), with min / median / max
 # and the machine's load:
 #
-#   Rscript inst/bench/first-frame.R [--reps=5] [--data=DIR] [--cases=surface,points,memory]
+#   Rscript inst/bench/first-frame.R [--reps=5] [--data=DIR]
+#                                    [--cases=surface,points,memory,open]
 #                                    [--libs=LIB1,LIB2: builds to compare, interleaved]
 #
 # DIR holds bench.R's data (bench.R --work=DIR keeps it); it is written
@@ -58,6 +59,9 @@ for (case in cases) {
     if (case == "memory") {
       cat(sprintf("%-8s %s: peak RSS growth (min / median / max) %s\n", case, label,
                   fmt(m[, "bytes"] / 1e7, 1, "B/pt")))
+    } else if (case == "open") {
+      cat(sprintf("%-8s %s: open to first snapshot (min / median / max) %s\n", case, label,
+                  fmt(m[, "open"], 1000, "ms")))
     } else {
       for (phase in c("render", "turn")) {
         cat(sprintf("%-8s %s: %-6s (min / median / max) %s\n", case, label, phase,

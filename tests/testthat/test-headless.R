@@ -129,6 +129,28 @@ test_that("an on-screen window on a real display renders there", {
   expect_all_pixels(img, c(0, 0, 0), tol = 0)
 })
 
+test_that("the display probe keeps its connection until R has its own, and is gone after", {
+  # An X server ends (-terminate; without it, resets) when its last client
+  # leaves: a probe that hung up before R connected made R's connection wait
+  # for the reset (80 ms of every rgl.open() under xvfb-run), and here it
+  # would lose the server altogether.
+  user <- local_user_display(args = "-terminate")
+  f <- tempfile(fileext = ".png")
+  res <- run_r(c(
+    "rgl.open(40, 30, offscreen = TRUE)",
+    sprintf("rgl.snapshot('%s')", f),
+    "info <- rglvtk:::rglvtk_display_info()",
+    "me <- Sys.getpid()",
+    "kids <- readLines(sprintf('/proc/%d/task/%d/children', me, me), warn = FALSE)",
+    "kids <- scan(text = paste(kids, collapse = ' '), quiet = TRUE)",
+    "cat('private', info$private, 'name', info$name, 'children', length(kids), '\\n')"
+  ), env = paste0("DISPLAY=", user$display))
+  expect_identical(res$status, 0L, info = res$output)
+  expect_match(res$output, sprintf("private FALSE name %s children 0", user$display),
+               info = res$output)
+  expect_identical(dim(png::readPNG(f)), c(30L, 40L, 3L))
+})
+
 test_that("a display without GLX is detected before VTK could abort on it", {
   user <- local_user_display(args = "-extension GLX")
   f <- tempfile(fileext = ".png")
