@@ -103,11 +103,12 @@ between the two.
 Under Mesa's software renderer (llvmpipe) a frame allocates and frees
 several megabytes of working memory in small blocks. The first
 `rgl.open()` of a session sets glibc's trim threshold (`mallopt(M_TRIM_THRESHOLD)`)
-to 64 MB, the value glibc itself reaches once a session has freed a large
-vector, so that this memory is reused rather than handed back to the
-system and faulted in again every frame (a quarter of a frame's CPU time
-for 1e6 points in a fresh session). Up to 64 MB of freed memory may then
-stay with the R process; rglvtk gives it back when a device closes.
+to 64 MB and its mmap threshold (`M_MMAP_THRESHOLD`) to 32 MB, the values
+glibc itself reaches once a session has freed a large vector, so that
+this memory is reused rather than handed back to the system and faulted
+in again every frame (a quarter of a frame's CPU time for 1e6 points in a
+fresh session). Up to 64 MB of freed memory may then stay with the R
+process; rglvtk gives it back when a device closes.
 }
 
 \section{Forked processes}{

@@ -18,8 +18,9 @@ namespace rglvtk {
 // as such a session does. Memory freed below it stays with the process
 // until releaseFreeMemory() (base/Memory.h) trims it: when a device
 // closes or its frame shrinks. (Once a threshold is set glibc stops moving
-// its mmap() threshold: large R vectors go on being mmap()ed, and unmapped
-// when freed, at the size the process had reached.)
+// its mmap() threshold, which a fresh process has at 128 kB: it is set to
+// the 32 MB glibc's adjustment ends at, so that R's vectors below that are
+// not mmap()ed and page-faulted on every allocation.)
 void keepFrameHeap();
 
 }  // namespace rglvtk
