@@ -140,6 +140,12 @@ persp3d.function <- function(x, xlim = c(0, 1), ylim = c(0, 1), slim = NULL, tli
                              xlab = NULL, ylab = NULL, zlab = NULL, col = "gray",
                              otherargs = list(), normal = NULL, texcoords = NULL, ...) {
   f <- x
+  dots <- list(...)
+  # rgl's material name `color` in `...` is the surface's colour, as `col` is.
+  if ("color" %in% names(dots)) {
+    col <- dots$color
+    dots$color <- NULL
+  }
   for (given in list(list(normal, "normal"), list(texcoords, "texcoords"))) {
     if (!is.null(given[[1]]) && !is.function(given[[1]]) && !is.matrix(given[[1]])) {
       stop_arg(given[[2]], "must be NULL, a function or a matrix")
@@ -200,7 +206,7 @@ persp3d.function <- function(x, xlim = c(0, 1), ylim = c(0, 1), slim = NULL, tli
     ramp[is.na(ramp)] <- 0
     col <- matrix(grDevices::rgb(ramp, maxColorValue = 255), n1, n2)
   }
-  call <- list(xs, ys, zvals, col = col, xlab = xlab, ylab = ylab, zlab = zlab, ...)
+  call <- c(list(xs, ys, zvals, col = col, xlab = xlab, ylab = ylab, zlab = zlab), dots)
   grid_dim <- c(n1, n2)
   normals <- persp_function_columns(normal, "normal", 3L, args, grid_dim)
   if (!is.null(normals)) {

@@ -298,6 +298,7 @@ test_that("material3d(id = ) reads an object's material, as rgl does", {
   expect_error(material3d(color = "red", id = pts), "'id'.*cannot be set")
   expect_equal(material3d(), before)
   expect_equal(material3d("color", id = pts), rep(c("#FF0000", "#0000FF"), 5))
+})
 
 test_that("faces drawn as lines are lwd wide and as points size wide, as in rgl", {
   local_device3d(128, 128)

@@ -187,6 +187,9 @@ test_that("persp3d.function() evaluates heights, labels and colours as rgl does"
   ids <- persp3d(g, slim = c(0, 2), n = 3, axes = FALSE)
   expect_equal(par3d("bbox"), c(0, 2, 0, 1, 0, 2))
   expect_error(persp3d(f, normal = function(u, v) cbind(0, 0, 1)), "'normal'")
+  # rgl's material name color works as col does.
+  ids <- persp3d(function(x, y) x * y, color = "orange", n = 5)
+  expect_equal(material3d("color", id = ids[["surface"]]), "#FFA500")
   expect_error(persp3d(f, n = 1), "'n'")
   expect_error(persp3d(function(u, v) 1, n = 3), "'x'")
 })

@@ -454,6 +454,7 @@ test_that("in Chromium floating margin text follows the bbox3d() ticks' edge as 
     expect_gt(cb[["n"]], 0.5 * ca[["n"]])
     expect_lt(max(abs(cb[c("row", "col")] - ca[c("row", "col")])), 8)
   }
+})
 
 test_that("in Chromium point lights light the scene as on the device", {
   chromium()
