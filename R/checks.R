@@ -119,12 +119,26 @@ check_xyz <- function(x, y, z, names = c("x", "y", "z"), recycle = FALSE) {
                                msg, fixed = TRUE)
     stop(msg, call. = FALSE)
   })
+  if (recycle) xyz <- xyz_triples(xyz, y, z)
   for (k in 1:3) {
     v <- xyz[[c("x", "y", "z")[k]]]
     if (!is.numeric(v) && !all(is.na(v))) stop_arg(names[k], "must be numeric")
     xyz[[c("x", "y", "z")[k]]] <- as.double(v)
   }
   xyz[c("x", "y", "z")]
+}
+
+# A plain vector x alone, as rgl 1.0.1 reads it where it recycles (rgl.vertex()):
+# consecutive x, y, z triples, so that spheres3d(c(0, 0, 0)) is one sphere.
+xyz_triples <- function(xyz, y, z) {
+  n <- length(xyz$x)
+  if (is.null(y) && is.null(z) && !length(xyz$y) && !length(xyz$z) && n && n %% 3L == 0L) {
+    v <- xyz$x
+    xyz$x <- v[seq(1L, n, by = 3L)]
+    xyz$y <- v[seq(2L, n, by = 3L)]
+    xyz$z <- v[seq(3L, n, by = 3L)]
+  }
+  xyz
 }
 
 # The longest label drawn, in characters (?rgl.texts): every distinct label is

@@ -25,7 +25,8 @@
 #' `clipObj3d()` does the same to shapes already drawn: it replaces each of
 #' `ids` (triangles, quads, surfaces and other faced shapes, points,
 #' segments and lines) by its clipped copy, drawn with the shape's own
-#' material. rglvtk does not clip spheres, texts or sprites with it (rgl
+#' material; `minVertices` halves the segments of lines too. A shape all of
+#' whose vertices are kept is left as it is. rglvtk does not clip spheres, texts or sprites with it (rgl
 #' keeps or drops them whole); such an id is an error, before anything is
 #' changed.
 #'
@@ -125,6 +126,8 @@ clipObj3d <- function(ids = tagged3d(tags), fn, bound = 0, greater = TRUE, minVe
     if (kind %in% faced) {
       mesh$ip <- mesh$is <- NULL
       mesh <- subdivide_to(as.tmesh3d.mesh3d(mesh), minVertices[k])
+    } else if (length(mesh$is)) {
+      mesh <- subdivide_segments_to(mesh, minVertices[k])
     }
     values <- fun(t(mesh_xyz(mesh)))
     check_fn_values(values, ncol(mesh$vb), "fn")
@@ -204,6 +207,27 @@ subdivide_to <- function(mesh, min) {
     if (ncol(mesh$vb) <= n) break
     n <- ncol(mesh$vb)
   }
+  mesh
+}
+
+# Halves every segment of the mesh until it has `min` vertices (a segment
+# whose ends are both cut away is dropped, so long ones are split first).
+# A new vertex takes the colour of the segment's first end.
+subdivide_segments_to <- function(mesh, min) {
+  per_vertex <- identical(mesh$meshColor, "vertices") && length(mesh$material$color) > 1L
+  colours <- if (per_vertex) rep_len(mesh$material$color, ncol(mesh$vb))
+  while (ncol(mesh$vb) < min && length(mesh$is)) {
+    xyz <- mesh_xyz(mesh)
+    is <- matrix(mesh$is, nrow = 2)
+    n <- ncol(xyz)
+    mid <- (xyz[, is[1, ], drop = FALSE] + xyz[, is[2, ], drop = FALSE]) / 2
+    m <- n + seq_len(ncol(is))
+    mesh$vb <- rbind(cbind(xyz, mid), 1)
+    mesh$is <- matrix(rbind(is[1, ], m, m, is[2, ]), nrow = 2)
+    if (per_vertex) colours <- c(colours, colours[is[1, ]])
+  }
+  if (per_vertex) mesh$material$color <- colours
+  mesh$normals <- NULL
   mesh
 }
 
@@ -323,7 +347,7 @@ clip_to_side <- function(mesh, side) {
     result$meshColor <- "faces"
   }
   result$values <- c(side, rep(0, length(new_a)))
-  result$it <- if (nt) out_faces
+  result$it <- if (ncol(out_faces)) out_faces
   result$is <- out_segments
   result$ip <- out_points
   result$ib <- NULL

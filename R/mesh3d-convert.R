@@ -11,8 +11,10 @@
 #'
 #' The `rglId` method reads back what the shapes with those ids draw (as
 #' [as.mesh3d()] of ids does): triangles, quads, surfaces and the other
-#' faced shapes become triangles. rglvtk's drawn geometry holds no texture
-#' coordinates, so `attribute = "texcoords"` gives `NULL` there.
+#' planes become triangles (a surface's cells cut along the diagonal
+#' rgl cuts them along); other shapes are left out, as in rgl. rglvtk's
+#' drawn geometry holds no texture coordinates, so `attribute =
+#' "texcoords"` gives `NULL` there.
 #'
 #' @param obj The object: a `mesh3d` object or shape ids.
 #' @param attribute What to list at each corner.
@@ -70,15 +72,58 @@ as.triangles3d.rglId <- function(obj, attribute = c("vertices", "normals", "texc
                                  subscene = NA, ...) {
   attribute <- check_choice(attribute[1], "attribute",
                             c("vertices", "normals", "texcoords", "colors"))
-  mesh <- as.mesh3d.rglId(obj, subscene = subscene)
-  mesh$ip <- mesh$is <- NULL
-  as.triangles3d.mesh3d(mesh, attribute = attribute)
+  if (!identical(subscene, NA)) stop_arg("subscene", "must be NA (the current subscene)")
+  ensure_device3d()
+  shapes <- ids3d()
+  if (!is.numeric(obj) || anyNA(obj)) stop_arg("obj", "must be shape ids")
+  result <- NULL
+  faced <- shapes$id[shapes$type %in% c("triangles", "quads", "surface", "planes")]
+  for (id in as.integer(obj[obj %in% faced])) {
+    g <- vtk_call(rglvtk_shape_geometry, id)
+    if (is.null(g) || !nrow(g$positions) || g$per < 3L) next
+    n <- nrow(g$positions)
+    order <- if (is.null(g$indices)) seq_len(n) else g$indices + 1L
+    if (g$per == 4L) {
+      q <- matrix(order, nrow = 4)
+      order <- if (shapes$type[shapes$id == id] == "surface") surface_triangles(q) else {
+        as.vector(rbind(q[1:3, , drop = FALSE], q[c(1, 3, 4), , drop = FALSE]))
+      }
+    }
+    values <- switch(attribute,
+      vertices = g$positions,
+      normals = g$normals,
+      texcoords = NULL,
+      colors = {
+        rgba <- if (is.null(g$rgba)) matrix(round(g$color * 255), 4, n) else matrix(g$rgba, nrow = 4)
+        cbind(red = rgba[1, ], green = rgba[2, ], blue = rgba[3, ], alpha = rgba[4, ] / 255)
+      })
+    if (is.null(values)) next
+    result <- rbind(result, values[order, , drop = FALSE])
+  }
+  if (!is.null(result) && attribute != "colors") dimnames(result) <- NULL
+  result
 }
 
 #' @rdname as.triangles3d
 #' @export
 as.triangles3d.default <- function(obj, ...) {
   as.triangles3d.rglId(as_shape_ids(obj, "obj"), ...)
+}
+
+# A surface's cells (quads of grid vertex numbers, x varying fastest) as rgl
+# 1.0.1 cuts them: along the diagonal from the cell's corner (i, j) to
+# (i - 1, j + 1), the first triangle of every cell, then the second.
+surface_triangles <- function(q) {
+  # Turn each quad so that its lowest vertex (i - 1, j - 1) comes first.
+  low <- apply(q, 2, which.min)
+  turn <- outer(0:3, low - 1L, function(k, s) (k + s) %% 4L + 1L)
+  r <- matrix(q[cbind(as.vector(turn), rep(seq_len(ncol(q)), each = 4L))], nrow = 4)
+  # Counter-clockwise in the grid when the second corner is the next in x.
+  ccw <- r[2, ] == r[1, ] + 1L
+  first <- ifelse(rep(ccw, each = 3L), as.vector(r[c(1, 2, 4), , drop = FALSE]),
+                  as.vector(r[c(4, 1, 2), , drop = FALSE]))
+  second <- as.vector(r[c(4, 2, 3), , drop = FALSE])
+  c(first, second)
 }
 
 # Shape ids, as rglvtk's drawing functions return them (plain integers or

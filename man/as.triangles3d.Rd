@@ -49,8 +49,10 @@ the object lacks gives `NULL`.
 \details{
 The `rglId` method reads back what the shapes with those ids draw (as
 [as.mesh3d()] of ids does): triangles, quads, surfaces and the other
-faced shapes become triangles. rglvtk's drawn geometry holds no texture
-coordinates, so `attribute = "texcoords"` gives `NULL` there.
+planes become triangles (a surface's cells cut along the diagonal
+rgl cuts them along); other shapes are left out, as in rgl. rglvtk's
+drawn geometry holds no texture coordinates, so `attribute =
+"texcoords"` gives `NULL` there.
 }
 \examples{
 tri <- as.triangles3d(cube3d())

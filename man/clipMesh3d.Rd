@@ -83,7 +83,8 @@ approximation.
 `clipObj3d()` does the same to shapes already drawn: it replaces each of
 `ids` (triangles, quads, surfaces and other faced shapes, points,
 segments and lines) by its clipped copy, drawn with the shape's own
-material. rglvtk does not clip spheres, texts or sprites with it (rgl
+material; `minVertices` halves the segments of lines too. A shape all of
+whose vertices are kept is left as it is. rglvtk does not clip spheres, texts or sprites with it (rgl
 keeps or drops them whole); such an id is an error, before anything is
 changed.
 }

@@ -30,7 +30,10 @@ example_topics <- c(
   # Meshes, transforms, reading and writing, animation and picking (issues 18-20).
   "mesh3d", "cube3d", "shade3d", "shapelist3d", "addNormals", "mergeVertices",
   "subdivision3d", "matrices", "extrude3d", "turn3d", "readSTL", "writeOBJ", "writePLY",
-  "spin3d", "par3dinterp", "select3d", "selectpoints3d", "callbacks")
+  "spin3d", "par3dinterp", "select3d", "selectpoints3d", "callbacks",
+  # rgl exports of issue 17 written over the meshes and shapes (helper rexports).
+  "GramSchmidt", "as.triangles3d", "as.tmesh3d", "getBoundary3d", "clipMesh3d",
+  "contourLines3d", "arc3d", "pch3d")
 # Left out: light.Rd, whose example animates with play3d() for 2 s of wall-clock time, so
 # its last frame (the picture) depends on the timing.
 

@@ -30,6 +30,11 @@ example_pictures_differ <- c(
   "shapelist3d-1" = paste("rgl 1.0.1 stores col = 1:5 in each mesh's material as 'col',",
                           "which its shade3d() does not read, so it draws all ten black;",
                           "rglvtk colours them from the palette, as the help page says"),
+  "as.triangles3d-1" = paste("surface3d() of random heights: rgl 1.0.1 cuts each grid cell into",
+                             "two triangles along one diagonal, rglvtk's model hands VTK quads",
+                             "that it cuts along the other, so the facets differ (the",
+                             "silhouette matches, IoU 0.997); as.triangles3d() itself cuts as",
+                             "rgl does, and the example's second picture matches"),
   "texts-1" = paste("rgl 1.0.1 (under xvfb-run here) draws every family and font in one",
                     "font, without bold or italic; rglvtk draws DejaVu Sans, Serif and Mono",
                     "with bold and italic, so the labels' shapes and widths differ")
