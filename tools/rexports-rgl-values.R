@@ -50,10 +50,16 @@ out$clip_ball <- list(n = ncol(clip2$it), area = area(clip2), tris = triangle_se
 clip3 <- clipMesh3d(icosahedron3d(), fn = function(x, y, z) x + 2 * y, bound = 0.3, keepValues = TRUE)
 out$clip_values <- list(area = area(clip3), values = sort(round(clip3$values, 10)))
 out$contour_cube <- contourLines3d(subdivision3d(cube3d(), deform = FALSE), plot = FALSE)
+# The same grid mesh as tests/testthat/helper-mesh-tools.R's grid_mesh().
+grid_mesh <- function(z) {
+  nx <- nrow(z); ny <- ncol(z)
+  vb <- rbind(rep(seq_len(nx), ny), rep(seq_len(ny), each = nx), as.vector(z), 1)
+  c1 <- as.vector(outer(seq_len(nx - 1), (seq_len(ny - 1) - 1) * nx, "+"))
+  it <- rbind(c(c1, c1 + nx), c(c1 + 1, c1 + 1), c(c1 + nx, c1 + nx + 1))
+  mesh3d(vertices = vb, triangles = it)
+}
 z <- volcano[seq(1, 87, by = 4), seq(1, 61, by = 4)]
-surf <- surface3d(seq_len(nrow(z)), seq_len(ncol(z)), z)
-vmesh <- as.mesh3d(surf)
-clear3d()
+vmesh <- grid_mesh(z)
 out$contour_volcano <- contourLines3d(vmesh, plot = FALSE, nlevels = 5)
 out$contour_two <- contourLines3d(icosahedron3d(), fn = list(a = "x", b = function(x, y, z) x + y),
                                   levels = c(-0.5, 0.5), plot = FALSE)
@@ -61,7 +67,9 @@ fc <- filledContour3d(vmesh, nlevels = 5, plot = FALSE)
 out$filled_volcano <- list(levels = pretty(range(vmesh$vb[3, ]), 5),
                            col = sort(unique(fc$material$color)),
                            area = vapply(sort(unique(fc$material$color)), function(cl) {
-                             sub <- fc; sub$it <- fc$it[, fc$material$color == cl, drop = FALSE]; area(sub)
+                             # rgl colours the bands' vertices: a triangle by its first.
+                             face_col <- fc$material$color[fc$it[1, ]]
+                             sub <- fc; sub$it <- fc$it[, face_col == cl, drop = FALSE]; area(sub)
                            }, 1), total = area(vmesh))
 unit <- function(v) v / sqrt(sum(v^2))
 out$arc_quarter <- arc3d(c(1, 0, 0), c(0, 1, 0), c(0, 0, 0), plot = FALSE)

@@ -37,3 +37,14 @@ local_device_tools <- function(env = parent.frame()) {
   withr::defer(if (id %in% rglvtk:::rglvtk_device_ids()) close3d(id), envir = env)
   id
 }
+
+# A mesh of the grid of heights z (x varying fastest), two triangles a cell:
+# the same in tools/rexports-rgl-values.R, so that both packages contour one mesh.
+grid_mesh <- function(z) {
+  nx <- nrow(z)
+  ny <- ncol(z)
+  vb <- rbind(rep(seq_len(nx), ny), rep(seq_len(ny), each = nx), as.vector(z), 1)
+  c1 <- as.vector(outer(seq_len(nx - 1), (seq_len(ny - 1) - 1) * nx, "+"))
+  it <- rbind(c(c1, c1 + nx), c(c1 + 1, c1 + 1), c(c1 + nx, c1 + nx + 1))
+  mesh3d(vertices = vb, triangles = it)
+}
