@@ -15,7 +15,7 @@
 #' @param height An optional height of the row in pixels.
 #' @param colsize Relative widths of the columns of the row, recycled.
 #' @return An HTML object (class `rglvtkRow`, an htmltools tag) that prints
-#'   in a viewer or document.
+#'   in a viewer or document; `%>%` returns what `rhs` does.
 #' @examples
 #' open3d(windowRect = c(0, 0, 200, 200))
 #' spheres3d(0, 0, 0, color = "red")
@@ -58,6 +58,7 @@ asRow <- function(..., last = NA, height = NULL, colsize = 1) {
   out
 }
 
-#' @importFrom magrittr %>%
+#' @rdname asRow
+#' @param lhs,rhs For `%>%`: a value and the call it is piped into.
 #' @export
-magrittr::`%>%`
+`%>%` <- magrittr::`%>%`

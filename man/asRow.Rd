@@ -2,9 +2,12 @@
 % Please edit documentation in R/as-row.R
 \name{asRow}
 \alias{asRow}
+\alias{\%>\%}
 \title{Lay out widgets in a row}
 \usage{
 asRow(..., last = NA, height = NULL, colsize = 1)
+
+lhs \%>\% rhs
 }
 \arguments{
 \item{...}{The objects, or a single result of `asRow()` to lay out again.}
@@ -15,10 +18,12 @@ row; the ones before stay in a column above it. `NA`: all of them.}
 \item{height}{An optional height of the row in pixels.}
 
 \item{colsize}{Relative widths of the columns of the row, recycled.}
+
+\item{lhs, rhs}{For `%>%`: a value and the call it is piped into.}
 }
 \value{
 An HTML object (class `rglvtkRow`, an htmltools tag) that prints
-  in a viewer or document.
+  in a viewer or document; `%>%` returns what `rhs` does.
 }
 \description{
 `asRow()` arranges HTML objects (widgets of [rglwidget()], other
