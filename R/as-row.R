@@ -6,8 +6,8 @@
 #' widths `colsize`. rgl builds this with the manipulateWidget package;
 #' rglvtk builds the same layout with htmltools (flexbox), so that it needs
 #' no more packages. The result is itself such an object: `asRow()` of one
-#' result of `asRow()` lays out its objects again. `%>%` is magrittr's pipe,
-#' which rgl re-exports for writing `rglwidget() %>% asRow(...)`.
+#' result of `asRow()` lays out its objects again. `\%>\%` is magrittr's pipe,
+#' which rgl re-exports for writing `rglwidget() \%>\% asRow(...)`.
 #'
 #' @param ... The objects, or a single result of `asRow()` to lay out again.
 #' @param last If not `NA`, how many of the objects (the last ones) go in the
@@ -15,7 +15,7 @@
 #' @param height An optional height of the row in pixels.
 #' @param colsize Relative widths of the columns of the row, recycled.
 #' @return An HTML object (class `rglvtkRow`, an htmltools tag) that prints
-#'   in a viewer or document; `%>%` returns what `rhs` does.
+#'   in a viewer or document; `\%>\%` returns what `rhs` does.
 #' @examples
 #' open3d(windowRect = c(0, 0, 200, 200))
 #' spheres3d(0, 0, 0, color = "red")
@@ -59,6 +59,6 @@ asRow <- function(..., last = NA, height = NULL, colsize = 1) {
 }
 
 #' @rdname asRow
-#' @param lhs,rhs For `%>%`: a value and the call it is piped into.
+#' @param lhs,rhs For `\%>\%`: a value and the call it is piped into.
 #' @export
 `%>%` <- magrittr::`%>%`

@@ -19,11 +19,11 @@ row; the ones before stay in a column above it. `NA`: all of them.}
 
 \item{colsize}{Relative widths of the columns of the row, recycled.}
 
-\item{lhs, rhs}{For `%>%`: a value and the call it is piped into.}
+\item{lhs, rhs}{For `\%>\%`: a value and the call it is piped into.}
 }
 \value{
 An HTML object (class `rglvtkRow`, an htmltools tag) that prints
-  in a viewer or document; `%>%` returns what `rhs` does.
+  in a viewer or document; `\%>\%` returns what `rhs` does.
 }
 \description{
 `asRow()` arranges HTML objects (widgets of [rglwidget()], other
@@ -32,8 +32,8 @@ column, the `last` ones side by side in a row under them, with relative
 widths `colsize`. rgl builds this with the manipulateWidget package;
 rglvtk builds the same layout with htmltools (flexbox), so that it needs
 no more packages. The result is itself such an object: `asRow()` of one
-result of `asRow()` lays out its objects again. `%>%` is magrittr's pipe,
-which rgl re-exports for writing `rglwidget() %>% asRow(...)`.
+result of `asRow()` lays out its objects again. `\%>\%` is magrittr's pipe,
+which rgl re-exports for writing `rglwidget() \%>\% asRow(...)`.
 }
 \examples{
 open3d(windowRect = c(0, 0, 200, 200))
