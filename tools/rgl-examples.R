@@ -32,7 +32,10 @@ example_topics <- c(
   "subdivision3d", "matrices", "extrude3d", "turn3d", "readSTL", "writeOBJ", "writePLY",
   "spin3d", "par3dinterp", "select3d", "selectpoints3d", "callbacks",
   # Reading objects back: rgl.attrib() and friends; rgl 1.0.1 functions added later.
-  "attributes", "rgl.attrib.info", "facing3d")
+  "attributes", "rgl.attrib.info", "facing3d",
+  # rgl exports of issue 17 written over the meshes and shapes (helper rexports).
+  "GramSchmidt", "as.triangles3d", "as.tmesh3d", "getBoundary3d", "clipMesh3d",
+  "contourLines3d", "arc3d", "pch3d")
 # Left out: light.Rd, whose example animates with play3d() for 2 s of wall-clock time, so
 # its last frame (the picture) depends on the timing. test-lighting.R runs that example;
 # tests/testthat/threed/light3d-volcano.R draws one of its frames for a picture test.
