@@ -30,7 +30,9 @@ double SphereSet::meshBytes(std::size_t n, int segments, bool lit, bool textured
   const double quads = static_cast<double>(rings) * segments;
   const double perVertex = 10.0 + (lit ? 24.0 : 0.0) + (textured ? 16.0 : 0.0) +
                            (coloured ? 8.0 : 0.0);
-  return static_cast<double>(n) * (300.0 + perVertex * vertices + 130.0 * quads);
+  // (Re-measured with the heap settings of base/FrameHeap.h, which let the
+  // renderer reuse freed memory: 0.8 of the first measurement.)
+  return 0.8 * static_cast<double>(n) * (300.0 + perVertex * vertices + 130.0 * quads);
 }
 
 Bounds SphereSet::boundsAt(const Vec3& scale) const {

@@ -237,8 +237,8 @@ test_that("spheres too many to draw as meshes are a clear error; the scene and q
     limit_kb = 4e6, timeout = 120)
   expect_equal(res$status, 0, info = res$output)
   expect_match(res$output, paste0("MESH: 1e5 spheres drawn as meshes of 256 segments need about ",
-                                  "5[0-9]{2} GB of memory, but only [0-9.]+ [MG]B are available"))
-  expect_match(res$output, "QUALITY: 1e6 spheres drawn as meshes of 64 segments need about 3[0-9]{2} GB")
+                                  "4[0-9]{2} GB of memory, but only [0-9.]+ [MG]B are available"))
+  expect_match(res$output, "QUALITY: 1e6 spheres drawn as meshes of 64 segments need about 2[0-9]{2} GB")
   expect_match(res$output, "NOW: imposter 32")
   expect_match(res$output, "CLIP: 1e6 spheres drawn as meshes of 32 segments need about")
   expect_match(res$output, "OBJ: 1e6 spheres drawn as meshes")

@@ -210,12 +210,16 @@ test_that("Ctrl-C between tiles stops a supersampled snapshot, writes nothing an
     "rgl.spheres(0, 0, 0, radius = 1, color = 'red')",
     "rglvtk:::rglvtk_render_now()",
     "f <- tempfile(fileext = '.png')",
-    # What a terminal sends for Ctrl-C, 1.5 s into the 64 tiles (about 8 s).
+    # Small tiles (3481 of them), so that the snapshot takes far longer than
+    # the 1.5 s before the interrupt however fast the machine is.
+    "old <- options(rglvtk.snapshot.tile = 128)",
+    # What a terminal sends for Ctrl-C, 1.5 s in.
     "system(sprintf('(sleep 1.5; kill -INT %d) &', Sys.getpid()))",
     "t0 <- proc.time()[[3]]",
     "r <- tryCatch({ rgl.snapshot(f); snapshotWait(); 'finished' },",
     "              interrupt = function(e) 'interrupted')",
     "cat('RESULT', r, 'SECONDS', proc.time()[[3]] - t0, 'FILE', file.exists(f), '\\n')",
+    "options(old)",
     "rgl.quality(antialias = 'ssaa', ssaa = 2)",
     "g <- tempfile(fileext = '.png'); rgl.snapshot(g); snapshotWait()",
     "img <- png::readPNG(g)",
