@@ -120,6 +120,7 @@ axis3d <- function(edge, at = NULL, labels = TRUE, tick = TRUE, line = 0, pos = 
   }
   if (!is.logical(labels) && !is.atomic(labels)) stop_arg("labels", "must be TRUE, FALSE or labels")
   if (is.logical(labels) && length(labels) != 1L) stop_arg("labels", "must be TRUE, FALSE or labels")
+  if (!is.logical(labels)) labels <- check_labels(labels, "labels")
   if (!is.null(pos) && (!is.numeric(pos) || length(pos) != 3L)) {
     stop_arg("pos", "must be a point c(x, y, z) (the edge's coordinate may be NA)")
   }
@@ -201,6 +202,7 @@ box3d <- function(...) {
 mtext3d <- function(text, edge, at = NULL, line = 0, level = 0, floating = FALSE, pos = NA,
                     ...) {
   if (missing(text) || !is.atomic(text) || !length(text)) stop_arg("text", "must hold text")
+  text <- check_labels(text, "text")
   check_flag(floating, "floating", na_ok = TRUE)
   margin <- parse_edge(edge, "edge", floating = isTRUE(floating))
   for (arg in list(list(line, "line"), list(level, "level"))) {
@@ -264,6 +266,8 @@ title3d <- function(main = NULL, sub = NULL, xlab = NULL, ylab = NULL, zlab = NU
     }
   }
   pick <- function(value, default) if (is.na(value)) default else value
+  # Checked here, so that an error names the argument, not mtext3d()'s.
+  check_title_labels(list(main = main, sub = sub, xlab = xlab, ylab = ylab, zlab = zlab))
   ensure_device3d()
   # Several objects: a failure part way removes those already added.
   all_or_nothing({

@@ -76,7 +76,7 @@ bbox3d_axis <- function(at, lab, unit, len, axis) {
     if (!is.numeric(at)) stop_arg(name("at"), "must be numeric tick values or NULL")
     if (length(at) && !is.null(lab)) {
       if (!is.atomic(lab) || !length(lab)) stop_arg(name("lab"), "must be labels")
-      lab <- rep_len(as.character(lab), length(at))
+      lab <- rep_len(check_labels(lab, name("lab")), length(at))
     } else if (length(at)) {
       lab <- format(at)
     }

@@ -71,6 +71,7 @@ legend3d <- function(...) {
   if (is.null(given)) given <- rep("", length(args))
   bg_args <- args[given %in% to_bg]
   legend_args <- args[!given %in% to_bg]
+  check_legend_text(legend_args)
   draw <- function() {
     old <- graphics::par(mar = c(0, 0, 0, 0))
     on.exit(graphics::par(old))
@@ -79,4 +80,19 @@ legend3d <- function(...) {
     do.call(graphics::legend, legend_args)
   }
   do.call(bgplot3d, c(list(quote(draw())), bg_args))
+}
+
+# legend()'s text arguments, checked before anything is drawn: invalid UTF-8
+# would otherwise fail inside the PNG device, part way through the picture
+# that bgplot3d() then shows. Positional arguments are matched as legend()
+# matches them; a character `y` with no `legend` is the legend.
+check_legend_text <- function(legend_args) {
+  call <- match.call(graphics::legend, as.call(c(list(quote(legend)), legend_args)))
+  texts <- list(legend = call$legend, title = call$title)
+  if (is.null(texts$legend) && is.character(call$y)) texts$legend <- call$y
+  for (name in names(texts)) {
+    value <- texts[[name]]
+    if (is.character(value) || is.factor(value)) check_labels(value, name)
+  }
+  invisible(legend_args)
 }

@@ -141,6 +141,48 @@ check_label_length <- function(text, name) {
   invisible(text)
 }
 
+# A texture file, checked when the material is set rather than when a shape
+# first uses it: it must name an existing regular file after symbolic links
+# are followed. A FIFO would block the PNG reader until a writer came (for
+# ever if none did); a directory or device is no image. Returns the
+# normalised path.
+check_texture <- function(texture, name = "texture") {
+  texture <- check_string(texture, name)
+  path <- path.expand(texture)
+  kind <- rglvtk_file_kind(path)
+  if (kind == "missing") stop_arg(name, sprintf("names no file: \"%s\"", texture))
+  if (kind != "regular") {
+    stop_arg(name, sprintf("must name a regular file (a PNG), but \"%s\" is a %s", texture, kind))
+  }
+  normalizePath(path)
+}
+
+# Labels as every text entry point takes them: atomic values as
+# character, in UTF-8; invalid UTF-8 (which VTK's text renderer turns into an
+# empty texture, warning on every later render) and over-long labels are
+# errors naming the caller's own argument (`text`, `main`, `xlab`, ...).
+# NA stays NA (no label).
+check_labels <- function(text, name) {
+  if (!is.atomic(text)) stop_arg(name, "must be a character vector")
+  text <- enc2utf8(as.character(text))
+  bad <- which(!is.na(text) & !validUTF8(text))
+  if (length(bad)) {
+    stop_arg(name, sprintf("holds invalid UTF-8 (label %s)",
+                           paste(utils::head(bad, 3), collapse = ", ")))
+  }
+  check_label_length(text, name)
+  text
+}
+
+# Titles and axis labels (a named list: main, sub, xlab, ...), each checked
+# under its own name; NULL ones are not drawn.
+check_title_labels <- function(labels) {
+  for (name in stats::na.omit(names(labels))) {
+    if (!is.null(labels[[name]])) check_labels(labels[[name]], name)
+  }
+  invisible(labels)
+}
+
 # Text adjustment as graphics::text() takes it: one value (horizontal) or
 # two; the vertical one defaults to the centre.
 check_adj <- function(adj) {

@@ -195,12 +195,12 @@ bbox_axis <- function(at, lab, unit, len, axis) {
     if (!is.atomic(lab) || length(lab) != length(at)) {
       stop_arg(name("lab"), sprintf("must have one label per value of '%s'", name("at")))
     }
-    check_label_length(enc2utf8(as.character(lab)), name("lab"))
+    lab <- check_labels(lab, name("lab"))
   }
   unit <- check_number(unit, name("unit"))
   if (unit < 0) stop_arg(name("unit"), "must be >= 0")
   len <- check_count(len, name("len"), min = 0, max = 100)
   list(at = if (is.null(at)) numeric() else as.double(at),
-       lab = if (is.null(lab)) character() else enc2utf8(as.character(lab)),
+       lab = if (is.null(lab)) character() else lab,
        unit = unit, len = len)
 }

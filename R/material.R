@@ -82,10 +82,7 @@ rgl.material <- function(color = "white", lit = TRUE, ambient = "#000000",
                          back = "fill", size = 1, fog = TRUE,
                          textype = "rgb", texmipmap = FALSE, texminfilter = "linear",
                          texmagfilter = "linear", tag = "") {
-  if (!is.null(texture)) {
-    texture <- check_string(texture, "texture")
-    if (!file.exists(texture)) stop_arg("texture", sprintf("names no file: \"%s\"", texture))
-  }
+  if (!is.null(texture)) texture <- check_texture(texture)
   list(
     color = check_colors(color, "color"),
     alpha = check_alpha(alpha),
@@ -95,7 +92,7 @@ rgl.material <- function(color = "white", lit = TRUE, ambient = "#000000",
     emission = check_colors(emission, "emission", single = TRUE)[, 1],
     shininess = check_number(shininess, "shininess", 0, 128),
     smooth = check_flag(smooth, "smooth"),
-    texture = if (is.null(texture)) "" else normalizePath(texture),
+    texture = if (is.null(texture)) "" else texture,
     front = check_face_style(front, "front"),
     back = check_face_style(back, "back"),
     size = check_size(size),

@@ -75,6 +75,9 @@ persp3d.default <- function(x = seq(0, 1, length.out = nrow(z)),
   split <- split_plot_dots(dots[setdiff(names(dots), surface_args)])
   ensure_device3d()
   material_for(merge_material3d(device_state()$material, split$material))
+  if (!add) {
+    check_title_labels(c(list(xlab = xlab, ylab = ylab, zlab = zlab), split$decorate[c("main", "sub")]))
+  }
   if (!add) next3d()
   saved <- currentSubscene3d()
   result <- clip_region(xlim, ylim, zlim, forceClipregion)

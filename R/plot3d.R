@@ -110,6 +110,9 @@ plot3d.default <- function(x, y = NULL, z = NULL, xlab = NULL, ylab = NULL, zlab
     avgscale <- sqrt(sum(extents^2) / 3)
   }
   if (type == "s") radius <- check_radius(radius)
+  if (decorate) {
+    check_title_labels(c(xyz[c("xlab", "ylab", "zlab")], split$decorate[c("main", "sub")]))
+  }
   if (!add) next3d()
   result <- integer()
   saved <- currentSubscene3d()

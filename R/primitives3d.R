@@ -269,14 +269,11 @@ text3d <- function(x, y = NULL, z = NULL, texts, adj = 0.5, pos = NULL, offset =
   n <- length(xyz$x)
   # Before the labels are copied and split by font (see rgl.texts()).
   check_mesh_memory(n, 2200, "labels ('x', 'y', 'z')")
-  if (!is.atomic(texts)) stop_arg("texts", "must be a character vector")
+  texts <- check_labels(texts, "texts")
   if (!length(texts)) {
     if (n) warning("No text to plot", call. = FALSE)
     return(invisible(integer(0)))
   }
-  texts <- enc2utf8(as.character(texts))
-  bad <- which(!is.na(texts) & !validUTF8(texts))
-  if (length(bad)) stop_arg("texts", sprintf("holds invalid UTF-8 (label %d)", bad[1]))
   if (!is.numeric(adj) || !length(adj) || anyNA(adj) || any(!is.finite(adj))) {
     stop_arg("adj", "must be one to three finite numbers")
   }
@@ -340,9 +337,9 @@ check_margin_coords <- function(xyz) {
 
 #' @rdname text3d
 #' @export
-texts3d <- function(x, y = NULL, z = NULL, text, ...) {
-  text3d(x, y, z, texts = text, ...)
-}
+# rgl's texts3d() is text3d() itself, with its arguments (`texts`; `text`
+# matches it partially).
+texts3d <- text3d
 
 # rgl's pos as an adjustment (x, y, and a shift in widths of an "m"):
 # below and above, `offset` ascenders from the anchor; left and right,

@@ -135,13 +135,7 @@ rgl.surface <- function(x, z, y, ...) {
 rgl.texts <- function(x, y = NULL, z = NULL, text, adj = 0.5, justify, ...) {
   xyz <- check_xyz(x, y, z)
   if (missing(text) || length(text) == 0L) stop_arg("text", "must hold at least one label")
-  if (!is.atomic(text)) stop_arg("text", "must be a character vector")
-  text <- enc2utf8(as.character(text))
-  bad <- which(!is.na(text) & !validUTF8(text))
-  if (length(bad)) {
-    stop_arg("text", sprintf("holds invalid UTF-8 (label %s)", paste(utils::head(bad, 3), collapse = ", ")))
-  }
-  check_label_length(text, "text")
+  text <- check_labels(text, "text")
   n <- length(xyz$x)
   if (n %% length(text) != 0L && n > 0) {
     stop_arg("text", sprintf("has %d labels, which do not recycle to %d anchors",

@@ -21,7 +21,21 @@ text3d(
   ...
 )
 
-texts3d(x, y = NULL, z = NULL, text, ...)
+texts3d(
+  x,
+  y = NULL,
+  z = NULL,
+  texts,
+  adj = 0.5,
+  pos = NULL,
+  offset = 0.5,
+  usePlotmath = is.language(texts),
+  family = par3d("family"),
+  font = par3d("font"),
+  cex = par3d("cex"),
+  useFreeType = par3d("useFreeType"),
+  ...
+)
 }
 \arguments{
 \item{x, y, z}{Coordinates, as [grDevices::xyz.coords()] takes them.}
