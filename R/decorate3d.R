@@ -110,7 +110,15 @@ aspect3d <- function(x, y = NULL, z = NULL) {
   extent <- c(bbox[2] - bbox[1], bbox[4] - bbox[3], bbox[6] - bbox[5])
   extent[!is.finite(extent) | extent <= 0] <- 1
   mean_extent <- sqrt(sum(extent^2) / 3)
-  par3d(scale = ratio * mean_extent / extent)
+  scale <- ratio * mean_extent / extent
+  argument <- if (is.null(y) && is.null(z)) "'x'" else "'x', 'y', 'z'"
+  if (any(!is.finite(scale))) {
+    stop(sprintf("%s give a scale that is not finite: c(%s)", argument,
+                 paste(format(scale), collapse = ", ")), call. = FALSE)
+  }
+  old <- par3d("scale")
+  apply_par3d(list(scale = scale), argument = argument)
+  invisible(list(scale = old))
 }
 
 check_aspect <- function(aspect, name = "aspect") {

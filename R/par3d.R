@@ -302,7 +302,7 @@ check_mouse_mode <- function(value) {
 }
 
 # Applies checked par3d() changes to the current device and subscene.
-apply_par3d <- function(changes) {
+apply_par3d <- function(changes, argument = NULL) {
   if (!length(changes)) return(invisible())
   # First: the one change the GL or the memory can refuse, before any other.
   if (!is.null(changes$windowRect)) {
@@ -335,7 +335,13 @@ apply_par3d <- function(changes) {
     camera$zoomFactor <- changes$zoom
     camera$zoom <- 0
   }
-  if (length(camera)) vtk_call(rglvtk_viewpoint_modify, camera, FALSE)
+  if (length(camera)) {
+    # A camera the GL cannot draw with is refused (src/model/CameraLimits.h),
+    # naming the arguments that changed it.
+    given <- intersect(c("userMatrix", "userProjection", "scale", "FOV", "zoom"), names(changes))
+    camera$argument <- if (is.null(argument)) quoted_names(given) else argument
+    vtk_call(rglvtk_viewpoint_modify, camera, FALSE)
+  }
   if (!is.null(changes$viewport)) {
     vtk_call(rglvtk_subscene_set_viewport, currentSubscene3d(), changes$viewport)
   }
@@ -353,6 +359,9 @@ apply_par3d <- function(changes) {
   }
   invisible()
 }
+
+# "'a'" or "'a', 'b'": argument names as messages quote them.
+quoted_names <- function(names) paste0("'", names, "'", collapse = ", ")
 
 # rgl's rotation of a view from (theta, phi): rot(phi, x) %*% rot(-theta, y).
 orbit_matrix <- function(theta, phi) {
@@ -423,7 +432,10 @@ view3d <- function(theta = 0, phi = 15, fov = 60, zoom = 1, scale = par3d("scale
       stop_arg("scale", "must be 3 finite numbers > 0")
     }
   }
-  changes <- list(interactive = interactive)
+  given <- intersect(c("theta", "phi", "fov", "zoom", "scale", "userMatrix"),
+                     names(match.call())[-1])
+  changes <- list(interactive = interactive,
+                  argument = if (length(given)) quoted_names(given) else "view3d()")
   if ("userviewpoint" %in% type) {
     changes$fov <- fov
     changes$zoom <- 0
@@ -555,6 +567,8 @@ observer3d <- function(x, y = NULL, z = NULL, auto = FALSE) {
   }
   ensure_device3d()
   previous <- par3d("observer")
-  vtk_call(rglvtk_viewpoint_modify, list(observer = if (auto) NULL else location), FALSE)
+  vtk_call(rglvtk_viewpoint_modify,
+           list(observer = if (auto) NULL else location, argument = if (auto) "'auto'" else "'x'"),
+           FALSE)
   invisible(previous)
 }

@@ -26,6 +26,7 @@
 #include "export/GltfWriter.h"
 #include "export/MeshWriters.h"
 #include "model/AbcLines.h"
+#include "model/CameraLimits.h"
 #include "model/Describe.h"
 #include "model/DrawnGeometry.h"
 #include "model/Lighting.h"
@@ -989,6 +990,33 @@ int rglvtk_viewpoint_modify(Rcpp::List changes, bool replace) {
   }
   if (!(vp.zoomFactor > 0) || !std::isfinite(vp.zoomFactor)) {
     throw std::invalid_argument("'zoom' must be a finite number > 0");
+  }
+  // Refused before it is set: a camera the GL cannot draw with makes every
+  // shape vanish. `argument` names what the R call changed.
+  {
+    int width = 0, height = 0;
+    device.size(width, height);
+    const rglvtk::model::Scene& scene = device.scene();
+    const rglvtk::model::PixelRect r = scene.pixelViewport(scene.currentId(), width, height);
+    if (r.width > 0 && r.height > 0) {
+      const rglvtk::model::Bounds bounds = scene.framingBounds();
+      std::string trouble;
+      try {
+        const rglvtk::model::CameraFrame frame =
+            rglvtk::model::frameCamera(vp, bounds, r.width, r.height);
+        trouble = rglvtk::model::cameraTrouble(
+            frame, rglvtk::model::projectionOf(frame, r.width, r.height), bounds);
+      } catch (const std::invalid_argument&) {
+        trouble = "the camera would have no direction (it is too far from the data "
+                  "for double precision)";
+      }
+      if (!trouble.empty()) {
+        const std::string argument = changes.containsElementNamed("argument")
+                                         ? Rcpp::as<std::string>(changes["argument"])
+                                         : std::string("the viewpoint");
+        throw std::invalid_argument(argument + ": " + trouble + "; the view is unchanged");
+      }
+    }
   }
   if (replace) {
     return replaceAndShow(
