@@ -2,17 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
-
-#include <cmath>
+#include <vector>
 
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
 #include <vtkNew.h>
 #include <vtkOpenGLSphereMapper.h>
+#include <vtkPoints.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
 
+#include "model/SphereDuplicates.h"
 #include "vtk/DataArrays.h"
 #include "vtk/GeometryDrawing.h"
 
@@ -26,10 +27,41 @@ vtkSmartPointer<vtkOpenGLPolyDataMapper> makeImposterMapper(vtkPolyData*) {
   return mapper;
 }
 
+// Whether all but the last exact copy of a sphere can be left out
+// (model/SphereDuplicates.h): every sphere opaque, the default depth test,
+// mask and blending.
+bool copiesHidden(const model::SphereSet& s) {
+  if (!s.material().drawState.isDefault()) return false;
+  if (s.rgba().empty()) return s.uniformColor().a >= 1.0;
+  for (std::size_t i = 3; i < s.rgba().size(); i += 4) {
+    if (s.rgba()[i] != 255) return false;
+  }
+  return true;
+}
+
 ShapeDrawing imposters(const model::SphereSet& s) {
-  const std::size_t n = s.radii().size();
+  // Copies dropped where they draw nothing: a copy costs its imposter's
+  // whole area in shading, so 1e6 spheres at one spot cost minutes.
+  std::vector<std::size_t> keep;
+  if (s.radii().size() > 1 && copiesHidden(s)) {
+    keep = model::lastOfEachCopy(s.centres(), s.radii(), s.rgba());
+    if (keep.size() == s.radii().size()) keep.clear();
+  }
+  const bool subset = !keep.empty();
+  const std::size_t n = subset ? keep.size() : s.radii().size();
+  auto at = [&](std::size_t i) { return subset ? keep[i] : i; };
   auto data = vtkSmartPointer<vtkPolyData>::New();
-  data->SetPoints(wrapPoints(s.centres()));
+  if (subset) {
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(static_cast<vtkIdType>(n));
+    for (std::size_t i = 0; i < n; ++i) {
+      points->SetPoint(static_cast<vtkIdType>(i), &s.centres()[3 * at(i)]);
+    }
+    data->SetPoints(points);
+  } else {
+    data->SetPoints(wrapPoints(s.centres()));
+  }
   vtkNew<vtkCellArray> verts;
   verts->AllocateExact(static_cast<vtkIdType>(n), static_cast<vtkIdType>(n));
   for (vtkIdType i = 0; i < static_cast<vtkIdType>(n); ++i) verts->InsertNextCell(1, &i);
@@ -39,7 +71,7 @@ ShapeDrawing imposters(const model::SphereSet& s) {
   radius->SetName("radius");
   radius->SetNumberOfValues(static_cast<vtkIdType>(n));
   for (std::size_t i = 0; i < n; ++i) {
-    radius->SetValue(static_cast<vtkIdType>(i), static_cast<float>(s.radii()[i]));
+    radius->SetValue(static_cast<vtkIdType>(i), static_cast<float>(s.radii()[at(i)]));
   }
   data->GetPointData()->AddArray(radius);
   ShapeDrawing d;
@@ -48,7 +80,16 @@ ShapeDrawing imposters(const model::SphereSet& s) {
   // its spheres with vtkProperty::GetColor(), the mean of the diffuse and
   // specular colours (a lit orange sphere came out half white).
   d.scalars = true;
-  if (!s.rgba().empty()) {
+  if (!s.rgba().empty() && subset) {
+    vtkNew<vtkUnsignedCharArray> colours;
+    colours->SetName("colors");
+    colours->SetNumberOfComponents(4);
+    colours->SetNumberOfTuples(static_cast<vtkIdType>(n));
+    for (std::size_t i = 0; i < n; ++i) {
+      colours->SetTypedTuple(static_cast<vtkIdType>(i), &s.rgba()[4 * at(i)]);
+    }
+    data->GetPointData()->SetScalars(colours);
+  } else if (!s.rgba().empty()) {
     data->GetPointData()->SetScalars(wrapColors(s.rgba()));
   } else {
     vtkNew<vtkUnsignedCharArray> same;
