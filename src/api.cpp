@@ -902,6 +902,32 @@ int rglvtk_light_add(double theta, double phi, bool viewpointRelative, Rcpp::Num
                      [&](rglvtk::model::Scene& scene) { return scene.pushLight(light); });
 }
 
+// Refuses, before it is set, a viewpoint `vp` the GL cannot draw the current
+// subscene with (model/CameraLimits.h): such a camera makes every shape
+// vanish. `argument` names what the R call changed.
+static void requireDrawableCamera(rglvtk::device::Device& device,
+                                  const rglvtk::model::Viewpoint& vp,
+                                  const std::string& argument) {
+  int width = 0, height = 0;
+  device.size(width, height);
+  const rglvtk::model::Scene& scene = device.scene();
+  const rglvtk::model::PixelRect r = scene.pixelViewport(scene.currentId(), width, height);
+  if (r.width <= 0 || r.height <= 0) return;
+  const rglvtk::model::Bounds bounds = scene.framingBounds();
+  std::string trouble;
+  try {
+    const rglvtk::model::CameraFrame frame = rglvtk::model::frameCamera(vp, bounds, r.width, r.height);
+    trouble = rglvtk::model::cameraTrouble(
+        frame, rglvtk::model::projectionOf(frame, r.width, r.height), bounds);
+  } catch (const std::invalid_argument&) {
+    trouble = "the camera would have no direction (it is too far from the data "
+              "for double precision)";
+  }
+  if (!trouble.empty()) {
+    throw std::invalid_argument(argument + ": " + trouble + "; the view is unchanged");
+  }
+}
+
 // [[Rcpp::export(rng = false)]]
 int rglvtk_viewpoint_set(double theta, double phi, double fov, double zoom, bool interactive) {
   PendingEvents drain;
@@ -912,6 +938,7 @@ int rglvtk_viewpoint_set(double theta, double phi, double fov, double zoom, bool
   vp.fov = fov;
   vp.zoom = zoom;
   vp.interactive = interactive;
+  requireDrawableCamera(device, vp, "'fov'");
   const rglvtk::model::Viewpoint previous = device.scene().viewpoint();
   return replaceAndShow(
       device, [&](rglvtk::model::Scene& scene) { return scene.setViewpoint(vp); },
@@ -991,33 +1018,10 @@ int rglvtk_viewpoint_modify(Rcpp::List changes, bool replace) {
   if (!(vp.zoomFactor > 0) || !std::isfinite(vp.zoomFactor)) {
     throw std::invalid_argument("'zoom' must be a finite number > 0");
   }
-  // Refused before it is set: a camera the GL cannot draw with makes every
-  // shape vanish. `argument` names what the R call changed.
-  {
-    int width = 0, height = 0;
-    device.size(width, height);
-    const rglvtk::model::Scene& scene = device.scene();
-    const rglvtk::model::PixelRect r = scene.pixelViewport(scene.currentId(), width, height);
-    if (r.width > 0 && r.height > 0) {
-      const rglvtk::model::Bounds bounds = scene.framingBounds();
-      std::string trouble;
-      try {
-        const rglvtk::model::CameraFrame frame =
-            rglvtk::model::frameCamera(vp, bounds, r.width, r.height);
-        trouble = rglvtk::model::cameraTrouble(
-            frame, rglvtk::model::projectionOf(frame, r.width, r.height), bounds);
-      } catch (const std::invalid_argument&) {
-        trouble = "the camera would have no direction (it is too far from the data "
-                  "for double precision)";
-      }
-      if (!trouble.empty()) {
-        const std::string argument = changes.containsElementNamed("argument")
-                                         ? Rcpp::as<std::string>(changes["argument"])
-                                         : std::string("the viewpoint");
-        throw std::invalid_argument(argument + ": " + trouble + "; the view is unchanged");
-      }
-    }
-  }
+  requireDrawableCamera(device, vp,
+                        changes.containsElementNamed("argument")
+                            ? Rcpp::as<std::string>(changes["argument"])
+                            : std::string("the viewpoint"));
   if (replace) {
     return replaceAndShow(
         device, [&](rglvtk::model::Scene& scene) { return scene.setViewpoint(vp); },

@@ -93,7 +93,8 @@ test_that("camera values the GL cannot draw with are refused by name, and the pi
     "  userMatrix = quote(par3d(userMatrix = m2)), userMatrix = quote(par3d(userMatrix = m3)),",
     "  userMatrix = quote(par3d(userMatrix = m4)), FOV = quote(par3d(FOV = 1e-300)),",
     "  FOV = quote(par3d(FOV = 1e-10)), zoom = quote(view3d(zoom = 1e-300)), zoom = quote(par3d(zoom = 1e-8)),",
-    "  userProjection = quote(par3d(userProjection = diag(c(1e308, 1, 1, 1)))))",
+    "  userProjection = quote(par3d(userProjection = diag(c(1e308, 1, 1, 1)))),",
+    "  fov = quote(rgl.viewpoint(fov = 1e-10)))",
     "for (i in seq_along(calls)) {",
     "  r <- tryCatch({ eval(calls[[i]]); 'accepted' }, error = conditionMessage)",
     "  same <- identical(view, par3d(names(view))) && red() == base",
@@ -107,7 +108,7 @@ test_that("camera values the GL cannot draw with are refused by name, and the pi
   base <- as.numeric(sub(".*base ([0-9.]+).*", "\\1", res$output))
   expect_gt(base, 0.1)
   lines <- grep("^result", strsplit(res$output, "\n")[[1]], value = TRUE)
-  expect_length(lines, 16L)
+  expect_length(lines, 17L)
   for (l in lines) {
     arg <- sub("^result (\\w+) \\|.*", "\\1", l)
     expect_match(l, sprintf("\\| '%s'[^|]*(not finite|GL|singular|precision)[^|]*\\| unchanged TRUE", arg))
