@@ -54,7 +54,13 @@ and the mouse's zoom back to 0. `FOV = 0` is an orthographic projection.
 \section{Parameters}{
 
 * `userMatrix` (4 x 4), `scale` (3 positive numbers), `zoom` (> 0), `FOV`
-  (0 to 179): the camera, see above.
+  (0 to 179): the camera, see above. A camera the GL cannot draw with is
+  an error naming the argument, and the view stays as it was: matrices or
+  a transformed data box beyond single precision, a singular user matrix
+  or scale, a box sent to infinity, near and far planes too close for the
+  depth buffer (a `FOV` below about 0.001 degrees; 0 is orthographic), or a
+  magnification floats cannot place (`zoom` below about 3e-5). The same
+  holds for [view3d()], [observer3d()], [aspect3d()] and [rgl.viewpoint()].
 * `userProjection` (4 x 4, the identity at first): a change of the
   projection, as rgl's. rgl applies it in its row-vector convention (the
   one of its `translationMatrix()` and `scaleMatrix()`, with the shift in
