@@ -14,7 +14,9 @@ test_that("a FIFO or a directory as a texture is an error, never a blocked R", {
     "cat('shapes', nrow(rgl.ids()), '\\n')"
   ), timeout = 60)
   expect_identical(res$status, 0L, info = res$output)
-  expect_match(res$output, "'texture' must name a regular file; .* is a directory, FIFO")
+  # Checked at the call (R/checks.R's check_texture()), saying which kind it is.
+  expect_match(res$output, "'texture' must name a regular file \\(a PNG\\), but .* is a FIFO")
+  expect_match(res$output, "'texture' must name a regular file \\(a PNG\\), but .* is a directory")
   expect_identical(lengths(regmatches(res$output, gregexpr("regular file", res$output))), 2L)
   expect_match(res$output, "shapes 0")
 })
