@@ -111,18 +111,24 @@ aspect3d <- function(x, y = NULL, z = NULL) {
   ensure_device3d()
   # Spheres keep their radius in the scaled space, so their extent (and the
   # box) changes with the scale: repeated until the scale settles, as rgl does.
-  first <- NULL
+  argument <- if (is.null(y) && is.null(z)) "'x'" else "'x', 'y', 'z'"
+  first <- par3d("scale")
   for (i in 1:5) {
     bbox <- par3d("bbox")
     extent <- c(bbox[2] - bbox[1], bbox[4] - bbox[3], bbox[6] - bbox[5])
     extent[!is.finite(extent) | extent <= 0] <- 1
     mean_extent <- sqrt(sum(extent^2) / 3)
     scale <- ratio * mean_extent / extent
-    old <- par3d(scale = scale)
-    if (is.null(first)) first <- old
-    if (isTRUE(all.equal(scale, old$scale))) break
+    if (any(!is.finite(scale))) {
+      if (i > 1) break  # keep the last scale that could be drawn
+      stop(sprintf("%s give a scale that is not finite: c(%s)", argument,
+                   paste(format(scale), collapse = ", ")), call. = FALSE)
+    }
+    old <- par3d("scale")
+    apply_par3d(list(scale = scale), argument = argument)
+    if (isTRUE(all.equal(scale, old))) break
   }
-  invisible(first)
+  invisible(list(scale = first))
 }
 
 check_aspect <- function(aspect, name = "aspect") {

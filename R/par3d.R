@@ -29,7 +29,13 @@
 #'
 #' @section Parameters:
 #' * `userMatrix` (4 x 4), `scale` (3 positive numbers), `zoom` (> 0), `FOV`
-#'   (0 to 179): the camera, see above.
+#'   (0 to 179): the camera, see above. A camera the GL cannot draw with is
+#'   an error naming the argument, and the view stays as it was: matrices or
+#'   a transformed data box beyond single precision, a singular user matrix
+#'   or scale, a box sent to infinity, near and far planes too close for the
+#'   depth buffer (a `FOV` below about 0.001 degrees; 0 is orthographic), or a
+#'   magnification floats cannot place (`zoom` below about 3e-5). The same
+#'   holds for [view3d()], [observer3d()], [aspect3d()] and [rgl.viewpoint()].
 #' * `userProjection` (4 x 4, the identity at first): a change of the
 #'   projection, as rgl's. rgl applies it in its row-vector convention (the
 #'   one of its `translationMatrix()` and `scaleMatrix()`, with the shift in
@@ -302,7 +308,7 @@ check_mouse_mode <- function(value) {
 }
 
 # Applies checked par3d() changes to the current device and subscene.
-apply_par3d <- function(changes) {
+apply_par3d <- function(changes, argument = NULL) {
   if (!length(changes)) return(invisible())
   # First: the one change the GL or the memory can refuse, before any other.
   if (!is.null(changes$windowRect)) {
@@ -335,7 +341,13 @@ apply_par3d <- function(changes) {
     camera$zoomFactor <- changes$zoom
     camera$zoom <- 0
   }
-  if (length(camera)) vtk_call(rglvtk_viewpoint_modify, camera, FALSE)
+  if (length(camera)) {
+    # A camera the GL cannot draw with is refused (src/model/CameraLimits.h),
+    # naming the arguments that changed it.
+    given <- intersect(c("userMatrix", "userProjection", "scale", "FOV", "zoom"), names(changes))
+    camera$argument <- if (is.null(argument)) quoted_names(given) else argument
+    vtk_call(rglvtk_viewpoint_modify, camera, FALSE)
+  }
   if (!is.null(changes$viewport)) {
     vtk_call(rglvtk_subscene_set_viewport, currentSubscene3d(), changes$viewport)
   }
@@ -353,6 +365,9 @@ apply_par3d <- function(changes) {
   }
   invisible()
 }
+
+# "'a'" or "'a', 'b'": argument names as messages quote them.
+quoted_names <- function(names) paste0("'", names, "'", collapse = ", ")
 
 # rgl's rotation of a view from (theta, phi): rot(phi, x) %*% rot(-theta, y).
 orbit_matrix <- function(theta, phi) {
@@ -423,7 +438,10 @@ view3d <- function(theta = 0, phi = 15, fov = 60, zoom = 1, scale = par3d("scale
       stop_arg("scale", "must be 3 finite numbers > 0")
     }
   }
-  changes <- list(interactive = interactive)
+  given <- intersect(c("theta", "phi", "fov", "zoom", "scale", "userMatrix"),
+                     names(match.call())[-1])
+  changes <- list(interactive = interactive,
+                  argument = if (length(given)) quoted_names(given) else "view3d()")
   if ("userviewpoint" %in% type) {
     changes$fov <- fov
     changes$zoom <- 0
@@ -573,6 +591,8 @@ observer3d <- function(x, y = NULL, z = NULL, auto = FALSE) {
   }
   ensure_device3d()
   previous <- par3d("observer")
-  vtk_call(rglvtk_viewpoint_modify, list(observer = if (auto) NULL else location), FALSE)
+  vtk_call(rglvtk_viewpoint_modify,
+           list(observer = if (auto) NULL else location, argument = if (auto) "'auto'" else "'x'"),
+           FALSE)
   invisible(previous)
 }
