@@ -7,25 +7,7 @@
 options(rgl.useNULL = TRUE)
 suppressPackageStartupMessages(library(rgl))
 strip <- function(m) { m <- unclass(m); m[c("vb", "it", "ib", "is", "ip", "normals", "texcoords", "material", "meshColor", "values")] }
-# A mesh as what it draws: its triangles' corners, each triangle's corners in
-# order from its lowest, the triangles sorted (numbering-free).
-triangle_set <- function(m) {
-  v <- t(m$vb[1:3, ] / rep(m$vb[4, ], each = 3))
-  tris <- lapply(seq_len(ncol(m$it)), function(k) {
-    corners <- v[m$it[, k], , drop = FALSE]
-    first <- order(corners[, 1], corners[, 2], corners[, 3])[1]
-    as.vector(t(corners[c(first, first %% 3 + 1, (first + 1) %% 3 + 1), ]))
-  })
-  t <- round(do.call(rbind, tris), 10)
-  t[do.call(order, as.data.frame(t)), , drop = FALSE]
-}
-area <- function(m) {
-  v <- t(m$vb[1:3, ] / rep(m$vb[4, ], each = 3))
-  a <- v[m$it[1, ], ]; b <- v[m$it[2, ], ]; c <- v[m$it[3, ], ]
-  u <- b - a; w <- c - a
-  cr <- cbind(u[, 2] * w[, 3] - u[, 3] * w[, 2], u[, 3] * w[, 1] - u[, 1] * w[, 3], u[, 1] * w[, 2] - u[, 2] * w[, 1])
-  sum(sqrt(rowSums(cr^2))) / 2
-}
+source(file.path("tests", "testthat", "helper-mesh-sets.R"))
 out <- list()
 A <- matrix(c(2, 0, 0,  1, 1, 0,  1, 1, 1), 3, 3, byrow = TRUE)
 out$gs <- GramSchmidt(A[1, ], A[2, ], A[3, ])
@@ -44,20 +26,12 @@ out$boundary_sorted <- strip(getBoundary3d(open_box, sorted = TRUE))
 out$boundary_full <- strip(getBoundary3d(open_box, simplify = FALSE))
 vecnorm <- function(vals) apply(vals, 1, function(row) sqrt(sum(row^2)))
 clip1 <- clipMesh3d(cube3d(), fn = "z", bound = 0.25)
-out$clip_z <- list(n = ncol(clip1$it), area = area(clip1), tris = triangle_set(clip1))
+out$clip_z <- list(n = ncol(clip1$it), area = mesh_area(clip1), tris = triangle_set(clip1))
 clip2 <- clipMesh3d(cube3d(), fn = vecnorm, bound = sqrt(2), greater = FALSE, minVertices = 200)
-out$clip_ball <- list(n = ncol(clip2$it), area = area(clip2), tris = triangle_set(clip2))
+out$clip_ball <- list(n = ncol(clip2$it), area = mesh_area(clip2), tris = triangle_set(clip2))
 clip3 <- clipMesh3d(icosahedron3d(), fn = function(x, y, z) x + 2 * y, bound = 0.3, keepValues = TRUE)
-out$clip_values <- list(area = area(clip3), values = sort(round(clip3$values, 10)))
+out$clip_values <- list(area = mesh_area(clip3), values = sort(round(clip3$values, 10)))
 out$contour_cube <- contourLines3d(subdivision3d(cube3d(), deform = FALSE), plot = FALSE)
-# The same grid mesh as tests/testthat/helper-mesh-tools.R's grid_mesh().
-grid_mesh <- function(z) {
-  nx <- nrow(z); ny <- ncol(z)
-  vb <- rbind(rep(seq_len(nx), ny), rep(seq_len(ny), each = nx), as.vector(z), 1)
-  c1 <- as.vector(outer(seq_len(nx - 1), (seq_len(ny - 1) - 1) * nx, "+"))
-  it <- rbind(c(c1, c1 + nx), c(c1 + 1, c1 + 1), c(c1 + nx, c1 + nx + 1))
-  mesh3d(vertices = vb, triangles = it)
-}
 z <- volcano[seq(1, 87, by = 4), seq(1, 61, by = 4)]
 vmesh <- grid_mesh(z)
 out$contour_volcano <- contourLines3d(vmesh, plot = FALSE, nlevels = 5)
@@ -69,8 +43,8 @@ out$filled_volcano <- list(levels = pretty(range(vmesh$vb[3, ]), 5),
                            area = vapply(sort(unique(fc$material$color)), function(cl) {
                              # rgl colours the bands' vertices: a triangle by its first.
                              face_col <- fc$material$color[fc$it[1, ]]
-                             sub <- fc; sub$it <- fc$it[, face_col == cl, drop = FALSE]; area(sub)
-                           }, 1), total = area(vmesh))
+                             sub <- fc; sub$it <- fc$it[, face_col == cl, drop = FALSE]; mesh_area(sub)
+                           }, 1), total = mesh_area(vmesh))
 unit <- function(v) v / sqrt(sum(v^2))
 out$arc_quarter <- arc3d(c(1, 0, 0), c(0, 1, 0), c(0, 0, 0), plot = FALSE)
 out$arc_n <- arc3d(c(1, 0, 0), c(0, 1, 0), c(0, 0, 0), n = 4, plot = FALSE)
