@@ -245,15 +245,22 @@ test_that("hooks without a device, and bad setupKnitr() arguments", {
   expect_error(setupKnitr(rgl.newwindow = "yes"), "'rgl.newwindow'")
 })
 
-test_that("the issue's full scene in Chromium overlaps the device's snapshot", {
-  chromium()
-  open3d(windowRect = c(0, 0, 400, 400), offscreen = TRUE)
-  on.exit(close3d())
+# A 16 x 16 PNG, red with its top half yellow: which part of a texture lands where
+# shows in both pictures.
+two_band_texture <- function() {
   tex <- tempfile(fileext = ".png")
   img <- array(0, c(16, 16, 3))
   img[, , 1] <- 1
   img[1:8, , 2] <- 1
   png::writePNG(img, tex)
+  tex
+}
+
+test_that("the issue's full scene in Chromium overlaps the device's snapshot", {
+  chromium()
+  open3d(windowRect = c(0, 0, 400, 400), offscreen = TRUE)
+  on.exit(close3d())
+  tex <- two_band_texture()
   points3d(c(0, 1), c(0, 1), c(0, 1), color = "red", size = 8)
   segments3d(c(0, 1), c(1, 0), c(0, 0), color = "blue")
   surface3d(c(0, 0.5, 1), c(0, 0.5, 1), matrix(c(0, 0.1, 0, 0.1, 0.2, 0.1, 0, 0.1, 0), 3),
@@ -389,11 +396,7 @@ test_that("in Chromium the background sphere is drawn as on the device", {
   chromium()
   open3d(windowRect = c(0, 0, 400, 400), offscreen = TRUE)
   on.exit(close3d())
-  tex <- tempfile(fileext = ".png")
-  img <- array(0, c(16, 16, 3))
-  img[, , 1] <- 1
-  img[1:8, , 2] <- 1
-  png::writePNG(img, tex)
+  tex <- two_band_texture()
   bg3d(color = c("white", "white"), sphere = TRUE, back = "filled", texture = tex)
   spheres3d(0, 0, 0, radius = 0.3, color = "red")
   view3d(theta = 40, phi = 20)
