@@ -788,6 +788,15 @@ SEXP rglvtk_shape_geometry(int id) {
   return R_NilValue;
 }
 
+// What drawn() needs to read a shape of `device` back as it is drawn: its
+// sphere quality and the bounds abclines and planes are cut to.
+static rglvtk::model::DrawContext readingContext(const rglvtk::device::Device& device) {
+  rglvtk::model::DrawContext context;
+  context.sphereSegments = device.quality().sphereSegments;
+  context.sceneBounds = device.scene().dataBounds();
+  return context;
+}
+
 // What object `id` of the current device is drawn with, for rgl's
 // material3d(id = ): the model's material, the object's colours (RGBA, one
 // column per vertex or item, or one for all), whether it is translucent,
@@ -804,10 +813,7 @@ SEXP rglvtk_object_material(int id) {
   bool translucent = false;
   if (const m::Shape* shape = m::findShape(scene, id)) {
     material = &shape->material();
-    m::DrawContext context;
-    context.sphereSegments = manager().currentDevice().quality().sphereSegments;
-    context.sceneBounds = scene.dataBounds();
-    colors = m::shapeColors(*shape, context);
+    colors = m::shapeColors(*shape, readingContext(manager().currentDevice()));
     kind = m::name(shape->kind());
     translucent = shape->translucent();
   } else {
@@ -875,10 +881,7 @@ SEXP rglvtk_shape_attrib(int id, std::string attrib) {
   const rglvtk::device::Device& device = manager().currentDevice();
   const m::Shape* shape = m::findShape(device.scene(), id);
   if (!shape) return R_NilValue;
-  m::DrawContext context;
-  context.sphereSegments = device.quality().sphereSegments;
-  context.sceneBounds = device.scene().dataBounds();
-  const m::ShapeAttribute a = m::shapeAttribute(*shape, attrib, context);
+  const m::ShapeAttribute a = m::shapeAttribute(*shape, attrib, readingContext(device));
   if (!a.strings.empty()) {
     return Rcpp::List::create(
         Rcpp::Named("columns") = static_cast<int>(a.columns),
