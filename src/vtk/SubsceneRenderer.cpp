@@ -355,16 +355,15 @@ void SubsceneRenderer::Impl::syncShapes(const model::Subscene& scene, const mode
   bool rebuilt = false;
   for (const auto& e : scene.shapes()) {
     const model::ShapeKind kind = e.object->kind();
+    const bool spheres = kind == model::ShapeKind::Spheres;
     if (!(boundsChanged && model::clippedToScene(kind)) &&
-        !((clippingChanged || scaleChanged) && kind == model::ShapeKind::Spheres)) {
+        !(spheres && (clippingChanged || scaleChanged))) {
       continue;
     }
     auto it = shapes.find(e.id);
     if (it == shapes.end()) continue;
-    if (!clippingChanged && !(boundsChanged && model::clippedToScene(kind)) &&
-        it->second->imposters()) {
-      continue;  // only the scale changed, and imposters are round at any scale
-    }
+    // Imposters are round at any scale: a new scale alone rebuilds meshes only.
+    if (spheres && !clippingChanged && it->second->imposters()) continue;
     it->second->removeFrom(renderer);
     shapes.erase(it);
     rebuilt = true;
