@@ -46,6 +46,8 @@ rgl.attrib <- function(id, attrib, first = 1, last = rgl.attrib.count(id, attrib
   attrib <- attrib_name(attrib)
   values <- shape_attrib(id, attrib)
   rows <- nrow(values)
+  # The default, rgl's, would read the whole attribute a second time.
+  if (missing(last)) last <- rows
   first <- check_count(first, "first", min = 1)
   last <- check_count(last, "last", min = 0)
   if (last < first) return(values[0, , drop = FALSE])
