@@ -10,6 +10,15 @@
 # rglvtk renders offscreen like the raw-VTK driver; rgl (which has no
 # offscreen device) draws in a window on the same X server.
 
+# R's JIT compiles a closure at one of its first calls. For this script's own
+# helpers (now(), open_device(), snapshot(), ...) that happened inside the
+# timed regions, and the first compile of a process also loads the compiler:
+# about 14 ms inside the open case's clock (measured 2026-12-17), a cost of
+# the harness and not of the package measured. Both packages' own code is
+# byte-compiled when installed; without the JIT only this script's glue, a
+# few calls per phase, is interpreted.
+invisible(compiler::enableJIT(0))
+
 args <- commandArgs(trailingOnly = TRUE)
 stopifnot(length(args) == 4L)
 impl <- args[[1]]
