@@ -81,6 +81,10 @@ rglvtk_render_now <- function() {
     invisible(.Call(`_rglvtk_rglvtk_render_now`))
 }
 
+rglvtk_point_culling <- function() {
+    .Call(`_rglvtk_rglvtk_point_culling`)
+}
+
 rglvtk_snapshot <- function(filename, compression, background, tile) {
     invisible(.Call(`_rglvtk_rglvtk_snapshot`, filename, compression, background, tile))
 }

@@ -199,6 +199,15 @@ BEGIN_RCPP
     return R_NilValue;
 END_RCPP
 }
+// rglvtk_point_culling
+Rcpp::NumericVector rglvtk_point_culling();
+RcppExport SEXP _rglvtk_rglvtk_point_culling() {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    rcpp_result_gen = Rcpp::wrap(rglvtk_point_culling());
+    return rcpp_result_gen;
+END_RCPP
+}
 // rglvtk_snapshot
 void rglvtk_snapshot(std::string filename, int compression, bool background, int tile);
 RcppExport SEXP _rglvtk_rglvtk_snapshot(SEXP filenameSEXP, SEXP compressionSEXP, SEXP backgroundSEXP, SEXP tileSEXP) {
@@ -1166,6 +1175,7 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_snapshot_pending", (DL_FUNC) &_rglvtk_rglvtk_snapshot_pending, 0},
     {"_rglvtk_rglvtk_buffer_bytes", (DL_FUNC) &_rglvtk_rglvtk_buffer_bytes, 0},
     {"_rglvtk_rglvtk_render_now", (DL_FUNC) &_rglvtk_rglvtk_render_now, 0},
+    {"_rglvtk_rglvtk_point_culling", (DL_FUNC) &_rglvtk_rglvtk_point_culling, 0},
     {"_rglvtk_rglvtk_snapshot", (DL_FUNC) &_rglvtk_rglvtk_snapshot, 4},
     {"_rglvtk_rglvtk_test_snapshot_tiles", (DL_FUNC) &_rglvtk_rglvtk_test_snapshot_tiles, 5},
     {"_rglvtk_rglvtk_test_supersampling_factor", (DL_FUNC) &_rglvtk_rglvtk_test_supersampling_factor, 5},

@@ -50,6 +50,7 @@
 #include "model/Texts.h"
 #include "vtk/GlyphLayout.h"
 #include "vtk/PlyReader.h"
+#include "vtk/PointCulling.h"
 #include "vtk/VtkMessageSink.h"
 #include "vtk/XmlExport.h"
 
@@ -447,6 +448,16 @@ double rglvtk_buffer_bytes() {
 void rglvtk_render_now() {
   PendingEvents drain;
   manager().currentDevice().renderNow();
+}
+
+// Not exported: the tests check that large point sets are culled
+// (vtk/PointCulling.h) where they compare the pictures.
+// [[Rcpp::export(rng = false)]]
+Rcpp::NumericVector rglvtk_point_culling() {
+  const rglvtk::vtk::PointCullingCounts c = rglvtk::vtk::pointCullingCounts();
+  return Rcpp::NumericVector::create(Rcpp::Named("draws") = c.draws,
+                                     Rcpp::Named("points") = c.points,
+                                     Rcpp::Named("kept") = c.kept);
 }
 
 namespace {

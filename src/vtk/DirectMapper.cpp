@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdint>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <utility>
 
@@ -10,11 +12,14 @@
 #include <vtkCellData.h>
 #include <vtkMath.h>
 #include <vtkMatrix4x4.h>
+#include <vtkMatrix3x3.h>
 #include <vtkObjectFactory.h>
+#include <vtkOpenGLCamera.h>
 #include <vtkOpenGLHelper.h>
 #include <vtkOpenGLIndexBufferObject.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkOpenGLState.h>
+#include <vtkPlaneCollection.h>
 #include <vtkPointData.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
@@ -23,6 +28,7 @@
 
 #include "vtk/DirectBuffers.h"
 #include "vtk/GeometryDrawing.h"
+#include "vtk/PointCulling.h"
 
 namespace rglvtk {
 namespace vtk {
@@ -130,6 +136,8 @@ void DirectMapper::setGeometry(std::shared_ptr<const DrawnGeometry> geometry) {
   rangeValid_ = false;
   vertexKey_ = -1;
   builtRepresentation_ = -1;
+  opaqueColors_ = -1;
+  visibleKey_.clear();
   this->Modified();
 }
 
@@ -169,6 +177,8 @@ void DirectMapper::ReleaseGraphicsResources(vtkWindow* window) {
   vertexKey_ = -1;
   builtRepresentation_ = -1;
   indexBytes_ = 0;
+  if (visibleIBO_) visibleIBO_->ReleaseGraphicsResources();
+  visibleKey_.clear();
   this->Superclass::ReleaseGraphicsResources(window);
 }
 
@@ -309,6 +319,9 @@ void DirectMapper::buildVertexBuffers(vtkActor* act) {
       scale[k] = delta > 0 ? 1.0 / delta : 1.0;
     }
   }
+  std::copy(shift, shift + 3, shift_);
+  std::copy(scale, scale + 3, scale_);
+  visibleKey_.clear();
   vtkSmartPointer<DirectVertexBuffer> positions = vtkSmartPointer<DirectVertexBuffer>::New();
   if (shiftScale) {
     positions->SetShift(shift[0], shift[1], shift[2]);
@@ -438,9 +451,119 @@ void DirectMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act) {
     if (mode == GL_LINES && !this->HaveWideLines(ren, act)) {
       state->vtkglLineWidth(act->GetProperty()->GetLineWidth());
     }
+    if (mode == GL_POINTS && i == PrimitivePoints && drawVisiblePoints(ren, act, last)) continue;
     const GLsizei count = static_cast<GLsizei>(cells.IBO->IndexCount);
     drawInPieces(mode, count, linear_[i], last, cells.IBO);
   }
+}
+
+bool DirectMapper::pointsOpaque() {
+  if (opaqueColors_ < 0) {
+    const std::vector<std::uint8_t>& rgba = geometry_->rgba;
+    bool opaque = true;
+    for (std::size_t k = 3; k < rgba.size() && opaque; k += 4) opaque = rgba[k] == 255;
+    opaqueColors_ = opaque ? 1 : 0;
+  }
+  return opaqueColors_ == 1;
+}
+
+bool DirectMapper::drawVisiblePoints(vtkRenderer* ren, vtkActor* act, unsigned last) {
+  // Below this many points the set-up costs what it saves.
+  constexpr std::size_t kFewest = 1 << 16;
+  const DrawnGeometry& g = *geometry_;
+  const std::size_t n = g.vertexCount();
+  if (n < kFewest || g.primitive != DrawnGeometry::Primitive::Points || g.indexed ||
+      !linear_[PrimitivePoints] || !g.tcoords.empty()) {
+    return false;
+  }
+  // RGLVTK_POINT_CULLING=0 draws every point (the tests compare both).
+  const char* env = std::getenv("RGLVTK_POINT_CULLING");
+  if (env != nullptr && std::strcmp(env, "0") == 0) return false;
+  vtkProperty* property = act->GetProperty();
+  if (property->GetPointSize() > 1 || property->GetRenderPointsAsSpheres() ||
+      property->GetOpacity() < 1 || (this->ScalarVisibility && !pointsOpaque()) ||
+      (this->ClippingPlanes != nullptr && this->ClippingPlanes->GetNumberOfItems() > 0) ||
+      ren->GetSelector() != nullptr) {
+    return false;
+  }
+  // What makes a left-out point change nothing: depth tested with LESS or
+  // LEQUAL and written, colour replaced.
+  vtkOpenGLState* state = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow())->GetState();
+  unsigned char depthMask = 0;
+  int depthFunc = 0;
+  state->vtkglGetBooleanv(GL_DEPTH_WRITEMASK, &depthMask);
+  state->vtkglGetIntegerv(GL_DEPTH_FUNC, &depthFunc);
+  if (!state->GetEnumState(GL_DEPTH_TEST) || !depthMask ||
+      (depthFunc != GL_LESS && depthFunc != GL_LEQUAL) || glIsEnabled(GL_DEPTH_CLAMP)) {
+    return false;
+  }
+  if (state->GetEnumState(GL_BLEND)) {
+    int blend[4] = {0, 0, 0, 0};  // source and destination factors: colour, alpha
+    state->GetBlendFuncState(blend);
+    for (int k = 0; k < 4; k += 2) {
+      if ((blend[k] != GL_SRC_ALPHA && blend[k] != GL_ONE) ||
+          (blend[k + 1] != GL_ONE_MINUS_SRC_ALPHA && blend[k + 1] != GL_ZERO)) {
+        return false;
+      }
+    }
+  }
+
+  // The GL's matrix from its shifted and scaled positions to clip
+  // coordinates, as vtkOpenGLPolyDataMapper sets it (VTK keeps its key
+  // matrices transposed).
+  vtkMatrix4x4 *wcvc = nullptr, *vcdc = nullptr, *wcdc = nullptr;
+  vtkMatrix3x3* normals = nullptr;
+  static_cast<vtkOpenGLCamera*>(ren->GetActiveCamera())->GetKeyMatrices(ren, wcvc, normals, vcdc, wcdc);
+  double toClip[16];
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) toClip[4 * r + c] = wcdc->GetElement(c, r);
+  }
+  if (!act->GetIsIdentity()) {
+    double model[16], product[16];
+    vtkMatrix4x4::DeepCopy(model, act->GetMatrix());
+    vtkMatrix4x4::Multiply4x4(toClip, model, product);
+    std::copy(product, product + 16, toClip);
+  }
+  PointCullView view;
+  for (int r = 0; r < 4; ++r) {
+    const double* m = toClip + 4 * r;
+    double* out = view.gl + 4 * r;
+    out[3] = m[3];
+    for (int k = 0; k < 3; ++k) {
+      out[k] = m[k] / scale_[k];
+      out[3] += m[k] * shift_[k];
+    }
+  }
+  std::copy(shift_, shift_ + 3, view.shift);
+  std::copy(scale_, scale_ + 3, view.scale);
+  const double* range = positionRange();
+  for (int k = 0; k < 3; ++k) {
+    view.largest[k] = std::max(std::fabs(range[2 * k] - shift_[k]),
+                               std::fabs(range[2 * k + 1] - shift_[k])) * scale_[k];
+  }
+  int viewport[4] = {0, 0, 0, 0};
+  state->vtkglGetIntegerv(GL_VIEWPORT, viewport);
+  view.x0 = viewport[0];
+  view.y0 = viewport[1];
+  view.width = viewport[2];
+  view.height = viewport[3];
+
+  std::vector<double> key(view.gl, view.gl + 16);
+  key.insert(key.end(), {double(viewport[0]), double(viewport[1]), double(viewport[2]),
+                         double(viewport[3])});
+  if (key != visibleKey_) {
+    visibleKey_.clear();
+    std::vector<std::uint32_t> kept;
+    std::vector<float> nearest;
+    if (!visiblePoints(g.positions.data(), n, view, n / 4 * 3, &kept, &nearest)) return false;
+    if (!visibleIBO_) visibleIBO_ = vtkSmartPointer<vtkOpenGLIndexBufferObject>::New();
+    uploadIndices(visibleIBO_, kept.data(), kept.size());
+    visibleKey_ = std::move(key);
+  }
+  const GLsizei count = static_cast<GLsizei>(visibleIBO_->IndexCount);
+  if (count > 0) drawInPieces(GL_POINTS, count, false, last, visibleIBO_);
+  countVisiblePointsDraw(n, static_cast<std::size_t>(count));
+  return true;
 }
 
 }  // namespace vtk

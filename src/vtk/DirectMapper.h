@@ -4,6 +4,7 @@
 #include <memory>
 #include <vector>
 
+#include <vtkOpenGLIndexBufferObject.h>
 #include <vtkOpenGLPolyDataMapper.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
@@ -66,6 +67,11 @@ class DirectMapper : public vtkOpenGLPolyDataMapper {
 
  private:
   void buildVertexBuffers(vtkActor* act);
+  // Draws, of a large set of one-pixel points, those that can show in this
+  // frame (vtk/PointCulling.h); false (nothing drawn) where the frame could
+  // then differ or it would not pay.
+  bool drawVisiblePoints(vtkRenderer* ren, vtkActor* act, unsigned last);
+  bool pointsOpaque();
   void buildIndexBuffers(int representation);
   // Smallest and largest x, y, z of all the positions (xmin, xmax, ...).
   const double* positionRange();
@@ -84,6 +90,13 @@ class DirectMapper : public vtkOpenGLPolyDataMapper {
   std::size_t indexBytes_ = 0;
   bool rangeValid_ = false;
   double range_[6] = {0, 0, 0, 0, 0, 0};
+  // The GL's positions are (p - shift_) * scale_.
+  double shift_[3] = {0, 0, 0};
+  double scale_[3] = {1, 1, 1};
+  // The points drawVisiblePoints() drew last, and for which view.
+  vtkSmartPointer<vtkOpenGLIndexBufferObject> visibleIBO_;
+  std::vector<double> visibleKey_;
+  int opaqueColors_ = -1;  // -1: not yet known
   bool boundsValid_ = false;
   bool hasBounds_ = false;
   double bounds_[6] = {0, 0, 0, 0, 0, 0};
