@@ -13,7 +13,12 @@
 #' in `lines3d()` it breaks the strip, as in rgl.
 #'
 #' @param x,y,z Coordinates, as [grDevices::xyz.coords()] takes them.
-#' @param ... Material arguments, see [material3d()].
+#' @param ... Material arguments, see [material3d()]; and, as in rgl,
+#'   `indices`, vertex numbers that say which of the vertices to use (again),
+#'   as a mesh's do; for `triangles3d()` and `quads3d()` also `normals` (one
+#'   per vertex, anything [grDevices::xyz.coords()] takes; lit faces are
+#'   shaded with them) and `texcoords` (one pair per vertex, anything
+#'   [grDevices::xy.coords()] takes; `(0, 0)` is the texture's lower left).
 #' @return The id of the new shape, invisibly (`integer(0)` when there is
 #'   nothing to draw).
 #' @seealso [material3d()], [open3d()]
@@ -24,6 +29,10 @@
 #' lines3d(c(-1, 0, 1), c(1.2, 1.5, 1.2), 0, lwd = 3, color = "purple")
 #' segments3d(c(-1, 1, -1, 1), c(-1.3, -1.3, -1.5, -1.5), 0)
 #' points3d(rnorm(50, sd = 0.3), rnorm(50, sd = 0.3), 0.2, size = 5)
+#' # A square of two triangles sharing two vertices, shaded by its normals.
+#' quads <- cbind(c(-1, 1, 1, -1), c(1.6, 1.6, 2.2, 2.2), 0)
+#' triangles3d(quads, indices = c(1, 2, 3, 1, 3, 4), color = "orange",
+#'             normals = cbind(c(-1, 1, 1, -1), 0, 1))
 #' snapshot3d(tempfile(fileext = ".png"))
 #' close3d()
 #' @name primitives3d
@@ -39,14 +48,23 @@ points3d <- function(x, y = NULL, z = NULL, ...) {
 #' @export
 lines3d <- function(x, y = NULL, z = NULL, ...) {
   xyz <- check_xyz(x, y, z, recycle = TRUE)
-  n <- length(xyz$x)
+  parts <- split_primitive_attributes(list(...))
+  material <- do.call(material3d_call, c(parts$material, list(width = "lwd")))
+  attrs <- parts$attributes
+  for (a in c("normals", "texcoords")) {
+    if (!is.null(attrs[[a]])) stop_arg(a, "is for the faces of triangles3d() and quads3d(), not lines3d")
+  }
+  # With `indices` the strip goes through those vertices, each with its colour.
+  vertex <- if (is.null(attrs$indices)) seq_along(xyz$x) else check_indices(attrs$indices, length(xyz$x))
+  n_given <- length(xyz$x)
+  xyz <- lapply(xyz, `[`, vertex)
+  n <- length(vertex)
   if (n < 2L) return(invisible(integer(0)))
   # The strip as segments: vertex i to i + 1.
   from <- seq_len(n - 1L)
   pairs <- as.vector(rbind(from, from + 1L))
-  material <- material3d_call(..., width = "lwd")
-  # Colours and alphas recycle over the strip's vertices, then follow them.
-  per_vertex <- function(v) rep_len(seq_along(v), n)[pairs]
+  # Colours and alphas recycle over the given vertices, then follow them.
+  per_vertex <- function(v) rep_len(seq_along(v), n_given)[vertex][pairs]
   material$color <- material$color[, per_vertex(material$color[1, ]), drop = FALSE]
   material$alpha <- material$alpha[per_vertex(material$alpha)]
   invisible(vtk_call(rglvtk_shape_add, "lines", xyz$x[pairs], xyz$y[pairs], xyz$z[pairs],
@@ -78,6 +96,12 @@ add_primitive3d <- function(kind, x, y, z, ..., width = "faces") {
   n <- length(xyz$x)
   name <- c(points = "points3d", lines = "segments3d", triangles = "triangles3d",
             quads = "quads3d")[[kind]]
+  parts <- split_primitive_attributes(list(...))
+  if (length(parts$attributes)) {
+    material <- do.call(material3d_call, c(parts$material, list(width = width)))
+    if (n == 0L) return(invisible(integer(0)))
+    return(invisible(add_with_attributes(kind, name, xyz, parts$attributes, material)))
+  }
   if (n %% per != 0L) {
     stop(sprintf("%s needs a multiple of %d vertices, but 'x', 'y' and 'z' have %d",
                  name, per, n), call. = FALSE)
@@ -96,6 +120,7 @@ add_primitive3d <- function(kind, x, y, z, ..., width = "faces") {
 #' persistent material of [material3d()].
 #'
 #' @inheritParams primitives3d
+#' @param ... Material arguments, see [material3d()].
 #' @param radius Radii (sides, for sprites), recycled; finite and >= 0.
 #' @param fastTransparency rgl's choice of drawing for translucent spheres;
 #'   rglvtk sorts translucency itself, so it is only checked.
@@ -240,6 +265,7 @@ sprites3d <- function(x, y = NULL, z = NULL, radius = 1, shapes = NULL, userMatr
 #' [bbox3d()] decoration).
 #'
 #' @inheritParams primitives3d
+#' @param ... Material arguments, see [material3d()].
 #' @param texts,text The labels, recycled to the anchors.
 #' @param adj One or two adjustments, see Description; a third (rgl's depth
 #'   adjustment) is ignored.

@@ -69,8 +69,13 @@ add_primitive <- function(kind, x, y, z, ...) {
     stop(sprintf("rgl.%s needs a multiple of %d vertices, but 'x', 'y' and 'z' have %d",
                  kind, per, n), call. = FALSE)
   }
-  material <- material_from_dots(...)
+  parts <- split_primitive_attributes(list(...))
+  material <- do.call(material_from_dots, parts$material)
   ensure_device()
+  if (length(parts$attributes)) {
+    return(invisible(add_with_attributes(kind, paste0("rgl.", kind), xyz, parts$attributes,
+                                         material)))
+  }
   invisible(vtk_call(rglvtk_shape_add, kind, xyz$x, xyz$y, xyz$z, material$color,
                      material$alpha, material))
 }

@@ -22,7 +22,12 @@ quads3d(x, y = NULL, z = NULL, ...)
 \arguments{
 \item{x, y, z}{Coordinates, as [grDevices::xyz.coords()] takes them.}
 
-\item{...}{Material arguments, see [material3d()].}
+\item{...}{Material arguments, see [material3d()]; and, as in rgl,
+`indices`, vertex numbers that say which of the vertices to use (again),
+as a mesh's do; for `triangles3d()` and `quads3d()` also `normals` (one
+per vertex, anything [grDevices::xyz.coords()] takes; lit faces are
+shaded with them) and `texcoords` (one pair per vertex, anything
+[grDevices::xy.coords()] takes; `(0, 0)` is the texture's lower left).}
 }
 \value{
 The id of the new shape, invisibly (`integer(0)` when there is
@@ -49,6 +54,10 @@ quads3d(c(-1, 1, 1, -1), c(-1, -1, 1, 1), -0.5, color = "grey60", alpha = 0.5)
 lines3d(c(-1, 0, 1), c(1.2, 1.5, 1.2), 0, lwd = 3, color = "purple")
 segments3d(c(-1, 1, -1, 1), c(-1.3, -1.3, -1.5, -1.5), 0)
 points3d(rnorm(50, sd = 0.3), rnorm(50, sd = 0.3), 0.2, size = 5)
+# A square of two triangles sharing two vertices, shaded by its normals.
+quads <- cbind(c(-1, 1, 1, -1), c(1.6, 1.6, 2.2, 2.2), 0)
+triangles3d(quads, indices = c(1, 2, 3, 1, 3, 4), color = "orange",
+            normals = cbind(c(-1, 1, 1, -1), 0, 1))
 snapshot3d(tempfile(fileext = ".png"))
 close3d()
 }
