@@ -88,7 +88,7 @@ rgl_attrib_column_names <- list(
   adj = c("x", "y", "z"), radii = "r", centers = c("x", "y", "z"), ids = "id",
   usermatrix = c("x", "y", "z", "w"), types = "type", flags = "flag", offsets = "offset",
   family = "family", font = "font", pos = "pos", fogscale = "fogscale",
-  axes = c("x", "y", "z"), indices = "index")
+  axes = c("x", "y", "z"), indices = "vertex")
 rgl_attrib_columns <- lengths(rgl_attrib_column_names)
 
 attrib_name <- function(attrib) {
@@ -112,8 +112,12 @@ shape_attrib <- function(id, attrib) {
   if (!is.null(got$strings)) {
     values <- got$strings
     Encoding(values) <- "UTF-8"
+  } else if (attrib %in% c("texts", "types", "family")) {
+    values <- character()
   } else {
     values <- if (is.null(got)) numeric() else got$numbers
+    # rgl's NA where an attribute has no value (adj's y and z with `pos`).
+    values[is.nan(values)] <- NA_real_
   }
   matrix(values, ncol = length(columns), dimnames = list(NULL, columns))
 }

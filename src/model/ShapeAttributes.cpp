@@ -1,9 +1,13 @@
 #include "model/ShapeAttributes.h"
 
 #include <array>
+#include <cmath>
 #include <utility>
 
+#include "model/Names.h"
+#include "model/Planes.h"
 #include "model/ShapeColors.h"
+#include "model/ShapeSprites.h"
 #include "model/ShapeVertices.h"
 #include "model/Spheres.h"
 #include "model/Sprites.h"
@@ -43,16 +47,56 @@ class AttributeReader : public ShapeVisitor {
   std::vector<std::string> strings;
 
   void visit(const Shape& shape) override {
-    if (attrib_ == "vertices") {
+    if (planes(shape)) return;
+    if (attrib_ == "vertices" && shape.kind() == ShapeKind::AbcLines) {
+      // rgl's: the ends of each line where it crosses the scene's box.
+      const std::shared_ptr<const DrawnGeometry> g = shape.drawn(context_);
+      if (g) rows = g->positions;
+    } else if (attrib_ == "vertices") {
       rows = shapeVertices(shape);
     } else if (attrib_ == "colors") {
-      colors(shape);
+      if (shape.kind() != ShapeKind::ClipPlanes) colors(shape);
     } else if (attrib_ == "normals" || attrib_ == "texcoords" || attrib_ == "centers") {
       fromDrawn(shape);
     }
   }
   void visit(const SphereSet& spheres) override { items(spheres, spheres.radii()); }
-  void visit(const SpriteSet& sprites) override { items(sprites, sprites.sizes()); }
+  void visit(const ShapeSprites& sprites) override {
+    const ShapeSprites::Options& o = sprites.options();
+    if (attrib_ == "vertices" || attrib_ == "centers") {
+      rows = sprites.centres();
+    } else if (attrib_ == "radii") {
+      rows = givenValues(sprites.radii());
+    } else if (attrib_ == "colors") {
+      colors(sprites);
+    } else if (attrib_ == "ids") {
+      rows.assign(sprites.shapeIds().begin(), sprites.shapeIds().end());
+    } else if (attrib_ == "types") {
+      for (const auto& shape : sprites.shapes()) strings.emplace_back(name(shape->kind()));
+    } else if (attrib_ == "usermatrix") {
+      // rgl's rows are the model's columns (it reads R's column-major matrix).
+      for (int c = 0; c < 4; ++c) {
+        for (int r = 0; r < 4; ++r) rows.push_back(o.userMatrix.at(r, c));
+      }
+    } else if (attrib_ == "adj") {
+      // rgl 1.0.1: the offset, when the sprites were placed by `pos`.
+      if (o.pos.empty()) {
+        rows = {o.adj[0], o.adj[1], o.adj[2]};
+      } else {
+        rows = {o.offset, std::nan(""), std::nan("")};
+      }
+    } else if (attrib_ == "pos") {
+      rows.assign(o.pos.begin(), o.pos.end());
+    }
+  }
+  void visit(const SpriteSet& sprites) override {
+    // Squares are drawn centred: rgl 1.0.1's adj of 0.5.
+    if (attrib_ == "adj") {
+      rows = {0.5, 0.5, 0.5};
+    } else {
+      items(sprites, sprites.sizes());
+    }
+  }
   void visit(const Surface& surface) override {
     if (attrib_ == "dim") {
       rows = {static_cast<double>(surface.nx()), static_cast<double>(surface.nz())};
@@ -64,12 +108,12 @@ class AttributeReader : public ShapeVisitor {
     if (attrib_ == "texts") {
       strings = texts.texts();
     } else if (attrib_ == "adj") {
-      for (std::size_t i = 0; i < texts.texts().size(); ++i) {
-        rows.insert(rows.end(), {texts.adj().x, texts.adj().y, 0.5});
-      }
+      // One row for the set, as rgl 1.0.1 reports it.
+      if (!texts.texts().empty()) rows = {texts.adj().x, texts.adj().y, 0.5};
     } else if (attrib_ == "cex") {
-      // text3d() draws cex 1 at 16 pixels (R/primitives3d.R).
-      rows.assign(texts.texts().size(), texts.fontSize() / 16.0);
+      // text3d() draws cex 1 at 16 pixels (R/primitives3d.R); one size for
+      // the set (a text3d() call with several makes a set per size).
+      if (!texts.texts().empty()) rows = {texts.fontSize() / 16.0};
     } else if (attrib_ == "vertices" || attrib_ == "centers") {
       rows = texts.anchors();
     } else if (attrib_ == "colors") {
@@ -78,15 +122,48 @@ class AttributeReader : public ShapeVisitor {
   }
 
  private:
+  // Planes and clip planes: a normal and an offset per plane, as given.
+  bool planes(const Shape& shape) {
+    const std::vector<Plane>* given = nullptr;
+    if (const auto* p = dynamic_cast<const PlaneSet*>(&shape)) given = &p->planes();
+    if (const auto* c = dynamic_cast<const ClipPlaneSet*>(&shape)) given = &c->planes();
+    if (given == nullptr || (attrib_ != "normals" && attrib_ != "offsets")) return false;
+    for (const Plane& plane : *given) {
+      if (attrib_ == "normals") {
+        rows.insert(rows.end(), {plane.normal[0], plane.normal[1], plane.normal[2]});
+      } else {
+        rows.push_back(plane.offset);
+      }
+    }
+    return true;
+  }
+  // rgl reports the colours as given, one for a shape of one colour; the
+  // model keeps them per vertex or item.
   void colors(const Shape& shape) {
-    for (const Color& c : shapeColors(shape, context_)) rows.insert(rows.end(), {c.r, c.g, c.b, c.a});
+    const std::vector<Color> all = shapeColors(shape, context_);
+    bool one = !all.empty();
+    for (const Color& c : all) {
+      one = one && c.r == all[0].r && c.g == all[0].g && c.b == all[0].b && c.a == all[0].a;
+    }
+    for (const Color& c : all) {
+      rows.insert(rows.end(), {c.r, c.g, c.b, c.a});
+      if (one) break;
+    }
+  }
+  // Values recycled over the items, as rgl reports them: one when all are
+  // the same.
+  static std::vector<double> givenValues(const std::vector<double>& values) {
+    for (double v : values) {
+      if (!(v == values[0])) return values;
+    }
+    return values.empty() ? values : std::vector<double>{values[0]};
   }
   // Spheres and sprites: items at centres, each with a size.
   void items(const CentredSet& set, const std::vector<double>& sizes) {
     if (attrib_ == "vertices" || attrib_ == "centers") {
       rows = set.centres();
     } else if (attrib_ == "radii") {
-      rows = sizes;
+      rows = givenValues(sizes);
     } else if (attrib_ == "colors") {
       colors(set);
     }

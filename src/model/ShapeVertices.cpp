@@ -1,6 +1,7 @@
 #include "model/ShapeVertices.h"
 
 #include "model/CentredSet.h"
+#include "model/Mesh.h"
 #include "model/Primitive.h"
 #include "model/Surface.h"
 #include "model/Texts.h"
@@ -21,6 +22,7 @@ std::vector<double> shapeVertices(const Shape& shape) {
   if (const auto* p = dynamic_cast<const PrimitiveShape*>(&shape)) return p->xyz();
   if (const auto* c = dynamic_cast<const CentredSet*>(&shape)) return c->centres();
   if (const auto* s = dynamic_cast<const Surface*>(&shape)) return s->xyz();
+  if (const auto* m = dynamic_cast<const MeshShape*>(&shape)) return m->geometry().positions;
   if (const auto* t = dynamic_cast<const TextSet*>(&shape)) return t->anchors();
   return {};
 }

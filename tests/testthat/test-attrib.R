@@ -61,3 +61,39 @@ test_that("rgl.attrib() of an unknown id is empty, and bad arguments are named",
   expect_error(rgl.attrib("p", "vertices"), "'id'")
   expect_error(rgl.attrib.info(p, showAll = NA), "'showAll'")
 })
+
+test_that("rgl.attrib() of every attribute matches rgl 1.0.1's, but for the differences listed", {
+  # tools/attrib-rgl-values.R ran helper-attrib-scenes.R's scene under rgl.
+  ref <- readRDS(test_path("ref", "attrib-rgl.rds"))
+  local_attrib_device()
+  got <- attrib_values(attrib_scene())
+  known <- c(
+    # lines3d() keeps its strip as segments: a vertex per segment end.
+    "lines/vertices", "lines/centers",
+    # Texture coordinates are kept for textured faces only.
+    "triangles/texcoords",
+    # Meshes keep their shared vertices (8 for a cube), which rgl 1.0.1
+    # expands to one per face corner; a wire mesh's faces come in another order.
+    "mesh/vertices", "mesh/normals", "wire/vertices", "wire/normals", "wire/centers",
+    # A surface's node normals average its quads' normals (rgl: its triangles').
+    "surface/normals",
+    # Labels keep a TrueType file, not R's family and font, and `pos` as adj.
+    "texts/family", "texts/font", "texts_pos/family", "texts_pos/font", "texts_pos/pos",
+    "texts_pos/adj",
+    # rgl's are the polygon cut by the box, as its drawn triangles (with NaN rows).
+    "planes/vertices", "planes/centers")
+  for (shape in names(ref$values)) {
+    for (a in attrib_names) {
+      key <- paste(shape, a, sep = "/")
+      # No shape keeps rgl's flags (ignoreExtent and the kinds' own) in this form.
+      if (a == "flags" || key %in% known) next
+      expect_equal(got[[shape]][[a]], ref$values[[shape]][[a]], tolerance = 0.01, label = key)
+    }
+  }
+  # The list stays true: each of these still differs.
+  for (key in known) {
+    parts <- strsplit(key, "/", fixed = TRUE)[[1]]
+    expect_false(isTRUE(all.equal(got[[parts[1]]][[parts[2]]], ref$values[[parts[1]]][[parts[2]]],
+                                  tolerance = 0.01)), label = key)
+  }
+})
