@@ -8,15 +8,27 @@
 #' `"colors"` (r, g, b, a, between 0 and 1: one per vertex or item, or a
 #' single row when all are the same, as [material3d()]`(id = )` reports
 #' them), `"texcoords"` (s, t per vertex of textured faces and surfaces),
-#' `"dim"` (r, c: a surface's grid), `"texts"` (labels), `"adj"` (x, y, z of
-#' each label), `"cex"` (each label's size, 1 for 16 pixels), `"radii"` (r: spheres' radii, sprites' sides) and
-#' `"centers"` (x, y, z: each primitive's centroid, the centres of spheres
-#' and sprites, the anchors of labels). Unique prefixes of the names work.
-#' rgl's other attributes (`"ids"`, `"usermatrix"`, `"types"`,
-#' `"flags"`, `"offsets"`, `"family"`, `"font"`, `"pos"`, `"fogscale"`,
-#' `"axes"`, `"indices"`) are not kept per shape by rglvtk and have no
-#' rows. As in rgl, an id that is no shape, or an attribute the shape does
-#' not have, gives a count of 0 and a matrix without rows.
+#' `"dim"` (r, c: a surface's grid), `"texts"` (labels), `"adj"` (x, y, z:
+#' a label set's or 3D sprites' adjustment, one row), `"cex"` (a label set's
+#' size, 1 for 16 pixels), `"radii"` (r: spheres' radii, sprites' sides; one
+#' row when all are the same), `"centers"` (x, y, z: each primitive's
+#' centroid, the centres of spheres and sprites, the anchors of labels),
+#' `"normals"` and `"offsets"` of planes and clip planes (one per plane, as
+#' given), and of 3D sprites (`sprites3d(shapes = )`) `"ids"` (the shapes'
+#' ids), `"types"`, `"usermatrix"` (rgl's layout) and `"pos"`. Unique
+#' prefixes of the names work.
+#'
+#' `tests/testthat/test-attrib.R` compares every attribute of a scene of
+#' every kind with rgl 1.0.1's. Where rglvtk keeps a shape differently the
+#' values differ: `lines3d()` strips are kept as segments; meshes keep their
+#' shared vertices, where rgl expands them to face corners; texture
+#' coordinates are kept only for textured shapes; surfaces' normals average
+#' their quads' normals; labels keep a TrueType file instead of `"family"`
+#' and `"font"`, and `pos` as their `"adj"`; planes' `"vertices"` are not
+#' kept. `"flags"`, `"fogscale"` and `"axes"` have no rows, and `"indices"`
+#' none either (shapes drawn with `indices` keep their vertices shared). As
+#' in rgl, an id that is no shape, or an attribute the shape does not have,
+#' gives a count of 0 and a matrix without rows.
 #'
 #' `rgl.attrib.count()` is the number of rows; `rgl.attrib.info()` a data
 #' frame with a row per shape and attribute (`id`, `attrib`, `nrow`,

@@ -16,6 +16,8 @@
 #' around the equator, its height from pole to pole).
 #'
 #' @inheritParams rgl.primitives
+#' @param ... Material arguments, see [rgl.material()]: `color` and `alpha`
+#'   are recycled over the items.
 #' @param radius Radii, recycled; finite and >= 0.
 #' @return The id of the new shape, invisibly.
 #' @examples
@@ -117,6 +119,8 @@ rgl.surface <- function(x, z, y, ...) {
 #' one mesh (`inst/bench/labels.R` measures them).
 #'
 #' @inheritParams rgl.primitives
+#' @param ... Material arguments, see [rgl.material()]: `color` and `alpha`
+#'   are recycled over the items.
 #' @param text Labels, recycled to the number of anchors; UTF-8 (invalid UTF-8
 #'   is an error), each at most 10,000 characters.
 #' @param adj Horizontal adjustment, or horizontal and vertical (classic

@@ -22,7 +22,9 @@
 #' @param x,y,z Coordinates, as [grDevices::xyz.coords()] takes them: three
 #'   vectors, or a matrix, list or data frame in `x`.
 #' @param ... Material arguments, see [rgl.material()]: `color` and `alpha`
-#'   are recycled over the vertices.
+#'   are recycled over the vertices. And, as classic RGL's `rgl.triangles()`
+#'   and `rgl.quads()` took them, `normals` and `texcoords` (one per vertex),
+#'   and `indices`, as [triangles3d()] takes them.
 #' @return The id of the new shape, invisibly.
 #' @seealso [rgl.pop()], [rgl.scene()], [rgl.material()]
 #' @examples

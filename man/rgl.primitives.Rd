@@ -21,7 +21,9 @@ rgl.quads(x, y = NULL, z = NULL, ...)
 vectors, or a matrix, list or data frame in `x`.}
 
 \item{...}{Material arguments, see [rgl.material()]: `color` and `alpha`
-are recycled over the vertices.}
+are recycled over the vertices. And, as classic RGL's `rgl.triangles()`
+and `rgl.quads()` took them, `normals` and `texcoords` (one per vertex),
+and `indices`, as [triangles3d()] takes them.}
 }
 \value{
 The id of the new shape, invisibly.

@@ -13,7 +13,7 @@ vectors, or a matrix, list or data frame in `x`.}
 \item{radius}{Radii, recycled; finite and >= 0.}
 
 \item{...}{Material arguments, see [rgl.material()]: `color` and `alpha`
-are recycled over the vertices.}
+are recycled over the items.}
 }
 \value{
 The id of the new shape, invisibly.

@@ -20,7 +20,7 @@ RGL's argument; the vertical one defaults to 0.5).}
 `"right"`, used when `adj` is not given.}
 
 \item{...}{Material arguments, see [rgl.material()]: `color` and `alpha`
-are recycled over the vertices.}
+are recycled over the items.}
 }
 \value{
 The id of the new shape, invisibly.
