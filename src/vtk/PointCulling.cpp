@@ -32,6 +32,11 @@ bool visiblePoints(const double* xyz, std::size_t n, const PointCullView& view,
                    std::vector<float>* nearest) {
   kept->clear();
   if (view.width <= 0 || view.height <= 0) return false;
+  // The depth table costs 4 bytes a pixel: more pixels than a few per point
+  // (an 8192 x 8192 window is 256 MB) would cost more than the points, and
+  // so sparse a set has few points to leave out.
+  const std::size_t pixels = static_cast<std::size_t>(view.width) * static_cast<std::size_t>(view.height);
+  if (pixels > 4 * n) return false;
   const double* g = view.gl;
   // Bounds on the GL's error in each clip coordinate, for any of the points
   // (from their largest coordinates).
@@ -100,8 +105,7 @@ bool visiblePoints(const double* xyz, std::size_t n, const PointCullView& view,
     return static_cast<std::ptrdiff_t>(ix + stride * iy);
   };
 
-  nearest->assign(stride * static_cast<std::size_t>(view.height),
-                  std::numeric_limits<float>::infinity());
+  nearest->assign(pixels, std::numeric_limits<float>::infinity());
   float* table = nearest->data();
   // One pass keeps every point that is uncertain or within `margin` of the
   // nearest certain point its pixel has had so far (the others can never

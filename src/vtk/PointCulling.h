@@ -42,7 +42,8 @@ struct PointCullView {
 
 // Appends to `kept` the indices (in order) of the points of `xyz` (n points,
 // interleaved doubles) that can show. Returns false, with `kept` cleared,
-// as soon as more than `maxKept` would be kept. `nearest` is scratch for a
+// as soon as more than `maxKept` would be kept, and when the viewport has
+// more than 4 pixels a point or the eye is near the points' box. `nearest` is scratch for a
 // depth per pixel of the viewport.
 bool visiblePoints(const double* xyz, std::size_t n, const PointCullView& view,
                    std::size_t maxKept, std::vector<std::uint32_t>* kept,

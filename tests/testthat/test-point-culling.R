@@ -122,3 +122,12 @@ test_that("a supersampled snapshot of culled points is the one of every point", 
   expect_gt(culling_counts()[["draws"]], before[["draws"]])
   expect_same_frame(res)
 })
+
+test_that("a view of more than 4 pixels a point draws every point (the depth table would cost more)", {
+  local_device(700, 700)
+  p <- cloud(1e5)
+  rgl.points(p$x, p$y, p$z, color = "blue")
+  res <- render_both_ways("sparse")
+  expect_same_frame(res)
+  expect_equal(res$draws, 0)
+})
