@@ -40,6 +40,16 @@ vertex_rows <- function(value, name, n, columns) {
   m
 }
 
+# `normals` and `texcoords` belong to faces: an error naming the first given
+# to `fn`, which draws something else.
+refuse_face_attributes <- function(attrs, fn) {
+  for (a in c("normals", "texcoords")) {
+    if (!is.null(attrs[[a]])) {
+      stop_arg(a, sprintf("is for the faces of triangles3d() and quads3d(), not %s", fn))
+    }
+  }
+}
+
 # Draws `kind` ("points", "lines", "triangles" or "quads") at the vertices
 # `xyz` with the attributes `attrs` and the checked `material`; `fn` names
 # the caller in errors. Every check comes before the shape is drawn.
@@ -48,16 +58,12 @@ add_with_attributes <- function(kind, fn, xyz, attrs, material) {
   per <- c(points = 1L, lines = 2L, triangles = 3L, quads = 4L)[[kind]]
   idx <- if (is.null(attrs$indices)) seq_len(n) else check_indices(attrs$indices, n)
   if (length(idx) %% per != 0L) {
-    stop(sprintf("%s needs a multiple of %d vertices, but 'indices' has %d", fn, per,
-                 length(idx)), call. = FALSE)
+    given <- if (is.null(attrs$indices)) "'x', 'y' and 'z' have" else "'indices' has"
+    stop(sprintf("%s needs a multiple of %d vertices, but %s %d", fn, per, given, length(idx)),
+         call. = FALSE)
   }
-  faces <- kind %in% c("triangles", "quads")
-  for (a in c("normals", "texcoords")) {
-    if (!is.null(attrs[[a]]) && !faces) {
-      stop_arg(a, sprintf("is for the faces of triangles3d() and quads3d(), not %s", fn))
-    }
-  }
-  if (!faces) {
+  if (!kind %in% c("triangles", "quads")) {
+    refuse_face_attributes(attrs, fn)
     cols <- spread_colors(material, idx, "vertices", n)
     return(vtk_call(rglvtk_shape_add, kind, xyz$x[idx], xyz$y[idx], xyz$z[idx], cols$color,
                     cols$alpha, material))

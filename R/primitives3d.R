@@ -51,9 +51,7 @@ lines3d <- function(x, y = NULL, z = NULL, ...) {
   parts <- split_primitive_attributes(list(...))
   material <- do.call(material3d_call, c(parts$material, list(width = "lwd")))
   attrs <- parts$attributes
-  for (a in c("normals", "texcoords")) {
-    if (!is.null(attrs[[a]])) stop_arg(a, "is for the faces of triangles3d() and quads3d(), not lines3d")
-  }
+  refuse_face_attributes(attrs, "lines3d")
   # With `indices` the strip goes through those vertices, each with its colour.
   vertex <- if (is.null(attrs$indices)) seq_along(xyz$x) else check_indices(attrs$indices, length(xyz$x))
   n_given <- length(xyz$x)
