@@ -408,6 +408,9 @@ movie3d <- function(f, duration, dev = cur3d(), ..., fps = 10, movie = "movie", 
   # On any exit, normal or interrupted: no partial movie, and no frames if
   # they were to be cleaned.
   on.exit({
+    # A frame still being written (an interrupt mid-loop) is in place first,
+    # so that the cleaning below finds it.
+    try(flush_snapshots(), silent = TRUE)
     unlink(partial)
     if (remove_frames) unlink(file.path(dir, written))
   }, add = TRUE)
@@ -421,7 +424,10 @@ movie3d <- function(f, duration, dev = cur3d(), ..., fps = 10, movie = "movie", 
     if (cur3d() == 0L) stop("movie3d(): no device is open (was it closed?)", call. = FALSE)
     apply_frame(f(index[k] / fps, ...))
     if (top) rgl.bringtotop()
-    rgl.snapshot(files[k], top = FALSE)
+    # The frames are movie3d()'s own until it assembles them: each PNG is
+    # written while the next frame is drawn, and snapshotWait() below puts
+    # the last in place first.
+    rgl.snapshot(files[k], top = FALSE, background = TRUE)
     written <- c(written, files[k])
     if (bar) {
       cli::cli_progress_update(.envir = environment())
@@ -432,7 +438,7 @@ movie3d <- function(f, duration, dev = cur3d(), ..., fps = 10, movie = "movie", 
   }
   if (bar) cli::cli_progress_done(.envir = environment())
   else if (verbose) cat("\n")
-  snapshotWait()  # the last frames may still be written in the background
+  snapshotWait()
 
   result <- switch(maker$kind,
     none = FALSE,

@@ -238,12 +238,9 @@ r3dDefaults <- list(
 #' the snapshot taken, and the window's size put back, also when the
 #' snapshot fails.
 #'
-#' Unlike [rgl.snapshot()], which returns while its PNG is still being
-#' written (section "Written in the background" there), `snapshot3d()`
-#' returns once the file is complete: its value is the file name, to be used
-#' at once (`png::readPNG(snapshot3d())`,
-#' `knitr::include_graphics(snapshot3d(f))`). A loop of frames gains from
-#' `rgl.snapshot()`, which writes each PNG while the next frame is drawn.
+#' Like [rgl.snapshot()], `snapshot3d()` returns once the file is complete:
+#' its value is the file name, to be used at once
+#' (`png::readPNG(snapshot3d())`, `knitr::include_graphics(snapshot3d(f))`).
 #'
 #' @param filename Path of the PNG file; by default a temporary file.
 #' @param fmt `"png"`, or a vector format of [rgl.postscript()] (`"pdf"`,
@@ -305,9 +302,6 @@ snapshot3d <- function(filename = tempfile(fileext = ".png"), fmt = "png", top =
     return(invisible(filename))
   }
   rgl.snapshot(filename, fmt = fmt, top = top)
-  # Its value is the file, used at once (png::readPNG(snapshot3d()),
-  # knitr::include_graphics(snapshot3d(f))): complete before it returns.
-  snapshotWait()
   invisible(filename)
 }
 

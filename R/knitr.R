@@ -94,7 +94,6 @@ hook_rgl <- function(before, options, envir) {
   file <- knitr::fig_path("png", options, 1L)
   dir.create(dirname(file), recursive = TRUE, showWarnings = FALSE)
   rgl.snapshot(file)
-  flush_snapshots()  # knitr reads the file before this top-level call ends
   knitr::hook_plot_custom(FALSE, options, envir)
 }
 

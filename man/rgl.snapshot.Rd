@@ -5,7 +5,13 @@
 \alias{snapshotWait}
 \title{Save the current device's picture as a PNG file}
 \usage{
-rgl.snapshot(filename, fmt = "png", top = TRUE, format = fmt)
+rgl.snapshot(
+  filename,
+  fmt = "png",
+  top = TRUE,
+  format = fmt,
+  background = FALSE
+)
 
 snapshotWait()
 }
@@ -20,14 +26,19 @@ the frame without raising anything, so it only needs to be `TRUE` or
 `FALSE`.}
 
 \item{format}{The thesis's name for `fmt`.}
+
+\item{background}{`TRUE` to write the PNG in a background thread while R
+goes on (section "Writing in the background"); by default (`FALSE`) the
+file is complete when `rgl.snapshot()` returns. An rglvtk extension.}
 }
 \value{
 `rgl.snapshot()`: `filename`, invisibly. `snapshotWait()`:
   `TRUE`, invisibly, once no snapshot is being written.
 }
 \description{
-`rgl.snapshot()` saves the picture; `snapshotWait()` waits until the
-snapshots written in the background are in place.
+`rgl.snapshot()` saves the picture and returns once the PNG is complete
+and in place, as rgl's does: the next line of a script, of a function or
+of a loop can read it, copy it or hand it to another program.
 }
 \details{
 Renders the current device and writes the frame, at the window's size, to
@@ -38,29 +49,25 @@ that took 11 ms for a 120 KB file, against 50 ms for 85 KB with libpng's
 default settings. `rgl.quality(png = 0:9)` sets the level per device;
 `options(rglvtk.png.compression = 0:9)` overrides it for all devices.
 }
-\section{Written in the background}{
+\section{Writing in the background (opt-in)}{
 
-In a loop of `rgl.viewpoint()` (or [view3d()]) and `rgl.snapshot()` calls,
-each frame's PNG is encoded and written by a background thread while R
-goes on to draw the next frame; the frame is read back first, so later
-changes to the scene never reach a file already asked for. The file may
-therefore appear a little after `rgl.snapshot()` returns. It is complete
-and in place (under its name, atomically, as described below):
+With `background = TRUE`, the frame is read back at once (later changes to
+the scene never reach the file) and its PNG is encoded and written by a
+background thread while R goes on to draw the next frame. The file may
+then appear a little after `rgl.snapshot()` returns; call `snapshotWait()`
+before anything reads it. It is complete and in place (under its name,
+atomically, as described below):
 \itemize{
+\item when `snapshotWait()` returns;
 \item before the next `rgl.snapshot()` or [snapshot3d()] starts writing
   (whatever its file name: one frame is written at a time);
-  `snapshot3d()` itself returns only once its own PNG is complete;
 \item before [rgl.close()], [close3d()], [rgl.quit()] and the closing of the
   package or of R return;
 \item before rglvtk reads a file (a texture, [readOBJ()], [readSTL()],
-  [readPLY()]), before [movie3d()] assembles its frames and before the
-  knitr hook ([setupKnitr()]) hands a snapshot to knitr;
+  [readPLY()]);
 \item before a fork ([parallel::mclapply()]): the children see the file;
 \item at the end of each top-level call at the R prompt or in an
-  `Rscript` file, so a file snapshotted on one line is there on the next;
-\item when `snapshotWait()` returns: call it before reading a snapshot
-  with other code inside the same function or loop (for example
-  `rgl.snapshot(f); snapshotWait(); png::readPNG(f)`).
+  `Rscript` file.
 }
 What can be checked at once is checked by `rgl.snapshot()` itself (a bad
 name, a missing or unwritable directory, a target that must not be
@@ -69,9 +76,10 @@ written before it returns. A background write that fails later (a full
 disk, for one) is reported, naming the file, at the next flush point: as
 an error by `snapshotWait()` and by the next snapshot (which then writes
 nothing, so a loop stops where a synchronous one would), as a warning at
-the others. While knitr runs a document (`knitr.in.progress`), and with
-`options(rglvtk.snapshot.background = FALSE)`, every snapshot is written
-before `rgl.snapshot()` returns.
+the others. While knitr runs a document (`knitr.in.progress`) every
+snapshot is written before `rgl.snapshot()` returns, whatever
+`background` says. [movie3d()] writes its frames this way itself and
+waits for the last one before it assembles the movie.
 }
 
 \section{The file written}{
@@ -106,16 +114,16 @@ R's own [grDevices::png()] does. Then, by what `filename` is:
 rgl.open(width = 120, height = 80, offscreen = TRUE)
 f <- tempfile(fileext = ".png")
 rgl.snapshot(f)
-snapshotWait()  # the file is complete now, even inside a function
-file.info(f)$size > 0
-# An animation: each PNG is written while the next frame is drawn.
+dim(png::readPNG(f))  # complete when rgl.snapshot() returns
+# An animation whose PNGs are written while the next frame is drawn.
 frames <- file.path(tempdir(), sprintf("frame-\%02d.png", 1:4))
 for (k in 1:4) {
   rgl.viewpoint(theta = 90 * k)
-  rgl.snapshot(frames[k])
+  rgl.snapshot(frames[k], background = TRUE)
 }
-rgl.close()  # all frames are in place
+snapshotWait()  # all frames are in place
 all(file.exists(frames))
+rgl.close()
 }
 \seealso{
 [rgl.open()]

@@ -47,12 +47,9 @@ the snapshot taken, and the window's size put back, also when the
 snapshot fails.
 }
 \details{
-Unlike [rgl.snapshot()], which returns while its PNG is still being
-written (section "Written in the background" there), `snapshot3d()`
-returns once the file is complete: its value is the file name, to be used
-at once (`png::readPNG(snapshot3d())`,
-`knitr::include_graphics(snapshot3d(f))`). A loop of frames gains from
-`rgl.snapshot()`, which writes each PNG while the next frame is drawn.
+Like [rgl.snapshot()], `snapshot3d()` returns once the file is complete:
+its value is the file name, to be used at once
+(`png::readPNG(snapshot3d())`, `knitr::include_graphics(snapshot3d(f))`).
 }
 \examples{
 open3d(windowRect = c(0, 0, 160, 160))

@@ -53,6 +53,7 @@ if (impl == "rglvtk") {
     rgl.viewpoint(theta = theta, phi = 15)
     render()
   }
+  # As a user calls it: the PNG is complete on disk when it returns.
   snapshot <- function(file) rgl.snapshot(file)
   set_view <- function() rgl.viewpoint(theta = 0, phi = 15)
   add_points <- function(x, y, z) rgl.points(x, y, z, color = "blue")
@@ -108,7 +109,6 @@ timed_phases <- function(add, turn_too = TRUE, setup = function() NULL) {
   }
   t0 <- now()
   snapshot(png_file(case))
-  if (impl == "rglvtk") snapshotWait()  # the PNG is on disk inside the timing
   report(build = build, render = first, turn = turned, snapshot = now() - t0)  # NULL turn: left out
 }
 
@@ -175,14 +175,12 @@ switch(case,
       turn(frame)
       snapshot(file.path(frames_dir, sprintf("orbit-%03d.png", frame)))
     }
-    if (impl == "rglvtk") snapshotWait()  # every PNG is on disk inside the timing
     report(frames = now() - t0)
   },
   open = {
     t0 <- now()
     open_device()
     snapshot(png_file("open"))
-    if (impl == "rglvtk") snapshotWait()
     report(open = now() - t0)
   },
   memory = {

@@ -274,7 +274,7 @@ lines <- c(
   sprintf("%d interleaved repetitions; each cell is the median with (least–largest) of the repetitions;", reps),
   "800×800, Mesa llvmpipe under one Xvfb.",
   "rglvtk and raw VTK render offscreen; rgl (no offscreen device) draws into a window on the same server.",
-  "rglvtk's times include its PNG files being complete on disk (snapshotWait()).",
+  "rglvtk's snapshot times end when rgl.snapshot() returns, with its PNG complete on disk (no background writing).",
   "vs raw = rglvtk / raw VTK (target ≤ 1.10); rgl/rglvtk = how many times faster rglvtk is than rgl (medians).",
   "",
   "| case | phase | rglvtk | raw VTK | rgl | vs raw | rgl/rglvtk |",

@@ -115,7 +115,9 @@ class Worker {
 };
 
 Worker* theWorker = nullptr;
-bool backgroundWrites = true;
+// Off unless a call asks (rgl.snapshot(background = TRUE)): a file is complete
+// when its writer returns.
+bool backgroundWrites = false;
 
 // Before fork: the frame in flight is put in place first, so a child sees
 // the file, and the worker's mutex is not held while the process is copied.

@@ -6,10 +6,11 @@
 namespace rglvtk {
 namespace device {
 
-// Snapshots written in the background: the frame read back by one
-// rgl.snapshot() is encoded and put in place by a worker thread (pure C++,
-// never R) while R goes on to the next frame. One frame is in flight at a
-// time, so a loop of snapshots holds at most two frames.
+// Snapshot PNGs, written before the call returns unless the caller opted in
+// (rgl.snapshot(background = TRUE), movie3d()'s own frames): then the frame
+// read back is encoded and put in place by a worker thread (pure C++, never
+// R) while R goes on to the next frame. One frame is in flight at a time,
+// so a loop of snapshots holds at most two frames.
 //
 // The target is checked, and its temporary file made, in the caller's
 // thread (AtomicFile): a bad name, a missing directory or a refused target
@@ -28,7 +29,7 @@ class PngWriter {
   // Throws what the previous background write failed with, before starting.
   static void write(const std::string& path, std::vector<unsigned char>&& rgbBottomUp, int width,
                     int height, int compression);
-  // options(rglvtk.snapshot.background), passed with every snapshot.
+  // rgl.snapshot(background = ), passed with every snapshot (off by default).
   static void setBackground(bool on);
   static bool background();
   // Waits until the frame in flight is in place. Throws std::runtime_error

@@ -26,10 +26,9 @@ snapshot_pixels <- function(name = "snapshot", env = parent.frame()) {
   dir <- file.path(tempdir(), "rglvtk-test-pngs")
   dir.create(dir, showWarnings = FALSE)
   file <- tempfile(paste0(name, "-"), tmpdir = dir, fileext = ".png")
-  # Written in the background (the default outside the tests), then waited
-  # for: every picture test goes through the background writer.
-  withr::with_options(list(rglvtk.snapshot.background = TRUE), rgl.snapshot(file))
-  snapshotWait()
+  # Read at once, as user code does: the file is complete when
+  # rgl.snapshot() returns.
+  rgl.snapshot(file)
   img <- png::readPNG(file) * 255
   attr(img, "file") <- file
   img

@@ -37,7 +37,7 @@ test_that("supersampling beyond the GL's largest frame renders in tiles, without
     "  rgl.open(width = 5462, height = 64, quality = 'best', offscreen = TRUE)",
     "  rgl.spheres(c(-1, 1), c(0, 0), c(0, 0), radius = 0.5, color = 'orange')",
     "  f <- tempfile(fileext = '.png')",
-    "  rgl.snapshot(f); snapshotWait()",
+    "  rgl.snapshot(f)",
     "}, warning = function(e) { w <<- conditionMessage(e); invokeRestart('muffleWarning') })",
     "cat('WARNING:', w, '\\n')",
     "cat('TILES:', rgl.scene()$pipeline$snapshot.tiles, '\\n')",

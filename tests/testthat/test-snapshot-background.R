@@ -1,10 +1,9 @@
-# Snapshots written in the background (src/device/PngWriter.h, R/snapshot.R):
-# the same bytes as a synchronous write, in place at every flush point, the
-# atomic-file rules of src/device/AtomicFile.h kept, failures reported.
+# rgl.snapshot() writes its file before it returns; with background = TRUE
+# (the opt-in, src/device/PngWriter.h, R/snapshot.R) the same bytes are
+# written by a thread, in place at every flush point, the atomic-file rules
+# of src/device/AtomicFile.h kept, failures reported.
 
-local_background <- function(env = parent.frame()) {
-  withr::local_options(list(rglvtk.snapshot.background = TRUE), .local_envir = env)
-}
+snap_bg <- function(f) rgl.snapshot(f, background = TRUE)
 
 bg_dir <- function(env = parent.frame()) {
   dir <- tempfile("rglvtk-bg-")
@@ -29,11 +28,10 @@ test_that("a loop of viewpoints and snapshots writes every frame, byte for byte 
   turning_scene()
   dir <- bg_dir()
   frames <- function(prefix, background) {
-    withr::local_options(list(rglvtk.snapshot.background = background))
     files <- file.path(dir, sprintf("%s-%02d.png", prefix, 1:8))
     for (k in seq_along(files)) {
       rgl.viewpoint(theta = 20 * k, phi = 15)
-      rgl.snapshot(files[k])
+      rgl.snapshot(files[k], background = background)
     }
     snapshotWait()
     files
@@ -53,11 +51,10 @@ test_that("a loop of viewpoints and snapshots writes every frame, byte for byte 
 test_that("the frame is read back before rgl.snapshot returns: later changes do not reach the file", {
   close_all()
   local_device(64, 64)
-  local_background()
   rgl.bg(color = "white")
   dir <- bg_dir()
   f <- file.path(dir, "white.png")
-  rgl.snapshot(f)
+  snap_bg(f)
   rgl.bg(color = "black")
   rgl.points(0, 0, 0)
   snapshotWait()
@@ -67,13 +64,12 @@ test_that("the frame is read back before rgl.snapshot returns: later changes do 
 
 test_that("the file is in place after rgl.close(), the next snapshot, a texture read and snapshotWait()", {
   close_all()
-  local_background()
   dir <- bg_dir()
   # rgl.close()
   rgl.open(width = 300, height = 200, offscreen = TRUE)
   turning_scene()
   f <- file.path(dir, "closed.png")
-  rgl.snapshot(f)
+  snap_bg(f)
   rgl.close()
   expect_false(rglvtk:::rglvtk_snapshot_pending())
   expect_identical(dim(png::readPNG(f)), c(200L, 300L, 3L))
@@ -82,11 +78,11 @@ test_that("the file is in place after rgl.close(), the next snapshot, a texture 
   turning_scene()
   a <- file.path(dir, "a.png")
   b <- file.path(dir, "b.png")
-  rgl.snapshot(a)
-  rgl.snapshot(b)
+  snap_bg(a)
+  snap_bg(b)
   expect_identical(dim(png::readPNG(a)), c(200L, 300L, 3L))
   # a texture read by rglvtk: the snapshot just taken is the texture
-  rgl.snapshot(a)
+  snap_bg(a)
   expect_silent(rgl.surface(1:2, 1:2, matrix(0, 2, 2), texture = a, color = "white"))
   # snapshotWait()
   expect_invisible(snapshotWait())
@@ -97,13 +93,12 @@ test_that("the file is in place after rgl.close(), the next snapshot, a texture 
 test_that("the atomic-file rules hold for background writes", {
   close_all()
   local_device(20, 20)
-  local_background()
   dir <- bg_dir()
   # A replaced regular file keeps its mode.
   f <- file.path(dir, "private.png")
   writeLines("old", f)
   Sys.chmod(f, "0600", use_umask = FALSE)
-  rgl.snapshot(f)
+  snap_bg(f)
   snapshotWait()
   expect_true(is_png_file(f))
   expect_identical(format(file.info(f)$mode), "600")
@@ -112,7 +107,7 @@ test_that("the atomic-file rules hold for background writes", {
   link <- file.path(dir, "link.png")
   writeLines("old", target)
   file.symlink(target, link)
-  rgl.snapshot(link)
+  snap_bg(link)
   snapshotWait()
   expect_identical(Sys.readlink(link), target)
   expect_true(is_png_file(target))
@@ -121,14 +116,14 @@ test_that("the atomic-file rules hold for background writes", {
   h2 <- file.path(dir, "h2.png")
   writeLines("old", h1)
   file.link(h1, h2)
-  rgl.snapshot(h1)
+  snap_bg(h1)
   expect_true(is_png_file(h2))
   # A character device is written into, never replaced.
-  expect_silent(rgl.snapshot("/dev/null"))
+  expect_silent(snap_bg("/dev/null"))
   expect_true(file.info("/dev/null")$size == 0)
   # The longest legal basename works.
   long <- file.path(dir, paste0(strrep("x", 251), ".png"))
-  rgl.snapshot(long)
+  snap_bg(long)
   snapshotWait()
   expect_true(is_png_file(long))
   expect_setequal(list.files(dir, all.files = TRUE, no.. = TRUE),
@@ -138,10 +133,9 @@ test_that("the atomic-file rules hold for background writes", {
 test_that("what is wrong with the target is still an error of rgl.snapshot() itself", {
   close_all()
   local_device(20, 20)
-  local_background()
   missing_dir <- file.path(tempfile(), "sub", "x.png")
-  expect_error(rgl.snapshot(missing_dir), "cannot write the snapshot.*No such file")
-  expect_error(rgl.snapshot(tempdir()), "is a directory")
+  expect_error(snap_bg(missing_dir), "cannot write the snapshot.*No such file")
+  expect_error(snap_bg(tempdir()), "is a directory")
   expect_false(rglvtk:::rglvtk_snapshot_pending())
 })
 
@@ -154,12 +148,12 @@ test_that("a background write that fails is an error naming the file at the next
     "rgl.open(400, 400, offscreen = TRUE)",
     sprintf("dir <- '%s'", dir),
     "f <- function() {",
-    "  first <- tryCatch(rgl.snapshot(file.path(dir, 'x.png')), error = conditionMessage)",
+    "  first <- tryCatch(rgl.snapshot(file.path(dir, 'x.png'), background = TRUE), error = conditionMessage)",
     "  wait <- tryCatch(snapshotWait(), error = conditionMessage)",
     "  again <- tryCatch(snapshotWait(), error = conditionMessage)",
-    "  rgl.snapshot(file.path(dir, 'y.png'))",
-    "  nxt <- tryCatch(rgl.snapshot(file.path(dir, 'z.png')), error = conditionMessage)",
-    "  rgl.snapshot(file.path(dir, 'w.png'))",
+    "  rgl.snapshot(file.path(dir, 'y.png'), background = TRUE)",
+    "  nxt <- tryCatch(rgl.snapshot(file.path(dir, 'z.png'), background = TRUE), error = conditionMessage)",
+    "  rgl.snapshot(file.path(dir, 'w.png'), background = TRUE)",
     "  closing <- tryCatch(rgl.close(), warning = conditionMessage)",
     "  cat('first:', first, '\\n'); cat('wait:', wait, '\\n'); cat('again:', again, '\\n')",
     "  cat('next:', nxt, '\\n'); cat('close:', closing, '\\n')",
@@ -189,7 +183,7 @@ test_that("a snapshot is complete on the next top-level line of an Rscript file"
     "options(rglvtk.display = 'private', rglvtk.png.compression = 9)",
     "rgl.open(1200, 1200, offscreen = TRUE); set.seed(1)",
     "rgl.points(rnorm(2e5), rnorm(2e5), rnorm(2e5), color = rainbow(2e5))",
-    sprintf("rgl.snapshot('%s')", f),
+    sprintf("rgl.snapshot('%s', background = TRUE)", f),
     sprintf("cat('size:', paste(dim(png::readPNG('%s')), collapse = 'x'), '\\n')", f)))
   expect_identical(res$status, 0L, info = res$output)
   expect_match(res$output, "size: 1200x1200x3")
@@ -204,19 +198,19 @@ test_that("forked children see the parent's last snapshot and write their own at
     "rgl.points(rnorm(1e5), rnorm(1e5), rnorm(1e5), color = rainbow(1e5))",
     sprintf("dir <- '%s'", dir),
     "out <- local({",
-    "  rgl.snapshot(file.path(dir, 'parent.png'))",
+    "  rgl.snapshot(file.path(dir, 'parent.png'), background = TRUE)",
     "  parallel::mclapply(1:2, function(i) tryCatch({",
     "    seen <- dim(png::readPNG(file.path(dir, 'parent.png')))",
     "    rgl.open(32, 32, offscreen = TRUE)",
     "    f <- file.path(dir, sprintf('child-%d.png', i))",
-    "    rgl.snapshot(f)",
+    "    rgl.snapshot(f, background = TRUE)",
     "    own <- dim(png::readPNG(f))  # no flush point in between: written at once",
     "    rgl.quit()",
     "    paste(c(seen, own), collapse = 'x')",
     "  }, error = function(e) paste('child error:', conditionMessage(e))), mc.cores = 2)",
     "})",
     "cat(paste('child', unlist(out)), sep = '\\n')",
-    "rgl.snapshot(file.path(dir, 'after.png')); snapshotWait()",
+    "rgl.snapshot(file.path(dir, 'after.png'), background = TRUE); snapshotWait()",
     "cat('after', paste(dim(png::readPNG(file.path(dir, 'after.png'))), collapse = 'x'), '\\n')"),
     timeout = 120)
   expect_identical(res$status, 0L, info = res$output)
@@ -225,32 +219,53 @@ test_that("forked children see the parent's last snapshot and write their own at
   expect_match(res$output, "after 600x600x3")
 })
 
-test_that("while knitr runs a document, and with the option off, the file is there when rgl.snapshot returns", {
+test_that("while knitr runs a document the file is there when rgl.snapshot returns, whatever 'background' says", {
   close_all()
   local_device(300, 300)
   turning_scene()
   dir <- bg_dir()
-  withr::with_options(list(rglvtk.snapshot.background = TRUE, knitr.in.progress = TRUE), {
+  withr::with_options(list(knitr.in.progress = TRUE), {
     f <- file.path(dir, "knitr.png")
-    rgl.snapshot(f)
+    snap_bg(f)
     expect_false(rglvtk:::rglvtk_snapshot_pending())
     expect_identical(dim(png::readPNG(f)), c(300L, 300L, 3L))
   })
-  withr::with_options(list(rglvtk.snapshot.background = FALSE), {
-    g <- file.path(dir, "sync.png")
-    rgl.snapshot(g)
-    expect_false(rglvtk:::rglvtk_snapshot_pending())
-    expect_identical(dim(png::readPNG(g)), c(300L, 300L, 3L))
-  })
-  expect_error(withr::with_options(list(rglvtk.snapshot.background = NA), rgl.snapshot(g)),
-               "rglvtk.snapshot.background")
+  expect_error(rgl.snapshot(f, background = NA), "'background' must be TRUE or FALSE")
+  expect_error(rgl.snapshot(f, background = "yes"), "'background'")
+})
+
+test_that("by default the PNG is complete when rgl.snapshot() returns, inside a function and in a loop", {
+  close_all()
+  # Level 9 of a large noisy frame takes long to encode: a write left to a
+  # thread would still be in flight when the call returns.
+  withr::local_options(list(rglvtk.png.compression = 9))
+  local_device(800, 600)
+  set.seed(1)
+  rgl.points(rnorm(1e5), rnorm(1e5), rnorm(1e5), color = rainbow(1e5))
+  dir <- bg_dir()
+  shot_and_read <- function(f) {
+    rgl.snapshot(f)
+    pending <- rglvtk:::rglvtk_snapshot_pending()
+    c(pending = pending, dim = dim(png::readPNG(f))[1:2])
+  }
+  expect_equal(shot_and_read(file.path(dir, "one.png")), c(pending = 0, dim1 = 600, dim2 = 800))
+  withr::local_options(list(rglvtk.png.compression = 1))
+  ok <- vapply(1:10, function(k) {
+    f <- file.path(dir, sprintf("loop-%02d.png", k))
+    rgl.viewpoint(theta = 36 * k, phi = 20)
+    rgl.snapshot(f)
+    !rglvtk:::rglvtk_snapshot_pending() && identical(dim(png::readPNG(f)), c(600L, 800L, 3L))
+  }, logical(1))
+  expect_true(all(ok))
+  f3 <- file.path(dir, "three.png")
+  expect_identical(dim(local({ snapshot3d(f3); png::readPNG(f3) })), c(600L, 800L, 3L))
 })
 
 test_that("snapshot3d() returns once its PNG is complete: its value can be read at once", {
   close_all()
   local_device(400, 300)
-  local_background()
   turning_scene()
+  snap_bg(tempfile(fileext = ".png"))  # an earlier opt-in write in flight
   expect_identical(dim(png::readPNG(snapshot3d())), c(300L, 400L, 3L))
   expect_false(rglvtk:::rglvtk_snapshot_pending())
 })

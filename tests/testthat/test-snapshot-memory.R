@@ -23,7 +23,7 @@ snapshot_memory <- function(n, timeout) {
     # The window's own frame (and shaders) exist before the measure starts.
     "rglvtk:::rglvtk_render_now(); invisible(gc())",
     "before <- rss('VmRSS'); reset_peak()",
-    "seconds <- system.time({ rgl.snapshot(f); snapshotWait() })[['elapsed']]",
+    "seconds <- system.time(rgl.snapshot(f))[['elapsed']]",
     "peak <- rss('VmHWM'); after_snapshot <- rss('VmRSS')",
     "tiles <- rgl.scene()$pipeline$snapshot.tiles",
     "rgl.close(); invisible(gc())",

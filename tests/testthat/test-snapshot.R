@@ -78,7 +78,6 @@ test_that("a disk that fills up mid-write gives an error and no partial file", {
   script <- tempfile(fileext = ".R")
   writeLines(c(
     "library(rglvtk); options(rglvtk.display = 'private', rglvtk.png.compression = 0)",
-    "options(rglvtk.snapshot.background = FALSE)  # test-snapshot-background.R: the default",
     "rgl.open(400, 400, offscreen = TRUE)",
     sprintf("dir <- '%s'", dir),
     "r <- tryCatch(rgl.snapshot(file.path(dir, 'x.png')), error = conditionMessage)",
