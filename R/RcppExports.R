@@ -89,6 +89,10 @@ rglvtk_snapshot <- function(filename, compression, background, tile) {
     invisible(.Call(`_rglvtk_rglvtk_snapshot`, filename, compression, background, tile))
 }
 
+rglvtk_test_raise_interrupt_at <- function(n) {
+    invisible(.Call(`_rglvtk_rglvtk_test_raise_interrupt_at`, n))
+}
+
 rglvtk_test_snapshot_tiles <- function(width, height, factor, side, margin) {
     .Call(`_rglvtk_rglvtk_test_snapshot_tiles`, width, height, factor, side, margin)
 }

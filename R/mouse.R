@@ -225,14 +225,21 @@ run_mouse_callbacks <- function() {
   mouse_callbacks_running$on <- TRUE
   on.exit(mouse_callbacks_running$on <- FALSE)
   ran <- 0L
-  repeat {
-    ev <- tryCatch(rglvtk_mouse_take(), error = function(e) NULL)
-    if (is.null(ev) || !length(ev$kind)) break
-    for (i in seq_along(ev$kind)) {
-      ran <- ran + run_one_callback(ev$dev[i], ev$subscene[i], ev$button[i], ev$kind[i],
-                                    ev$x[i], ev$y[i], ev$direction[i])
+  # Ctrl-C during a callback stops the callbacks; api.cpp then raises it
+  # again once R's event loop has them behind it, so that it reaches the
+  # code that was waiting (Sys.sleep(), a loop), not only the callback.
+  interrupted <- tryCatch({
+    repeat {
+      ev <- tryCatch(rglvtk_mouse_take(), error = function(e) NULL)
+      if (is.null(ev) || !length(ev$kind)) break
+      for (i in seq_along(ev$kind)) {
+        ran <- ran + run_one_callback(ev$dev[i], ev$subscene[i], ev$button[i], ev$kind[i],
+                                      ev$x[i], ev$y[i], ev$direction[i])
+      }
     }
-  }
+    FALSE
+  }, interrupt = function(e) TRUE)
+  attr(ran, "interrupted") <- interrupted
   invisible(ran)
 }
 

@@ -220,6 +220,15 @@ BEGIN_RCPP
     return R_NilValue;
 END_RCPP
 }
+// rglvtk_test_raise_interrupt_at
+void rglvtk_test_raise_interrupt_at(double n);
+RcppExport SEXP _rglvtk_rglvtk_test_raise_interrupt_at(SEXP nSEXP) {
+BEGIN_RCPP
+    Rcpp::traits::input_parameter< double >::type n(nSEXP);
+    rglvtk_test_raise_interrupt_at(n);
+    return R_NilValue;
+END_RCPP
+}
 // rglvtk_test_snapshot_tiles
 Rcpp::List rglvtk_test_snapshot_tiles(int width, int height, int factor, int side, int margin);
 RcppExport SEXP _rglvtk_rglvtk_test_snapshot_tiles(SEXP widthSEXP, SEXP heightSEXP, SEXP factorSEXP, SEXP sideSEXP, SEXP marginSEXP) {
@@ -1177,6 +1186,7 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_render_now", (DL_FUNC) &_rglvtk_rglvtk_render_now, 0},
     {"_rglvtk_rglvtk_point_culling", (DL_FUNC) &_rglvtk_rglvtk_point_culling, 0},
     {"_rglvtk_rglvtk_snapshot", (DL_FUNC) &_rglvtk_rglvtk_snapshot, 4},
+    {"_rglvtk_rglvtk_test_raise_interrupt_at", (DL_FUNC) &_rglvtk_rglvtk_test_raise_interrupt_at, 1},
     {"_rglvtk_rglvtk_test_snapshot_tiles", (DL_FUNC) &_rglvtk_rglvtk_test_snapshot_tiles, 5},
     {"_rglvtk_rglvtk_test_supersampling_factor", (DL_FUNC) &_rglvtk_rglvtk_test_supersampling_factor, 5},
     {"_rglvtk_rglvtk_shape_add", (DL_FUNC) &_rglvtk_rglvtk_shape_add, 7},

@@ -6,6 +6,11 @@
 #include <algorithm>
 #include <Rcpp.h>
 #include <R_ext/eventloop.h>
+// R_interrupts_pending: what R's SIGINT handler sets (declared here in R's API).
+#include <R_ext/GraphicsEngine.h>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 #include <array>
 #include <cmath>
@@ -98,18 +103,28 @@ void requireSameLength(std::initializer_list<R_xlen_t> sizes, const char* names)
   }
 }
 
-// std::bad_alloc says only "std::bad_alloc": say what ran out. (Large
-// requests are refused before they start, base/Memory.h; this is for what
-// the estimate missed.)
+// The guard of long work. std::bad_alloc says only "std::bad_alloc": say
+// what ran out (large requests are refused before they start,
+// base/Memory.h; this is for what the estimate missed). Ctrl-C seen between
+// the work's steps (base/Interrupt.h) is R's interrupt, raised once the
+// work has put everything back: Rcpp turns InterruptedException into
+// Rf_onintr().
 template <typename F>
-auto sayingOutOfMemory(const char* what, F f) -> decltype(f()) {
+auto guarded(const char* what, F f) -> decltype(f()) {
   try {
     return f();
   } catch (const std::bad_alloc&) {
     throw std::runtime_error(std::string("not enough memory for ") + what +
                              ": an allocation failed (std::bad_alloc)");
+  } catch (const rglvtk::Interrupted&) {
+    throw Rcpp::internal::InterruptedException();
   }
 }
+
+// Whether Ctrl-C is waiting: the flag R's handler sets, read without
+// running R's event processing (which could run R code inside our work).
+// The flag stays set; Rf_onintr() clears it when the interrupt is raised.
+bool rInterruptPending() { return R_interrupts_pending != 0 && !R_interrupts_suspended; }
 
 // Pushes a shape onto the current device's current subscene and shows it.
 int addShape(std::shared_ptr<const rglvtk::model::Shape> shape) {
@@ -239,9 +254,17 @@ void runMouseCallbacks() {
   SEXP ns = PROTECT(R_FindNamespace(name));
   SEXP call = PROTECT(Rf_lang1(Rf_install("run_mouse_callbacks")));
   int failed = 0;
-  R_tryEvalSilent(call, ns, &failed);
+  SEXP ran = R_tryEvalSilent(call, ns, &failed);
+  // An interrupt the callbacks took (R/mouse.R) is pending again, for R to
+  // raise outside this input handler: R_tryEval's own context would drop it.
+  bool interrupted = false;
+  if (!failed && ran != R_NilValue) {
+    SEXP flag = Rf_getAttrib(ran, Rf_install("interrupted"));
+    interrupted = Rf_isLogical(flag) && Rf_length(flag) == 1 && LOGICAL(flag)[0] == TRUE;
+  }
   UNPROTECT(3);
   runningCallbacks = false;
+  if (interrupted) R_interrupts_pending = 1;
 }
 
 void onInput(void*) {
@@ -250,31 +273,49 @@ void onInput(void*) {
 }
 
 // Events queued while an API call drained the X connection (rgl.cur(), say)
-// leave nothing readable on the socket for onInput(): R's polled-events hook,
-// which R calls every R_wait_usec while it waits (the prompt, Sys.sleep()),
-// runs them. The hook that was there before is kept and called first.
-void (*previousPolledEvents)(void) = nullptr;
-bool polling = false;
-constexpr int kPollMicroseconds = 100000;
+// leave nothing readable on the socket for onInput(): each queued event
+// also writes a byte into a pipe of our own, whose read end R's event loop
+// watches like the socket (the prompt, Sys.sleep()), so the callbacks run
+// from there. (R_PolledEvents would do it too, but it is not R's API.)
+constexpr int kWakeActivity = 0x52474D;
+int wakePipe[2] = {-1, -1};
+InputHandler* wakeHandler = nullptr;
 
-void onPoll() {
-  if (previousPolledEvents != nullptr) previousPolledEvents();
+void wakeHost() {
+  if (wakePipe[1] < 0) return;
+  const char byte = 1;
+  // Non-blocking: a full pipe already wakes the loop.
+  ssize_t ignored = write(wakePipe[1], &byte, 1);
+  (void)ignored;
+}
+
+void onWake(void*) {
+  char buffer[64];
+  while (read(wakePipe[0], buffer, sizeof buffer) > 0) {
+  }
   runMouseCallbacks();
 }
 
-void startPolling() {
-  if (polling) return;
-  previousPolledEvents = R_PolledEvents;
-  R_PolledEvents = onPoll;
-  if (R_wait_usec <= 0 || R_wait_usec > kPollMicroseconds) R_wait_usec = kPollMicroseconds;
-  polling = true;
+void startWaking() {
+  if (wakeHandler != nullptr) return;
+  if (pipe2(wakePipe, O_NONBLOCK | O_CLOEXEC) != 0) {
+    wakePipe[0] = wakePipe[1] = -1;
+    return;  // callbacks then wait for the next X event or API call
+  }
+  wakeHandler = addInputHandler(R_InputHandlers, wakePipe[0], onWake, kWakeActivity);
+  rglvtk::device::MouseEvents::setWake(wakeHost);
 }
 
-void stopPolling() {
-  if (!polling) return;
-  if (R_PolledEvents == onPoll) R_PolledEvents = previousPolledEvents;
-  previousPolledEvents = nullptr;
-  polling = false;
+void stopWaking() {
+  rglvtk::device::MouseEvents::setWake(nullptr);
+  if (wakeHandler != nullptr) {
+    removeInputHandler(&R_InputHandlers, wakeHandler);
+    wakeHandler = nullptr;
+  }
+  for (int& fd : wakePipe) {
+    if (fd >= 0) close(fd);
+    fd = -1;
+  }
 }
 
 void unwatchFd() {
@@ -293,10 +334,11 @@ void watchFd(int fd) {
 
 // [[Rcpp::export(rng = false)]]
 void rglvtk_init() {
+  rglvtk::setInterruptCheck(&rInterruptPending);
   rglvtk::vtk::installMessageSink();
   rglvtk::device::installXErrorHandlers();
   EventLoop::setHooks(watchFd, unwatchFd);
-  startPolling();
+  startWaking();
 }
 
 // [[Rcpp::export(rng = false)]]
@@ -304,7 +346,7 @@ void rglvtk_shutdown() {
   rglvtk::device::PngWriter::shutdown();
   manager().quit();
   EventLoop::setHooks(nullptr, nullptr);
-  stopPolling();
+  stopWaking();
   rglvtk::vtk::removeMessageSink();
 }
 
@@ -381,7 +423,7 @@ Rcpp::List rglvtk_device_info() {
 // [[Rcpp::export(rng = false)]]
 void rglvtk_device_resize(int width, int height, std::string argument) {
   PendingEvents drain;
-  sayingOutOfMemory("the resized window",
+  guarded("the resized window",
                     [&] { manager().currentDevice().resize(width, height, argument); });
 }
 
@@ -460,16 +502,6 @@ Rcpp::NumericVector rglvtk_point_culling() {
                                      Rcpp::Named("kept") = c.kept);
 }
 
-namespace {
-
-// R's own check for a pending Ctrl-C, as Rcpp::checkUserInterrupt() makes
-// it: R_CheckUserInterrupt() jumps out of the top-level context R_ToplevelExec
-// sets up, never through C++ frames.
-void checkInterrupt(void*) { R_CheckUserInterrupt(); }
-bool rInterruptPending() { return R_ToplevelExec(checkInterrupt, nullptr) == FALSE; }
-
-}  // namespace
-
 // `tile`: the side of a supersampled snapshot's tiles, 0 for the default
 // (options(rglvtk.snapshot.tile), internal: R/snapshot.R). Ctrl-C between
 // tiles is R's interrupt, after the device is put back and with no file.
@@ -481,13 +513,15 @@ void rglvtk_snapshot(std::string filename, int compression, bool background, int
   }
   if (tile < 0) throw std::invalid_argument("'rglvtk.snapshot.tile' must be a count");
   rglvtk::device::PngWriter::setBackground(background);
-  rglvtk::setInterruptCheck(&rInterruptPending);
-  try {
-    sayingOutOfMemory("the snapshot",
-                      [&] { manager().currentDevice().snapshot(filename, compression, tile); });
-  } catch (const rglvtk::Interrupted&) {
-    throw Rcpp::internal::InterruptedException();
-  }
+  guarded("the snapshot",
+          [&] { manager().currentDevice().snapshot(filename, compression, tile); });
+}
+
+// For tests/testthat/test-interrupts.R: the n-th interrupt check from now
+// raises SIGINT (base/Interrupt.h).
+// [[Rcpp::export(rng = false)]]
+void rglvtk_test_raise_interrupt_at(double n) {
+  rglvtk::raiseInterruptAtCheck(static_cast<long>(n));
 }
 
 // For tests/testthat/test-snapshot-tiles.R: the tiles of a supersampled
@@ -536,7 +570,7 @@ int rglvtk_shape_add(std::string kind, Rcpp::NumericVector x, Rcpp::NumericVecto
   requireSameLength({x.size(), y.size(), z.size()}, "'x', 'y' and 'z'");
   const ShapeKind k = parse<ShapeKind>(
       kind, "kind", {ShapeKind::Points, ShapeKind::Lines, ShapeKind::Triangles, ShapeKind::Quads});
-  return sayingOutOfMemory("the shape", [&] {
+  return guarded("the shape", [&] {
     return addShape(std::make_shared<const rglvtk::model::PrimitiveShape>(
         rglvtk::model::PrimitiveShape::fromCoordinates(
             k, x.begin(), y.begin(), z.begin(), static_cast<std::size_t>(x.size()),
@@ -557,7 +591,7 @@ int addCentredShape(const Rcpp::NumericVector& x, const Rcpp::NumericVector& y,
                     const Rcpp::List& material) {
   requireSameLength({x.size(), y.size(), z.size()}, "'x', 'y' and 'z'");
   const rglvtk::model::Material m = toMaterial(material);
-  return sayingOutOfMemory("the shape", [&] {
+  return guarded("the shape", [&] {
     auto texture = textureOf(m);  // before the device: a bad file changes nothing
     return addShape(std::make_shared<const Set>(Set::fromCoordinates(
         x.begin(), y.begin(), z.begin(), static_cast<std::size_t>(x.size()),
@@ -591,7 +625,7 @@ int rglvtk_sprites_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp::Numer
   placement.rotating = rotating;
   placement.fixedSize = fixedSize;
   const rglvtk::model::Material m = toMaterial(material);
-  return sayingOutOfMemory("the shape", [&] {
+  return guarded("the shape", [&] {
     auto texture = textureOf(m);  // before the device: a bad file changes nothing
     return addShape(std::make_shared<const rglvtk::model::SpriteSet>(
         rglvtk::model::SpriteSet::fromCoordinates(
@@ -626,7 +660,7 @@ int rglvtk_shape_sprites_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp:
   options.offset = offset;
   const rglvtk::model::Material m = toMaterial(material);
   rglvtk::device::Device& device = manager().currentDevice();
-  return sayingOutOfMemory("the sprites", [&] {
+  return guarded("the sprites", [&] {
     return pushAndShow(device, StackType::Shapes, [&](rglvtk::model::Scene& scene) {
       // Every id checked and the sprites made before the scene changes.
       std::vector<std::shared_ptr<const rglvtk::model::Shape>> shapes;
@@ -742,7 +776,7 @@ int rglvtk_mesh_add(std::string kind, Rcpp::NumericMatrix vb, Rcpp::IntegerMatri
     throw std::invalid_argument("'colorMode' must be \"vertices\", \"faces\" or \"corners\"");
   }
   const rglvtk::model::Material m = toMaterial(material);
-  return sayingOutOfMemory("the mesh", [&] {
+  return guarded("the mesh", [&] {
     auto texture = textureOf(m);
     return addShape(std::make_shared<const MeshShape>(
         MeshShape::fromIndexed(in, toColorSpec(rgb, alpha), m, texture)));
@@ -936,7 +970,7 @@ int rglvtk_surface_add(Rcpp::NumericVector x, Rcpp::NumericVector z, Rcpp::Numer
   }
   const rglvtk::model::Material m = toMaterial(material);
   const rglvtk::model::SurfaceGiven g = surfaceGiven(given, static_cast<std::size_t>(y.size()));
-  return sayingOutOfMemory("the surface", [&] {
+  return guarded("the surface", [&] {
     auto texture = textureOf(m);
     return addShape(std::make_shared<const rglvtk::model::Surface>(rglvtk::model::Surface::fromGrid(
         x.begin(), static_cast<std::size_t>(x.size()), z.begin(),
@@ -957,7 +991,7 @@ int rglvtk_surface_nodes_add(Rcpp::NumericVector x, Rcpp::NumericVector y, Rcpp:
   }
   const rglvtk::model::Material m = toMaterial(material);
   const rglvtk::model::SurfaceGiven g = surfaceGiven(given, static_cast<std::size_t>(x.size()));
-  return sayingOutOfMemory("the surface", [&] {
+  return guarded("the surface", [&] {
     auto texture = textureOf(m);
     return addShape(std::make_shared<const rglvtk::model::Surface>(
         rglvtk::model::Surface::fromNodes(x.begin(), y.begin(), z.begin(),
@@ -1598,8 +1632,8 @@ Rcpp::List rglvtk_projection() {
 // [[Rcpp::export(rng = false)]]
 void rglvtk_postscript(std::string filename, std::string format, bool text) {
   PendingEvents drain;
-  manager().currentDevice().postscript(filename, parse<rglvtk::model::VectorFormat>(format, "fmt"),
-                                       text);
+  const rglvtk::model::VectorFormat f = parse<rglvtk::model::VectorFormat>(format, "fmt");
+  guarded("the vector graphics", [&] { manager().currentDevice().postscript(filename, f, text); });
 }
 
 // [[Rcpp::export(rng = false)]]
@@ -1946,7 +1980,7 @@ Rcpp::NumericVector rglvtk_test_light_vertex(Rcpp::NumericVector normal,
 // [[Rcpp::export(rng = false)]]
 Rcpp::List rglvtk_read_ply(Rcpp::RawVector bytes) {
   const std::string data(reinterpret_cast<const char*>(bytes.begin()), bytes.size());
-  const rglvtk::vtk::PlyMesh m = sayingOutOfMemory("the PLY file", [&] { return rglvtk::vtk::readPly(data); });
+  const rglvtk::vtk::PlyMesh m = guarded("the PLY file", [&] { return rglvtk::vtk::readPly(data); });
   auto matrix = [](const auto& v, int rows) {
     Rcpp::NumericMatrix out(rows, static_cast<int>(v.size() / rows));
     std::copy(v.begin(), v.end(), out.begin());
@@ -2148,7 +2182,7 @@ Rcpp::RawVector rglvtk_export_mesh(std::string format, Rcpp::IntegerVector ids, 
                  : ply == "big_endian" ? e::PlyFormat::BigEndian
                                        : e::PlyFormat::LittleEndian;
   r.ascii = Rcpp::as<bool>(options["ascii"]);
-  return sayingOutOfMemory("the mesh file", [&] {
+  return guarded("the mesh file", [&] {
     int width = 0, height = 0;
     device.size(width, height);
     return rawOf(e::exportMesh(device.scene(), device.quality().sphereSegments, width, height, r));
@@ -2166,7 +2200,7 @@ Rcpp::RawVector rglvtk_export_gltf(Rcpp::IntegerVector ids, int subscene, bool b
   device.size(width, height);
   const int sub = subscene == 0 ? device.scene().currentId() : subscene;
   device.scene().subscene(sub);  // throws for an unknown subscene
-  return sayingOutOfMemory("the glTF file", [&] {
+  return guarded("the glTF file", [&] {
     const e::Gltf g = e::buildGltf(e::gltfSceneOf(device.scene(), sub, idsOf(ids),
                                                   device.quality().sphereSegments, width, height));
     return rawOf(binary ? e::glbOf(g) : e::gltfTextOf(g));
@@ -2188,7 +2222,7 @@ Rcpp::List rglvtk_widget_subscenes(Rcpp::IntegerVector ids) {
   int width = 0, height = 0;
   device.size(width, height);
   const std::vector<int> wanted = idsOf(ids);
-  return sayingOutOfMemory("the web viewer's scene", [&] {
+  return guarded("the web viewer's scene", [&] {
     Rcpp::List out;
     for (int id : scene.subsceneIds()) {
       const rglvtk::model::PixelRect r = scene.pixelViewport(id, width, height);
@@ -2221,21 +2255,24 @@ void rglvtk_export_vtk(std::string path, Rcpp::IntegerVector ids) {
   const std::size_t slash = path.rfind('/');
   const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
   const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  const auto files = sayingOutOfMemory("the VTK file", [&] {
+  const auto files = guarded("the VTK file", [&] {
     return rglvtk::vtk::vtkXmlFiles(shapes, name);
   });
   std::vector<std::pair<std::string, std::string>> named;
   for (const auto& f : files) named.emplace_back(dir + f.path, f.bytes);
-  rglvtk::device::writeWholeFiles(named, "the VTK file", "filename");
+  guarded("the VTK file",
+          [&] { rglvtk::device::writeWholeFiles(named, "the VTK file", "filename"); });
 }
 
 // Writes `bytes` to `path` whole, never damaging it (device/WholeFile.h).
 // [[Rcpp::export(rng = false)]]
 void rglvtk_write_file(std::string path, Rcpp::RawVector bytes, std::string what,
                        std::string argument) {
-  rglvtk::device::writeWholeFile(
-      path, std::string(reinterpret_cast<const char*>(bytes.begin()), bytes.size()), what,
-      argument);
+  guarded("the file", [&] {
+    rglvtk::device::writeWholeFile(
+        path, std::string(reinterpret_cast<const char*>(bytes.begin()), bytes.size()), what,
+        argument);
+  });
 }
 
 // For tests: the memory n spheres drawn as meshes are estimated to need.

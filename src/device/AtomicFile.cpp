@@ -1,5 +1,7 @@
 #include "device/AtomicFile.h"
 
+#include "base/Interrupt.h"
+
 #include <dirent.h>
 #include <fcntl.h>
 #include <poll.h>
@@ -284,6 +286,10 @@ void AtomicFile::fail(const std::string& reason) const {
 
 void AtomicFile::commit() {
   if (committed_) return;
+  // Ctrl-C during the work that composed the content (one step that could
+  // not stop, such as GL2PS's sort): the old file stays, and the interrupt
+  // reaches R (base/Interrupt.h). A worker thread's check always says no.
+  throwIfInterrupted();
   if (stream_ != nullptr) {
     const bool ok = std::fflush(stream_) == 0 && !std::ferror(stream_);
     const int error = errno;

@@ -16,6 +16,8 @@ std::deque<MouseEvent>& queue() {
 // prompt): the oldest go first.
 constexpr std::size_t kMaxQueued = 10000;
 
+MouseEvents::Wake wakeHost = nullptr;
+
 }  // namespace
 
 void MouseEvents::push(const MouseEvent& event) {
@@ -30,7 +32,10 @@ void MouseEvents::push(const MouseEvent& event) {
   }
   q.push_back(event);
   while (q.size() > kMaxQueued) q.pop_front();
+  if (wakeHost != nullptr) wakeHost();
 }
+
+void MouseEvents::setWake(Wake wake) { wakeHost = wake; }
 
 bool MouseEvents::pending() { return !queue().empty(); }
 

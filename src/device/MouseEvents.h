@@ -28,6 +28,11 @@ class MouseEvents {
   static std::vector<MouseEvent> take();
   // A closed device's events are dropped.
   static void dropDevice(int device);
+  // Called (it must not throw) when an event is queued, so that the host
+  // (api.cpp) gets back to it from its own event loop even when no X data
+  // is left on the socket; nullptr for none.
+  using Wake = void (*)();
+  static void setWake(Wake wake);
 };
 
 }  // namespace device

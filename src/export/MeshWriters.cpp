@@ -6,9 +6,16 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "base/Interrupt.h"
+
 namespace rglvtk {
 namespace exports {
 namespace {
+
+// Ctrl-C while a large file is composed: every few thousand lines, before
+// anything is written (base/Interrupt.h).
+unsigned long linesComposed = 0;
+void checkInterrupt() { throwIfInterrupted(linesComposed, 8192); }
 
 void put(std::string& out, const char* format, double a) {
   char buf[64];
@@ -17,6 +24,7 @@ void put(std::string& out, const char* format, double a) {
 }
 
 void putXyz(std::string& out, const char* prefix, const double* v) {
+  checkInterrupt();
   out += prefix;
   for (int k = 0; k < 3; ++k) put(out, " %.9g", v[k]);
   out += '\n';
@@ -93,6 +101,7 @@ std::string writeObj(const std::vector<ExportedShape>& shapes, const SolidOption
     }
     const char* element = faces ? "f" : p.kind == Part::Kind::Segments ? "l" : "p";
     for (std::size_t k = 0; k < p.primitiveCount(); ++k) {
+      checkInterrupt();
       out += element;
       for (std::size_t j = 0; j < p.per(); ++j) {
         const std::size_t local = p.indices[p.per() * k + j];
@@ -163,6 +172,7 @@ std::string writePly(const std::vector<ExportedShape>& shapes, const SolidOption
   const bool ascii = options.format == PlyFormat::Ascii;
   const bool big = options.format == PlyFormat::BigEndian;
   for (std::size_t v = 0; v < n; ++v) {
+    checkInterrupt();
     if (ascii) {
       std::string line;
       for (int k = 0; k < 3; ++k) put(line, " %.9g", xyz[3 * v + k]);
@@ -184,6 +194,7 @@ std::string writePly(const std::vector<ExportedShape>& shapes, const SolidOption
     }
   }
   for (std::size_t f = 0; f + 2 < faces.size(); f += 3) {
+    checkInterrupt();
     if (ascii) {
       out += "3 " + std::to_string(faces[f]) + ' ' + std::to_string(faces[f + 1]) + ' ' +
              std::to_string(faces[f + 2]) + '\n';
@@ -228,6 +239,7 @@ std::string writeStl(const std::vector<ExportedShape>& shapes, const SolidOption
   for (const Part& p : parts) {
     const std::vector<float> normals = faceNormals(p);
     for (std::size_t t = 0; t < p.primitiveCount(); ++t) {
+      checkInterrupt();
       if (ascii) {
         putXyz(out, "facet normal", &normals[3 * t]);
         out += "outer loop\n";

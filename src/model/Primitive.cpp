@@ -1,5 +1,7 @@
 #include "model/Primitive.h"
 
+#include "base/Interrupt.h"
+
 #include <cmath>
 #include <memory>
 #include <utility>
@@ -89,7 +91,13 @@ PrimitiveShape PrimitiveShape::fromCoordinates(ShapeKind kind, const double* x, 
   double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
   bool allFinite = n > 0;
   const double* in[3] = {x, y, z};
+  // Ctrl-C between the passes over the data (1e8 points take about a
+  // second in all), and every million vertices where a pass is not a
+  // vectorised one (base/Interrupt.h): nothing is added to the scene.
+  unsigned long step = 0;
+  constexpr unsigned long kCheckEvery = 1ul << 20;
   for (int k = 0; k < 3 && allFinite; ++k) {
+    throwIfInterrupted();
     const double* c = in[k];
     double mn = c[0], mx = c[0], sum = 0;
     for (std::size_t v = 0; v < n; ++v) {
@@ -110,9 +118,13 @@ PrimitiveShape PrimitiveShape::fromCoordinates(ShapeKind kind, const double* x, 
       out[3 * v + 1] = y[v];
       out[3 * v + 2] = z[v];
     }
+    throwIfInterrupted();
     if (!uniform) {
       rgba.reserve(4 * n);
-      for (std::size_t v = 0; v < n; ++v) colors.appendBytes(v, rgba);
+      for (std::size_t v = 0; v < n; ++v) {
+        throwIfInterrupted(step, kCheckEvery);
+        colors.appendBytes(v, rgba);
+      }
     }
     s.bounds_.lo = {lo[0], lo[1], lo[2]};
     s.bounds_.hi = {hi[0], hi[1], hi[2]};
@@ -137,6 +149,7 @@ PrimitiveShape PrimitiveShape::fromCoordinates(ShapeKind kind, const double* x, 
     xyz.reserve(3 * kept);
     if (!uniform) rgba.reserve(4 * kept);
     for (std::size_t p = 0; p < n; p += per) {
+      throwIfInterrupted(step, kCheckEvery);
       if (!finitePrimitive(p)) continue;
       for (std::size_t v = p; v < p + per; ++v) {
         xyz.push_back(x[v]);

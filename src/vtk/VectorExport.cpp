@@ -33,6 +33,7 @@
 #include <vtkShaderProperty.h>
 #include <vtkUniforms.h>
 
+#include "base/Interrupt.h"
 #include "base/Messages.h"
 #include "model/Lighting.h"
 #include "model/geom.h"
@@ -179,8 +180,12 @@ class Vectorizer {
 
     vtkIdType npts = 0;
     const vtkIdType* ids = nullptr;
+    // Ctrl-C between cells: nothing is written yet (base/Interrupt.h).
+    unsigned long step = 0;
+    constexpr unsigned long kCheckEvery = 4096;
     vtkCellArray* verts = data->GetVerts();
     for (verts->InitTraversal(); verts->GetNextCell(npts, ids); ++cellId) {
+      throwIfInterrupted(step, kCheckEvery);
       for (vtkIdType k = 0; k < npts; ++k) {
         if (pts.clipped[static_cast<std::size_t>(ids[k])]) continue;
         primitives_.push_back({GL2PS_POINT, {plainVertex(ids[k], cellId)}, size});
@@ -188,6 +193,7 @@ class Vectorizer {
     }
     vtkCellArray* lines = data->GetLines();
     for (lines->InitTraversal(); lines->GetNextCell(npts, ids); ++cellId) {
+      throwIfInterrupted(step, kCheckEvery);
       for (vtkIdType k = 0; k + 1 < npts; ++k) {
         if (pts.clipped[static_cast<std::size_t>(ids[k])] ||
             pts.clipped[static_cast<std::size_t>(ids[k + 1])]) {
@@ -201,6 +207,7 @@ class Vectorizer {
     vtkCellArray* polys = data->GetPolys();
     std::vector<GL2PSvertex> corner;
     for (polys->InitTraversal(); polys->GetNextCell(npts, ids); ++cellId) {
+      throwIfInterrupted(step, kCheckEvery);
       if (npts < 3) continue;
       bool clipped = false;
       for (vtkIdType k = 0; k < npts; ++k) clipped |= pts.clipped[static_cast<std::size_t>(ids[k])];

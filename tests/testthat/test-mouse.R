@@ -154,11 +154,20 @@ test_that("callbacks see begin, update, end from R's event loop; errors become w
     "seen <- character(); drag(1, c(100, 120), c(110, 130))",
     "show('after error', seen[1])",
     # events that an API call took off the X connection (rgl.cur() here) run
-    # too, from R's polled-events hook: nothing is left readable on the socket
+    # too, woken by the package's own pipe: nothing is left readable on the
+    # socket
     "seen <- character(); xdo('mousemove --window %s 100 120 click 1', win)",
     "system(sprintf('xdotool mousemove --window %s 101 121 click 1', win))",
     "t0 <- Sys.time(); while (Sys.time() - t0 < 0.2) invisible(rgl.cur()); Sys.sleep(0.3)",
     "show('drained', sum(grepl('^begin', seen)))",
+    # Ctrl-C during a callback reaches the code that was waiting, not only
+    # the callback (R_tryEval's context would drop it).
+    "rgl.setMouseCallbacks(1, begin = function(x, y) {",
+    "  tools::pskill(Sys.getpid(), tools::SIGINT); Sys.sleep(0.5); note('not stopped') })",
+    "seen <- character()",
+    "r <- tryCatch({ system(sprintf('xdotool mousemove --window %s 100 120 click 1', win))",
+    "  for (i in 1:60) Sys.sleep(0.05); 'not interrupted' }, interrupt = function(e) 'interrupted')",
+    "show('callback interrupt', r, length(seen))",
     "show('alive')"
   ), env = paste0("DISPLAY=", user$display))
   expect_identical(res$status, 0L, info = res$output)
@@ -172,6 +181,7 @@ test_that("callbacks see begin, update, end from R's event loop; errors become w
   expect_match(out, "the mouse begin callback of device 1 failed: boom", info = out)
   expect_match(out, "after error begin 100 120", info = out)
   expect_match(out, "drained 2", info = out)
+  expect_match(out, "callback interrupt interrupted 0", info = out)
   expect_match(out, "alive", info = out)
 })
 

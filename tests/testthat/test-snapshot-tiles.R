@@ -210,26 +210,31 @@ test_that("Ctrl-C between tiles stops a supersampled snapshot, writes nothing an
     "rgl.spheres(0, 0, 0, radius = 1, color = 'red')",
     "rglvtk:::rglvtk_render_now()",
     "f <- tempfile(fileext = '.png')",
-    # Small tiles (3481 of them), so that the snapshot takes far longer than
-    # the 1.5 s before the interrupt however fast the machine is.
+    # Small tiles (3481 of them), so that the interrupt comes mid-way.
     "old <- options(rglvtk.snapshot.tile = 128)",
-    # What a terminal sends for Ctrl-C, 1.5 s in.
-    "system(sprintf('(sleep 1.5; kill -INT %d) &', Sys.getpid()))",
+    # What a terminal sends for Ctrl-C, raised from inside the work at the
+    # 20th tile: the same step whatever the machine's speed.
+    "full <- system.time(rgl.snapshot(tempfile(fileext = '.png')))[['elapsed']]",
+    "cat('FULL', full, '\\n')",
+    "rglvtk:::rglvtk_test_raise_interrupt_at(20)",
     "t0 <- proc.time()[[3]]",
-    "r <- tryCatch({ rgl.snapshot(f); snapshotWait(); 'finished' },",
+    "r <- tryCatch({ rgl.snapshot(f); 'finished' },",
     "              interrupt = function(e) 'interrupted')",
     "cat('RESULT', r, 'SECONDS', proc.time()[[3]] - t0, 'FILE', file.exists(f), '\\n')",
     "options(old)",
     "rgl.quality(antialias = 'ssaa', ssaa = 2)",
-    "g <- tempfile(fileext = '.png'); rgl.snapshot(g); snapshotWait()",
+    "g <- tempfile(fileext = '.png'); rgl.snapshot(g)",
     "img <- png::readPNG(g)",
     "cat('AFTER', dim(img)[1:2], mean(img[, , 1] > 0.5 & img[, , 2] < 0.2), '\\n')"),
     timeout = 120)
   expect_identical(res$status, 0L, info = res$output)
   expect_match(res$output, "RESULT interrupted", info = res$output)
   expect_match(res$output, "FILE FALSE")
+  # Stopped at the 20th of 3481 tiles, not at the end: far sooner than the
+  # whole snapshot (both scale with the machine).
   seconds <- as.numeric(sub(".*SECONDS ([0-9.]+).*", "\\1", res$output))
-  expect_lt(seconds, 4.5)  # 1.5 s, then at most a tile or two
+  full <- as.numeric(sub(".*FULL ([0-9.]+).*", "\\1", res$output))
+  expect_lt(seconds, full / 2)
   expect_match(res$output, "AFTER 2500 2500")
   red <- as.numeric(sub(".*AFTER 2500 2500 ([0-9.e-]+).*", "\\1", res$output))
   expect_gt(red, 0.05)
