@@ -9,6 +9,12 @@ namespace rglvtk {
 namespace model {
 namespace {
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
+// Below this field of view (degrees) the perspective frame is drawn as its
+// limit, the orthographic one: the eye would be so far (r / sin(fov / 2))
+// that the near and far planes could not be told apart in single
+// precision, while the picture differs from the orthographic one by at most
+// sin(fov / 2) of the half-window (0.17 pixels of a 4000-pixel window).
+constexpr double kOrthographicBelow = 0.01;
 }
 
 namespace {
@@ -94,9 +100,10 @@ CameraFrame frameCamera(const Viewpoint& vp, const Bounds& bounds, int width, in
   }
   f.viewUp = orbitUp(vp.theta, phi);
   f.horizontalAngle = width < height;
-  if (fov <= 0.0) {
+  if (fov < kOrthographicBelow) {
     // Orthographic: the same sphere, seen from a distance that keeps the
-    // near plane clear of it.
+    // near plane clear of it. The perspective frame's half-width at the
+    // centre, r / cos(fov / 2), tends to r as fov goes to 0.
     const double d = 2.0 * r;
     f.orthographic = true;
     f.position = add(center, scale(dir, d));

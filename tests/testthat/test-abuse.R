@@ -91,10 +91,9 @@ test_that("camera values the GL cannot draw with are refused by name, and the pi
     "  zoom = quote(par3d(zoom = 1e-308)), x = quote(observer3d(1e308, 0, 0)),",
     "  x = quote(observer3d(0, 0, 1e308)), userMatrix = quote(par3d(userMatrix = m1)),",
     "  userMatrix = quote(par3d(userMatrix = m2)), userMatrix = quote(par3d(userMatrix = m3)),",
-    "  userMatrix = quote(par3d(userMatrix = m4)), FOV = quote(par3d(FOV = 1e-300)),",
-    "  FOV = quote(par3d(FOV = 1e-10)), zoom = quote(view3d(zoom = 1e-300)), zoom = quote(par3d(zoom = 1e-8)),",
-    "  userProjection = quote(par3d(userProjection = diag(c(1e308, 1, 1, 1)))),",
-    "  fov = quote(rgl.viewpoint(fov = 1e-10)))",
+    "  userMatrix = quote(par3d(userMatrix = m4)),",
+    "  zoom = quote(view3d(zoom = 1e-300)), zoom = quote(par3d(zoom = 1e-8)),",
+    "  userProjection = quote(par3d(userProjection = diag(c(1e308, 1, 1, 1)))))",
     "for (i in seq_along(calls)) {",
     "  r <- tryCatch({ eval(calls[[i]]); 'accepted' }, error = conditionMessage)",
     "  same <- identical(view, par3d(names(view))) && red() == base",
@@ -102,18 +101,25 @@ test_that("camera values the GL cannot draw with are refused by name, and the pi
     "# Extreme but drawable: a view inside the sphere is all red; FOV 180 is",
     "# rgl's 179 with a warning.",
     "par3d(zoom = 1e-4); cat('zoomed in', red(), '\\n'); par3d(zoom = 1)",
+    "# A tiny field of view is legal (SPEC 4: any fov in [0, 179]): the",
+    "# orthographic limit, the same framing as FOV 0.",
+    "par3d(FOV = 0); ortho <- red()",
+    "for (v in c(1e-300, 1e-10, 1e-6)) { par3d(FOV = v); cat('tiny FOV', v, par3d('FOV') == v, red() == ortho, '\\n') }",
+    "rgl.viewpoint(fov = 1e-10); cat('tiny fov', red() == ortho, '\\n'); par3d(FOV = 30)",
     "suppressWarnings(par3d(FOV = 180)); cat('FOV', par3d('FOV'), all(is.finite(par3d('projMatrix'))), '\\n')"
   ), timeout = 120)
   expect_identical(res$status, 0L, info = res$output)
   base <- as.numeric(sub(".*base ([0-9.]+).*", "\\1", res$output))
   expect_gt(base, 0.1)
   lines <- grep("^result", strsplit(res$output, "\n")[[1]], value = TRUE)
-  expect_length(lines, 17L)
+  expect_length(lines, 14L)
   for (l in lines) {
     arg <- sub("^result (\\w+) \\|.*", "\\1", l)
     expect_match(l, sprintf("\\| '%s'[^|]*(not finite|GL|singular|precision)[^|]*\\| unchanged TRUE", arg))
   }
   expect_match(res$output, "zoomed in 1 ")
+  for (v in c("1e-300", "1e-10", "1e-06")) expect_match(res$output, paste("tiny FOV", v, "TRUE TRUE"))
+  expect_match(res$output, "tiny fov TRUE")
   expect_match(res$output, "FOV 179 TRUE")
 })
 
