@@ -60,5 +60,8 @@ asRow <- function(..., last = NA, height = NULL, colsize = 1) {
 
 #' @rdname asRow
 #' @param lhs,rhs For `\%>\%`: a value and the call it is piped into.
-#' @export
-`%>%` <- magrittr::`%>%`
+#' @usage lhs \%>\% rhs
+#' @name %>%
+#' @importFrom magrittr %>%
+#' @export %>%
+NULL

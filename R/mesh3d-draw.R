@@ -364,6 +364,7 @@ addNormals.shapelist3d <- function(x, ...) {
 }
 
 #' @rdname mesh3d
+#' @param ... Unused by the print methods (as in rgl).
 #' @export
 print.shapelist3d <- function(x, prefix = "", ...) {
   cat(prefix, " shapelist3d object with ", length(x), " items:\n", sep = "")

@@ -264,7 +264,7 @@ sprites3d <- function(x, y = NULL, z = NULL, radius = 1, shapes = NULL, userMatr
 #'
 #' @inheritParams primitives3d
 #' @param ... Material arguments, see [material3d()].
-#' @param texts,text The labels, recycled to the anchors.
+#' @param texts The labels, recycled to the anchors.
 #' @param adj One or two adjustments, see Description; a third (rgl's depth
 #'   adjustment) is ignored.
 #' @param pos `NULL`, or positions 0 to 4 (recycled), see Description.

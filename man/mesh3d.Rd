@@ -52,6 +52,8 @@ qmesh3d(
 
 \item{prefix}{Text printed first.}
 
+\item{...}{Unused by the print methods (as in rgl).}
+
 \item{vertices}{A 3 or 4 row matrix of vertices (or, for `tmesh3d()` and
 `qmesh3d()`, a vector of them); takes precedence over `x, y, z`.}
 

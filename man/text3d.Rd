@@ -40,7 +40,7 @@ texts3d(
 \arguments{
 \item{x, y, z}{Coordinates, as [grDevices::xyz.coords()] takes them.}
 
-\item{texts, text}{The labels, recycled to the anchors.}
+\item{texts}{The labels, recycled to the anchors.}
 
 \item{adj}{One or two adjustments, see Description; a third (rgl's depth
 adjustment) is ignored.}

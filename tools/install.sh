@@ -10,7 +10,7 @@ cd "$(dirname "$0")/.."
 # which highlighted code needs; lmodern for the fonts); about 340 MB,
 # 1.5-4 minutes to install.
 PACKAGES="r-base-dev r-cran-rcpp r-cran-testthat r-cran-png r-cran-withr
-r-cran-magrittr r-cran-knitr r-cran-rmarkdown r-cran-sm r-cran-cli pandoc imagemagick
+r-cran-magrittr r-cran-knitr r-cran-rmarkdown r-cran-sm r-cran-cli r-cran-magick pandoc imagemagick
 libvtk9-dev libglew-dev libfreetype-dev libgl2ps-dev libpng-dev libx11-dev libgl-dev libgl1-mesa-dri libglx-mesa0
 xvfb xauth xdotool x11-utils fonts-dejavu-core poppler-utils ghostscript
 r-cran-htmlwidgets chromium

@@ -31,7 +31,7 @@ CXX17FLAGS = -g -O1 -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sa
 SHLIB_CXX17LDFLAGS = -shared -fsanitize=address,undefined
 MK
 if [ "${RGLVTK_SANITIZE_REUSE:-0}" != 1 ]; then
-  R_MAKEVARS_USER="$work/Makevars" R CMD INSTALL --preclean --no-test-load -l "$lib" "$work/src"
+  RGLVTK_KEEP_DEBUG=1 R_MAKEVARS_USER="$work/Makevars" R CMD INSTALL --preclean --no-test-load -l "$lib" "$work/src"
 fi
 filter=${2:-}
 log="$work/logs"

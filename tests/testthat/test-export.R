@@ -351,7 +351,7 @@ test_that("the same scene gives the triangles and objects rgl's writers give", {
   o <- tempfile(fileext = ".obj")
   writeOBJ(o)
   strip <- function(x) sub("[0-9]+$", "", grep("^o ", x, value = TRUE))
-  expect_equal(strip(readLines(o)), strip(readLines(test_path("ref", "export", "rgl-mesh.obj"))))
+  expect_equal(strip(readLines(o)), strip(readLines(test_path("ref", "export", "rgl-mesh-obj.txt"))))
   p <- tempfile(fileext = ".ply")
   writePLY(p, format = "ascii")
   faces <- function(x) as.integer(sub("element face ", "", grep("^element face", x, value = TRUE)))

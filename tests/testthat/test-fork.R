@@ -3,6 +3,8 @@
 # a subprocess with a timeout: the failures this guards against are hangs
 # (llvmpipe's threads do not survive fork) and xcb aborts.
 
+# Four children, two at a time (mc.preschedule = FALSE forks one per task):
+# R CMD check limits a test to two cores (_R_CHECK_LIMIT_CORES_).
 test_that("four mclapply children render frames on their own; the parent's device still works", {
   dir <- tempfile("rglvtk-fork-")
   dir.create(dir)
@@ -23,7 +25,7 @@ test_that("four mclapply children render frames on their own; the parent's devic
     "  info <- rglvtk:::rglvtk_display_info()",
     "  rgl.quit()",
     "  sprintf('child %d inherited %d own-xvfb %d', i, inherited, info$pid)",
-    "}, error = function(e) paste('child error:', conditionMessage(e))), mc.cores = 4)",
+    "}, error = function(e) paste('child error:', conditionMessage(e))), mc.cores = 2, mc.preschedule = FALSE)",
     "cat(unlist(out), sep = '\\n')",
     "cat('parent-xvfb', xvfb, 'alive', tools::pskill(xvfb, 0L), '\\n')",
     "cat('parent-cur', rgl.cur(), '\\n')",

@@ -61,10 +61,15 @@ render_example <- function(topic) {
   list(error = error, pngs = pngs)
 }
 
+# Examples that draw part of their pictures only with a suggested package
+# (R CMD check may run the suite without it): skipped when it is missing.
+example_needs <- c(ellipse3d = "MASS")
+
 only_topics <- strsplit(Sys.getenv("RGLVTK_EXAMPLES_ONLY"), ",")[[1]]
 for (topic in names(example_scripts)) {
   if (length(only_topics) && !topic %in% only_topics) next
   test_that(sprintf("rgl's example for %s runs and looks like rgl's picture", topic), {
+    if (topic %in% names(example_needs)) skip_if_not_installed(example_needs[[topic]])
     refs <- sort(Sys.glob(file.path(example_ref_dir, paste0(topic, "-*.png"))))
     result <- render_example(topic)
     if (topic %in% names(examples_not_running)) {

@@ -8,4 +8,6 @@ surface3d(1:4, 1:3, matrix(c(1, 2, 1, 2, 3, 2, 1, 2, 1, 0, 1, 0), 4, 3), color =
 out <- "tests/testthat/ref/export"
 writeSTL(file.path(out, "rgl-mesh.stl"), ascii = TRUE)
 writePLY(file.path(out, "rgl-mesh.ply"), format = "ascii")
+# Stored as .txt: R CMD check takes any .obj file for an object file.
 writeOBJ(file.path(out, "rgl-mesh.obj"))
+file.rename(file.path(out, "rgl-mesh.obj"), file.path(out, "rgl-mesh-obj.txt"))
