@@ -401,6 +401,31 @@ void retargetTexInclude(const std::string& file, const std::string& written,
   s.replace(at, from.size(), "{" + stem + "}");
   std::ofstream out(file, std::ios::binary | std::ios::trunc);
   out << s;
+  out.flush();
+  if (!out) throw std::runtime_error("rewriting the TeX file failed (a full disk?)");
+}
+
+// GL2PS (through VTK's exporter) reports no write error: a full disk or a
+// file-size limit leaves a truncated file that looks written. Each format
+// ends with a marker GL2PS writes last; without it the file is incomplete.
+bool endsAsWritten(const std::string& file, vtk::VectorFormat format) {
+  const char* marker = "%%EOF";
+  switch (format) {
+    case vtk::VectorFormat::Ps:
+    case vtk::VectorFormat::Eps:
+    case vtk::VectorFormat::Pdf: marker = "%%EOF"; break;
+    case vtk::VectorFormat::Svg: marker = "</svg>"; break;
+    case vtk::VectorFormat::Tex: marker = "\\end{picture}"; break;
+  }
+  std::ifstream in(file, std::ios::binary);
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (!in || size <= 0) return false;
+  const std::streamoff tail = std::min<std::streamoff>(size, 64);
+  std::string last(static_cast<std::size_t>(tail), '\0');
+  in.seekg(size - tail);
+  in.read(&last[0], tail);
+  return in && last.find(marker) != std::string::npos;
 }
 
 }  // namespace
@@ -471,10 +496,19 @@ void Device::postscript(const std::string& path, vtk::VectorFormat format, bool 
   }
   // The exporter's last render drew the window without the shapes.
   if (!window_.offscreen()) window_.render();
-  if (format == vtk::VectorFormat::Tex) retargetTexInclude(temporary, prefix, path);
+  if (format == vtk::VectorFormat::Tex) {
+    try {
+      retargetTexInclude(temporary, prefix, path);
+    } catch (const std::runtime_error& e) {
+      out.fail(e.what());
+    }
+  }
   struct stat written {};
   if (stat(temporary.c_str(), &written) != 0 || written.st_size == 0) {
     out.fail("VTK's GL2PS exporter wrote nothing");
+  }
+  if (!endsAsWritten(temporary, format)) {
+    out.fail("the file was cut short while it was written (a full disk or a file size limit?)");
   }
   out.commit();
 }

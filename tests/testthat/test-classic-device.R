@@ -318,6 +318,36 @@ test_that("rgl.postscript writes atomically and refuses bad arguments", {
   expect_error(rgl.postscript(f, drawText = "yes"), "'drawText' must be TRUE or FALSE")
 })
 
+test_that("rgl.postscript on a full disk is an error naming the file, and the old file stays", {
+  # A file-size limit makes writes past 64 KiB fail (EFBIG) like a full disk;
+  # GL2PS itself reports nothing, so only the file's missing end shows it.
+  dir <- tempfile()
+  dir.create(dir)
+  on.exit(unlink(dir, recursive = TRUE))
+  script <- tempfile(fileext = ".R")
+  writeLines(c(
+    "library(rglvtk); options(rglvtk.display = 'private')",
+    # A surface: faces that do not cross, so GL2PS's BSP sort stays small.
+    "rgl.open(300, 300, offscreen = TRUE)",
+    "rgl.surface(1:40, 1:40, outer(1:40, 1:40, function(a, b) sin(a / 5) * cos(b / 5)), color = 'red')",
+    sprintf("dir <- '%s'", dir),
+    "for (fmt in c('eps', 'pdf', 'svg')) {",
+    "  f <- file.path(dir, paste0('v.', fmt)); writeLines('old content', f)",
+    "  r <- tryCatch({ rgl.postscript(f, fmt = fmt); 'written' }, error = conditionMessage)",
+    "  cat(fmt, '|', r, '| old', identical(readLines(f, warn = FALSE), 'old content'), '\\n')",
+    "}",
+    "cat('entries', sort(list.files(dir, all.files = TRUE, no.. = TRUE)), '\\n')"
+  ), script)
+  out <- system(sprintf("sh -c \"trap '' XFSZ; ulimit -f 64; '%s' --vanilla '%s'\" 2>&1",
+                        file.path(R.home("bin"), "Rscript"), script), intern = TRUE)
+  out <- paste(out, collapse = "\n")
+  for (fmt in c("eps", "pdf", "svg")) {
+    expect_match(out, sprintf("%s \\| cannot write the vector graphics to '[^']*v\\.%s'.*cut short.*\\| old TRUE",
+                              fmt, fmt), info = out)
+  }
+  expect_match(out, "entries v\\.eps v\\.pdf v\\.svg *$")
+})
+
 # --- rgl.bringtotop ------------------------------------------------------------
 
 test_that("rgl.bringtotop does nothing offscreen and checks its argument", {
