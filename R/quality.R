@@ -61,6 +61,12 @@
 #' @param spheres `"imposter"` (exact, ray-cast per pixel) or `"mesh"`.
 #' @param segments Segments around a mesh sphere (4 to 256; rings: half).
 #' @param png zlib compression level of snapshots, 0 to 9.
+#' @param lighting `"vertex"` (the default: RGL's lighting, computed at each
+#'   vertex with a local viewer and interpolated across the faces, as rgl's
+#'   OpenGL draws it) or `"pixel"` (the lights computed again at every pixel
+#'   from the interpolated normal, with a viewer at infinity: highlights
+#'   round even on coarse meshes, at a cost `inst/bench/accuracy.R` measures,
+#'   but no longer rgl's pictures).
 #' @return The settings before the call (a list), invisibly when changing them.
 #' @examples
 #' rgl.open(width = 128, height = 128, offscreen = TRUE)
@@ -72,10 +78,10 @@
 #' @export
 rgl.quality <- function(preset = NULL, transparency = NULL, peels = NULL, occlusion = NULL,
                         antialias = NULL, ssaa = NULL, spheres = NULL, segments = NULL,
-                        png = NULL) {
+                        png = NULL, lighting = NULL) {
   changes <- list(transparency = transparency, peels = peels, occlusion = occlusion,
                   antialias = antialias, ssaa = ssaa, spheres = spheres, segments = segments,
-                  png = png)
+                  png = png, lighting = lighting)
   changes <- changes[!vapply(changes, is.null, logical(1))]
   if (rglvtk_device_cur() == 0L) {
     # Checked before a device is opened for them: bad settings change nothing.
@@ -94,11 +100,14 @@ rgl.quality <- function(preset = NULL, transparency = NULL, peels = NULL, occlus
 
 quality_presets <- list(
   draft = list(transparency = "fifo", peels = 8L, occlusion = 0, antialias = "none",
-               ssaa = 3L, spheres = "imposter", segments = 16L, png = 1L),
+               ssaa = 3L, spheres = "imposter", segments = 16L, png = 1L,
+               lighting = "vertex"),
   default = list(transparency = "peel", peels = 8L, occlusion = 0, antialias = "none",
-                 ssaa = 3L, spheres = "imposter", segments = 32L, png = 1L),
+                 ssaa = 3L, spheres = "imposter", segments = 32L, png = 1L,
+                 lighting = "vertex"),
   best = list(transparency = "peel", peels = 100L, occlusion = 0, antialias = "ssaa",
-              ssaa = 3L, spheres = "imposter", segments = 64L, png = 6L)
+              ssaa = 3L, spheres = "imposter", segments = 64L, png = 6L,
+              lighting = "vertex")
 )
 
 quality_preset <- function(preset) {
@@ -121,5 +130,6 @@ check_quality <- function(q) {
        ssaa = check_count(q$ssaa, "ssaa", min = 2, max = 4),
        spheres = check_choice(q$spheres, "spheres", c("imposter", "mesh")),
        segments = check_count(q$segments, "segments", min = 4, max = 256),
-       png = check_count(q$png, "png", min = 0, max = 9))
+       png = check_count(q$png, "png", min = 0, max = 9),
+       lighting = check_choice(q$lighting, "lighting", c("vertex", "pixel")))
 }

@@ -1522,6 +1522,7 @@ void rglvtk_quality_set(Rcpp::List q) {
   quality.sphereSegments = Rcpp::as<int>(q["segments"]);
   quality.pngLevel = Rcpp::as<int>(q["png"]);
   quality.ssaaFactor = Rcpp::as<int>(q["ssaa"]);
+  quality.lighting = parse<Q::Lighting>(Rcpp::as<std::string>(q["lighting"]), "lighting");
   manager().currentDevice().setQuality(quality);
 }
 
@@ -1534,7 +1535,8 @@ Rcpp::List rglvtk_quality_get() {
       Rcpp::Named("transparency") = name(q.transparency), Rcpp::Named("peels") = q.peels,
       Rcpp::Named("occlusion") = q.occlusion, Rcpp::Named("antialias") = name(q.antialias),
       Rcpp::Named("spheres") = name(q.spheres), Rcpp::Named("ssaa") = q.ssaaFactor,
-      Rcpp::Named("segments") = q.sphereSegments, Rcpp::Named("png") = q.pngLevel);
+      Rcpp::Named("segments") = q.sphereSegments, Rcpp::Named("png") = q.pngLevel,
+      Rcpp::Named("lighting") = name(q.lighting));
 }
 
 // [[Rcpp::export(rng = false)]]

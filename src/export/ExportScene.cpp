@@ -93,8 +93,10 @@ Part partOf(const model::DrawnGeometry& g, bool translucent) {
     const std::size_t faces = g.primitiveCount();
     const bool flatColor = !g.material.smooth && !g.colorsPerPrimitive;
     for (std::size_t f = 0; f < faces; ++f) {
-      for (std::size_t k = 1; k + 1 < g.verticesPer(); ++k) {
-        const std::uint32_t c[3] = {g.vertex(f, 0), g.vertex(f, k), g.vertex(f, k + 1)};
+      std::uint32_t t[6];
+      const std::size_t count = g.faceTriangles(f, t);
+      for (std::size_t k = 0; k < count; k += 3) {
+        const std::uint32_t c[3] = {t[k], t[k + 1], t[k + 2]};
         const double* a = &g.positions[3 * c[0]];
         const double* b = &g.positions[3 * c[1]];
         const double* d = &g.positions[3 * c[2]];

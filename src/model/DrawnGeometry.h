@@ -76,10 +76,13 @@ struct DrawnGeometry {
     const std::size_t k = verticesPer() * p + v;
     return indexed ? indices[k] : static_cast<std::uint32_t>(k);
   }
-  // The faces as triangles, three vertex indices each: quads split along
-  // their first corner's diagonal (0 1 2, 0 2 3) as the GPU splits them;
+  // The faces as triangles, three vertex indices each: quads split as
+  // faceTriangles() splits them (0 1 3, 1 2 3), as rgl's GL does;
   // triangles with two corners at the same position (a sphere's poles) are
   // left out. Empty for points and segments.
+  // Primitive p's triangles (faces only), three vertex indices each, into
+  // `out` (room for 6); returns how many indices it wrote.
+  std::size_t faceTriangles(std::size_t p, std::uint32_t* out) const;
   std::vector<std::uint32_t> triangles() const;
 };
 

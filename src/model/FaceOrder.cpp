@@ -33,11 +33,9 @@ void facesFarToNear(const DrawnGeometry& g, const Vec3& towardsEye, std::int32_t
   std::stable_sort(order.begin(), order.end(),
                    [&nearness](std::size_t a, std::size_t b) { return nearness[a] < nearness[b]; });
   for (const std::size_t f : order) {
-    for (std::size_t k = 1; k + 1 < per; ++k) {
-      *triangles++ = static_cast<std::int32_t>(g.vertex(f, 0));
-      *triangles++ = static_cast<std::int32_t>(g.vertex(f, k));
-      *triangles++ = static_cast<std::int32_t>(g.vertex(f, k + 1));
-    }
+    std::uint32_t t[6];
+    const std::size_t count = g.faceTriangles(f, t);
+    for (std::size_t k = 0; k < count; ++k) *triangles++ = static_cast<std::int32_t>(t[k]);
   }
 }
 

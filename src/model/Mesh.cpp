@@ -58,9 +58,8 @@ MeshShape MeshShape::fromIndexed(const Input& in, const ColorSpec& colors,
   auto g = std::make_shared<DrawnGeometry>();
   g->primitive = primitive;
   g->material = material;
-  // As the other faces, a flat face takes its last corner's colour (for a
-  // quad, that corner now comes third: see the corner order below).
-  g->provokingVertex = per == 4 ? 2 : per - 1;
+  // As the other faces, a flat face takes its last corner's colour.
+  g->provokingVertex = per - 1;
   g->texture = textureImage(texture, material.textype);
   s.translucent_ = colors.translucent() || (g->texture && translucentTexels(*g->texture));
 
@@ -96,13 +95,10 @@ MeshShape MeshShape::fromIndexed(const Input& in, const ColorSpec& colors,
       ++s.dropped_;
       continue;
     }
-    // Quads start from their second corner: VTK splits a quad into the fan
-    // (0 1 2) (0 2 3), where OpenGL (Mesa, as rgl draws them) splits (0 1 3)
-    // (1 2 3); starting one corner on gives the same two triangles, so
-    // colours interpolate across the same diagonal as in rgl.
+    // In the mesh's own corner order: DrawnGeometry::faceTriangles() cuts
+    // quads as rgl's GL does.
     for (std::size_t k = 0; k < per; ++k) {
-      const std::size_t corner = per == 4 ? (k + 1) % 4 : k;
-      kept.push_back(static_cast<std::uint32_t>(in.faces[per * f + corner] - 1));
+      kept.push_back(static_cast<std::uint32_t>(in.faces[per * f + k] - 1));
     }
     if (expand) faceOf.push_back(f);
   }

@@ -155,6 +155,14 @@ struct NameTable<Quality::Spheres> {
 };
 
 template <>
+struct NameTable<Quality::Lighting> {
+  static constexpr std::array<std::pair<Quality::Lighting, const char*>, 2> entries{{
+      {Quality::Lighting::Vertex, "vertex"},
+      {Quality::Lighting::Pixel, "pixel"},
+  }};
+};
+
+template <>
 struct NameTable<VectorFormat> {
   static constexpr std::array<std::pair<VectorFormat, const char*>, 5> entries{{
       {VectorFormat::Ps, "ps"},

@@ -23,21 +23,19 @@ DrawnGeometry::Primitive drawnPrimitive(ShapeKind kind) {
   }
 }
 
-// Independent faces: one normal per face serves smooth and flat shading.
+// Independent faces: each vertex carries its face's normal, so that the
+// vertex shader lights every corner (SPEC 5: per vertex) whether the face is
+// smooth or flat.
 void addFaceNormals(DrawnGeometry& g) {
   const std::size_t per = g.verticesPer();
   const std::size_t n = g.primitiveCount();
-  // VTK cannot draw faces as points with normals per face (it crashes):
-  // then every vertex carries its face's normal.
-  const bool points = g.material.front == FaceStyle::Point || g.material.back == FaceStyle::Point;
-  const std::size_t copies = points ? per : 1;
-  g.normalsPerFace = !points;
-  g.normals.resize(3 * n * copies);
+  g.normalsPerFace = false;
+  g.normals.resize(3 * n * per);
   const double* xyz = g.positions.data();
   for (std::size_t c = 0; c < n; ++c) {
     const Vec3 nrm = polygonNormal(xyz + 3 * per * c, per);
-    for (std::size_t v = 0; v < copies; ++v) {
-      for (int k = 0; k < 3; ++k) g.normals[3 * (copies * c + v) + k] = static_cast<float>(nrm[k]);
+    for (std::size_t v = 0; v < per; ++v) {
+      for (int k = 0; k < 3; ++k) g.normals[3 * (per * c + v) + k] = static_cast<float>(nrm[k]);
     }
   }
 }

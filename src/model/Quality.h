@@ -9,6 +9,7 @@ struct Quality {
   enum class Transparency { Fifo, Peel };
   enum class AntiAlias { Off, Fxaa, Ssaa };
   enum class Spheres { Imposter, Mesh };
+  enum class Lighting { Vertex, Pixel };
 
   // Fifo: the thesis's order of the stack with a read-only depth buffer;
   // Peel: exact per-pixel compositing by (dual) depth peeling, used only
@@ -23,6 +24,12 @@ struct Quality {
   Spheres spheres = Spheres::Imposter;
   int sphereSegments = 32;  // for meshes: segments around, half as many rings
   int pngLevel = 1;         // zlib level of snapshots
+  // Vertex: RGL's fixed-function lighting, evaluated at the vertices and
+  // interpolated (SPEC 5). Pixel: the same lights evaluated per pixel with
+  // the normal interpolated, and an infinite viewer (rglvtk's lighting
+  // before SPEC 5 was corrected): smoother highlights on coarse meshes, and
+  // no longer RGL's pictures.
+  Lighting lighting = Lighting::Vertex;
 };
 
 }  // namespace model

@@ -83,9 +83,11 @@ void surfaceTrianglesFarToNear(const Surface& s, const Vec3& eye, const Vec3& to
   std::int32_t* out = triangles;
   for (std::uint32_t q : order) {
     const std::uint32_t* v = &corners[4 * q];
-    const double* a = &xyz[3 * v[0]];
-    const double* c = &xyz[3 * v[2]];
-    const double* b = &xyz[3 * v[1]];
+    // The cell's two triangles as the GPU draws them (DrawnGeometry::
+    // faceTriangles()): (v0, v1, v3) and (v1, v2, v3), cut along v1-v3.
+    const double* a = &xyz[3 * v[1]];
+    const double* c = &xyz[3 * v[3]];
+    const double* b = &xyz[3 * v[0]];
     const double dx = c[0] - a[0], dz = c[k2] - a[k2];
     // Which side of the diagonal a-c the eye's footprint is on, and b.
     const double eyeSide = orthographic ? cross2(dx, dz, towardsEye[0], towardsEye[k2])
@@ -93,8 +95,8 @@ void surfaceTrianglesFarToNear(const Surface& s, const Vec3& eye, const Vec3& to
     const double bSide = cross2(dx, dz, b[0] - a[0], b[k2] - a[k2]);
     const bool bTriangleNear = eyeSide * bSide > 0;
     const std::int32_t t1[3] = {static_cast<std::int32_t>(v[0]), static_cast<std::int32_t>(v[1]),
-                                static_cast<std::int32_t>(v[2])};
-    const std::int32_t t2[3] = {static_cast<std::int32_t>(v[0]), static_cast<std::int32_t>(v[2]),
+                                static_cast<std::int32_t>(v[3])};
+    const std::int32_t t2[3] = {static_cast<std::int32_t>(v[1]), static_cast<std::int32_t>(v[2]),
                                 static_cast<std::int32_t>(v[3])};
     const std::int32_t* first = bTriangleNear ? t2 : t1;
     const std::int32_t* second = bTriangleNear ? t1 : t2;

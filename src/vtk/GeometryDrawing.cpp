@@ -79,8 +79,20 @@ vtkSmartPointer<vtkCellArray> makeCells(std::size_t vertices, std::size_t per) {
 
 void addCells(vtkPolyData* data, const DrawnGeometry& g) {
   const std::size_t per = g.verticesPer();
-  vtkSmartPointer<vtkCellArray> cells =
-      g.indexed ? indexedCells(g.indices, per) : makeCells(g.vertexCount(), per);
+  vtkSmartPointer<vtkCellArray> cells;
+  if (g.primitive == DrawnGeometry::Primitive::Quads) {
+    // VTK cuts a polygon into the fan (0 1 2) (0 2 3); a quad that starts
+    // at its second corner is cut into the model's triangles (0 1 3)
+    // (1 2 3) (DrawnGeometry::faceTriangles()), the same winding and edges.
+    const std::size_t n = g.primitiveCount();
+    std::vector<std::uint32_t> turned(4 * n);
+    for (std::size_t p = 0; p < n; ++p) {
+      for (std::size_t k = 0; k < 4; ++k) turned[4 * p + k] = g.vertex(p, (k + 1) % 4);
+    }
+    cells = indexedCells(turned, 4);
+  } else {
+    cells = g.indexed ? indexedCells(g.indices, per) : makeCells(g.vertexCount(), per);
+  }
   switch (g.primitive) {
     case DrawnGeometry::Primitive::Points: data->SetVerts(cells); break;
     case DrawnGeometry::Primitive::Segments: data->SetLines(cells); break;
@@ -100,7 +112,11 @@ ShapeDrawing geometryDrawing(std::shared_ptr<const DrawnGeometry> geometry, bool
   d.faces = g.faces();
   d.uniformColor = g.uniformColor;
   d.scalars = !g.rgba.empty();
-  d.cellScalars = d.scalars && !g.material.smooth && per > 1 && !g.colorsPerPrimitive;
+  // Lit flat faces keep their colours per vertex: the vertex shader lights
+  // each corner in its own colour and the face takes its provoking
+  // vertex's, as OpenGL's flat shading does (vtk/ShadingCode.h).
+  d.cellScalars = d.scalars && !g.material.smooth && per > 1 && !g.colorsPerPrimitive &&
+                  !g.material.lit;
   if (d.cellScalars) {
     data->GetCellData()->SetScalars(faceColors(g));
   } else if (d.scalars) {

@@ -1,6 +1,7 @@
 #include "vtk/ShapeActors.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cstring>
 #include <string>
@@ -131,6 +132,9 @@ struct ShapeActors::Impl {
   // peeling blends in floating point and would let highlights brighter than
   // 1 shine through where drawing back to front (and RGL) saturates.
   bool clampColour = false;
+  // Lit per vertex (vtk/ShadingCode.h's vertexLightingCode()); otherwise
+  // a lit shape takes VTK's per-pixel lighting.
+  bool vertexLit = false;
   // Drawn with opaqueFragmentTemplate().
   bool opaqueTemplate = false;
   bool shaderBuilt = false;
@@ -145,6 +149,7 @@ struct ShapeActors::Impl {
   bool orderedOrtho = false;
 
   void updateVisibleFaces(SideActor& side, const std::vector<vtkIdType>& ids);
+  void setVertexUniforms(const ShapeActors::Lighting& lighting);
   void updateOrder(const model::Vec3& eye, const model::Vec3& towardsEye, bool orthographic);
   void updateShader(bool ambient, model::FogType fogType, const std::vector<bool>& lights);
 };
@@ -159,16 +164,31 @@ void ShapeActors::Impl::updateShader(bool ambient, model::FogType fogType,
   }
   shaderBuilt = true;
   std::string code = "//VTK::Light::Impl\n";
-  const bool separate = !lights.empty() && drawing.texture;
-  if (!lights.empty()) code += specularCode(lights, separate);
-  if (ambient) code += "  gl_FragData[0].rgb += rglAmbient;\n";
+  const bool separate = (vertexLit || !lights.empty()) && drawing.texture;
+  VertexLightingCode perVertex;
+  if (vertexLit) {
+    perVertex = vertexLightingCode(lights, drawing.scalars, !shape->material().smooth, separate);
+    code = perVertex.fragmentImpl;
+  } else {
+    if (!lights.empty()) code += specularCode(lights, separate);
+    if (ambient) code += "  gl_FragData[0].rgb += rglAmbient;\n";
+  }
   code += fogCode(fogType);
   if (clampColour) code += "  gl_FragData[0] = clamp(gl_FragData[0], 0.0, 1.0);\n";
   for (auto& side : sides) {
     vtkShaderProperty* sp = side.actor->GetShaderProperty();
     sp->ClearAllFragmentShaderReplacements();  // VTK 9.1: the shader code too
+    sp->ClearAllVertexShaderReplacements();
     if (opaqueTemplate) sp->SetFragmentShaderCode(opaqueFragmentTemplate().c_str());
-    if (!lights.empty() || ambient || fogType != model::FogType::NoFog || clampColour) {
+    if (vertexLit) {
+      sp->AddVertexShaderReplacement("//VTK::Light::Dec", true, perVertex.vertexDeclarations,
+                                     false);
+      sp->AddVertexShaderReplacement("//VTK::Light::Impl", true, perVertex.vertexImpl, false);
+      sp->AddFragmentShaderReplacement("//VTK::Light::Dec", true,
+                                       perVertex.fragmentDeclarations, false);
+    }
+    if (vertexLit || !lights.empty() || ambient || fogType != model::FogType::NoFog ||
+        clampColour) {
       // VTK declares custom uniforms itself (//VTK::CustomUniforms::Dec).
       sp->AddFragmentShaderReplacement("//VTK::Light::Impl", true, code, false);
     }
@@ -232,6 +252,10 @@ ShapeActors::ShapeActors(std::shared_ptr<const model::Shape> shape, ShapeDrawing
     impl_->drawing.cellsDeferred = false;
   }
 
+  // Imposters (spheres) and faces with a normal per face (flat meshes) have
+  // no normal at their vertices: VTK lights them per pixel.
+  impl_->vertexLit = m.lit && !d.pixelLighting && !d.makeMapper &&
+                     d.data->GetPointData()->GetNormals() != nullptr && !d.cellScalars;
   for (const Side& side : sides) {
     SideActor sa;
     sa.cullOnCpu = cullsOnCpu(side);
@@ -277,6 +301,12 @@ ShapeActors::ShapeActors(std::shared_ptr<const model::Shape> shape, ShapeDrawing
     vtkSmartPointer<vtkActor> actor = makeActor(m.drawState);
     actor->SetMapper(mapper);
     applyMaterial(actor->GetProperty(), m, d, side.style);
+    if (impl_->vertexLit) {
+      // VTK hands the vertex shader the normals only when it interpolates;
+      // flat shading is the `flat` colours of vertexLightingCode().
+      actor->GetProperty()->SetInterpolation(VTK_GOURAUD);
+      actor->GetProperty()->SetSpecular(0.0);
+    }
     if (!sa.cullOnCpu) {
       actor->GetProperty()->SetFrontfaceCulling(side.cullFront);
       actor->GetProperty()->SetBackfaceCulling(side.cullBack);
@@ -292,6 +322,7 @@ ShapeActors::ShapeActors(std::shared_ptr<const model::Shape> shape, ShapeDrawing
   impl_->opaqueTemplate = !d.makeMapper && !d.texture && !impl_->shape->translucent() &&
                           !opaqueFragmentTemplate().empty();
   impl_->clampColour = m.lit && impl_->shape->translucent();
+  if (impl_->vertexLit) impl_->setVertexUniforms(ShapeActors::Lighting{});
   impl_->updateShader(false, model::FogType::NoFog, {});
 }
 
@@ -532,10 +563,39 @@ void ShapeActors::Impl::updateVisibleFaces(SideActor& side, const std::vector<vt
   side.visible->Modified();
 }
 
+// The vertex shader's uniforms of vertexLightingCode(); VTK's own light
+// uniforms it reads are set by VTK.
+void ShapeActors::Impl::setVertexUniforms(const ShapeActors::Lighting& lighting) {
+  const model::Material& m = shape->material();
+  const model::Color ambient = model::litMaterial(m, lighting.ambientSum).ambient;
+  auto rgb = [](const model::Color& c) {
+    return std::array<float, 3>{static_cast<float>(c.r), static_cast<float>(c.g),
+                                static_cast<float>(c.b)};
+  };
+  for (auto& side : sides) {
+    vtkUniforms* u = side.actor->GetShaderProperty()->GetVertexCustomUniforms();
+    u->SetUniform3f("rglAmbient", rgb(ambient).data());
+    u->SetUniform3f("rglMaterialSpecular", rgb(m.specular).data());
+    u->SetUniformf("rglShininess", static_cast<float>(m.shininess));
+    if (!drawing.scalars) u->SetUniform3f("rglBaseColor", rgb(drawing.uniformColor).data());
+    for (std::size_t i = 0; i < lighting.specular.size(); ++i) {
+      u->SetUniform3f(("rglLightSpecular" + std::to_string(i)).c_str(),
+                      rgb(lighting.specular[i]).data());
+    }
+  }
+}
+
 void ShapeActors::setLighting(const Lighting& lighting) {
   for (auto& child : impl_->drawing.children) child->setLighting(lighting);
   const model::Material& m = impl_->shape->material();
   if (!m.lit || impl_->sides.empty()) return;
+  if (impl_->vertexLit) {
+    impl_->setVertexUniforms(lighting);
+    std::vector<bool> kinds = lighting.positional;
+    kinds.resize(lighting.specular.size(), false);
+    impl_->updateShader(false, impl_->fog, kinds);
+    return;
+  }
   const model::Color ambient = model::litMaterial(m, lighting.ambientSum).ambient;
   const float term[3] = {static_cast<float>(ambient.r), static_cast<float>(ambient.g),
                          static_cast<float>(ambient.b)};

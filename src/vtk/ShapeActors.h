@@ -37,6 +37,8 @@ class ShapeActors;
 struct ShapeDrawing {
   vtkSmartPointer<vtkPolyData> data;     // points, cells, colours, normals, tcoords
   bool faces = false;                    // polygons: front/back styles apply
+  // Lit with rgl.quality(lighting = "pixel"): VTK's per-pixel lighting.
+  bool pixelLighting = false;
   bool cellScalars = false;              // colours per face (flat shading)
   bool scalars = false;                  // colours per vertex or face, else uniformColor
   model::Color uniformColor;

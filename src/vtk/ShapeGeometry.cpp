@@ -90,7 +90,9 @@ std::unique_ptr<ShapeActors> makeShapeActors(std::shared_ptr<const model::Shape>
   context.scale = scale;
   DrawingBuilder builder(quality, context);
   shape->accept(builder);
-  return std::make_unique<ShapeActors>(std::move(shape), builder.take());
+  ShapeDrawing drawing = builder.take();
+  drawing.pixelLighting = quality.lighting == model::Quality::Lighting::Pixel;
+  return std::make_unique<ShapeActors>(std::move(shape), std::move(drawing));
 }
 
 }  // namespace vtk

@@ -614,8 +614,10 @@ void SubsceneRenderer::Impl::syncCamera(const model::Scene& scene, int id, int w
 
 void SubsceneRenderer::setQuality(const model::Quality& quality) {
   Impl& s = *impl_;
+  // Spheres and lit shapes are built for one way of drawing them.
   const bool sphereChange = quality.spheres != s.quality.spheres ||
-                            quality.sphereSegments != s.quality.sphereSegments;
+                            quality.sphereSegments != s.quality.sphereSegments ||
+                            quality.lighting != s.quality.lighting;
   s.quality = quality;
   s.qualityChanged = true;
   if (sphereChange) {
