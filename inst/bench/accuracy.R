@@ -126,6 +126,24 @@ for (sp in list(list("imposter", list(spheres = "imposter")),
 }
 rgl.close()
 
+# --- 5. lighting: per vertex (RGL's, the default) against per pixel ----------
+# A lit surface of 60 x 60 nodes with a highlight. The reference is the default
+# (RGL's per-vertex lighting, SPEC 5): the error of "pixel" is how far it
+# moves from rgl's picture, its time what the per-pixel shader costs.
+rgl.open(size, size, offscreen = TRUE)
+rgl.viewpoint(theta = 30, phi = 35)
+local({
+  x <- seq(-1, 1, length.out = 60)
+  rgl.surface(x, x, outer(x, x, function(a, b) 0.5 * exp(-3 * (a^2 + b^2))),
+              color = "orange", specular = "white", shininess = 30)
+})
+rgl.quality("default")
+vertex <- measure()
+record("lighting", "vertex (default)", vertex, vertex$img)
+rgl.quality("default", lighting = "pixel")
+record("lighting", "pixel", measure(), vertex$img)
+rgl.close()
+
 # --- 4. PNG compression: lossless, time against size -------------------------
 rgl.open(size, size, offscreen = TRUE)
 translucent_scene()
@@ -140,8 +158,9 @@ md <- c(
   sprintf("# What accuracy costs in time (%s, %s, %d x %d, median of %d snapshots)", format(Sys.Date()),
           paste(Sys.info()[c("sysname", "machine")], collapse = " "), size, size, runs),
   "",
-  "Errors are against the best setting (transparency: 100 peels) or the analytic image",
-  "(spheres: exact disc coverage); wrong = share of pixels off by more than 8 of 255.",
+  "Errors are against the best setting (transparency: 100 peels), the analytic image",
+  "(spheres: exact disc coverage) or RGL's lighting (lighting: per vertex, the default);",
+  "wrong = share of pixels off by more than 8 of 255.",
   "",
   "| knob | setting | ms per snapshot | mean error | max error | wrong pixels | PNG KB |",
   "|---|---|---:|---:|---:|---:|---:|",
@@ -153,7 +172,7 @@ cat(md, sep = "\n")
 grDevices::png(file.path(out_dir, "accuracy.png"), width = 720, height = 480,
                type = if (capabilities("cairo")) "cairo" else "Xlib")
 knobs <- unique(table$knob[table$knob != "png level"])
-cols <- c("firebrick", "steelblue", "darkgreen")
+cols <- c("firebrick", "steelblue", "darkgreen", "darkorange")
 plot(NA, xlim = range(table$ms), ylim = c(0, max(table$mean_err) * 1.1),
      xlab = "milliseconds per snapshot (render + read back + PNG)",
      ylab = "mean absolute pixel error (0-255)", log = "x",

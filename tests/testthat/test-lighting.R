@@ -1,10 +1,13 @@
-# Lighting as RGL shipped it: a headlight on every new device, OpenGL's
-# infinite-viewer specular term, imposter spheres shaded like meshes.
+# Lighting as RGL shipped it: a headlight on every new device, OpenGL's fixed-function
+# lights per vertex with a local viewer (SPEC 5), compared with rgl 1.0.1's pixels; and
+# the opt-in per-pixel lighting (rgl.quality(lighting = "pixel"), an infinite viewer),
+# under which imposter spheres shade like meshes.
 
 # Pixels of a sphere scene drawn with the given sphere quality.
 sphere_scene <- function(spheres, fov, centres, radius, point = FALSE) {
   rgl.open(width = 256, height = 256, offscreen = TRUE,
-           quality = list(spheres = spheres, segments = 64, antialias = "none"))
+           quality = list(spheres = spheres, segments = 64, antialias = "none",
+                          lighting = "pixel"))
   on.exit(rgl.close())
   rgl.spheres(centres[, 1], centres[, 2], centres[, 3], radius = radius, color = "orange",
               specular = "grey40", shininess = 20)
@@ -88,8 +91,9 @@ test_that("rgl.light() is viewpoint-relative by default", {
   expect_equal(rgl.scene()$lights$viewpoint.rel, c(TRUE, TRUE, FALSE))
 })
 
-test_that("a flat lit face has one colour: no radial hot spot", {
+test_that("per-pixel lighting: a flat lit face has one colour, no radial hot spot", {
   local_device(200, 200)
+  rgl.quality(lighting = "pixel")  # the model evaluated per pixel
   rgl.quads(c(-1, 1, 1, -1), c(-1, -1, 1, 1), c(0, 0, 0, 0), color = "orange")
   rgl.clear("lights")
   rgl.light(theta = 20, phi = 10)
@@ -161,8 +165,9 @@ test_that("labels are not lit: white text stays white whatever the lights", {
   expect_gt(sum(img[, , 1] == 255 & img[, , 2] == 255 & img[, , 3] == 255), 40)
 })
 
-test_that("a lit face renders as the model's lighting computes it", {
+test_that("per-pixel lighting: a lit face renders as the model's lighting computes it", {
   local_device(200, 200)
+  rgl.quality(lighting = "pixel")  # the model evaluated per pixel
   rgl.quads(c(-1, 1, 1, -1), c(-1, -1, 1, 1), c(0, 0, 0, 0), color = "orange",
             ambient = "grey20", specular = "grey60", shininess = 20)
   rgl.clear("lights")
@@ -251,8 +256,9 @@ test_that("the model lights a point from a point light's direction, unattenuated
   expect_equal(light(c(0, 0, 0), c(0, 0, -1)), 0)  # behind the face
 })
 
-test_that("a nearby point light draws a gradient on a flat face, as the model does", {
+test_that("per-pixel lighting: a nearby point light draws a gradient as the model does", {
   local_device(200, 200)
+  rgl.quality(lighting = "pixel")  # the model evaluated per pixel
   point_light_quad()
   rgl.clear("lights")
   rgl.light(x = 0.5, y = 0.3, z = 0.6, viewpoint.rel = FALSE, diffuse = "grey90")
@@ -279,6 +285,7 @@ test_that("viewpoint.rel: a point light moves with the viewer, or stays with the
   pictures <- list()
   for (rel in c(TRUE, FALSE)) {
     local_device(200, 200)
+    rgl.quality(lighting = "pixel")
     point_light_quad()
     rgl.clear("lights")
     do.call(rgl.viewpoint, start)
@@ -305,8 +312,9 @@ test_that("viewpoint.rel: a point light moves with the viewer, or stays with the
   expect_gt(max(abs(pictures[["TRUE"]]$after - pictures[["FALSE"]]$after)), 40)
 })
 
-test_that("a point light at the eye lights the face most where it is nearest", {
+test_that("per-pixel lighting: a point light at the eye lights the face most where nearest", {
   local_device(200, 200)
+  rgl.quality(lighting = "pixel")  # the model evaluated per pixel
   point_light_quad()
   rgl.clear("lights")
   light3d(x = 0, y = 0, z = 0, diffuse = "grey90")
@@ -419,4 +427,62 @@ test_that("?light3d's example runs: a point light moving through the scene with 
   expect_equal(sqrt((lights$x[1] - mean(x))^2 + (lights$y[1] - mean(y))^2), r)
   expect_equal(lights$z[1], max(z))
   expect_equal(nrow(ids3d()), 2)  # the surface and the lamp
+})
+
+# ---- the default lighting against rgl 1.0.1's pixels (SPEC 5) ------------------------
+
+# A scene of helper-lighting-scenes.R drawn as tools/lighting-references.R drew it with
+# rgl: on an open3d() device of 256 x 256.
+lighting_scene_pixels <- function(name, lighting = "vertex") {
+  open3d(windowRect = c(0, 0, 256, 256), offscreen = TRUE)
+  on.exit(close3d())
+  rgl.quality(lighting = lighting)
+  eval(parse(text = lighting_scene_code(name)), envir = new.env())
+  snapshot_pixels(paste0("lighting-", name, "-", lighting))
+}
+
+lighting_reference <- function(name) {
+  as_picture(test_path("ref", "lighting", paste0(name, ".png")))
+}
+
+# The largest channel difference, 0..255, at each pixel.
+pixel_difference <- function(a, b) apply(abs(as_picture(a) - as_picture(b)), c(1, 2), max)
+
+test_that("a quad facing the headlight has rgl's colours at its centre and corners", {
+  img <- lighting_scene_pixels("quad")
+  ref <- lighting_reference("quad")
+  # The quad covers pixels 51..206 in rgl's picture; its centre and its corners, two
+  # pixels in.
+  for (rc in list(c(128, 128), c(53, 53), c(53, 204), c(204, 53), c(204, 204))) {
+    expect_lte(max(abs(as.numeric(img[rc[1], rc[2], 1:3]) - ref[rc[1], rc[2], ])), 3)
+  }
+  # Not white: the local viewer turns the half vector away at the corners, and Gouraud
+  # interpolation spreads the corners' colour over the face (255, 231, 66 in rgl).
+  expect_lt(img[128, 128, 3], 100)
+  expect_lte(max(pixel_difference(img, ref)), 3)
+})
+
+test_that("a flat quad lit from the side takes one colour, rgl's", {
+  img <- lighting_scene_pixels("quad-flat")
+  ref <- lighting_reference("quad-flat")
+  face <- img[60:196, 60:196, ]
+  for (ch in 1:3) expect_lte(diff(range(face[, , ch])), 1)
+  expect_lte(max(pixel_difference(img, ref)), 3)
+})
+
+test_that("a lit 20 x 20 surface matches rgl's pixels from three views", {
+  for (name in c("surface-top", "surface-side", "surface-low")) {
+    d <- pixel_difference(lighting_scene_pixels(name), lighting_reference(name))
+    expect(max(d) <= 3, sprintf("%s differs from rgl's picture by up to %g / 255", name, max(d)))
+  }
+})
+
+test_that("per-pixel lighting is an opt-in setting that changes the picture", {
+  expect_equal(rgl.quality()$lighting, "vertex")
+  expect_error(rgl.quality(lighting = "phong"), "lighting")
+  vertex <- lighting_scene_pixels("quad")
+  pixel <- lighting_scene_pixels("quad", "pixel")
+  # With an infinite viewer the headlight's highlight covers the whole face: white.
+  expect_equal(as.numeric(pixel[128, 128, ]), c(255, 255, 255))
+  expect_gt(max(pixel_difference(vertex, pixel)), 100)
 })
