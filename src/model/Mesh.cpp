@@ -46,7 +46,12 @@ MeshShape MeshShape::fromIndexed(const Input& in, const ColorSpec& colors,
                                   std::to_string(in.vertices) + " vertices");
     }
   }
-  const bool expand = in.colorMode != ColorMode::Vertices && !colors.uniform();
+  // Faces lit by their own normals (a mesh without normals) take a vertex
+  // per corner too, so that the vertex shader lights each corner with its
+  // face's normal, as rgl does (SPEC 5).
+  const bool facePoints = material.front == FaceStyle::Point || material.back == FaceStyle::Point;
+  const bool expand = (in.colorMode != ColorMode::Vertices && !colors.uniform()) ||
+                      (material.lit && !in.normals && !facePoints);
   const double verticesDrawn = expand ? static_cast<double>(corners)
                                       : static_cast<double>(in.vertices);
   requireMemory(kBytesPerCorner * static_cast<double>(corners) + 60.0 * verticesDrawn,
@@ -158,7 +163,7 @@ MeshShape MeshShape::fromIndexed(const Input& in, const ColorSpec& colors,
       const std::size_t v = kept[k];
       const std::size_t face = faceOf[k / per];
       for (int c = 0; c < 3; ++c) g->positions[3 * k + c] = xyz[3 * v + c];
-      const std::size_t corner = per == 4 ? (k % 4 + 1) % 4 : k % per;
+      const std::size_t corner = k % per;
       colors.appendBytes(in.colorMode == ColorMode::Faces ? face : per * face + corner, g->rgba);
       if (lit && in.normals) unitNormal(v, &g->normals[3 * k]);
       if (texcoords) {
@@ -197,6 +202,14 @@ MeshShape MeshShape::fromIndexed(const Input& in, const ColorSpec& colors,
           if (seen[v]) continue;
           seen[v] = 1;
           for (int c = 0; c < 3; ++c) g->normals[3 * v + c] = faceNormals[3 * f + c];
+        }
+      }
+    } else if (!g->indexed) {
+      // A vertex per corner: each takes its face's normal.
+      g->normals.resize(3 * nf * per);
+      for (std::size_t f = 0; f < nf; ++f) {
+        for (std::size_t k = 0; k < per; ++k) {
+          std::copy_n(&faceNormals[3 * f], 3, &g->normals[3 * (per * f + k)]);
         }
       }
     } else {

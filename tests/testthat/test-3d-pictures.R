@@ -12,11 +12,6 @@ names(threed_scripts) <- sub("\\.R$", "", basename(threed_scripts))
 # still run; its comparison must still say "differ" (strict, so that a fix shows here).
 # (text left it when labels were placed on the font's baseline and ascender, as rgl's.)
 threed_known_differences <- c(
-  `shade3d-oh3d` = paste("the first two shapes face the viewer squarely: rgl 1.0.1 lights",
-                         "each vertex (a local viewer, then interpolated), so their faces",
-                         "take a specular gradient (207 of 255 in red mid-face); rglvtk",
-                         "lights each pixel with an infinite viewer, and they saturate to",
-                         "white. The same for quads3d(); the subdivided shapes match")
 )
 
 render_threed <- function(name) {

@@ -16,25 +16,13 @@ examples_not_running <- c(
 
 # Pictures that differ from rgl's for a known reason ("<topic>-<k>"). Each must still
 # differ.
-lit_head_on <- paste("a face turned squarely to the viewer and the headlight: rgl 1.0.1",
-                     "lights per vertex with a local viewer, so the face keeps a pale",
-                     "colour; rglvtk lights per pixel with an infinite viewer (SPEC 5) and",
-                     "it saturates to white, the background's colour, so the silhouettes",
-                     "differ (test-3d-pictures.R's shade3d-oh3d is the same)")
 example_pictures_differ <- c(
   "bg-1" = paste("the background sphere: rgl 1.0.1 draws it as a sphere around the data",
                  "with the texture seen from outside, rglvtk (SPEC 6, classic RGL) from",
                  "inside, so another part of the texture fills the view"),
-  "shade3d-2" = lit_head_on, "readSTL-1" = lit_head_on, "readSTL-2" = lit_head_on,
-  "writeOBJ-1" = lit_head_on, "writePLY-1" = lit_head_on, "callbacks-1" = lit_head_on,
   "shapelist3d-1" = paste("rgl 1.0.1 stores col = 1:5 in each mesh's material as 'col',",
                           "which its shade3d() does not read, so it draws all ten black;",
                           "rglvtk colours them from the palette, as the help page says"),
-  "as.triangles3d-1" = paste("surface3d() of random heights: rgl 1.0.1 cuts each grid cell into",
-                             "two triangles along one diagonal, rglvtk's model hands VTK quads",
-                             "that it cuts along the other, so the facets differ (the",
-                             "silhouette matches, IoU 0.997); as.triangles3d() itself cuts as",
-                             "rgl does, and the example's second picture matches"),
   "texts-1" = paste("rgl 1.0.1 (under xvfb-run here) draws every family and font in one",
                     "font, without bold or italic; rglvtk draws DejaVu Sans, Serif and Mono",
                     "with bold and italic, so the labels' shapes and widths differ")
