@@ -13,7 +13,8 @@ rgl.quality(
   ssaa = NULL,
   spheres = NULL,
   segments = NULL,
-  png = NULL
+  png = NULL,
+  lighting = NULL
 )
 }
 \arguments{
@@ -55,6 +56,13 @@ is the number of tiles the last supersampled snapshot took.}
 \item{segments}{Segments around a mesh sphere (4 to 256; rings: half).}
 
 \item{png}{zlib compression level of snapshots, 0 to 9.}
+
+\item{lighting}{\code{"vertex"} (the default: RGL's lighting, computed at each
+vertex with a local viewer and interpolated across the faces, as rgl's
+OpenGL draws it) or \code{"pixel"} (the lights computed again at every pixel
+from the interpolated normal, with a viewer at infinity: highlights
+round even on coarse meshes, at a cost \code{inst/bench/accuracy.R} measures,
+but no longer rgl's pictures).}
 }
 \value{
 The settings before the call (a list), invisibly when changing them.

@@ -164,7 +164,10 @@ MeshShape MeshShape::fromIndexed(const Input& in, const ColorSpec& colors,
       const std::size_t face = faceOf[k / per];
       for (int c = 0; c < 3; ++c) g->positions[3 * k + c] = xyz[3 * v + c];
       const std::size_t corner = k % per;
-      colors.appendBytes(in.colorMode == ColorMode::Faces ? face : per * face + corner, g->rgba);
+      const std::size_t which = in.colorMode == ColorMode::Faces      ? face
+                                : in.colorMode == ColorMode::Vertices ? v
+                                                                      : per * face + corner;
+      if (!colors.uniform()) colors.appendBytes(which, g->rgba);
       if (lit && in.normals) unitNormal(v, &g->normals[3 * k]);
       if (texcoords) {
         g->tcoords[2 * k] = static_cast<float>(in.texcoords[2 * v]);

@@ -593,7 +593,10 @@ void ShapeActors::setLighting(const Lighting& lighting) {
     impl_->setVertexUniforms(lighting);
     std::vector<bool> kinds = lighting.positional;
     kinds.resize(lighting.specular.size(), false);
-    impl_->updateShader(false, impl_->fog, kinds);
+    // The vertex shader always adds the ambient term; recorded for
+    // rgl.scene()$pipeline as the per-pixel path records its addition.
+    const model::Color a = model::litMaterial(m, lighting.ambientSum).ambient;
+    impl_->updateShader(a.r > 0 || a.g > 0 || a.b > 0, impl_->fog, kinds);
     return;
   }
   const model::Color ambient = model::litMaterial(m, lighting.ambientSum).ambient;

@@ -211,8 +211,13 @@ test_that("back-to-front drawing is used only where it is exact", {
   folded_surface(front = "line")  # outlines
   expect_false(ordered())
   rgl.clear()
-  folded_surface(smooth = FALSE, color = rainbow(60 * 50))  # colours per face
+  folded_surface(smooth = FALSE, color = rainbow(60 * 50), lit = FALSE)  # colours per face
   expect_false(ordered())
+  rgl.clear()
+  # Lit, the flat colours stay at the vertices and each triangle takes its last vertex's
+  # (the same in either order): exact.
+  folded_surface(smooth = FALSE, color = rainbow(60 * 50))
+  expect_true(ordered())
   rgl.clear()
   folded_surface(alpha = 1)  # opaque: nothing to order
   expect_false(ordered())
