@@ -49,12 +49,7 @@ classic_known_differences <- c(
                       "data, flattened in depth; classic RGL 0.64 and SPEC 6 draw it seen",
                       "from inside, around the viewer"),
   "bg-holo" = "the background sphere, as for bg-envmap",
-  regression = "the background sphere, as for bg-envmap",
-  subdivision = paste("translucent wire lines lying on opaque faces: depth ties resolve",
-                      "otherwise, and rgl lights per vertex (highlights at the vertices)"),
-  "surface-vector" = paste("rgl lights per vertex with a local viewer (its highlights on a",
-                           "coarse textured grid sit at vertices); rglvtk lights per",
-                           "fragment with SPEC 5's infinite viewer")
+  regression = "the background sphere, as for bg-envmap"
 )
 
 for (name in names(classic_scripts())) {
