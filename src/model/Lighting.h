@@ -9,9 +9,12 @@ namespace rglvtk {
 namespace model {
 
 // RGL's lighting model (SPEC 5): OpenGL's fixed-function lighting with
-// directional and point lights (no attenuation) and an infinite viewer
-// (GL_LIGHT_MODEL_LOCAL_VIEWER false), two-sided. This is the one definition; the GPU runs the same
-// model (vtk/ShadingCode.h), and tests compare its pixels with this.
+// directional and point lights (no attenuation), two-sided. This is the one
+// definition; the GPU runs it per vertex with a local viewer (towardsViewer
+// the unit vector from the vertex to the eye, vtk/ShadingCode.h's
+// vertexLightingCode()), or per pixel with towardsViewer (0, 0, 1) under
+// rgl.quality(lighting = "pixel") (specularCode()); tests compare its pixels
+// with this and with rgl 1.0.1's (test-lighting.R).
 
 // A light in eye coordinates: directional (`towards`) or, when
 // `positional`, a point light at `position`.

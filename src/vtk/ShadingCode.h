@@ -14,7 +14,8 @@ namespace vtk {
 // model/Lighting.h and model::fogFactor(); tests render them and compare
 // the pixels with the C++ values (test-lighting.R, test-environment.R).
 
-// The infinite-viewer Blinn specular term of model::lightPoint() for one
+// rgl.quality(lighting = "pixel"): the infinite-viewer Blinn specular term
+// of model::lightPoint() for one
 // light per entry of `positional`, replacing VTK's (which reflects towards
 // the eye point and so draws a radial hot spot): a flat face has one colour
 // under a directional light. Reads VTK's `diffuse` (already times the
