@@ -46,7 +46,12 @@ MeshShape MeshShape::fromIndexed(const Input& in, const ColorSpec& colors,
                                   std::to_string(in.vertices) + " vertices");
     }
   }
-  const bool expand = in.colorMode != ColorMode::Vertices && !colors.uniform();
+  // Faces lit by their own normals (a mesh without normals) take a vertex
+  // per corner too, so that the vertex shader lights each corner with its
+  // face's normal, as rgl does (SPEC 5).
+  const bool facePoints = material.front == FaceStyle::Point || material.back == FaceStyle::Point;
+  const bool expand = (in.colorMode != ColorMode::Vertices && !colors.uniform()) ||
+                      (material.lit && !in.normals && !facePoints);
   const double verticesDrawn = expand ? static_cast<double>(corners)
                                       : static_cast<double>(in.vertices);
   requireMemory(kBytesPerCorner * static_cast<double>(corners) + 60.0 * verticesDrawn,
@@ -58,9 +63,8 @@ MeshShape MeshShape::fromIndexed(const Input& in, const ColorSpec& colors,
   auto g = std::make_shared<DrawnGeometry>();
   g->primitive = primitive;
   g->material = material;
-  // As the other faces, a flat face takes its last corner's colour (for a
-  // quad, that corner now comes third: see the corner order below).
-  g->provokingVertex = per == 4 ? 2 : per - 1;
+  // As the other faces, a flat face takes its last corner's colour.
+  g->provokingVertex = per - 1;
   g->texture = textureImage(texture, material.textype);
   s.translucent_ = colors.translucent() || (g->texture && translucentTexels(*g->texture));
 
@@ -96,13 +100,10 @@ MeshShape MeshShape::fromIndexed(const Input& in, const ColorSpec& colors,
       ++s.dropped_;
       continue;
     }
-    // Quads start from their second corner: VTK splits a quad into the fan
-    // (0 1 2) (0 2 3), where OpenGL (Mesa, as rgl draws them) splits (0 1 3)
-    // (1 2 3); starting one corner on gives the same two triangles, so
-    // colours interpolate across the same diagonal as in rgl.
+    // In the mesh's own corner order: DrawnGeometry::faceTriangles() cuts
+    // quads as rgl's GL does.
     for (std::size_t k = 0; k < per; ++k) {
-      const std::size_t corner = per == 4 ? (k + 1) % 4 : k;
-      kept.push_back(static_cast<std::uint32_t>(in.faces[per * f + corner] - 1));
+      kept.push_back(static_cast<std::uint32_t>(in.faces[per * f + k] - 1));
     }
     if (expand) faceOf.push_back(f);
   }
@@ -162,8 +163,11 @@ MeshShape MeshShape::fromIndexed(const Input& in, const ColorSpec& colors,
       const std::size_t v = kept[k];
       const std::size_t face = faceOf[k / per];
       for (int c = 0; c < 3; ++c) g->positions[3 * k + c] = xyz[3 * v + c];
-      const std::size_t corner = per == 4 ? (k % 4 + 1) % 4 : k % per;
-      colors.appendBytes(in.colorMode == ColorMode::Faces ? face : per * face + corner, g->rgba);
+      const std::size_t corner = k % per;
+      const std::size_t which = in.colorMode == ColorMode::Faces      ? face
+                                : in.colorMode == ColorMode::Vertices ? v
+                                                                      : per * face + corner;
+      if (!colors.uniform()) colors.appendBytes(which, g->rgba);
       if (lit && in.normals) unitNormal(v, &g->normals[3 * k]);
       if (texcoords) {
         g->tcoords[2 * k] = static_cast<float>(in.texcoords[2 * v]);
@@ -201,6 +205,14 @@ MeshShape MeshShape::fromIndexed(const Input& in, const ColorSpec& colors,
           if (seen[v]) continue;
           seen[v] = 1;
           for (int c = 0; c < 3; ++c) g->normals[3 * v + c] = faceNormals[3 * f + c];
+        }
+      }
+    } else if (!g->indexed) {
+      // A vertex per corner: each takes its face's normal.
+      g->normals.resize(3 * nf * per);
+      for (std::size_t f = 0; f < nf; ++f) {
+        for (std::size_t k = 0; k < per; ++k) {
+          std::copy_n(&faceNormals[3 * f], 3, &g->normals[3 * (per * f + k)]);
         }
       }
     } else {
