@@ -456,8 +456,8 @@ movie3d <- function(f, duration, dev = cur3d(), ..., fps = 10, movie = "movie", 
     },
     magick = {
       if (verbose) cat(sprintf("Will create: %s\n", file.path(dir, output)))
-      # magick is optional and not in DESCRIPTION (it is not a Debian package
-      # here): its functions are looked up when it is installed.
+      # magick is suggested, not imported: its functions are looked up when it
+      # is installed.
       magick <- function(name) getExportedValue("magick", name)
       image <- magick("image_animate")(magick("image_read")(files), fps = fps, loop = 1,
                                        dispose = "previous")

@@ -1,9 +1,11 @@
 #!/bin/sh
 # Builds the package tarball and runs R CMD check --as-cran on it, as CRAN
 # would: sh tools/check.sh [DIR] (default: a temporary directory, kept).
-# R's default PDF manual font set needs LaTeX's inconsolata, which Debian
-# ships only in texlive-fonts-extra (1.4 GB): the manual is built with the
-# other fonts of R's default set instead (R_RD4PDF). What needs the network
+# R's default PDF manual fonts are times and inconsolata; Debian ships
+# inconsolata's LaTeX files only in texlive-fonts-extra (1.4 GB), so the
+# manual's code is set in the default monospace font instead (R_RD4PDF =
+# "times,hyper"; times comes with texlive-fonts-recommended, which
+# tools/install.sh installs). What needs the network
 # (CRAN incoming, the clock check) and tools Debian does not install here
 # (checkbashisms, qpdf, tidy) are reported by the check itself.
 set -eu

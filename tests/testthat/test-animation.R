@@ -169,7 +169,9 @@ test_that("movie3d makes a GIF through ImageMagick with a frame per step", {
   local_anim_device(48)
   spheres3d(c(-1, 1), 0, 0, radius = 0.6, color = c("red", "blue"))
   dir <- withr::local_tempdir()
-  out <- capture.output(cmd <- movie3d(spin3d(rpm = 30), duration = 1, fps = 10, dir = dir))
+  # convert = TRUE: the program, also where the magick package is installed.
+  out <- capture.output(cmd <- movie3d(spin3d(rpm = 30), duration = 1, fps = 10, dir = dir,
+                                       convert = TRUE))
   expect_true(file.exists(file.path(dir, "movie.gif")))
   expect_identical(identify_frames(file.path(dir, "movie.gif")), 11L)
   # Frames cleaned, no partial file left.
@@ -304,9 +306,22 @@ test_that("play3d plays live in a shown window until Ctrl-C, and the prompt retu
   expect_match(text, "turned TRUE")
 })
 
+test_that("movie3d uses the real magick package when it is installed", {
+  skip_if_not_installed("magick")
+  local_anim_device(32)
+  spheres3d(0, 0, 0, radius = 1, color = "red")
+  dir <- withr::local_tempdir()
+  image <- movie3d(spin3d(), duration = 0.4, fps = 10, dir = dir, verbose = FALSE)
+  expect_s3_class(image, "magick-image")
+  expect_identical(length(image), 5L)
+  expect_identical(list.files(dir, all.files = TRUE, no.. = TRUE), "movie.gif")
+  expect_identical(identify_frames(file.path(dir, "movie.gif")), 5L)
+})
+
 test_that("movie3d uses the magick package when it is installed (a stand-in here)", {
-  # magick is not a Debian package on the test machine: a package of that name with its
-  # three functions, which record their calls and write the GIF through ImageMagick.
+  # Where the real magick is not installed: a package of that name with its three
+  # functions, which record their calls and write the GIF through ImageMagick.
+  skip_if(requireNamespace("magick", quietly = TRUE), "the real magick is installed (tested above)")
   lib <- withr::local_tempdir()
   src <- file.path(withr::local_tempdir(), "magick")
   dir.create(file.path(src, "R"), recursive = TRUE)
