@@ -228,7 +228,7 @@ readSTL <- function(con, ascii = NA, plot = TRUE, ...) {
 #' Read PLY files
 #'
 #' Reads a PLY (Stanford polygon) file, ASCII or binary of either byte
-#' order, into a `"mesh3d"` object, through VTK's `vtkPLYReader`. rgl 1.0.1
+#' order, into a `"mesh3d"` object. rgl 1.0.1
 #' writes PLY files (its `writePLY()`) but has no reader; this one is
 #' named as rgl names its others and takes the same arguments as
 #' [readOBJ()]. Faces of three corners become `it` columns, of four `ib`
@@ -236,12 +236,18 @@ readSTL <- function(con, ascii = NA, plot = TRUE, ...) {
 #' texture coordinates (`u v`, `s t` or `texture_u texture_v`) and colours
 #' (`red green blue [alpha]`) are read; colours become the material's
 #' `color` (and `alpha`) per vertex, unless `material` gives its own.
+#' Colours of an integer type go from 0 to 255, of a floating-point type
+#' from 0 to 1.
 #'
-#' VTK's parser trusts its input, so the file is first walked here against
-#' its real size: a truncated file, a count in the header larger than the
-#' file can hold, a list running past the end, or a face referring to a
-#' vertex that does not exist, gives an error naming `con` before VTK reads
-#' it.
+#' rglvtk parses the file itself, not with VTK's `vtkPLYReader`, which
+#' trusts its input. The elements may come in any order; other elements and
+#' properties, lists too, are skipped; every count in the header is compared
+#' with the bytes really there before anything is allocated from it. A file
+#' that is not a valid PLY file (truncated, a count larger than the file can
+#' hold or not in decimal digits, a list running past the end of its line or
+#' of the file, a face referring to a vertex that does not exist) gives an
+#' error naming `con`. Faces' own texture coordinates (`texcoord` lists) are
+#' not read. Ctrl-C interrupts the read.
 #'
 #' @param con A file name or a connection.
 #' @param ... `material` (a list) and `meshColor`, as for [readOBJ()].

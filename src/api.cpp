@@ -28,6 +28,7 @@
 #include "device/XDisplay.h"
 #include "export/GltfWriter.h"
 #include "export/MeshWriters.h"
+#include "io/PlyReader.h"
 #include "model/AbcLines.h"
 #include "model/CameraLimits.h"
 #include "model/Describe.h"
@@ -49,7 +50,6 @@
 #include "model/Surface.h"
 #include "model/Texts.h"
 #include "vtk/GlyphLayout.h"
-#include "vtk/PlyReader.h"
 #include "vtk/PointCulling.h"
 #include "vtk/VtkMessageSink.h"
 #include "vtk/XmlExport.h"
@@ -291,8 +291,19 @@ void watchFd(int fd) {
 
 }  // namespace
 
+namespace {
+
+// R's own check for a pending Ctrl-C, as Rcpp::checkUserInterrupt() makes
+// it: R_CheckUserInterrupt() jumps out of the top-level context R_ToplevelExec
+// sets up, never through C++ frames.
+void checkInterrupt(void*) { R_CheckUserInterrupt(); }
+bool rInterruptPending() { return R_ToplevelExec(checkInterrupt, nullptr) == FALSE; }
+
+}  // namespace
+
 // [[Rcpp::export(rng = false)]]
 void rglvtk_init() {
+  rglvtk::setInterruptCheck(&rInterruptPending);
   rglvtk::vtk::installMessageSink();
   rglvtk::device::installXErrorHandlers();
   EventLoop::setHooks(watchFd, unwatchFd);
@@ -459,16 +470,6 @@ Rcpp::NumericVector rglvtk_point_culling() {
                                      Rcpp::Named("points") = c.points,
                                      Rcpp::Named("kept") = c.kept);
 }
-
-namespace {
-
-// R's own check for a pending Ctrl-C, as Rcpp::checkUserInterrupt() makes
-// it: R_CheckUserInterrupt() jumps out of the top-level context R_ToplevelExec
-// sets up, never through C++ frames.
-void checkInterrupt(void*) { R_CheckUserInterrupt(); }
-bool rInterruptPending() { return R_ToplevelExec(checkInterrupt, nullptr) == FALSE; }
-
-}  // namespace
 
 // `tile`: the side of a supersampled snapshot's tiles, 0 for the default
 // (options(rglvtk.snapshot.tile), internal: R/snapshot.R). Ctrl-C between
@@ -1940,13 +1941,26 @@ Rcpp::NumericVector rglvtk_test_light_vertex(Rcpp::NumericVector normal,
 
 // ---- reading meshes ------------------------------------------------------------
 
+std::string_view rawBytes(const Rcpp::RawVector& bytes) {
+  return std::string_view(reinterpret_cast<const char*>(bytes.begin()), bytes.size());
+}
+
+// A reader's work (io/), with Ctrl-C during it an R interrupt.
+template <typename F>
+auto readingFile(const char* what, F f) -> decltype(f()) {
+  try {
+    return sayingOutOfMemory(what, f);
+  } catch (const rglvtk::Interrupted&) {
+    throw Rcpp::internal::InterruptedException();
+  }
+}
+
 // A PLY file's bytes (R read them from a file or connection) as a list of
 // 3 x n vertices, 0-based triangle and quad indices, and per-vertex
 // normals, texture coordinates and colours when the file has them.
 // [[Rcpp::export(rng = false)]]
 Rcpp::List rglvtk_read_ply(Rcpp::RawVector bytes) {
-  const std::string data(reinterpret_cast<const char*>(bytes.begin()), bytes.size());
-  const rglvtk::vtk::PlyMesh m = sayingOutOfMemory("the PLY file", [&] { return rglvtk::vtk::readPly(data); });
+  const rglvtk::io::PlyMesh m = readingFile("the PLY file", [&] { return rglvtk::io::readPly(rawBytes(bytes)); });
   auto matrix = [](const auto& v, int rows) {
     Rcpp::NumericMatrix out(rows, static_cast<int>(v.size() / rows));
     std::copy(v.begin(), v.end(), out.begin());

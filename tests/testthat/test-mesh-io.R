@@ -234,10 +234,10 @@ ply_faces <- list(c(0, 1, 2, 3), c(0, 1, 4), c(1, 2, 4), c(1, 5, 2, 4, 3))   # q
 
 ply_header <- function(format, nv = 6, nf = length(ply_faces)) {
   c("ply", paste("format", format, "1.0"), "comment written by test-mesh-io.R",
-    sprintf("element vertex %s", nv),
+    sprintf("element vertex %.0f", nv),
     paste("property", c("float x", "float y", "float z", "float nx", "float ny", "float nz",
                         "float u", "float v", "uchar red", "uchar green", "uchar blue")),
-    sprintf("element face %s", nf), "property list uchar int vertex_indices", "end_header")
+    sprintf("element face %.0f", nf), "property list uchar int vertex_indices", "end_header")
 }
 
 write_ascii_ply <- function(header = ply_header("ascii")) {
@@ -277,7 +277,7 @@ expect_ply_mesh <- function(m) {
   expect_identical(m$meshColor, "vertices")
 }
 
-test_that("readPLY reads ASCII and binary (both byte orders) files through VTK", {
+test_that("readPLY reads ASCII and binary (both byte orders) files", {
   expect_ply_mesh(readPLY(write_ascii_ply()))
   expect_ply_mesh(readPLY(write_binary_ply("little")))
   expect_ply_mesh(readPLY(write_binary_ply("big")))
