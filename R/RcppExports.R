@@ -317,6 +317,14 @@ rglvtk_read_ply <- function(bytes) {
     .Call(`_rglvtk_rglvtk_read_ply`, bytes)
 }
 
+rglvtk_read_ascii_stl <- function(bytes) {
+    .Call(`_rglvtk_rglvtk_read_ascii_stl`, bytes)
+}
+
+rglvtk_read_obj <- function(lines) {
+    .Call(`_rglvtk_rglvtk_read_obj`, lines)
+}
+
 rglvtk_mouse_modes <- function(subscene, raw) {
     .Call(`_rglvtk_rglvtk_mouse_modes`, subscene, raw)
 }

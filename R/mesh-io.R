@@ -44,80 +44,19 @@ readOBJ <- function(con, ...) {
   label <- con_label(con)
   extra <- mesh_dots(...)
   lines <- read_mesh_lines(con, label)
-  lines <- sub("^[[:space:]]+", "", lines, perl = TRUE)
-  keyword <- sub("[[:space:]].*$", "", lines, perl = TRUE)
-  keyword[startsWith(keyword, "#")] <- "#"
-  rest <- sub("^[^[:space:]]*[[:space:]]*", "", lines, perl = TRUE)
-  rest <- sub("[[:space:]]*#.*$", "", rest, perl = TRUE)
-
-  numbers <- function(key, min, max, what) {
-    at <- which(keyword == key)
-    if (!length(at)) return(matrix(numeric(), max, 0))
-    f <- strsplit(rest[at], "[[:space:]]+", perl = TRUE)
-    n <- lengths(f)
-    bad <- which(n < min)
-    if (length(bad)) {
-      obj_error(label, at[bad[1]], sprintf("'%s' needs at least %d numbers (%s)", key, min, what))
-    }
-    values <- suppressWarnings(as.numeric(unlist(lapply(f, `[`, seq_len(max)))))
-    values <- matrix(values, nrow = max)
-    for (row in seq_len(min)) {
-      bad <- which(is.na(values[row, ]))
-      if (length(bad)) obj_error(label, at[bad[1]], sprintf("'%s' has a value that is not a number", key))
-    }
-    values
-  }
-  v <- numbers("v", 3, 4, "x y z [w]")
-  # "v x y z r g b" (a common extension) has colours, not w, after xyz.
-  nfields <- lengths(strsplit(rest[keyword == "v"], "[[:space:]]+", perl = TRUE))
-  w <- ifelse(nfields == 4L & !is.na(v[4, ]), v[4, ], 1)
-  vt <- numbers("vt", 1, 2, "u [v]")
-  if (ncol(vt)) vt[2, is.na(vt[2, ])] <- 0
-  vn <- numbers("vn", 3, 3, "x y z")
-
-  if (!ncol(v)) {
-    stop(label, ": has no vertices ('v' lines): is it an OBJ file?", call. = FALSE)
-  }
-  faces <- which(keyword == "f")
-  tokens <- strsplit(rest[faces], "[[:space:]]+", perl = TRUE)
-  corners <- lengths(tokens)
-  short <- which(corners < 3L)
-  if (length(short)) {
+  obj <- with_file_label(label, rglvtk_read_obj(lines))
+  v <- matrix(obj$v, nrow = 3)
+  w <- obj$w
+  vt <- matrix(obj$vt, nrow = 2)
+  vn <- matrix(obj$vn, nrow = 3)
+  if (obj$short_faces > 0) {
     warning(sprintf("%s: %d faces with fewer than 3 corners ignored (first on line %d)",
-                    label, length(short), faces[short[1]]), call. = FALSE)
-    faces <- faces[-short]
-    tokens <- tokens[-short]
-    corners <- corners[-short]
+                    label, obj$short_faces, obj$first_short_line), call. = FALSE)
   }
-  tok <- unlist(tokens, use.names = FALSE)
-  line_of <- rep(faces, corners)
-  # What follows the first and the second "/": "" when there is none.
-  rest_vt <- sub("^[^/]*(/|$)", "", tok, perl = TRUE)
-  rest_vn <- sub("^[^/]*(/|$)", "", rest_vt, perl = TRUE)
-  # Negative indices count back from the last one defined before the face.
-  defined <- function(key) cumsum(keyword == key)[line_of]
-  resolve <- function(text, key, total, optional) {
-    text <- sub("/.*$", "", text, perl = TRUE)
-    empty <- !nzchar(text)
-    if (!optional && any(empty)) obj_error(label, line_of[which(empty)[1]], "a face corner has no vertex index")
-    idx <- suppressWarnings(as.integer(text))
-    bad <- which(!empty & (is.na(idx) | idx == 0L))
-    if (length(bad)) {
-      obj_error(label, line_of[bad[1]], sprintf("\"%s\" is not a valid index", tok[bad[1]]))
-    }
-    neg <- which(!empty & idx < 0L)
-    if (length(neg)) idx[neg] <- defined(key)[neg] + idx[neg] + 1L
-    out <- which(!empty & (idx < 1L | idx > total))
-    if (length(out)) {
-      obj_error(label, line_of[out[1]], sprintf("\"%s\" refers to %s %d, but there are %d", tok[out[1]],
-                                                c(v = "vertex", vt = "texture coordinate",
-                                                  vn = "normal")[[key]], idx[out[1]], total))
-    }
-    idx
-  }
-  vi <- resolve(tok, "v", ncol(v), FALSE)
-  ti <- resolve(rest_vt, "vt", ncol(vt), TRUE)
-  ni <- resolve(rest_vn, "vn", ncol(vn), TRUE)
+  corners <- obj$corners
+  vi <- obj$vi
+  ti <- obj$ti
+  ni <- obj$ni
 
   nv <- ncol(v)
   vb <- rbind(v[1:3, , drop = FALSE], w)
@@ -165,10 +104,9 @@ readOBJ <- function(con, ...) {
   }
   ib <- if (any(quad)) matrix(pick(which(quad), 1:4), nrow = 4)
 
-  ignored <- setdiff(unique(keyword), c("v", "vn", "vt", "f", "", "#"))
-  if (length(ignored)) {
-    shown <- paste0('"', utils::head(ignored, 10), '"', collapse = ", ")
-    if (length(ignored) > 10) shown <- sprintf("%s and %d more", shown, length(ignored) - 10)
+  if (obj$ignored_count > 0) {
+    shown <- paste0('"', obj$ignored, '"', collapse = ", ")
+    if (obj$ignored_count > 10) shown <- sprintf("%s and %.0f more", shown, obj$ignored_count - 10)
     warning(sprintf("Instructions %s ignored", shown), call. = FALSE)
   }
   new_mesh(vb, it, ib, normals, texcoords, extra$material, extra$meshColor)
@@ -273,8 +211,7 @@ readPLY <- function(con, ...) {
   label <- con_label(con)
   extra <- mesh_dots(...)
   bytes <- read_mesh_bytes(con, label)
-  ply <- tryCatch(vtk_call(rglvtk_read_ply, bytes),
-                  error = function(e) stop(label, ": ", conditionMessage(e), call. = FALSE))
+  ply <- with_file_label(label, rglvtk_read_ply(bytes))
   n <- ncol(ply$vertices)
   material <- list()
   if (!is.null(ply$colors)) {
@@ -300,8 +237,10 @@ con_label <- function(con) {
   sprintf("'con' (%s)", summary(con)$description)
 }
 
-obj_error <- function(label, line, what) {
-  stop(sprintf("%s: line %d: %s", label, line, what), call. = FALSE)
+# A reader's errors (src/io/) with the file's label in front; Ctrl-C
+# stays an interrupt.
+with_file_label <- function(label, expr) {
+  tryCatch(expr, error = function(e) stop(label, ": ", conditionMessage(e), call. = FALSE))
 }
 
 # tmesh3d()'s arguments that the readers pass on; anything else is an error,
@@ -382,10 +321,9 @@ read_mesh_bytes <- function(con, label) {
   do.call(c, chunks)
 }
 
-stl_count <- function(bytes) {
-  n <- readBin(bytes[81:84], "integer", size = 4, endian = "little")
-  if (n < 0) n + 2^32 else n
-}
+# The unsigned 32-bit count, as a double: readBin()'s integer would be NA
+# for 2^31 and negative above.
+stl_count <- function(bytes) sum(as.numeric(bytes[81:84]) * 256^(0:3))
 
 stl_is_ascii <- function(bytes) {
   starts_solid <- length(bytes) >= 5 && identical(rawToChar(bytes[1:5]), "solid")
@@ -413,30 +351,5 @@ stl_binary <- function(bytes, label) {
 }
 
 stl_ascii <- function(bytes, label) {
-  text <- tryCatch(rawToChar(bytes), error = function(e) {
-    stop(label, ": holds binary data, not an ASCII STL (use ascii = FALSE)", call. = FALSE)
-  })
-  lines <- sub("^[[:space:]]+", "", strsplit(text, "\r?\n", perl = TRUE)[[1]], perl = TRUE)
-  first <- which(nzchar(lines))[1]
-  if (is.na(first) || !grepl("^solid", lines[first])) {
-    stop(label, ": an ASCII STL file starts with \"solid\"; this one does not", call. = FALSE)
-  }
-  keyword <- sub("[[:space:]].*$", "", lines)
-  facet <- cumsum(keyword == "facet")
-  at <- which(keyword == "vertex")
-  nfacets <- max(0L, facet)
-  per <- tabulate(facet[at], nbins = nfacets)
-  bad <- which(per != 3L)
-  if (length(bad) || any(facet[at] == 0L)) {
-    which_facet <- if (length(bad)) bad[1] else 0L
-    stop(sprintf("%s: facet %d has %d vertices, not 3 (truncated or malformed file)", label,
-                 which_facet, if (length(bad)) per[bad[1]] else 0L), call. = FALSE)
-  }
-  fields <- strsplit(sub("^vertex[[:space:]]*", "", lines[at]), "[[:space:]]+")
-  values <- suppressWarnings(as.numeric(unlist(lapply(fields, `[`, 1:3))))
-  bad <- which(is.na(matrix(values, nrow = 3)), arr.ind = TRUE)
-  if (length(bad)) {
-    stop(sprintf("%s: line %d: a vertex needs 3 numbers", label, at[bad[1, 2]]), call. = FALSE)
-  }
-  matrix(values, ncol = 3, byrow = TRUE)
+  matrix(with_file_label(label, rglvtk_read_ascii_stl(bytes)), ncol = 3, byrow = TRUE)
 }

@@ -941,6 +941,26 @@ BEGIN_RCPP
     return rcpp_result_gen;
 END_RCPP
 }
+// rglvtk_read_ascii_stl
+Rcpp::NumericVector rglvtk_read_ascii_stl(Rcpp::RawVector bytes);
+RcppExport SEXP _rglvtk_rglvtk_read_ascii_stl(SEXP bytesSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< Rcpp::RawVector >::type bytes(bytesSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_read_ascii_stl(bytes));
+    return rcpp_result_gen;
+END_RCPP
+}
+// rglvtk_read_obj
+Rcpp::List rglvtk_read_obj(Rcpp::CharacterVector lines);
+RcppExport SEXP _rglvtk_rglvtk_read_obj(SEXP linesSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< Rcpp::CharacterVector >::type lines(linesSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_read_obj(lines));
+    return rcpp_result_gen;
+END_RCPP
+}
 // rglvtk_mouse_modes
 Rcpp::CharacterVector rglvtk_mouse_modes(int subscene, bool raw);
 RcppExport SEXP _rglvtk_rglvtk_mouse_modes(SEXP subsceneSEXP, SEXP rawSEXP) {
@@ -1234,6 +1254,8 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_test_fog_factor", (DL_FUNC) &_rglvtk_rglvtk_test_fog_factor, 4},
     {"_rglvtk_rglvtk_test_light_vertex", (DL_FUNC) &_rglvtk_rglvtk_test_light_vertex, 8},
     {"_rglvtk_rglvtk_read_ply", (DL_FUNC) &_rglvtk_rglvtk_read_ply, 1},
+    {"_rglvtk_rglvtk_read_ascii_stl", (DL_FUNC) &_rglvtk_rglvtk_read_ascii_stl, 1},
+    {"_rglvtk_rglvtk_read_obj", (DL_FUNC) &_rglvtk_rglvtk_read_obj, 1},
     {"_rglvtk_rglvtk_mouse_modes", (DL_FUNC) &_rglvtk_rglvtk_mouse_modes, 2},
     {"_rglvtk_rglvtk_mouse_set_mode", (DL_FUNC) &_rglvtk_rglvtk_mouse_set_mode, 3},
     {"_rglvtk_rglvtk_mouse_master", (DL_FUNC) &_rglvtk_rglvtk_mouse_master, 1},

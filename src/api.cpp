@@ -28,7 +28,9 @@
 #include "device/XDisplay.h"
 #include "export/GltfWriter.h"
 #include "export/MeshWriters.h"
+#include "io/ObjReader.h"
 #include "io/PlyReader.h"
+#include "io/StlReader.h"
 #include "model/AbcLines.h"
 #include "model/CameraLimits.h"
 #include "model/Describe.h"
@@ -1984,6 +1986,37 @@ Rcpp::List rglvtk_read_ply(Rcpp::RawVector bytes) {
   }
   return out;
 }
+// An ASCII STL file's bytes as x, y, z of each triangle's corners in turn.
+// [[Rcpp::export(rng = false)]]
+Rcpp::NumericVector rglvtk_read_ascii_stl(Rcpp::RawVector bytes) {
+  const std::vector<double> v =
+      readingFile("the STL file", [&] { return rglvtk::io::readAsciiStl(rawBytes(bytes)); });
+  return Rcpp::NumericVector(v.begin(), v.end());
+}
+
+// An OBJ file's lines (readLines()) as what io/ObjReader.h reads from them.
+// [[Rcpp::export(rng = false)]]
+Rcpp::List rglvtk_read_obj(Rcpp::CharacterVector lines) {
+  std::vector<std::string_view> text(static_cast<std::size_t>(lines.size()));
+  for (R_xlen_t i = 0; i < lines.size(); ++i) {
+    SEXP line = STRING_ELT(lines, i);
+    if (line != NA_STRING) text[static_cast<std::size_t>(i)] = std::string_view(CHAR(line), LENGTH(line));
+  }
+  const rglvtk::io::ObjData d = readingFile("the OBJ file", [&] { return rglvtk::io::readObj(text); });
+  // An absent texture coordinate or normal (0) is NA in R.
+  auto optional = [](const std::vector<int>& v) {
+    Rcpp::IntegerVector out(v.begin(), v.end());
+    for (int& i : out) if (i == 0) i = NA_INTEGER;
+    return out;
+  };
+  return Rcpp::List::create(
+      Rcpp::Named("v") = d.v, Rcpp::Named("w") = d.w, Rcpp::Named("vt") = d.vt, Rcpp::Named("vn") = d.vn,
+      Rcpp::Named("corners") = d.corners, Rcpp::Named("vi") = d.vi, Rcpp::Named("ti") = optional(d.ti),
+      Rcpp::Named("ni") = optional(d.ni), Rcpp::Named("short_faces") = static_cast<double>(d.shortFaces),
+      Rcpp::Named("first_short_line") = static_cast<double>(d.firstShortLine),
+      Rcpp::Named("ignored") = d.ignored, Rcpp::Named("ignored_count") = static_cast<double>(d.ignoredCount));
+}
+
 // --- mouse modes, callbacks and selection (R/mouse.R, R/picking.R) ---------
 
 // [[Rcpp::export(rng = false)]]

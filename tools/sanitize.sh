@@ -4,7 +4,10 @@
 #   sh tools/sanitize.sh [LIBRARY [FILTER]]   # from anywhere in the checkout
 # FILTER, a regular expression, runs only the matching test files (testthat's
 # filter); with a LIBRARY that already holds the instrumented build,
-# RGLVTK_SANITIZE_REUSE=1 skips the build.
+# RGLVTK_SANITIZE_REUSE=1 skips the build. RGLVTK_SANITIZE_SCRIPT=FILE runs
+# the R script FILE (a path from the checkout's top, or absolute; its
+# arguments in RGLVTK_SANITIZE_ARGS) instead of the tests, e.g. the fuzzer:
+#   RGLVTK_SANITIZE_SCRIPT=tools/fuzz-readers.R sh tools/sanitize.sh /tmp/asan-lib
 # The instrumented package is built from a copy of the checkout (the
 # checkout's own object files stay as they are) and installed into LIBRARY,
 # a private library: by default a temporary one, removed at the end. It is
@@ -40,7 +43,13 @@ export LD_PRELOAD="$(gcc -print-file-name=libasan.so):$(gcc -print-file-name=lib
 export ASAN_OPTIONS="detect_leaks=0:halt_on_error=0:log_path=$log/asan"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=0:log_path=$log/ubsan"
 export R_LIBS="$lib${R_LIBS:+:$R_LIBS}"
-RGLVTK_SANITIZE_FILTER="$filter" Rscript -e 'f <- Sys.getenv("RGLVTK_SANITIZE_FILTER"); testthat::test_dir("tests/testthat", filter = if (nzchar(f)) f, package = "rglvtk", load_package = "installed", stop_on_failure = FALSE)' || true
+if [ -n "${RGLVTK_SANITIZE_SCRIPT:-}" ]; then
+  # Word splitting of the arguments is meant.
+  # shellcheck disable=SC2086
+  Rscript "$RGLVTK_SANITIZE_SCRIPT" ${RGLVTK_SANITIZE_ARGS:-} || true
+else
+  RGLVTK_SANITIZE_FILTER="$filter" Rscript -e 'f <- Sys.getenv("RGLVTK_SANITIZE_FILTER"); testthat::test_dir("tests/testthat", filter = if (nzchar(f)) f, package = "rglvtk", load_package = "installed", stop_on_failure = FALSE)' || true
+fi
 unset LD_PRELOAD
 if ls "$log"/* > /dev/null 2>&1; then
   keep=$(mktemp -d)
