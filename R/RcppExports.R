@@ -317,6 +317,14 @@ rglvtk_read_ply <- function(bytes) {
     .Call(`_rglvtk_rglvtk_read_ply`, bytes)
 }
 
+rglvtk_test_fake_interrupt <- function(after) {
+    invisible(.Call(`_rglvtk_rglvtk_test_fake_interrupt`, after))
+}
+
+rglvtk_test_read_png <- function(path) {
+    .Call(`_rglvtk_rglvtk_test_read_png`, path)
+}
+
 rglvtk_read_ascii_stl <- function(bytes) {
     .Call(`_rglvtk_rglvtk_read_ascii_stl`, bytes)
 }

@@ -326,7 +326,8 @@ read_mesh_bytes <- function(con, label) {
 stl_count <- function(bytes) sum(as.numeric(bytes[81:84]) * 256^(0:3))
 
 stl_is_ascii <- function(bytes) {
-  starts_solid <- length(bytes) >= 5 && identical(rawToChar(bytes[1:5]), "solid")
+  # Compared as bytes: rawToChar() fails on a binary header's NUL bytes.
+  starts_solid <- length(bytes) >= 5 && identical(bytes[1:5], charToRaw("solid"))
   if (!starts_solid) return(FALSE)
   length(bytes) < 84 || 84 + 50 * stl_count(bytes) != length(bytes)
 }

@@ -941,6 +941,25 @@ BEGIN_RCPP
     return rcpp_result_gen;
 END_RCPP
 }
+// rglvtk_test_fake_interrupt
+void rglvtk_test_fake_interrupt(int after);
+RcppExport SEXP _rglvtk_rglvtk_test_fake_interrupt(SEXP afterSEXP) {
+BEGIN_RCPP
+    Rcpp::traits::input_parameter< int >::type after(afterSEXP);
+    rglvtk_test_fake_interrupt(after);
+    return R_NilValue;
+END_RCPP
+}
+// rglvtk_test_read_png
+Rcpp::IntegerVector rglvtk_test_read_png(std::string path);
+RcppExport SEXP _rglvtk_rglvtk_test_read_png(SEXP pathSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< std::string >::type path(pathSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_test_read_png(path));
+    return rcpp_result_gen;
+END_RCPP
+}
 // rglvtk_read_ascii_stl
 Rcpp::NumericVector rglvtk_read_ascii_stl(Rcpp::RawVector bytes);
 RcppExport SEXP _rglvtk_rglvtk_read_ascii_stl(SEXP bytesSEXP) {
@@ -1254,6 +1273,8 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_test_fog_factor", (DL_FUNC) &_rglvtk_rglvtk_test_fog_factor, 4},
     {"_rglvtk_rglvtk_test_light_vertex", (DL_FUNC) &_rglvtk_rglvtk_test_light_vertex, 8},
     {"_rglvtk_rglvtk_read_ply", (DL_FUNC) &_rglvtk_rglvtk_read_ply, 1},
+    {"_rglvtk_rglvtk_test_fake_interrupt", (DL_FUNC) &_rglvtk_rglvtk_test_fake_interrupt, 1},
+    {"_rglvtk_rglvtk_test_read_png", (DL_FUNC) &_rglvtk_rglvtk_test_read_png, 1},
     {"_rglvtk_rglvtk_read_ascii_stl", (DL_FUNC) &_rglvtk_rglvtk_read_ascii_stl, 1},
     {"_rglvtk_rglvtk_read_obj", (DL_FUNC) &_rglvtk_rglvtk_read_obj, 1},
     {"_rglvtk_rglvtk_mouse_modes", (DL_FUNC) &_rglvtk_rglvtk_mouse_modes, 2},

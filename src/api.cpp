@@ -1986,6 +1986,28 @@ Rcpp::List rglvtk_read_ply(Rcpp::RawVector bytes) {
   }
   return out;
 }
+namespace {
+long fakeInterruptCountdown = 0;
+bool fakeInterruptPending() { return --fakeInterruptCountdown < 0; }
+}  // namespace
+
+// For tests/testthat/test-untrusted-files.R: a Ctrl-C at the readers'
+// `after`-th check, without the timing of a real signal; a negative
+// `after` puts R's own check back.
+// [[Rcpp::export(rng = false)]]
+void rglvtk_test_fake_interrupt(int after) {
+  fakeInterruptCountdown = after;
+  rglvtk::setInterruptCheck(after < 0 ? &rInterruptPending : &fakeInterruptPending);
+}
+
+// For tools/fuzz-readers.R: a PNG read as a texture is (device/Png.h),
+// without a device; its width, height and channels.
+// [[Rcpp::export(rng = false)]]
+Rcpp::IntegerVector rglvtk_test_read_png(std::string path) {
+  const std::shared_ptr<const rglvtk::model::Image> image = rglvtk::device::readPng(path);
+  return Rcpp::IntegerVector::create(image->width, image->height, image->channels);
+}
+
 // An ASCII STL file's bytes as x, y, z of each triangle's corners in turn.
 // [[Rcpp::export(rng = false)]]
 Rcpp::NumericVector rglvtk_read_ascii_stl(Rcpp::RawVector bytes) {

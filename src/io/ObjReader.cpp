@@ -33,6 +33,16 @@ Statement split(std::string_view line) {
   return s;
 }
 
+std::size_t wordCount(std::string_view text, InterruptPoll& poll) {
+  Words words(text);
+  std::size_t n = 0;
+  while (!words.next().empty()) {
+    ++n;
+    poll.step();
+  }
+  return n;
+}
+
 // The numbers of a v, vt or vn line: the first `min` are needed, up to
 // `max` are read (absent or not numbers: NaN); returns how many fields the
 // line has.
@@ -74,13 +84,20 @@ int cornerIndex(std::string_view text, std::string_view token, std::int64_t defi
 ObjData readObj(const std::vector<std::string_view>& lines) {
   InterruptPoll poll;
   // The totals first: a face may name a vertex defined after it.
+  // And the corners, for one allocation each: growing vectors of hundreds
+  // of MB step by step costs more than reading the file.
   std::int64_t totalV = 0, totalVt = 0, totalVn = 0;
+  std::size_t totalCorners = 0;
   for (std::string_view line : lines) {
     poll.step();
-    const std::string_view key = split(line).key;
-    totalV += key == "v";
-    totalVt += key == "vt";
-    totalVn += key == "vn";
+    const Statement s = split(line);
+    totalV += s.key == "v";
+    totalVt += s.key == "vt";
+    totalVn += s.key == "vn";
+    if (s.key == "f") {
+      const std::size_t n = wordCount(s.rest, poll);
+      if (n >= 3) totalCorners += n;
+    }
   }
   if (totalV > 2147483647 || totalVt > 2147483647 || totalVn > 2147483647) {
     throw std::runtime_error("has more than 2^31 - 1 vertices, texture coordinates or normals");
@@ -88,8 +105,10 @@ ObjData readObj(const std::vector<std::string_view>& lines) {
   ObjData d;
   d.v.reserve(3 * static_cast<std::size_t>(totalV));
   d.w.reserve(static_cast<std::size_t>(totalV));
+  if (totalV > 0) {
+    for (auto* v : {&d.vi, &d.ti, &d.ni}) v->reserve(totalCorners);
+  }
   std::unordered_set<std::string_view> ignored;
-  std::vector<std::string_view> tokens;
   for (std::size_t k = 0; k < lines.size(); ++k) {
     poll.step();
     const std::size_t line = k + 1;
@@ -109,18 +128,17 @@ ObjData readObj(const std::vector<std::string_view>& lines) {
       d.vn.insert(d.vn.end(), x, x + 3);
     } else if (s.key == "f") {
       if (totalV == 0) continue;  // the error is that there are no vertices
-      tokens.clear();
-      Words words(s.rest);
-      for (std::string_view w = words.next(); !w.empty(); w = words.next()) tokens.push_back(w);
-      if (tokens.size() < 3) {
+      const std::size_t n = wordCount(s.rest, poll);
+      if (n < 3) {
         if (d.shortFaces++ == 0) d.firstShortLine = line;
         continue;
       }
-      if (tokens.size() > 2147483647u) fail(line, "a face of more than 2^31 - 1 corners");
+      if (n > 2147483647u) fail(line, "a face of more than 2^31 - 1 corners");
       const std::int64_t nv = static_cast<std::int64_t>(d.w.size());
       const std::int64_t nvt = static_cast<std::int64_t>(d.vt.size() / 2);
       const std::int64_t nvn = static_cast<std::int64_t>(d.vn.size() / 3);
-      for (std::string_view t : tokens) {
+      Words words(s.rest);
+      for (std::string_view t = words.next(); !t.empty(); t = words.next()) {
         poll.step();
         // v, v/vt, v//vn, v/vt/vn: what lies before, between and after the slashes.
         const std::size_t a = t.find('/');
@@ -137,7 +155,7 @@ ObjData readObj(const std::vector<std::string_view>& lines) {
         d.ti.push_back(cornerIndex(pt, t, nvt, totalVt, "texture coordinate", line));
         d.ni.push_back(cornerIndex(pn, t, nvn, totalVn, "normal", line));
       }
-      d.corners.push_back(static_cast<int>(tokens.size()));
+      d.corners.push_back(static_cast<int>(n));
     } else if (ignored.insert(s.key).second) {
       if (d.ignored.size() < 10) d.ignored.emplace_back(s.key);
     }

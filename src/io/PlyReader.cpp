@@ -460,12 +460,13 @@ void readAscii(const Header& h, std::string_view bytes, MeshBuilder& mesh) {
         }
         words = Words(line);
       } while (words.empty());
-      const std::string where = rowName(e, row) + " (body line " + std::to_string(lines.number()) + ")";
+      // Built only for an error: a string per row would cost more than the row.
+      auto where = [&] { return rowName(e, row) + " (body line " + std::to_string(lines.number()) + ")"; };
       auto number = [&](const Property& p, const char* what) {
         const std::string_view w = words.next();
-        if (w.empty()) fail(where + ": too few values on the line");
+        if (w.empty()) fail(where() + ": too few values on the line");
         double v = 0;
-        if (!parseDouble(w, v)) fail(where + ": \"" + excerpt(w, 30) + "\" is not " + what);
+        if (!parseDouble(w, v)) fail(where() + ": \"" + excerpt(w, 30) + "\" is not " + what);
         return asStored(v, p.value);
       };
       for (const Property& p : e.props) {
@@ -475,15 +476,17 @@ void readAscii(const Header& h, std::string_view bytes, MeshBuilder& mesh) {
           continue;
         }
         const double n = number(p, "a list count");
-        const std::string mismatch = where + ": the list '" + p.name + "' has a count that does not match its values";
-        if (!(n >= 0) || n != std::floor(n) || n > static_cast<double>(line.size())) fail(mismatch);
+        auto mismatch = [&] {
+          fail(where() + ": the list '" + p.name + "' has a count that does not match its values");
+        };
+        if (!(n >= 0) || n != std::floor(n) || n > static_cast<double>(line.size())) mismatch();
         for (double k = 0; k < n; ++k) {
-          if (words.empty()) fail(mismatch);
+          if (words.empty()) mismatch();
           const double v = number(p, "a number");
           if (isFace && p.indices) mesh.addCorner(v, e, row);
         }
       }
-      if (!words.empty()) fail(where + ": more values than the header declares for a '" + e.name + "'");
+      if (!words.empty()) fail(where() + ": more values than the header declares for a '" + e.name + "'");
       if (isVertex) mesh.addVertex();
       if (isFace) mesh.endFace();
     }
