@@ -116,6 +116,12 @@ for (count in c("1e1", "0x3")) {
   write_ply(sprintf("count-%s.ply", count), "ascii", els, header = h)
 }
 
+# "end_header" followed by a blank character and binary data with no
+# '\n': the body started past the end of the file (found by the fuzzer).
+h <- ply_header(bin, els)
+h[length(h)] <- paste0("end_header\v", rawToChar(as.raw(c(1, 2, 3))))
+writeBin(charToRaw(paste(h, collapse = "\n")), file.path(out, "end-header-no-line-end.ply"))
+
 # Binary STL files whose 32-bit count is 2^31 (R's NA_integer_) or more:
 # errors naming the file, the count larger than the bytes.
 stl_binary <- function(name, count_bytes, header = raw(80)) {

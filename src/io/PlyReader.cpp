@@ -112,7 +112,11 @@ Header parseHeader(std::string_view bytes) {
     Words words(line);
     const std::string_view key = words.next();
     if (key.empty()) continue;
-    if (key == "end_header") break;
+    if (key == "end_header") {
+      // A binary body starts after the line's '\n'; without one there is none.
+      if (lines.position() > bytes.size()) fail("the PLY header's \"end_header\" line has no line end (truncated file?)");
+      break;
+    }
     if (key == "comment" || key == "obj_info") continue;
     // At most 5 words after the keyword; one more means the line is wrong.
     std::string_view w[5];
@@ -228,14 +232,14 @@ std::string bytesText(double n) {
 
 [[noreturn]] void tooFew(const Element& e, double need, double have) {
   std::ostringstream msg;
-  msg << "the header declares " << e.count << " '" << e.name << "' elements, which need at least "
+  msg << "the header declares " << e.count << " '" << excerpt(e.name) << "' elements, which need at least "
       << bytesText(need) << ", but only " << bytesText(have)
       << " follow the header (truncated file, or a wrong count)";
   fail(msg.str());
 }
 
 // An element's name and 1-based row, for messages.
-std::string rowName(const Element& e, std::uint64_t row) { return e.name + " " + std::to_string(row + 1); }
+std::string rowName(const Element& e, std::uint64_t row) { return excerpt(e.name) + " " + std::to_string(row + 1); }
 
 // A number from a file for a message: whole when it is one.
 std::string numberText(double v) {
@@ -418,7 +422,7 @@ void readBinary(const Header& h, std::string_view bytes, MeshBuilder& mesh) {
         }
         const std::int64_t n = body.integer(p.count);
         if (n < 0 || static_cast<double>(n) * p.value.size > static_cast<double>(body.left())) {
-          fail(rowName(e, row) + ": its list '" + p.name + "' has " + std::to_string(n) +
+          fail(rowName(e, row) + ": its list '" + excerpt(p.name) + "' has " + std::to_string(n) +
                " entries, more than the rest of the file holds (truncated or corrupt file)");
         }
         if (isFace && p.indices) {
@@ -477,7 +481,7 @@ void readAscii(const Header& h, std::string_view bytes, MeshBuilder& mesh) {
         }
         const double n = number(p, "a list count");
         auto mismatch = [&] {
-          fail(where() + ": the list '" + p.name + "' has a count that does not match its values");
+          fail(where() + ": the list '" + excerpt(p.name) + "' has a count that does not match its values");
         };
         if (!(n >= 0) || n != std::floor(n) || n > static_cast<double>(line.size())) mismatch();
         for (double k = 0; k < n; ++k) {
@@ -486,7 +490,7 @@ void readAscii(const Header& h, std::string_view bytes, MeshBuilder& mesh) {
           if (isFace && p.indices) mesh.addCorner(v, e, row);
         }
       }
-      if (!words.empty()) fail(where() + ": more values than the header declares for a '" + e.name + "'");
+      if (!words.empty()) fail(where() + ": more values than the header declares for a '" + excerpt(e.name) + "'");
       if (isVertex) mesh.addVertex();
       if (isFace) mesh.endFace();
     }

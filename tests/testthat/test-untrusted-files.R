@@ -29,7 +29,7 @@ test_that("every PLY file of the seed corpus reads as the square, or fails namin
   files <- dir(corpus, pattern = "\\.ply$", full.names = TRUE)
   expect_gte(length(files), 17)
   res <- read_in_child(files)
-  must_fail <- c("count-1e1.ply", "count-0x3.ply")
+  must_fail <- c("count-1e1.ply", "count-0x3.ply", "end-header-no-line-end.ply")
   for (name in setdiff(names(res), must_fail)) {
     m <- res[[name]]$mesh
     expect_false(is.null(m), info = paste(name, res[[name]]$error))
@@ -38,10 +38,11 @@ test_that("every PLY file of the seed corpus reads as the square, or fails namin
     # Texture coordinates come from the vertices' u and v, read in bounds.
     if (grepl("texcoords|valid", name)) expect_equal(m$texcoords, square_vb[1:2, ], info = name)
   }
-  for (name in must_fail) {
+  for (name in must_fail[1:2]) {
     expect_match(res[[name]]$error, sprintf("^'con' \\(\"%s\"\\): header line 3", file.path(corpus, name)))
     expect_match(res[[name]]$error, "in decimal digits")
   }
+  expect_match(res[["end-header-no-line-end.ply"]]$error, "^'con' .*\"end_header\" line has no line end")
 })
 
 test_that("an element of no properties costs nothing, whatever its count", {
@@ -77,8 +78,13 @@ expect_linear <- function(make, read, size) {
   large <- make(2 * size)
   on.exit(unlink(c(small, large)))
   time <- function(f) min(replicate(3, system.time(read(f), gcFirst = TRUE)[["elapsed"]]))
-  t1 <- time(small)
-  t2 <- time(large)
+  # A second try when the first looks quadratic: another process may have
+  # had the CPU during one of the timings.
+  for (attempt in 1:2) {
+    t1 <- time(small)
+    t2 <- time(large)
+    if (t2 < 2.5 * t1 + 0.1) break
+  }
   expect_lt(t2, 2.5 * t1 + 0.1, label = sprintf("%.3f s for 2 x the size of %.3f s", t2, t1))
 }
 
