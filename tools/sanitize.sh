@@ -25,16 +25,21 @@ else
   lib="$work/lib"
   mkdir "$lib"
 fi
-mkdir "$work/src"
+# RGLVTK_SANITIZE_SRC=DIR keeps the copy (and its instrumented object
+# files) in DIR, so that the next build recompiles only what changed.
+src="${RGLVTK_SANITIZE_SRC:-$work/src}"
+preclean=--preclean
+[ -n "${RGLVTK_SANITIZE_SRC:-}" ] && preclean=
+mkdir -p "$src"
 # The sources without build products (git ls-files would miss uncommitted files).
 tar -C "$top" --exclude=.git --exclude='*.o' --exclude='*.so' --exclude='*.Rcheck' -cf - . |
-  tar -C "$work/src" -xf -
+  tar -C "$src" -xf -
 cat > "$work/Makevars" <<MK
 CXX17FLAGS = -g -O1 -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize=vptr
 SHLIB_CXX17LDFLAGS = -shared -fsanitize=address,undefined
 MK
 if [ "${RGLVTK_SANITIZE_REUSE:-0}" != 1 ]; then
-  R_MAKEVARS_USER="$work/Makevars" R CMD INSTALL --preclean --no-test-load -l "$lib" "$work/src"
+  R_MAKEVARS_USER="$work/Makevars" R CMD INSTALL $preclean --no-test-load -l "$lib" "$src"
 fi
 filter=${2:-}
 log="$work/logs"
