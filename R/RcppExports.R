@@ -321,6 +321,18 @@ rglvtk_read_ply <- function(bytes) {
     .Call(`_rglvtk_rglvtk_read_ply`, bytes)
 }
 
+rglvtk_test_read_png <- function(path) {
+    .Call(`_rglvtk_rglvtk_test_read_png`, path)
+}
+
+rglvtk_read_ascii_stl <- function(bytes) {
+    .Call(`_rglvtk_rglvtk_read_ascii_stl`, bytes)
+}
+
+rglvtk_read_obj <- function(lines) {
+    .Call(`_rglvtk_rglvtk_read_obj`, lines)
+}
+
 rglvtk_mouse_modes <- function(subscene, raw) {
     .Call(`_rglvtk_rglvtk_mouse_modes`, subscene, raw)
 }

@@ -33,6 +33,9 @@
 #include "device/XDisplay.h"
 #include "export/GltfWriter.h"
 #include "export/MeshWriters.h"
+#include "io/ObjReader.h"
+#include "io/PlyReader.h"
+#include "io/StlReader.h"
 #include "model/AbcLines.h"
 #include "model/CameraLimits.h"
 #include "model/Describe.h"
@@ -54,7 +57,6 @@
 #include "model/Surface.h"
 #include "model/Texts.h"
 #include "vtk/GlyphLayout.h"
-#include "vtk/PlyReader.h"
 #include "vtk/PointCulling.h"
 #include "vtk/VtkMessageSink.h"
 #include "vtk/XmlExport.h"
@@ -1976,13 +1978,17 @@ Rcpp::NumericVector rglvtk_test_light_vertex(Rcpp::NumericVector normal,
 
 // ---- reading meshes ------------------------------------------------------------
 
+std::string_view rawBytes(const Rcpp::RawVector& bytes) {
+  return std::string_view(reinterpret_cast<const char*>(bytes.begin()), bytes.size());
+}
+
 // A PLY file's bytes (R read them from a file or connection) as a list of
 // 3 x n vertices, 0-based triangle and quad indices, and per-vertex
 // normals, texture coordinates and colours when the file has them.
 // [[Rcpp::export(rng = false)]]
 Rcpp::List rglvtk_read_ply(Rcpp::RawVector bytes) {
-  const std::string data(reinterpret_cast<const char*>(bytes.begin()), bytes.size());
-  const rglvtk::vtk::PlyMesh m = guarded("the PLY file", [&] { return rglvtk::vtk::readPly(data); });
+  const rglvtk::io::PlyMesh m =
+      guarded("the PLY file", [&] { return rglvtk::io::readPly(rawBytes(bytes)); });
   auto matrix = [](const auto& v, int rows) {
     Rcpp::NumericMatrix out(rows, static_cast<int>(v.size() / rows));
     std::copy(v.begin(), v.end(), out.begin());
@@ -2006,6 +2012,45 @@ Rcpp::List rglvtk_read_ply(Rcpp::RawVector bytes) {
   }
   return out;
 }
+// For tools/fuzz-readers.R: a PNG read as a texture is (device/Png.h),
+// without a device; its width, height and channels.
+// [[Rcpp::export(rng = false)]]
+Rcpp::IntegerVector rglvtk_test_read_png(std::string path) {
+  const std::shared_ptr<const rglvtk::model::Image> image = rglvtk::device::readPng(path);
+  return Rcpp::IntegerVector::create(image->width, image->height, image->channels);
+}
+
+// An ASCII STL file's bytes as x, y, z of each triangle's corners in turn.
+// [[Rcpp::export(rng = false)]]
+Rcpp::NumericVector rglvtk_read_ascii_stl(Rcpp::RawVector bytes) {
+  const std::vector<double> v =
+      guarded("the STL file", [&] { return rglvtk::io::readAsciiStl(rawBytes(bytes)); });
+  return Rcpp::NumericVector(v.begin(), v.end());
+}
+
+// An OBJ file's lines (readLines()) as what io/ObjReader.h reads from them.
+// [[Rcpp::export(rng = false)]]
+Rcpp::List rglvtk_read_obj(Rcpp::CharacterVector lines) {
+  std::vector<std::string_view> text(static_cast<std::size_t>(lines.size()));
+  for (R_xlen_t i = 0; i < lines.size(); ++i) {
+    SEXP line = STRING_ELT(lines, i);
+    if (line != NA_STRING) text[static_cast<std::size_t>(i)] = std::string_view(CHAR(line), LENGTH(line));
+  }
+  const rglvtk::io::ObjData d = guarded("the OBJ file", [&] { return rglvtk::io::readObj(text); });
+  // An absent texture coordinate or normal (0) is NA in R.
+  auto optional = [](const std::vector<int>& v) {
+    Rcpp::IntegerVector out(v.begin(), v.end());
+    for (int& i : out) if (i == 0) i = NA_INTEGER;
+    return out;
+  };
+  return Rcpp::List::create(
+      Rcpp::Named("v") = d.v, Rcpp::Named("w") = d.w, Rcpp::Named("vt") = d.vt, Rcpp::Named("vn") = d.vn,
+      Rcpp::Named("corners") = d.corners, Rcpp::Named("vi") = d.vi, Rcpp::Named("ti") = optional(d.ti),
+      Rcpp::Named("ni") = optional(d.ni), Rcpp::Named("short_faces") = static_cast<double>(d.shortFaces),
+      Rcpp::Named("first_short_line") = static_cast<double>(d.firstShortLine),
+      Rcpp::Named("ignored") = d.ignored, Rcpp::Named("ignored_count") = static_cast<double>(d.ignoredCount));
+}
+
 // --- mouse modes, callbacks and selection (R/mouse.R, R/picking.R) ---------
 
 // [[Rcpp::export(rng = false)]]
