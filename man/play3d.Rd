@@ -111,7 +111,7 @@ if (!rgl.useNULL() && interactive())
 play3d(spin3d(rpm = 60), duration = 0.2)
 # A movie of 4 frames (needs ImageMagick or the magick package)
 if (nzchar(Sys.which("convert")) || requireNamespace("magick", quietly = TRUE)) {
-  movie3d(spin3d(rpm = 30), duration = 0.5, fps = 6, dir = tempdir(), verbose = FALSE)
+  movie3d(spin3d(rpm = 30), duration = 0.6, fps = 5, dir = tempdir(), verbose = FALSE)
   file.exists(file.path(tempdir(), "movie.gif"))
 }
 close3d()

@@ -57,11 +57,11 @@ is the number of tiles the last supersampled snapshot took.}
 
 \item{png}{zlib compression level of snapshots, 0 to 9.}
 
-\item{lighting}{\code{"vertex"} (the default: RGL's lighting, computed at each
+\item{lighting}{`"vertex"` (the default: RGL's lighting, computed at each
 vertex with a local viewer and interpolated across the faces, as rgl's
-OpenGL draws it) or \code{"pixel"} (the lights computed again at every pixel
+OpenGL draws it) or `"pixel"` (the lights computed again at every pixel
 from the interpolated normal, with a viewer at infinity: highlights
-round even on coarse meshes, at a cost \code{inst/bench/accuracy.R} measures,
+round even on coarse meshes, at a cost `inst/bench/accuracy.R` measures,
 but no longer rgl's pictures).}
 }
 \value{

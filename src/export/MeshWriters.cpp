@@ -26,7 +26,8 @@ void put(std::string& out, const char* format, double a) {
 void putXyz(std::string& out, const char* prefix, const double* v) {
   checkInterrupt();
   out += prefix;
-  for (int k = 0; k < 3; ++k) put(out, " %.9g", v[k]);
+  // + 0.0: a negative zero (a normal's cross product) prints as 0, not -0.
+  for (int k = 0; k < 3; ++k) put(out, " %.9g", v[k] + 0.0);
   out += '\n';
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -243,8 +244,12 @@ ShapeActors::ShapeActors(std::shared_ptr<const model::Shape> shape, ShapeDrawing
   auto cullsOnCpu = [](const Side& side) {
     return (side.cullFront || side.cullBack) && side.style != FaceStyle::Fill;
   };
-  const bool directOk = d.cellsDeferred && d.geometry && !d.makeMapper && !d.cellScalars &&
-                        DirectMapper::canDraw(*d.geometry);
+  // RGLVTK_DIRECT_UPLOAD=0 draws through VTK's own mapper: the tests
+  // compare the two pictures (test-direct-upload.R).
+  const char* directEnv = std::getenv("RGLVTK_DIRECT_UPLOAD");
+  const bool directAllowed = directEnv == nullptr || std::string(directEnv) != "0";
+  const bool directOk = directAllowed && d.cellsDeferred && d.geometry && !d.makeMapper &&
+                        !d.cellScalars && DirectMapper::canDraw(*d.geometry);
   bool needCells = !directOk;
   for (const Side& side : sides) needCells = needCells || cullsOnCpu(side);
   if (d.cellsDeferred && needCells) {

@@ -1,7 +1,6 @@
 # Scenes whose geometry goes to the GL straight from the model (vtk/DirectMapper):
-# each one draws what VTK's generic polygon mapper drew. Their references in
-# ref/direct/ were rendered by the build before the direct upload
-# (tools/direct-references.R); test-direct-upload.R compares pixel by pixel.
+# each one must draw what VTK's generic polygon mapper draws of it
+# (RGLVTK_DIRECT_UPLOAD=0); test-direct-upload.R compares pixel by pixel.
 direct_scenes <- list(
   points_1e6 = function() {
     set.seed(11)

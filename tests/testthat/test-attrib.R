@@ -72,9 +72,10 @@ test_that("rgl.attrib() of every attribute matches rgl 1.0.1's, but for the diff
     "lines/vertices", "lines/centers",
     # Texture coordinates are kept for textured faces only.
     "triangles/texcoords",
-    # Meshes keep their shared vertices (8 for a cube), which rgl 1.0.1
-    # expands to one per face corner; a wire mesh's faces come in another order.
-    "mesh/vertices", "mesh/normals", "wire/vertices", "wire/normals", "wire/centers",
+    # A wire mesh keeps its shared vertices, which rgl 1.0.1 expands to one
+    # per face corner, and its faces come in another order. (A lit solid mesh
+    # without normals takes a vertex per corner, as rgl's does.)
+    "wire/vertices", "wire/normals", "wire/centers",
     # A surface's node normals average its quads' normals (rgl: its triangles').
     "surface/normals",
     # Labels keep a TrueType file, not R's family and font, and `pos` as adj.

@@ -213,9 +213,13 @@ exporters <- list(
   obj = function(f) writeOBJ(f), ply = function(f) writePLY(f), stl = function(f) writeSTL(f),
   gltf = function(f) writeGLTF(f), glb = function(f) writeGLTF(f), vtp = function(f) writeVTK(f),
   vtm = function(f) writeVTK(f),
-  gif = function(f) movie3d(spin3d(), duration = 0.1, fps = 10, dir = dirname(f),
-                            movie = sub("\\.gif$", "", basename(f)), convert = TRUE,
-                            verbose = FALSE))
+  # From the same view each time (a movie leaves the view at its last frame),
+  # so that every write makes the same file.
+  gif = function(f) {
+    par3d(userMatrix = diag(4))
+    movie3d(spin3d(), duration = 0.1, fps = 10, dir = dirname(f),
+            movie = sub("\\.gif$", "", basename(f)), convert = TRUE, verbose = FALSE)
+  })
 
 test_that("the exporters keep a file's mode, follow symbolic links and write hard links in place", {
   close_all()

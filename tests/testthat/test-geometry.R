@@ -13,17 +13,19 @@ test_that("the model's sources include no VTK and no R", {
   expect_false(any(grepl("<vtk|<R\\.h>|<Rcpp|Rinternals", includes)))
 })
 
-test_that("a quad draws as one quad, two triangles, with its face normal", {
+test_that("a quad draws as one quad, two triangles cut as rgl's, with its face normal at each corner", {
   g <- drawn("quads", c(0, 1, 1, 0), c(0, 0, 1, 1), c(0, 0, 0, 0))
   expect_identical(g$vertices.per, 4L)
   expect_equal(g$primitives, 1)
   expect_equal(nrow(g$positions), 4)
-  expect_true(g$normals.per.face)
-  expect_equal(g$normals, matrix(c(0, 0, 1), nrow = 1))
-  expect_identical(g$triangles, c(0L, 1L, 2L, 0L, 2L, 3L))
+  # Lit per vertex (SPEC 5): the face's normal at every corner.
+  expect_false(g$normals.per.face)
+  expect_equal(g$normals, matrix(c(0, 0, 1), nrow = 4, ncol = 3, byrow = TRUE))
+  # Along the corner 2-4 diagonal, corner 4 last in both, as rgl's OpenGL cuts.
+  expect_identical(g$triangles, c(0L, 1L, 3L, 1L, 2L, 3L))
   # Turned the other way round, the normal follows.
   g <- drawn("triangles", c(0, 0, 1), c(0, 1, 0), c(0, 0, 0))
-  expect_equal(g$normals, matrix(c(0, 0, -1), nrow = 1))
+  expect_equal(g$normals, matrix(c(0, 0, -1), nrow = 3, ncol = 3, byrow = TRUE))
   # Unlit faces, points and lines carry no normals.
   expect_equal(nrow(drawn("quads", c(0, 1, 1, 0), c(0, 0, 1, 1), lit = FALSE)$normals), 0)
   expect_equal(nrow(drawn("lines", c(0, 1))$normals), 0)

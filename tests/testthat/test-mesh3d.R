@@ -93,26 +93,36 @@ test_that("as.mesh3d(), mergeVertices(), addNormals() and subdivision3d() agree 
   expect_equal(ncol(mergeVertices(as.mesh3d(xyz, merge = FALSE), notEqual = apart)$vb), 5L)
 })
 
-test_that("shade3d() draws a mesh over its shared vertices, per kind of face", {
+test_that("shade3d() draws a mesh over its shared vertices where the lighting allows, per kind of face", {
   local_device3d()
-  ids <- shade3d(cube3d(col = "red"))
+  # Unlit, or lit with normals of its own: the shared vertices.
+  ids <- shade3d(cube3d(col = "red"), lit = FALSE)
   expect_named(ids, "quads")
   s <- rgl.scene()$shapes
   expect_equal(s$kind, "quads")
   expect_equal(s$vertices, 8)
   expect_equal(s$primitives, 6)
   clear3d()
-  ids <- shade3d(cuboctahedron3d())
+  shade3d(addNormals(cube3d(col = "red")))
+  expect_equal(rgl.scene()$shapes$vertices, 8)
+  clear3d()
+  # Lit without normals: each face lit with its own normal at its corners, a
+  # vertex per corner, as rgl 1.0.1 draws it (SPEC 5's per-vertex lighting).
+  shade3d(cube3d(col = "red"))
+  expect_equal(rgl.scene()$shapes$vertices, 24)
+  clear3d()
+  ids <- shade3d(cuboctahedron3d(), lit = FALSE)
   expect_named(ids, c("triangles", "quads"))
   s <- rgl.scene()$shapes
   expect_equal(s$vertices, c(12, 12))
   expect_equal(s$primitives, c(8, 6))
   clear3d()
-  # Colours that differ per face need a vertex per corner; per vertex they do not.
-  shade3d(cube3d(), col = rainbow(6), meshColor = "faces")
-  shade3d(cube3d(), col = rainbow(8), meshColor = "vertices")
-  shade3d(cube3d(), col = rainbow(3), meshColor = "legacy")
-  shade3d(cube3d(), col = "red", meshColor = "faces")
+  # Unlit colours that differ per face need a vertex per corner; per vertex
+  # they do not.
+  shade3d(cube3d(), col = rainbow(6), meshColor = "faces", lit = FALSE)
+  shade3d(cube3d(), col = rainbow(8), meshColor = "vertices", lit = FALSE)
+  shade3d(cube3d(), col = rainbow(3), meshColor = "legacy", lit = FALSE)
+  shade3d(cube3d(), col = "red", meshColor = "faces", lit = FALSE)
   expect_equal(rgl.scene()$shapes$vertices, c(24, 8, 24, 8))
   clear3d()
   # A vertex that cannot be drawn drops only the faces using it.
@@ -188,7 +198,7 @@ test_that("shapelist3d() places copies and plot3d() draws a mesh", {
   expect_error(plot3d(cube3d(), type = "solid"), "'type'")
 })
 
-test_that("a mesh of a million triangles is drawn over its shared vertices", {
+test_that("a mesh of a million triangles is drawn over its shared vertices when unlit or with normals", {
   local_device3d()
   k <- 708
   g <- expand.grid(i = seq_len(k), j = seq_len(k))
@@ -196,11 +206,15 @@ test_that("a mesh of a million triangles is drawn over its shared vertices", {
   ij <- expand.grid(i = seq_len(k - 1), j = seq_len(k - 1))
   a <- ij$i + k * (ij$j - 1)
   it <- matrix(rbind(a, a + 1, a + 1 + k, a, a + 1 + k, a + k), nrow = 3)
-  shade3d(tmesh3d(vb, it), color = "orange")
+  shade3d(tmesh3d(vb, it), color = "orange", lit = FALSE)
   s <- rgl.scene()$shapes
   expect_equal(s$vertices, k * k)
   expect_equal(s$primitives, ncol(it))
   expect_gt(ncol(it), 999000)
+  clear3d()
+  flat_normals <- cbind(rep(0, k * k), 0, 1)
+  shade3d(tmesh3d(vb, it, normals = flat_normals), color = "orange")
+  expect_equal(rgl.scene()$shapes$vertices, k * k)
 })
 
 test_that("as.mesh3d() reads shapes back from the scene, as rgl's rglId method", {

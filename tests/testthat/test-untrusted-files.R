@@ -116,7 +116,10 @@ ply_text_file <- function(bytes) {
 
 test_that("ASCII STL, a long OBJ face line and ASCII PLY read in time linear in their size", {
   expect_linear(stl_text_file, function(f) readSTL(f, plot = FALSE), 8e6)
-  expect_linear(obj_long_face, readOBJ, 2e6)
+  # 8 and 16 MB: both sizes' index vectors above glibc's mmap threshold, so
+  # both pay the fresh pages' first touch (at 2 and 4 MB only the larger did,
+  # 6.7 x the time under load). The old reader took 36 s at 2 MB.
+  expect_linear(obj_long_face, readOBJ, 8e6)
   expect_linear(ply_text_file, readPLY, 4e6)
 })
 
