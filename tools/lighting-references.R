@@ -20,19 +20,7 @@ scripts <- vapply(names(lighting_scenes), function(name) {
   file
 }, character(1))
 
-driver_code <- function(script, png_file) {
-  c("options(rgl.useNULL = FALSE, warn = 1)",
-    "suppressPackageStartupMessages(library(rgl))",
-    "open3d()",
-    "par3d(windowRect = c(0, 0, 256, 256))",
-    "for (i in 1:50) if (all(par3d('viewport')[3:4] == 256)) break else Sys.sleep(0.1)",
-    sprintf("sys.source(%s, envir = new.env(parent = globalenv()), keep.source = FALSE)",
-            deparse(normalizePath(script))),
-    "stopifnot(all(par3d('viewport')[3:4] == 256))",
-    sprintf("rgl.snapshot(%s)", deparse(png_file)),
-    size_report_code(png_file))
-}
 
-results <- render_scripts(scripts, driver_code, out_dir)
+results <- render_scripts(scripts, open3d_driver_code, out_dir)
 cat(sprintf("%d rendered, %d failed\n", sum(results), sum(!results)))
 quit(status = if (all(results)) 0 else 1)

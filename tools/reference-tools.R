@@ -68,3 +68,20 @@ render_scripts <- function(scripts, driver_code, out_dir) {
   }
   results
 }
+
+# rgl's code for one picture: the script run on a fresh open3d() device of
+# 256 x 256 pixels, then its snapshot (tools/3d-references.R,
+# tools/lighting-references.R).
+open3d_driver_code <- function(script, png_file) {
+  c("options(rgl.useNULL = FALSE, warn = 1)",
+    "suppressPackageStartupMessages(library(rgl))",
+    "open3d()",
+    "par3d(windowRect = c(0, 0, 256, 256))",
+    # The window manager may take a moment to resize the window.
+    "for (i in 1:50) if (all(par3d('viewport')[3:4] == 256)) break else Sys.sleep(0.1)",
+    sprintf("sys.source(%s, envir = new.env(parent = globalenv()), keep.source = FALSE)",
+            deparse(normalizePath(script))),
+    "stopifnot(all(par3d('viewport')[3:4] == 256))",
+    sprintf("rgl.snapshot(%s)", deparse(png_file)),
+    size_report_code(png_file))
+}

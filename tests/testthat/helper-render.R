@@ -61,6 +61,18 @@ run_r <- function(code, env = character(), timeout = 120) {
   list(status = status, output = paste(readLines(out, warn = FALSE), collapse = "\n"))
 }
 
+# Runs `code` (lines of an R script, which loads rglvtk itself) in its own
+# Rscript under a file-size limit of `kib` KiB, past which writes fail
+# (EFBIG) as on a full disk (SIGXFSZ ignored). Returns the output as one
+# string.
+run_r_with_file_limit <- function(code, kib = 64) {
+  script <- tempfile(fileext = ".R")
+  writeLines(code, script)
+  out <- system(sprintf("sh -c \"trap '' XFSZ; ulimit -f %d; '%s' --vanilla '%s'\" 2>&1", kib,
+                        file.path(R.home("bin"), "Rscript"), script), intern = TRUE)
+  paste(out, collapse = "\n")
+}
+
 process_exists <- function(pid) {
   file.exists(sprintf("/proc/%d", pid)) &&
     !any(grepl("^State:\\s+Z", readLines(sprintf("/proc/%d/status", pid), warn = FALSE)))

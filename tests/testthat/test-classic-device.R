@@ -324,8 +324,7 @@ test_that("rgl.postscript on a full disk is an error naming the file, and the ol
   dir <- tempfile()
   dir.create(dir)
   on.exit(unlink(dir, recursive = TRUE))
-  script <- tempfile(fileext = ".R")
-  writeLines(c(
+  out <- run_r_with_file_limit(c(
     "library(rglvtk); options(rglvtk.display = 'private')",
     # A surface: faces that do not cross, so GL2PS's BSP sort stays small.
     "rgl.open(300, 300, offscreen = TRUE)",
@@ -337,10 +336,7 @@ test_that("rgl.postscript on a full disk is an error naming the file, and the ol
     "  cat(fmt, '|', r, '| old', identical(readLines(f, warn = FALSE), 'old content'), '\\n')",
     "}",
     "cat('entries', sort(list.files(dir, all.files = TRUE, no.. = TRUE)), '\\n')"
-  ), script)
-  out <- system(sprintf("sh -c \"trap '' XFSZ; ulimit -f 64; '%s' --vanilla '%s'\" 2>&1",
-                        file.path(R.home("bin"), "Rscript"), script), intern = TRUE)
-  out <- paste(out, collapse = "\n")
+  ))
   for (fmt in c("eps", "pdf", "svg")) {
     expect_match(out, sprintf("%s \\| cannot write the vector graphics to '[^']*v\\.%s'.*cut short.*\\| old TRUE",
                               fmt, fmt), info = out)

@@ -142,8 +142,7 @@ test_that("what is wrong with the target is still an error of rgl.snapshot() its
 test_that("a background write that fails is an error naming the file at the next flush point", {
   # A file-size limit makes writes past 64 KiB fail (EFBIG) like a full disk.
   dir <- bg_dir()
-  script <- tempfile(fileext = ".R")
-  writeLines(c(
+  out <- run_r_with_file_limit(c(
     "library(rglvtk); options(rglvtk.display = 'private', rglvtk.png.compression = 0)",
     "rgl.open(400, 400, offscreen = TRUE)",
     sprintf("dir <- '%s'", dir),
@@ -160,10 +159,7 @@ test_that("a background write that fails is an error naming the file at the next
     "}",
     "f()",
     "cat('files:', length(list.files(dir, all.files = TRUE, no.. = TRUE)), '\\n')"
-  ), script)
-  out <- system(sprintf("sh -c \"trap '' XFSZ; ulimit -f 64; '%s' --vanilla '%s'\" 2>&1",
-                        file.path(R.home("bin"), "Rscript"), script), intern = TRUE)
-  out <- paste(out, collapse = "\n")
+  ))
   # rgl.snapshot() itself returned; the failure came with snapshotWait(), once.
   expect_match(out, "first: .*x\\.png")
   expect_match(out, "wait: an earlier snapshot, written in the background, failed: writing the snapshot to '.*x\\.png' .* failed")

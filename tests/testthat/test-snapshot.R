@@ -75,18 +75,14 @@ test_that("a disk that fills up mid-write gives an error and no partial file", {
   # A file-size limit makes writes past 64 KiB fail (EFBIG) like a full disk.
   dir <- tempfile()
   dir.create(dir)
-  script <- tempfile(fileext = ".R")
-  writeLines(c(
+  out <- run_r_with_file_limit(c(
     "library(rglvtk); options(rglvtk.display = 'private', rglvtk.png.compression = 0)",
     "rgl.open(400, 400, offscreen = TRUE)",
     sprintf("dir <- '%s'", dir),
     "r <- tryCatch(rgl.snapshot(file.path(dir, 'x.png')), error = conditionMessage)",
     "cat('result:', r, '\n')",
     "cat('files:', length(list.files(dir, all.files = TRUE, no.. = TRUE)), '\n')"
-  ), script)
-  out <- system(sprintf("sh -c \"trap '' XFSZ; ulimit -f 64; '%s' --vanilla '%s'\" 2>&1",
-                        file.path(R.home("bin"), "Rscript"), script), intern = TRUE)
-  out <- paste(out, collapse = "\n")
+  ))
   expect_match(out, "result: writing the snapshot to .* failed")
   expect_match(out, "files: 0")
 })
