@@ -90,9 +90,8 @@ test_that("an interrupted large build adds nothing to the scene", {
 })
 
 test_that("a worker thread's write is never stopped by R's interrupt check", {
-  # background = TRUE: the check inside the worker's commit says no, so the
-  # frame lands; the interrupt raised by the main thread's check still
-  # reaches R.
+  # background = TRUE: the frame is put in place by the worker thread, whose
+  # check before the commit always says no (base/Interrupt.h), so it lands.
   res <- run_r(interrupt_script(c(
     "f <- old(file.path(d, 'bg.png'))",
     "rgl.snapshot(f, background = TRUE); snapshotWait()",
