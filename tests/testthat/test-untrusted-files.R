@@ -162,17 +162,19 @@ test_that("a real SIGINT stops a long OBJ scan within seconds", {
   on.exit(unlink(c(f, marker, out)))
   script <- tempfile(fileext = ".R")
   writeLines(c("library(rglvtk)", sprintf("lines <- readLines('%s')", f),
-               sprintf("file.create('%s')", marker),
+               sprintf("writeLines(as.character(Sys.getpid()), '%s')", marker),
                "r <- tryCatch({ rglvtk:::rglvtk_read_obj(lines); 'finished' },",
                "              interrupt = function(e) 'interrupted')",
                sprintf("saveRDS(list(r = r, at = Sys.time()), '%s')", out)), script)
-  child <- processx::process$new(file.path(R.home("bin"), "Rscript"), c("--vanilla", script))
-  on.exit(child$kill(), add = TRUE)
-  expect_true(wait_until(function() file.exists(marker), 60))
+  system2(file.path(R.home("bin"), "Rscript"), c("--vanilla", shQuote(script)), wait = FALSE,
+          stdout = FALSE, stderr = FALSE)
+  expect_true(wait_until(function() file.exists(marker) && length(readLines(marker)) == 1, 60))
+  pid <- as.integer(readLines(marker))
+  on.exit(tools::pskill(pid, tools::SIGKILL), add = TRUE)
   Sys.sleep(0.5)
   sent <- Sys.time()
-  child$signal(tools::SIGINT)
-  child$wait(20000)
+  tools::pskill(pid, tools::SIGINT)
+  expect_true(wait_until(function() file.exists(out) && !process_exists(pid), 20))
   res <- readRDS(out)
   expect_identical(res$r, "interrupted")
   expect_lt(as.numeric(difftime(res$at, sent, units = "secs")), 2)
