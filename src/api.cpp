@@ -2305,10 +2305,28 @@ void rglvtk_export_vtk(std::string path, Rcpp::IntegerVector ids) {
   const auto files = guarded("the VTK file", [&] {
     return rglvtk::vtk::vtkXmlFiles(shapes, name);
   });
-  std::vector<std::pair<std::string, std::string>> named;
-  for (const auto& f : files) named.emplace_back(dir + f.path, f.bytes);
-  guarded("the VTK file",
-          [&] { rglvtk::device::writeWholeFiles(named, "the VTK file", "filename"); });
+  // The last file is the one given; the others are blocks "base/base_i.vtp"
+  // in one directory beside it (vtk/XmlExport.h).
+  std::string blockDirectory;
+  std::vector<std::pair<std::string, std::string>> blocks;
+  for (std::size_t i = 0; i + 1 < files.size(); ++i) {
+    const std::size_t cut = files[i].path.rfind('/');
+    blockDirectory = dir + files[i].path.substr(0, cut);
+    blocks.emplace_back(files[i].path.substr(cut + 1), files[i].bytes);
+  }
+  const bool vtm = name.size() > 4 && name.compare(name.size() - 4, 4, ".vtm") == 0;
+  if (blockDirectory.empty() && vtm) {
+    blockDirectory = dir + name.substr(0, name.size() - 4);  // an old set's blocks go too
+  }
+  guarded("the VTK file", [&] {
+    if (!vtm) {
+      rglvtk::device::writeWholeFile(dir + files.back().path, files.back().bytes, "the VTK file",
+                                     "filename");
+    } else {
+      rglvtk::device::writeFileSet(dir + files.back().path, files.back().bytes, blockDirectory,
+                                   blocks, "the VTK file", "filename");
+    }
+  });
 }
 
 // Writes `bytes` to `path` whole, never damaging it (device/WholeFile.h).

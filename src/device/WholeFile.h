@@ -21,12 +21,18 @@ void writeWholeFile(const std::string& path, const std::string& bytes, const std
 void copyWholeFile(const std::string& source, const std::string& path, const std::string& what,
                    const std::string& argument);
 
-// Several files (path, bytes) of which the last names the others (a .vtm
-// and its blocks): the last is checked first, so a target that cannot be
-// written leaves nothing behind, and put in place last. Directories the
-// others need are made; an existing non-directory in their way is an error.
-void writeWholeFiles(const std::vector<std::pair<std::string, std::string>>& files,
-                     const std::string& what, const std::string& argument);
+// A file and the directory of files it names (a .vtm and its blocks), as
+// one set: the blocks are written into a new directory beside `directory`
+// and the file staged; only when all are complete does the new directory
+// take the place of the old one (which goes, with every stale block in it)
+// and the file take its place. A failure at any point leaves the old file
+// and directory byte for byte and nothing else behind. `blocks` are
+// (basename, bytes); with none, no directory is made and an old one goes.
+// An existing non-directory at `directory` is an error.
+void writeFileSet(const std::string& path, const std::string& bytes,
+                  const std::string& directory,
+                  const std::vector<std::pair<std::string, std::string>>& blocks,
+                  const std::string& what, const std::string& argument);
 
 }  // namespace device
 }  // namespace rglvtk

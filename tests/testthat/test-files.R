@@ -312,3 +312,36 @@ test_that("the mesh readers refuse a FIFO by name instead of waiting for a write
     "result: 'con' \\(\"[^\"]*mesh.obj\"\\): is a FIFO, not a regular file", res$output))), 3L)
   expect_match(res$output, "triangles 1")
 })
+
+test_that("a .vtm and its blocks are one set: a failed write leaves the old, a good one replaces it", {
+  dir <- local_dir()
+  script <- tempfile(fileext = ".R")
+  writeLines(c(
+    "library(rglvtk); options(rglvtk.display = 'private')",
+    "rgl.open(20, 20, offscreen = TRUE)",
+    sprintf("dir <- '%s'; f <- file.path(dir, 'a.vtm')", dir),
+    "everything <- function() list.files(dir, all.files = TRUE, recursive = TRUE, include.dirs = TRUE, no.. = TRUE)",
+    "sums <- function() { x <- everything(); x <- x[!dir.exists(file.path(dir, x))]",
+    "  paste(x, tools::md5sum(file.path(dir, x)), collapse = ' ') }",
+    "points3d(1:3, 1:3, 1:3); shade3d(cube3d()); lines3d(1:2, 1:2, 1:2); writeVTK(f)",
+    "old <- sums(); clear3d()",
+    # The new set's first block fits under the size limit, its second does not.
+    "points3d(1, 2, 3); set.seed(1); points3d(rnorm(3e4), rnorm(3e4), rnorm(3e4))",
+    "r <- tryCatch({ writeVTK(f); 'written' }, error = conditionMessage)",
+    "cat('result:', r, '\\n')",
+    "cat('same:', identical(sums(), old), '\\n')",
+    "cat('names:', everything(), '\\n')",
+    # Without the limit, one shape replaces the three: no stale blocks.
+    "clear3d(); points3d(1, 2, 3); writeVTK(f)",
+    "cat('after:', everything(), '\\n')"
+  ), script)
+  # A file size limit makes writes past 64 blocks fail (EFBIG) like a full disk.
+  out <- system(sprintf("sh -c \"trap '' XFSZ; ulimit -f 64; '%s' --vanilla '%s'\" 2>&1",
+                        file.path(R.home("bin"), "Rscript"), script), intern = TRUE)
+  out <- paste(out, collapse = "\n")
+  expect_match(out, "result: cannot write the VTK file to '[^']*/a/a_1\\.vtp' \\(argument 'filename'\\)",
+               info = out)
+  expect_match(out, "same: TRUE", info = out)
+  expect_match(out, "names: a a.vtm a/a_0.vtp a/a_1.vtp a/a_2.vtp \n", fixed = TRUE, info = out)
+  expect_match(out, "after: a a.vtm a/a_0.vtp $", info = out)
+})
