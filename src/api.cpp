@@ -375,7 +375,8 @@ Rcpp::List rglvtk_display_info() {
   return Rcpp::List::create(Rcpp::Named("connected") = m.connected(),
                             Rcpp::Named("name") = m.displayName(),
                             Rcpp::Named("private") = m.privateServer(),
-                            Rcpp::Named("pid") = m.privateServerPid());
+                            Rcpp::Named("pid") = m.privateServerPid(),
+                            Rcpp::Named("authority") = m.privateServerAuthority());
 }
 
 // [[Rcpp::export(rng = false)]]

@@ -66,7 +66,7 @@ void DeviceManager::connectPrivateServer(const std::string& program, const std::
   std::unique_ptr<Xvfb> server = Xvfb::start(program, logFile, 15.0);
   std::unique_ptr<XDisplay> display;
   try {
-    display = XDisplay::open(server->display(), timeoutSeconds);
+    display = XDisplay::open(server->display(), timeoutSeconds, server->cookie());
   } catch (const std::exception& e) {
     throw std::runtime_error(std::string("the private Xvfb started but cannot be used: ") +
                              e.what() + "; its log is " + logFile);

@@ -40,6 +40,7 @@ class DeviceManager {
   std::string displayName() const;
   bool privateServer() const { return static_cast<bool>(xvfb_); }
   int privateServerPid() const { return xvfb_ ? xvfb_->pid() : 0; }
+  std::string privateServerAuthority() const { return xvfb_ ? xvfb_->authorityFile() : ""; }
   XDisplay* display() { return display_.get(); }
 
   // --- devices -------------------------------------------------------------

@@ -232,8 +232,24 @@ void installXErrorHandlers() {
   });
 }
 
-std::unique_ptr<XDisplay> XDisplay::open(const std::string& name, double timeoutSeconds) {
+std::unique_ptr<XDisplay> XDisplay::open(const std::string& name, double timeoutSeconds,
+                                         const std::string& cookie) {
   installXErrorHandlers();
+  // XSetAuthorization() holds for every later XOpenDisplay() of the process
+  // (the probe's forked child too), so it is undone when this one is made:
+  // connections to the user's own display look their cookie up as usual.
+  struct Authorization {
+    bool set = false;
+    ~Authorization() {
+      if (set) XSetAuthorization(nullptr, 0, nullptr, 0);
+    }
+  } authorization;
+  if (!cookie.empty()) {
+    static char protocol[] = "MIT-MAGIC-COOKIE-1";
+    XSetAuthorization(protocol, static_cast<int>(sizeof(protocol) - 1),
+                      const_cast<char*>(cookie.data()), static_cast<int>(cookie.size()));
+    authorization.set = true;
+  }
   if (name.empty()) throw std::runtime_error("DISPLAY is not set");
   if (!(timeoutSeconds > 0)) {
     throw std::invalid_argument(

@@ -18,7 +18,11 @@ class XDisplay {
   // Opens `name`, retrying refused connections, and checks GLX, giving up
   // after `timeoutSeconds` on a server that does not answer. Throws
   // std::runtime_error saying why the display cannot be used.
-  static std::unique_ptr<XDisplay> open(const std::string& name, double timeoutSeconds);
+  // `cookie`: an MIT-MAGIC-COOKIE-1 (raw bytes) to present instead of the
+  // one XAUTHORITY holds for `name` (our private Xvfb's); only for this
+  // connection.
+  static std::unique_ptr<XDisplay> open(const std::string& name, double timeoutSeconds,
+                                        const std::string& cookie = "");
   ~XDisplay();
   XDisplay(const XDisplay&) = delete;
   XDisplay& operator=(const XDisplay&) = delete;

@@ -5,12 +5,14 @@
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 #include <thread>
@@ -34,6 +36,83 @@ std::string describeExit(int pid) {
   return "closed its display pipe without naming a display";
 }
 
+// The private directory and authority file, removed again unless kept.
+struct Authority {
+  std::string directory;
+  std::string file;
+  std::string cookie;
+  bool kept = false;
+  ~Authority() {
+    if (kept) return;
+    if (!file.empty()) unlink(file.c_str());
+    if (!directory.empty()) rmdir(directory.c_str());
+  }
+};
+
+void putShort(std::string& out, std::size_t n) {
+  out += static_cast<char>((n >> 8) & 0xff);
+  out += static_cast<char>(n & 0xff);
+}
+
+void putCounted(std::string& out, const std::string& bytes) {
+  putShort(out, bytes.size());
+  out += bytes;
+}
+
+// One Xauthority entry (the format of libXau's XauWriteAuth) of family
+// FamilyWild with no address and no display number, so it matches whatever
+// display number the server picks (-displayfd) for X programs that look the
+// cookie up by XAUTHORITY; the server takes every cookie in the file.
+std::string authorityEntry(const std::string& cookie) {
+  std::string out;
+  putShort(out, 0xffff);
+  putCounted(out, "");
+  putCounted(out, "");
+  putCounted(out, "MIT-MAGIC-COOKIE-1");
+  putCounted(out, cookie);
+  return out;
+}
+
+void prepareAuthority(Authority& a) {
+  const char* tmp = std::getenv("TMPDIR");
+  struct stat st {};
+  std::string base = tmp != nullptr && *tmp != '\0' && stat(tmp, &st) == 0 && S_ISDIR(st.st_mode)
+                         ? tmp
+                         : "/tmp";
+  std::string name = base + "/rglvtk-xvfb-XXXXXX";
+  if (mkdtemp(&name[0]) == nullptr) {  // mode 0700
+    throw std::runtime_error("cannot make a private directory for Xvfb's authority file in '" +
+                             base + "': " + strerror(errno));
+  }
+  a.directory = name;
+  const int random = ::open("/dev/urandom", O_RDONLY | O_CLOEXEC);
+  char bytes[16];
+  std::size_t got = 0;
+  while (random >= 0 && got < sizeof(bytes)) {
+    const ssize_t n = read(random, bytes + got, sizeof(bytes) - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    got += static_cast<std::size_t>(n);
+  }
+  if (random >= 0) close(random);
+  if (got != sizeof(bytes)) {
+    throw std::runtime_error(std::string("cannot read a cookie for Xvfb from /dev/urandom: ") +
+                             strerror(errno));
+  }
+  a.cookie.assign(bytes, sizeof(bytes));
+  a.file = a.directory + "/Xauthority";
+  const int fd = ::open(a.file.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  const std::string entry = authorityEntry(a.cookie);
+  const bool written = fd >= 0 && write(fd, entry.data(), entry.size()) ==
+                                      static_cast<ssize_t>(entry.size());
+  const int savedErrno = errno;
+  if (fd >= 0) close(fd);
+  if (!written) {
+    throw std::runtime_error("cannot write Xvfb's authority file '" + a.file +
+                             "': " + strerror(savedErrno));
+  }
+}
+
 }  // namespace
 
 std::unique_ptr<Xvfb> Xvfb::start(const std::string& program, const std::string& logFile,
@@ -48,9 +127,18 @@ std::unique_ptr<Xvfb> Xvfb::start(const std::string& program, const std::string&
 
   // Everything the child needs is prepared before fork(): after it, only
   // async-signal-safe calls are allowed.
+  Authority authority;
+  try {
+    prepareAuthority(authority);
+  } catch (...) {
+    close(pipeFds[0]);
+    close(pipeFds[1]);
+    throw;
+  }
   const std::string fdArg = std::to_string(childFd);
-  std::vector<std::string> args = {program, "-displayfd", fdArg, "-screen", "0", "1280x1024x24",
-                                   "-nolisten", "tcp", "-noreset", "+extension", "GLX"};
+  std::vector<std::string> args = {program, "-displayfd", fdArg, "-auth", authority.file,
+                                   "-screen", "0", "1280x1024x24", "-nolisten", "tcp",
+                                   "-noreset", "+extension", "GLX"};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -136,14 +224,25 @@ std::unique_ptr<Xvfb> Xvfb::start(const std::string& program, const std::string&
     terminate(pid);
     throw std::runtime_error("Xvfb reported an unexpected display '" + number + "'");
   }
-  return std::unique_ptr<Xvfb>(new Xvfb(pid, ":" + number));
+  authority.kept = true;
+  return std::unique_ptr<Xvfb>(
+      new Xvfb(pid, ":" + number, authority.cookie, authority.directory, authority.file));
 }
 
-Xvfb::Xvfb(int pid, std::string display)
-    : pid_(pid), owner_(static_cast<int>(getpid())), display_(std::move(display)) {}
+Xvfb::Xvfb(int pid, std::string display, std::string cookie, std::string directory,
+           std::string authorityFile)
+    : pid_(pid),
+      owner_(static_cast<int>(getpid())),
+      display_(std::move(display)),
+      cookie_(std::move(cookie)),
+      directory_(std::move(directory)),
+      authorityFile_(std::move(authorityFile)) {}
 
 Xvfb::~Xvfb() {
-  if (owner_ == static_cast<int>(getpid())) terminate(pid_);
+  if (owner_ != static_cast<int>(getpid())) return;
+  terminate(pid_);
+  unlink(authorityFile_.c_str());
+  rmdir(directory_.c_str());
 }
 
 bool Xvfb::running() {

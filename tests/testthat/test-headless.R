@@ -251,3 +251,34 @@ test_that("bad display options are errors that name the option", {
   expect_match(res$output, "result: 'rglvtk.display.timeout' must be a single finite number")
   expect_match(res$output, "cur 0")
 })
+
+test_that("only the user who started the private Xvfb can connect to it", {
+  skip_if_not(nzchar(Sys.which("xdpyinfo")), "xdpyinfo is not installed")
+  as_nobody <- if (identical(Sys.info()[["effective_user"]], "root") && nzchar(Sys.which("setpriv"))) {
+    "setpriv --reuid=nobody --regid=nogroup --clear-groups"
+  }
+  res <- run_r(c(
+    "options(rglvtk.display = 'private')",
+    "rgl.open(30, 20, offscreen = TRUE); shade3d(cube3d(), color = 'red')",
+    "f <- tempfile(fileext = '.png'); rgl.snapshot(f)",
+    "img <- png::readPNG(f); cat('red', any(img[, , 1] > img[, , 2] + 0.2), '\\n')",
+    "info <- rglvtk:::rglvtk_display_info()",
+    "cat('authority', info$authority, '\\n')",
+    "cat('modes', system(sprintf('stat -c %%a %s %s', dirname(info$authority), info$authority), intern = TRUE), '\\n')",
+    "try_connect <- function(cmd) cat(suppressWarnings(system(paste(cmd, '>/dev/null 2>&1'))), '')",
+    "cat('no cookie:'); try_connect(sprintf('XAUTHORITY=/dev/null xdpyinfo -display %s', info$name)); cat('\\n')",
+    sprintf("as_nobody <- '%s'", if (is.null(as_nobody)) "" else as_nobody),
+    "if (nzchar(as_nobody)) { cat('nobody:'); try_connect(sprintf('%s env XAUTHORITY=%s xdpyinfo -display %s', as_nobody, info$authority, info$name)); cat('\\n') }",
+    "cat('cookie:'); try_connect(sprintf('XAUTHORITY=%s xdpyinfo -display %s', info$authority, info$name)); cat('\\n')"
+  ))
+  expect_identical(res$status, 0L, info = res$output)
+  expect_match(res$output, "red TRUE", info = res$output)
+  expect_match(res$output, "modes 700 600", info = res$output)
+  # xdpyinfo exits 1 when the server refuses it.
+  expect_match(res$output, "no cookie:1 ", info = res$output)
+  if (!is.null(as_nobody)) expect_match(res$output, "nobody:1 ", info = res$output)
+  expect_match(res$output, "\ncookie:0 ", info = res$output)
+  # The private directory goes with the server.
+  authority <- sub(".*authority (\\S+).*", "\\1", res$output)
+  expect_false(dir.exists(dirname(authority)))
+})
