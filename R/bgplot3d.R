@@ -45,6 +45,7 @@ bgplot3d <- function(expression, bg.color = getr3dDefaults("bg", "color"), magni
   if (width > 0 && height > 0) {
     if (width * height > 8192^2) stop_arg("magnify", "makes a picture larger than 8192 x 8192")
     file <- tempfile(fileext = ".png")
+    on.exit(unlink(file), add = TRUE)  # also when the expression fails
     grDevices::png(filename = file, width = width, height = height, bg = bg.color)
     device <- grDevices::dev.cur()
     value <- tryCatch({
@@ -53,6 +54,8 @@ bgplot3d <- function(expression, bg.color = getr3dDefaults("bg", "color"), magni
     }, finally = if (device %in% grDevices::dev.list()) grDevices::dev.off(device))
   }
   if (width > 0 && height > 0 && file.exists(file)) {
+    # bg3d() decodes the texture into memory (the file is removed on exit);
+    # nothing reads it again.
     result <- do.call(bg3d, c(list(texture = file, col = "white", lit = FALSE), args))
   } else {
     # No pixels, or an expression that drew nothing (png() then writes no file).

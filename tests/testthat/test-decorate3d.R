@@ -285,6 +285,26 @@ test_that("legend3d() draws a legend in the background and returns legend()'s va
   expect_all_pixels(snapshot_pixels("legend3d-cleared"), c(255, 255, 255))
 })
 
+test_that("bgplot3d() and legend3d() leave no file in tempdir(), and the picture stays", {
+  local_deco_device(size = 96)
+  pngs <- function() list.files(tempdir(), pattern = "\\.png$")
+  before <- pngs()
+  bgplot3d({
+    graphics::par(mar = c(0, 0, 0, 0))
+    graphics::plot.new()
+    graphics::rect(0, 0, 1, 1, col = "blue", border = NA)
+  })
+  legend3d("center", legend = "a", pch = 15, col = "red", bg.color = "yellow", sphere = TRUE)
+  bgplot3d(stop("no plot"))
+  expect_setequal(pngs(), before)
+  # The texture is in memory: a new view, a new size and an export draw it without the file.
+  legend3d("center", legend = "a", pch = 15, col = "red", bg.color = "yellow")
+  par3d(windowRect = c(0, 0, 80, 80), userMatrix = rotationMatrix(0.3, 0, 1, 0))
+  img <- snapshot_pixels("legend3d-resized")
+  expect_equal(as.vector(img[3, 3, ]), c(255, 255, 0), tolerance = 3)
+  expect_setequal(pngs(), before)
+})
+
 test_that("axis labels float by the ticks when the data are in a clip region", {
   # plot3d(forceClipregion = TRUE) puts the data in a child subscene; the labels, in
   # the root, must still stand by the box the root decorates, as without it.
