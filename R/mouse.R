@@ -246,6 +246,9 @@ run_mouse_callbacks <- function() {
 run_one_callback <- function(dev, sub, button, kind, x, y, direction) {
   call_safely <- function(f, what, ...) {
     if (!is.function(f)) return(0L)
+    # A callback may close its device (or another one): the rest of that
+    # drag's events, taken from X before, are for a window that is gone.
+    if (!dev %in% rglvtk_device_ids()) return(0L)
     tryCatch(f(...), error = function(e) {
       warning(sprintf("the mouse %s callback of device %d failed: %s", what, dev,
                       conditionMessage(e)), call. = FALSE)

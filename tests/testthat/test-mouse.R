@@ -185,6 +185,24 @@ test_that("callbacks see begin, update, end from R's event loop; errors become w
   expect_match(out, "alive", info = out)
 })
 
+test_that("a begin callback that closes its device gets no update or end from that drag", {
+  skip_if_not(nzchar(Sys.which("xdotool")), "xdotool is not installed")
+  user <- local_user_display()
+  res <- run_r(c(window_code(),
+    "seen <- character()",
+    "note <- function(...) seen <<- c(seen, paste(...))",
+    "rgl.setMouseCallbacks(1, begin = function(x, y) { note('begin'); close3d() },",
+    "  update = function(x, y) note('update'), end = function() note('end'))",
+    # One xdotool call: the whole drag is queued before the begin callback runs.
+    "system(sprintf(paste('xdotool mousemove --window %1$s 100 120 mousedown 1',",
+    "  'mousemove --window %1$s 140 160 mousemove --window %1$s 150 170 mouseup 1'), win))",
+    "Sys.sleep(0.3); for (i in 1:20) { Sys.sleep(0.03); invisible(rgl.dev.list()) }",
+    "show('seen', paste(seen, collapse = ','), '| devices', length(rgl.dev.list()))"
+  ), env = paste0("DISPLAY=", user$display))
+  expect_identical(res$status, 0L, info = res$output)
+  expect_match(res$output, "seen begin | devices 0", fixed = TRUE, info = res$output)
+})
+
 test_that("rgl modes and the device's own navigation share a window, per button", {
   skip_if_not(nzchar(Sys.which("xdotool")), "xdotool is not installed")
   user <- local_user_display()
