@@ -1136,7 +1136,18 @@ static void requireDrawableCamera(rglvtk::device::Device& device,
   const rglvtk::model::Scene& scene = device.scene();
   const rglvtk::model::PixelRect r = scene.pixelViewport(scene.currentId(), width, height);
   if (r.width <= 0 || r.height <= 0) return;
-  const rglvtk::model::Bounds bounds = scene.framingBounds();
+  // Spheres stay round on screen, so their extent in the data depends on the
+  // scale: the bounds must be those at the new scale (a copy shares the
+  // shapes). At the old one, the spheres of par3d(scale = c(1e-38, 1, 1))
+  // reach 1e38 and refused every scale after it, even c(1, 1, 1).
+  rglvtk::model::Bounds bounds;
+  if (vp.scale != scene.viewpoint().scale) {
+    rglvtk::model::Scene trial = scene;
+    trial.setViewpoint(vp);
+    bounds = trial.framingBounds();
+  } else {
+    bounds = scene.framingBounds();
+  }
   std::string trouble;
   try {
     const rglvtk::model::CameraFrame frame = rglvtk::model::frameCamera(vp, bounds, r.width, r.height);

@@ -52,3 +52,17 @@ test_that("spheres' extent is their radius over the scale, and aspect3d() settle
   par3d(scale = c(1, 2, 10))
   expect_equal(par3d("bbox"), c(0, 1, 0, 1, 0, 0.1))
 })
+
+test_that("a scale that stretches the spheres beyond single precision can be reset", {
+  id <- open3d(windowRect = c(0, 0, 64, 64), offscreen = TRUE)
+  on.exit(close3d(id))
+  spheres3d(0, 0, 0, radius = 1, color = "orange")
+  par3d(scale = c(1e-38, 1, 1))
+  # Judged at the scale asked for, not at the one being left.
+  par3d(scale = c(1, 1, 1))
+  expect_equal(par3d("scale"), c(1, 1, 1))
+  expect_equal(par3d("bbox"), c(-1, 1, -1, 1, -1, 1), tolerance = 1e-6)
+  # A scale that does overflow is still refused, and leaves the view alone.
+  expect_error(par3d(scale = c(1e-300, 1, 1)), "'scale'")
+  expect_equal(par3d("scale"), c(1, 1, 1))
+})
