@@ -37,7 +37,7 @@ readers <- list(
                     read = function(f) readPLY(f)),
   stl_ascii = list(ext = "stl", seeds = "valid-ascii.stl", read = function(f) readSTL(f, plot = FALSE)),
   stl_binary = list(ext = "stl", seeds = "valid-binary.stl", read = function(f) readSTL(f, plot = FALSE)),
-  obj = list(ext = "obj", seeds = "valid.obj", read = function(f) readOBJ(f)),
+  obj = list(ext = "obj", seeds = "valid-obj.txt", read = function(f) readOBJ(f)),
   png = list(ext = "png", seeds = png_seed, read = function(f) rglvtk:::rglvtk_test_read_png(f)))
 
 seeds <- lapply(readers, function(r) {

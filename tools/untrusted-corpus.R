@@ -145,5 +145,5 @@ writeLines(c("solid square", unlist(lapply(square_faces, function(k) {
 })), "endsolid square"), file.path(out, "valid-ascii.stl"))
 writeLines(c("# the square", sprintf("v %g %g %g", square[, 1], square[, 2], square[, 3]),
              sprintf("vt %g %g", square[, 1], square[, 2]), "vn 0 0 1",
-             "f 1/1/1 2/2/1 3/3/1", "f 1/1/1 3/3/1 4/4/1"), file.path(out, "valid.obj"))
+             "f 1/1/1 2/2/1 3/3/1", "f 1/1/1 3/3/1 4/4/1"), file.path(out, "valid-obj.txt"))  # .txt: R CMD check takes .obj for object files
 cat("wrote", length(dir(out)), "files in", out, "\n")

@@ -62,7 +62,7 @@ test_that("STL files of the seed corpus: counts of 2^31 and more are clear error
 })
 
 test_that("the OBJ seed reads with its texture coordinates and normal", {
-  m <- read_in_child(file.path(corpus, "valid.obj"))[[1]]$mesh
+  m <- read_in_child(file.path(corpus, "valid-obj.txt"))[[1]]$mesh
   expect_equal(m$vb, square_vb)
   expect_equal(m$texcoords, square_vb[1:2, ])
   expect_equal(m$normals, matrix(c(0, 0, 1), 3, 4))
