@@ -12,7 +12,7 @@ read_in_child <- function(files) {
   out <- tempfile(fileext = ".rds")
   code <- c(
     sprintf("files <- c(%s)", paste0('"', files, '"', collapse = ", ")),
-    "read <- function(f) switch(tools::file_ext(f), ply = readPLY(f), obj = readOBJ(f),",
+    "read <- function(f) switch(tools::file_ext(sub('-obj[.]txt$', '.obj', f)), ply = readPLY(f), obj = readOBJ(f),",
     "                           stl = readSTL(f, plot = FALSE))",
     "res <- lapply(files, function(f) tryCatch(list(mesh = read(f)),",
     "                                          error = function(e) list(error = conditionMessage(e))))",
