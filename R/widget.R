@@ -72,7 +72,7 @@ rglvtkWidget <- function(ids = NULL, width = NULL, height = NULL, elementId = NU
   scene <- vtk_call(rglvtk_widget_subscenes, ids)
   subscenes <- lapply(scene$subscenes, function(s) {
     list(id = s$id, parent = s$parent, viewport = s$viewport, model = s$model,
-         projection = s$projection, glb = base64_encode(s$glb))
+         projection = s$projection, glb = s$glb)
   })
   htmlwidgets::createWidget(
     "rglvtkWidget",
@@ -104,18 +104,4 @@ rglvtkWidgetOutput <- function(outputId, width = "100%", height = "400px") {
 renderRglvtkWidget <- function(expr, env = parent.frame(), quoted = FALSE) {
   if (!quoted) expr <- substitute(expr)
   htmlwidgets::shinyRenderWidget(expr, rglvtkWidgetOutput, env, quoted = TRUE)
-}
-
-# RFC 4648 base64 of a raw vector, without a package for it.
-base64_encode <- function(bytes) {
-  digits <- c(LETTERS, letters, 0:9, "+", "/")
-  n <- length(bytes)
-  pad <- (3 - n %% 3) %% 3
-  v <- as.integer(c(bytes, as.raw(rep(0, pad))))
-  m <- matrix(v, nrow = 3)
-  w <- m[1, ] * 65536 + m[2, ] * 256 + m[3, ]
-  idx <- rbind(w %/% 262144, (w %/% 4096) %% 64, (w %/% 64) %% 64, w %% 64) + 1
-  chars <- digits[idx]
-  if (pad > 0) chars[length(chars) - seq_len(pad) + 1] <- "="
-  paste(chars, collapse = "")
 }

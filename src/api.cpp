@@ -31,6 +31,7 @@
 #include "device/TextureCache.h"
 #include "device/WholeFile.h"
 #include "device/XDisplay.h"
+#include "export/Encoding.h"
 #include "export/GltfWriter.h"
 #include "export/MeshWriters.h"
 #include "io/ObjReader.h"
@@ -2282,7 +2283,9 @@ Rcpp::List rglvtk_widget_subscenes(Rcpp::IntegerVector ids) {
           Rcpp::Named("viewport") = Rcpp::IntegerVector::create(r.x, r.y, r.width, r.height),
           Rcpp::Named("model") = scene.modelSource(id),
           Rcpp::Named("projection") = scene.projectionSource(id),
-          Rcpp::Named("glb") = rawOf(e::glbOf(g))));
+          // base64 here, not in R: R's vectorised encoder held about
+          // 40 bytes per byte of the .glb at once.
+          Rcpp::Named("glb") = Rcpp::String(e::base64(e::glbOf(g)))));
     }
     return Rcpp::List::create(Rcpp::Named("width") = width, Rcpp::Named("height") = height,
                               Rcpp::Named("subscenes") = out);

@@ -1,80 +1,88 @@
 #include "export/Encoding.h"
 
-#include <array>
+#include <png.h>
+
+#include <csetjmp>
 #include <cstdio>
+#include <stdexcept>
+#include <vector>
 
 namespace rglvtk {
 namespace exports {
+
 namespace {
 
-std::uint32_t crc32(const std::string& data, std::size_t from) {
-  static const std::array<std::uint32_t, 256> table = [] {
-    std::array<std::uint32_t, 256> t{};
-    for (std::uint32_t n = 0; n < 256; ++n) {
-      std::uint32_t c = n;
-      for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-      t[n] = c;
-    }
-    return t;
-  }();
-  std::uint32_t c = 0xFFFFFFFFu;
-  for (std::size_t i = from; i < data.size(); ++i) {
-    c = table[(c ^ static_cast<unsigned char>(data[i])) & 0xFF] ^ (c >> 8);
+struct PngSink {
+  std::string* out;
+  char message[256];
+};
+
+void onPngError(png_structp png, png_const_charp message) {
+  auto* sink = static_cast<PngSink*>(png_get_error_ptr(png));
+  std::snprintf(sink->message, sizeof(sink->message), "%s", message);
+  png_longjmp(png, 1);
+}
+
+void onPngWarning(png_structp, png_const_charp) {}
+
+// No C++ exception may cross libpng's C frames: a failed append becomes a
+// png_error, which longjmps back to encodeRows.
+void onPngWrite(png_structp png, png_bytep data, png_size_t length) {
+  auto* sink = static_cast<PngSink*>(png_get_io_ptr(png));
+  try {
+    sink->out->append(reinterpret_cast<const char*>(data), length);
+  } catch (...) {
+    png_error(png, "out of memory");
   }
-  return c ^ 0xFFFFFFFFu;
 }
 
-void putBig32(std::string& out, std::uint32_t v) {
-  for (int s = 24; s >= 0; s -= 8) out += static_cast<char>((v >> s) & 0xFF);
-}
+void onPngFlush(png_structp) {}
 
-void chunk(std::string& png, const char* type, const std::string& data) {
-  putBig32(png, static_cast<std::uint32_t>(data.size()));
-  const std::size_t start = png.size();
-  png += type;
-  png += data;
-  putBig32(png, crc32(png, start));
+// Plain C data only between setjmp and longjmp. False with sink->message set.
+bool encodeRows(PngSink* sink, png_bytep* rows, int width, int height) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, sink, onPngError, onPngWarning);
+  if (png == nullptr) {
+    std::snprintf(sink->message, sizeof(sink->message), "out of memory");
+    return false;
+  }
+  png_infop info = png_create_info_struct(png);
+  if (info == nullptr) {
+    png_destroy_write_struct(&png, nullptr);
+    std::snprintf(sink->message, sizeof(sink->message), "out of memory");
+    return false;
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_set_write_fn(png, sink, onPngWrite, onPngFlush);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
+               PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  png_write_image(png, rows);
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return true;
 }
 
 }  // namespace
 
 std::string encodePng(const model::Image& image) {
   const int w = image.width, h = image.height;
-  std::string raw;  // filter byte 0 and RGBA per row, top row first
-  raw.reserve(static_cast<std::size_t>(h) * (4 * w + 1));
-  for (int row = h - 1; row >= 0; --row) {
-    raw += '\0';
-    raw.append(reinterpret_cast<const char*>(&image.rgba[4 * static_cast<std::size_t>(w) * row]),
-               4 * static_cast<std::size_t>(w));
+  // Row pointers into the image itself, flipped: no copy of the pixels, so
+  // the encoder's memory is the compressed file (a 4096^2 texture from a
+  // 58 KB PNG stored its 67 MB of pixels uncompressed before).
+  std::vector<png_bytep> rows(static_cast<std::size_t>(h));
+  for (int row = 0; row < h; ++row) {
+    rows[static_cast<std::size_t>(h - 1 - row)] = const_cast<png_bytep>(
+        &image.rgba[4 * static_cast<std::size_t>(w) * static_cast<std::size_t>(row)]);
   }
-  std::string z = "\x78\x01";  // zlib header: deflate, no preset dictionary
-  std::uint32_t a = 1, b = 0;  // Adler-32
-  for (unsigned char c : raw) {
-    a = (a + c) % 65521;
-    b = (b + a) % 65521;
+  std::string png;
+  PngSink sink{&png, {0}};
+  if (!encodeRows(&sink, rows.data(), w, h)) {
+    throw std::runtime_error(std::string("could not encode a texture as PNG: ") + sink.message);
   }
-  std::size_t pos = 0;
-  do {
-    const std::size_t len = std::min<std::size_t>(65535, raw.size() - pos);
-    const bool last = pos + len == raw.size();
-    z += static_cast<char>(last ? 1 : 0);
-    z += static_cast<char>(len & 0xFF);
-    z += static_cast<char>(len >> 8);
-    z += static_cast<char>(~len & 0xFF);
-    z += static_cast<char>((~len >> 8) & 0xFF);
-    z.append(raw, pos, len);
-    pos += len;
-  } while (pos < raw.size());
-  putBig32(z, (b << 16) | a);
-
-  std::string png = "\x89PNG\r\n\x1a\n";
-  std::string ihdr;
-  putBig32(ihdr, static_cast<std::uint32_t>(w));
-  putBig32(ihdr, static_cast<std::uint32_t>(h));
-  ihdr += std::string("\x08\x06\x00\x00\x00", 5);  // 8 bits, RGBA, deflate, no filter, no interlace
-  chunk(png, "IHDR", ihdr);
-  chunk(png, "IDAT", z);
-  chunk(png, "IEND", "");
   return png;
 }
 

@@ -7,9 +7,10 @@
 namespace rglvtk {
 namespace exports {
 
-// A PNG of `image` (top row first, as PNG stores it; the model keeps the
-// bottom row first) with stored, uncompressed deflate blocks: exact and
-// small code, for the few texture images a scene embeds.
+// A compressed PNG of `image` (top row first, as PNG stores it; the model
+// keeps the bottom row first), libpng's default filters and level: a large
+// texture goes into a glTF or widget near the size of its file. Throws
+// std::runtime_error when libpng fails.
 std::string encodePng(const model::Image& image);
 
 // RFC 4648 base64, for data: URIs.

@@ -85,11 +85,46 @@ test_that("rglvtkWidget() embeds the scene's glb and the device's size", {
   expect_error(rglwidget(x = list()), "'x'")
   expect_error(rglvtkWidget(width = 0), "'width'")
   expect_error(rglvtkWidget(ids = "a"), "'ids'")
-  # The base64 encoder agrees with jsonlite's on every length modulo 3.
-  for (n in 0:5) {
-    b <- as.raw(seq_len(n) * 37 %% 256)
-    expect_equal(rglvtk:::base64_encode(b), if (n) jsonlite::base64_enc(b) else "")
-  }
+})
+
+test_that("a 4096^2 texture goes into the widget and the glTF as a compressed PNG", {
+  # In a subprocess: the peak RSS (VmHWM, reset through clear_refs) of
+  # rglwidget() alone. It added 3 GB and an 89 MB string when the pixels
+  # went in stored raw and were base64-encoded in R.
+  res <- run_r(c(
+    "options(rglvtk.display = 'private')",
+    "rss <- function(k) as.numeric(sub('[^0-9]*([0-9]+).*', '\\\\1',",
+    "  grep(paste0('^', k, ':'), readLines('/proc/self/status'), value = TRUE))) * 1024",
+    "reset_peak <- function() cat('5', file = sprintf('/proc/%d/clear_refs', Sys.getpid()))",
+    "n <- 4096; img <- array(0, c(n, n, 3))",
+    "img[, , 1] <- rep(seq(0, 1, length.out = n), each = n); img[1:(n / 2), , 3] <- 1",
+    "tex <- tempfile(fileext = '.png'); png::writePNG(img, tex); rm(img)",
+    "open3d(windowRect = c(0, 0, 200, 200), offscreen = TRUE)",
+    "quads3d(c(0, 1, 1, 0), c(0, 0, 1, 1), 0, texcoords = cbind(c(0, 1, 1, 0), c(0, 0, 1, 1)),",
+    "        texture = tex, color = 'white')",
+    "rglvtk:::rglvtk_render_now(); invisible(gc()); before <- rss('VmRSS'); reset_peak()",
+    "w <- rglwidget()",
+    "peak <- rss('VmHWM')",
+    "glb <- jsonlite::base64_dec(w$x$subscenes[[1]]$glb)",
+    "f <- tempfile(fileext = '.glb'); writeGLTF(f)",
+    "stopifnot(identical(glb, readBin(f, 'raw', file.size(f))))",
+    "at <- grepRaw(as.raw(c(0x89, 0x50, 0x4e, 0x47)), glb)",
+    "back <- png::readPNG(glb[at:length(glb)])",
+    "cat(sprintf('png %d growth %.0f string %d dim %s corner %.3f %.3f\\n', file.size(tex),",
+    "  (peak - before) / 1e6, nchar(w$x$subscenes[[1]]$glb), paste(dim(back), collapse = 'x'),",
+    "  back[1, n, 1], back[n, 1, 3]))"), timeout = 240)
+  expect_identical(res$status, 0L, info = res$output)
+  m <- as.numeric(regmatches(res$output, regexec(
+    "png (\\d+) growth (-?\\d+) string (\\d+)", res$output))[[1]][-1])
+  expect_length(m, 3)
+  # The texture's pixels come back (the top row's right end red, the
+  # bottom row's left end without blue).
+  expect_match(res$output, "dim 4096x4096x4 corner 1.000 0.000", fixed = TRUE)
+  # The string is the base64 of a .glb near the PNG's own size, not of
+  # 67 MB of pixels ...
+  expect_lt(m[3], 4 / 3 * 4 * m[1] + 1e5)
+  # ... and the call's memory is a few times that, not 40 bytes a byte.
+  expect_lt(m[2], 50)
 })
 
 test_that("a self-contained saved widget needs nothing from the network", {
