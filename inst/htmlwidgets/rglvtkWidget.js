@@ -120,23 +120,16 @@
     return mesh;
   }
 
-  // The CSS font of the device's TrueType file at `px` pixels: the DejaVu
-  // files rglvtk chooses (DejaVuSans-Bold.ttf: "DejaVu Sans", bold) or, for
-  // another file, its name as the family; then the generic family, as the
-  // browser's own sans-serif (often Arial's metrics) is 10 % narrower.
-  function cssFont(file, px) {
-    var name = String(file || "").split("/").pop().replace(/\.[a-z0-9]+$/i, "");
-    var m = /^DejaVu(Sans|Serif)(Mono)?(?:-(Bold)?(Oblique|Italic)?)?$/.exec(name);
-    var family, generic = "sans-serif", weight = "", style = "";
-    if (m) {
-      family = "DejaVu " + m[1] + (m[2] ? " Mono" : "");
-      generic = m[2] ? "monospace" : m[1] === "Serif" ? "serif" : "sans-serif";
-      weight = m[3] ? "bold " : "";
-      style = m[4] ? "italic " : "";
-    } else {
-      family = name.replace(/-.*$/, "");
-    }
-    return style + weight + px + "px " + (family ? "\"" + family.replace(/"/g, "") + "\", " : "") + generic;
+  // The CSS font of the device's font at `px` pixels, from the family, style
+  // and generic family the glTF carries (never the font file's path); the
+  // generic family after it, as the browser's own sans-serif (often Arial's
+  // metrics) is 10 % narrower than DejaVu Sans.
+  function cssFont(font, px) {
+    font = font || {};
+    var family = String(font.family || "").replace(/["\\]/g, "");
+    var generic = /^(serif|sans-serif|monospace)$/.test(font.generic) ? font.generic : "sans-serif";
+    return (font.italic ? "italic " : "") + (font.bold ? "bold " : "") + px + "px " +
+      (family ? "\"" + family + "\", " : "") + generic;
   }
 
   function matrixOf(node) {
@@ -203,9 +196,9 @@
     // vtk/TextLabels.cpp): the baseline starts adj[0] of the width left of
     // the anchor and adj[1] of the font's ascender below it, the anchor
     // rounded down to a pixel so that the glyphs' texels meet the pixels.
-    function addLabel(text, at, color, fontSize, adj, fontFile) {
+    function addLabel(text, at, color, fontSize, adj, fontSpec) {
       var ratio = window.devicePixelRatio || 1, canvas = document.createElement("canvas");
-      var ctx = canvas.getContext("2d"), font = cssFont(fontFile, fontSize * ratio), pad = 1;
+      var ctx = canvas.getContext("2d"), font = cssFont(fontSpec, fontSize * ratio), pad = 1;
       ctx.font = font;
       var m = ctx.measureText(text);
       var ascent = m.fontBoundingBoxAscent || 0.93 * fontSize * ratio;
@@ -255,7 +248,7 @@
           ne.labels.forEach(function (text, k) {
             var label = addLabel(text, new THREE.Vector3(pos.getX(k), pos.getY(k), pos.getZ(k)),
                      [col.getX(k), col.getY(k), col.getZ(k), 1], ne.fontSize || 16, ne.adj || [0.5, 0.5],
-                     ne.fontFile);
+                     ne.font);
             if (ne.margin) marginLabels.push({ label: label, edge: ne.margin, coord: ne.margin.coords[k] });
           });
         }
@@ -304,7 +297,7 @@
       data.add(ticks);
       var axisLabels = b.axes.map(function (axis) {
         return axis.labels.map(function (text) {
-          return addLabel(text, new THREE.Vector3(), b.tickColor, b.fontSize || 14, [0.5, 0.5], b.fontFile);
+          return addLabel(text, new THREE.Vector3(), b.tickColor, b.fontSize || 14, [0.5, 0.5], b.font);
         });
       });
       var corner = function (k) {

@@ -8,6 +8,10 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <map>
+
+#include <ft2build.h>
+#include FT_FREETYPE_H
 
 #include "export/Encoding.h"
 #include "model/Spheres.h"
@@ -70,10 +74,44 @@ model::Matrix4 facing(const Vec3& towards) {
   return frame(x, model::cross(z, x), z, {0, 0, 0});
 }
 
+// What a viewer needs of a text's font file, read from the file itself:
+// family, style and generic family, never the path (saved files travel to
+// other machines, and the path tells them about this one).
+std::string fontJson(const std::string& file) {
+  std::string family, generic = "sans-serif";
+  bool bold = false, italic = false;
+  FT_Library library = nullptr;
+  if (!file.empty() && FT_Init_FreeType(&library) == 0) {
+    FT_Face face = nullptr;
+    if (FT_New_Face(library, file.c_str(), 0, &face) == 0) {
+      if (face->family_name != nullptr) family = face->family_name;
+      bold = (face->style_flags & FT_STYLE_FLAG_BOLD) != 0;
+      italic = (face->style_flags & FT_STYLE_FLAG_ITALIC) != 0;
+      if (FT_IS_FIXED_WIDTH(face)) {
+        generic = "monospace";
+      } else if (family.find("Serif") != std::string::npos &&
+                 family.find("Sans") == std::string::npos) {
+        generic = "serif";
+      }
+      FT_Done_Face(face);
+    }
+    FT_Done_FreeType(library);
+  }
+  return "{\"family\":" + jsonString(family) + ",\"generic\":\"" + generic + "\",\"bold\":" +
+         (bold ? "true" : "false") + ",\"italic\":" + (italic ? "true" : "false") + "}";
+}
+
 class Builder {
  public:
   std::string bin;
   std::vector<std::string> views, accessors, meshes, materials, nodes, images, textures, samplers;
+  std::map<std::string, std::string> fonts;  // by file: each is opened once
+
+  const std::string& font(const std::string& file) {
+    auto it = fonts.find(file);
+    if (it == fonts.end()) it = fonts.emplace(file, fontJson(file)).first;
+    return it->second;
+  }
 
   // A buffer view of `bytes`, 4-byte aligned; returns its index.
   int view(const void* data, std::size_t bytes, int target) {
@@ -255,8 +293,8 @@ std::string bboxJson(const GltfScene& scene) {
   return "{\"box\":" + boundsJson(scene.bboxBounds) + ",\"color\":" +
          colorList(d.boxColor, true) + ",\"tickColor\":" + colorList(d.tickColor, true) +
          ",\"tickLength\":" + num(model::tickLength(d, scene.bboxBounds)) +
-         ",\"fontSize\":" + std::to_string(d.fontSize) + ",\"fontFile\":" +
-         jsonString(d.fontFile) + ",\"rglStyle\":" + (d.rglStyle ? "true" : "false") +
+         ",\"fontSize\":" + std::to_string(d.fontSize) + ",\"font\":" +
+         fontJson(d.fontFile) + ",\"rglStyle\":" + (d.rglStyle ? "true" : "false") +
          ",\"drawFront\":" + (d.drawFront ? "true" : "false") + ",\"expand\":" +
          num(d.expand) + ",\"marks\":" + list(marks.data(), 3) +
          ",\"fog\":" + (d.material.fog ? "true" : "false") + ",\"lit\":" +
@@ -336,7 +374,7 @@ Gltf buildGltf(const GltfScene& scene) {
       }
       extras += ",\"labels\":" + labels + "],\"adj\":[" + num(shape.textAdjX) + "," +
                 num(shape.textAdjY) + "],\"fontSize\":" + std::to_string(shape.fontSize) +
-                ",\"fontFile\":" + jsonString(shape.fontFile);
+                ",\"font\":" + b.font(shape.fontFile);
     }
     if (!shape.marginCoords.empty()) extras += ",\"margin\":" + marginJson(shape);
     extras += "}";

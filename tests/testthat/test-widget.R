@@ -521,3 +521,36 @@ test_that("in Chromium point lights light the scene as on the device", {
   }
   expect_lt(max(abs(spot(a) - spot(b))), 4)
 })
+
+test_that("no font file's path goes into a saved widget or a .gltf", {
+  # A font copied under tempdir() (options(rglvtk.font)) and the system's
+  # DejaVu files: the saved files used to carry each one's absolute path.
+  sys_font <- "/usr/share/fonts/truetype/dejavu/DejaVuSerif-Bold.ttf"
+  skip_if_not(file.exists(sys_font), "DejaVu fonts are not installed")
+  open3d(windowRect = c(0, 0, 200, 200), offscreen = TRUE)
+  withr::defer(close3d())
+  text3d(0, 0, 0, "serif bold", family = "serif", font = 2)
+  own <- file.path(tempdir(), "own-font.ttf")
+  file.copy("/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf", own, overwrite = TRUE)
+  withr::with_options(list(rglvtk.font = own), text3d(1, 1, 1, "mono"))
+  bbox3d()
+  f <- save_widget(rglvtkWidget())
+  html <- paste(readLines(f, warn = FALSE), collapse = "\n")
+  glbs <- regmatches(html, gregexpr('"glb":"[A-Za-z0-9+/=]+"', html))[[1]]
+  expect_length(glbs, 1)
+  glb <- jsonlite::base64_dec(sub('^"glb":"(.*)"$', "\\1", glbs))
+  json <- rawToChar(glb[20 + seq_len(readBin(glb[13:16], "integer", size = 4, endian = "little"))])
+  gltf_file <- tempfile(fileext = ".gltf")
+  writeGLTF(gltf_file)
+  gltf <- paste(readLines(gltf_file, warn = FALSE), collapse = "\n")
+  for (text in list(html, json, gltf)) {
+    for (path in c("/usr/share/fonts", tempdir(), normalizePath(tempdir()), ".ttf")) {
+      expect_false(grepl(path, text, fixed = TRUE), info = path)
+    }
+  }
+  # What the viewer draws the labels with instead: the families read from
+  # the files.
+  expect_match(gltf, '"font":{"family":"DejaVu Serif","generic":"serif","bold":true', fixed = TRUE)
+  expect_match(gltf, '"font":{"family":"DejaVu Sans Mono","generic":"monospace"', fixed = TRUE)
+  expect_match(json, '"family":"DejaVu Sans Mono"', fixed = TRUE)
+})
