@@ -2249,6 +2249,9 @@ Rcpp::RawVector rglvtk_export_gltf(Rcpp::IntegerVector ids, int subscene, bool b
   const int sub = subscene == 0 ? device.scene().currentId() : subscene;
   device.scene().subscene(sub);  // throws for an unknown subscene
   return guarded("the glTF file", [&] {
+    e::requireExportMemory(e::exportedVertices(device.scene(), sub, idsOf(ids),
+                                               device.quality().sphereSegments, true),
+                           e::kGltfBytesPerVertex, binary ? "the .glb file" : "the .gltf file");
     const e::Gltf g = e::buildGltf(e::gltfSceneOf(device.scene(), sub, idsOf(ids),
                                                   device.quality().sphereSegments, width, height));
     return rawOf(binary ? e::glbOf(g) : e::gltfTextOf(g));
@@ -2271,6 +2274,9 @@ Rcpp::List rglvtk_widget_subscenes(Rcpp::IntegerVector ids) {
   device.size(width, height);
   const std::vector<int> wanted = idsOf(ids);
   return guarded("the web viewer's scene", [&] {
+    e::requireExportMemory(e::exportedVertices(scene, scene.rootId(), wanted,
+                                               device.quality().sphereSegments, true),
+                           e::kGltfBytesPerVertex, "the web viewer's scene");
     Rcpp::List out;
     for (int id : scene.subsceneIds()) {
       const rglvtk::model::PixelRect r = scene.pixelViewport(id, width, height);
@@ -2299,9 +2305,17 @@ void rglvtk_export_vtk(std::string path, Rcpp::IntegerVector ids) {
   const rglvtk::device::Device& device = manager().currentDevice();
   int width = 0, height = 0;
   device.size(width, height);
-  const auto shapes =
-      rglvtk::exports::collectShapes(device.scene(), device.scene().currentId(), idsOf(ids),
-                                     device.quality().sphereSegments, width, height);
+  // Measured 163 bytes a vertex at the peak (1e6 triangles, points, lines).
+  guarded("the VTK file", [&] {
+    rglvtk::exports::requireExportMemory(
+        rglvtk::exports::exportedVertices(device.scene(), device.scene().currentId(), idsOf(ids),
+                                          device.quality().sphereSegments, true),
+        180, "the VTK file");
+  });
+  const auto shapes = guarded("the VTK file", [&] {
+    return rglvtk::exports::collectShapes(device.scene(), device.scene().currentId(), idsOf(ids),
+                                          device.quality().sphereSegments, width, height);
+  });
   const std::size_t slash = path.rfind('/');
   const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
   const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);

@@ -3,6 +3,8 @@
 // whose glyphs the geometry does not hold, need a visit of their own.
 #include "export/ExportScene.h"
 
+#include "base/Memory.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -179,6 +181,40 @@ std::vector<ExportedShape> collectShapes(const model::Scene& scene, int subscene
     }
   }
   return out;
+}
+
+double exportedVertices(const model::Scene& scene, int subscene, const std::vector<int>& ids,
+                        int sphereSegments, bool descendants, double pointFactor,
+                        double segmentFactor) {
+  const double segments = std::max(4, sphereSegments);
+  const double perSphere = (std::max(2.0, std::floor(segments / 2)) + 1) * (segments + 1);
+  double total = 0;
+  for (int s : scene.subsceneIds()) {
+    if (descendants ? !inSubtree(scene, s, subscene) : s != subscene) continue;
+    for (const auto& e : scene.subscene(s).shapes()) {
+      if (!ids.empty() && std::find(ids.begin(), ids.end(), e.id) == ids.end()) continue;
+      const model::Shape& shape = *e.object;
+      const double v = static_cast<double>(shape.vertexCount());
+      const double p = static_cast<double>(shape.primitiveCount());
+      switch (shape.kind()) {
+        case model::ShapeKind::Spheres: total += v * perSphere; break;
+        case model::ShapeKind::Points: total += v * pointFactor; break;
+        case model::ShapeKind::Lines: total += v * segmentFactor; break;
+        // Flat faces get vertices of their own (a mesh3d shares them).
+        case model::ShapeKind::Triangles:
+        case model::ShapeKind::Surface: total += std::max(v, 3 * p); break;
+        case model::ShapeKind::Quads: total += std::max(v, 4 * p); break;
+        case model::ShapeKind::Sprites: total += 4 * v; break;
+        default: total += v; break;
+      }
+    }
+  }
+  return total;
+}
+
+void requireExportMemory(double vertices, double bytesPerVertex, const std::string& what) {
+  requireMemory(vertices * bytesPerVertex,
+                what + " of " + formatCount(vertices) + (vertices == 1 ? " vertex" : " vertices"));
 }
 
 Polyhedron icosahedron() {

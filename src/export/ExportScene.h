@@ -70,6 +70,22 @@ std::vector<ExportedShape> collectShapes(const model::Scene& scene, int subscene
                                          int width = 0, int height = 0,
                                          bool descendants = true);
 
+// The vertices an export of those shapes (as collectShapes() takes them)
+// holds in its vertex lists at most, counted from the shapes' own vertex and
+// primitive counts without building anything: spheres as their meshes of
+// `sphereSegments`, faces with vertices of their own. Points and segments
+// count `pointFactor` and `segmentFactor` vertices each (the solids the mesh
+// formats turn them into; 1 where they stay points and lines).
+double exportedVertices(const model::Scene& scene, int subscene, const std::vector<int>& ids,
+                        int sphereSegments, bool descendants, double pointFactor = 1,
+                        double segmentFactor = 1);
+
+// Throws std::runtime_error before an export starts when `vertices` at
+// `bytesPerVertex` (its peak: the parts, the encoded file and R's copy) do
+// not fit in the memory left (base/Memory.h): "<what> of <n> vertices need
+// about ... of memory, but only ... are available".
+void requireExportMemory(double vertices, double bytesPerVertex, const std::string& what);
+
 // Converts drawn geometry (any kind, indexed or not) into a Part.
 Part partOf(const model::DrawnGeometry& g, bool translucent);
 

@@ -48,6 +48,11 @@ struct Gltf {
 };
 Gltf buildGltf(const GltfScene& scene);
 
+// Peak bytes per exported vertex of a glTF export (requireExportMemory):
+// measured 92 for a .glb, 112 for a .gltf (base64) and 95 for the web
+// viewer (1e6 triangles, 2e5 points, 1e5 segments).
+constexpr double kGltfBytesPerVertex = 130;
+
 // The binary container (.glb), and the .gltf text with the buffer as a
 // base64 data: URI.
 std::string glbOf(const Gltf& gltf);

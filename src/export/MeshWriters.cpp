@@ -2,6 +2,8 @@
 // 9 significant digits (float precision and a margin: what readers keep).
 #include "export/MeshWriters.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
@@ -269,6 +271,26 @@ namespace exports {
 
 std::string exportMesh(const model::Scene& scene, int sphereSegments, int width, int height,
                        MeshRequest request) {
+  // Peak bytes per exported vertex, measured (1e6 triangles, 2e5 points,
+  // 1e5 segments, solid or not): OBJ 90-190, ASCII PLY 157, binary PLY 98,
+  // ASCII STL 137, binary STL 40; the parts, the encoded text and R's copy.
+  const double perVertex = request.format == "obj"                       ? 200
+                           : request.format == "stl" && request.ascii    ? 150
+                           : request.format == "ply" && request.ply.format == PlyFormat::Ascii ? 170
+                                                                         : 110;
+  // Flat solids: each point a copy of the polyhedron, each segment a capped
+  // cylinder (2 x sides side triangles and 2 x sides cap triangles), with
+  // three vertices a triangle.
+  const double pointFactor =
+      request.solid.pointsAsPoints ? 1.0
+                                   : static_cast<double>(request.solid.pointShape.triangles.size());
+  const double segmentFactor =
+      request.solid.linesAsLines ? 1.0 : 6.0 * std::max(3, request.solid.lineSides);
+  std::string format = request.format;
+  for (char& c : format) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  requireExportMemory(exportedVertices(scene, scene.currentId(), request.ids, sphereSegments, true,
+                                       pointFactor, segmentFactor),
+                      perVertex, "the " + format + " file");
   const std::vector<ExportedShape> shapes =
       collectShapes(scene, scene.currentId(), request.ids, sphereSegments, width, height);
   const double s = averageScale(scene.extentOf(scene.currentId()));
