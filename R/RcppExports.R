@@ -265,6 +265,10 @@ rglvtk_subscene_current <- function(root) {
     .Call(`_rglvtk_rglvtk_subscene_current`, root)
 }
 
+rglvtk_subscene_exists <- function(id) {
+    .Call(`_rglvtk_rglvtk_subscene_exists`, id)
+}
+
 rglvtk_subscene_use <- function(id) {
     invisible(.Call(`_rglvtk_rglvtk_subscene_use`, id))
 }
@@ -297,8 +301,8 @@ rglvtk_gc <- function(protect) {
     .Call(`_rglvtk_rglvtk_gc`, protect)
 }
 
-rglvtk_subscene_ids <- function(id) {
-    .Call(`_rglvtk_rglvtk_subscene_ids`, id)
+rglvtk_subscene_ids <- function(id, withChildren = TRUE) {
+    .Call(`_rglvtk_rglvtk_subscene_ids`, id, withChildren)
 }
 
 rglvtk_subscene_clear <- function(id, type) {

@@ -82,7 +82,7 @@ newSubscene3d <- function(viewport = "replace", projection = "replace", model = 
   copies <- c(lights = copyLights, shapes = copyShapes, bboxdeco = copyBBoxDeco,
               background = copyBackground)
   if (any(copies)) {
-    held <- vtk_call(rglvtk_subscene_ids, parent)
+    held <- vtk_call(rglvtk_subscene_ids, parent, FALSE)
     shared <- held$id[subscene_id_kind(held$type) %in% names(copies)[copies]]
     if (length(shared)) vtk_call(rglvtk_subscene_add, id, as.integer(shared))
   }
@@ -524,7 +524,7 @@ is_na_scalar <- function(x) length(x) == 1L && is.atomic(x) && is.na(x)
 existing_subscene <- function(x, name) {
   id <- check_subscene_id(x, name)
   if (rgl.cur() == 0L) stop_arg(name, sprintf("%d is not a subscene: no device is open", id))
-  if (!id %in% all_subscenes()) {
+  if (!vtk_call(rglvtk_subscene_exists, id)) {
     stop_arg(name, sprintf("%d is not a subscene of device %d", id, rgl.cur()))
   }
   id

@@ -793,6 +793,16 @@ BEGIN_RCPP
     return rcpp_result_gen;
 END_RCPP
 }
+// rglvtk_subscene_exists
+bool rglvtk_subscene_exists(int id);
+RcppExport SEXP _rglvtk_rglvtk_subscene_exists(SEXP idSEXP) {
+BEGIN_RCPP
+    Rcpp::RObject rcpp_result_gen;
+    Rcpp::traits::input_parameter< int >::type id(idSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_subscene_exists(id));
+    return rcpp_result_gen;
+END_RCPP
+}
 // rglvtk_subscene_use
 void rglvtk_subscene_use(int id);
 RcppExport SEXP _rglvtk_rglvtk_subscene_use(SEXP idSEXP) {
@@ -874,12 +884,13 @@ BEGIN_RCPP
 END_RCPP
 }
 // rglvtk_subscene_ids
-Rcpp::List rglvtk_subscene_ids(int id);
-RcppExport SEXP _rglvtk_rglvtk_subscene_ids(SEXP idSEXP) {
+Rcpp::List rglvtk_subscene_ids(int id, bool withChildren);
+RcppExport SEXP _rglvtk_rglvtk_subscene_ids(SEXP idSEXP, SEXP withChildrenSEXP) {
 BEGIN_RCPP
     Rcpp::RObject rcpp_result_gen;
     Rcpp::traits::input_parameter< int >::type id(idSEXP);
-    rcpp_result_gen = Rcpp::wrap(rglvtk_subscene_ids(id));
+    Rcpp::traits::input_parameter< bool >::type withChildren(withChildrenSEXP);
+    rcpp_result_gen = Rcpp::wrap(rglvtk_subscene_ids(id, withChildren));
     return rcpp_result_gen;
 END_RCPP
 }
@@ -1260,6 +1271,7 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_test_vtk_camera", (DL_FUNC) &_rglvtk_rglvtk_test_vtk_camera, 0},
     {"_rglvtk_rglvtk_subscene_new", (DL_FUNC) &_rglvtk_rglvtk_subscene_new, 3},
     {"_rglvtk_rglvtk_subscene_current", (DL_FUNC) &_rglvtk_rglvtk_subscene_current, 1},
+    {"_rglvtk_rglvtk_subscene_exists", (DL_FUNC) &_rglvtk_rglvtk_subscene_exists, 1},
     {"_rglvtk_rglvtk_subscene_use", (DL_FUNC) &_rglvtk_rglvtk_subscene_use, 1},
     {"_rglvtk_rglvtk_subscene_info", (DL_FUNC) &_rglvtk_rglvtk_subscene_info, 1},
     {"_rglvtk_rglvtk_subscene_set_embeddings", (DL_FUNC) &_rglvtk_rglvtk_subscene_set_embeddings, 2},
@@ -1268,7 +1280,7 @@ static const R_CallMethodDef CallEntries[] = {
     {"_rglvtk_rglvtk_subscene_add", (DL_FUNC) &_rglvtk_rglvtk_subscene_add, 2},
     {"_rglvtk_rglvtk_subscene_delete", (DL_FUNC) &_rglvtk_rglvtk_subscene_delete, 2},
     {"_rglvtk_rglvtk_gc", (DL_FUNC) &_rglvtk_rglvtk_gc, 1},
-    {"_rglvtk_rglvtk_subscene_ids", (DL_FUNC) &_rglvtk_rglvtk_subscene_ids, 1},
+    {"_rglvtk_rglvtk_subscene_ids", (DL_FUNC) &_rglvtk_rglvtk_subscene_ids, 2},
     {"_rglvtk_rglvtk_subscene_clear", (DL_FUNC) &_rglvtk_rglvtk_subscene_clear, 2},
     {"_rglvtk_rglvtk_test_drawn_geometry", (DL_FUNC) &_rglvtk_rglvtk_test_drawn_geometry, 7},
     {"_rglvtk_rglvtk_test_fog_factor", (DL_FUNC) &_rglvtk_rglvtk_test_fog_factor, 4},

@@ -1706,8 +1706,17 @@ void changeScene(Change change) {
 int rglvtk_subscene_new(int parent, Rcpp::CharacterVector embeddings, bool ignoreExtent) {
   PendingEvents drain;
   const rglvtk::model::Embeddings e = toEmbeddings(embeddings);
-  int id = 0;
-  changeScene([&](rglvtk::model::Scene& scene) { id = scene.addSubscene(parent, e, ignoreExtent); });
+  // Not through changeScene(): its copy of the scene for the rollback made
+  // each new subscene cost O(n). addSubscene() changes nothing when it
+  // throws; a failed redraw removes the new subscene.
+  rglvtk::device::Device& device = manager().currentDevice();
+  const int id = device.scene().addSubscene(parent, e, ignoreExtent);
+  try {
+    device.changed();
+  } catch (...) {
+    device.scene().removeId(id);
+    throw;
+  }
   return id;
 }
 
@@ -1716,6 +1725,14 @@ int rglvtk_subscene_current(bool root) {
   PendingEvents drain;
   const rglvtk::model::Scene& scene = manager().currentDevice().scene();
   return root ? scene.rootId() : scene.currentId();
+}
+
+// Whether `id` is a subscene of the current device: O(log n), where the
+// list of all subscenes made each newSubscene3d(parent = ) O(n).
+// [[Rcpp::export(rng = false)]]
+bool rglvtk_subscene_exists(int id) {
+  PendingEvents drain;
+  return manager().currentDevice().scene().findSubscene(id) != nullptr;
 }
 
 // [[Rcpp::export(rng = false)]]
@@ -1796,6 +1813,28 @@ void rglvtk_subscene_set_listeners(int id, Rcpp::IntegerVector listeners) {
 // [[Rcpp::export(rng = false)]]
 void rglvtk_subscene_add(int id, Rcpp::IntegerVector ids) {
   PendingEvents drain;
+  rglvtk::device::Device& device = manager().currentDevice();
+  rglvtk::model::Scene& scene = device.scene();
+  const bool lightsOnly = std::all_of(ids.begin(), ids.end(), [&](int object) {
+    const auto type = scene.typeOf(object);
+    return type && *type == ObjectType::Light;
+  });
+  if (lightsOnly) {
+    // newSubscene3d()'s copyLights: undone light by light, without
+    // changeScene()'s copy of the whole scene (O(n) in the subscenes).
+    std::vector<int> added;
+    try {
+      for (int object : ids) {
+        scene.addToSubscene(id, object);
+        added.push_back(object);
+      }
+      device.changed();
+    } catch (...) {
+      for (int object : added) scene.removeFromSubscene(id, object);
+      throw;
+    }
+    return;
+  }
   changeScene([&](rglvtk::model::Scene& scene) {
     for (int object : ids) scene.addToSubscene(id, object);
   });
@@ -1831,7 +1870,7 @@ int rglvtk_gc(Rcpp::IntegerVector protect) {
 // Every object in subscene `id` (0: the whole scene, subscenes included),
 // with its type; shapes carry their kind.
 // [[Rcpp::export(rng = false)]]
-Rcpp::List rglvtk_subscene_ids(int id) {
+Rcpp::List rglvtk_subscene_ids(int id, bool withChildren = true) {
   PendingEvents drain;
   const rglvtk::model::Scene& scene = manager().currentDevice().scene();
   std::vector<int> ids;
@@ -1867,7 +1906,9 @@ Rcpp::List rglvtk_subscene_ids(int id) {
   } else {
     const rglvtk::model::Subscene& s = scene.subscene(id);
     addObjects(s);
-    for (int child : s.children()) addSubscene(child);
+    if (withChildren) {
+      for (int child : s.children()) addSubscene(child);
+    }
   }
   return Rcpp::List::create(Rcpp::Named("id") = Rcpp::IntegerVector(ids.begin(), ids.end()),
                             Rcpp::Named("type") = Rcpp::CharacterVector(types.begin(), types.end()),

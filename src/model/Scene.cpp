@@ -1,6 +1,7 @@
 #include "model/Scene.h"
 
 #include <algorithm>
+#include <atomic>
 #include <stdexcept>
 #include <string>
 #include <unordered_set>
@@ -54,6 +55,25 @@ void Scene::checkEmbeddings(const Embeddings& e, bool root) {
   }
 }
 
+void Scene::changed(int subscene) {
+  // One sequence for every scene (and every copy of one), so that a
+  // scene restored from a copy never repeats a number the VTK layer saw.
+  static std::atomic<std::uint64_t> next{1};
+  lastChange_ = ++next;
+  if (subscene == 0) {
+    revision_ = lastChange_;
+    localChanges_.clear();
+  } else {
+    mutableSubscene(subscene).localRevision_ = lastChange_;
+    localChanges_.push_back({lastChange_, subscene});
+  }
+}
+
+std::uint64_t Scene::revisionOf(int id) const {
+  const Subscene* s = findSubscene(id);
+  return std::max(revision_, s != nullptr ? s->localRevision_ : 0);
+}
+
 void Scene::setCurrent(int id) {
   subscene(id);
   currentId_ = id;
@@ -82,10 +102,16 @@ int Scene::addSubscene(int parent, const Embeddings& embeddings, bool ignoreExte
   s.viewpoint_ = viewpointOf(parent);
   s.boundsScale_ = s.viewpoint_.scale;
   s.viewpointId_ = nextId_++;
-  p.children_.push_back(s.id_);
   const int id = s.id_;
   subscenes_.emplace(id, std::move(s));
-  ++revision_;
+  try {
+    p.children_.push_back(id);
+  } catch (...) {
+    subscenes_.erase(id);
+    throw;
+  }
+  // An empty subscene changes nothing the others draw.
+  changed(id);
   return id;
 }
 
@@ -94,7 +120,7 @@ void Scene::setViewport(int id, const Viewport& viewport) {
     throw std::invalid_argument("a viewport needs a positive width and height");
   }
   mutableSubscene(id).viewport_ = viewport;
-  ++revision_;
+  changed();
 }
 
 void Scene::setEmbeddings(int id, const Embeddings& embeddings) {
@@ -102,7 +128,7 @@ void Scene::setEmbeddings(int id, const Embeddings& embeddings) {
   checkEmbeddings(embeddings, id == rootId_);
   s.embeddings_ = embeddings;
   refreshBoundsScales();
-  ++revision_;
+  changed();
 }
 
 void Scene::refreshBoundsScales() {
@@ -228,7 +254,7 @@ void Scene::updateViewpoint(int id, const Viewpoint& vp) {
   p.viewpoint_.observer = vp.observer;
   p.viewpoint_.userProjection = vp.userProjection;
   if (vp.scale != before.scale) refreshBoundsScales();
-  ++revision_;
+  changed();
 }
 
 // --- the registry --------------------------------------------------------------
@@ -343,12 +369,14 @@ void Scene::addToSubscene(int to, int id) {
   }
   place(s, id, it->second);
   forgetUnused(replaced);
-  ++revision_;
+  // A subscene's lights light its own shapes only (newSubscene3d() copies
+  // its parent's into each new one).
+  changed(it->second.type == ObjectType::Light ? to : 0);
 }
 
 bool Scene::removeFromSubscene(int from, int id) {
   if (!unplace(mutableSubscene(from), id)) return false;
-  ++revision_;
+  changed();
   return true;
 }
 
@@ -373,7 +401,7 @@ bool Scene::removeId(int id) {
       for (int g : gone) l.erase(std::remove(l.begin(), l.end(), g), l.end());
     }
     forgetUnused(held);
-    ++revision_;
+    changed();
     return true;
   }
   if (objects_.count(id) == 0) return false;
@@ -381,7 +409,7 @@ bool Scene::removeId(int id) {
   if (subscene(rootId_).backgroundId() == id) return false;
   for (auto& entry : subscenes_) unplace(entry.second, id);
   objects_.erase(id);
-  ++revision_;
+  changed();
   return true;
 }
 
@@ -397,7 +425,7 @@ std::size_t Scene::collectGarbage(const std::vector<int>& protect) {
       ++it;
     }
   }
-  if (removed > 0) ++revision_;
+  if (removed > 0) changed();
   return removed;
 }
 
@@ -424,7 +452,7 @@ int Scene::addToCurrent(Object object) {
   ++nextId_;
   objects_.emplace(id, std::move(object));
   if (replaced != 0) forgetUnused({replaced});
-  ++revision_;
+  changed();
   return id;
 }
 
@@ -480,7 +508,7 @@ bool Scene::remove(int id, StackType type, bool all) {
       break;
   }
   forgetUnused(gone);
-  ++revision_;
+  changed();
   return true;
 }
 

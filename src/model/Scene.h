@@ -139,8 +139,22 @@ class Scene {
   Bounds framingBounds() const { return framingBoundsOf(currentId_); }
   bool hasTranslucentShapes() const { return current().hasTranslucentShapes(); }
 
-  // Bumped on every change; the VTK layer syncs when it differs from its own.
+  // Bumped on every change that may alter what any subscene draws; the VTK
+  // layer syncs every subscene when it differs from its own.
   std::uint64_t revision() const { return revision_; }
+  // Changes that alter one subscene alone (a new empty subscene, a light
+  // put into one), since the last revision: the VTK layer syncs just those,
+  // so that making n subscenes costs O(n), not O(n^2) (each change synced
+  // every subscene before). `at` numbers every change of every scene in
+  // increasing order; local changes are empty after a revision.
+  struct LocalChange {
+    std::uint64_t at;
+    int subscene;
+  };
+  const std::vector<LocalChange>& localChanges() const { return localChanges_; }
+  std::uint64_t lastChange() const { return lastChange_; }
+  // What subscene `id` last changed at: its own local change or the revision.
+  std::uint64_t revisionOf(int id) const;
 
  private:
   struct Object {
@@ -181,6 +195,10 @@ class Scene {
   int currentId_ = 0;
   int nextId_ = 1;
   std::uint64_t revision_ = 1;
+  std::uint64_t lastChange_ = 1;
+  std::vector<LocalChange> localChanges_;
+  // The next change's number; `subscene` 0: every subscene may change.
+  void changed(int subscene = 0);
   bool ignoreExtent_ = false;
 };
 

@@ -125,6 +125,7 @@ class Subscene {
   Bounds dataBounds_;
   Bounds unclippedBounds_;
   std::vector<Plane> clipPlanes_;
+  std::uint64_t localRevision_ = 0;  // Scene::revisionOf()
 };
 
 }  // namespace model

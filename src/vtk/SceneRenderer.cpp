@@ -19,8 +19,71 @@ SceneRenderer::~SceneRenderer() = default;
 
 void SceneRenderer::attach(vtkRenderWindow* window) { window_ = window; }
 
+namespace {
+
+// Whether subscene `id`, the last child of its parent, is the last one in
+// drawing order (parents before children): each ancestor is its parent's
+// last child too. O(depth).
+bool lastInOrder(const model::Scene& scene, int id) {
+  for (int at = id; at != scene.rootId();) {
+    const int parent = scene.subscene(at).parent();
+    const std::vector<int>& siblings = scene.subscene(parent).children();
+    if (siblings.empty() || siblings.back() != at) return false;
+    at = parent;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool SceneRenderer::syncLocal(const model::Scene& scene, int width, int height) {
+  const std::vector<model::Scene::LocalChange>& changes = scene.localChanges();
+  // Those after the last sync: the log is in increasing order.
+  auto first = std::upper_bound(
+      changes.begin(), changes.end(), seenChange_,
+      [](std::uint64_t seen, const model::Scene::LocalChange& c) { return seen < c.at; });
+  std::vector<int> added;
+  for (auto it = first; it != changes.end(); ++it) {
+    const int id = it->subscene;
+    if (subscenes_.count(id) != 0 || scene.findSubscene(id) == nullptr) continue;
+    if (!lastInOrder(scene, id)) return false;
+    auto& r = subscenes_[id];
+    r = std::make_unique<SubsceneRenderer>();
+    r->setQuality(quality_);
+    r->setPixelScale(pixelScale_);
+    order_.push_back(id);
+    added.push_back(id);
+  }
+  for (auto it = first; it != changes.end(); ++it) {
+    const auto r = subscenes_.find(it->subscene);
+    if (r != subscenes_.end()) r->second->sync(scene, it->subscene, width, height);
+  }
+  // New subscenes draw last: their renderers go after the others.
+  std::vector<vtkRenderer*> more;
+  for (int id : added) subscenes_.at(id)->renderersInOrder(more);
+  if (window_ != nullptr) {
+    for (vtkRenderer* r : more) window_->AddRenderer(r);
+    arranged_.insert(arranged_.end(), more.begin(), more.end());
+  }
+  return true;
+}
+
 void SceneRenderer::sync(const model::Scene& scene, int width, int height) {
   const TextureSharingScope textures(this);
+  // A scene restored from a copy (api.cpp's changeScene) goes back to an
+  // older lastChange(): then everything is synced again.
+  const bool local = scene.revision() == seenRevision_ && width == seenWidth_ &&
+                     height == seenHeight_ && scene.lastChange() >= seenChange_ &&
+                     !order_.empty() && window_ != nullptr &&
+                     arranged_.size() >= order_.size();
+  seenRevision_ = scene.revision();
+  seenWidth_ = width;
+  seenHeight_ = height;
+  if (local && syncLocal(scene, width, height)) {
+    seenChange_ = scene.lastChange();
+    return;
+  }
+  seenChange_ = scene.lastChange();
   order_ = scene.subsceneIds();
   rootId_ = scene.rootId();
   const std::set<int> present(order_.begin(), order_.end());

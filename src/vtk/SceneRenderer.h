@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 #include <cstddef>
 #include <map>
 #include <memory>
@@ -66,6 +67,16 @@ class SceneRenderer {
   std::map<int, std::unique_ptr<SubsceneRenderer>> subscenes_;
   std::vector<int> order_;
   std::vector<vtkRenderer*> arranged_;
+  // What the last sync saw (model::Scene::revision(), lastChange() and the
+  // size): with the same revision and size only the local changes after
+  // `seenChange_` need a sync.
+  std::uint64_t seenRevision_ = 0;
+  std::uint64_t seenChange_ = 0;
+  int seenWidth_ = -1, seenHeight_ = -1;
+  // Syncs the subscenes of the local changes alone; false when one of them
+  // is a new subscene that does not go last in the drawing order (then
+  // the whole order is taken again).
+  bool syncLocal(const model::Scene& scene, int width, int height);
   int tilesShown_ = 0;     // by showTile() since the last endTiles()
   int snapshotTiles_ = 0;  // of the last supersampled snapshot (Pipeline)
 };

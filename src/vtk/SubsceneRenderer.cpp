@@ -693,7 +693,7 @@ void SubsceneRenderer::Impl::configurePasses() {
 
 void SubsceneRenderer::sync(const model::Scene& scene, int id, int width, int height) {
   Impl& s = *impl_;
-  if (s.syncedRevision == scene.revision() && s.syncedWidth == width &&
+  if (s.syncedRevision == scene.revisionOf(id) && s.syncedWidth == width &&
       s.syncedHeight == height) {
     return;
   }
@@ -712,7 +712,7 @@ void SubsceneRenderer::sync(const model::Scene& scene, int id, int width, int he
   s.configurePasses();
   s.syncViewport(scene, id, width, height);
   s.syncCamera(scene, id, s.viewportWidth, s.viewportHeight);
-  s.syncedRevision = scene.revision();
+  s.syncedRevision = scene.revisionOf(id);
   s.syncedWidth = width;
   s.syncedHeight = height;
 }

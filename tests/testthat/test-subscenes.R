@@ -239,3 +239,35 @@ test_that("rgl.postscript() draws every subscene in its viewport", {
   expect_gt(mean(is_blue[, -(1:half)]), 0.1)
   expect_identical(sum(is_blue[, 1:half]), 0L)
 })
+
+test_that("making subscenes costs the same for the first and the thousandth", {
+  # Each new subscene synced every subscene's renderer and copied the whole
+  # scene: 2000 siblings took 46 s, 3000 nested did not end in 300 s.
+  # Doubling n must about double the time (least of 3 runs against noise).
+  make <- function(n, nested) {
+    close_all()
+    local_device(64, 64)
+    root <- rootSubscene()
+    system.time(for (i in seq_len(n)) {
+      if (nested) newSubscene3d() else newSubscene3d(parent = root)
+    })[["elapsed"]]
+  }
+  for (nested in c(FALSE, TRUE)) {
+    t1 <- min(replicate(3, make(300, nested)))
+    t2 <- min(replicate(3, make(600, nested)))
+    expect_lt(t2, 2.5 * t1 + 0.3, label = sprintf("%s: 600 took %.2f s, 300 %.2f s",
+                                                   if (nested) "nested" else "siblings", t2, t1))
+  }
+  # The subscenes made that way are all there and drawn.
+  close_all()
+  local_device(64, 64)
+  root <- rootSubscene()
+  kids <- vapply(1:50, function(i) newSubscene3d(parent = root), 0)
+  useSubscene3d(root)
+  deep <- replicate(20, newSubscene3d())
+  expect_setequal(subsceneInfo(root)$children, c(kids, deep[1]))
+  expect_identical(subsceneInfo(deep[20])$parent, deep[19])
+  expect_true(length(ids3d("lights", subscene = deep[20])$id) > 0)
+  expect_identical(dim(rgl.pixels()), c(64L, 64L, 3L))
+  close_all()
+})
