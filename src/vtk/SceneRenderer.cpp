@@ -151,11 +151,13 @@ int SceneRenderer::subsceneOf(vtkRenderer* renderer) const {
 void SceneRenderer::setQuality(const model::Quality& quality) {
   quality_ = quality;
   for (auto& entry : subscenes_) entry.second->setQuality(quality);
+  seenRevision_ = 0;  // every subscene syncs again, not just the local changes
 }
 
 void SceneRenderer::setPixelScale(double scale) {
   pixelScale_ = scale;
   for (auto& entry : subscenes_) entry.second->setPixelScale(scale);
+  seenRevision_ = 0;
 }
 
 SceneRenderer::Pipeline SceneRenderer::pipeline() const {
