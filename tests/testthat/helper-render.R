@@ -61,6 +61,23 @@ run_r <- function(code, env = character(), timeout = 120) {
   list(status = status, output = paste(readLines(out, warn = FALSE), collapse = "\n"))
 }
 
+# Runs R code in a fresh process under `ulimit -v` (KB; NULL for none).
+run_r_limited <- function(code, limit_kb = NULL, timeout = 120) {
+  # Under tools/sanitize.sh R runs with AddressSanitizer preloaded, whose
+  # shadow memory needs terabytes of address space: no ulimit -v leaves room.
+  skip_if(!is.null(limit_kb) && grepl("asan", Sys.getenv("LD_PRELOAD")),
+          "AddressSanitizer cannot run under ulimit -v")
+  script <- tempfile(fileext = ".R")
+  writeLines(c("library(rglvtk)", "options(rglvtk.display = 'private')", code), script)
+  out <- tempfile(fileext = ".txt")
+  cmd <- sprintf("%s%s --vanilla %s", if (is.null(limit_kb)) "" else
+                   sprintf("ulimit -v %d; exec ", as.integer(limit_kb)),
+                 shQuote(file.path(R.home("bin"), "Rscript")), shQuote(script))
+  status <- suppressWarnings(system2("bash", c("-c", shQuote(cmd)), stdout = out, stderr = out,
+                                     timeout = timeout))
+  list(status = status, output = paste(readLines(out, warn = FALSE), collapse = "\n"))
+}
+
 process_exists <- function(pid) {
   file.exists(sprintf("/proc/%d", pid)) &&
     !any(grepl("^State:\\s+Z", readLines(sprintf("/proc/%d/status", pid), warn = FALSE)))

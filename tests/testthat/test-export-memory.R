@@ -1,21 +1,8 @@
 # Exports refused before they start when their estimated memory does not
 # fit (src/export/ExportScene.h requireExportMemory): in a subprocess
-# under `ulimit -v` (which base/Memory's availableMemory() reads), so that an
-# export that was not refused fails on an allocation instead of meeting the
-# OOM killer.
-
-# Runs `code` after library(rglvtk) with `kb` KB of address space; returns
-# list(status, output).
-run_limited <- function(code, kb, timeout = 120) {
-  script <- tempfile(fileext = ".R")
-  writeLines(c("options(rglvtk.display = 'private')", "library(rglvtk)", code), script)
-  out <- tempfile(fileext = ".txt")
-  cmd <- sprintf("ulimit -v %d && exec %s --vanilla %s", kb,
-                 shQuote(file.path(R.home("bin"), "Rscript")), shQuote(script))
-  status <- suppressWarnings(system2("bash", c("-c", shQuote(cmd)), stdout = out, stderr = out,
-                                     timeout = timeout))
-  list(status = status, output = paste(readLines(out, warn = FALSE), collapse = "\n"))
-}
+# under `ulimit -v` (run_r_limited(), helper-render.R; base/Memory's
+# availableMemory() reads the limit), so that an export that was not refused
+# fails on an allocation instead of meeting the OOM killer.
 
 # Each export's message, or "ok", and the seconds it took; the file must not
 # exist after a refusal.
@@ -25,8 +12,18 @@ export_lines <- c(
   "  cat(sprintf('%s [%s] %.1f s exists %s\\n', label, msg, t, file.exists(path)))",
   "}")
 
+# try_export()'s line for `label`, checked as a refusal: no file, at once,
+# and `message` (a regular expression).
+expect_refused <- function(output, label, message) {
+  line <- regmatches(output, regexpr(sprintf("(?m)^%s \\[.*$", label), output, perl = TRUE))
+  expect_length(line, 1)
+  expect_match(line, message, info = output)
+  expect_match(line, "exists FALSE")
+  expect_lt(as.numeric(sub(".*\\] ([0-9.]+) s.*", "\\1", line)), 3)
+}
+
 test_that("mesh exports whose solids cannot fit are refused before any work", {
-  res <- run_limited(c(export_lines,
+  res <- run_r_limited(c(export_lines,
     "open3d(windowRect = c(0, 0, 100, 100), offscreen = TRUE)",
     "set.seed(1); segments3d(runif(2e5), runif(2e5), runif(2e5))",
     # 1e5 segments as cylinders of 200 sides: 2.4e8 flat vertices.
@@ -35,21 +32,18 @@ test_that("mesh exports whose solids cannot fit are refused before any work", {
     "try_export('ply', function(p) writePLY(p, lineSides = 200), tempfile(fileext = '.ply'))",
     # The same segments as lines fit.
     "try_export('obj-lines', function(p) writeOBJ(p, linesAsLines = TRUE), tempfile(fileext = '.obj'))"),
-    kb = 6e6)
+    limit_kb = 6e6)
   expect_identical(res$status, 0L, info = res$output)
   for (f in c("obj", "stl", "ply")) {
-    line <- regmatches(res$output, regexpr(sprintf("(?m)^%s \\[.*$", f), res$output, perl = TRUE))
-    expect_length(line, 1)
-    expect_match(line, sprintf("the %s file of 2.4e8 vertices need about [0-9]+ GB of memory, but only [0-9.]+ (GB|MB) are available",
-                               toupper(f)), info = res$output)
-    expect_match(line, "exists FALSE")
-    expect_lt(as.numeric(sub(".*\\] ([0-9.]+) s.*", "\\1", line)), 3)
+    expect_refused(res$output, f, sprintf(paste(
+      "the %s file of 2.4e8 vertices need about [0-9]+ GB of memory,",
+      "but only [0-9.]+ (GB|MB) are available"), toupper(f)))
   }
   expect_match(res$output, "obj-lines [ok]", fixed = TRUE)
 })
 
 test_that("glTF, VTK and widget exports of meshes that cannot fit are refused first", {
-  res <- run_limited(c(export_lines,
+  res <- run_r_limited(c(export_lines,
     "open3d(windowRect = c(0, 0, 100, 100), offscreen = TRUE)",
     # 1e6 spheres of 561 mesh vertices each (the device draws imposters).
     "set.seed(1); spheres3d(runif(1e6), runif(1e6), runif(1e6), radius = 0.001)",
@@ -57,15 +51,12 @@ test_that("glTF, VTK and widget exports of meshes that cannot fit are refused fi
     "try_export('gltf', writeGLTF, tempfile(fileext = '.gltf'))",
     "try_export('vtp', writeVTK, tempfile(fileext = '.vtp'))",
     "try_export('widget', function(p) rglwidget(), tempfile())"),
-    kb = 6e6)
+    limit_kb = 6e6)
   expect_identical(res$status, 0L, info = res$output)
+  # (The sphere meshes' own check refused these before, once building began.)
   for (f in c("glb", "gltf", "vtp", "widget")) {
-    line <- regmatches(res$output, regexpr(sprintf("(?m)^%s \\[.*$", f), res$output, perl = TRUE))
-    expect_length(line, 1)
     what <- switch(f, glb = "the .glb file", gltf = "the .gltf file", vtp = "the VTK file",
                    widget = "the web viewer's scene")
-    expect_match(line, paste0(what, " of 5.6e8 vertices need about [0-9]+ GB of memory"),
-                 fixed = FALSE, info = res$output)
-    expect_match(line, "exists FALSE")
+    expect_refused(res$output, f, paste0(what, " of 5.6e8 vertices need about [0-9]+ GB of memory"))
   }
 })

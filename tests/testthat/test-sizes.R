@@ -3,23 +3,6 @@
 # counts, coordinates whose extent overflows. Heavy cases run in fresh
 # processes, some under an address-space limit (ulimit -v), each with a timeout.
 
-# Runs R code in a fresh process under `ulimit -v` (KB; NULL for none).
-run_r_limited <- function(code, limit_kb = NULL, timeout = 120) {
-  # Under tools/sanitize.sh R runs with AddressSanitizer preloaded, whose
-  # shadow memory needs terabytes of address space: no ulimit -v leaves room.
-  skip_if(!is.null(limit_kb) && grepl("asan", Sys.getenv("LD_PRELOAD")),
-          "AddressSanitizer cannot run under ulimit -v")
-  script <- tempfile(fileext = ".R")
-  writeLines(c("library(rglvtk)", "options(rglvtk.display = 'private')", code), script)
-  out <- tempfile(fileext = ".txt")
-  cmd <- sprintf("%s%s --vanilla %s", if (is.null(limit_kb)) "" else
-                   sprintf("ulimit -v %d; exec ", as.integer(limit_kb)),
-                 shQuote(file.path(R.home("bin"), "Rscript")), shQuote(script))
-  status <- suppressWarnings(system2("bash", c("-c", shQuote(cmd)), stdout = out, stderr = out,
-                                     timeout = timeout))
-  list(status = status, output = paste(readLines(out, warn = FALSE), collapse = "\n"))
-}
-
 # What the process uses, in MB: "VmRSS" now, "VmHWM" at its peak.
 status_mb_code <- c(
   "status_mb <- function(key) {",
@@ -241,7 +224,8 @@ test_that("spheres too many to draw as meshes are a clear error; the scene and q
   expect_match(res$output, "QUALITY: 1e6 spheres drawn as meshes of 64 segments need about 2[0-9]{2} GB")
   expect_match(res$output, "NOW: imposter 32")
   expect_match(res$output, "CLIP: 1e6 spheres drawn as meshes of 32 segments need about")
-  expect_match(res$output, "OBJ: 1e6 spheres drawn as meshes")
+  # The export's own estimate refuses it before the spheres are built.
+  expect_match(res$output, "OBJ: the OBJ file of 5.6e8 vertices need about")
   expect_match(res$output, "SHAPES: 1 ")
   expect_match(res$output, "SNAPSHOT: ok")
   expect_no_match(res$output, "bad_alloc")
