@@ -31,6 +31,7 @@
 #include "device/TextureCache.h"
 #include "device/WholeFile.h"
 #include "device/XDisplay.h"
+#include "export/Encoding.h"
 #include "export/GltfWriter.h"
 #include "export/MeshWriters.h"
 #include "io/ObjReader.h"
@@ -1717,8 +1718,17 @@ void changeScene(Change change) {
 int rglvtk_subscene_new(int parent, Rcpp::CharacterVector embeddings, bool ignoreExtent) {
   PendingEvents drain;
   const rglvtk::model::Embeddings e = toEmbeddings(embeddings);
-  int id = 0;
-  changeScene([&](rglvtk::model::Scene& scene) { id = scene.addSubscene(parent, e, ignoreExtent); });
+  // Not through changeScene(): its copy of the scene for the rollback made
+  // each new subscene cost O(n). addSubscene() changes nothing when it
+  // throws; a failed redraw removes the new subscene.
+  rglvtk::device::Device& device = manager().currentDevice();
+  const int id = device.scene().addSubscene(parent, e, ignoreExtent);
+  try {
+    device.changed();
+  } catch (...) {
+    device.scene().removeId(id);
+    throw;
+  }
   return id;
 }
 
@@ -1727,6 +1737,14 @@ int rglvtk_subscene_current(bool root) {
   PendingEvents drain;
   const rglvtk::model::Scene& scene = manager().currentDevice().scene();
   return root ? scene.rootId() : scene.currentId();
+}
+
+// Whether `id` is a subscene of the current device: O(log n), where the
+// list of all subscenes made each newSubscene3d(parent = ) O(n).
+// [[Rcpp::export(rng = false)]]
+bool rglvtk_subscene_exists(int id) {
+  PendingEvents drain;
+  return manager().currentDevice().scene().findSubscene(id) != nullptr;
 }
 
 // [[Rcpp::export(rng = false)]]
@@ -1807,6 +1825,28 @@ void rglvtk_subscene_set_listeners(int id, Rcpp::IntegerVector listeners) {
 // [[Rcpp::export(rng = false)]]
 void rglvtk_subscene_add(int id, Rcpp::IntegerVector ids) {
   PendingEvents drain;
+  rglvtk::device::Device& device = manager().currentDevice();
+  rglvtk::model::Scene& scene = device.scene();
+  const bool lightsOnly = std::all_of(ids.begin(), ids.end(), [&](int object) {
+    const auto type = scene.typeOf(object);
+    return type && *type == ObjectType::Light;
+  });
+  if (lightsOnly) {
+    // newSubscene3d()'s copyLights: undone light by light, without
+    // changeScene()'s copy of the whole scene (O(n) in the subscenes).
+    std::vector<int> added;
+    try {
+      for (int object : ids) {
+        scene.addToSubscene(id, object);
+        added.push_back(object);
+      }
+      device.changed();
+    } catch (...) {
+      for (int object : added) scene.removeFromSubscene(id, object);
+      throw;
+    }
+    return;
+  }
   changeScene([&](rglvtk::model::Scene& scene) {
     for (int object : ids) scene.addToSubscene(id, object);
   });
@@ -1842,7 +1882,7 @@ int rglvtk_gc(Rcpp::IntegerVector protect) {
 // Every object in subscene `id` (0: the whole scene, subscenes included),
 // with its type; shapes carry their kind.
 // [[Rcpp::export(rng = false)]]
-Rcpp::List rglvtk_subscene_ids(int id) {
+Rcpp::List rglvtk_subscene_ids(int id, bool withChildren = true) {
   PendingEvents drain;
   const rglvtk::model::Scene& scene = manager().currentDevice().scene();
   std::vector<int> ids;
@@ -1878,7 +1918,9 @@ Rcpp::List rglvtk_subscene_ids(int id) {
   } else {
     const rglvtk::model::Subscene& s = scene.subscene(id);
     addObjects(s);
-    for (int child : s.children()) addSubscene(child);
+    if (withChildren) {
+      for (int child : s.children()) addSubscene(child);
+    }
   }
   return Rcpp::List::create(Rcpp::Named("id") = Rcpp::IntegerVector(ids.begin(), ids.end()),
                             Rcpp::Named("type") = Rcpp::CharacterVector(types.begin(), types.end()),
@@ -2260,6 +2302,9 @@ Rcpp::RawVector rglvtk_export_gltf(Rcpp::IntegerVector ids, int subscene, bool b
   const int sub = subscene == 0 ? device.scene().currentId() : subscene;
   device.scene().subscene(sub);  // throws for an unknown subscene
   return guarded("the glTF file", [&] {
+    e::requireExportMemory(e::exportedVertices(device.scene(), sub, idsOf(ids),
+                                               device.quality().sphereSegments, true),
+                           e::kGltfBytesPerVertex, binary ? "the .glb file" : "the .gltf file");
     const e::Gltf g = e::buildGltf(e::gltfSceneOf(device.scene(), sub, idsOf(ids),
                                                   device.quality().sphereSegments, width, height));
     return rawOf(binary ? e::glbOf(g) : e::gltfTextOf(g));
@@ -2282,6 +2327,9 @@ Rcpp::List rglvtk_widget_subscenes(Rcpp::IntegerVector ids) {
   device.size(width, height);
   const std::vector<int> wanted = idsOf(ids);
   return guarded("the web viewer's scene", [&] {
+    e::requireExportMemory(e::exportedVertices(scene, scene.rootId(), wanted,
+                                               device.quality().sphereSegments, true),
+                           e::kGltfBytesPerVertex, "the web viewer's scene");
     Rcpp::List out;
     for (int id : scene.subsceneIds()) {
       const rglvtk::model::PixelRect r = scene.pixelViewport(id, width, height);
@@ -2294,7 +2342,9 @@ Rcpp::List rglvtk_widget_subscenes(Rcpp::IntegerVector ids) {
           Rcpp::Named("viewport") = Rcpp::IntegerVector::create(r.x, r.y, r.width, r.height),
           Rcpp::Named("model") = scene.modelSource(id),
           Rcpp::Named("projection") = scene.projectionSource(id),
-          Rcpp::Named("glb") = rawOf(e::glbOf(g))));
+          // base64 here, not in R: R's vectorised encoder held about
+          // 40 bytes per byte of the .glb at once.
+          Rcpp::Named("glb") = Rcpp::String(e::base64(e::glbOf(g)))));
     }
     return Rcpp::List::create(Rcpp::Named("width") = width, Rcpp::Named("height") = height,
                               Rcpp::Named("subscenes") = out);
@@ -2308,9 +2358,17 @@ void rglvtk_export_vtk(std::string path, Rcpp::IntegerVector ids) {
   const rglvtk::device::Device& device = manager().currentDevice();
   int width = 0, height = 0;
   device.size(width, height);
-  const auto shapes =
-      rglvtk::exports::collectShapes(device.scene(), device.scene().currentId(), idsOf(ids),
-                                     device.quality().sphereSegments, width, height);
+  // Measured 163 bytes a vertex at the peak (1e6 triangles, points, lines).
+  guarded("the VTK file", [&] {
+    rglvtk::exports::requireExportMemory(
+        rglvtk::exports::exportedVertices(device.scene(), device.scene().currentId(), idsOf(ids),
+                                          device.quality().sphereSegments, true),
+        180, "the VTK file");
+  });
+  const auto shapes = guarded("the VTK file", [&] {
+    return rglvtk::exports::collectShapes(device.scene(), device.scene().currentId(), idsOf(ids),
+                                          device.quality().sphereSegments, width, height);
+  });
   const std::size_t slash = path.rfind('/');
   const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
   const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
