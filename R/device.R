@@ -67,7 +67,9 @@
 #' @param interactor Mouse navigation of a shown window: `"rgl"` (the
 #'   default, the thesis's: left drag turns the viewpoint -- horizontally
 #'   `theta`, vertically `phi` --, middle drag changes the field of view,
-#'   right drag and the wheel zoom; it edits the viewpoint, so [rgl.scene()]
+#'   right drag and the wheel zoom, dragging up or turning the wheel forward
+#'   magnifying, the zoom factor in rgl's steps (\eqn{e^{0.02}}{e^0.02} a pixel,
+#'   5 percent a click); it edits the viewpoint, so [rgl.scene()]
 #'   reports it), or one of VTK's camera styles `"trackball"`, `"joystick"`,
 #'   `"terrain"` (these move the camera directly, and the next change of the
 #'   scene frames it from the viewpoint again). Offscreen devices have none.

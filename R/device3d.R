@@ -94,7 +94,7 @@ open3d <- function(..., params = getr3dDefaults(), useNULL = FALSE, silent = FAL
   set_device_state(material = material, windowOrigin = origin)
   if (any(origin != 0L)) vtk_call(rglvtk_device_move, origin[1], origin[2])
   # rgl's camera: the viewer on the z axis, everything else in the user matrix.
-  vtk_call(rglvtk_viewpoint_modify, list(theta = 0, phi = 0, zoom = 0, zoomFactor = 1,
+  vtk_call(rglvtk_viewpoint_modify, list(theta = 0, phi = 0, zoom = 1,
                                          fov = 30), TRUE)
   if (!is.null(bg)) do.call(bg3d, as.list(bg))
   apply_par3d(par_changes)

@@ -8,8 +8,8 @@
 #' the same rotation, so the poles `phi = +-90` are well defined.
 #'
 #' With `a = fov / 2`, the viewer is at distance `d = r / sin(a)` from the
-#' centre; the near and far planes are `d - r` and `d + r`. `zoom` divides the
-#' extent of the view by `1 + 9 * zoom`: `zoom = 1` magnifies ten times.
+#' centre; the near and far planes are `d - r` and `d + r`. `zoom` multiplies
+#' the extent of the view: `zoom = 0.5` magnifies twice, 1 is no zoom.
 #' `fov = 0` is an orthographic projection enclosing the same sphere. An
 #' empty scene shows the unit sphere around the origin; a scene of one point
 #' a small sphere around it.
@@ -17,7 +17,13 @@
 #' @param theta Azimuth in degrees, any value.
 #' @param phi Elevation in degrees, clamped to \[-90, 90\] with a warning.
 #' @param fov Field of view in degrees, clamped to \[0, 179\] with a warning.
-#' @param zoom Zoom factor, clamped to \[0, 1\] with a warning.
+#' @param zoom Zoom factor, 0 or more (a negative one is taken as 0 with a
+#'   warning). rglvtk reads it as classic RGL has since 0.65, and as rgl 1.x's
+#'   [view3d()] and `par3d("zoom")` do: a factor on the extent of the view.
+#'   The thesis (and RGL 0.64) read a zoom in \[0, 1\] as a magnification of
+#'   `1 + 9 * zoom`; its default 0, kept here, means no zoom and is taken as 1.
+#'   So `rgl.viewpoint(theta = 15, phi = 20, zoom = 0.7)` shows the whole
+#'   scene a little magnified, as in RGL and rgl.
 #' @param interactive Whether the mouse may change the viewpoint.
 #' @return The id of the new viewpoint, invisibly. [rgl.scene()] reports the
 #'   viewpoint and the camera that follows from it.
@@ -34,7 +40,8 @@ rgl.viewpoint <- function(theta = 0, phi = 15, fov = 60, zoom = 0, interactive =
   theta <- check_number(theta, "theta")
   phi <- clamp_with_warning(check_number(phi, "phi"), "phi", -90, 90)
   fov <- clamp_with_warning(check_number(fov, "fov"), "fov", 0, 179)
-  zoom <- clamp_with_warning(check_number(zoom, "zoom"), "zoom", 0, 1)
+  zoom <- clamp_with_warning(check_number(zoom, "zoom"), "zoom", 0, Inf)
+  if (zoom == 0) zoom <- 1
   interactive <- check_flag(interactive, "interactive")
   ensure_device()
   invisible(vtk_call(rglvtk_viewpoint_set, theta, phi, fov, zoom, interactive))

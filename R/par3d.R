@@ -21,11 +21,10 @@
 #' `par3d(userMatrix = )` put it) the two cameras are the same. The mouse and
 #' [rgl.viewpoint()] move the orbit; `par3d("userMatrix")` then reports the
 #' orbit's rotation times the user matrix, which is what rgl's user matrix
-#' would be for that picture. rgl's zoom is kept in the viewpoint as a plain
-#' factor (`rgl.scene()$viewpoint$zoomFactor`); the mouse's zoom, rglvtk's
-#' `zoom` in \[0, 1\], divides it further by `1 + 9 * zoom`: `par3d("zoom")`
-#' reports `zoomFactor / (1 + 9 * zoom)`, and setting it sets `zoomFactor`
-#' and the mouse's zoom back to 0. `FOV = 0` is an orthographic projection.
+#' would be for that picture. The zoom is one factor, the same for
+#' `par3d("zoom")`, [view3d()], [rgl.viewpoint()], the mouse and
+#' `rgl.scene()$viewpoint$zoom` (SPEC 4). `FOV = 0` is an orthographic
+#' projection.
 #'
 #' @section Parameters:
 #' * `userMatrix` (4 x 4), `scale` (3 positive numbers), `zoom` (> 0), `FOV`
@@ -183,7 +182,7 @@ read_par3d <- function(names) {
       px <- vtk_call(rglvtk_subscene_info, s$subscene)$pixels
       stats::setNames(as.integer(px), c("x", "y", "width", "height"))
     },
-    zoom = vp$zoomFactor / (1 + 9 * vp$zoom),
+    zoom = vp$zoom,
     # As rgl: the subscene's shapes and those of the children that count in
     # its extent, without the shapes added under ignoreExtent.
     bbox = vtk_call(rglvtk_subscene_info, s$subscene)$extent,
@@ -337,10 +336,7 @@ apply_par3d <- function(changes, argument = NULL) {
   if (!is.null(changes$userProjection)) camera$userProjection <- changes$userProjection
   if (!is.null(changes$scale)) camera$scale <- changes$scale
   if (!is.null(changes$FOV)) camera$fov <- changes$FOV
-  if (!is.null(changes$zoom)) {
-    camera$zoomFactor <- changes$zoom
-    camera$zoom <- 0
-  }
+  if (!is.null(changes$zoom)) camera$zoom <- changes$zoom
   if (length(camera)) {
     # A camera the GL cannot draw with is refused (src/model/CameraLimits.h),
     # naming the arguments that changed it.
@@ -444,8 +440,7 @@ view3d <- function(theta = 0, phi = 15, fov = 60, zoom = 1, scale = par3d("scale
                   argument = if (length(given)) quoted_names(given) else "view3d()")
   if ("userviewpoint" %in% type) {
     changes$fov <- fov
-    changes$zoom <- 0
-    changes$zoomFactor <- zoom
+    changes$zoom <- zoom
   }
   if ("modelviewpoint" %in% type) {
     changes$theta <- 0

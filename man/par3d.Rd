@@ -44,11 +44,10 @@ with the orbit at theta = phi = 0 (where [open3d()], [view3d()] and
 `par3d(userMatrix = )` put it) the two cameras are the same. The mouse and
 [rgl.viewpoint()] move the orbit; `par3d("userMatrix")` then reports the
 orbit's rotation times the user matrix, which is what rgl's user matrix
-would be for that picture. rgl's zoom is kept in the viewpoint as a plain
-factor (`rgl.scene()$viewpoint$zoomFactor`); the mouse's zoom, rglvtk's
-`zoom` in \[0, 1\], divides it further by `1 + 9 * zoom`: `par3d("zoom")`
-reports `zoomFactor / (1 + 9 * zoom)`, and setting it sets `zoomFactor`
-and the mouse's zoom back to 0. `FOV = 0` is an orthographic projection.
+would be for that picture. The zoom is one factor, the same for
+`par3d("zoom")`, [view3d()], [rgl.viewpoint()], the mouse and
+`rgl.scene()$viewpoint$zoom` (SPEC 4). `FOV = 0` is an orthographic
+projection.
 }
 
 \section{Parameters}{

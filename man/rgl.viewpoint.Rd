@@ -13,7 +13,13 @@ rgl.viewpoint(theta = 0, phi = 15, fov = 60, zoom = 0, interactive = TRUE)
 
 \item{fov}{Field of view in degrees, clamped to \[0, 179\] with a warning.}
 
-\item{zoom}{Zoom factor, clamped to \[0, 1\] with a warning.}
+\item{zoom}{Zoom factor, 0 or more (a negative one is taken as 0 with a
+warning). rglvtk reads it as classic RGL has since 0.65, and as rgl 1.x's
+[view3d()] and `par3d("zoom")` do: a factor on the extent of the view.
+The thesis (and RGL 0.64) read a zoom in \[0, 1\] as a magnification of
+`1 + 9 * zoom`; its default 0, kept here, means no zoom and is taken as 1.
+So `rgl.viewpoint(theta = 15, phi = 20, zoom = 0.7)` shows the whole
+scene a little magnified, as in RGL and rgl.}
 
 \item{interactive}{Whether the mouse may change the viewpoint.}
 }
@@ -31,8 +37,8 @@ the same rotation, so the poles `phi = +-90` are well defined.
 }
 \details{
 With `a = fov / 2`, the viewer is at distance `d = r / sin(a)` from the
-centre; the near and far planes are `d - r` and `d + r`. `zoom` divides the
-extent of the view by `1 + 9 * zoom`: `zoom = 1` magnifies ten times.
+centre; the near and far planes are `d - r` and `d + r`. `zoom` multiplies
+the extent of the view: `zoom = 0.5` magnifies twice, 1 is no zoom.
 `fov = 0` is an orthographic projection enclosing the same sphere. An
 empty scene shows the unit sphere around the origin; a scene of one point
 a small sphere around it.

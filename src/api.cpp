@@ -1192,7 +1192,7 @@ static rglvtk::model::Vec3 observerOf(rglvtk::device::Device& device) {
 }
 
 // rgl 1.x's view3d() and par3d(): changes the named parts of the current
-// subscene's viewpoint (theta, phi, fov, zoom, zoomFactor, interactive,
+// subscene's viewpoint (theta, phi, fov, zoom, interactive,
 // userMatrix: 4 x 4, scale: 3 values), keeping the rest. `replace`: a new
 // viewpoint object (a new id, as rgl.viewpoint()); otherwise the same one.
 // [[Rcpp::export(rng = false)]]
@@ -1208,7 +1208,6 @@ int rglvtk_viewpoint_modify(Rcpp::List changes, bool replace) {
   number("phi", vp.phi);
   number("fov", vp.fov);
   number("zoom", vp.zoom);
-  number("zoomFactor", vp.zoomFactor);
   if (changes.containsElementNamed("interactive")) {
     vp.interactive = Rcpp::as<bool>(changes["interactive"]);
   }
@@ -1250,7 +1249,7 @@ int rglvtk_viewpoint_modify(Rcpp::List changes, bool replace) {
       vp.observerAuto = false;
     }
   }
-  if (!(vp.zoomFactor > 0) || !std::isfinite(vp.zoomFactor)) {
+  if (!(vp.zoom > 0) || !std::isfinite(vp.zoom)) {
     throw std::invalid_argument("'zoom' must be a finite number > 0");
   }
   requireDrawableCamera(device, vp,
@@ -1489,7 +1488,6 @@ Rcpp::List rglvtk_scene() {
       Rcpp::Named("viewpoint") = Rcpp::List::create(
           Rcpp::Named("id") = d.viewpointId, Rcpp::Named("theta") = vp.theta, Rcpp::Named("phi") = vp.phi,
           Rcpp::Named("fov") = vp.fov, Rcpp::Named("zoom") = vp.zoom,
-          Rcpp::Named("zoomFactor") = vp.zoomFactor,
           Rcpp::Named("interactive") = vp.interactive,
           Rcpp::Named("userMatrix") = matrixToR(vp.userMatrix.m),
           Rcpp::Named("userProjection") = matrixToR(vp.userProjection.m),

@@ -174,8 +174,7 @@ Viewpoint dragTo(CameraDrag& drag, const Viewpoint& current, int x, int y) {
     }
     case MouseMode::Zoom: {
       const int dy = y - drag.lastY;
-      vp.zoomFactor = std::clamp(vp.zoomFactor * std::exp(dy * kZoomPixelLogStep), kZoomMin,
-                                 kZoomMax);
+      vp.zoom = zoomDragged(vp.zoom, dy);
       break;
     }
     case MouseMode::Fov: {
@@ -191,11 +190,19 @@ Viewpoint dragTo(CameraDrag& drag, const Viewpoint& current, int x, int y) {
   return vp;
 }
 
+double zoomDragged(double zoom, int dy) {
+  return std::clamp(zoom * std::exp(dy * kZoomPixelLogStep), kZoomMin, kZoomMax);
+}
+
+double zoomWheeled(double zoom, bool in) {
+  return std::clamp(in ? zoom / kZoomStep : zoom * kZoomStep, kZoomMin, kZoomMax);
+}
+
 Viewpoint wheelZoom(const Viewpoint& vp, MouseMode mode, bool away) {
   Viewpoint out = vp;
   const bool grow = (mode == MouseMode::Pull) == away;
   const double f = grow ? kZoomStep : 1.0 / kZoomStep;
-  out.zoomFactor = std::clamp(out.zoomFactor * f, kZoomMin, kZoomMax);
+  out.zoom = std::clamp(out.zoom * f, kZoomMin, kZoomMax);
   return out;
 }
 

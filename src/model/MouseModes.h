@@ -66,6 +66,13 @@ Viewpoint dragTo(CameraDrag& drag, const Viewpoint& current, int x, int y);
 // `away` is rgl's direction 1 (pushed away, X button 4), else 2.
 Viewpoint wheelZoom(const Viewpoint& vp, MouseMode mode, bool away);
 
+// The zoom factor after a zoom drag of `dy` pixels downwards (negative:
+// upwards; rgl's step, the factor times e^(0.02 dy)), and after a wheel click
+// that magnifies (`in`) or not by 5 percent, each kept in [1e-4, 1e4]. The
+// thesis's navigation and rgl's mouse modes share them (SPEC 4).
+double zoomDragged(double zoom, int dy);
+double zoomWheeled(double zoom, bool in);
+
 // rgl's trackball point on the unit sphere for a pixel of a w x h viewport
 // (exposed for tests of the camera arithmetic).
 Vec3 trackballVector(int width, int height, int x, int y);

@@ -172,7 +172,6 @@ Viewpoint Scene::viewpointOf(int id) const {
   }
   vp.fov = p.ownViewpoint().fov;
   vp.zoom = p.ownViewpoint().zoom;
-  vp.zoomFactor = p.ownViewpoint().zoomFactor;
   vp.observerAuto = p.ownViewpoint().observerAuto;
   vp.observer = p.ownViewpoint().observer;
   vp.userProjection = p.ownViewpoint().userProjection;
@@ -242,14 +241,12 @@ void Scene::updateViewpoint(int id, const Viewpoint& vp) {
   if (&p != &m) {
     m.viewpoint_.fov = before.fov;
     m.viewpoint_.zoom = before.zoom;
-    m.viewpoint_.zoomFactor = before.zoomFactor;
     m.viewpoint_.observerAuto = before.observerAuto;
     m.viewpoint_.observer = before.observer;
     m.viewpoint_.userProjection = before.userProjection;
   }
   p.viewpoint_.fov = vp.fov;
   p.viewpoint_.zoom = vp.zoom;
-  p.viewpoint_.zoomFactor = vp.zoomFactor;
   p.viewpoint_.observerAuto = vp.observerAuto;
   p.viewpoint_.observer = vp.observer;
   p.viewpoint_.userProjection = vp.userProjection;

@@ -86,8 +86,7 @@ CameraFrame frameCamera(const Viewpoint& vp, const Bounds& bounds, int width, in
       r = std::max(1.0, m * 1e-9);
     }
   }
-  const double factor = vp.zoomFactor > 0 && std::isfinite(vp.zoomFactor) ? vp.zoomFactor : 1.0;
-  const double magnify = (1.0 + 9.0 * std::clamp(vp.zoom, 0.0, 1.0)) / factor;
+  const double magnify = vp.zoom > 0 && std::isfinite(vp.zoom) ? 1.0 / vp.zoom : 1.0;
   const double fov = std::clamp(vp.fov, 0.0, 179.0);
   const double phi = std::clamp(vp.phi, -90.0, 90.0);
   const Vec3 dir = orbitDirection(vp.theta, phi);
@@ -132,7 +131,7 @@ Viewpoint viewpointForPose(const Viewpoint& vp, const Bounds& bounds, int width,
   const CameraFrame f = frameCamera(vp, bounds, width, height);
   Viewpoint out = vp;
   // The dolly: how much nearer (or, orthographic, how much smaller the
-  // view) the camera came, as a magnification; zoomFactor is kept.
+  // view) the camera came, as a magnification, which divides the zoom.
   const double modelDistance = norm(sub(f.position, f.focalPoint));
   const double poseDistance = norm(sub(pose.position, pose.focalPoint));
   if (!(poseDistance > 0) || !std::isfinite(poseDistance)) return out;
@@ -148,8 +147,8 @@ Viewpoint viewpointForPose(const Viewpoint& vp, const Bounds& bounds, int width,
   } else {
     ratio = modelDistance / poseDistance;
   }
-  const double magnify = (1.0 + 9.0 * std::clamp(vp.zoom, 0.0, 1.0)) * ratio;
-  out.zoom = std::clamp((magnify - 1.0) / 9.0, 0.0, 1.0);
+  const double zoom = vp.zoom / ratio;
+  if (zoom > 0 && std::isfinite(zoom)) out.zoom = zoom;
 
   // The camera at the model's distance, looking as the pose looks.
   const Vec3 back = scale(sub(pose.position, pose.focalPoint), modelDistance / poseDistance);

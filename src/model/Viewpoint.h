@@ -10,11 +10,10 @@ struct Viewpoint {
   double theta = 0.0;  // azimuth, degrees, any value
   double phi = 15.0;   // elevation, degrees, [-90, 90]
   double fov = 60.0;   // field of view, degrees, [0, 179]; 0 = orthographic
-  double zoom = 0.0;   // [0, 1]; the frustum's extent is divided by 1 + 9 zoom
-  // rgl 1.x's zoom, a plain factor on the frustum's extent (smaller =
-  // bigger; > 0): par3d(zoom = ) sets it. The extent is multiplied by
-  // zoomFactor / (1 + 9 zoom), so rgl's zoom reads zoomFactor / (1 + 9 zoom).
-  double zoomFactor = 1.0;
+  // SPEC 4: a factor on the frustum's extent (> 0; 0.5 magnifies twice), as
+  // RGL has read it since 0.65 and rgl 1.x reads it: rgl.viewpoint(),
+  // par3d(), view3d() and the mouse all set this one number.
+  double zoom = 1.0;
   bool interactive = true;
   // rgl 1.x's user matrix and scale: the data is scaled, then transformed
   // by the matrix, about the centre of what the view frames.

@@ -7,6 +7,7 @@
 #include <vtkRenderWindowInteractor.h>
 
 #include "base/Messages.h"
+#include "model/MouseModes.h"
 
 namespace rglvtk {
 namespace vtk {
@@ -28,7 +29,8 @@ model::Viewpoint dragViewpoint(model::Viewpoint vp, int button, int dx, int dy, 
       vp.fov = std::clamp(vp.fov + 180.0 * dy / h, 0.0, 179.0);
       break;
     case 3:
-      vp.zoom = std::clamp(vp.zoom + dy / h, 0.0, 1.0);
+      // VTK's y grows upwards: dragging up magnifies, as the thesis has it.
+      vp.zoom = model::zoomDragged(vp.zoom, -dy);
       break;
     default:
       break;
@@ -70,7 +72,7 @@ void NavigationStyle::wheel(int direction) {
   target_ = targetHere();
   if (target_ == 0) return;
   model::Viewpoint vp = navigation.viewpoint(target_);
-  vp.zoom = std::clamp(vp.zoom + 0.05 * direction, 0.0, 1.0);
+  vp.zoom = model::zoomWheeled(vp.zoom, direction > 0);
   apply(vp);
 }
 

@@ -61,8 +61,9 @@ class NavigationStyle : public vtkInteractorStyle {
 
 // The viewpoint after dragging by (dx, dy) pixels in a window of the given
 // size (pure arithmetic, shared with the tests' expectations):
-// a drag across the whole window turns by 180 degrees, changes the field
-// of view by 180 degrees or the zoom by 1.
+// a drag across the whole window turns by 180 degrees or changes the field
+// of view by 180 degrees; the zoom changes as rgl's zoom drag changes it
+// (model::zoomDragged()).
 model::Viewpoint dragViewpoint(model::Viewpoint vp, int button, int dx, int dy, int width,
                                int height);
 

@@ -563,7 +563,7 @@ void SubsceneRenderer::Impl::syncViewport(const model::Scene& scene, int id, int
 void SubsceneRenderer::Impl::syncCamera(const model::Scene& scene, int id, int width,
                                         int height) {
   const model::Viewpoint viewpoint = scene.viewpointOf(id);
-  zoom = viewpoint.zoomFactor / (1 + 9 * viewpoint.zoom);  // rgl's zoom
+  zoom = viewpoint.zoom;
   const model::CameraFrame f =
       model::frameCamera(viewpoint, scene.framingBoundsOf(id), width, height);
   vtkCamera* cam = renderer->GetActiveCamera();

@@ -152,7 +152,7 @@ test_that("par3d() reads everything and round-trips what it sets", {
   expect_equal(par3d("mouseMode")[["left"]], "zoom")
   expect_true(par3d("skipRedraw"))
   expect_match(par3d("fontname"), "Serif-Bold")
-  expect_equal(rgl.scene()$viewpoint$zoomFactor, 0.5)
+  expect_equal(rgl.scene()$viewpoint$zoom, 0.5)
   par3d(old)
   expect_equal(par3d("FOV"), 30)
   expect_equal(par3d("zoom"), 1)

@@ -8,7 +8,7 @@
 quad_scene <- function(env = parent.frame()) {
   local_device(64, 48, env = env)
   rgl.bg(color = "black")
-  rgl.viewpoint(theta = 0, phi = 0, fov = 0, zoom = 1 / 9)
+  rgl.viewpoint(theta = 0, phi = 0, fov = 0, zoom = 0.5)
   rgl.points(c(-1, 1), c(-1, 1), c(0, 0), color = "black", lit = FALSE)
   rgl.quads(c(-1, 0, 0, -1), c(-1, -1, 1, 1), rep(0, 4), color = "red", lit = FALSE)
   rgl.quads(c(0, 1, 1, 0), c(-1, -1, 0, 0), rep(0, 4), color = "green", lit = FALSE)
@@ -103,7 +103,7 @@ test_that("rgl.projection gives the camera VTK draws with", {
   close_all()
   local_device(160, 100)
   rgl.points(c(-1, 2, 0.5), c(0, 1, 3), c(-0.5, 0.5, 2))
-  for (vp in list(list(30, 20, 60, 0), list(-100, 70, 30, 0.3), list(45, -10, 0, 0.5))) {
+  for (vp in list(list(30, 20, 60, 0), list(-100, 70, 30, 0.3), list(45, -10, 0, 0.5), list(0, 15, 60, 3))) {
     rgl.viewpoint(vp[[1]], vp[[2]], fov = vp[[3]], zoom = vp[[4]])
     p <- rgl.projection()
     v <- rglvtk:::rglvtk_test_vtk_camera()

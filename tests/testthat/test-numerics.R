@@ -74,14 +74,14 @@ test_that("extents of 1e-15 and 1e15 render like extent 1", {
   expect_lt(mean(abs(draw(1e15) - unit)), 1)
 })
 
-test_that("the camera at phi = +-90 and just inside, fov at both ends, zoom 0 and 1", {
+test_that("the camera at phi = +-90 and just inside, fov at both ends, zoom 0 (none) and 0.1", {
   close_all()
   local_device(64, 64)
   rgl.triangles(tri_x, tri_z, tri_y, color = "white", lit = FALSE)  # lying in the x-z plane
   rgl.points(c(-1, 1), c(0.5, 0.5), c(0, 0), color = "white", size = 3, lit = FALSE)
   for (vp in list(list(phi = 90), list(phi = -90), list(phi = 89.999), list(phi = -89.999),
                   list(fov = 0), list(fov = 179), list(fov = 0.001), list(zoom = 0),
-                  list(zoom = 1))) {
+                  list(zoom = 0.1))) {
     do.call(rgl.viewpoint, vp)
     expect_finite_scene()
     expect_gt(count_not(snapshot_pixels("camera")), 0, label = deparse(vp))

@@ -58,7 +58,7 @@ test_that("culled points keep their colours, ties and depth against other shapes
   rgl.surface(g, g, outer(g, g, function(a, b) 0.5 - 0.1 * a), color = "grey", alpha = 0.5)
   rgl.bg(color = "white", fogtype = "linear")
   for (view in list(c(30, 20, 60), c(120, 10, 0))) {
-    rgl.viewpoint(theta = view[1], phi = view[2], fov = view[3], zoom = 0.6)
+    rgl.viewpoint(theta = view[1], phi = view[2], fov = view[3], zoom = 1 / 6.4)
     res <- render_both_ways("colours")
     expect_same_frame(res)
     expect_equal(res$draws, 2)

@@ -4,7 +4,7 @@ test_that("a new device holds RGL's first viewpoint, a black background and one 
   on.exit(rgl.close())
   s <- rgl.scene()
   expect_identical(s$viewpoint[c("theta", "phi", "fov", "zoom")],
-                   list(theta = 0, phi = 15, fov = 90, zoom = 0))  # RGL's first view
+                   list(theta = 0, phi = 15, fov = 90, zoom = 1))  # RGL's first view
   expect_identical(s$background$color, c(0, 0, 0))
   expect_identical(nrow(s$lights), 1L)
   expect_identical(s$lights$theta, 0)

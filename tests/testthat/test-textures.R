@@ -11,7 +11,7 @@ write_texture <- function(pixels) {
 # One sprite of side 2 at the origin, spanning about 52 of 64 pixels.
 textured_sprite <- function(texture, ...) {
   rgl.clear()
-  rgl.viewpoint(fov = 0, zoom = 1 / 9)
+  rgl.viewpoint(fov = 0, zoom = 0.5)
   rgl.sprites(0, 0, 0, radius = 2, lit = FALSE, texture = texture, ...)
 }
 
@@ -184,7 +184,7 @@ test_that("two devices textured from one file both show it, whichever draws firs
   on.exit(close_all())
   red <- write_texture(array(rep(c(1, 0, 0), each = 16), c(4, 4, 3)))
   a <- rgl.open(64, 64, offscreen = TRUE)
-  rgl.viewpoint(fov = 0, zoom = 1 / 9)
+  rgl.viewpoint(fov = 0, zoom = 0.5)
   rgl.sprites(0, 0, 0, radius = 2, lit = FALSE, texture = red)
   b <- rgl.open(64, 64, offscreen = TRUE)
   rgl.bg(color = "white", texture = red)

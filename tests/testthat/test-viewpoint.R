@@ -25,14 +25,15 @@ test_that("the camera follows the SPEC 4 formulas", {
   expect_equal(cam$position, centre + c(0, 2 * r, 0))
   expect_equal(cam$up, c(0, 0, -1))  # well defined at the pole
 
-  rgl.viewpoint(theta = 30, phi = 20, fov = 60, zoom = 1 / 9)
+  # SPEC 4: zoom is a factor on the frustum's extent (0.5 magnifies twice).
+  rgl.viewpoint(theta = 30, phi = 20, fov = 60, zoom = 0.5)
   cam <- rgl.scene()$camera
   expect_equal(cam$angle, 2 * atan(tan(pi / 6) / 2) * 180 / pi)
   e <- c(sin(30 * pi / 180) * cos(20 * pi / 180), sin(20 * pi / 180),
          cos(30 * pi / 180) * cos(20 * pi / 180))
   expect_equal(cam$position, centre + 2 * r * e)
 
-  rgl.viewpoint(fov = 0, zoom = 1)
+  rgl.viewpoint(fov = 0, zoom = 0.1)
   cam <- rgl.scene()$camera
   expect_true(cam$orthographic)
   expect_equal(cam$scale, r / 10)
@@ -45,10 +46,14 @@ test_that("out-of-range values are clamped with a warning; bad ones are errors",
   expect_identical(rgl.scene()$viewpoint$phi, 90)
   expect_warning(rgl.viewpoint(fov = 200), "'fov'")
   expect_identical(rgl.scene()$viewpoint$fov, 179)
+  # A negative zoom is taken as 0, the thesis's default, which means no zoom (SPEC 4).
   expect_warning(rgl.viewpoint(zoom = -1), "'zoom'")
-  expect_identical(rgl.scene()$viewpoint$zoom, 0)
-  expect_warning(rgl.viewpoint(zoom = 3), "'zoom'")
   expect_identical(rgl.scene()$viewpoint$zoom, 1)
+  expect_identical(rgl.scene()$viewpoint$zoom, par3d("zoom"))
+  # A factor above 1 shrinks the view; no longer clamped to [0, 1].
+  expect_silent(rgl.viewpoint(zoom = 3))
+  expect_identical(rgl.scene()$viewpoint$zoom, 3)
+  expect_identical(par3d("zoom"), 3)
   before <- rgl.scene()
   expect_error(rgl.viewpoint(theta = NA), "'theta' must be a single finite number")
   expect_error(rgl.viewpoint(fov = Inf), "'fov'")
@@ -107,7 +112,7 @@ test_that("fov = 0 keeps a far object as large as a near one", {
   expect_lte(abs(width(ortho, c(255, 0, 0)) - width(ortho, c(0, 255, 0))), 1)
 })
 
-test_that("zoom 1/9 doubles an object's width", {
+test_that("zoom 0.5 doubles an object's width; 0 is no zoom", {
   close_all()
   local_device(128, 128)
   rgl.points(c(-2, 2), c(-2, 2), c(0, 0), color = "black", lit = FALSE)  # fixes the frame
@@ -118,8 +123,10 @@ test_that("zoom 1/9 doubles an object's width", {
   }
   rgl.viewpoint(phi = 0, zoom = 0)
   w0 <- width()
-  rgl.viewpoint(phi = 0, zoom = 1 / 9)
+  rgl.viewpoint(phi = 0, zoom = 0.5)
   w1 <- width()
+  rgl.viewpoint(phi = 0, zoom = 1)
+  expect_identical(width(), w0)
   expect_gt(w0, 5)
   expect_equal(w1 / w0, 2, tolerance = 0.12)
 })
@@ -180,8 +187,9 @@ test_that("mouse drags in a window change the viewpoint while R keeps answering"
   expect_identical(res$status, 0L, info = res$output)
   # 60 pixels of 300 across: 36 degrees; dragging right turns theta down.
   expect_match(res$output, "left -36 15 answered 30")
-  # Dragging up by 30 of 300 pixels widens the view by 18 degrees and zooms in by 0.1.
+  # Dragging up by 30 of 300 pixels widens the view by 18 degrees and magnifies by
+  # e^(30 * 0.02), rgl's zoom step (SPEC 4: the same factor as par3d("zoom")).
   expect_match(res$output, "middle 78")
-  expect_match(res$output, "right 0.1")
+  expect_match(res$output, "right 0.5488")
   expect_match(res$output, "fixed 0")
 })
