@@ -261,9 +261,11 @@ void runMouseCallbacks() {
   // An interrupt the callbacks took (R/mouse.R) is pending again, for R to
   // raise outside this input handler: R_tryEval's own context would drop it.
   bool interrupted = false;
-  if (!failed && ran != R_NilValue) {
+  if (!failed && ran != nullptr && ran != R_NilValue) {
+    PROTECT(ran);
     SEXP flag = Rf_getAttrib(ran, Rf_install("interrupted"));
     interrupted = Rf_isLogical(flag) && Rf_length(flag) == 1 && LOGICAL(flag)[0] == TRUE;
+    UNPROTECT(1);
   }
   UNPROTECT(3);
   runningCallbacks = false;

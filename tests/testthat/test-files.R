@@ -345,3 +345,45 @@ test_that("a .vtm and its blocks are one set: a failed write leaves the old, a g
   expect_match(out, "names: a a.vtm a/a_0.vtp a/a_1.vtp a/a_2.vtp \n", fixed = TRUE, info = out)
   expect_match(out, "after: a a.vtm a/a_0.vtp $", info = out)
 })
+
+test_that("on a small tmpfs that fills up, every writer keeps the old file or writes it whole", {
+  # Needs root (CI and the developers' machines run as root) and a kernel
+  # that lets it mount; elsewhere test-snapshot.R's file-size limit stands in.
+  mnt <- tempfile("tmpfs-")
+  dir.create(mnt)
+  on.exit({
+    system2("umount", shQuote(mnt), stdout = FALSE, stderr = FALSE)
+    unlink(mnt, recursive = TRUE)
+  })
+  mounted <- system2("mount", c("-t", "tmpfs", "-o", "size=1m", "tmpfs", shQuote(mnt)),
+                     stdout = FALSE, stderr = FALSE) == 0
+  skip_if_not(mounted, "cannot mount a tmpfs here")
+  res <- run_r(c(
+    "options(rglvtk.display = 'private', rglvtk.png.compression = 0)",
+    "rgl.open(800, 800, offscreen = TRUE)",
+    "rgl.surface(1:60, 1:60, outer(1:60, 1:60, function(a, b) sin(a / 5) * cos(b / 5)), color = 'red')",
+    sprintf("d <- '%s'", mnt),
+    "writeBin(raw(600 * 1024), file.path(d, 'filler'))",  # about 400 KB left
+    "for (f in c('a.png', 'v.eps', 'v.pdf', 'v.svg', 'm.obj', 'm.ply', 'm.stl', 'm.gltf', 'm.vtp', 'm.vtm')) {",
+    "  p <- file.path(d, f); writeLines('old content', p)",
+    "  w <- switch(tools::file_ext(f), png = function() rgl.snapshot(p),",
+    "    eps = function() rgl.postscript(p, 'eps'), pdf = function() rgl.postscript(p, 'pdf'),",
+    "    svg = function() rgl.postscript(p, 'svg'), obj = function() writeOBJ(p),",
+    "    ply = function() writePLY(p, format = 'ascii'), stl = function() writeSTL(p, ascii = TRUE),",
+    "    gltf = function() writeGLTF(p), vtp = function() writeVTK(p), vtm = function() writeVTK(p))",
+    "  r <- tryCatch({ w(); 'written' }, error = function(e) paste('error', conditionMessage(e)))",
+    "  old <- identical(readLines(p, warn = FALSE), 'old content')",
+    "  ok <- if (r == 'written') !old && file.size(p) > 100 else old && grepl(paste0(\"'\", d), r)",
+    "  cat('RESULT', f, ok, '|', substr(r, 1, 60), '\\n')",
+    "}",
+    "cat('ENTRIES', sort(list.files(d, all.files = TRUE, no.. = TRUE)), '\\n')"), timeout = 300)
+  expect_identical(res$status, 0L, info = res$output)
+  lines <- grep("^RESULT", strsplit(res$output, "\n")[[1]], value = TRUE)
+  expect_length(lines, 10L)
+  for (l in lines) expect_match(l, "^RESULT \\S+ TRUE \\|", info = l)
+  expect_true(any(grepl("^RESULT \\S+ TRUE \\| error", lines)))  # the disk did fill up
+  # Nothing but the files named (a written .vtm brings its directory of blocks).
+  entries <- strsplit(sub(".*ENTRIES ", "", grep("ENTRIES", strsplit(res$output, "\n")[[1]], value = TRUE)), " ")[[1]]
+  expect_true(all(entries %in% c("a.png", "filler", "m.gltf", "m.obj", "m.ply", "m.stl", "m.vtm", "m.vtp",
+                                 "m", "v.eps", "v.pdf", "v.svg")), info = paste(entries, collapse = " "))
+})
