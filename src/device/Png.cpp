@@ -3,7 +3,6 @@
 #include <png.h>
 
 #include <cerrno>
-#include <csetjmp>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
@@ -11,61 +10,11 @@
 #include <sys/stat.h>
 
 #include "base/Memory.h"
+#include "base/PngEncoder.h"
 #include "device/AtomicFile.h"
 
 namespace rglvtk {
 namespace device {
-namespace {
-
-struct PngFailure {
-  char message[256];
-};
-
-void onPngError(png_structp png, png_const_charp message) {
-  auto* failure = static_cast<PngFailure*>(png_get_error_ptr(png));
-  std::snprintf(failure->message, sizeof(failure->message), "%s", message);
-  png_longjmp(png, 1);
-}
-
-void onPngWarning(png_structp, png_const_charp) {}
-
-// Plain C data only between setjmp and longjmp: nothing with a destructor may
-// be created in this frame after setjmp. Returns false with failure filled.
-bool encode(std::FILE* file, png_bytep* rows, int width, int height, int compression,
-            PngFailure* failure) {
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, failure, onPngError,
-                                            onPngWarning);
-  if (png == nullptr) {
-    std::snprintf(failure->message, sizeof(failure->message), "out of memory");
-    return false;
-  }
-  png_infop info = png_create_info_struct(png);
-  if (info == nullptr) {
-    png_destroy_write_struct(&png, nullptr);
-    std::snprintf(failure->message, sizeof(failure->message), "out of memory");
-    return false;
-  }
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    return false;
-  }
-  png_init_io(png, file);
-  png_set_compression_level(png, compression);
-  // Measured on an 800x800 render (30 lit spheres): level 1 with the "up"
-  // filter took 11 ms for 120 KB; libpng's defaults (level 6, adaptive
-  // filters) 50 ms for 85 KB; "up" beat "none" and "sub" in size at equal time.
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
-               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  png_write_image(png, rows);
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  return true;
-}
-
-}  // namespace
 
 void writePng(const std::string& path, const std::vector<unsigned char>& rgbBottomUp, int width,
               int height, int compression) {
@@ -89,13 +38,20 @@ void writePng(AtomicFile& out, const std::vector<unsigned char>& rgbBottomUp, in
     rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(
         rgbBottomUp.data() + stride * static_cast<std::size_t>(height - 1 - y));
   }
-  PngFailure failure{};
-  const bool encoded = encode(file, rows.data(), width, height, compression, &failure);
+  // Measured on an 800x800 render (30 lit spheres): level 1 with the "up"
+  // filter took 11 ms for 120 KB; libpng's defaults (level 6, adaptive
+  // filters) 50 ms for 85 KB; "up" beat "none" and "sub" in size at equal time.
+  PngOptions options;
+  options.channels = 3;
+  options.setCompression = true;
+  options.compression = compression;
+  options.upFilter = true;
+  const std::string failure = encodePngToFile(file, rows.data(), width, height, options);
   // A full disk shows up here or when commit() closes the stream; no fsync,
   // which would cost every frame of an animation a disk round trip.
   const bool flushed = std::fflush(file) == 0;
-  if (!encoded || !flushed) {
-    const std::string reason = !encoded ? std::string(failure.message) : strerror(errno);
+  if (!failure.empty() || !flushed) {
+    const std::string reason = !failure.empty() ? failure : strerror(errno);
     throw std::runtime_error("writing the snapshot to '" + path +
                              "' (argument 'filename') failed: " + reason);
   }
