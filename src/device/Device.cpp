@@ -409,14 +409,10 @@ void retargetTexInclude(const std::string& file, const std::string& written,
 // file-size limit leaves a truncated file that looks written. Each format
 // ends with a marker GL2PS writes last; without it the file is incomplete.
 bool endsAsWritten(const std::string& file, vtk::VectorFormat format) {
+  // PostScript, EPS and PDF end with "%%EOF".
   const char* marker = "%%EOF";
-  switch (format) {
-    case vtk::VectorFormat::Ps:
-    case vtk::VectorFormat::Eps:
-    case vtk::VectorFormat::Pdf: marker = "%%EOF"; break;
-    case vtk::VectorFormat::Svg: marker = "</svg>"; break;
-    case vtk::VectorFormat::Tex: marker = "\\end{picture}"; break;
-  }
+  if (format == vtk::VectorFormat::Svg) marker = "</svg>";
+  if (format == vtk::VectorFormat::Tex) marker = "\\end{picture}";
   std::ifstream in(file, std::ios::binary);
   in.seekg(0, std::ios::end);
   const std::streamoff size = in.tellg();
